@@ -1,0 +1,62 @@
+#include "camera.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+namespace envmap {
+
+glm::mat4 Camera::view() const { return glm::lookAt(eye, target, up); }
+
+glm::mat4 Camera::projection(float aspect) const {
+    return glm::perspective(glm::radians(fovy_degrees), aspect, near_plane, far_plane);
+}
+
+glm::mat4 texture_matrix(const glm::mat4& view, const glm::mat4& projection) {
+    const glm::mat3 inverse_view_rotation = glm::inverse(glm::mat3(view));
+    glm::mat4 rotation(0.0f);  // the bottom row and the last column stay zero
+    for (int column = 0; column < 3; ++column)
+        rotation[column] = glm::vec4(inverse_view_rotation[column], 0.0f);
+    return rotation * glm::inverse(projection);
+}
+
+Camera orbit(const Camera& camera, float yaw_radians, float pitch_radians) {
+    const glm::vec3 up = glm::normalize(camera.up);
+    const glm::vec3 offset = camera.eye - camera.target;
+    const float distance = glm::length(offset);
+    if (distance <= 0.0f) return camera;
+
+    // Spherical coordinates of the eye about the target, with `up` as the pole.
+    const glm::vec3 direction = offset / distance;
+    glm::vec3 reference = glm::cross(up, glm::vec3(0.0f, 0.0f, 1.0f));
+    if (glm::length(reference) < 1e-4f) reference = glm::cross(up, glm::vec3(1.0f, 0.0f, 0.0f));
+    const glm::vec3 side = glm::normalize(glm::cross(reference, up));  // azimuth 0
+    const glm::vec3 front = glm::cross(up, side);                     // azimuth 90 degrees
+
+    const float limit = glm::radians(89.0f);
+    float elevation = std::asin(std::clamp(glm::dot(direction, up), -1.0f, 1.0f));
+    float azimuth = std::atan2(glm::dot(direction, front), glm::dot(direction, side));
+    elevation = std::clamp(elevation + pitch_radians, -limit, limit);
+    azimuth -= yaw_radians;
+
+    Camera moved = camera;
+    moved.eye = camera.target + distance * (std::cos(elevation) * (std::cos(azimuth) * side +
+                                                                   std::sin(azimuth) * front) +
+                                            std::sin(elevation) * up);
+    return moved;
+}
+
+Camera zoom(const Camera& camera, float factor) {
+    const glm::vec3 offset = camera.eye - camera.target;
+    const float distance = glm::length(offset);
+    if (distance <= 0.0f || !(factor > 0.0f)) return camera;
+    const float wanted = std::clamp(distance * factor, kMinZoomDistance, kMaxZoomDistance);
+    Camera moved = camera;
+    moved.eye = camera.target + offset * (wanted / distance);
+    return moved;
+}
+
+}  // namespace envmap

@@ -1,0 +1,36 @@
+// The camera of the slides: view = lookAt(eye, target, up), projection = perspective(fovy, aspect,
+// near, far), right-handed with GL clip space. Orbit and zoom live here so that every shell
+// (mouse, touch, animation) moves the camera the same way.
+#pragma once
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+namespace envmap {
+
+struct Camera {
+    glm::vec3 eye{0.0f, 0.0f, 3.0f};
+    glm::vec3 target{0.0f, 0.0f, 0.0f};
+    glm::vec3 up{0.0f, 1.0f, 0.0f};
+    float fovy_degrees = 45.0f;
+    float near_plane = 0.1f;
+    float far_plane = 10.0f;
+
+    glm::mat4 view() const;
+    glm::mat4 projection(float aspect) const;
+};
+
+// M_tex = [(V^-1)^3x3 0; 0 0] * P^-1: maps an NDC position on the far-plane quad to the world-space
+// direction of the ray through that pixel (W07P2).
+glm::mat4 texture_matrix(const glm::mat4& view, const glm::mat4& projection);
+
+// Turns the eye about the target: yaw about the up vector, pitch towards it. The elevation stays
+// short of the poles so that lookAt keeps a well-defined frame.
+Camera orbit(const Camera& camera, float yaw_radians, float pitch_radians);
+
+// Moves the eye along the line of sight: distance * factor, kept within [min, max].
+constexpr float kMinZoomDistance = 1.25f;
+constexpr float kMaxZoomDistance = 8.0f;
+Camera zoom(const Camera& camera, float factor);
+
+}  // namespace envmap

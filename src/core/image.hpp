@@ -1,0 +1,42 @@
+// Images as the renderer takes them: 8-bit RGBA, top row first, whatever the file held.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "result.hpp"
+
+namespace envmap {
+
+struct Image {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> rgba;  // width * height * 4 bytes, top row first
+};
+
+// Faces and normal maps larger than this on a side are refused before anything is allocated.
+constexpr int kMaxImageSide = 16384;
+
+// Decodes a PNG or JPEG (8-bit gray, gray+alpha, RGB or RGBA; 16-bit PNGs are reduced to 8 bits)
+// into RGBA. `name` is the file name used in error messages. Refuses other formats, truncated files
+// and absurd dimensions with a message naming the file.
+Result<Image> decode_image(std::string_view bytes, const std::string& name);
+
+// Reads a whole file.
+Result<std::string> read_file(const std::string& path);
+
+// Reads and decodes a file.
+Result<Image> load_image(const std::string& path);
+
+// Writes an RGBA image as PNG.
+Status write_png(const std::string& path, const Image& image);
+
+// Mirrors the rows, top to bottom (the course uploads with UNPACK_FLIP_Y_WEBGL).
+void flip_rows(Image& image);
+
+// A uniformly coloured image, e.g. the flat normal map (128, 128, 255).
+Image solid_image(int width, int height, std::uint8_t r, std::uint8_t g, std::uint8_t b);
+
+}  // namespace envmap

@@ -1,0 +1,43 @@
+// Command-line options shared by envmap-render (headless) and envmap (desktop): the scene part of
+// the command line becomes a Frame plus the texture paths. Each shell adds its own few options.
+#pragma once
+
+#include <initializer_list>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "frame.hpp"
+#include "result.hpp"
+
+namespace envmap {
+
+struct SceneOptions {
+    Frame frame;
+    std::string cubemap;    // a cube-map folder; empty for the default
+    std::string normalmap;  // a normal-map file; empty for the default
+};
+
+// "--name value" or "--name=value". Values may start with '-' ("--eye -1,0,2").
+struct Argument {
+    std::string name;  // with its dashes: "--eye"
+    std::string value;
+    bool has_value = false;
+};
+
+// Splits argv into options. `flags` are the options that take no value (e.g. "--help").
+Result<std::vector<Argument>> split_arguments(int argc, const char* const* argv,
+                                              std::initializer_list<std::string_view> flags);
+
+// Applies one scene option (--part, --size, --eye, --target, --up, --fovy, --near, --far,
+// --cubemap, --normalmap, --subdivisions). Returns false for an option that is not a scene
+// option, and an error naming the option for a bad value.
+Result<bool> apply_scene_option(const Argument& argument, SceneOptions& options);
+
+// Checks what single options cannot: eye != target, up not along the line of sight, near < far.
+Status validate_scene(const SceneOptions& options);
+
+// Help lines for the scene options, for --help.
+const char* scene_options_help();
+
+}  // namespace envmap

@@ -1,0 +1,82 @@
+#include "parse.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+namespace envmap {
+namespace {
+
+std::string quoted(std::string_view text) {
+    std::string out = "\"";
+    for (char c : text.substr(0, 64)) out += (c >= 0x20 && c < 0x7f) ? c : '?';
+    return out + (text.size() > 64 ? "...\"" : "\"");
+}
+
+}  // namespace
+
+Result<float> parse_float(std::string_view text) {
+    const std::string copy(text);  // strtof needs a terminated string
+    const bool plain = !copy.empty() && copy.find_first_not_of("+-.0123456789eE") == std::string::npos;
+    char* end = nullptr;
+    errno = 0;
+    const float value = plain ? std::strtof(copy.c_str(), &end) : 0.0f;
+    if (!plain || end != copy.c_str() + copy.size() || errno == ERANGE || !std::isfinite(value))
+        return Error{"expected a number, got " + quoted(text)};
+    return value;
+}
+
+Result<int> parse_int(std::string_view text, int min, int max) {
+    const std::string copy(text);
+    const bool plain = !copy.empty() && copy.find_first_not_of("+-0123456789") == std::string::npos;
+    char* end = nullptr;
+    errno = 0;
+    const long value = plain ? std::strtol(copy.c_str(), &end, 10) : 0;
+    if (!plain || end != copy.c_str() + copy.size() || errno == ERANGE)
+        return Error{"expected a whole number, got " + quoted(text)};
+    if (value < min || value > max)
+        return Error{"expected a whole number from " + std::to_string(min) + " to " + std::to_string(max) +
+                     ", got " + quoted(text)};
+    return int(value);
+}
+
+Result<glm::vec3> parse_vec3(std::string_view text) {
+    glm::vec3 v;
+    std::string_view rest = text;
+    for (int i = 0; i < 3; ++i) {
+        const std::size_t comma = rest.find(',');
+        if ((i < 2) != (comma != std::string_view::npos))
+            return Error{"expected three numbers x,y,z, got " + quoted(text)};
+        Result<float> component = parse_float(rest.substr(0, comma));
+        if (!component) return Error{"expected three numbers x,y,z, got " + quoted(text)};
+        v[i] = *component;
+        rest = comma == std::string_view::npos ? std::string_view() : rest.substr(comma + 1);
+    }
+    return v;
+}
+
+Result<Size> parse_size(std::string_view text) {
+    const std::size_t x = text.find_first_of("xX");
+    const std::string range = "from 1 to " + std::to_string(kMaxFramebufferSide);
+    if (x == std::string_view::npos) return Error{"expected WIDTHxHEIGHT (e.g. 512x512), got " + quoted(text)};
+    Result<int> width = parse_int(text.substr(0, x), 1, kMaxFramebufferSide);
+    Result<int> height = parse_int(text.substr(x + 1), 1, kMaxFramebufferSide);
+    if (!width || !height)
+        return Error{"expected WIDTHxHEIGHT with each " + range + ", got " + quoted(text)};
+    return Size{*width, *height};
+}
+
+Result<Part> parse_part(std::string_view text) {
+    Result<int> part = parse_int(text, 1, kPartCount);
+    if (!part) return Error{"unknown part " + quoted(text) + ": expected 1, 2, 3 or 4 (W07P1 to W07P4)"};
+    return Part(*part);
+}
+
+Result<bool> parse_bool(std::string_view text) {
+    if (text == "1" || text == "true" || text == "on" || text == "yes") return true;
+    if (text == "0" || text == "false" || text == "off" || text == "no") return false;
+    return Error{"expected 0 or 1, got " + quoted(text)};
+}
+
+}  // namespace envmap

@@ -1,0 +1,27 @@
+// Parsing of every textual input: command-line values and URL query values alike. Each function
+// returns the value or a message that says what was expected; the caller prefixes the option.
+#pragma once
+
+#include <string_view>
+
+#include <glm/vec3.hpp>
+
+#include "frame.hpp"
+#include "result.hpp"
+
+namespace envmap {
+
+struct Size {
+    int width = 0;
+    int height = 0;
+};
+constexpr int kMaxFramebufferSide = 8192;
+
+Result<float> parse_float(std::string_view text);            // finite decimal number
+Result<int> parse_int(std::string_view text, int min, int max);
+Result<glm::vec3> parse_vec3(std::string_view text);         // "x,y,z", finite
+Result<Size> parse_size(std::string_view text);              // "WxH", 1..kMaxFramebufferSide
+Result<Part> parse_part(std::string_view text);              // 1..4
+Result<bool> parse_bool(std::string_view text);              // 0/1, true/false, on/off
+
+}  // namespace envmap

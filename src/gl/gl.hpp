@@ -1,0 +1,95 @@
+// The one place that knows which GL the target has. WebGL2 (Emscripten) links the GLES 3.0
+// functions directly; native targets load the same functions at run time from whichever context
+// the shell made (GLFW, OSMesa or EGL), so that no GL library has to be linked.
+#pragma once
+
+#if defined(__EMSCRIPTEN__)
+#include <GLES3/gl3.h>
+#else
+#include <GL/glcorearb.h>  // types and PFN typedefs only: GL_GLEXT_PROTOTYPES is not defined
+
+// Every GL entry point the renderer uses, as (pointer type, name).
+#define ENVMAP_GL_FUNCTIONS(X)                                          \
+    X(PFNGLACTIVETEXTUREPROC, glActiveTexture)                          \
+    X(PFNGLATTACHSHADERPROC, glAttachShader)                            \
+    X(PFNGLBINDBUFFERPROC, glBindBuffer)                                \
+    X(PFNGLBINDFRAMEBUFFERPROC, glBindFramebuffer)                      \
+    X(PFNGLBINDRENDERBUFFERPROC, glBindRenderbuffer)                    \
+    X(PFNGLBINDTEXTUREPROC, glBindTexture)                              \
+    X(PFNGLBINDVERTEXARRAYPROC, glBindVertexArray)                      \
+    X(PFNGLBUFFERDATAPROC, glBufferData)                                \
+    X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, glCheckFramebufferStatus)        \
+    X(PFNGLCLEARPROC, glClear)                                          \
+    X(PFNGLCLEARCOLORPROC, glClearColor)                                \
+    X(PFNGLCOMPILESHADERPROC, glCompileShader)                          \
+    X(PFNGLCREATEPROGRAMPROC, glCreateProgram)                          \
+    X(PFNGLCREATESHADERPROC, glCreateShader)                            \
+    X(PFNGLCULLFACEPROC, glCullFace)                                    \
+    X(PFNGLDELETEBUFFERSPROC, glDeleteBuffers)                          \
+    X(PFNGLDELETEFRAMEBUFFERSPROC, glDeleteFramebuffers)                \
+    X(PFNGLDELETEPROGRAMPROC, glDeleteProgram)                          \
+    X(PFNGLDELETERENDERBUFFERSPROC, glDeleteRenderbuffers)              \
+    X(PFNGLDELETESHADERPROC, glDeleteShader)                            \
+    X(PFNGLDELETETEXTURESPROC, glDeleteTextures)                        \
+    X(PFNGLDELETEVERTEXARRAYSPROC, glDeleteVertexArrays)                \
+    X(PFNGLDEPTHFUNCPROC, glDepthFunc)                                  \
+    X(PFNGLDISABLEPROC, glDisable)                                      \
+    X(PFNGLDRAWARRAYSPROC, glDrawArrays)                                \
+    X(PFNGLDRAWELEMENTSPROC, glDrawElements)                            \
+    X(PFNGLENABLEPROC, glEnable)                                        \
+    X(PFNGLENABLEVERTEXATTRIBARRAYPROC, glEnableVertexAttribArray)      \
+    X(PFNGLFINISHPROC, glFinish)                                        \
+    X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, glFramebufferRenderbuffer)      \
+    X(PFNGLGENBUFFERSPROC, glGenBuffers)                                \
+    X(PFNGLGENFRAMEBUFFERSPROC, glGenFramebuffers)                      \
+    X(PFNGLGENRENDERBUFFERSPROC, glGenRenderbuffers)                    \
+    X(PFNGLGENTEXTURESPROC, glGenTextures)                              \
+    X(PFNGLGENVERTEXARRAYSPROC, glGenVertexArrays)                      \
+    X(PFNGLGETERRORPROC, glGetError)                                    \
+    X(PFNGLGETINTEGERVPROC, glGetIntegerv)                              \
+    X(PFNGLGETPROGRAMINFOLOGPROC, glGetProgramInfoLog)                  \
+    X(PFNGLGETPROGRAMIVPROC, glGetProgramiv)                            \
+    X(PFNGLGETSHADERINFOLOGPROC, glGetShaderInfoLog)                    \
+    X(PFNGLGETSHADERIVPROC, glGetShaderiv)                              \
+    X(PFNGLGETSTRINGPROC, glGetString)                                  \
+    X(PFNGLGETSTRINGIPROC, glGetStringi)                                \
+    X(PFNGLGETUNIFORMLOCATIONPROC, glGetUniformLocation)                \
+    X(PFNGLLINKPROGRAMPROC, glLinkProgram)                              \
+    X(PFNGLPIXELSTOREIPROC, glPixelStorei)                              \
+    X(PFNGLREADPIXELSPROC, glReadPixels)                                \
+    X(PFNGLRENDERBUFFERSTORAGEPROC, glRenderbufferStorage)              \
+    X(PFNGLSHADERSOURCEPROC, glShaderSource)                            \
+    X(PFNGLTEXIMAGE2DPROC, glTexImage2D)                                \
+    X(PFNGLTEXPARAMETERIPROC, glTexParameteri)                          \
+    X(PFNGLUNIFORM1IPROC, glUniform1i)                                  \
+    X(PFNGLUNIFORM3FVPROC, glUniform3fv)                                \
+    X(PFNGLUNIFORMMATRIX4FVPROC, glUniformMatrix4fv)                    \
+    X(PFNGLUSEPROGRAMPROC, glUseProgram)                                \
+    X(PFNGLVERTEXATTRIBPOINTERPROC, glVertexAttribPointer)              \
+    X(PFNGLVIEWPORTPROC, glViewport)
+
+// The pointers live in namespace envmap, so code inside it calls them by their usual names and no
+// symbol clashes with a GL library that may also be loaded.
+namespace envmap {
+#define ENVMAP_GL_DECLARE(type, name) extern type name;
+ENVMAP_GL_FUNCTIONS(ENVMAP_GL_DECLARE)
+#undef ENVMAP_GL_DECLARE
+}  // namespace envmap
+#endif
+
+#include <string>
+
+#include "core/result.hpp"
+
+namespace envmap {
+
+using GlProcAddress = void* (*)(const char* name);
+
+// Loads the entry points through the context's own loader (glfwGetProcAddress,
+// OSMesaGetProcAddress, eglGetProcAddress). On the web it has nothing to do.
+Status load_gl(GlProcAddress get_proc_address);
+
+// "4.5 (Core Profile) Mesa 22.3.6, llvmpipe (LLVM 15.0.6, 256 bits)"
+std::string gl_description();
+
+}  // namespace envmap

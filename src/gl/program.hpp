@@ -1,0 +1,30 @@
+// Shader programs from the files in shaders/. The files are GLSL ES 3.00; the loader changes only
+// the #version line where a context needs another one, and keeps the file's own line numbers.
+#pragma once
+
+#include <string>
+
+#include "core/result.hpp"
+#include "objects.hpp"
+
+namespace envmap {
+
+struct ShaderSource {
+    std::string path;  // for messages: "shaders/envmap.frag"
+    std::string text;
+};
+
+struct ShaderSources {
+    ShaderSource vertex;
+    ShaderSource fragment;
+};
+
+// Which #version the current context takes: "300 es" on WebGL2 and on desktop contexts with
+// GL_ARB_ES3_compatibility (Mesa, NVIDIA, AMD), "330 core" elsewhere (macOS).
+enum class GlslDialect { Es300, Core330 };
+GlslDialect detect_glsl_dialect();
+
+// Compiles and links. A failure names the stage and the file and carries the driver's log.
+Result<Program> build_program(const ShaderSources& sources, GlslDialect dialect);
+
+}  // namespace envmap

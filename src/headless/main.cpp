@@ -1,0 +1,81 @@
+// envmap-render: draws one part of week 7 into a PNG, with no display and no GPU.
+#include <cstdio>
+#include <string>
+
+#include "context.hpp"
+#include "core/options.hpp"
+#include "gl/renderer.hpp"
+#include "native/assets.hpp"
+
+using namespace envmap;
+
+namespace {
+
+// Exit statuses: what went wrong, for scripts.
+enum Exit { kOk = 0, kBadOption = 2, kBadInput = 3, kNoContext = 4, kRenderFailed = 5 };
+
+int fail(int status, const std::string& message) {
+    std::fprintf(stderr, "envmap-render: %s\n", message.c_str());
+    return status;
+}
+
+void print_usage() {
+    std::printf("Usage: envmap-render --part N [options] --output FILE.png\n"
+                "Renders one exercise of week 7 (environment and normal mapping) without a display.\n\n"
+                "%s"
+                "  --backend NAME       osmesa (default) or egl (EGL surfaceless)\n"
+                "  --output FILE.png    where to write the picture (required)\n"
+                "  --help               this text\n\n"
+                "Exit status: 0 done, 2 bad option, 3 bad input file, 4 no GL context, 5 render failed.\n",
+                scene_options_help());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    Result<std::vector<Argument>> arguments = split_arguments(argc, argv, {"--help"});
+    if (!arguments) return fail(kBadOption, arguments.error());
+
+    SceneOptions scene;
+    std::string output;
+    Backend backend = Backend::OSMesa;
+    for (const Argument& argument : *arguments) {
+        if (argument.name == "--help") return print_usage(), kOk;
+        Result<bool> applied = apply_scene_option(argument, scene);
+        if (!applied) return fail(kBadOption, applied.error());
+        if (*applied) continue;
+        if (argument.name == "--output") {
+            output = argument.value;
+        } else if (argument.name == "--backend") {
+            if (argument.value != "osmesa" && argument.value != "egl")
+                return fail(kBadOption, "--backend: expected osmesa or egl, got \"" + argument.value + "\"");
+            backend = argument.value == "egl" ? Backend::Egl : Backend::OSMesa;
+        } else {
+            return fail(kBadOption, argument.name + ": unknown option (see --help)");
+        }
+    }
+    if (output.empty()) return fail(kBadOption, "--output: required (the PNG file to write)");
+    if (Status valid = validate_scene(scene); !valid) return fail(kBadOption, valid.error());
+
+    // Every input is checked before a context is made: bad files fail fast, with no GL involved.
+    Result<SceneTextures> textures = load_scene_textures(scene);
+    if (!textures) return fail(kBadInput, textures.error());
+    Result<ShaderSources> shaders = load_shaders();
+    if (!shaders) return fail(kBadInput, shaders.error());
+
+    Result<std::unique_ptr<HeadlessContext>> context = HeadlessContext::create(backend);
+    if (!context) return fail(kNoContext, context.error());
+    const Frame& frame = scene.frame;
+    Result<RenderTarget> target = RenderTarget::create(frame.width, frame.height);
+    if (!target) return fail(kRenderFailed, target.error());
+    target->bind();
+    Result<Renderer> renderer = Renderer::create(*shaders);
+    if (!renderer) return fail(kRenderFailed, renderer.error());
+    renderer->set_cube_map(textures->cube_map);
+    renderer->set_normal_map(textures->normal_map);
+    renderer->draw(frame);
+
+    if (Status written = write_png(output, read_pixels(frame.width, frame.height)); !written)
+        return fail(kBadInput, written.error());
+    return kOk;
+}

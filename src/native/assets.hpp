@@ -1,0 +1,29 @@
+// What the native shells (desktop window, headless renderer) read from disk: the shaders and the
+// textures of a scene. The web shell fetches the same files over http instead.
+#pragma once
+
+#include <string>
+
+#include "core/cubemap.hpp"
+#include "core/options.hpp"
+#include "gl/program.hpp"
+
+namespace envmap {
+
+// The folders of the source tree (set at build time; ENVMAP_SHADER_DIR overrides the shaders').
+std::string shader_dir();
+std::string texture_dir();
+std::string default_cubemap_dir();  // textures/sky
+std::string debug_cubemap_dir();    // textures/debug
+std::string default_normalmap();    // textures/normalmap.png
+
+Result<ShaderSources> load_shaders();
+
+struct SceneTextures {
+    CubeMap cube_map;
+    Image normal_map;
+};
+// The cube map and normal map that the options name, or the defaults.
+Result<SceneTextures> load_scene_textures(const SceneOptions& options);
+
+}  // namespace envmap
