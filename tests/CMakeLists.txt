@@ -20,11 +20,24 @@ if(core_tests)
   gtest_discover_tests(envmap_core_tests)
 endif()
 
+# The independent CPU reference (tests/render/reference.cpp) is a library of its own, so that the
+# desktop and web suites compare against the same reference.
+set(reference_source ${CMAKE_CURRENT_SOURCE_DIR}/render/reference.cpp)
+if(EXISTS ${reference_source})
+  add_library(envmap_reference STATIC ${reference_source})
+  target_include_directories(envmap_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(envmap_reference PUBLIC envmap_core envmap_test_support PRIVATE envmap_warnings)
+endif()
+
 file(GLOB render_tests CONFIGURE_DEPENDS render/*.cpp)
+list(REMOVE_ITEM render_tests ${reference_source})
 if(render_tests)
   add_executable(envmap_render_tests ${render_tests})
   target_link_libraries(envmap_render_tests PRIVATE envmap_test_support envmap_headless envmap_native
                         GTest::gtest_main envmap_warnings)
+  if(TARGET envmap_reference)
+    target_link_libraries(envmap_render_tests PRIVATE envmap_reference)
+  endif()
   gtest_discover_tests(envmap_render_tests DISCOVERY_TIMEOUT 60)
 endif()
 
@@ -35,3 +48,10 @@ if(cli_tests)
   add_dependencies(envmap_cli_tests envmap-render)
   gtest_discover_tests(envmap_cli_tests)
 endif()
+
+# Suites that other issues add, each with its own CMakeLists.txt (desktop under Xvfb, web tools).
+foreach(suite desktop tools web)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
+    add_subdirectory(${suite})
+  endif()
+endforeach()
