@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -57,6 +58,18 @@ Camera zoom(const Camera& camera, float factor) {
     Camera moved = camera;
     moved.eye = camera.target + offset * (wanted / distance);
     return moved;
+}
+
+Camera orbit_by_drag(const Camera& camera, float dx, float dy, float view_height) {
+    if (!(view_height > 0.0f)) return camera;
+    const float radians_per_unit = glm::pi<float>() / view_height;
+    return orbit(camera, dx * radians_per_unit, dy * radians_per_unit);
+}
+
+Camera zoom_by_steps(const Camera& camera, float steps) { return zoom(camera, std::pow(0.9f, steps)); }
+
+Camera animate_orbit(const Camera& camera, float seconds) {
+    return orbit(camera, kOrbitAnimationSpeed * seconds, 0.0f);
 }
 
 }  // namespace envmap

@@ -33,4 +33,15 @@ constexpr float kMinZoomDistance = 1.25f;
 constexpr float kMaxZoomDistance = 8.0f;
 Camera zoom(const Camera& camera, float factor);
 
+// The feel of the pointer, the wheel and the animation, shared by the shells so that a drag or a
+// notch moves the camera alike on the desktop and on the web page.
+// A drag across the full height of the view turns the eye by pi (yaw from dx, pitch from dy, both
+// in the same units as view_height, y down the screen, as window and page coordinates run).
+Camera orbit_by_drag(const Camera& camera, float dx, float dy, float view_height);
+// One wheel notch towards the screen (positive steps) brings the eye 10% closer; negative steps move it away.
+Camera zoom_by_steps(const Camera& camera, float steps);
+// The orbit animation: the eye turns about the up vector at kOrbitAnimationSpeed for `seconds`.
+constexpr float kOrbitAnimationSpeed = 0.5f;  // radians per second
+Camera animate_orbit(const Camera& camera, float seconds);
+
 }  // namespace envmap

@@ -1,0 +1,80 @@
+#include "desktop_options.hpp"
+
+#include <sstream>
+
+#include "core/parse.hpp"
+
+namespace envmap::desktop {
+
+Result<DesktopOptions> parse_desktop_options(int argc, const char* const* argv) {
+    Result<std::vector<Argument>> arguments = split_arguments(argc, argv, {"--help"});
+    if (!arguments) return Error{arguments.error()};
+
+    DesktopOptions options;
+    options.scene.frame.width = kDefaultWindowWidth;
+    options.scene.frame.height = kDefaultWindowHeight;
+    for (const Argument& argument : *arguments) {
+        if (argument.name == "--help") {
+            options.help = true;
+            return options;
+        }
+        Result<bool> applied = apply_scene_option(argument, options.scene);
+        if (!applied) return Error{applied.error()};
+        if (*applied) continue;
+        if (argument.name == "--frames") {
+            Result<int> frames = parse_int(argument.value, 1, 1000000000);
+            if (!frames) return Error{"--frames: " + frames.error()};
+            options.frames = *frames;
+        } else if (argument.name == "--screenshot") {
+            if (argument.value.empty()) return Error{"--screenshot: empty path"};
+            options.screenshot = argument.value;
+        } else if (argument.name == "--animate") {
+            Result<bool> animate = parse_bool(argument.value);
+            if (!animate) return Error{"--animate: " + animate.error()};
+            options.animate = *animate;
+        } else {
+            return Error{argument.name + ": unknown option (see --help)"};
+        }
+    }
+    if (Status valid = validate_scene(options.scene); !valid) return Error{valid.error()};
+    return options;
+}
+
+std::string desktop_help() {
+    // The scene options are envmap-render's; only --size means the window here.
+    std::istringstream scene_lines(scene_options_help());
+    std::string scene_help, line;
+    while (std::getline(scene_lines, line)) {
+        if (line.rfind("  --size", 0) == 0)
+            line = "  --size WxH           window size in screen coordinates (default 1024x768)";
+        scene_help += line + "\n";
+    }
+    return "Usage: envmap [options]\n"
+           "Opens a window with one exercise of week 7 (environment and normal mapping) on OpenGL 3.3.\n"
+           "\n"
+           "Controls:\n"
+           "  1 2 3 4              switch part (W07P1 .. W07P4)\n"
+           "  Space                orbit animation on/off\n"
+           "  left-drag            orbit the camera about the target\n"
+           "  wheel                zoom\n"
+           "  C                    cycle cube maps: textures/sky, textures/debug, and --cubemap if given\n"
+           "  R                    reload shaders and textures from disk (a shader that fails to\n"
+           "                       compile prints its log; the last good program stays in use)\n"
+           "  S                    save a screenshot PNG in the current folder and print its path\n"
+           "  F or F11             toggle fullscreen\n"
+           "  Esc                  quit\n"
+           "\n"
+           "Options:\n" +
+           scene_help +
+           "  --frames N           quit after N frames\n"
+           "  --screenshot FILE    save the last frame as a PNG before quitting\n"
+           "  --animate on|off     orbit animation at start (default on; off with --frames or\n"
+           "                       --screenshot, so that scripted runs are repeatable)\n"
+           "  --help               this text\n"
+           "\n"
+           "Environment: ENVMAP_SHADER_DIR=DIR reads envmap.vert and envmap.frag from DIR.\n"
+           "Exit status: 0 done, 2 bad option, 3 bad input file, 4 no window or GL 3.3 context,\n"
+           "5 render failed.\n";
+}
+
+}  // namespace envmap::desktop
