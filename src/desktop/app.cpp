@@ -76,6 +76,7 @@ public:
         if (!shaders) return complain(shaders.error()), kExitBadInput;
 
         if (int status = open_window(); status != kExitOk) return status;
+        if (Status fits = check_device_limits(*textures); !fits) return complain(fits.error()), kExitBadInput;
 
         Result<Renderer> renderer = Renderer::create(*shaders);
         if (!renderer) return complain(renderer.error()), kExitRenderFailed;
@@ -271,16 +272,19 @@ private:
     void on_mouse_button(int button, int action) {
         if (button != GLFW_MOUSE_BUTTON_LEFT) return;
         dragging_ = action == GLFW_PRESS;
-        if (dragging_) glfwGetCursorPos(window_, &drag_x_, &drag_y_);
+        // The drag starts where the last pointer event left the cursor, not where it is now: events
+        // queue up, and by the time this press is handled the pointer may have moved on.
+        if (dragging_ && !cursor_known_) glfwGetCursorPos(window_, &cursor_x_, &cursor_y_), cursor_known_ = true;
     }
 
     void on_cursor(double x, double y) {
-        if (!dragging_) return;
-        int width = 0, height = 0;
-        glfwGetWindowSize(window_, &width, &height);  // cursor positions are in screen coordinates too
-        frame_.camera = orbit_by_drag(frame_.camera, float(x - drag_x_), float(y - drag_y_), float(height));
-        drag_x_ = x, drag_y_ = y;
-        dirty_ = true;
+        if (dragging_ && cursor_known_) {
+            int width = 0, height = 0;
+            glfwGetWindowSize(window_, &width, &height);  // cursor positions are in screen coordinates too
+            frame_.camera = orbit_by_drag(frame_.camera, float(x - cursor_x_), float(y - cursor_y_), float(height));
+            dirty_ = true;
+        }
+        cursor_x_ = x, cursor_y_ = y, cursor_known_ = true;
     }
 
     void on_scroll(double steps) {
@@ -294,12 +298,12 @@ private:
             const std::size_t index = (cube_map_index_ + tries) % cube_maps_.size();
             if (index == cube_map_index_) return;
             const CubeMapChoice& choice = cube_maps_[index];
-            Result<CubeMap> cube_map = load_cube_map(choice.folder);
-            if (!cube_map) {
-                complain("cube map " + choice.label + ": " + cube_map.error());
+            Result<SceneTextures> textures = load_textures(choice.folder);
+            if (!textures) {
+                complain("cube map " + choice.label + ": " + textures.error());
                 continue;
             }
-            renderer_->set_cube_map(*cube_map);
+            renderer_->set_cube_map(textures->cube_map);
             cube_map_index_ = index;
             say("envmap: cube map %s (%s)", choice.label.c_str(), choice.folder.c_str());
             return;
@@ -318,17 +322,26 @@ private:
             say("envmap: reloaded shaders %s and %s", shaders->vertex.path.c_str(), shaders->fragment.path.c_str());
         }
 
-        SceneOptions scene = options_.scene;
-        scene.cubemap = cube_maps_[cube_map_index_].folder;
-        Result<SceneTextures> textures = load_scene_textures(scene);
+        const std::string& folder = cube_maps_[cube_map_index_].folder;
+        Result<SceneTextures> textures = load_textures(folder);
         if (!textures) {
             complain("R: textures not reloaded: " + textures.error());
             return;
         }
         renderer_->set_cube_map(textures->cube_map);
         renderer_->set_normal_map(textures->normal_map);
-        say("envmap: reloaded textures (cube map %s, normal map %s)", scene.cubemap.c_str(),
-            (scene.normalmap.empty() ? default_normalmap() : scene.normalmap).c_str());
+        say("envmap: reloaded textures (cube map %s, normal map %s)", folder.c_str(),
+            textures->normal_map_path.c_str());
+    }
+
+    // The scene's textures with the cube map from `folder`, checked against this device's limits.
+    Result<SceneTextures> load_textures(const std::string& folder) const {
+        SceneOptions scene = options_.scene;
+        scene.cubemap = folder;
+        Result<SceneTextures> textures = load_scene_textures(scene);
+        if (!textures) return textures;
+        if (Status fits = check_device_limits(*textures); !fits) return Error{fits.error()};
+        return textures;
     }
 
     void toggle_fullscreen() {
@@ -358,7 +371,8 @@ private:
     bool dirty_ = true;
     bool screenshot_wanted_ = false;
     bool dragging_ = false;
-    double drag_x_ = 0, drag_y_ = 0;
+    bool cursor_known_ = false;  // cursor_x_/y_ hold the position of the last pointer event
+    double cursor_x_ = 0, cursor_y_ = 0;
     double frame_ms_ = 0.0;
     int windowed_x_ = 0, windowed_y_ = 0, windowed_width_ = 0, windowed_height_ = 0;
 };

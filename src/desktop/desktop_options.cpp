@@ -21,6 +21,8 @@ Result<DesktopOptions> parse_desktop_options(int argc, const char* const* argv) 
         Result<bool> applied = apply_scene_option(argument, options.scene);
         if (!applied) return Error{applied.error()};
         if (*applied) continue;
+        const bool own = argument.name == "--frames" || argument.name == "--screenshot" || argument.name == "--animate";
+        if (own && !argument.has_value) return Error{argument.name + ": missing value"};
         if (argument.name == "--frames") {
             Result<int> frames = parse_int(argument.value, 1, 1000000000);
             if (!frames) return Error{"--frames: " + frames.error()};
