@@ -1,0 +1,202 @@
+// envmap's command line, its errors (the same as envmap-render's), --help, the GL version check,
+// and the core's drag/wheel/animation steps the shell uses. None of this needs a display.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/camera.hpp"
+#include "desktop/desktop_options.hpp"
+#include "desktop/gl_version.hpp"
+#include "desktop/process.hpp"
+#include "support/test_support.hpp"
+
+namespace envmap {
+namespace {
+
+using desktop::DesktopOptions;
+using desktop::parse_desktop_options;
+
+Result<DesktopOptions> parse(std::vector<std::string> args) {
+    args.insert(args.begin(), "envmap");
+    std::vector<const char*> argv;
+    for (const std::string& arg : args) argv.push_back(arg.c_str());
+    return parse_desktop_options(int(argv.size()), argv.data());
+}
+
+TEST(DesktopOptions, DefaultsAreAWindowOfPartThreeThatAnimates) {
+    Result<DesktopOptions> options = parse({});
+    ASSERT_TRUE(options) << options.error();
+    EXPECT_EQ(options->scene.frame.width, 1024);
+    EXPECT_EQ(options->scene.frame.height, 768);
+    EXPECT_EQ(options->scene.frame.part, Part::Mirror);
+    EXPECT_EQ(options->frames, 0);
+    EXPECT_TRUE(options->screenshot.empty());
+    EXPECT_TRUE(options->animate_at_start());
+}
+
+TEST(DesktopOptions, ScriptedRunsKeepTheCameraStillUnlessAsked) {
+    EXPECT_FALSE(parse({"--frames", "5"})->animate_at_start());
+    EXPECT_FALSE(parse({"--screenshot", "a.png"})->animate_at_start());
+    EXPECT_TRUE(parse({"--frames", "5", "--animate", "on"})->animate_at_start());
+    EXPECT_FALSE(parse({"--animate=off"})->animate_at_start());
+}
+
+TEST(DesktopOptions, SceneOptionsAreEnvmapRendersOptions) {
+    Result<DesktopOptions> options =
+        parse({"--part", "4", "--size", "800x400", "--eye=1.2,0.8,2.5", "--fovy", "60", "--subdivisions", "3",
+               "--cubemap", "cube", "--normalmap", "n.png", "--frames", "20", "--screenshot", "shot.png"});
+    ASSERT_TRUE(options) << options.error();
+    EXPECT_EQ(options->scene.frame.part, Part::BumpMirror);
+    EXPECT_EQ(options->scene.frame.width, 800);
+    EXPECT_EQ(options->scene.frame.height, 400);
+    EXPECT_FLOAT_EQ(options->scene.frame.camera.eye.x, 1.2f);
+    EXPECT_FLOAT_EQ(options->scene.frame.camera.fovy_degrees, 60.0f);
+    EXPECT_EQ(options->scene.frame.subdivisions, 3);
+    EXPECT_EQ(options->scene.cubemap, "cube");
+    EXPECT_EQ(options->scene.normalmap, "n.png");
+    EXPECT_EQ(options->frames, 20);
+    EXPECT_EQ(options->screenshot, "shot.png");
+}
+
+TEST(DesktopOptions, OwnOptionsRefuseBadValuesNamingTheOption) {
+    Result<DesktopOptions> frames = parse({"--frames", "0"});
+    ASSERT_FALSE(frames);
+    EXPECT_EQ(frames.error().rfind("--frames: ", 0), 0u) << frames.error();
+    ASSERT_FALSE(parse({"--frames", "many"}));
+    ASSERT_FALSE(parse({"--screenshot="}));
+    Result<DesktopOptions> animate = parse({"--animate", "sometimes"});
+    ASSERT_FALSE(animate);
+    EXPECT_EQ(animate.error().rfind("--animate: ", 0), 0u) << animate.error();
+}
+
+// The same bad input gives the same one-line message and exit status from both programs, and the
+// window program says it before it looks for a display.
+TEST(DesktopCommandLine, BadInputGetsEnvmapRendersErrors) {
+    test::TempDir scratch;
+    const std::vector<std::vector<std::string>> cases = {
+        {"--part", "7"},
+        {"--eye", "1,2"},
+        {"--size", "0x5"},
+        {"--fovy", "190"},
+        {"--subdivisions", "9"},
+        {"--eye=0,0,0", "--target=0,0,0"},
+        {"--up", "0,0,1"},
+        {"--near", "5", "--far", "1"},
+        {"--bogus", "1"},
+        {"stray"},
+        {"--eye"},
+        {"--cubemap", scratch.file("no-such-folder")},
+        {"--cubemap", ENVMAP_TEST_DIR, "--part", "1"},
+    };
+    for (const std::vector<std::string>& bad : cases) {
+        std::string shown;
+        for (const std::string& arg : bad) shown += arg + " ";
+        std::vector<std::string> desktop_argv{ENVMAP_DESKTOP_EXE};
+        std::vector<std::string> render_argv{ENVMAP_RENDER_EXE, "--output", scratch.file("never.png")};
+        desktop_argv.insert(desktop_argv.end(), bad.begin(), bad.end());
+        render_argv.insert(render_argv.end(), bad.begin(), bad.end());
+        const test::Completed desktop = test::run(desktop_argv, scratch.path(), test::Seconds(20), {{"DISPLAY", {}}});
+        const test::Completed render = test::run(render_argv, scratch.path(), test::Seconds(20));
+
+        EXPECT_EQ(desktop.status, render.status) << shown;
+        EXPECT_NE(desktop.status, 0) << shown;
+        ASSERT_EQ(render.err.rfind("envmap-render: ", 0), 0u) << shown << render.err;
+        ASSERT_EQ(desktop.err.rfind("envmap: ", 0), 0u) << shown << desktop.err;
+        const std::string render_message = render.err.substr(std::string("envmap-render: ").size());
+        const std::string desktop_message = desktop.err.substr(std::string("envmap: ").size());
+        EXPECT_EQ(desktop_message, render_message) << shown;
+        EXPECT_EQ(std::count(desktop.err.begin(), desktop.err.end(), '\n'), 1) << shown << desktop.err;
+        EXPECT_TRUE(desktop.out.empty()) << shown << desktop.out;
+    }
+}
+
+TEST(DesktopCommandLine, HelpListsEveryControlAndOption) {
+    test::TempDir scratch;
+    const test::Completed help = test::run({ENVMAP_DESKTOP_EXE, "--help"}, scratch.path(), test::Seconds(20),
+                                           {{"DISPLAY", {}}});
+    EXPECT_EQ(help.status, 0);
+    for (const char* word : {"1 2 3 4", "Space", "left-drag", "wheel", "  C ", "  R ", "  S ", "F or F11", "Esc",
+                             "last good program", "--part", "--size WxH", "window size", "--eye", "--target",
+                             "--up", "--fovy", "--near", "--far", "--cubemap", "--normalmap", "--subdivisions",
+                             "--frames N", "--screenshot FILE", "--animate", "--help", "ENVMAP_SHADER_DIR",
+                             "Exit status"})
+        EXPECT_NE(help.out.find(word), std::string::npos) << "--help does not mention \"" << word << "\"";
+    EXPECT_EQ(help.out.find("default 512x512"), std::string::npos) << "--size is the window here";
+}
+
+TEST(DesktopCommandLine, NoDisplaySaysSoAndExitsNonZero) {
+    test::TempDir scratch;
+    test::write_cube_map(scratch.file("cube"), kCubeMapLayouts[0], test::random_cube_map(8, 1));
+    ASSERT_TRUE(write_png(scratch.file("normal.png"), solid_image(4, 4, 128, 128, 255)));
+    const test::Completed run =
+        test::run({ENVMAP_DESKTOP_EXE, "--cubemap", scratch.file("cube"), "--normalmap", scratch.file("normal.png"),
+                   "--frames", "1"},
+                  scratch.path(), test::Seconds(20), {{"DISPLAY", {}}, {"WAYLAND_DISPLAY", {}}});
+    EXPECT_EQ(run.status, 4) << run.err;
+    EXPECT_NE(run.err.find("cannot open a window"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("DISPLAY"), std::string::npos) << run.err;
+}
+
+TEST(GlVersion, ReadsTheLeadingMajorMinor) {
+    struct Case {
+        const char* text;
+        int major, minor;
+    };
+    for (const Case& c : {Case{"4.5 (Core Profile) Mesa 22.3.6", 4, 5}, Case{"3.3.0 NVIDIA 535.54.03", 3, 3},
+                          Case{"4.1 ATI-4.14.1", 4, 1}, Case{"OpenGL ES 3.2 Mesa 23.0", 3, 2},
+                          Case{"3.0 Mesa 22.3.6", 3, 0}, Case{"10.12", 10, 12}}) {
+        Result<desktop::GlVersion> version = desktop::parse_gl_version(c.text);
+        ASSERT_TRUE(version) << c.text;
+        EXPECT_EQ(version->major, c.major) << c.text;
+        EXPECT_EQ(version->minor, c.minor) << c.text;
+    }
+    for (const char* bad : {"", "Mesa", "4", "4.", ".5", "four.five"})
+        EXPECT_FALSE(desktop::parse_gl_version(bad)) << bad;
+}
+
+TEST(GlVersion, ThreeThreeOrLaterIsEnough) {
+    using desktop::at_least;
+    using desktop::kRequiredGlVersion;
+    EXPECT_TRUE(at_least({3, 3}, kRequiredGlVersion));
+    EXPECT_TRUE(at_least({4, 0}, kRequiredGlVersion));
+    EXPECT_TRUE(at_least({4, 6}, kRequiredGlVersion));
+    EXPECT_FALSE(at_least({3, 2}, kRequiredGlVersion));
+    EXPECT_FALSE(at_least({2, 1}, kRequiredGlVersion));
+}
+
+// The core's pointer, wheel and animation steps (src/core/camera.hpp), as the shells use them.
+TEST(CameraSteps, AFullHeightDragTurnsHalfWayRound) {
+    const Camera camera;  // eye 0,0,3
+    const Camera turned = orbit_by_drag(camera, 256.0f, 0.0f, 256.0f);
+    EXPECT_NEAR(turned.eye.x, 0.0f, 1e-5f);
+    EXPECT_NEAR(turned.eye.z, -3.0f, 1e-5f);
+    const Camera right = orbit_by_drag(camera, 64.0f, 0.0f, 256.0f);  // a quarter of pi
+    EXPECT_NEAR(right.eye.x, -3.0f * std::sin(float(M_PI) / 4), 1e-5f) << "the world follows the pointer";
+    const Camera down = orbit_by_drag(camera, 0.0f, 64.0f, 256.0f);
+    EXPECT_NEAR(down.eye.y, 3.0f * std::sin(float(M_PI) / 4), 1e-5f) << "dragging down shows the top";
+    EXPECT_NEAR(glm::length(down.eye), 3.0f, 1e-5f);
+    EXPECT_EQ(orbit_by_drag(camera, 10.0f, 10.0f, 0.0f).eye, camera.eye);
+}
+
+TEST(CameraSteps, WheelNotchesZoomByTenPercent) {
+    const Camera camera;
+    EXPECT_NEAR(zoom_by_steps(camera, 1.0f).eye.z, 2.7f, 1e-5f);
+    EXPECT_NEAR(zoom_by_steps(camera, 2.0f).eye.z, 2.43f, 1e-5f);
+    EXPECT_NEAR(zoom_by_steps(camera, -1.0f).eye.z, 3.0f / 0.9f, 1e-5f);
+    EXPECT_NEAR(zoom_by_steps(camera, 100.0f).eye.z, kMinZoomDistance, 1e-5f);
+}
+
+TEST(CameraSteps, AnimationTurnsAtItsSpeed) {
+    const Camera camera;
+    const Camera later = animate_orbit(camera, 2.0f);
+    const Camera expected = orbit(camera, 2.0f * kOrbitAnimationSpeed, 0.0f);
+    EXPECT_NEAR(later.eye.x, expected.eye.x, 1e-6f);
+    EXPECT_NEAR(later.eye.z, expected.eye.z, 1e-6f);
+    EXPECT_NEAR(later.eye.y, 0.0f, 1e-6f);
+    EXPECT_EQ(animate_orbit(camera, 0.0f).eye, camera.eye);
+}
+
+}  // namespace
+}  // namespace envmap
