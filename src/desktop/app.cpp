@@ -102,10 +102,11 @@ private:
         glfwWindowHint(GLFW_DEPTH_BITS, 24);
         window_ = glfwCreateWindow(frame_.width, frame_.height, title().c_str(), nullptr, nullptr);
         if (!window_) {
+            const std::string reported = g_last_glfw_error;
             complain("no OpenGL 3.3 context: asked GLFW for a " + std::to_string(frame_.width) + "x" +
                      std::to_string(frame_.height) +
-                     " window with an OpenGL 3.3 core profile, forward-compatible context, and GLFW reported: " +
-                     g_last_glfw_error);
+                     " window with an OpenGL 3.3 core profile, forward-compatible context; GLFW reported: " +
+                     reported + "; " + offered_context());
             return kExitNoContext;
         }
         glfwMakeContextCurrent(window_);
@@ -149,6 +150,24 @@ private:
         say("envmap: OpenGL %s; window %dx%d, framebuffer %dx%d; keys 1-4 Space C R S F Esc (see --help)",
             gl_description().c_str(), window_width, window_height, fb_width, fb_height);
         return kExitOk;
+    }
+
+    // What the display gives when nothing is asked for: names what is there when 3.3 core is not.
+    static std::string offered_context() {
+        glfwDefaultWindowHints();
+        glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+        GLFWwindow* probe = glfwCreateWindow(64, 64, "envmap probe", nullptr, nullptr);
+        if (!probe) return "no OpenGL context at all could be made either (" + g_last_glfw_error + ")";
+        glfwMakeContextCurrent(probe);
+        auto get_string = reinterpret_cast<PFNGLGETSTRINGPROC>(glfwGetProcAddress("glGetString"));
+        const GLubyte* version = get_string ? get_string(GL_VERSION) : nullptr;
+        const GLubyte* renderer = get_string ? get_string(GL_RENDERER) : nullptr;
+        std::string offered = "the most this display gives without those requests is OpenGL " +
+                              std::string(version ? reinterpret_cast<const char*>(version) : "(unknown version)") +
+                              (renderer ? ", " + std::string(reinterpret_cast<const char*>(renderer)) : "");
+        glfwMakeContextCurrent(nullptr);
+        glfwDestroyWindow(probe);
+        return offered;
     }
 
     static Shell& self(GLFWwindow* window) { return *static_cast<Shell*>(glfwGetWindowUserPointer(window)); }

@@ -65,6 +65,12 @@ TEST(DesktopOptions, OwnOptionsRefuseBadValuesNamingTheOption) {
     ASSERT_FALSE(frames);
     EXPECT_EQ(frames.error().rfind("--frames: ", 0), 0u) << frames.error();
     ASSERT_FALSE(parse({"--frames", "many"}));
+    for (const char* own : {"--frames", "--screenshot", "--animate"}) {
+        Result<DesktopOptions> missing = parse({own, "--part", "2"});
+        ASSERT_FALSE(missing) << own;
+        EXPECT_EQ(missing.error(), std::string(own) + ": missing value");
+        ASSERT_FALSE(parse({"--part", "2", own})) << own;
+    }
     ASSERT_FALSE(parse({"--screenshot="}));
     Result<DesktopOptions> animate = parse({"--animate", "sometimes"});
     ASSERT_FALSE(animate);

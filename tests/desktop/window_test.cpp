@@ -449,5 +449,20 @@ TEST_F(DesktopWindow, EscWithScreenshotSavesTheFinalFrame) {
     expect_view(image, view(Part::Background, 192, 144, {-1.5f, 0.5f, 2.0f}), "final");
 }
 
+// Without a GL 3.3 core context the window says what it asked for and what the display gives, and
+// exits with status 4. Mesa's MESA_GL_VERSION_OVERRIDE=3.0 makes such a display.
+TEST_F(DesktopWindow, NoThreeThreeContextSaysWhatItGot) {
+    const test::Completed run = test::run({ENVMAP_DESKTOP_EXE, "--cubemap", cube_dir(), "--normalmap",
+                                           normal_map_path(), "--size", "64x64", "--frames", "1"},
+                                          scratch_.path(), Seconds(30), {{"MESA_GL_VERSION_OVERRIDE", "3.0"}});
+    if (run.status == 0) GTEST_SKIP() << "this GL driver is not Mesa: MESA_GL_VERSION_OVERRIDE changed nothing";
+    EXPECT_EQ(run.status, 4) << run.err;
+    EXPECT_EQ(run.err.rfind("envmap: no OpenGL 3.3 context: ", 0), 0u) << run.err;
+    EXPECT_NE(run.err.find("OpenGL 3.3 core profile"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("GLFW reported: "), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("OpenGL 3.0"), std::string::npos) << "does not name what it got: " << run.err;
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+}
+
 }  // namespace
 }  // namespace envmap
