@@ -193,7 +193,10 @@ private:
             if (!(scripted || dirty_ || screenshot_wanted_)) continue;
 
             const double start = glfwGetTime();
-            if (!draw()) continue;  // minimized: nothing to draw into
+            if (!draw()) {  // minimized: nothing to draw into until it comes back
+                glfwWaitEventsTimeout(0.1);
+                continue;
+            }
             dirty_ = false;
             ++drawn;
             // Read before the swap: the back buffer is the frame just drawn, at framebuffer size.
