@@ -1,0 +1,297 @@
+// The web shell: the course page's WebGL2 canvas, driven by web/main.js through the functions
+// below. C++ owns the scene: the Frame and camera (URL values go through the same parser as the
+// command line), the decoded textures (kept, so that a lost context can be rebuilt without
+// downloading anything again) and the Renderer. JavaScript does the DOM, the fetches and the image
+// decoding, and calls these functions; every "const char*" they return is "" for success or a
+// message for the page to show as text.
+#include <emscripten/emscripten.h>
+#include <emscripten/html5.h>
+
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "core/camera.hpp"
+#include "core/cubemap.hpp"
+#include "core/options.hpp"
+#include "core/parse.hpp"
+#include "gl/renderer.hpp"
+
+using namespace envmap;
+
+namespace {
+
+constexpr float kOrbitRadiansPerSecond = 0.35f;
+constexpr float kRadiansPerPixel = 0.008f;
+
+struct Page {
+    SceneOptions scene;
+    bool fixed_size = false;  // size=WxH was given: the canvas keeps exactly that drawing buffer
+    bool animate = true;
+    double last_time_ms = -1.0;
+    bool dirty = true;  // something changed since the last frame
+
+    EMSCRIPTEN_WEBGL_CONTEXT_HANDLE context = 0;
+    bool context_lost = false;
+    std::optional<Renderer> renderer;
+
+    // What the renderer was given, kept to rebuild it after a context loss.
+    std::optional<ShaderSources> shaders;
+    std::optional<CubeMap> cube_map;
+    std::optional<Image> normal_map;
+
+    // Faces arrive one by one; they become the cube map only when all six are there and valid.
+    CubeMap pending;
+    std::array<std::string, kFaceCount> pending_names;
+    int pending_count = 0;
+    Image pending_normal_map;
+
+    std::string message;  // the last message returned to JavaScript
+    Image snapshot;
+};
+
+Page page;
+
+const char* reply(std::string message) {
+    page.message = std::move(message);
+    return page.message.c_str();
+}
+const char* ok() { return reply({}); }
+
+// "--eye: expected..." reads as "eye: expected..." on the page, where options are URL parameters.
+std::string without_dashes(std::string text) {
+    for (std::size_t at = text.find("--"); at != std::string::npos; at = text.find("--", at)) text.erase(at, 2);
+    return text;
+}
+
+bool ready() { return page.renderer && page.cube_map && page.normal_map && !page.context_lost; }
+
+// Creates the renderer from what is kept: at start and after the context comes back.
+std::string build_renderer() {
+    if (!page.shaders || page.context_lost) return {};
+    emscripten_webgl_make_context_current(page.context);
+    Result<Renderer> renderer = Renderer::create(*page.shaders);
+    if (!renderer) return renderer.error();
+    page.renderer.emplace(std::move(renderer).value());
+    if (page.cube_map) page.renderer->set_cube_map(*page.cube_map);
+    if (page.normal_map) page.renderer->set_normal_map(*page.normal_map);
+    page.dirty = true;
+    return {};
+}
+
+void draw() {
+    Frame& frame = page.scene.frame;
+    page.renderer->draw(frame);
+    page.dirty = false;
+}
+
+}  // namespace
+
+extern "C" {
+
+// One URL query parameter. Unknown names are ignored (links may carry other parameters).
+EMSCRIPTEN_KEEPALIVE const char* envmap_setting(const char* name, const char* value) {
+    const std::string key = name;
+    if (key == "animate") {
+        Result<bool> animate = parse_bool(value);
+        if (!animate) return reply("animate: " + animate.error());
+        page.animate = *animate;
+        return ok();
+    }
+    Result<bool> applied = apply_scene_option(Argument{"--" + key, value, true}, page.scene);
+    if (!applied) return reply(without_dashes(applied.error()));
+    if (*applied && key == "size") page.fixed_size = true;
+    return ok();
+}
+
+// After the settings: what no single one can check (the eye at the target, up along the sight).
+EMSCRIPTEN_KEEPALIVE const char* envmap_check_settings() {
+    Status valid = validate_scene(page.scene);
+    return valid ? ok() : reply(without_dashes(valid.error()));
+}
+
+// Settings the page reads back: 0 part, 1 width, 2 height, 3 fixed size, 4 animate, 5 subdivisions,
+// 6 ready (textures and shaders in place).
+EMSCRIPTEN_KEEPALIVE int envmap_value(int what) {
+    const Frame& frame = page.scene.frame;
+    switch (what) {
+        case 0: return int(frame.part);
+        case 1: return frame.width;
+        case 2: return frame.height;
+        case 3: return page.fixed_size;
+        case 4: return page.animate;
+        case 5: return frame.subdivisions;
+        case 6: return ready();
+    }
+    return 0;
+}
+
+// 0 the cubemap= folder, 1 the normalmap= file: "" when not given.
+EMSCRIPTEN_KEEPALIVE const char* envmap_path(int what) {
+    return (what == 0 ? page.scene.cubemap : page.scene.normalmap).c_str();
+}
+
+// The cube-map folder layouts of the core, for the page to look for the same names as the native
+// build: a line "FLIP STEM0 ... STEM5" per layout in the core's order (FLIP 1 for the course's
+// upside-down files), then a line of the file extensions.
+EMSCRIPTEN_KEEPALIVE const char* envmap_layouts() {
+    std::string text;
+    for (const CubeMapLayout& layout : kCubeMapLayouts) {
+        text += layout.flip_rows ? "1" : "0";
+        for (const char* stem : layout.stems) text += std::string(" ") + stem;
+        text += "\n";
+    }
+    for (std::size_t i = 0; i < kImageExtensions.size(); ++i) text += (i ? " " : "") + std::string(kImageExtensions[i]);
+    return reply(text);
+}
+
+// Makes the WebGL2 context on the canvas (selector such as "#view").
+EMSCRIPTEN_KEEPALIVE const char* envmap_start(const char* canvas) {
+    EmscriptenWebGLContextAttributes attributes;
+    emscripten_webgl_init_context_attributes(&attributes);
+    attributes.majorVersion = 2;
+    attributes.minorVersion = 0;
+    attributes.alpha = EM_FALSE;
+    attributes.antialias = EM_FALSE;  // the same pixels as the native renderer
+    attributes.depth = EM_TRUE;
+    attributes.stencil = EM_FALSE;
+    attributes.premultipliedAlpha = EM_FALSE;
+    page.context = emscripten_webgl_create_context(canvas, &attributes);
+    if (page.context <= 0)
+        return reply("This browser could not give the page a WebGL2 context, which it needs to draw. "
+                     "Try a current Firefox, Chrome, Edge or Safari, with hardware acceleration on.");
+    emscripten_webgl_make_context_current(page.context);
+    return ok();
+}
+
+// The browser took the context away (webglcontextlost): the renderer's GL objects are gone.
+EMSCRIPTEN_KEEPALIVE void envmap_context_lost() {
+    page.context_lost = true;
+    page.renderer.reset();
+}
+
+// The context is back (webglcontextrestored): every GL object is made again from the shaders and
+// textures kept in memory, with nothing downloaded again.
+EMSCRIPTEN_KEEPALIVE const char* envmap_context_restored() {
+    page.context_lost = false;
+    return reply(build_renderer());
+}
+
+// The shader files as fetched: compiles and links them (the message carries the driver's log).
+EMSCRIPTEN_KEEPALIVE const char* envmap_set_shaders(const char* vertex_path, const char* vertex,
+                                                     const char* fragment_path, const char* fragment) {
+    page.shaders = ShaderSources{{vertex_path, vertex}, {fragment_path, fragment}};
+    if (page.renderer) {
+        Status reloaded = page.renderer->reload_shaders(*page.shaders);
+        page.dirty = true;
+        return reloaded ? ok() : reply(reloaded.error());
+    }
+    const std::string error = build_renderer();
+    if (!error.empty()) page.shaders.reset();
+    return reply(error);
+}
+
+// Starts a new cube map: the faces that arrive next replace the current map when all six are in.
+EMSCRIPTEN_KEEPALIVE void envmap_begin_cube_map() {
+    page.pending = CubeMap{};
+    page.pending_count = 0;
+}
+
+// Room for one decoded face (RGBA, top row first, as the browser decoded it); JavaScript copies
+// the pixels into the returned memory.
+EMSCRIPTEN_KEEPALIVE std::uint8_t* envmap_face_pixels(int face, int width, int height, const char* name) {
+    if (face < 0 || face >= kFaceCount || width <= 0 || height <= 0 || width > kMaxImageSide ||
+        height > kMaxImageSide)
+        return nullptr;
+    Image& image = page.pending.faces[face];
+    image.width = width;
+    image.height = height;
+    image.rgba.assign(std::size_t(width) * height * 4, 0);
+    page.pending_names[face] = name;
+    ++page.pending_count;
+    return image.rgba.data();
+}
+
+// All six faces are in: checks them as the native build does, turns the layout's rows the GL way
+// (flip = the course's cm_* files) and hands them to the renderer.
+EMSCRIPTEN_KEEPALIVE const char* envmap_end_cube_map(int flip_rows_of_faces) {
+    if (page.pending_count != kFaceCount) return reply("the cube map needs all six faces");
+    if (Status valid = validate_faces(page.pending.faces, page.pending_names); !valid) return reply(valid.error());
+    if (flip_rows_of_faces)
+        for (Image& face : page.pending.faces) flip_rows(face);
+    page.cube_map = std::move(page.pending);
+    page.pending = CubeMap{};
+    page.pending_count = 0;
+    if (page.renderer) page.renderer->set_cube_map(*page.cube_map);
+    page.dirty = true;
+    return ok();
+}
+
+// Room for the decoded normal map; envmap_end_normal_map() then hands it to the renderer.
+EMSCRIPTEN_KEEPALIVE std::uint8_t* envmap_normal_map_pixels(int width, int height) {
+    if (width <= 0 || height <= 0 || width > kMaxImageSide || height > kMaxImageSide) return nullptr;
+    page.pending_normal_map = Image{width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 4)};
+    return page.pending_normal_map.rgba.data();
+}
+EMSCRIPTEN_KEEPALIVE void envmap_end_normal_map() {
+    page.normal_map = std::move(page.pending_normal_map);
+    page.pending_normal_map = Image{};
+    if (page.renderer) page.renderer->set_normal_map(*page.normal_map);
+    page.dirty = true;
+}
+
+// The controls.
+EMSCRIPTEN_KEEPALIVE void envmap_set_part(int part) {
+    if (part >= 1 && part <= kPartCount) page.scene.frame.part = Part(part), page.dirty = true;
+}
+EMSCRIPTEN_KEEPALIVE void envmap_set_subdivisions(int level) {
+    if (level >= kMinSubdivisions && level <= kMaxSubdivisions) page.scene.frame.subdivisions = level, page.dirty = true;
+}
+EMSCRIPTEN_KEEPALIVE void envmap_set_animate(int on) {
+    page.animate = on;
+    page.last_time_ms = -1.0;
+}
+// A drag of (dx, dy) CSS pixels: right turns the camera to the right around the sphere, down
+// tilts it up over the top.
+EMSCRIPTEN_KEEPALIVE void envmap_drag(float dx, float dy) {
+    page.scene.frame.camera = orbit(page.scene.frame.camera, -dx * kRadiansPerPixel, dy * kRadiansPerPixel);
+    page.dirty = true;
+}
+// factor < 1 moves closer.
+EMSCRIPTEN_KEEPALIVE void envmap_zoom(float factor) {
+    page.scene.frame.camera = zoom(page.scene.frame.camera, factor);
+    page.dirty = true;
+}
+// The canvas's drawing buffer size (ignored when size=WxH fixed it).
+EMSCRIPTEN_KEEPALIVE void envmap_resize(int width, int height) {
+    if (page.fixed_size || width <= 0 || height <= 0) return;
+    Frame& frame = page.scene.frame;
+    if (frame.width != width || frame.height != height) frame.width = width, frame.height = height, page.dirty = true;
+}
+
+// Called once per animation frame with its time stamp: moves the orbit and draws when something
+// changed. Returns 1 when it drew a complete frame.
+EMSCRIPTEN_KEEPALIVE int envmap_frame(double time_ms) {
+    if (page.animate) {
+        if (page.last_time_ms >= 0.0) {
+            const double seconds = std::fmin((time_ms - page.last_time_ms) / 1000.0, 0.1);
+            page.scene.frame.camera = orbit(page.scene.frame.camera, float(seconds) * kOrbitRadiansPerSecond, 0.0f);
+            page.dirty = true;
+        }
+        page.last_time_ms = time_ms;
+    }
+    if (!ready() || !page.dirty) return 0;
+    draw();
+    return 1;
+}
+
+// Draws the current frame and reads it back (RGBA, top row first, width x height of
+// envmap_value(1), envmap_value(2)); null until the textures are in. For tests and bug reports.
+EMSCRIPTEN_KEEPALIVE const std::uint8_t* envmap_snapshot() {
+    if (!ready()) return nullptr;
+    draw();
+    page.snapshot = read_pixels(page.scene.frame.width, page.scene.frame.height);
+    return page.snapshot.rgba.data();
+}
+
+}  // extern "C"

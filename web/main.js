@@ -1,0 +1,362 @@
+// The course page: DOM, fetches, image decoding and input. The scene itself (URL values, camera,
+// textures, drawing) lives in C++ (src/web/main.cpp), compiled to envmap.wasm; this file calls its
+// exported functions. Every message reaches the page as text (textContent), never as HTML.
+'use strict';
+(() => {
+  const $ = (id) => document.getElementById(id);
+  const body = document.body;
+  const canvas = $('view');
+  const SHADERS = ['shaders/envmap.vert', 'shaders/envmap.frag'];
+  const DEFAULT_CUBEMAP = 'textures/sky';
+  const DEFAULT_NORMALMAP = 'textures/normalmap.png';
+  const TITLES = ['', 'Cube-mapped sphere', 'Environment background', 'Mirror sphere', 'Bump-mapped mirror'];
+
+  let M = null;  // the wasm module
+  let generation = 0;  // of cube-map loads: a newer choice makes older faces stale
+  const progress = {faces: 0, normalMap: false};
+
+  function fail(message) {
+    body.dataset.state = 'error';
+    $('progress').textContent = '';
+    const alert = $('alert');
+    alert.textContent = message;
+    alert.hidden = false;
+  }
+
+  function showProgress() {
+    $('progress').textContent = `Loading ${progress.faces} / 6 faces` +
+      (progress.normalMap ? ', normal map ✓' : ', normal map …');
+  }
+
+  if (location.protocol === 'file:') {
+    fail('This page has to be served over http: browsers do not let a page opened from a file fetch ' +
+         'its textures and shaders. In the project folder, run scripts/run and open the address it ' +
+         'prints (http://127.0.0.1:8000/ by default).');
+    return;
+  }
+
+  // Calls into C++: strings in, "" or a message out.
+  const call = (name, ...args) =>
+    M.ccall(name, 'string', args.map((a) => (typeof a === 'string' ? 'string' : 'number')), args);
+
+  // Fetches one image and has the browser decode it to RGBA with the file's own values: no colour
+  // management, no premultiplied alpha. Errors name the file and what went wrong.
+  async function decode(url) {
+    let response;
+    try {
+      response = await fetch(url);
+    } catch (error) {
+      throw new Error(`${url}: could not be fetched (${error.message})`);
+    }
+    if (!response.ok) throw new Error(`${url}: HTTP ${response.status} ${response.statusText}`.trim());
+    const blob = await response.blob();
+    let bitmap;
+    try {
+      bitmap = await createImageBitmap(blob, {colorSpaceConversion: 'none', premultiplyAlpha: 'none'});
+    } catch (error) {
+      throw new Error(`${url}: cannot be decoded (not a complete PNG or JPEG image)`);
+    }
+    const {width, height} = bitmap;
+    const context = new OffscreenCanvas(width, height).getContext('2d', {willReadFrequently: true});
+    context.drawImage(bitmap, 0, 0);
+    bitmap.close();
+    return {url, width, height, data: context.getImageData(0, 0, width, height).data};
+  }
+
+  // The cube-map layouts of the core (cubemap.hpp), read from the wasm so that the page looks for
+  // exactly the names the native build does: [{stems, flip}] in the core's order, and extensions.
+  function cubeMapLayouts() {
+    const lines = M.UTF8ToString(M._envmap_layouts()).split('\n');
+    const extensions = lines.pop().split(' ');
+    const layouts = lines.map((line) => {
+      const [flip, ...stems] = line.split(' ');
+      return {flip: Number(flip), stems};
+    });
+    return {layouts, extensions};
+  }
+
+  // Which layout and extension a folder uses. The core's order decides: for each layout in turn,
+  // its first face is asked for (HEAD) with every extension at once.
+  async function findLayout(folder) {
+    const {layouts, extensions} = cubeMapLayouts();
+    for (const layout of layouts) {
+      const found = await Promise.all(extensions.map((extension) =>
+        fetch(`${folder}/${layout.stems[0]}${extension}`, {method: 'HEAD'}).then((r) => r.ok, () => false)));
+      if (found.includes(true)) return {layout, extension: extensions[found.indexOf(true)]};
+    }
+    throw new Error(`${folder}: no cube map there (looked for ${layouts.map((l) => l.stems[0]).join(', ')} ` +
+                    `as ${extensions.join(', ')})`);
+  }
+
+  // Requests all six faces at once; resolves to them decoded, counting them in as they arrive.
+  function fetchFaces(folder, {layout, extension}) {
+    progress.faces = 0;
+    showProgress();
+    const mine = generation;
+    return Promise.all(layout.stems.map(async (stem) => {
+      const face = await decode(`${folder}/${stem}${extension}`);
+      if (mine === generation) ++progress.faces, showProgress();
+      return face;
+    }));
+  }
+
+  // Hands six decoded faces to C++, which checks them as the native build does (square, all the
+  // same size) and only then replaces the cube map: a ready counter of six gates the drawing.
+  function useCubeMap(faces, {layout}) {
+    M._envmap_begin_cube_map();
+    faces.forEach((face, i) => {
+      const pointer = M.ccall('envmap_face_pixels', 'number', ['number', 'number', 'number', 'string'],
+                              [i, face.width, face.height, face.url]);
+      if (!pointer) throw new Error(`${face.url}: ${face.width}x${face.height} is too large`);
+      M.HEAPU8.set(face.data, pointer);
+    });
+    const error = call('envmap_end_cube_map', layout.flip);
+    if (error) throw new Error(error);
+    mark('cube-map');
+  }
+
+  // The cube-map menu: the old map stays on screen until the new one is complete.
+  async function switchCubeMap(folder) {
+    const mine = ++generation;
+    body.dataset.state = 'loading';
+    $('alert').hidden = true;
+    const found = await findLayout(folder);
+    const faces = await fetchFaces(folder, found);
+    if (mine === generation) useCubeMap(faces, found);
+  }
+
+  function useNormalMap(image) {
+    const pointer = M._envmap_normal_map_pixels(image.width, image.height);
+    if (!pointer) throw new Error(`${image.url}: ${image.width}x${image.height} is too large`);
+    M.HEAPU8.set(image.data, pointer);
+    M._envmap_end_normal_map();
+  }
+
+  // Same-origin relative paths only (a folder or file of this site).
+  function localPath(path, what) {
+    const url = new URL(path, location.href);
+    if (url.origin !== location.origin || /^[a-z][a-z0-9+.-]*:|^\/\//i.test(path))
+      throw new Error(`${what}=${path}: only paths on this site are allowed (e.g. textures/debug)`);
+    return path.replace(/\/+$/, '');
+  }
+
+  // Canvas size: fixed by size=WxH (at devicePixelRatio 1), or the CSS size times the pixel ratio.
+  function sizeCanvas() {
+    if (M._envmap_value(3)) {
+      const width = M._envmap_value(1), height = M._envmap_value(2);
+      canvas.width = width;
+      canvas.height = height;
+      canvas.style.width = `${width}px`;
+      canvas.style.height = `${height}px`;
+      $('stage').classList.add('fixed');
+      return;
+    }
+    const resize = () => {
+      const ratio = window.devicePixelRatio || 1;
+      const width = Math.max(1, Math.round(canvas.clientWidth * ratio));
+      const height = Math.max(1, Math.round(canvas.clientHeight * ratio));
+      if (canvas.width !== width || canvas.height !== height) canvas.width = width, canvas.height = height;
+      M._envmap_resize(width, height);
+    };
+    new ResizeObserver(resize).observe(canvas);
+    resize();
+  }
+
+  // The shader sources, shown in each part's "Read the shader source", with the lines that matter
+  // for that part marked.
+  const MARKS = {
+    1: [/MODE_NORMAL|v_normal|direction = n;/],
+    2: [/MODE_BACKGROUND|v_direction|u_texture_matrix|kBackground/],
+    3: [/MODE_MIRROR|reflect\(|u_eye|v_position/],
+    4: [/MODE_BUMP_MIRROR|u_normal_map|n_tangent|reflect\(/, /^vec[23] (rotate_to_normal|spherical_uv)\(/],
+  };
+  function showSources(sources) {
+    for (const details of document.querySelectorAll('details[data-source]')) {
+      const [lineMark, blockMark] = MARKS[details.dataset.source];
+      sources.forEach(({path, text}) => {
+        const title = document.createElement('p');
+        title.className = 'file';
+        title.textContent = path;
+        const pre = document.createElement('pre');
+        let inBlock = false;
+        for (const line of text.replace(/\n$/, '').split('\n')) {
+          if (blockMark && blockMark.test(line)) inBlock = true;
+          const span = document.createElement('span');
+          span.textContent = line + '\n';
+          if (inBlock || lineMark.test(line)) span.className = 'mark';
+          if (inBlock && line === '}') inBlock = false;
+          pre.append(span);
+        }
+        details.append(title, pre);
+      });
+    }
+  }
+
+  // Controls.
+  function setPart(part) {
+    M._envmap_set_part(part);
+    document.querySelector(`input[name=part][value="${part}"]`).checked = true;
+    $('caption-code').textContent = `W07P${part}`;
+    $('caption-title').textContent = TITLES[part];
+    for (const section of document.querySelectorAll('section[data-part]'))
+      section.classList.toggle('current', section.dataset.part === String(part));
+  }
+  function setSubdivisions(level) {
+    M._envmap_set_subdivisions(level);
+    $('subdivisions').value = level;
+    $('subdivisions-out').textContent = `${level} · ${(4 * 4 ** level).toLocaleString('en')} triangles`;
+  }
+
+  function wireControls() {
+    for (const radio of document.querySelectorAll('input[name=part]'))
+      radio.addEventListener('change', () => setPart(Number(radio.value)));
+    $('subdivisions').addEventListener('input', (e) => setSubdivisions(Number(e.target.value)));
+    $('animate').addEventListener('change', (e) => M._envmap_set_animate(e.target.checked ? 1 : 0));
+    $('cubemap').addEventListener('change', (e) => switchCubeMap(e.target.value).catch((error) => fail(error.message)));
+    for (const button of document.querySelectorAll('button[data-show]')) {
+      button.addEventListener('click', () => {
+        setPart(Number(button.dataset.show));
+        const box = $('viewer').getBoundingClientRect();
+        if (box.bottom < 0 || box.top > window.innerHeight) $('viewer').scrollIntoView({behavior: 'smooth'});
+      });
+    }
+    document.addEventListener('keydown', (e) => {
+      if (e.altKey || e.ctrlKey || e.metaKey || e.target.matches('select, textarea, input[type=text]')) return;
+      if (e.key >= '1' && e.key <= '4') setPart(Number(e.key));
+    });
+    canvas.addEventListener('keydown', (e) => {
+      const moves = {ArrowLeft: [-20, 0], ArrowRight: [20, 0], ArrowUp: [0, -20], ArrowDown: [0, 20]};
+      if (moves[e.key]) M._envmap_drag(...moves[e.key]);
+      else if (e.key === '+' || e.key === '=') M._envmap_zoom(0.9);
+      else if (e.key === '-') M._envmap_zoom(1 / 0.9);
+      else return;
+      e.preventDefault();
+    });
+
+    // One pointer drags the orbit; two pinch the zoom.
+    const pointers = new Map();
+    const spread = () => {
+      const [a, b] = [...pointers.values()];
+      return Math.hypot(a.x - b.x, a.y - b.y);
+    };
+    let lastSpread = 0;
+    canvas.addEventListener('pointerdown', (e) => {
+      canvas.setPointerCapture(e.pointerId);
+      pointers.set(e.pointerId, {x: e.clientX, y: e.clientY});
+      if (pointers.size === 2) lastSpread = spread();
+    });
+    canvas.addEventListener('pointermove', (e) => {
+      const last = pointers.get(e.pointerId);
+      if (!last) return;
+      if (pointers.size === 1) M._envmap_drag(e.clientX - last.x, e.clientY - last.y);
+      pointers.set(e.pointerId, {x: e.clientX, y: e.clientY});
+      if (pointers.size === 2) {
+        const now = spread();
+        if (lastSpread > 0 && now > 0) M._envmap_zoom(lastSpread / now);
+        lastSpread = now;
+      }
+    });
+    const release = (e) => pointers.delete(e.pointerId);
+    canvas.addEventListener('pointerup', release);
+    canvas.addEventListener('pointercancel', release);
+    canvas.addEventListener('wheel', (e) => {
+      e.preventDefault();
+      M._envmap_zoom(Math.exp(e.deltaY * (e.deltaMode === 1 ? 0.05 : 0.0015)));
+    }, {passive: false});
+
+    canvas.addEventListener('webglcontextlost', () => {
+      if (body.dataset.state !== 'error') body.dataset.state = 'loading';
+      $('progress').textContent = 'The graphics context was lost; restoring it…';
+    });
+  }
+
+  // Draws on every animation frame that has something new; "ready" after the first complete one.
+  function loop(time) {
+    if (M._envmap_frame(time) && body.dataset.state === 'loading') {
+      body.dataset.state = 'ready';
+      $('progress').textContent = '';
+      performance.mark('envmap-first-frame');
+    }
+    requestAnimationFrame(loop);
+  }
+
+  // For tests and bug reports: the current frame, read back from GL, as a PNG data URL.
+  function snapshot() {
+    const pointer = M._envmap_snapshot();
+    if (!pointer) return null;
+    const width = M._envmap_value(1), height = M._envmap_value(2);
+    const pixels = new ImageData(new Uint8ClampedArray(M.HEAPU8.buffer, pointer, width * height * 4).slice(),
+                                 width, height);
+    const copy = document.createElement('canvas');
+    copy.width = width;
+    copy.height = height;
+    copy.getContext('2d').putImageData(pixels, 0, 0);
+    return copy.toDataURL('image/png');
+  }
+
+  // Where the time goes before the first frame (see the performance panel, or bench/).
+  const mark = (name) => performance.mark(`envmap-${name}`);
+
+  async function start() {
+    const shaderTexts = Promise.all(SHADERS.map(async (path) => {
+      const response = await fetch(path);
+      if (!response.ok) throw new Error(`${path}: HTTP ${response.status} ${response.statusText}`.trim());
+      return {path, text: await response.text()};
+    }));
+    showProgress();
+    if (typeof createEnvmap !== 'function') throw new Error('envmap.js did not load');
+    M = await createEnvmap();
+    mark('wasm-ready');
+
+    const params = new URLSearchParams(location.search);
+    for (const [name, value] of params) {
+      const error = call('envmap_setting', name, value);
+      if (error) throw new Error(`In the address: ${error}`);
+    }
+    // Motion only if the reader has not asked their system for less of it (animate= decides first).
+    if (!params.has('animate') && matchMedia('(prefers-reduced-motion: reduce)').matches) M._envmap_set_animate(0);
+    const invalid = call('envmap_check_settings');
+    if (invalid) throw new Error(`In the address: ${invalid}`);
+    const cubemap = params.has('cubemap') ? localPath(M.UTF8ToString(M._envmap_path(0)), 'cubemap') : DEFAULT_CUBEMAP;
+    const normalmap = params.has('normalmap') ? localPath(M.UTF8ToString(M._envmap_path(1)), 'normalmap')
+                                              : DEFAULT_NORMALMAP;
+
+    // Every request goes out before the context is made (which can take a while): the faces and
+    // the normal map download and decode meanwhile, and the shaders compile as soon as both the
+    // context and their text are there.
+    const found = await findLayout(cubemap);
+    mark('layout');
+    const textures = Promise.all([
+      fetchFaces(cubemap, found),
+      decode(normalmap).then((image) => (progress.normalMap = true, showProgress(), image)),
+    ]);
+    textures.catch(() => {});  // handled below, after the context and the shaders
+
+    sizeCanvas();
+    const noGl = call('envmap_start', '#view');
+    if (noGl) throw new Error(noGl);
+    mark('context');
+
+    const select = $('cubemap');
+    if (![...select.options].some((o) => o.value === cubemap)) select.add(new Option(cubemap, cubemap));
+    select.value = cubemap;
+    setPart(M._envmap_value(0));
+    setSubdivisions(M._envmap_value(5));
+    $('animate').checked = !!M._envmap_value(4);
+    wireControls();
+    window.envmap = {snapshot};
+
+    const sources = await shaderTexts;
+    showSources(sources);
+    const error = call('envmap_set_shaders', sources[0].path, sources[0].text, sources[1].path, sources[1].text);
+    if (error) throw new Error(error);
+    mark('shaders');
+
+    const [faces, normalMap] = await textures;
+    useCubeMap(faces, found);
+    useNormalMap(normalMap);
+    requestAnimationFrame(loop);
+  }
+
+  start().catch((error) => fail(error.message));
+})();

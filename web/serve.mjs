@@ -1,0 +1,102 @@
+// A tiny static file server for the course page (scripts/run) and the browser tests.
+//
+//   node web/serve.mjs [--port N] [--host ADDRESS] [--root DIR]
+//
+// Serves DIR (default build/web/site) on 127.0.0.1 (loopback only, unless --host says otherwise),
+// port 8000 by default (0 picks a free one), and prints the page's URL. GET and HEAD only; nothing
+// outside the root is served; no directory listings.
+import {createReadStream, promises as fs} from 'node:fs';
+import http from 'node:http';
+import path from 'node:path';
+import {fileURLToPath} from 'node:url';
+
+const TYPES = {
+  '.html': 'text/html; charset=utf-8', '.css': 'text/css; charset=utf-8',
+  '.js': 'text/javascript; charset=utf-8', '.mjs': 'text/javascript; charset=utf-8',
+  '.wasm': 'application/wasm', '.json': 'application/json',
+  '.vert': 'text/plain; charset=utf-8', '.frag': 'text/plain; charset=utf-8',
+  '.txt': 'text/plain; charset=utf-8', '.md': 'text/plain; charset=utf-8',
+  '.png': 'image/png', '.jpg': 'image/jpeg', '.jpeg': 'image/jpeg', '.svg': 'image/svg+xml',
+};
+
+// Starts serving. `mounts` maps URL prefixes ("/test-data/") to more folders (for the tests).
+// Resolves to {server, url}.
+export function serve(root, {host = '127.0.0.1', port = 8000, mounts = {}, log = false} = {}) {
+  const folders = Object.entries({...mounts, '/': root}).map(([prefix, dir]) => [prefix, path.resolve(dir)]);
+  const server = http.createServer(async (request, response) => {
+    const reply = (status, text) => {
+      response.writeHead(status, {'Content-Type': 'text/plain; charset=utf-8'});
+      response.end(request.method === 'HEAD' ? undefined : `${status} ${text}\n`);
+      if (log) console.log(`${status} ${request.method} ${request.url}`);
+    };
+    if (request.method !== 'GET' && request.method !== 'HEAD') return reply(405, 'Method Not Allowed');
+    let pathname;
+    try {
+      pathname = decodeURIComponent(new URL(request.url, 'http://x').pathname);
+    } catch {
+      return reply(400, 'Bad Request');
+    }
+    if (pathname.endsWith('/')) pathname += 'index.html';
+    const [prefix, dir] = folders.find(([p]) => pathname.startsWith(p));
+    const file = path.join(dir, pathname.slice(prefix.length));
+    if (file !== dir && !file.startsWith(dir + path.sep)) return reply(403, 'Forbidden');
+    let stat;
+    try {
+      stat = await fs.stat(file);
+    } catch {
+      return reply(404, 'Not Found');
+    }
+    if (!stat.isFile()) return reply(404, 'Not Found');
+    response.writeHead(200, {
+      'Content-Type': TYPES[path.extname(file).toLowerCase()] || 'application/octet-stream',
+      'Content-Length': stat.size,
+      'Cache-Control': 'no-cache',
+    });
+    if (request.method === 'HEAD') return response.end();
+    createReadStream(file).pipe(response);
+  });
+  return new Promise((resolve, reject) => {
+    server.once('error', reject);
+    server.listen(port, host, () => {
+      const address = server.address();
+      const shown = address.family === 'IPv6' ? `[${address.address}]` : address.address;
+      resolve({server, url: `http://${shown}:${address.port}/`});
+    });
+  });
+}
+
+function usage(message) {
+  if (message) console.error(`serve.mjs: ${message}`);
+  console.error('Usage: node web/serve.mjs [--port N] [--host ADDRESS] [--root DIR]');
+  process.exit(2);
+}
+
+if (process.argv[1] && fileURLToPath(import.meta.url) === path.resolve(process.argv[1])) {
+  const options = {root: path.join(path.dirname(fileURLToPath(import.meta.url)), '..', 'build', 'web', 'site'),
+                   host: '127.0.0.1', port: 8000};
+  const args = process.argv.slice(2);
+  for (let i = 0; i < args.length; ++i) {
+    const [name, inline] = args[i].split(/=(.*)/s);
+    const value = inline ?? args[++i];
+    if (name === '--help' || name === '-h') usage();
+    if (value === undefined) usage(`${name}: missing value`);
+    if (name === '--port') {
+      options.port = Number(value);
+      if (!Number.isInteger(options.port) || options.port < 0 || options.port > 65535)
+        usage(`--port: expected a port number from 0 to 65535, got "${value}"`);
+    } else if (name === '--host') options.host = value;
+    else if (name === '--root') options.root = value;
+    else usage(`${name}: unknown option`);
+  }
+  try {
+    await fs.access(path.join(options.root, 'index.html'));
+  } catch {
+    usage(`${options.root}/index.html is missing: build the page first (cmake --preset web && cmake --build --preset web)`);
+  }
+  serve(options.root, {host: options.host, port: options.port, log: false}).then(({url}) => {
+    console.log(`envmap: the course page is at ${url}  (Ctrl+C stops the server)`);
+  }, (error) => {
+    console.error(`serve.mjs: cannot listen on ${options.host}:${options.port}: ${error.message}`);
+    process.exit(1);
+  });
+}
