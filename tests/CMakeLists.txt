@@ -50,7 +50,7 @@ if(cli_tests)
 endif()
 
 # Suites that other issues add, each with its own CMakeLists.txt (desktop under Xvfb, web tools).
-foreach(suite desktop tools web)
+foreach(suite desktop tools web hardening)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()

@@ -57,18 +57,40 @@ Result<CubeMapFiles> find_cube_map_files(const std::string& folder) {
                  "; .png, .jpg or .jpeg)"};
 }
 
-Result<CubeMap> load_cube_map(const std::string& folder) {
+namespace {
+
+// Reads a texture file, refusing one too large to hold an image within the memory limit (a PNG of
+// 16-bit RGBA, stored uncompressed, takes 8 bytes a pixel) before reading it.
+Result<std::string> read_texture_file(const std::string& path, const TextureLimits& limits) {
+    std::error_code error;
+    const std::uintmax_t size = fs::file_size(path, error);
+    if (!error && size / 2 > limits.max_bytes + (std::uintmax_t(1) << 20))
+        return Error{path + ": the file takes " + std::to_string(size >> 20) +
+                     " MiB, too large for the texture memory limit of " + std::to_string(limits.max_bytes >> 20) +
+                     " MiB"};
+    return read_file(path);
+}
+
+}  // namespace
+
+Result<CubeMap> load_cube_map(const std::string& folder, const TextureLimits& limits) {
     Result<CubeMapFiles> files = find_cube_map_files(folder);
     if (!files) return Error{files.error()};
-    CubeMap cube;
+    std::array<std::string, kFaceCount> bytes;
     for (int i = 0; i < kFaceCount; ++i) {
-        Result<Image> face = load_image(files->paths[i]);
-        if (!face) return Error{face.error()};
-        cube.faces[i] = std::move(face).value();
-        if (files->layout->flip_rows) flip_rows(cube.faces[i]);
+        Result<std::string> read = read_texture_file(files->paths[i], limits);
+        if (!read) return Error{read.error()};
+        bytes[i] = std::move(read).value();
     }
-    if (Status valid = validate_faces(cube.faces, files->paths); !valid) return Error{valid.error()};
-    return cube;
+    std::array<std::string_view, kFaceCount> views;
+    for (int i = 0; i < kFaceCount; ++i) views[i] = bytes[i];
+    return decode_cube_map(views, files->paths, files->layout->flip_rows, limits);
+}
+
+Result<Image> load_normal_map(const std::string& path, const TextureLimits& limits) {
+    Result<std::string> bytes = read_texture_file(path, limits);
+    if (!bytes) return Error{bytes.error()};
+    return decode_normal_map(*bytes, path, limits);
 }
 
 }  // namespace envmap

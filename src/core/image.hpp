@@ -19,6 +19,17 @@ struct Image {
 // Faces and normal maps larger than this on a side are refused before anything is allocated.
 constexpr int kMaxImageSide = 16384;
 
+// What an image file's header says. Reading it allocates nothing for pixels.
+struct ImageInfo {
+    int width = 0;
+    int height = 0;
+};
+
+// Checks PNG or JPEG bytes as far as can be done without decoding (signature, completeness, header,
+// kMaxImageSide, and for a PNG whether its compressed data can hold that many pixels) and returns
+// the size from the header. The same messages as decode_image.
+Result<ImageInfo> read_image_info(std::string_view bytes, const std::string& name);
+
 // Decodes a PNG or JPEG (8-bit gray, gray+alpha, RGB or RGBA; 16-bit PNGs are reduced to 8 bits)
 // into RGBA. `name` is the file name used in error messages. Refuses other formats, truncated files
 // and absurd dimensions with a message naming the file.

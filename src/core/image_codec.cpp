@@ -2,6 +2,7 @@
 // is allocated, so a hostile header cannot make us allocate gigabytes.
 #include "image.hpp"
 
+#include <cstdint>
 
 #if defined(__GNUC__)
 #pragma GCC diagnostic push
@@ -29,8 +30,47 @@ bool starts_with(std::string_view bytes, std::string_view magic) {
 const std::string_view kPngMagic("\x89PNG\r\n\x1a\n", 8);
 const std::string_view kJpegMagic("\xff\xd8\xff", 3);
 
-// A PNG is complete when its IEND chunk is there.
-bool png_complete(std::string_view bytes) { return bytes.find("IEND", 8) != std::string_view::npos; }
+std::uint32_t big_endian32(std::string_view bytes, std::size_t at) {
+    auto byte = [&](std::size_t i) { return std::uint32_t(static_cast<unsigned char>(bytes[at + i])); };
+    return byte(0) << 24 | byte(1) << 16 | byte(2) << 8 | byte(3);
+}
+
+// What a walk over a PNG's chunks finds: whether every chunk up to IEND is there, how many bytes
+// of compressed pixel data (IDAT) it holds, and where the IHDR's data starts.
+struct PngChunks {
+    bool complete = false;
+    std::uint64_t idat_bytes = 0;
+    std::size_t ihdr = 0;
+};
+
+PngChunks walk_png(std::string_view bytes) {
+    PngChunks chunks;
+    for (std::size_t at = 8; at + 8 <= bytes.size();) {
+        const std::uint32_t length = big_endian32(bytes, at);
+        const std::string_view type = bytes.substr(at + 4, 4);
+        if (type == "IEND") return chunks.complete = true, chunks;
+        if (length > bytes.size() - at - 8 || bytes.size() - at - 8 - length < 4) break;  // runs past the end
+        if (type == "IHDR" && length >= 13 && !chunks.ihdr) chunks.ihdr = at + 8;
+        if (type == "IDAT") chunks.idat_bytes += length;
+        at += 12 + std::size_t(length);
+    }
+    return chunks;
+}
+
+// Deflate turns one input byte into at most 1032 output bytes (a 258-byte match coded in 2 bits).
+constexpr std::uint64_t kMaxDeflateRatio = 1032;
+
+// Whether the compressed data of a PNG can hold its pixels: the filtered rows take at least
+// width * height * bits-per-pixel / 8 bytes. stb_image allocates the whole image before it finds
+// out, so a 100-byte file claiming 16384x16384 would cost a gigabyte of address space.
+bool png_data_can_hold(std::string_view bytes, const PngChunks& chunks, int width, int height) {
+    if (!chunks.ihdr) return true;  // stb_image refuses it itself
+    const int depth = static_cast<unsigned char>(bytes[chunks.ihdr + 8]);
+    const int colour_type = static_cast<unsigned char>(bytes[chunks.ihdr + 9]);
+    const int samples = colour_type == 2 ? 3 : colour_type == 4 ? 2 : colour_type == 6 ? 4 : 1;
+    const std::uint64_t raw_bytes = std::uint64_t(width) * std::uint64_t(height) * std::uint64_t(depth * samples) / 8;
+    return raw_bytes <= (chunks.idat_bytes + 1) * kMaxDeflateRatio;
+}
 
 // A JPEG is complete when an end-of-image marker follows the start of scan. Inside entropy-coded
 // data 0xFF is always escaped as FF 00, so an FF D9 after the SOS can only be the real marker.
@@ -41,27 +81,49 @@ bool jpeg_complete(std::string_view bytes) {
 
 }  // namespace
 
-Result<Image> decode_image(std::string_view bytes, const std::string& name) {
+Result<ImageInfo> read_image_info(std::string_view bytes, const std::string& name) {
     const bool png = starts_with(bytes, kPngMagic), jpeg = starts_with(bytes, kJpegMagic);
     if (bytes.empty()) return Error{name + ": empty file, expected a PNG or JPEG image"};
     if (!png && !jpeg) return Error{name + ": not a PNG or JPEG image"};
     if (bytes.size() > std::size_t(1) << 31) return Error{name + ": file too large"};
-    if (png ? !png_complete(bytes) : !jpeg_complete(bytes))
+    const PngChunks chunks = png ? walk_png(bytes) : PngChunks{};
+    if (png ? !chunks.complete : !jpeg_complete(bytes))
         return Error{name + ": truncated " + (png ? "PNG" : "JPEG") + " (the file ends early)"};
 
+    auto too_large = [&](std::uint64_t width, std::uint64_t height) {
+        return Error{name + ": " + std::to_string(width) + "x" + std::to_string(height) +
+                     " is larger than the limit of " + std::to_string(kMaxImageSide) + " pixels a side"};
+    };
+    // stb_image refuses a PNG over 2^30 bytes as an "unknown image type": name the size first.
+    if (png && chunks.ihdr) {
+        const std::uint32_t width = big_endian32(bytes, chunks.ihdr), height = big_endian32(bytes, chunks.ihdr + 4);
+        if (width > std::uint32_t(kMaxImageSide) || height > std::uint32_t(kMaxImageSide))
+            return too_large(width, height);
+    }
+
     const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
-    const int size = int(bytes.size());
     int width = 0, height = 0, channels = 0;
     // stbi_info reads only the header: the size is checked before decoding allocates.
-    if (!stbi_info_from_memory(data, size, &width, &height, &channels)) {
+    if (!stbi_info_from_memory(data, int(bytes.size()), &width, &height, &channels)) {
         const char* why = stbi_failure_reason();
         return Error{name + ": cannot decode (" + (why ? why : "unknown reason") + ")"};
     }
-    if (width <= 0 || height <= 0 || width > kMaxImageSide || height > kMaxImageSide)
-        return Error{name + ": " + std::to_string(width) + "x" + std::to_string(height) +
-                     " is larger than the limit of " + std::to_string(kMaxImageSide) + " pixels a side"};
+    if (width <= 0 || height <= 0)
+        return Error{name + ": " + std::to_string(width) + "x" + std::to_string(height) + " has no pixels"};
+    if (width > kMaxImageSide || height > kMaxImageSide) return too_large(width, height);
+    if (png && !png_data_can_hold(bytes, chunks, width, height))
+        return Error{name + ": truncated or corrupt PNG (its compressed data is too short for " + std::to_string(width) +
+                     "x" + std::to_string(height) + " pixels)"};
+    return ImageInfo{width, height};
+}
 
-    stbi_uc* pixels = stbi_load_from_memory(data, size, &width, &height, &channels, 4);
+Result<Image> decode_image(std::string_view bytes, const std::string& name) {
+    Result<ImageInfo> info = read_image_info(bytes, name);
+    if (!info) return Error{info.error()};
+
+    const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
+    int width = 0, height = 0, channels = 0;
+    stbi_uc* pixels = stbi_load_from_memory(data, int(bytes.size()), &width, &height, &channels, 4);
     if (!pixels) {
         const char* why = stbi_failure_reason();
         return Error{name + ": cannot decode (" + (why ? why : "unknown reason") + ")"};

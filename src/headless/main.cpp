@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
 
     Result<std::unique_ptr<HeadlessContext>> context = HeadlessContext::create(backend);
     if (!context) return fail(kNoContext, context.error());
+    if (Status fits = check_device_limits(*textures); !fits) return fail(kBadInput, fits.error());
     const Frame& frame = scene.frame;
     Result<RenderTarget> target = RenderTarget::create(frame.width, frame.height);
     if (!target) return fail(kRenderFailed, target.error());

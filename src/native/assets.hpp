@@ -22,8 +22,15 @@ Result<ShaderSources> load_shaders();
 struct SceneTextures {
     CubeMap cube_map;
     Image normal_map;
+    std::string cube_map_face;    // the first face's file, for messages
+    std::string normal_map_path;  // for messages
 };
-// The cube map and normal map that the options name, or the defaults.
-Result<SceneTextures> load_scene_textures(const SceneOptions& options);
+// The cube map and normal map that the options name, or the defaults, within the limits: all
+// textures together take at most limits.max_bytes.
+Result<SceneTextures> load_scene_textures(const SceneOptions& options, const TextureLimits& limits = {});
+
+// Refuses textures larger than the GL device takes (GL_MAX_CUBE_MAP_TEXTURE_SIZE and
+// GL_MAX_TEXTURE_SIZE of the current context), with a message that gives both sizes.
+Status check_device_limits(const SceneTextures& textures);
 
 }  // namespace envmap
