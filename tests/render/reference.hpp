@@ -1,0 +1,83 @@
+// An independent CPU reference of the four week-7 pictures, for the render tests.
+//
+// It shares nothing with the renderer but the plain inputs (Frame, CubeMap, Image): no shaders, no
+// glm::lookAt, no envmap::texture_matrix, no mesh. It shoots a ray through the centre of every
+// pixel, intersects the exact unit sphere, and looks the cube map up with the GL spec's major-axis
+// table and bilinear filtering, in double precision.
+//
+// Beside the picture it returns a mask of the pixels it can vouch for. Left out are
+//   - silhouette pixels (the pixel's corners do not all agree on sphere or background);
+//   - pixels whose bilinear footprint of a cube lookup reaches within `face_edge_texels` of a face
+//     edge: the renderer filters across faces there (seamless), the reference clamps inside a face;
+//   - for part 4, pixels whose normal lies within `frame_flip_z` of the plane z = 0: the slides'
+//     rotate_to_normal switches sign(n.z) there, so the bumped normal is discontinuous, and a tiny
+//     difference between the mesh's normal and the true one picks the other side.
+// Nothing else: the normal map's u seam and poles need no exclusion (REPEAT in u and CLAMP in v
+// are modelled, and measured to match), nor do grazing angles on the mirror.
+//
+// For part 4 it also returns the range of colours that an 8-bit filtered normal map allows
+// (Margins::normal_map_precision); compare with Picture::nearest_allowed.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "core/cubemap.hpp"
+#include "core/frame.hpp"
+#include "core/image.hpp"
+
+namespace envmap::reference {
+
+struct Margins {
+    // Distance, in texels, from a face edge within which a cube lookup's footprint is not trusted.
+    // 0.5 is exactly where bilinear filtering starts to need the neighbouring face. The renderer's
+    // lookup direction differs slightly (mesh normals, float precision), but no wider margin was
+    // needed: 0.75 texels gained under 0.5 dB and cost 5% of the pixels.
+    double face_edge_texels = 0.5;
+    // Part 4: |n.z| below this is too close to rotate_to_normal's sign switch (0 costs ~1 dB).
+    double frame_flip_z = 1e-3;
+    // Part 4: how far the filtered normal-map value c (0..1 per channel) may be off. llvmpipe
+    // filters 8-bit textures in 8-bit fixed point (its AoS path: 8-bit weights, 8-bit result), so
+    // c is only good to about one step, and a reflection off a bumpy mirror turns that into a visible
+    // shift of the cube lookup. The reference evaluates c at the corners of this box around the
+    // exact value and allows any colour in between (see Picture::low/high).
+    double normal_map_precision = 1.0 / 255.0;
+};
+
+struct Picture {
+    Image image;                     // the exact picture, top row first like read_pixels
+    std::vector<std::uint8_t> mask;  // 1 where the pixel is compared, one byte per pixel
+    // Per channel, the darkest and brightest colour that the filter precision above allows (equal to
+    // `image` where there is no such uncertainty: parts 1-3, the background).
+    Image low, high;
+    double compared_fraction() const;
+    // `actual` moved, per channel, to the nearest colour allowed by low/high: what `actual` is
+    // compared with. Identical to `image` for parts 1-3.
+    Image nearest_allowed(const Image& actual) const;
+};
+
+// The picture of `frame` (part, camera, size, clear colour) with these textures. The normal map is
+// only used for part 4; it is given as decoded (top row first) and sampled as the renderer uploads
+// it (row-flipped: GL's t = 0 is the image's bottom row).
+Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_map, const Margins& margins = {});
+
+// One cube-map lookup as the GL spec describes it, with clamp-to-edge inside the chosen face.
+struct CubeSample {
+    glm::dvec3 colour;       // 0..1
+    int face = 0;            // GL order, +X first
+    double s = 0, t = 0;     // face coordinates, 0..1
+    double edge_texels = 0;  // distance of (s, t) to the nearest face edge, in texels
+};
+CubeSample sample_cube(const CubeMap& cube_map, const glm::dvec3& direction);
+
+// The face and (s, t) of the GL spec's major-axis table, without sampling.
+void cube_face_coordinates(const glm::dvec3& direction, int& face, double& s, double& t);
+
+// Bilinear sample of an image at normalized (u, v) with GL's texel centres at (i + 0.5) / size.
+// Rows are indexed as GL's t: row j of `image` is t index j. Wrap: REPEAT if `repeat_u`, otherwise
+// clamp to edge; v always clamps.
+glm::dvec3 sample_bilinear(const Image& image, double u, double v, bool repeat_u);
+
+}  // namespace envmap::reference
