@@ -1,0 +1,493 @@
+// Renders on OSMesa (llvmpipe) compared with the independent CPU reference (reference.hpp), the
+// orientation of the cube map, the course layout, the flat normal map, and golden images.
+//
+// One context, one renderer for the whole run (a gtest Environment); frames are drawn in-process.
+// ENVMAP_RENDER_TEST_DUMP=DIR writes every compared render, its reference and mask there, to look at.
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+#include <tuple>
+#include <utility>
+
+#include <gtest/gtest.h>
+
+#include "core/cubemap.hpp"
+#include "core/frame.hpp"
+#include "core/image.hpp"
+#include "gl/renderer.hpp"
+#include "headless/context.hpp"
+#include "native/assets.hpp"
+#include "render/reference.hpp"
+#include "support/test_support.hpp"
+
+namespace envmap {
+namespace {
+
+namespace fs = std::filesystem;
+using test::psnr;
+
+// ---------------------------------------------------------------------------------------------
+// The GL side: one OSMesa context, a render target per size, one renderer.
+
+class GlEnvironment : public ::testing::Environment {
+public:
+    void SetUp() override {
+        Result<std::unique_ptr<HeadlessContext>> context = HeadlessContext::create(Backend::OSMesa);
+        ASSERT_TRUE(context) << context.error();
+        context_ = std::move(context).value();
+        Result<ShaderSources> shaders = load_shaders();
+        ASSERT_TRUE(shaders) << shaders.error();
+        Result<Renderer> renderer = Renderer::create(*shaders);
+        ASSERT_TRUE(renderer) << renderer.error();
+        renderer_ = std::make_unique<Renderer>(std::move(renderer).value());
+    }
+    void TearDown() override {
+        targets_.clear();
+        renderer_.reset();
+        context_.reset();
+    }
+
+    Renderer* renderer() { return renderer_.get(); }
+
+    // Draws the frame into an offscreen target of its size and reads it back, top row first.
+    Image draw(const Frame& frame) {
+        auto key = std::make_pair(frame.width, frame.height);
+        auto found = targets_.find(key);
+        if (found == targets_.end()) {
+            Result<RenderTarget> target = RenderTarget::create(frame.width, frame.height);
+            if (!target) {
+                ADD_FAILURE() << target.error();
+                return {};
+            }
+            found = targets_.emplace(key, std::move(target).value()).first;
+        }
+        found->second.bind();
+        renderer_->draw(frame);
+        return read_pixels(frame.width, frame.height);
+    }
+
+private:
+    std::unique_ptr<HeadlessContext> context_;
+    std::unique_ptr<Renderer> renderer_;
+    std::map<std::pair<int, int>, RenderTarget> targets_;
+};
+
+GlEnvironment* const gl = static_cast<GlEnvironment*>(::testing::AddGlobalTestEnvironment(new GlEnvironment));
+
+#define REQUIRE_GL() ASSERT_NE(gl->renderer(), nullptr) << "no OSMesa context or renderer (see the first failure)"
+
+// ---------------------------------------------------------------------------------------------
+// Helpers.
+
+Frame make_frame(Part part, glm::vec3 eye, glm::vec3 up, float fovy, int subdivisions, int size = 256) {
+    Frame frame;
+    frame.part = part;
+    frame.camera.eye = eye;
+    frame.camera.target = glm::vec3(0.0f);
+    frame.camera.up = up;
+    frame.camera.fovy_degrees = fovy;
+    frame.width = frame.height = size;
+    frame.subdivisions = subdivisions;
+    return frame;
+}
+
+// The views every part is compared from: the brief's oblique one, and one from below and behind
+// with a rolled up vector, a wider lens and a finer mesh.
+struct View {
+    const char* name;
+    glm::vec3 eye, up;
+    float fovy;
+    int subdivisions;
+};
+const View kViews[] = {
+    {"front-oblique", {1.2f, 0.8f, 2.5f}, {0.0f, 1.0f, 0.0f}, 45.0f, 6},
+    {"below-behind", {-2.1f, -1.3f, -1.6f}, {0.25f, 1.0f, -0.15f}, 55.0f, 7},
+};
+
+// A random normal map that bumps clearly but stays a plausible one: tangent x and y within about
+// +-0.3 of 0, z towards the outside. Much stronger bumps turn the mirror into noise, where the
+// slightest difference in a lookup direction decides the colour.
+Image random_normal_map(int width, int height, std::uint32_t seed) {
+    std::mt19937 random(seed);
+    Image image{width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 4)};
+    for (std::size_t p = 0; p < std::size_t(width) * height; ++p) {
+        image.rgba[p * 4 + 0] = std::uint8_t(88 + random() % 81);
+        image.rgba[p * 4 + 1] = std::uint8_t(88 + random() % 81);
+        image.rgba[p * 4 + 2] = std::uint8_t(215 + random() % 41);
+        image.rgba[p * 4 + 3] = 255;
+    }
+    return image;
+}
+
+int max_channel_difference(const Image& a, const Image& b, const std::vector<std::uint8_t>& mask = {}) {
+    if (a.width != b.width || a.height != b.height) return 256;
+    int worst = 0;
+    for (std::size_t p = 0; p < std::size_t(a.width) * a.height; ++p) {
+        if (!mask.empty() && !mask[p]) continue;
+        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(a.rgba[p * 4 + c]) - int(b.rgba[p * 4 + c])));
+    }
+    return worst;
+}
+
+// Where failing renders are kept: the build folder the tests run in.
+std::string keep_dir() {
+    const fs::path dir = fs::absolute("render-test-output");
+    fs::create_directories(dir);
+    return dir.string();
+}
+
+std::string keep(const std::string& name, const Image& image) {
+    const std::string path = keep_dir() + "/" + name + ".png";
+    const Status written = write_png(path, image);
+    if (!written) ADD_FAILURE() << written.error();
+    return path;
+}
+
+// The mask as a picture: compared pixels white.
+Image mask_image(const std::vector<std::uint8_t>& mask, int width, int height) {
+    Image image = solid_image(width, height, 0, 0, 0);
+    for (std::size_t p = 0; p < mask.size(); ++p)
+        for (int c = 0; c < 3; ++c) image.rgba[p * 4 + c] = mask[p] ? 255 : 0;
+    return image;
+}
+
+void dump(const std::string& name, const Image& render, const reference::Picture& expected) {
+    const char* dir = std::getenv("ENVMAP_RENDER_TEST_DUMP");
+    if (!dir || !*dir) return;
+    fs::create_directories(dir);
+    const std::string prefix = std::string(dir) + "/" + name;
+    for (const Status& written :
+         {write_png(prefix + "-render.png", render), write_png(prefix + "-reference.png", expected.image),
+          write_png(prefix + "-mask.png", mask_image(expected.mask, expected.image.width, expected.image.height))})
+        if (!written) ADD_FAILURE() << written.error();
+}
+
+// A short name of a layout for test names and files: posx, px, right, course.
+std::string layout_tag(const CubeMapLayout& layout) {
+    return layout.flip_rows ? "course" : layout.stems[0];
+}
+
+// ---------------------------------------------------------------------------------------------
+// Every part, every folder layout, two views: the render matches the reference.
+
+// The bar. Measured here (Mesa 22.3.6 llvmpipe): 45-61 dB. What is left is rounding, the mesh's
+// facets against the exact sphere (largest at grazing angles on the mirror) and llvmpipe's 8-bit
+// filter weights; part 4's 8-bit normal-map filtering is allowed for by the reference (Margins).
+constexpr double kMinPsnr = 40.0;
+
+class ReferenceMatch : public ::testing::TestWithParam<std::tuple<int, int>> {};
+
+TEST_P(ReferenceMatch, RandomCubeMapThroughEveryLayout) {
+    REQUIRE_GL();
+    const Part part = Part(std::get<0>(GetParam()));
+    const CubeMapLayout& layout = kCubeMapLayouts[std::get<1>(GetParam())];
+
+    // Random faces written in this layout, and read back through layout detection (and the
+    // course layout's flip). 16x16 faces: every texel covers many pixels.
+    const std::uint32_t seed = 1000 + 10 * std::uint32_t(part) + std::uint32_t(std::get<1>(GetParam()));
+    const CubeMap written = test::random_cube_map(16, seed);
+    test::TempDir dir;
+    test::write_cube_map(dir.path(), layout, written);
+    Result<CubeMap> loaded = load_cube_map(dir.path());
+    ASSERT_TRUE(loaded) << loaded.error();
+    const Image normal_map = random_normal_map(32, 16, seed + 1);
+    gl->renderer()->set_cube_map(*loaded);
+    gl->renderer()->set_normal_map(normal_map);
+
+    for (const View& view : kViews) {
+        const Frame frame = make_frame(part, view.eye, view.up, view.fovy, view.subdivisions);
+        const Image actual = gl->draw(frame);
+        // The reference gets the cube map as written, not as loaded: a wrong flip or face order
+        // in the loader shows up here.
+        const reference::Picture expected = reference::render(frame, written, normal_map);
+        const Image allowed = expected.nearest_allowed(actual);
+        const double db = psnr(actual, allowed, expected.mask);
+        const std::string name = std::string("part") + std::to_string(int(part)) + "-" + layout_tag(layout) + "-" +
+                                 view.name;
+        std::printf("[ psnr     ] %-28s %6.2f dB over %5.1f%% of the pixels (max diff %d)\n", name.c_str(), db,
+                    100.0 * expected.compared_fraction(), max_channel_difference(actual, allowed, expected.mask));
+        dump(name, actual, expected);
+        EXPECT_GT(expected.compared_fraction(), 0.5) << name << ": the mask leaves too little to compare";
+        EXPECT_GE(db, kMinPsnr) << name << ": render kept at " << keep(name + "-actual", actual) << ", reference at "
+                                << keep(name + "-expected", expected.image);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllPartsAllLayouts, ReferenceMatch,
+                         ::testing::Combine(::testing::Range(1, kPartCount + 1), ::testing::Range(0, 4)),
+                         [](const ::testing::TestParamInfo<std::tuple<int, int>>& info) {
+                             return "Part" + std::to_string(std::get<0>(info.param)) + "_" +
+                                    layout_tag(kCubeMapLayouts[std::get<1>(info.param)]);
+                         });
+
+// ---------------------------------------------------------------------------------------------
+// Orientation: from the centre of the cube, looking along each axis with a 90-degree lens, the view
+// is exactly that axis's face. The GL spec's table (sc, tc per major axis) makes the face seen from
+// inside appear mirrored left to right with its top row (t = 0) at the top, for all six faces when
+// "up" is +Y for the side faces, -Z looking up (+Y) and +Z looking down (-Y). Checked on a grid of
+// pixels against the face files themselves, decoded here, not through load_cube_map.
+
+struct AxisView {
+    Face face;
+    glm::vec3 forward, up;
+};
+const AxisView kAxisViews[] = {
+    {Face::PositiveX, {1, 0, 0}, {0, 1, 0}},  {Face::NegativeX, {-1, 0, 0}, {0, 1, 0}},
+    {Face::PositiveY, {0, 1, 0}, {0, 0, -1}}, {Face::NegativeY, {0, -1, 0}, {0, 0, 1}},
+    {Face::PositiveZ, {0, 0, 1}, {0, 1, 0}},  {Face::NegativeZ, {0, 0, -1}, {0, 1, 0}},
+};
+
+// Six faces of our own, if textures/debug is not there: a colour per face and a bright block in the
+// top-left corner of the image, so that a flip or a turn shows.
+void write_labelled_faces(const std::string& folder) {
+    CubeMap cube;
+    for (int i = 0; i < kFaceCount; ++i) {
+        cube.faces[i] =
+            solid_image(32, 32, std::uint8_t(40 * i), std::uint8_t(200 - 30 * i), std::uint8_t(90 + 25 * i));
+        for (int y = 0; y < 12; ++y)
+            for (int x = 0; x < 8; ++x)
+                for (int c = 0; c < 3; ++c) cube.faces[i].rgba[(std::size_t(y) * 32 + x) * 4 + c] = 255;
+    }
+    test::write_cube_map(folder, kCubeMapLayouts[0], cube);
+}
+
+TEST(Orientation, LookingAlongEachAxisShowsThatFace) {
+    REQUIRE_GL();
+    test::TempDir scratch;
+    std::string folder = debug_cubemap_dir();
+    if (!fs::is_directory(folder)) {
+        std::printf("[ note     ] %s is missing: using faces written by the test\n", folder.c_str());
+        folder = scratch.path();
+        write_labelled_faces(folder);
+    }
+    Result<CubeMapFiles> files = find_cube_map_files(folder);
+    ASSERT_TRUE(files) << files.error();
+    ASSERT_FALSE(files->layout->flip_rows) << "the check below reads the files as GL orientation";
+    std::array<Image, kFaceCount> decoded;
+    for (int i = 0; i < kFaceCount; ++i) {
+        Result<Image> face = load_image(files->paths[i]);
+        ASSERT_TRUE(face) << face.error();
+        decoded[i] = std::move(face).value();
+    }
+    Result<CubeMap> loaded = load_cube_map(folder);
+    ASSERT_TRUE(loaded) << loaded.error();
+    gl->renderer()->set_cube_map(*loaded);
+
+    // The test means something only if the faces' centres tell the faces apart.
+    auto centre_colour = [&](int face) { return reference::sample_bilinear(decoded[face], 0.5, 0.5, false) * 255.0; };
+    for (int i = 0; i < kFaceCount; ++i)
+        for (int j = i + 1; j < kFaceCount; ++j)
+            ASSERT_GT(glm::length(centre_colour(i) - centre_colour(j)), 30.0)
+                << face_label(Face(i)) << " and " << face_label(Face(j)) << " have alike centres in " << folder;
+
+    constexpr int kSize = 129;  // odd: the centre pixel looks straight down the axis
+    for (const AxisView& axis : kAxisViews) {
+        Frame frame = make_frame(Part::Background, glm::vec3(0.0f), axis.up, 90.0f, 4, kSize);
+        frame.camera.target = axis.forward;  // eye at the origin, inside the (culled) sphere
+        const Image actual = gl->draw(frame);
+        const Image& face = decoded[int(axis.face)];
+        const char* label = face_label(axis.face);
+
+        // The centre pixel: the colour at the middle of that face's file.
+        const std::uint8_t* centre = &actual.rgba[(std::size_t(kSize / 2) * kSize + kSize / 2) * 4];
+        const glm::dvec3 expected_centre = centre_colour(int(axis.face));
+        for (int c = 0; c < 3; ++c)
+            EXPECT_NEAR(centre[c], expected_centre[c], 2.0) << "looking along " << label << ", channel " << c;
+
+        // A grid over the view: pixel (x, y) at NDC (a, b) shows the face at s = (1 - a)/2,
+        // t = (1 - b)/2 (mirrored left-right, top row on top).
+        int worst = 0, worst_x = 0, worst_y = 0;
+        for (int y = 4; y < kSize; y += 8) {
+            for (int x = 4; x < kSize; x += 8) {
+                const double a = 2.0 * (x + 0.5) / kSize - 1.0, b = 1.0 - 2.0 * (y + 0.5) / kSize;
+                const glm::dvec3 expected =
+                    reference::sample_bilinear(face, (1.0 - a) / 2.0, (1.0 - b) / 2.0, false) * 255.0;
+                for (int c = 0; c < 3; ++c) {
+                    const double got = actual.rgba[(std::size_t(y) * kSize + x) * 4 + c];
+                    const int difference = int(std::lround(std::abs(got - expected[c])));
+                    if (difference > worst) worst = difference, worst_x = x, worst_y = y;
+                }
+            }
+        }
+        // Face texels are about one pixel here: the grid and letters have sharp edges, where a
+        // hundredth of a texel of difference in position is a couple of levels (measured: at most 2).
+        std::printf("[ face     ] looking along %s: largest difference %d on the grid\n", label, worst);
+        EXPECT_LE(worst, 8) << "looking along " << label << ": pixel (" << worst_x << ", " << worst_y
+                            << ") is not the face's texel; render kept at "
+                            << keep(std::string("orientation-") + (label[0] == '+' ? "pos" : "neg") +
+                                        char(std::tolower(label[1])), actual);
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The course layout (cm_* files stored upside down, flipped on load) and the standard layout of
+// the same faces give the same picture, bit for bit.
+
+TEST(CourseLayout, SameFacesGiveTheIdenticalPicture) {
+    REQUIRE_GL();
+    const CubeMap cube = test::random_cube_map(16, 77);
+    test::TempDir standard_dir, course_dir;
+    const CubeMapLayout& standard = kCubeMapLayouts[0];
+    const CubeMapLayout& course = kCubeMapLayouts[3];
+    ASSERT_TRUE(course.flip_rows);
+    test::write_cube_map(standard_dir.path(), standard, cube);
+    test::write_cube_map(course_dir.path(), course, cube);
+
+    // The files really differ: the course's are stored upside down.
+    Result<Image> standard_file = load_image(standard_dir.file(std::string(standard.stems[0]) + ".png"));
+    Result<Image> course_file = load_image(course_dir.file(std::string(course.stems[0]) + ".png"));
+    ASSERT_TRUE(standard_file && course_file);
+    Image unflipped = *course_file;
+    flip_rows(unflipped);
+    EXPECT_NE(standard_file->rgba, course_file->rgba);
+    EXPECT_EQ(standard_file->rgba, unflipped.rgba);
+
+    Result<CubeMap> from_standard = load_cube_map(standard_dir.path());
+    Result<CubeMap> from_course = load_cube_map(course_dir.path());
+    ASSERT_TRUE(from_standard) << from_standard.error();
+    ASSERT_TRUE(from_course) << from_course.error();
+    const Image normal_map = random_normal_map(32, 16, 78);
+    gl->renderer()->set_normal_map(normal_map);
+    for (int part = 1; part <= kPartCount; ++part) {
+        const Frame frame = make_frame(Part(part), kViews[0].eye, kViews[0].up, kViews[0].fovy, 6);
+        gl->renderer()->set_cube_map(*from_standard);
+        const Image a = gl->draw(frame);
+        gl->renderer()->set_cube_map(*from_course);
+        const Image b = gl->draw(frame);
+        EXPECT_EQ(max_channel_difference(a, b), 0) << "part " << part;
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// A flat normal map makes part 4 part 3's picture.
+//
+// Not bit for bit: (128, 128, 255) decodes to n = (2*128/255 - 1, .., 1) = (0.0039, 0.0039, 1), a
+// tilt of 0.0055 rad that the mirror doubles, and no 8-bit value decodes to 0. How much that shows
+// depends on the environment's detail: the default sky's sharp clouds and horizon give ~33 dB, a
+// 16x16 random cube ~31 dB (measured). So the check uses an environment that varies smoothly with
+// direction (colour = (1 + direction) / 2, about 127 levels per radian): there the tilt costs a
+// level or two (~52 dB measured), and we require 45 dB. What it guards against are real differences
+// in the bump path for a flat map (a missing 2c - 1, an sRGB decode of the map, a frame whose third
+// column is not n), which tilt the normal by tenths of a radian: tens of levels.
+
+// A cube map whose texel centres hold the colour (1 + d) / 2 of their own direction d (unit).
+CubeMap direction_cube_map(int size) {
+    CubeMap cube;
+    for (int f = 0; f < kFaceCount; ++f) {
+        cube.faces[f] = solid_image(size, size, 0, 0, 0);
+        for (int j = 0; j < size; ++j) {
+            for (int i = 0; i < size; ++i) {
+                const double sc = 2.0 * (i + 0.5) / size - 1.0, tc = 2.0 * (j + 0.5) / size - 1.0;
+                // The GL spec's table run backwards: the direction with this face, sc and tc.
+                const glm::dvec3 directions[kFaceCount] = {{1, -tc, -sc}, {-1, -tc, sc}, {sc, 1, tc},
+                                                           {sc, -1, -tc}, {sc, -tc, 1},  {-sc, -tc, -1}};
+                const glm::dvec3 colour = (1.0 + glm::normalize(directions[f])) * 127.5;
+                for (int c = 0; c < 3; ++c)
+                    cube.faces[f].rgba[(std::size_t(j) * size + i) * 4 + c] = std::uint8_t(std::lround(colour[c]));
+            }
+        }
+    }
+    return cube;
+}
+
+TEST(FlatNormalMap, BumpMirrorEqualsMirror) {
+    REQUIRE_GL();
+    gl->renderer()->set_cube_map(direction_cube_map(64));
+    gl->renderer()->set_normal_map(solid_image(64, 32, 128, 128, 255));
+    for (const View& view : kViews) {
+        const Image mirror = gl->draw(make_frame(Part::Mirror, view.eye, view.up, view.fovy, view.subdivisions));
+        const Image bumped = gl->draw(make_frame(Part::BumpMirror, view.eye, view.up, view.fovy, view.subdivisions));
+        const double db = psnr(bumped, mirror);
+        std::printf("[ psnr     ] flat normal map, %-14s %6.2f dB (max diff %d)\n", view.name, db,
+                    max_channel_difference(bumped, mirror));
+        EXPECT_GE(db, 45.0) << view.name << ": part 4 kept at " << keep(std::string("flat-part4-") + view.name, bumped)
+                            << ", part 3 at " << keep(std::string("flat-part3-") + view.name, mirror);
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Golden images: each part with the default textures (textures/sky, textures/normalmap.png),
+// 256x256, from an oblique view. ENVMAP_UPDATE_GOLDEN=1 rewrites them (after checking them against
+// the reference, so that a broken render is never blessed).
+
+// The tolerance, per part. The golden images were made with Debian 12's Mesa 22.3.6 llvmpipe; CI
+// and other machines may run another Mesa, or a GPU through EGL, whose texture filtering has another
+// precision (llvmpipe's 8-bit AoS path against its float SoA path is a fair model of the spread:
+// GALLIVM_PERF=no_aos_sampling switches to the latter).
+//   Parts 1-3: that switch changes nothing here; a level or two of cube filtering, and sharp sky
+//   details (cloud edges, flowers) moving by a fraction of a texel, stay far inside 45 dB and a
+//   largest difference of 32 levels.
+//   Part 4: the bumpy mirror turns the normal map's filter precision into visible shifts of the
+//   reflection: with that switch, 34.6 dB and a largest difference of 112 levels. So only PSNR is
+//   bounded, at 30 dB. That still tells the default look apart from a flipped normal map (20.5 dB)
+//   or a wrong tangent frame (26 dB); part 4's exact maths is checked by the reference tests.
+struct GoldenTolerance {
+    double min_psnr;
+    int max_difference;
+};
+GoldenTolerance golden_tolerance(Part part) {
+    return part == Part::BumpMirror ? GoldenTolerance{30.0, 255} : GoldenTolerance{45.0, 32};
+}
+
+std::string golden_path(Part part) {
+    return std::string(ENVMAP_TEST_DIR) + "/render/golden/part" + std::to_string(int(part)) + ".png";
+}
+
+class Golden : public ::testing::TestWithParam<int> {};
+
+TEST_P(Golden, DefaultTexturesMatchTheGoldenImage) {
+    REQUIRE_GL();
+    const Part part = Part(GetParam());
+    Result<CubeMap> sky = load_cube_map(default_cubemap_dir());
+    ASSERT_TRUE(sky) << sky.error();
+    Result<Image> normal_map = load_image(default_normalmap());
+    ASSERT_TRUE(normal_map) << normal_map.error();
+    gl->renderer()->set_cube_map(*sky);
+    gl->renderer()->set_normal_map(*normal_map);
+    const Frame frame = make_frame(part, {1.2f, 0.8f, 2.5f}, {0.0f, 1.0f, 0.0f}, 45.0f, 6);
+    const Image actual = gl->draw(frame);
+    const std::string path = golden_path(part);
+    const std::string name = "golden-part" + std::to_string(GetParam());
+
+    const char* update = std::getenv("ENVMAP_UPDATE_GOLDEN");
+    if (update && std::string(update) == "1") {
+        const reference::Picture expected = reference::render(frame, *sky, *normal_map);
+        const double db = psnr(actual, expected.nearest_allowed(actual), expected.mask);
+        ASSERT_GE(db, kMinPsnr) << "not updating " << path << ": the render does not match the reference ("
+                                << db << " dB); kept at " << keep(name + "-actual", actual);
+        fs::create_directories(fs::path(path).parent_path());
+        const Status written = write_png(path, actual);
+        ASSERT_TRUE(written) << written.error();
+        std::printf("[ updated  ] %s (%.2f dB against the reference)\n", path.c_str(), db);
+        RecordProperty("updated", path);
+        return;
+    }
+
+    Result<Image> golden = load_image(path);
+    ASSERT_TRUE(golden) << golden.error() << "\n  (run with ENVMAP_UPDATE_GOLDEN=1 to create it; this render kept at "
+                        << keep(name + "-actual", actual) << ")";
+    ASSERT_EQ(golden->width, actual.width);
+    ASSERT_EQ(golden->height, actual.height);
+    const double db = psnr(actual, *golden);
+    const int worst = max_channel_difference(actual, *golden);
+    std::printf("[ psnr     ] %s: %.2f dB against the golden image (max diff %d)\n", name.c_str(), db, worst);
+    const GoldenTolerance tolerance = golden_tolerance(part);
+    const bool same = db >= tolerance.min_psnr && worst <= tolerance.max_difference;
+    EXPECT_TRUE(same) << path << ": " << db << " dB (need " << tolerance.min_psnr << "), max channel difference "
+                      << worst << " (allowed " << tolerance.max_difference << "); the render is kept at "
+                      << keep(name + "-actual", actual)
+                      << "; if the change is intended, run with ENVMAP_UPDATE_GOLDEN=1";
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryPart, Golden, ::testing::Range(1, kPartCount + 1),
+                         [](const ::testing::TestParamInfo<int>& info) { return "Part" + std::to_string(info.param); });
+
+}  // namespace
+}  // namespace envmap
