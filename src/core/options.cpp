@@ -21,8 +21,11 @@ Result<std::vector<Argument>> split_arguments(int argc, const char* const* argv,
         if (equals != std::string_view::npos) {
             argument.value = std::string(text.substr(equals + 1));
             argument.has_value = true;
-        } else if (std::find(flags.begin(), flags.end(), text) == flags.end()) {
-            if (i + 1 >= argc) return Error{argument.name + ": missing value"};
+        } else if (std::find(flags.begin(), flags.end(), text) == flags.end() && i + 1 < argc &&
+                   std::string_view(argv[i + 1]).substr(0, 2) != "--") {
+            // The next argument is the value, unless it is an option itself: then this one has
+            // none, and the shell says so by name ("--eye: missing value", or "--verbose: unknown
+            // option" rather than a complaint about whatever argument came after it).
             argument.value = argv[++i];
             argument.has_value = true;
         }
@@ -91,7 +94,8 @@ Status validate_scene(const SceneOptions& options) {
     const Camera& camera = options.frame.camera;
     const glm::vec3 sight = camera.target - camera.eye;
     if (glm::length(sight) < 1e-6f) return Error{"--eye and --target: the eye must not be at the target"};
-    if (glm::length(glm::cross(sight, camera.up)) < 1e-6f * glm::length(sight) * glm::length(camera.up))
+    // <=, not <: a zero up vector makes both sides 0 and must be refused too.
+    if (glm::length(glm::cross(sight, camera.up)) <= 1e-6f * glm::length(sight) * glm::length(camera.up))
         return Error{"--up: must not be zero or along the line of sight from --eye to --target"};
     if (camera.near_plane >= camera.far_plane) return Error{"--near and --far: near must be less than far"};
     return Ok{};

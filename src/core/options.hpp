@@ -18,14 +18,17 @@ struct SceneOptions {
     std::string normalmap;  // a normal-map file; empty for the default
 };
 
-// "--name value" or "--name=value". Values may start with '-' ("--eye -1,0,2").
+// "--name value" or "--name=value". Values may start with '-' ("--eye -1,0,2"), but a value that
+// starts with "--" must be joined ("--output=--odd.png"): "--name --other" is --name with no value.
 struct Argument {
     std::string name;  // with its dashes: "--eye"
     std::string value;
     bool has_value = false;
 };
 
-// Splits argv into options. `flags` are the options that take no value (e.g. "--help").
+// Splits argv into options. `flags` are the options that take no value (e.g. "--help"). Any other
+// option followed by another option, or last, gets has_value = false: apply_scene_option reports a
+// missing value, and the shell reports an unknown option as unknown. Fails on a stray argument.
 Result<std::vector<Argument>> split_arguments(int argc, const char* const* argv,
                                               std::initializer_list<std::string_view> flags);
 
