@@ -1,0 +1,404 @@
+// envmap-render as a user runs it: the real binary, its exit status, its one line on stderr, and
+// the PNG it writes (or does not write).
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/image_bytes.hpp"
+#include "core/text_matchers.hpp"
+#include "support/test_support.hpp"
+
+extern char** environ;
+
+namespace envmap {
+namespace {
+
+namespace fs = std::filesystem;
+using test::TempDir;
+
+struct Outcome {
+    int exit_status = -1;  // the exit code, or -1 if it did not exit normally
+    int signal = 0;        // the signal that ended it, if one did
+    std::string out, err;
+};
+
+// Runs envmap-render with `args` (and `env` added to this process's environment), stdout and
+// stderr captured in files. Killed if it takes longer than a minute: a hang is a failure too.
+Outcome run_render(const std::vector<std::string>& args, const std::vector<std::string>& env = {}) {
+    TempDir capture;
+    const std::string out_path = capture.file("stdout"), err_path = capture.file("stderr");
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+
+    std::vector<std::string> argv_strings{ENVMAP_RENDER_EXE};
+    argv_strings.insert(argv_strings.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& arg : argv_strings) argv.push_back(arg.data());
+    argv.push_back(nullptr);
+    std::vector<std::string> env_strings;
+    for (char** e = environ; *e; ++e) env_strings.emplace_back(*e);
+    env_strings.insert(env_strings.end(), env.begin(), env.end());
+    std::vector<char*> envp;
+    for (std::string& e : env_strings) envp.push_back(e.data());
+    envp.push_back(nullptr);
+
+    Outcome run;
+    pid_t pid = 0;
+    const int spawned = posix_spawn(&pid, ENVMAP_RENDER_EXE, &actions, nullptr, argv.data(), envp.data());
+    posix_spawn_file_actions_destroy(&actions);
+    if (spawned != 0) {
+        ADD_FAILURE() << "cannot run " << ENVMAP_RENDER_EXE << ": " << std::strerror(spawned);
+        return run;
+    }
+    int status = 0;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (waitpid(pid, &status, WNOHANG) == 0) {
+        if (std::chrono::steady_clock::now() > deadline) {
+            kill(pid, SIGKILL);
+            waitpid(pid, &status, 0);
+            ADD_FAILURE() << "envmap-render hung; killed after 60 s";
+            break;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    if (WIFEXITED(status)) run.exit_status = WEXITSTATUS(status);
+    if (WIFSIGNALED(status)) run.signal = WTERMSIG(status);
+    run.out = test::read_file_or_die(out_path);
+    run.err = test::read_file_or_die(err_path);
+    return run;
+}
+
+std::string describe(const Outcome& run) {
+    return "exit " + std::to_string(run.exit_status) + (run.signal ? ", signal " + std::to_string(run.signal) : "") +
+           "\nstderr: " + run.err + "\nstdout: " + run.out.substr(0, 400);
+}
+
+// A folder with a random cube map in the posx..negz layout, and a random normal map beside it.
+struct Scene {
+    TempDir dir;
+    std::string cubemap = dir.file("sky");
+    std::string normalmap = dir.file("bumps.png");
+    std::string output = dir.file("out.png");
+
+    explicit Scene(int face_size = 8) {
+        test::write_cube_map(cubemap, kCubeMapLayouts[0], test::random_cube_map(face_size, 11));
+        test::write_file(normalmap, test::png_of(test::random_image(16, 8, 12)));
+    }
+    std::string face(const char* stem) const { return cubemap + "/" + stem + ".png"; }
+    // The options for a quick picture of this scene; `more` go after them.
+    std::vector<std::string> args(std::vector<std::string> more) const {
+        std::vector<std::string> all{"--cubemap", cubemap, "--normalmap", normalmap, "--size", "32x32",
+                                     "--subdivisions", "3", "--output", output};
+        all.insert(all.end(), more.begin(), more.end());
+        return all;
+    }
+};
+
+Image load_output(const std::string& path) {
+    Result<Image> image = load_image(path);
+    EXPECT_TRUE(image) << image.error();
+    return image ? image.value() : Image{};
+}
+
+std::array<int, 4> pixel(const Image& image, int x, int y) {
+    const std::size_t at = (std::size_t(y) * image.width + x) * 4;
+    return {image.rgba[at], image.rgba[at + 1], image.rgba[at + 2], image.rgba[at + 3]};
+}
+
+// --- Success ---
+
+TEST(RenderCli, DefaultTexturesPart3Writes512x512) {
+    ASSERT_TRUE(fs::is_directory(ENVMAP_SOURCE_DIR "/textures/sky")) << "the default textures are part of the repo";
+    TempDir dir;
+    const std::string output = dir.file("mirror.png");
+    const Outcome run = run_render({"--part", "3", "--output", output});
+    ASSERT_EQ(run.exit_status, 0) << describe(run);
+    const Image image = load_output(output);
+    ASSERT_EQ(image.width, 512);
+    ASSERT_EQ(image.height, 512);
+    EXPECT_NE(pixel(image, 256, 256), pixel(image, 0, 0)) << "the sphere is drawn over the background";
+    EXPECT_EQ(pixel(image, 0, 0)[3], 255);
+}
+
+TEST(RenderCli, OwnCubeMapPart3Writes512x512) {
+    const Scene scene;
+    const Outcome run = run_render({"--part", "3", "--cubemap", scene.cubemap, "--output", scene.output});
+    ASSERT_EQ(run.exit_status, 0) << describe(run);
+    const Image image = load_output(scene.output);
+    ASSERT_EQ(image.width, 512);
+    ASSERT_EQ(image.height, 512);
+    EXPECT_NE(pixel(image, 256, 256), pixel(image, 0, 0));
+}
+
+TEST(RenderCli, SizeAndJoinedNegativeEye) {
+    const Scene scene;
+    const Outcome run = run_render(scene.args({"--part", "2", "--size", "64x32", "--eye=-1.2,0.8,2.5"}));
+    ASSERT_EQ(run.exit_status, 0) << describe(run);
+    const Image image = load_output(scene.output);
+    EXPECT_EQ(image.width, 64);
+    EXPECT_EQ(image.height, 32);
+}
+
+TEST(RenderCli, SeparateNegativeEyeGivesTheSamePictureAsJoined) {
+    const Scene scene;
+    ASSERT_EQ(run_render(scene.args({"--part", "3", "--eye", "-1.2,0.8,2.5"})).exit_status, 0);
+    const Image separate = load_output(scene.output);
+    ASSERT_EQ(run_render(scene.args({"--part", "3", "--eye=-1.2,0.8,2.5"})).exit_status, 0);
+    EXPECT_EQ(load_output(scene.output).rgba, separate.rgba);
+    ASSERT_EQ(run_render(scene.args({"--part", "3"})).exit_status, 0);
+    EXPECT_NE(load_output(scene.output).rgba, separate.rgba) << "--eye moved the camera";
+}
+
+TEST(RenderCli, EveryPartRenders) {
+    const Scene scene;
+    // Part 1 has no background quad: the corner is the clear colour (0.09, 0.10, 0.12).
+    std::vector<Image> images;
+    for (const char* part : {"1", "2", "3", "4"}) {
+        const Outcome run = run_render(scene.args({"--part", part}));
+        ASSERT_EQ(run.exit_status, 0) << "part " << part << ": " << describe(run);
+        EXPECT_EQ(run.err, "") << "part " << part;
+        images.push_back(load_output(scene.output));
+        ASSERT_EQ(images.back().width, 32);
+    }
+    const std::array<int, 4> clear{23, 26, 31, 255};
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(pixel(images[0], 0, 0)[c], clear[c], 1) << "channel " << c;
+    EXPECT_NE(pixel(images[1], 0, 0), pixel(images[0], 0, 0)) << "part 2 draws the background";
+    EXPECT_EQ(pixel(images[1], 0, 0), pixel(images[2], 0, 0)) << "parts 2 and 3 share the background";
+    EXPECT_NE(images[1].rgba, images[2].rgba) << "part 3's sphere is a mirror";
+    EXPECT_NE(images[2].rgba, images[3].rgba) << "part 4's random normal map bends the reflection";
+}
+
+TEST(RenderCli, EglBackendMakesTheSamePictureAsOsmesa) {
+    const Scene scene;
+    const std::vector<std::string> picture{"--part", "4", "--size", "48x40", "--eye=0.5,1,2.5"};
+    std::vector<std::string> egl = scene.args(picture), osmesa = scene.args(picture);
+    egl.insert(egl.end(), {"--backend", "egl"});
+    osmesa.insert(osmesa.end(), {"--backend", "osmesa"});
+    const Outcome egl_run = run_render(egl);
+    ASSERT_EQ(egl_run.exit_status, 0) << describe(egl_run);
+    const Image egl_image = load_output(scene.output);
+    const Outcome osmesa_run = run_render(osmesa);
+    ASSERT_EQ(osmesa_run.exit_status, 0) << describe(osmesa_run);
+    const Image osmesa_image = load_output(scene.output);
+    ASSERT_EQ(egl_image.width, 48);
+    ASSERT_EQ(egl_image.height, 40);
+    EXPECT_GE(test::psnr(egl_image, osmesa_image), 40.0);
+}
+
+TEST(RenderCli, HelpGoesToStdout) {
+    const Outcome run = run_render({"--help"});
+    EXPECT_EQ(run.exit_status, 0) << describe(run);
+    EXPECT_EQ(run.err, "");
+    EXPECT_CONTAINS(run.out, "--part");
+    EXPECT_CONTAINS(run.out, "--backend");
+    EXPECT_CONTAINS(run.out, "--output");
+}
+
+// --- Bad input: status 1..127, no file, one line on stderr that names the culprit ---
+
+// Runs, and checks everything a failure must be. `needles` must all be on the line.
+void expect_failure(const std::vector<std::string>& args, const std::string& output,
+                    std::initializer_list<std::string> needles, const std::vector<std::string>& env = {}) {
+    const Outcome run = run_render(args, env);
+    EXPECT_EQ(run.signal, 0) << "no crash: " << describe(run);
+    EXPECT_GE(run.exit_status, 1) << describe(run);
+    EXPECT_LE(run.exit_status, 127) << describe(run);
+    EXPECT_FALSE(fs::exists(output)) << "no image is written on failure";
+    ASSERT_FALSE(run.err.empty()) << describe(run);
+    EXPECT_EQ(run.err.back(), '\n') << describe(run);
+    EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << "exactly one line on stderr:\n" << run.err;
+    EXPECT_EQ(run.err.rfind("envmap-render: ", 0), 0u) << run.err;
+    for (const std::string& needle : needles) EXPECT_CONTAINS(run.err, needle);
+    EXPECT_EQ(run.out, "") << "nothing on stdout";
+}
+
+TEST(RenderCliErrors, MissingFolder) {
+    const Scene scene;
+    const std::string missing = scene.dir.file("no-such-sky");
+    std::vector<std::string> args = scene.args({"--cubemap", missing});
+    expect_failure(args, scene.output, {missing, "no such folder"});
+}
+
+TEST(RenderCliErrors, MissingFace) {
+    const Scene scene;
+    fs::remove(scene.face("negy"));
+    expect_failure(scene.args({}), scene.output,
+                   {scene.cubemap, "negy (-Y)", "missing", "posx negx posy negy posz negz", "px nx py ny pz nz",
+                    "right left top bottom front back", "cm_left cm_right"});
+}
+
+TEST(RenderCliErrors, UndecodableFace) {
+    const Scene scene;
+    test::write_file(scene.face("posz"), test::kPngSignature + test::png_ihdr(8, 8, 8, 6) +
+                                             test::png_chunk("IDAT", std::string(40, 'Z')) + test::png_chunk("IEND", ""));
+    expect_failure(scene.args({}), scene.output, {scene.face("posz"), "cannot decode"});
+}
+
+TEST(RenderCliErrors, TruncatedPngFace) {
+    const Scene scene;
+    const std::string png = test::read_file_or_die(scene.face("posx"));
+    test::write_file(scene.face("posx"), png.substr(0, png.size() / 2));
+    expect_failure(scene.args({}), scene.output, {scene.face("posx"), "truncated PNG"});
+}
+
+TEST(RenderCliErrors, TruncatedJpegFace) {
+    const Scene scene;
+    fs::remove(scene.face("negx"));
+    const std::string jpeg = test::jpeg_file(test::random_image(8, 8, 4));
+    const std::string path = scene.cubemap + "/negx.jpg";
+    test::write_file(path, jpeg.substr(0, jpeg.size() / 2));
+    expect_failure(scene.args({}), scene.output, {path, "truncated JPEG"});
+}
+
+TEST(RenderCliErrors, NonSquareFace) {
+    const Scene scene;
+    test::write_file(scene.face("posy"), test::png_of(test::random_image(8, 4, 1)));
+    expect_failure(scene.args({}), scene.output, {scene.face("posy"), "8x4", "square"});
+}
+
+TEST(RenderCliErrors, FacesOfDifferentSizes) {
+    const Scene scene;
+    test::write_file(scene.face("negz"), test::png_of(test::random_image(16, 16, 1)));
+    expect_failure(scene.args({}), scene.output, {scene.face("negz"), "16x16", "8x8", "same size"});
+}
+
+TEST(RenderCliErrors, AbsurdHeader) {
+    const Scene scene;
+    test::write_file(scene.face("posx"), test::png_claiming(100000, 100000));
+    expect_failure(scene.args({}), scene.output, {scene.face("posx"), "100000x100000", "limit"});
+}
+
+TEST(RenderCliErrors, NonImageAndEmptyFaces) {
+    const Scene scene;
+    test::write_file(scene.face("posx"), "<html>not found</html>\n");
+    expect_failure(scene.args({}), scene.output, {scene.face("posx"), "not a PNG or JPEG"});
+    test::write_file(scene.face("posx"), "");
+    expect_failure(scene.args({}), scene.output, {scene.face("posx"), "empty file"});
+}
+
+TEST(RenderCliErrors, MissingNormalMap) {
+    const Scene scene;
+    const std::string missing = scene.dir.file("no-such-bumps.png");
+    expect_failure(scene.args({"--part", "4", "--normalmap", missing}), scene.output, {missing, "cannot open"});
+}
+
+TEST(RenderCliErrors, BadNormalMap) {
+    const Scene scene;
+    const std::string png = test::png_of(test::random_image(16, 16, 3));
+    test::write_file(scene.normalmap, png.substr(0, png.size() / 2));
+    expect_failure(scene.args({"--part", "4"}), scene.output, {scene.normalmap, "truncated PNG"});
+}
+
+TEST(RenderCliErrors, UnknownPart) {
+    const Scene scene;
+    expect_failure(scene.args({"--part", "5"}), scene.output, {"--part", "unknown part", "\"5\""});
+    expect_failure(scene.args({"--part", "three"}), scene.output, {"--part", "\"three\""});
+}
+
+TEST(RenderCliErrors, MalformedVector) {
+    const Scene scene;
+    expect_failure(scene.args({"--eye", "1,2"}), scene.output, {"--eye", "\"1,2\"", "x,y,z"});
+    expect_failure(scene.args({"--target=1,2,3,4"}), scene.output, {"--target", "\"1,2,3,4\""});
+    expect_failure(scene.args({"--up", "nan,1,0"}), scene.output, {"--up", "\"nan,1,0\""});
+}
+
+TEST(RenderCliErrors, OtherBadValues) {
+    const Scene scene;
+    expect_failure(scene.args({"--size", "0x32"}), scene.output, {"--size", "\"0x32\""});
+    expect_failure(scene.args({"--size", "64"}), scene.output, {"--size", "WIDTHxHEIGHT"});
+    expect_failure(scene.args({"--subdivisions", "9"}), scene.output, {"--subdivisions", "\"9\""});
+    expect_failure(scene.args({"--fovy", "180"}), scene.output, {"--fovy", "180"});
+    expect_failure(scene.args({"--near", "-1"}), scene.output, {"--near", "-1"});
+    expect_failure(scene.args({"--near", "5", "--far", "2"}), scene.output, {"--near", "--far"});
+    expect_failure(scene.args({"--eye", "0,0,0"}), scene.output, {"--eye", "--target"});
+    expect_failure(scene.args({"--up", "0,0,1"}), scene.output, {"--up"});
+    expect_failure(scene.args({"--up", "0,0,0"}), scene.output, {"--up", "zero"});
+}
+
+TEST(RenderCliErrors, UnknownOption) {
+    const Scene scene;
+    expect_failure(scene.args({"--colour", "red"}), scene.output, {"--colour", "unknown option"});
+    // An unknown option followed by another option is still reported as itself.
+    std::vector<std::string> args{"--verbose"};
+    for (const std::string& arg : scene.args({})) args.push_back(arg);
+    expect_failure(args, scene.output, {"--verbose", "unknown option"});
+}
+
+TEST(RenderCliErrors, MissingOutput) {
+    const Scene scene;
+    expect_failure({"--part", "3", "--cubemap", scene.cubemap, "--size", "32x32"}, scene.output,
+                   {"--output", "required"});
+    std::vector<std::string> args = scene.args({});
+    args.push_back("--output");  // at the very end, with no value
+    expect_failure(args, scene.output, {"--output"});
+}
+
+TEST(RenderCliErrors, MissingValue) {
+    const Scene scene;
+    std::vector<std::string> args = scene.args({});
+    args.push_back("--eye");
+    expect_failure(args, scene.output, {"--eye", "missing value"});
+}
+
+TEST(RenderCliErrors, StrayArgument) {
+    const Scene scene;
+    expect_failure(scene.args({"mirror.png"}), scene.output, {"\"mirror.png\"", "unexpected argument"});
+}
+
+TEST(RenderCliErrors, BogusBackend) {
+    const Scene scene;
+    expect_failure(scene.args({"--backend", "vulkan"}), scene.output, {"--backend", "\"vulkan\"", "osmesa", "egl"});
+}
+
+TEST(RenderCliErrors, EglThatCannotStartSaysSoAndSuggestsOsmesa) {
+    // glvnd (Debian's and Ubuntu's libEGL) then finds no vendor library, so no EGL display can be
+    // made. Another libEGL may ignore the variable and render: that proves nothing either way.
+    const Scene scene;
+    const std::vector<std::string> env{"__EGL_VENDOR_LIBRARY_FILENAMES=" + scene.dir.file("no-such-vendor.json")};
+    const std::vector<std::string> args = scene.args({"--backend", "egl"});
+    if (run_render(args, env).exit_status == 0) {
+        fs::remove(scene.output);
+        GTEST_SKIP() << "this libEGL is not glvnd: it ignores __EGL_VENDOR_LIBRARY_FILENAMES";
+    }
+    expect_failure(args, scene.output, {"--backend egl", "EGL", "try --backend osmesa"}, env);
+}
+
+TEST(RenderCliErrors, UnwritableOutput) {
+    const Scene scene;
+    const std::string output = scene.dir.file("no-such-folder/out.png");
+    std::vector<std::string> args = scene.args({"--output", output});
+    expect_failure(args, output, {output});
+}
+
+TEST(RenderCliErrors, MissingShadersNameTheFile) {
+    const Scene scene;
+    const std::string shaders = scene.dir.file("no-shaders");
+    expect_failure(scene.args({}), scene.output, {shaders + "/envmap.vert", "cannot open"},
+                   {"ENVMAP_SHADER_DIR=" + shaders});
+}
+
+TEST(RenderCliErrors, AnOldOutputIsLeftAsItWas) {
+    const Scene scene;
+    test::write_file(scene.output, "previous picture");
+    const Outcome run = run_render(scene.args({"--part", "5"}));
+    EXPECT_NE(run.exit_status, 0);
+    EXPECT_EQ(test::read_file_or_die(scene.output), "previous picture");
+}
+
+}  // namespace
+}  // namespace envmap

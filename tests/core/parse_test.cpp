@@ -1,0 +1,350 @@
+// Parsing of command-line and URL values, splitting argv, and applying scene options.
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/options.hpp"
+#include "core/parse.hpp"
+#include "core/text_matchers.hpp"
+
+namespace envmap {
+namespace {
+
+TEST(ParseFloat, AcceptsDecimalNumbers) {
+    const std::pair<const char*, float> cases[] = {
+        {"0", 0.0f},   {"-1", -1.0f},   {"+2.5", 2.5f}, {"1e3", 1000.0f}, {"-2.5E-2", -0.025f},
+        {".5", 0.5f},  {"5.", 5.0f},    {"45", 45.0f},  {"-0", -0.0f},    {"3.0e+1", 30.0f},
+    };
+    for (const auto& [text, value] : cases) {
+        Result<float> parsed = parse_float(text);
+        ASSERT_TRUE(parsed) << text << ": " << parsed.error();
+        EXPECT_FLOAT_EQ(*parsed, value) << text;
+    }
+}
+
+TEST(ParseFloat, RefusesWhatIsNotAFiniteNumber) {
+    for (const char* text : {"", " ", "a", "1a", "1.2.3", "--1", "1e", "e5", ".", "nan", "inf", "-inf", "1e999",
+                             "-1e999", " 1", "1 ", "0x10", "1,5"}) {
+        Result<float> parsed = parse_float(text);
+        EXPECT_FALSE(parsed) << "\"" << text << "\" parsed as " << (parsed ? *parsed : 0.0f);
+        if (!parsed) { EXPECT_CONTAINS(parsed.error(), "expected a number, got \"" + std::string(text) + "\""); }
+    }
+}
+
+TEST(ParseInt, AcceptsWholeNumbersInRange) {
+    EXPECT_EQ(parse_int("0", 0, 8).value(), 0);
+    EXPECT_EQ(parse_int("8", 0, 8).value(), 8);
+    EXPECT_EQ(parse_int("-3", -5, 5).value(), -3);
+    EXPECT_EQ(parse_int("+4", 0, 8).value(), 4);
+}
+
+TEST(ParseInt, RefusesOutOfRangeAndNonIntegers) {
+    for (const char* text : {"9", "-1", "2147483648", "-2147483649", "99999999999999999999999"}) {
+        Result<int> parsed = parse_int(text, 0, 8);
+        EXPECT_FALSE(parsed) << text;
+        if (!parsed) { EXPECT_CONTAINS(parsed.error(), std::string("\"") + text + "\""); }
+    }
+    Result<int> out_of_range = parse_int("9", 0, 8);
+    ASSERT_FALSE(out_of_range);
+    EXPECT_CONTAINS(out_of_range.error(), "from 0 to 8");
+    for (const char* text : {"", "1.5", "1e2", "three", " 3", "3 ", "0x3", "--3"}) {
+        Result<int> parsed = parse_int(text, 0, 8);
+        EXPECT_FALSE(parsed) << text;
+        if (!parsed) { EXPECT_CONTAINS(parsed.error(), "expected a whole number"); }
+    }
+    // The full int range is usable, and one past it is not.
+    EXPECT_EQ(parse_int("2147483647", 0, 2147483647).value(), 2147483647);
+    EXPECT_EQ(parse_int("-2147483648", -2147483647 - 1, 0).value(), -2147483647 - 1);
+    EXPECT_FALSE(parse_int("2147483648", 0, 2147483647));
+}
+
+TEST(ParseVec3, AcceptsNegativesAndExponents) {
+    Result<glm::vec3> v = parse_vec3("-1.5,2e-3,+3E2");
+    ASSERT_TRUE(v) << v.error();
+    EXPECT_FLOAT_EQ(v->x, -1.5f);
+    EXPECT_FLOAT_EQ(v->y, 0.002f);
+    EXPECT_FLOAT_EQ(v->z, 300.0f);
+    v = parse_vec3("-1.2,0.8,2.5");
+    ASSERT_TRUE(v) << v.error();
+    EXPECT_EQ(*v, glm::vec3(-1.2f, 0.8f, 2.5f));
+    v = parse_vec3("0,-0,-1e-3");
+    ASSERT_TRUE(v) << v.error();
+    EXPECT_FLOAT_EQ(v->z, -0.001f);
+}
+
+TEST(ParseVec3, RefusesMalformedVectors) {
+    for (const char* text : {"1,2", "1,2,3,4", "a,b,c", "1,,2", "nan,0,0", "1e999,0,0", "", ",", ",,", "1,2,",
+                             ",1,2", "1;2;3", "1 2 3", "(1,2,3)", "1,2,3,", "0,inf,0", "1,2,-"}) {
+        Result<glm::vec3> v = parse_vec3(text);
+        EXPECT_FALSE(v) << "\"" << text << "\"";
+        if (!v) { EXPECT_EQ(v.error(), "expected three numbers x,y,z, got \"" + std::string(text) + "\""); }
+    }
+}
+
+TEST(ParseVec3, QuotesLongOrOddInputSafely) {
+    const std::string long_text(200, '7');
+    Result<glm::vec3> v = parse_vec3(long_text);
+    ASSERT_FALSE(v);
+    EXPECT_LT(v.error().size(), 120u) << "a long value is cut short in the message";
+    EXPECT_CONTAINS(v.error(), "...\"");
+    v = parse_vec3(std::string("1,\n2,\x1b[31m3", 11));
+    ASSERT_FALSE(v);
+    EXPECT_EQ(v.error().find('\n'), std::string::npos) << "still one line";
+    EXPECT_EQ(v.error().find('\x1b'), std::string::npos) << "no terminal escapes";
+}
+
+TEST(ParseSize, AcceptsWidthByHeight) {
+    Result<Size> size = parse_size("64x32");
+    ASSERT_TRUE(size) << size.error();
+    EXPECT_EQ(size->width, 64);
+    EXPECT_EQ(size->height, 32);
+    size = parse_size("1X8192");
+    ASSERT_TRUE(size) << size.error();
+    EXPECT_EQ(size->width, 1);
+    EXPECT_EQ(size->height, 8192);
+}
+
+TEST(ParseSize, RefusesBadSizes) {
+    for (const char* text : {"", "64", "x64", "64x", "0x10", "10x0", "-64x32", "8193x1", "1x8193", "64x32x1",
+                             "64*32", "axb", "64.5x32", "99999999999x1"}) {
+        Result<Size> size = parse_size(text);
+        EXPECT_FALSE(size) << "\"" << text << "\"";
+        if (!size) {
+            EXPECT_CONTAINS(size.error(), "WIDTHxHEIGHT");
+            EXPECT_CONTAINS(size.error(), std::string("\"") + text + "\"");
+        }
+    }
+    Result<Size> too_big = parse_size("8193x1");
+    ASSERT_FALSE(too_big);
+    EXPECT_CONTAINS(too_big.error(), "8192");
+}
+
+TEST(ParsePart, AcceptsOneToFour) {
+    EXPECT_EQ(parse_part("1").value(), Part::Sphere);
+    EXPECT_EQ(parse_part("2").value(), Part::Background);
+    EXPECT_EQ(parse_part("3").value(), Part::Mirror);
+    EXPECT_EQ(parse_part("4").value(), Part::BumpMirror);
+    for (const char* text : {"0", "5", "-1", "", "three", "3.0", "P3"}) {
+        Result<Part> part = parse_part(text);
+        EXPECT_FALSE(part) << text;
+        if (!part) {
+            EXPECT_CONTAINS(part.error(), std::string("unknown part \"") + text + "\"");
+            EXPECT_CONTAINS(part.error(), "1, 2, 3 or 4");
+        }
+    }
+}
+
+TEST(ParseBool, AcceptsTheUsualSpellings) {
+    for (const char* text : {"1", "true", "on", "yes"}) EXPECT_TRUE(parse_bool(text).value()) << text;
+    for (const char* text : {"0", "false", "off", "no"}) EXPECT_FALSE(parse_bool(text).value()) << text;
+    Result<bool> bad = parse_bool("maybe");
+    ASSERT_FALSE(bad);
+    EXPECT_CONTAINS(bad.error(), "\"maybe\"");
+}
+
+TEST(PartNames, AreTheWeekSevenExercises) {
+    EXPECT_STREQ(part_code(Part::Sphere), "W07P1");
+    EXPECT_STREQ(part_code(Part::BumpMirror), "W07P4");
+    EXPECT_STREQ(part_title(Part::Mirror), "mirror sphere");
+}
+
+// --- split_arguments ---
+
+Result<std::vector<Argument>> split(std::vector<const char*> args) {
+    args.insert(args.begin(), "envmap-render");
+    return split_arguments(int(args.size()), args.data(), {"--help"});
+}
+
+TEST(SplitArguments, SeparateAndJoinedValuesWithNegativeComponents) {
+    for (const auto& args : {std::vector<const char*>{"--eye", "-1,2,3"}, std::vector<const char*>{"--eye=-1,2,3"}}) {
+        Result<std::vector<Argument>> split_args = split(args);
+        ASSERT_TRUE(split_args) << split_args.error();
+        ASSERT_EQ(split_args->size(), 1u);
+        EXPECT_EQ((*split_args)[0].name, "--eye");
+        EXPECT_EQ((*split_args)[0].value, "-1,2,3");
+        EXPECT_TRUE((*split_args)[0].has_value);
+    }
+}
+
+TEST(SplitArguments, KeepsOrderFlagsAndEqualsInValues) {
+    Result<std::vector<Argument>> args =
+        split({"--part", "4", "--help", "--output=a=b.png", "--size", "64x32", "--eye=", "--target", "-0.5,-1e-2,0"});
+    ASSERT_TRUE(args) << args.error();
+    ASSERT_EQ(args->size(), 6u);
+    EXPECT_EQ((*args)[0].name, "--part");
+    EXPECT_EQ((*args)[0].value, "4");
+    EXPECT_EQ((*args)[1].name, "--help");
+    EXPECT_FALSE((*args)[1].has_value);
+    EXPECT_EQ((*args)[2].name, "--output");
+    EXPECT_EQ((*args)[2].value, "a=b.png") << "only the first = splits";
+    EXPECT_EQ((*args)[3].value, "64x32");
+    EXPECT_EQ((*args)[4].name, "--eye");
+    EXPECT_TRUE((*args)[4].has_value);
+    EXPECT_EQ((*args)[4].value, "");
+    EXPECT_EQ((*args)[5].value, "-0.5,-1e-2,0");
+}
+
+TEST(SplitArguments, MissingValueNamesTheOption) {
+    // Last, or followed by another option: no value, which apply_scene_option reports by name.
+    for (const auto& argv : {std::vector<const char*>{"--part", "3", "--eye"},
+                             std::vector<const char*>{"--eye", "--part", "3"}}) {
+        Result<std::vector<Argument>> args = split(argv);
+        ASSERT_TRUE(args) << args.error();
+        const auto eye = std::find_if(args->begin(), args->end(), [](const Argument& a) { return a.name == "--eye"; });
+        ASSERT_NE(eye, args->end());
+        EXPECT_FALSE(eye->has_value);
+        SceneOptions options;
+        Result<bool> applied = apply_scene_option(*eye, options);
+        ASSERT_FALSE(applied);
+        EXPECT_EQ(applied.error(), "--eye: missing value");
+    }
+}
+
+TEST(SplitArguments, AnUnknownOptionDoesNotSwallowTheNextOption) {
+    // "--verbose --part 3": --verbose is an option without a value, and --part keeps its 3, so
+    // that the shell can say "--verbose: unknown option" instead of blaming "3".
+    Result<std::vector<Argument>> args = split({"--verbose", "--part", "3"});
+    ASSERT_TRUE(args) << args.error();
+    ASSERT_EQ(args->size(), 2u);
+    EXPECT_EQ((*args)[0].name, "--verbose");
+    EXPECT_FALSE((*args)[0].has_value);
+    EXPECT_EQ((*args)[1].name, "--part");
+    EXPECT_EQ((*args)[1].value, "3");
+}
+
+TEST(SplitArguments, StrayPositionalArgument) {
+    for (const char* stray : {"mirror.png", "-", "-e", "--", "3"}) {
+        Result<std::vector<Argument>> args = split({"--part", "3", stray});
+        ASSERT_FALSE(args) << stray;
+        EXPECT_CONTAINS(args.error(), "unexpected argument \"" + std::string(stray) + "\"");
+    }
+}
+
+TEST(SplitArguments, NothingAtAll) {
+    Result<std::vector<Argument>> args = split({});
+    ASSERT_TRUE(args);
+    EXPECT_TRUE(args->empty());
+}
+
+// --- apply_scene_option and validate_scene ---
+
+Result<bool> apply(SceneOptions& options, const std::string& name, const std::string& value) {
+    return apply_scene_option(Argument{name, value, true}, options);
+}
+
+TEST(ApplySceneOption, SetsTheFrame) {
+    SceneOptions options;
+    EXPECT_TRUE(apply(options, "--part", "4").value());
+    EXPECT_TRUE(apply(options, "--size", "64x32").value());
+    EXPECT_TRUE(apply(options, "--eye", "-1.2,0.8,2.5").value());
+    EXPECT_TRUE(apply(options, "--target", "0,0.5,0").value());
+    EXPECT_TRUE(apply(options, "--up", "0,0,1").value());
+    EXPECT_TRUE(apply(options, "--fovy", "60").value());
+    EXPECT_TRUE(apply(options, "--near", "0.5").value());
+    EXPECT_TRUE(apply(options, "--far", "50").value());
+    EXPECT_TRUE(apply(options, "--subdivisions", "3").value());
+    EXPECT_TRUE(apply(options, "--cubemap", "my sky").value());
+    EXPECT_TRUE(apply(options, "--normalmap", "bumps.jpg").value());
+    const Frame& frame = options.frame;
+    EXPECT_EQ(frame.part, Part::BumpMirror);
+    EXPECT_EQ(frame.width, 64);
+    EXPECT_EQ(frame.height, 32);
+    EXPECT_EQ(frame.camera.eye, glm::vec3(-1.2f, 0.8f, 2.5f));
+    EXPECT_EQ(frame.camera.target, glm::vec3(0, 0.5f, 0));
+    EXPECT_EQ(frame.camera.up, glm::vec3(0, 0, 1));
+    EXPECT_EQ(frame.camera.fovy_degrees, 60.0f);
+    EXPECT_EQ(frame.camera.near_plane, 0.5f);
+    EXPECT_EQ(frame.camera.far_plane, 50.0f);
+    EXPECT_EQ(frame.subdivisions, 3);
+    EXPECT_EQ(options.cubemap, "my sky");
+    EXPECT_EQ(options.normalmap, "bumps.jpg");
+}
+
+TEST(ApplySceneOption, DefaultsAreTheIssues) {
+    const SceneOptions options;
+    EXPECT_EQ(options.frame.width, 512);
+    EXPECT_EQ(options.frame.height, 512);
+    EXPECT_EQ(options.frame.subdivisions, 6);
+    EXPECT_TRUE(options.cubemap.empty());
+    EXPECT_TRUE(options.normalmap.empty());
+}
+
+TEST(ApplySceneOption, LeavesOtherOptionsToTheShell) {
+    SceneOptions options;
+    Result<bool> applied = apply(options, "--output", "x.png");
+    ASSERT_TRUE(applied);
+    EXPECT_FALSE(*applied);
+    applied = apply(options, "--colour", "red");
+    ASSERT_TRUE(applied);
+    EXPECT_FALSE(*applied);
+}
+
+TEST(ApplySceneOption, BadValuesNameTheOptionAndTheValue) {
+    const std::pair<const char*, const char*> cases[] = {
+        {"--part", "5"},       {"--size", "64"},        {"--eye", "1,2"},         {"--target", "a,b,c"},
+        {"--up", "1,,2"},      {"--fovy", "0"},         {"--fovy", "180"},        {"--fovy", "-10"},
+        {"--near", "0"},       {"--near", "-1"},        {"--far", "x"},           {"--subdivisions", "9"},
+        {"--subdivisions", "-1"}, {"--subdivisions", "2.5"}, {"--eye", "nan,0,0"},
+    };
+    for (const auto& [name, value] : cases) {
+        SceneOptions options;
+        Result<bool> applied = apply(options, name, value);
+        ASSERT_FALSE(applied) << name << " " << value;
+        EXPECT_EQ(applied.error().rfind(std::string(name) + ": ", 0), 0u) << applied.error();
+        EXPECT_CONTAINS(applied.error(), value);
+    }
+    SceneOptions options;
+    Result<bool> empty = apply(options, "--cubemap", "");
+    ASSERT_FALSE(empty);
+    EXPECT_EQ(empty.error(), "--cubemap: empty path");
+    Result<bool> no_value = apply_scene_option(Argument{"--eye", "", false}, options);
+    ASSERT_FALSE(no_value);
+    EXPECT_EQ(no_value.error(), "--eye: missing value");
+}
+
+TEST(ApplySceneOption, ABadValueLeavesTheFrameAsItWas) {
+    SceneOptions options;
+    ASSERT_FALSE(apply(options, "--eye", "1,2"));
+    EXPECT_EQ(options.frame.camera.eye, glm::vec3(0, 0, 3));
+    ASSERT_FALSE(apply(options, "--part", "7"));
+    EXPECT_EQ(options.frame.part, Part::Mirror);
+}
+
+TEST(ValidateScene, RefusesCamerasWithoutAFrame) {
+    SceneOptions options;
+    EXPECT_TRUE(validate_scene(options));
+
+    SceneOptions at_target;
+    at_target.frame.camera.eye = at_target.frame.camera.target;
+    Status status = validate_scene(at_target);
+    ASSERT_FALSE(status);
+    EXPECT_CONTAINS(status.error(), "--eye");
+
+    SceneOptions up_along_sight;
+    up_along_sight.frame.camera.up = {0, 0, -2};
+    status = validate_scene(up_along_sight);
+    ASSERT_FALSE(status);
+    EXPECT_CONTAINS(status.error(), "--up");
+
+    SceneOptions zero_up;  // lookAt would divide by zero: the picture would be NaN
+    zero_up.frame.camera.up = {0, 0, 0};
+    status = validate_scene(zero_up);
+    ASSERT_FALSE(status);
+    EXPECT_CONTAINS(status.error(), "--up");
+
+    SceneOptions oblique_up;  // not perpendicular to the line of sight, but not along it: fine
+    oblique_up.frame.camera.up = {0, 1, 5};
+    EXPECT_TRUE(validate_scene(oblique_up));
+
+    SceneOptions planes;
+    planes.frame.camera.near_plane = 5.0f;
+    planes.frame.camera.far_plane = 5.0f;
+    status = validate_scene(planes);
+    ASSERT_FALSE(status);
+    EXPECT_CONTAINS(status.error(), "--near");
+}
+
+}  // namespace
+}  // namespace envmap
