@@ -4,7 +4,9 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
+#include <cstdio>
 #include <cstring>
+#include <string>
 #include <vector>
 
 namespace envmap {
@@ -12,6 +14,13 @@ namespace envmap {
 const char* backend_name(Backend backend) { return backend == Backend::OSMesa ? "osmesa" : "egl"; }
 
 namespace {
+
+// EGL error codes as the spec writes them: 0x3009, not 12297.
+std::string hex(EGLint code) {
+    char text[16];
+    std::snprintf(text, sizeof text, "0x%04X", unsigned(code));
+    return text;
+}
 
 class OSMesaContextHolder final : public HeadlessContext {
 public:
@@ -81,8 +90,7 @@ public:
                                      EGL_NONE};
         holder->context_ = eglCreateContext(holder->display_, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attributes);
         if (holder->context_ == EGL_NO_CONTEXT)
-            return Error{"eglCreateContext failed to make a GL 3.3 core context (error 0x" +
-                         std::to_string(eglGetError()) + ")"};
+            return Error{"eglCreateContext failed to make a GL 3.3 core context (error " + hex(eglGetError()) + ")"};
         if (!eglMakeCurrent(holder->display_, EGL_NO_SURFACE, EGL_NO_SURFACE, holder->context_))
             return Error{"eglMakeCurrent without a surface failed"};
         return std::unique_ptr<HeadlessContext>(std::move(holder));
