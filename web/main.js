@@ -264,9 +264,17 @@
       M._envmap_zoom(Math.exp(e.deltaY * (e.deltaMode === 1 ? 0.05 : 0.0015)));
     }, {passive: false});
 
-    canvas.addEventListener('webglcontextlost', () => {
+    // Context loss: stop drawing and ask for the context back; when it comes back, C++ makes every
+    // GL object again from the shaders and textures it kept, and the next frame makes it "ready".
+    canvas.addEventListener('webglcontextlost', (e) => {
+      e.preventDefault();
+      M._envmap_context_lost();
       if (body.dataset.state !== 'error') body.dataset.state = 'loading';
       $('progress').textContent = 'The graphics context was lost; restoring it…';
+    });
+    canvas.addEventListener('webglcontextrestored', () => {
+      const error = call('envmap_context_restored');
+      if (error) fail(error);
     });
   }
 

@@ -1,0 +1,336 @@
+// The course page in headless Chromium (run through run.mjs, which checks the prerequisites).
+//
+// - For each part, the page's render of a view fixed by URL parameters matches envmap-render and
+//   the CPU reference at >= 40 dB away from silhouettes, through every folder layout (the course's
+//   upside-down cm_* files included).
+// - Loading: all six faces are requested at once, nothing is drawn before all six are in, progress
+//   shows "k / 6 faces", and "ready" follows the first frame.
+// - Errors: a 404 face, a corrupt face, faces of mixed sizes, a face that is not square, file://,
+//   no WebGL2, bad URL values; messages name the file and the problem, and are text, not HTML.
+// - The course layout, and the controls: part buttons and keys, the cube-map menu, drag and wheel.
+//
+// ENVMAP_WEB_TEST_OUT=DIR keeps the renders, references, masks and screenshots there.
+import assert from 'node:assert/strict';
+import {execFileSync} from 'node:child_process';
+import {mkdirSync, mkdtempSync, rmSync, unlinkSync, writeFileSync} from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import {pathToFileURL} from 'node:url';
+import {after, before, describe, test} from 'node:test';
+
+import {launch} from './browser.mjs';
+import {serve} from '../../web/serve.mjs';
+
+const SITE = process.env.ENVMAP_WEB_SITE;
+const RENDER = process.env.ENVMAP_RENDER_EXE;
+const TOOL = process.env.ENVMAP_WEB_TOOL;
+const MIN_PSNR = 40;
+const FACE_SIZE = 16;
+const TIMEOUT = 90_000;  // SwiftShader on a busy 2-core machine: a page can take several seconds
+
+let data, out, server, base, browser;
+
+const tool = (...args) => execFileSync(TOOL, args, {encoding: 'utf8'});
+
+before(async () => {
+  data = mkdtempSync(path.join(os.tmpdir(), 'envmap-web-'));
+  out = process.env.ENVMAP_WEB_TEST_OUT || path.join(data, 'out');
+  mkdirSync(out, {recursive: true});
+  // A random 16x16 cube map in each of the four layouts, and a random normal map.
+  for (let layout = 0; layout < 4; ++layout)
+    tool('cubemap', '--out', path.join(data, `random-${layout}`), '--layout', `${layout}`,
+         '--face-size', `${FACE_SIZE}`, '--seed', `${100 + layout}`);
+  tool('normalmap', '--out', path.join(data, 'normal.png'), '--seed', '7');
+  // Broken cube maps.
+  tool('cubemap', '--out', path.join(data, 'missing'), '--layout', '0', '--face-size', '16', '--seed', '1');
+  unlinkSync(path.join(data, 'missing', 'negy.png'));
+  tool('cubemap', '--out', path.join(data, 'corrupt'), '--layout', '0', '--face-size', '16', '--seed', '1');
+  writeFileSync(path.join(data, 'corrupt', 'negz.png'), Buffer.from('\x89PNG\r\n\x1a\nthis is not the rest of a PNG'));
+  tool('cubemap', '--out', path.join(data, 'mixed'), '--layout', '0', '--face-size', '16', '--seed', '1',
+       '--face', '3:8x8');
+  tool('cubemap', '--out', path.join(data, 'oblong'), '--layout', '1', '--face-size', '16', '--seed', '1',
+       '--face', '2:16x12');
+  ({server, url: base} = await serve(SITE, {port: 0, mounts: {'/test-data/': data}}));
+  browser = await launch();
+});
+
+after(async () => {
+  await browser?.close();
+  server?.close();
+  if (!process.env.ENVMAP_WEB_TEST_OUT) rmSync(data, {recursive: true, force: true});
+});
+
+// Opens the page with a query and waits until it is ready or failed. `setup(page)` runs first
+// (routes, init scripts). Collects the URLs it requested.
+async function open(query = '', {viewport = {width: 1280, height: 800}, setup, wait = true} = {}) {
+  const page = await browser.newPage({viewport, deviceScaleFactor: 1});
+  page.requested = [];
+  page.foreign = [];  // requests to any other origin: there must be none
+  page.on('request', (request) => {
+    const url = new URL(request.url());
+    if (url.origin === new URL(base).origin) page.requested.push(url.pathname);
+    else if (url.protocol !== 'data:') page.foreign.push(url.href);
+  });
+  page.errors = [];
+  page.on('pageerror', (error) => page.errors.push(error.message));
+  if (setup) await setup(page);
+  await page.goto(base + query);
+  if (wait) await settled(page);
+  return page;
+}
+
+async function settled(page) {
+  await page.waitForFunction(() => document.body.dataset.state !== 'loading', null, {timeout: TIMEOUT});
+  return page.evaluate(() => document.body.dataset.state);
+}
+
+const state = (page) => page.evaluate(() => document.body.dataset.state);
+const alertText = (page) => page.evaluate(() => {
+  const alert = document.querySelector('[role=alert]');
+  return alert && !alert.hidden ? alert.textContent : '';
+});
+
+// The current frame, read back from GL by the page, as PNG bytes (null before it can draw).
+async function snapshot(page) {
+  const url = await page.evaluate(() => window.envmap && window.envmap.snapshot());
+  return url && Buffer.from(url.slice(url.indexOf(',') + 1), 'base64');
+}
+
+describe('renders match the native renderer and the CPU reference', {timeout: 10 * TIMEOUT}, () => {
+  // Each part through another layout (part 4 through the course's cm_* files), from the oblique
+  // view of the brief, and part 4 once more from below.
+  const views = [
+    {part: 1, layout: 0, eye: '1.6,0.9,2.2'},
+    {part: 2, layout: 1, eye: '1.6,0.9,2.2'},
+    {part: 3, layout: 2, eye: '1.6,0.9,2.2'},
+    {part: 4, layout: 3, eye: '1.6,0.9,2.2'},
+    {part: 4, layout: 3, eye: '-1.2,-2.1,-1.9', fovy: '50'},
+  ];
+  for (const view of views) {
+    test(`part ${view.part} through layout ${view.layout} from ${view.eye}`, async () => {
+      const scene = {part: view.part, eye: view.eye, fovy: view.fovy ?? '45', size: '256x256', subdivisions: 6};
+      const query = `?${new URLSearchParams({...scene, animate: 0, cubemap: `test-data/random-${view.layout}`,
+                                             normalmap: 'test-data/normal.png'})}`;
+      const page = await open(query);
+      assert.equal(await state(page), 'ready', await alertText(page));
+      const canvas = await page.evaluate(() => {
+        const c = document.getElementById('view');
+        return [c.width, c.height, c.getBoundingClientRect().width, c.getBoundingClientRect().height];
+      });
+      assert.deepEqual(canvas, [256, 256, 256, 256], 'size=256x256 sets the drawing buffer and the CSS size');
+
+      const name = `part${view.part}-layout${view.layout}-${view.eye}`;
+      const browserPng = path.join(out, `${name}-browser.png`);
+      const nativePng = path.join(out, `${name}-native.png`);
+      writeFileSync(browserPng, await snapshot(page));
+      await page.close();
+
+      const sceneArgs = Object.entries(scene).map(([k, v]) => `--${k}=${v}`);
+      const normalmap = path.join(data, 'normal.png');
+      execFileSync(RENDER, [...sceneArgs, `--cubemap=${path.join(data, `random-${view.layout}`)}`,
+                            `--normalmap=${normalmap}`, `--output=${nativePng}`]);
+      const result = JSON.parse(tool('compare', '--browser', browserPng, '--native', nativePng,
+                                     '--face-size', `${FACE_SIZE}`, '--seed', `${100 + view.layout}`,
+                                     '--normalmap', normalmap, '--dump', path.join(out, name), ...sceneArgs));
+      console.log(`# ${name}: ${JSON.stringify(result)}`);
+      assert.ok(result.compared > 0.5, `the mask leaves too little to compare: ${result.compared}`);
+      assert.ok(result.browser_vs_reference >= MIN_PSNR, `browser vs reference: ${result.browser_vs_reference} dB`);
+      assert.ok(result.browser_vs_native >= MIN_PSNR, `browser vs native: ${result.browser_vs_native} dB`);
+    });
+  }
+});
+
+describe('loading', {timeout: 4 * TIMEOUT}, () => {
+  test('all six faces are requested at once, nothing is drawn before the sixth, then "ready"', async () => {
+    // Hold back the last face until everything else has been seen.
+    let release;
+    const held = new Promise((resolve) => (release = resolve));
+    const page = await open('?cubemap=test-data/random-0&animate=0', {
+      wait: false,
+      setup: (p) => p.route('**/test-data/random-0/negz.png', async (route) => {
+        await held;
+        await route.continue();
+      }),
+    });
+    await page.waitForFunction(() => /5 \/ 6 faces/.test(document.getElementById('progress').textContent),
+                               null, {timeout: TIMEOUT});
+    const faces = ['posx', 'negx', 'posy', 'negy', 'posz', 'negz'].map((s) => `/test-data/random-0/${s}.png`);
+    for (const face of faces) assert.ok(page.requested.includes(face), `${face} requested while negz is held`);
+    assert.equal(await state(page), 'loading');
+    assert.equal(await snapshot(page), null, 'nothing can be drawn with five faces');
+    await page.waitForTimeout(300);
+    assert.equal(await state(page), 'loading', 'still loading with five faces');
+    release();
+    assert.equal(await settled(page), 'ready', await alertText(page));
+    assert.ok(await snapshot(page));
+    assert.equal(await page.evaluate(() => document.getElementById('progress').textContent), '');
+    await page.close();
+  });
+
+  test('the default page loads the sky and the normal map, and is ready', async () => {
+    const page = await open('');
+    assert.equal(await state(page), 'ready', await alertText(page));
+    for (const file of ['/textures/normalmap.png', '/shaders/envmap.vert', '/shaders/envmap.frag', '/envmap.wasm'])
+      assert.ok(page.requested.includes(file), `${file} requested`);
+    for (const stem of ['posx', 'negx', 'posy', 'negy', 'posz', 'negz'])
+      assert.ok(page.requested.includes(`/textures/sky/${stem}.jpg`), `the sky's ${stem}.jpg requested`);
+    assert.deepEqual(page.foreign, [], 'nothing from another origin');
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+});
+
+describe('errors', {timeout: 10 * TIMEOUT}, () => {
+  const cases = [
+    ['a face that is not there', '?cubemap=test-data/missing', ['test-data/missing/negy.png', 'HTTP 404']],
+    ['a corrupt face', '?cubemap=test-data/corrupt', ['test-data/corrupt/negz.png', 'cannot be decoded']],
+    ['faces of mixed sizes', '?cubemap=test-data/mixed',
+     ['test-data/mixed/negy.png: 8x8', 'test-data/mixed/posx.png is 16x16', 'must be the same size']],
+    ['a face that is not square', '?cubemap=test-data/oblong',
+     ['test-data/oblong/py.png: 16x12', 'must be square']],
+    ['a folder with no cube map', '?cubemap=test-data/nothing-here', ['test-data/nothing-here', 'no cube map']],
+    ['a normal map that is not there', '?normalmap=test-data/none.png', ['test-data/none.png', 'HTTP 404']],
+    ['a bad eye', '?eye=1,2', ['eye', 'expected three numbers']],
+    ['an unknown part', '?part=7', ['part', 'expected 1, 2, 3 or 4']],
+    ['the eye at the target', '?eye=0,0,0', ['eye', 'target']],
+    ['a cube map from another site', '?cubemap=//example.invalid/sky', ['only paths on this site']],
+  ];
+  for (const [what, query, words] of cases) {
+    test(what, async () => {
+      const page = await open(query);
+      assert.equal(await state(page), 'error');
+      const text = await alertText(page);
+      for (const word of words) assert.ok(text.includes(word), `"${text}" should say "${word}"`);
+      assert.deepEqual(page.errors, []);
+      assert.deepEqual(page.foreign, []);
+      await page.close();
+    });
+  }
+
+  test('messages are text, never markup', async () => {
+    const evil = '<img src=x id=injected onerror="document.title=1">';
+    const page = await open(`?cubemap=${encodeURIComponent(evil)}`);
+    assert.equal(await state(page), 'error');
+    assert.ok((await alertText(page)).includes(evil));
+    assert.equal(await page.evaluate(() => document.querySelectorAll('#injected, [role=alert] *').length), 0);
+    await page.close();
+  });
+
+  test('opened from file:// it says to serve it over http, with the README command', async () => {
+    const page = await browser.newPage();
+    await page.goto(pathToFileURL(path.join(SITE, 'index.html')).href);
+    assert.equal(await settled(page), 'error');
+    const text = await alertText(page);
+    for (const word of ['http', 'scripts/run']) assert.ok(text.includes(word), `"${text}" should say "${word}"`);
+    await page.close();
+  });
+
+  test('without WebGL2 it says so', async () => {
+    const page = await open('', {
+      setup: (p) => p.addInitScript(() => {
+        const getContext = HTMLCanvasElement.prototype.getContext;
+        HTMLCanvasElement.prototype.getContext = function (kind, ...rest) {
+          return kind === 'webgl2' ? null : getContext.call(this, kind, ...rest);
+        };
+      }),
+    });
+    assert.equal(await state(page), 'error');
+    assert.match(await alertText(page), /WebGL2/);
+    await page.close();
+  });
+});
+
+describe('the page and its controls', {timeout: 6 * TIMEOUT}, () => {
+  test('the course layout: four exercises, each with text, a formula and the shader source', async () => {
+    const page = await open('?animate=0');
+    assert.equal(await state(page), 'ready', await alertText(page));
+    assert.match(await page.locator('h1').textContent(), /Environment mapping and normal mapping/);
+    for (let part = 1; part <= 4; ++part) {
+      const section = page.locator(`section[data-part="${part}"]`);
+      assert.match(await section.locator('h2').textContent(), new RegExp(`W07P${part}`));
+      assert.ok((await section.locator('p').count()) >= 2);
+      assert.ok((await section.locator('math').count()) >= 1, `part ${part} has a formula`);
+      await section.locator('summary').click();
+      const source = await section.locator('details').textContent();
+      for (const text of ['shaders/envmap.vert', 'shaders/envmap.frag', 'u_mode', 'samplerCube'])
+        assert.ok(source.includes(text), `part ${part}'s source shows ${text}`);
+      assert.ok((await section.locator('details .mark').count()) > 0, `part ${part} marks its lines`);
+    }
+    for (const [width, height] of [[1280, 800], [390, 844]]) {
+      await page.setViewportSize({width, height});
+      await page.waitForTimeout(200);
+      const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+      assert.ok(overflow <= 0, `no sideways scrolling at ${width}x${height} (${overflow}px too wide)`);
+      await page.screenshot({path: path.join(out, `page-${width}x${height}.png`)});
+    }
+    await page.close();
+  });
+
+  test('parts, keys, drag and wheel change the picture without fetching textures again', async () => {
+    const page = await open('?animate=0&size=128x128&cubemap=test-data/random-0');
+    assert.equal(await state(page), 'ready', await alertText(page));
+    const fetched = page.requested.length;
+    const pictures = new Set([(await snapshot(page)).toString('base64')]);
+    const expectNew = async (what) => {
+      const picture = (await snapshot(page)).toString('base64');
+      assert.ok(!pictures.has(picture), `${what} changes the picture`);
+      pictures.add(picture);
+    };
+    await page.locator('.parts label', {hasText: '1 Sphere'}).click();
+    assert.match(await page.locator('#caption').textContent(), /W07P1/);
+    await expectNew('part 1');
+    await page.locator('body').press('4');
+    assert.match(await page.locator('#caption').textContent(), /W07P4/);
+    assert.ok(await page.locator('#part4').evaluate((s) => s.classList.contains('current')));
+    await expectNew('key 4');
+    await page.locator('section[data-part="2"] button[data-show]').click();
+    assert.match(await page.locator('#caption').textContent(), /W07P2/);
+    await expectNew('"Show part 2 live"');
+    const box = await page.locator('#view').boundingBox();
+    await page.mouse.move(box.x + 64, box.y + 64);
+    await page.mouse.down();
+    await page.mouse.move(box.x + 100, box.y + 70, {steps: 4});
+    await page.mouse.up();
+    await expectNew('dragging');
+    await page.mouse.wheel(0, 400);
+    await expectNew('the wheel');
+    await page.locator('#subdivisions').fill('2');
+    assert.match(await page.locator('#subdivisions-out').textContent(), /^2 · 64 triangles/);
+    await page.locator('.parts label', {hasText: '1 Sphere'}).click();
+    await expectNew('subdivision level 2');
+    assert.deepEqual(page.requested.slice(fetched), [], 'nothing fetched again');
+    await page.close();
+  });
+
+  test('the cube-map menu switches to the debug map and back', async () => {
+    const page = await open('?animate=0&size=128x128');
+    assert.equal(await state(page), 'ready', await alertText(page));
+    const sky = (await snapshot(page)).toString('base64');
+    await page.locator('#cubemap').selectOption('textures/debug');
+    assert.equal(await settled(page), 'ready', await alertText(page));
+    assert.ok(page.requested.includes('/textures/debug/negz.png'));
+    const debug = (await snapshot(page)).toString('base64');
+    assert.notEqual(debug, sky);
+    await page.locator('#cubemap').selectOption('textures/sky');
+    assert.equal(await settled(page), 'ready');
+    assert.equal((await snapshot(page)).toString('base64'), sky, 'back to the same sky picture');
+    await page.close();
+  });
+
+  test('a lost WebGL context comes back with the same picture, without downloading again', async () => {
+    const page = await open('?animate=0&size=128x128&part=4');
+    assert.equal(await state(page), 'ready', await alertText(page));
+    const before = (await snapshot(page)).toString('base64');
+    const fetched = page.requested.length;
+    await page.evaluate(() => {
+      window.loseContext = document.getElementById('view').getContext('webgl2').getExtension('WEBGL_lose_context');
+      window.loseContext.loseContext();
+    });
+    await page.waitForFunction(() => document.body.dataset.state === 'loading', null, {timeout: TIMEOUT});
+    await page.evaluate(() => window.loseContext.restoreContext());
+    assert.equal(await settled(page), 'ready', await alertText(page));
+    assert.equal((await snapshot(page)).toString('base64'), before);
+    assert.deepEqual(page.requested.slice(fetched), []);
+    await page.close();
+  });
+});
