@@ -244,8 +244,9 @@ TEST(RenderCliErrors, MissingFace) {
 
 TEST(RenderCliErrors, UndecodableFace) {
     const Scene scene;
-    test::write_file(scene.face("posz"), test::kPngSignature + test::png_ihdr(8, 8, 8, 6) +
-                                             test::png_chunk("IDAT", std::string(40, 'Z')) + test::png_chunk("IEND", ""));
+    const std::string spoilt = test::kPngSignature + test::png_ihdr(8, 8, 8, 6) +
+                               test::png_chunk("IDAT", std::string(40, 'Z')) + test::png_chunk("IEND", "");
+    test::write_file(scene.face("posz"), spoilt);
     expect_failure(scene.args({}), scene.output, {scene.face("posz"), "cannot decode"});
 }
 

@@ -120,7 +120,8 @@ TEST(Camera, DefaultsAreTheSlides) {
 TEST(Camera, ViewAndProjectionPutTheTargetAtTheCentre) {
     for (const CameraCase& c : camera_cases()) {
         SCOPED_TRACE(c.name);
-        const glm::vec4 clip = c.camera.projection(float(c.aspect)) * c.camera.view() * glm::vec4(c.camera.target, 1.0f);
+        const glm::mat4 view_projection = c.camera.projection(float(c.aspect)) * c.camera.view();
+        const glm::vec4 clip = view_projection * glm::vec4(c.camera.target, 1.0f);
         ASSERT_GT(clip.w, 0.0f) << "the target is in front of the eye";
         EXPECT_NEAR(clip.x / clip.w, 0.0, 1e-5);
         EXPECT_NEAR(clip.y / clip.w, 0.0, 1e-5);

@@ -221,10 +221,9 @@ void expect_face_error(int face, const std::string& bytes, std::initializer_list
 }
 
 TEST(CubeMapErrors, UndecodableFace) {
-    std::string png = test::png_of(test::random_image(8, 8, 1));
     // Keep the chunk structure, spoil the compressed data.
     const std::string garbage(40, '\x5a');
-    png = test::kPngSignature + test::png_ihdr(8, 8, 8, 6) + test::png_chunk("IDAT", garbage) +
+    const std::string png = test::kPngSignature + test::png_ihdr(8, 8, 8, 6) + test::png_chunk("IDAT", garbage) +
           test::png_chunk("IEND", "");
     expect_face_error(2, png, {"cannot decode"});
 }
@@ -264,7 +263,10 @@ TEST(CubeMapErrors, EmptyFace) { expect_face_error(4, "", {"empty file"}); }
 TEST(ValidateFaces, NamesTheOffendingFace) {
     std::array<Image, kFaceCount> faces;
     std::array<std::string, kFaceCount> names;
-    for (int i = 0; i < kFaceCount; ++i) faces[i] = test::random_image(4, 4, i), names[i] = kGlOrder[i] + std::string(".png");
+    for (int i = 0; i < kFaceCount; ++i) {
+        faces[i] = test::random_image(4, 4, i);
+        names[i] = kGlOrder[i] + std::string(".png");
+    }
     EXPECT_TRUE(validate_faces(faces, names));
     faces[3] = test::random_image(4, 5, 0);
     Status status = validate_faces(faces, names);

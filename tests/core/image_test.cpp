@@ -194,7 +194,8 @@ TEST(DecodeImageErrors, UndecodableJpeg) {
 TEST(DecodeImageErrors, AbsurdDimensionsAreRefusedBeforeAllocating) {
     // 100000 x 100000 RGBA would be 40 GB. The header's CRC is right, so only the size is wrong.
     const auto started = std::chrono::steady_clock::now();
-    expect_refused(test::png_claiming(100000, 100000), {"100000x100000", "larger than the limit", std::to_string(kMaxImageSide)});
+    expect_refused(test::png_claiming(100000, 100000),
+                   {"100000x100000", "larger than the limit", std::to_string(kMaxImageSide)});
     // Just over the cap on one side only (a 1 GB allocation if it were trusted).
     expect_refused(test::png_claiming(16385, 16384), {"16385x16384", "limit"});
     expect_refused(test::png_claiming(1, 100000), {"1x100000", "limit"});
@@ -225,7 +226,8 @@ std::uint64_t address_space_bytes() {
     const bool named = !huge && huge.error().find("100000x100000") != std::string::npos && !large &&
                        large.error().find("16000x16000") != std::string::npos;
     if (!named)
-        std::fprintf(stderr, "%s\n%s\n", huge ? "decoded" : huge.error().c_str(), large ? "decoded" : large.error().c_str());
+        std::fprintf(stderr, "%s\n%s\n", huge ? "decoded" : huge.error().c_str(),
+                     large ? "decoded" : large.error().c_str());
     std::_Exit(named ? 0 : 1);
 }
 
