@@ -96,7 +96,8 @@ if (process.argv[1] && fileURLToPath(import.meta.url) === path.resolve(process.a
   serve(options.root, {host: options.host, port: options.port, log: false}).then(({url}) => {
     console.log(`envmap: the course page is at ${url}  (Ctrl+C stops the server)`);
   }, (error) => {
-    console.error(`serve.mjs: cannot listen on ${options.host}:${options.port}: ${error.message}`);
+    const hint = error.code === 'EADDRINUSE' ? ' (the port is taken: choose another with --port N, or 0 for any)' : '';
+    console.error(`serve.mjs: cannot listen on ${options.host}:${options.port}: ${error.message}${hint}`);
     process.exit(1);
   });
 }

@@ -1,0 +1,35 @@
+// Prints the size of the course page's code, raw and gzipped (each file on its own, as a server
+// sends it): html, css, js, wasm and shaders, textures excluded. The target is 40 KB gzipped.
+//   node web/size-report.mjs [SITE]      (default build/web/site)
+import {readdirSync, readFileSync, statSync} from 'node:fs';
+import path from 'node:path';
+import {fileURLToPath} from 'node:url';
+import {gzipSync} from 'node:zlib';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const site = process.argv[2] || path.join(here, '..', 'build', 'web', 'site');
+const CODE = /\.(html|css|js|mjs|wasm|vert|frag)$/;
+const TARGET_KB = 40;
+
+function files(dir) {
+  return readdirSync(dir).flatMap((name) => {
+    const full = path.join(dir, name);
+    if (statSync(full).isDirectory()) return name === 'textures' ? [] : files(full);
+    return CODE.test(name) ? [full] : [];
+  });
+}
+
+const rows = files(site).map((file) => {
+  const bytes = readFileSync(file);
+  return {name: path.relative(site, file), raw: bytes.length, gzip: gzipSync(bytes, {level: 9}).length};
+}).sort((a, b) => b.gzip - a.gzip);
+if (!rows.length) {
+  console.error(`size-report: no page in ${site} (cmake --preset web && cmake --build --preset web)`);
+  process.exit(1);
+}
+const kb = (n) => (n / 1024).toFixed(1).padStart(6);
+console.log('file                      raw KB  gzip KB');
+for (const row of rows) console.log(`${row.name.padEnd(24)} ${kb(row.raw)}   ${kb(row.gzip)}`);
+const total = rows.reduce((sum, row) => ({raw: sum.raw + row.raw, gzip: sum.gzip + row.gzip}), {raw: 0, gzip: 0});
+console.log(`${'total (textures excluded)'.padEnd(24)} ${kb(total.raw)}   ${kb(total.gzip)}   ` +
+            `(target: at most ${TARGET_KB} KB gzip: ${total.gzip <= TARGET_KB * 1024 ? 'met' : 'MISSED'})`);
