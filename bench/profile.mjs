@@ -1,0 +1,80 @@
+#!/usr/bin/env node
+// Where the milliseconds before the first frame go, page by page: every call of the browser APIs
+// that load, decode, upload, compile and draw is wrapped (before any page script runs) and timed.
+//
+//   node bench/profile.mjs [--runs N] [--cubemap /data/humus|/textures/sky] [--page ours|hand|three]
+//
+// Needs what bench/run.mjs built (build/bench). Prints, for each page, the median over the runs of
+// the main-thread time spent in each kind of call and when each stage ended (ms after navigation).
+// A diagnostic, not part of the report; bench/RESULTS.md's milestones come from bench/run.mjs.
+import {existsSync} from 'node:fs';
+import path from 'node:path';
+import {fileURLToPath} from 'node:url';
+
+import {launchBrowser, loadPage} from './lib/browser.mjs';
+import {startServer} from './lib/server.mjs';
+import {median} from './lib/stats.mjs';
+import {summarizeCalls, wrapApis} from './lib/apis.mjs';
+
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
+const BUILD = path.join(ROOT, 'build', 'bench');
+const HUMUS = path.resolve(ROOT, '..', 'shared', 'testdata', 'humus-cubemap');
+
+function parse(argv) {
+  const options = {runs: 5, cubemap: existsSync(HUMUS) ? '/data/humus' : '/textures/sky', pages: ['ours', 'hand', 'three']};
+  for (let i = 0; i < argv.length; ++i) {
+    if (argv[i] === '--runs') options.runs = Number(argv[++i]);
+    else if (argv[i] === '--cubemap') options.cubemap = argv[++i];
+    else if (argv[i] === '--page') options.pages = [argv[++i]];
+    else throw new Error(`${argv[i]}: unknown option`);
+  }
+  return options;
+}
+
+const URLS = {
+  ours: (c) => `/?part=3&animate=0&size=512x512&eye=0,0,3&cubemap=${c}`,
+  hand: (c) => `/peers/handwritten/?part=3&cubemap=${c}&ext=jpg`,
+  three: (c) => `/peers/three/?cubemap=${c}&ext=jpg`,
+};
+
+const options = parse(process.argv.slice(2));
+const server = await startServer({
+  '/': path.join(BUILD, 'web', 'site'), '/peers/handwritten/': path.join(ROOT, 'bench', 'peers', 'handwritten'),
+  '/peers/three/': path.join(BUILD, 'three'), '/data/humus/': HUMUS, '/data/faces/': path.join(BUILD, 'faces'),
+});
+const browser = await launchBrowser();
+try {
+  const wrapped = async (url) => {
+    // loadPage's own instrumentation goes in first; the wrappers come next in the same context.
+    return loadPage(browser, url, {initScripts: [wrapApis]});
+  };
+  for (const page of options.pages) await (await wrapped(server.url + URLS[page](options.cubemap))).close();  // warm-up
+  const report = {};
+  for (let r = 0; r < options.runs; ++r) {
+    for (const page of options.pages) {
+      const loaded = await wrapped(server.url + URLS[page](options.cubemap));
+      const calls = await loaded.page.evaluate(() => window.__calls);
+      await loaded.close();
+      const entry = (report[page] ||= {sync: {}, asyncEnd: {}, count: {}, firstFrame: [], ready: []});
+      entry.firstFrame.push(loaded.firstFrame);
+      entry.ready.push(loaded.ready);
+      const {sync, asyncEnd, count} = summarizeCalls(calls, loaded.firstFrame);
+      for (const [k, v] of Object.entries(sync)) (entry.sync[k] ||= []).push(v);
+      for (const [k, v] of Object.entries(asyncEnd)) (entry.asyncEnd[k] ||= []).push(v);
+      Object.assign(entry.count, count);
+    }
+  }
+  console.log(`cube map ${options.cubemap}, ${options.runs} runs, medians (ms)`);
+  for (const [page, entry] of Object.entries(report)) {
+    console.log(`\n${page}: first frame ${median(entry.firstFrame).toFixed(0)} (draw issued at ${median(entry.ready).toFixed(0)})`);
+    console.log('  main-thread time in synchronous calls before the first frame:');
+    for (const [k, v] of Object.entries(entry.sync).sort((a, b) => median(b[1]) - median(a[1])))
+      console.log(`    ${k.padEnd(24)} ${median(v).toFixed(1).padStart(8)}   (${entry.count[k]} calls)`);
+    console.log('  last asynchronous call settled at:');
+    for (const [k, v] of Object.entries(entry.asyncEnd))
+      console.log(`    ${k.padEnd(24)} ${median(v).toFixed(0).padStart(8)}   (${entry.count[k]} calls)`);
+  }
+} finally {
+  await browser.close();
+  await server.close();
+}
