@@ -141,25 +141,40 @@
   }
 
   // Canvas size: fixed by size=WxH (at devicePixelRatio 1), or the CSS size times the pixel ratio.
-  function sizeCanvas() {
-    if (M._envmap_value(3)) {
-      const width = M._envmap_value(1), height = M._envmap_value(2);
-      canvas.width = width;
-      canvas.height = height;
+  function setCanvasSize(width, height, fixed) {
+    if (canvas.width !== width) canvas.width = width;
+    if (canvas.height !== height) canvas.height = height;
+    if (fixed) {
       canvas.style.width = `${width}px`;
       canvas.style.height = `${height}px`;
       $('stage').classList.add('fixed');
-      return;
     }
+  }
+  const cssSize = () => {
+    const ratio = window.devicePixelRatio || 1;
+    return [Math.max(1, Math.round(canvas.clientWidth * ratio)), Math.max(1, Math.round(canvas.clientHeight * ratio))];
+  };
+  function sizeCanvas() {
+    if (M._envmap_value(3)) return setCanvasSize(M._envmap_value(1), M._envmap_value(2), true);
     const resize = () => {
-      const ratio = window.devicePixelRatio || 1;
-      const width = Math.max(1, Math.round(canvas.clientWidth * ratio));
-      const height = Math.max(1, Math.round(canvas.clientHeight * ratio));
-      if (canvas.width !== width || canvas.height !== height) canvas.width = width, canvas.height = height;
+      const [width, height] = cssSize();
+      setCanvasSize(width, height, false);
       M._envmap_resize(width, height);
     };
     new ResizeObserver(resize).observe(canvas);
     resize();
+  }
+
+  // The first WebGL context of a browser session is slow to set up (the GPU process starts), and the
+  // first call that needs it (even resizing the canvas) waits for that. So the canvas gets its size
+  // and its context before anything else, and the set-up overlaps the downloads. The size here is
+  // only a first guess from the address (C++ parses size= for real, in sizeCanvas); C++
+  // (envmap_start) then gets this same context, so these are main.cpp's attributes.
+  function warmUpContext() {
+    const size = /^(\d{1,4})x(\d{1,4})$/.exec(new URLSearchParams(location.search).get('size') || '');
+    if (size) setCanvasSize(Number(size[1]), Number(size[2]), true);
+    else setCanvasSize(...cssSize(), false);
+    canvas.getContext('webgl2', {alpha: false, antialias: false, depth: true, stencil: false, premultipliedAlpha: false});
   }
 
   // The shader sources, shown in each part's "Read the shader source", with the lines that matter
@@ -313,7 +328,9 @@
     }));
     showProgress();
     if (typeof createEnvmap !== 'function') throw new Error('envmap.js did not load');
-    M = await createEnvmap();
+    const module = createEnvmap();
+    warmUpContext();
+    M = await module;
     mark('wasm-ready');
 
     const params = new URLSearchParams(location.search);

@@ -145,7 +145,8 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_layouts() {
     return reply(text);
 }
 
-// Makes the WebGL2 context on the canvas (selector such as "#view").
+// Makes the WebGL2 context on the canvas (selector such as "#view"). web/main.js asks for it early
+// with the same attributes (the first context of a session is slow to make); keep the two alike.
 EMSCRIPTEN_KEEPALIVE const char* envmap_start(const char* canvas) {
     EmscriptenWebGLContextAttributes attributes;
     emscripten_webgl_init_context_attributes(&attributes);
