@@ -180,10 +180,11 @@
   // The shader sources, shown in each part's "Read the shader source", with the lines that matter
   // for that part marked.
   const MARKS = {
-    1: [/MODE_NORMAL|v_normal|direction = n;/],
-    2: [/MODE_BACKGROUND|v_direction|u_texture_matrix|kBackground/],
-    3: [/MODE_MIRROR|reflect\(|u_eye|v_position/],
-    4: [/MODE_BUMP_MIRROR|u_normal_map|n_tangent|reflect\(/, /^vec[23] (rotate_to_normal|spherical_uv)\(/],
+    1: [/MODE_NORMAL|v_normal|direction = n;|texture\(u_cube_map/],
+    2: [/MODE_BACKGROUND|v_direction|u_texture_matrix|texture\(u_cube_map/],
+    3: [/MODE_MIRROR|reflect\(v_position|u_eye|v_position|texture\(u_cube_map/],
+    4: [/MODE_BUMP_MIRROR|u_normal_map|n_tangent|rotate_to_normal\(n|reflect\(v_position|texture\(u_cube_map/,
+        /^vec[23] (rotate_to_normal|spherical_uv)\(/],
   };
   function showSources(sources) {
     for (const details of document.querySelectorAll('details[data-source]')) {

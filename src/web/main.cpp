@@ -24,8 +24,17 @@ namespace {
 constexpr float kOrbitRadiansPerSecond = 0.35f;
 constexpr float kRadiansPerPixel = 0.008f;
 
-struct Page {
+// The page opens on the mirror sphere, seen from a little above (as scripts/run's renders were),
+// slowly orbiting; URL parameters override each of these.
+SceneOptions initial_scene() {
     SceneOptions scene;
+    scene.frame.part = Part::Mirror;
+    scene.frame.camera.eye = {1.6f, 0.9f, 2.2f};
+    return scene;
+}
+
+struct Page {
+    SceneOptions scene = initial_scene();
     bool fixed_size = false;  // size=WxH was given: the canvas keeps exactly that drawing buffer
     bool animate = true;
     double last_time_ms = -1.0;
