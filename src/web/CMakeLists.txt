@@ -3,7 +3,7 @@
 #   build/web/site/index.html style.css main.js envmap.js envmap.wasm shaders/ textures/
 set(ENVMAP_SITE_DIR "${PROJECT_BINARY_DIR}/site" CACHE PATH "Where the page is assembled")
 
-add_executable(envmap_web main.cpp strtof.cpp)
+add_executable(envmap_web main.cpp decimal.cpp libc_overrides.cpp)
 target_link_libraries(envmap_web PRIVATE envmap_gl envmap_warnings)
 set_target_properties(envmap_web PROPERTIES
   OUTPUT_NAME envmap
@@ -12,7 +12,7 @@ set_target_properties(envmap_web PROPERTIES
 # Small output (see web/size-report): -Oz, no file system, no closure (Debian's is too old), WebGL2
 # only, no main() (web/main.js calls the EMSCRIPTEN_KEEPALIVE functions of main.cpp), the
 # browser's Math for sin/cos/tan (musl's float range reduction alone was 5 KB for a few calls a
-# frame) and a small strtof (strtof.cpp).
+# frame) and a small strtof (libc_overrides.cpp).
 target_link_options(envmap_web PRIVATE
   -Oz --no-entry
   -sENVIRONMENT=web -sFILESYSTEM=0 -sMODULARIZE=1 -sEXPORT_NAME=createEnvmap
@@ -33,8 +33,19 @@ function(envmap_copy_to_site source destination)
   set(site_files ${site_files} "${ENVMAP_SITE_DIR}/${destination}" PARENT_SCOPE)
 endfunction()
 
-foreach(file index.html style.css main.js)
-  envmap_copy_to_site("${PROJECT_SOURCE_DIR}/web/${file}" "${file}")
+# The page's JS and CSS go in without their comments (web/strip-comments.mjs; web/ keeps them).
+find_program(ENVMAP_NODE_EXECUTABLE node)
+envmap_copy_to_site("${PROJECT_SOURCE_DIR}/web/index.html" "index.html")
+foreach(file style.css main.js)
+  set(source "${PROJECT_SOURCE_DIR}/web/${file}")
+  if(ENVMAP_NODE_EXECUTABLE)
+    add_custom_command(OUTPUT "${ENVMAP_SITE_DIR}/${file}"
+      COMMAND ${ENVMAP_NODE_EXECUTABLE} "${PROJECT_SOURCE_DIR}/web/strip-comments.mjs" "${source}" "${ENVMAP_SITE_DIR}/${file}"
+      DEPENDS "${source}" "${PROJECT_SOURCE_DIR}/web/strip-comments.mjs" VERBATIM)
+    list(APPEND site_files "${ENVMAP_SITE_DIR}/${file}")
+  else()
+    envmap_copy_to_site("${source}" "${file}")
+  endif()
 endforeach()
 foreach(file envmap.vert envmap.frag)
   envmap_copy_to_site("${PROJECT_SOURCE_DIR}/shaders/${file}" "shaders/${file}")

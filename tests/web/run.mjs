@@ -10,6 +10,9 @@ const here = path.dirname(fileURLToPath(import.meta.url));
 const root = path.resolve(here, '..', '..');
 const site = process.env.ENVMAP_WEB_SITE || path.join(root, 'build', 'web', 'site');
 const chromium = process.env.ENVMAP_CHROMIUM || '/usr/bin/chromium';
+// ctest sets these; run by hand (npm test), the native preset's build is used.
+process.env.ENVMAP_RENDER_EXE ||= path.join(root, 'build', 'native', 'src', 'envmap-render');
+process.env.ENVMAP_WEB_TOOL ||= path.join(root, 'build', 'native', 'tests', 'tools', 'envmap-web-tool');
 
 const missing = [];
 if (!existsSync(path.join(site, 'index.html')) || !existsSync(path.join(site, 'envmap.wasm')))
@@ -18,7 +21,7 @@ if (!existsSync(path.join(root, 'node_modules', 'playwright-core')))
   missing.push('playwright-core (npm ci, in the repository root)');
 if (!existsSync(chromium)) missing.push(`${chromium} (scripts/setup installs chromium)`);
 for (const name of ['ENVMAP_RENDER_EXE', 'ENVMAP_WEB_TOOL'])
-  if (!process.env[name] || !existsSync(process.env[name])) missing.push(`${name} (set by ctest in the native build)`);
+  if (!process.env[name] || !existsSync(process.env[name])) missing.push(`${name} ${process.env[name]} (cmake --build --preset native)`);
 
 if (missing.length) {
   console.log(`web browser tests: missing ${missing.join('; ')}`);

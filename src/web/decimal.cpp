@@ -1,21 +1,13 @@
-// A small strtof for the web build. The C library's goes through a long-double decimal scanner
-// that was about a quarter of the page's wasm; the numbers of a URL (an eye position, a field of
-// view) need far less. These definitions take the place of the library's strtof, strtod and
-// strtold, which share one object file there: defining all three keeps that file out of the link
-// (and if it is ever pulled in anyway, the link fails loudly with a duplicate symbol). Only strtof
-// is used, by core/parse.cpp's parse_float; strtod and strtold only satisfy libc++'s std::stod and
-// friends, which nothing calls.
-//
-// It reads what parse_float passes on: [+-]digits[.digits][(e|E)[+-]digits]. A number with up to
-// 7 significant digits and a decimal exponent within +-10 (every value a person types into a URL)
-// is computed with one correctly rounded float operation on exact operands: exactly the float the
-// native build's strtof gives. Other numbers go through double, which may differ from a correctly
-// rounded float in the last bit, in rare halfway cases.
+// Decimal numbers to float and double, for the web build's strtof (libc_overrides.cpp): see
+// decimal.hpp.
 #include <cerrno>
 #include <cfloat>
 #include <cmath>
 #include <cstdint>
 
+#include "decimal.hpp"
+
+namespace envmap::web {
 namespace {
 
 struct Decimal {
@@ -87,7 +79,7 @@ double to_double(const Decimal& number) {
 
 }  // namespace
 
-extern "C" float strtof(const char* text, char** end) {
+float decimal_to_float(const char* text, char** end) {
     const Decimal number = scan(text, end);
     if (number.mantissa == 0) return number.negative ? -0.0f : 0.0f;
     static const float exact[] = {1e0f, 1e1f, 1e2f, 1e3f, 1e4f, 1e5f, 1e6f, 1e7f, 1e8f, 1e9f, 1e10f};
@@ -101,11 +93,11 @@ extern "C" float strtof(const char* text, char** end) {
     return number.negative ? -value : value;
 }
 
-extern "C" double strtod(const char* text, char** end) {
+double decimal_to_double(const char* text, char** end) {
     const Decimal number = scan(text, end);
     const double value = number.mantissa == 0 ? 0.0 : to_double(number);
     if (number.mantissa != 0 && (std::isinf(value) || value < DBL_MIN)) errno = ERANGE;
     return number.negative ? -value : value;
 }
 
-extern "C" long double strtold(const char* text, char** end) { return strtod(text, end); }
+}  // namespace envmap::web
