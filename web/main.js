@@ -257,7 +257,9 @@
     };
     let lastSpread = 0;
     canvas.addEventListener('pointerdown', (e) => {
-      canvas.setPointerCapture(e.pointerId);
+      try {
+        canvas.setPointerCapture(e.pointerId);  // keep the drag when the pointer leaves the canvas
+      } catch {}
       pointers.set(e.pointerId, {x: e.clientX, y: e.clientY});
       if (pointers.size === 2) lastSpread = spread();
     });

@@ -294,6 +294,19 @@ describe('the page and its controls', {timeout: 6 * TIMEOUT}, () => {
     await expectNew('dragging');
     await page.mouse.wheel(0, 400);
     await expectNew('the wheel');
+    // A pinch: two pointers that move apart.
+    await page.locator('#view').evaluate((canvas) => {
+      const at = (type, pointerId, x) => canvas.dispatchEvent(new PointerEvent(type, {
+        pointerId, pointerType: 'touch', isPrimary: pointerId === 11, bubbles: true,
+        clientX: canvas.getBoundingClientRect().left + x, clientY: canvas.getBoundingClientRect().top + 64}));
+      at('pointerdown', 11, 50);
+      at('pointerdown', 12, 78);
+      at('pointermove', 12, 100);
+      at('pointermove', 11, 30);
+      at('pointerup', 11, 30);
+      at('pointerup', 12, 100);
+    });
+    await expectNew('a pinch');
     await page.locator('#subdivisions').fill('2');
     assert.match(await page.locator('#subdivisions-out').textContent(), /^2 · 64 triangles/);
     await page.locator('.parts label', {hasText: '1 Sphere'}).click();
