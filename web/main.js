@@ -332,6 +332,7 @@
     showProgress();
     if (typeof createEnvmap !== 'function') throw new Error('envmap.js did not load');
     const module = createEnvmap();
+    await new Promise((resolve) => setTimeout(resolve));  // lets the wasm compile start, off the main thread
     warmUpContext();
     M = await module;
     mark('wasm-ready');
