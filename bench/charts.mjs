@@ -124,6 +124,7 @@ export function chartsOf(results) {
   const out = [];
   const add = (name, title, svg) => out.push({name, file: `${name}.png`, title, svg});
   const runs = `median of ${results.meta.runs} runs, bars from min to max`;
+  const band = `median of ${results.meta.runs} runs, band from min to max`;
 
   add('first-frame', 'Time to the first complete frame', barChart({
     title: 'Time to the first complete frame (lower is better)',
@@ -150,7 +151,7 @@ export function chartsOf(results) {
   const s = results.subdivisions;
   add('subdivisions', 'Frame time against subdivision level', lineChart({
     title: 'Frame time against the sphere\'s subdivision level (W07P3)',
-    subtitle: `${s.set} faces, 512x512 · ${runs}, band from min to max`,
+    subtitle: `${s.set} faces, 512x512 · ${band}`,
     xLabel: 'subdivision level (triangles)', yLabel: 'ms per frame', xs: s.levels,
     xLabels: s.levels.map((l) => `${l} (${(4 * 4 ** l).toLocaleString('en')})`),
     series: pages.map((p, i) => ({...pageSeries[i], points: s.levels.map((l) => summary(s[p][l]))})), digits: 1,
@@ -159,13 +160,13 @@ export function chartsOf(results) {
   const f = results.faceSize;
   add('face-size-frame', 'Frame time against face size', lineChart({
     title: 'Frame time against the cube map\'s face size (W07P3)',
-    subtitle: `faces scaled from ${f.source}, 512x512 · ${runs}, band from min to max`,
+    subtitle: `faces scaled from ${f.source}, 512x512 · ${band}`,
     xLabel: 'face size (pixels a side)', yLabel: 'ms per frame', xs: f.sizes, xLabels: f.sizes.map((x) => `${x}²`),
     series: pages.map((p, i) => ({...pageSeries[i], points: f.sizes.map((size) => summary(f.frame[p][size]))})), digits: 1,
   }));
   add('face-size-first-frame', 'Time to the first frame against face size', lineChart({
     title: 'Time to the first frame against the face size (W07P3)',
-    subtitle: `faces scaled from ${f.source} · ${runs}, band from min to max`,
+    subtitle: `faces scaled from ${f.source} · ${band}`,
     xLabel: 'face size (pixels a side)', yLabel: 'ms after navigation', xs: f.sizes, xLabels: f.sizes.map((x) => `${x}²`),
     series: pages.map((p, i) => ({...pageSeries[i], points: f.sizes.map((size) => summary(f.first[p][size]))})),
   }));

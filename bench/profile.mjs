@@ -2,7 +2,10 @@
 // Where the milliseconds before the first frame go, page by page: every call of the browser APIs
 // that load, decode, upload, compile and draw is wrapped (before any page script runs) and timed.
 //
-//   node bench/profile.mjs [--runs N] [--cubemap /data/humus|/textures/sky] [--page ours|hand|three]
+//   node bench/profile.mjs [--runs N] [--cubemap /data/humus|/textures/sky] [--page ours|hand|three] [--timeline]
+//   (--timeline: also every call of the last run, in order, with the page's own marks)
+//   node bench/profile.mjs --upload [--runs N] [--cubemap ...]
+//   (six faces, already downloaded, decoded and uploaded in each of the ways of bench/probes/upload.html)
 //
 // Needs what bench/run.mjs built (build/bench). Prints, for each page, the median over the runs of
 // the main-thread time spent in each kind of call and when each stage ended (ms after navigation).
@@ -21,11 +24,14 @@ const BUILD = path.join(ROOT, 'build', 'bench');
 const HUMUS = path.resolve(ROOT, '..', 'shared', 'testdata', 'humus-cubemap');
 
 function parse(argv) {
-  const options = {runs: 5, cubemap: existsSync(HUMUS) ? '/data/humus' : '/textures/sky', pages: ['ours', 'hand', 'three']};
+  const options = {runs: 5, cubemap: existsSync(HUMUS) ? '/data/humus' : '/textures/sky', pages: ['ours', 'hand', 'three'],
+                   timeline: false, upload: false};
   for (let i = 0; i < argv.length; ++i) {
     if (argv[i] === '--runs') options.runs = Number(argv[++i]);
     else if (argv[i] === '--cubemap') options.cubemap = argv[++i];
     else if (argv[i] === '--page') options.pages = [argv[++i]];
+    else if (argv[i] === '--timeline') options.timeline = true;
+    else if (argv[i] === '--upload') options.upload = true;
     else throw new Error(`${argv[i]}: unknown option`);
   }
   return options;
@@ -41,9 +47,35 @@ const options = parse(process.argv.slice(2));
 const server = await startServer({
   '/': path.join(BUILD, 'web', 'site'), '/peers/handwritten/': path.join(ROOT, 'bench', 'peers', 'handwritten'),
   '/peers/three/': path.join(BUILD, 'three'), '/data/humus/': HUMUS, '/data/faces/': path.join(BUILD, 'faces'),
+  '/probes/': path.join(ROOT, 'bench', 'probes'),
 });
 const browser = await launchBrowser();
+const PIPELINES = ['bitmap-readback-array', 'bitmap-upload', 'bitmap-default-upload', 'img-decode-upload',
+                   'img-decode-readback-array', 'img-onload-upload'];
+async function uploadProbe() {
+  const url = (pipeline) => `${server.url}/probes/upload.html?pipeline=${pipeline}&cubemap=${options.cubemap}`;
+  for (const pipeline of PIPELINES) await (await loadPage(browser, url(pipeline))).close();  // warm-up
+  const times = Object.fromEntries(PIPELINES.map((p) => [p, []]));
+  for (let r = 0; r < options.runs; ++r) {
+    for (const pipeline of PIPELINES.map((_, i) => PIPELINES[(i + r) % PIPELINES.length])) {
+      const loaded = await loadPage(browser, url(pipeline));
+      times[pipeline].push(await loaded.page.evaluate(() => window.probe.total));
+      await loaded.close();
+    }
+  }
+  console.log(`six faces of ${options.cubemap}, from blobs to a sampled cube map (ms, median [min-max] of ${options.runs} runs)`);
+  for (const [pipeline, list] of Object.entries(times))
+    console.log(`  ${pipeline.padEnd(28)} ${median(list).toFixed(0).padStart(6)} [${Math.min(...list).toFixed(0)}-${Math.max(...list).toFixed(0)}]`);
+}
 try {
+  if (options.upload) await uploadProbe();
+  else await pageProfile();
+} finally {
+  await browser.close();
+  await server.close();
+}
+
+async function pageProfile() {
   const wrapped = async (url) => {
     // loadPage's own instrumentation goes in first; the wrappers come next in the same context.
     return loadPage(browser, url, {initScripts: [wrapApis]});
@@ -51,10 +83,18 @@ try {
   for (const page of options.pages) await (await wrapped(server.url + URLS[page](options.cubemap))).close();  // warm-up
   const report = {};
   for (let r = 0; r < options.runs; ++r) {
-    for (const page of options.pages) {
+    for (const page of options.pages.map((_, i) => options.pages[(i + r) % options.pages.length])) {
       const loaded = await wrapped(server.url + URLS[page](options.cubemap));
       const calls = await loaded.page.evaluate(() => window.__calls);
       await loaded.close();
+      if (options.timeline && r === options.runs - 1) {
+        console.log(`\n${page}, run ${r + 1}: every call (start → end, ms after navigation)`);
+        const rows = [...calls.map(([n, a, b]) => [a, `${a.toFixed(0).padStart(6)} → ${b.toFixed(0).padStart(6)}  ${n}`]),
+                      ...Object.entries(loaded.marks).map(([n, t]) => [t, `${t.toFixed(0).padStart(6)}           mark ${n}`]),
+                      ...loaded.resources.map((x) => [x.start, `${x.start.toFixed(0).padStart(6)} → ${x.end.toFixed(0).padStart(6)}  load ${x.name}`]),
+                      [loaded.firstFrame, `${loaded.firstFrame.toFixed(0).padStart(6)}           first frame (synced)`]];
+        for (const [, text] of rows.sort((x, y) => x[0] - y[0])) console.log(`  ${text}`);
+      }
       const entry = (report[page] ||= {sync: {}, asyncEnd: {}, count: {}, firstFrame: [], ready: []});
       entry.firstFrame.push(loaded.firstFrame);
       entry.ready.push(loaded.ready);
@@ -74,7 +114,4 @@ try {
     for (const [k, v] of Object.entries(entry.asyncEnd))
       console.log(`    ${k.padEnd(24)} ${median(v).toFixed(0).padStart(8)}   (${entry.count[k]} calls)`);
   }
-} finally {
-  await browser.close();
-  await server.close();
 }

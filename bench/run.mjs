@@ -323,7 +323,7 @@ function machine() {
     three: version('three'),
     esbuild: version('esbuild'),
     playwright: version('playwright-core'),
-    emscripten: text('sh', ['-c', 'emcc --version 2>/dev/null | head -1']),
+    emscripten: `Emscripten ${(text('sh', ['-c', 'NODE_PATH=/usr/share/nodejs emcc --version 2>/dev/null | head -1']).match(/\d+\.\d+\.\d+/) || ['?'])[0]}`,
     commit: text('git', ['-C', ROOT, 'rev-parse', '--short', 'HEAD']),
     dirty: text('git', ['-C', ROOT, 'status', '--porcelain', '--', 'src', 'web', 'shaders']) !== '',
   };
@@ -343,6 +343,9 @@ async function main() {
   const outDir = options.quick ? path.join(BUILD, 'quick') : path.join(ROOT, 'bench');
   mkdirSync(path.join(outDir, 'charts'), {recursive: true});
 
+  // Wait for a quiet machine first, then build (incremental: quick, and it measures the newest code).
+  let quiet = true;
+  if (options.waitQuiet > 0) quiet = await waitForQuiet(options.waitQuiet);
   if (options.build) await build();
   prepareThreePeer();
 
@@ -360,8 +363,6 @@ async function main() {
   };
   makeFaceSets(config.sizes, humus ? HUMUS : path.join(ROOT, 'textures', 'sky'));
 
-  let quiet = true;
-  if (options.waitQuiet > 0) quiet = await waitForQuiet(options.waitQuiet);
   const loadBefore = os.loadavg();
   const started = new Date();
   log(`load average ${loadBefore.map((l) => l.toFixed(2)).join(' ')}; ${options.runs} runs, ${options.frames} frames each`);

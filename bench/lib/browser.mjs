@@ -59,9 +59,10 @@ function adapterSource() {
   })()`;
 }
 
-export async function launchBrowser() {
-  const browser = await chromium.launch({executablePath: CHROMIUM, headless: true, args: FLAGS});
-  return browser;
+// programCache: keep Chromium's GPU program cache (shaders compiled by an earlier load are reused).
+export function launchBrowser({programCache = false} = {}) {
+  const args = programCache ? FLAGS.filter((flag) => !flag.includes('-cache')) : FLAGS;
+  return chromium.launch({executablePath: CHROMIUM, headless: true, args});
 }
 
 async function newPage(browser, initScripts = []) {

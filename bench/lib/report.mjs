@@ -18,7 +18,7 @@ function targetRows(results) {
     const ff = results.firstFrame[set.name];
     const hand = pairedRatio(ff.ours, ff.hand);
     const three = pairedRatio(ff.ours, ff.three);
-    rows.push([`first frame, ${set.name}`, `≤ ${TARGETS.firstHand}× ${P.hand.label}`,
+    rows.push([`first frame, ${set.name}`, `≤ ${TARGETS.firstHand.toFixed(1)}× ${P.hand.label}`,
                `${spread(summary(ff.ours))} ms`, `${spread(summary(ff.hand))} ms`, ratioText(hand), verdict(hand, TARGETS.firstHand)]);
     rows.push([`first frame, ${set.name}`, `≤ ${TARGETS.firstThree}× ${P.three.label}`,
                `${spread(summary(ff.ours))} ms`, `${spread(summary(ff.three))} ms`, ratioText(three), verdict(three, TARGETS.firstThree)]);
