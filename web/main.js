@@ -242,7 +242,7 @@
     });
     canvas.addEventListener('keydown', (e) => {
       const moves = {ArrowLeft: [-20, 0], ArrowRight: [20, 0], ArrowUp: [0, -20], ArrowDown: [0, 20]};
-      if (moves[e.key]) M._envmap_drag(...moves[e.key]);
+      if (moves[e.key]) M._envmap_drag(...moves[e.key], canvas.clientHeight);
       else if (e.key === '+' || e.key === '=') M._envmap_zoom(0.9);
       else if (e.key === '-') M._envmap_zoom(1 / 0.9);
       else return;
@@ -266,7 +266,7 @@
     canvas.addEventListener('pointermove', (e) => {
       const last = pointers.get(e.pointerId);
       if (!last) return;
-      if (pointers.size === 1) M._envmap_drag(e.clientX - last.x, e.clientY - last.y);
+      if (pointers.size === 1) M._envmap_drag(e.clientX - last.x, e.clientY - last.y, canvas.clientHeight);
       pointers.set(e.pointerId, {x: e.clientX, y: e.clientY});
       if (pointers.size === 2) {
         const now = spread();

@@ -21,9 +21,6 @@ using namespace envmap;
 
 namespace {
 
-constexpr float kOrbitRadiansPerSecond = 0.35f;
-constexpr float kRadiansPerPixel = 0.008f;
-
 // The page opens on the mirror sphere, seen from a little above (as scripts/run's renders were),
 // slowly orbiting; URL parameters override each of these.
 SceneOptions initial_scene() {
@@ -261,10 +258,10 @@ EMSCRIPTEN_KEEPALIVE void envmap_set_animate(int on) {
     page.animate = on;
     page.last_time_ms = -1.0;
 }
-// A drag of (dx, dy) CSS pixels: right turns the camera to the right around the sphere, down
-// tilts it up over the top.
-EMSCRIPTEN_KEEPALIVE void envmap_drag(float dx, float dy) {
-    page.scene.frame.camera = orbit(page.scene.frame.camera, -dx * kRadiansPerPixel, dy * kRadiansPerPixel);
+// A drag of (dx, dy) CSS pixels over a view `height` CSS pixels tall: the sphere follows the
+// pointer, with the same feel as the desktop window (core's orbit_by_drag).
+EMSCRIPTEN_KEEPALIVE void envmap_drag(float dx, float dy, float height) {
+    page.scene.frame.camera = orbit_by_drag(page.scene.frame.camera, dx, dy, height);
     page.dirty = true;
 }
 // factor < 1 moves closer.
@@ -285,7 +282,7 @@ EMSCRIPTEN_KEEPALIVE int envmap_frame(double time_ms) {
     if (page.animate) {
         if (page.last_time_ms >= 0.0) {
             const double seconds = std::fmin((time_ms - page.last_time_ms) / 1000.0, 0.1);
-            page.scene.frame.camera = orbit(page.scene.frame.camera, float(seconds) * kOrbitRadiansPerSecond, 0.0f);
+            page.scene.frame.camera = animate_orbit(page.scene.frame.camera, float(seconds));
             page.dirty = true;
         }
         page.last_time_ms = time_ms;
