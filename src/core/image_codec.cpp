@@ -79,6 +79,68 @@ bool jpeg_complete(std::string_view bytes) {
     return scan != std::string_view::npos && bytes.find("\xff\xd9", scan) != std::string_view::npos;
 }
 
+// stb_image keeps its quantization and Huffman tables in memory it does not clear: a scan that
+// uses a table the file never defines (a Motion-JPEG frame, a damaged file) decodes from whatever
+// that memory held. Walks the markers and names the first table a scan needs and lacks ("" if none).
+std::string jpeg_missing_table(std::string_view bytes) {
+    auto byte = [&](std::size_t at) { return static_cast<unsigned char>(bytes[at]); };
+    unsigned quantization = 0, dc = 0, ac = 0;  // bit i: table i defined
+    int component_table[256];
+    for (int& table : component_table) table = -1;
+    bool progressive = false;
+    for (std::size_t at = 2; at + 4 <= bytes.size();) {
+        if (byte(at) != 0xff) return {};  // not a marker where one belongs: stb_image judges
+        const unsigned marker = byte(at + 1);
+        if (marker == 0xff) { ++at; continue; }  // fill byte
+        if (marker == 0xd9) return {};
+        if (marker == 0x01 || (marker >= 0xd0 && marker <= 0xd7)) { at += 2; continue; }
+        const std::size_t length = std::size_t(byte(at + 2)) << 8 | byte(at + 3);
+        if (length < 2 || at + 2 + length > bytes.size()) return {};
+        const std::size_t begin = at + 4, end = at + 2 + length;
+        if (marker == 0xdb) {  // DQT: (precision, table), then 64 entries of 1 or 2 bytes
+            for (std::size_t p = begin; p < end;) {
+                const unsigned table = byte(p) & 15, size = (byte(p) >> 4) ? 128 : 64;
+                if (p + 1 + size > end) break;
+                if (table < 4) quantization |= 1u << table;
+                p += 1 + size;
+            }
+        } else if (marker == 0xc4) {  // DHT: (class, table), 16 counts, then the symbols
+            for (std::size_t p = begin; p + 17 <= end;) {
+                std::size_t symbols = 0;
+                for (int i = 1; i <= 16; ++i) symbols += byte(p + i);
+                if (p + 17 + symbols > end) break;
+                const unsigned table = byte(p) & 15;
+                if (table < 4) ((byte(p) >> 4) ? ac : dc) |= 1u << table;
+                p += 17 + symbols;
+            }
+        } else if (marker >= 0xc0 && marker <= 0xc2 && length >= 8) {  // SOF0-2: the components' tables
+            progressive = marker == 0xc2;
+            for (std::size_t p = begin + 6, n = 0; n < byte(begin + 5) && p + 3 <= end; ++n, p += 3)
+                component_table[byte(p)] = byte(p + 2);
+        } else if (marker == 0xda && length >= 3) {  // SOS: check, then skip the entropy-coded data
+            const std::size_t count = byte(begin);
+            if (begin + 1 + 2 * count + 3 > end) return {};
+            const unsigned start = byte(begin + 1 + 2 * count), high = byte(begin + 3 + 2 * count) >> 4;
+            for (std::size_t n = 0; n < count; ++n) {
+                const int table = component_table[byte(begin + 1 + 2 * n)];
+                const unsigned huffman = byte(begin + 2 + 2 * n), dc_table = huffman >> 4, ac_table = huffman & 15;
+                if (table >= 0 && table < 4 && !(quantization >> table & 1)) return "quantization";
+                const bool uses_dc = !progressive || (start == 0 && high == 0), uses_ac = !progressive || start > 0;
+                if (uses_dc && dc_table < 4 && !(dc >> dc_table & 1)) return "Huffman";
+                if (uses_ac && ac_table < 4 && !(ac >> ac_table & 1)) return "Huffman";
+            }
+            std::size_t p = end;
+            while (p + 1 < bytes.size() &&
+                   !(byte(p) == 0xff && byte(p + 1) != 0 && !(byte(p + 1) >= 0xd0 && byte(p + 1) <= 0xd7)))
+                ++p;
+            at = p;
+            continue;
+        }
+        at = end;
+    }
+    return {};
+}
+
 }  // namespace
 
 Result<ImageInfo> read_image_info(std::string_view bytes, const std::string& name) {
@@ -111,6 +173,11 @@ Result<ImageInfo> read_image_info(std::string_view bytes, const std::string& nam
     if (width <= 0 || height <= 0)
         return Error{name + ": " + std::to_string(width) + "x" + std::to_string(height) + " has no pixels"};
     if (width > kMaxImageSide || height > kMaxImageSide) return too_large(width, height);
+    if (jpeg) {
+        if (const std::string table = jpeg_missing_table(bytes); !table.empty())
+            return Error{name + ": cannot decode (a scan of the JPEG uses a " + table +
+                         " table that the file does not define)"};
+    }
     if (png && !png_data_can_hold(bytes, chunks, width, height))
         return Error{name + ": truncated or corrupt PNG (its compressed data is too short for " + std::to_string(width) +
                      "x" + std::to_string(height) + " pixels)"};

@@ -37,13 +37,19 @@ using test::TempDir;
 
 std::string big_endian16(int value) { return {char(value >> 8), char(value & 0xff)}; }
 
-// A JPEG that is all header: a frame of width x height, one gray component, a scan with no data.
-// read_image_info takes its size; decoding it would give width * height * 4 bytes of black.
+// A JPEG that is all header: a frame of width x height, one gray component, a quantization table,
+// a DC and an AC Huffman table of one 1-bit code each, and a scan with no data. stb_image decodes it
+// as all-zero bits (every block flat gray), so read_image_info takes its size, and decoding it would
+// really give width * height * 4 bytes.
 std::string jpeg_claiming(int width, int height) {
-    std::string frame = std::string("\xff\xc0\x00\x0b\x08", 5) + big_endian16(height) + big_endian16(width) +
-                        std::string("\x01\x01\x11\x00", 4);
-    std::string scan("\xff\xda\x00\x08\x01\x01\x00\x00\x3f\x00", 10);
-    return std::string("\xff\xd8", 2) + frame + scan + std::string("\xff\xd9", 2);
+    const std::string quantization = std::string("\xff\xdb\x00\x43\x00", 5) + std::string(64, '\x01');
+    const std::string counts = std::string(1, '\x01') + std::string(15, '\0');  // one code of 1 bit
+    const std::string huffman = std::string("\xff\xc4\x00\x26", 4) + '\x00' + counts + '\x00' +  // DC: category 0
+                                '\x10' + counts + '\x00';                                            // AC: EOB
+    const std::string frame = std::string("\xff\xc0\x00\x0b\x08", 5) + big_endian16(height) + big_endian16(width) +
+                              std::string("\x01\x01\x11\x00", 4);
+    const std::string scan("\xff\xda\x00\x08\x01\x01\x00\x00\x3f\x00", 10);
+    return std::string("\xff\xd8", 2) + quantization + huffman + frame + scan + std::string("\xff\xd9", 2);
 }
 
 std::uint32_t crc32(const std::string& bytes) {
@@ -154,11 +160,24 @@ TEST(HeaderOnlyImages, AreWhatTheTestsThinkTheyAre) {
     ASSERT_TRUE(info) << info.error();
     EXPECT_EQ(info->width, 8192);
     EXPECT_EQ(info->height, 4096);
-    // ...and a small one really decodes (to black), so a large one would really allocate.
+    // ...and a small one really decodes (to mid gray), so a large one would really allocate.
     Result<Image> small = decode_image(jpeg_claiming(16, 8), "small.jpg");
     ASSERT_TRUE(small) << small.error();
     EXPECT_EQ(small->width, 16);
-    EXPECT_EQ(small->rgba.size(), 16u * 8u * 4u);
+    ASSERT_EQ(small->rgba.size(), 16u * 8u * 4u);
+    for (std::size_t i = 0; i < small->rgba.size(); ++i) EXPECT_EQ(small->rgba[i], i % 4 == 3 ? 255 : 128) << i;
+}
+
+TEST(JpegTables, AScanWithATableTheFileDoesNotDefineIsRefused) {
+    // stb_image would decode it from memory it never cleared (different pictures from run to run).
+    std::string no_huffman = jpeg_claiming(16, 16);
+    no_huffman.erase(no_huffman.find("\xff\xc4"), 2 + 0x26);
+    EXPECT_EQ(decode_image(no_huffman, "mjpeg.jpg").error(),
+              "mjpeg.jpg: cannot decode (a scan of the JPEG uses a Huffman table that the file does not define)");
+    std::string no_quantization = jpeg_claiming(16, 16);
+    no_quantization.erase(no_quantization.find("\xff\xdb"), 2 + 0x43);
+    EXPECT_EQ(decode_image(no_quantization, "q.jpg").error(),
+              "q.jpg: cannot decode (a scan of the JPEG uses a quantization table that the file does not define)");
 }
 
 TEST(CubeMapLimits, FaceAboveTheFixedCapIsRefusedFromItsHeader) {
