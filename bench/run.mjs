@@ -365,6 +365,9 @@ async function main() {
 
   const loadBefore = os.loadavg();
   const started = new Date();
+  const loadSamples = [loadBefore[0]];  // the 1-minute load average, every 30 s of the run
+  const sampler = setInterval(() => loadSamples.push(os.loadavg()[0]), 30000);
+  sampler.unref();
   log(`load average ${loadBefore.map((l) => l.toFixed(2)).join(' ')}; ${options.runs} runs, ${options.frames} frames each`);
 
   const site = path.join(BUILD, 'web', 'site');
@@ -384,12 +387,14 @@ async function main() {
     await server.close();
   }
   const nativeResults = nativeBench(options, config);
+  clearInterval(sampler);
+  loadSamples.push(os.loadavg()[0]);
 
   const results = {
     meta: {
       date: started.toISOString(), finished: new Date().toISOString(), quick: options.quick, runs: options.runs,
       frames: options.frames, scaleFrames: config.scaleFrames, nativeFrames: config.nativeFrames,
-      loadBefore, loadAfter: os.loadavg(), quiet, waitedMinutes: options.waitQuiet, ...machine(),
+      loadBefore, loadAfter: os.loadavg(), loadSamples, quiet, waitedMinutes: options.waitQuiet, ...machine(),
     },
     pages: Object.fromEntries(PAGE_ORDER.map((p) => [p, PAGES[p]])),
     sets: sets.map(({name, label}) => ({name, label})),

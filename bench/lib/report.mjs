@@ -152,8 +152,9 @@ export function writeReport(results, charts) {
   const targets = table(['measure', 'target', 'ours', 'peer', 'ratio, median [min–max] of paired runs', ''], targetRows(results));
   const native = nativeTables(results);
   const scaling = scalingTables(results);
-  const noisy = !m.quiet || m.loadBefore[0] >= 2.5
-    ? `\n**The machine was not quiet**: load average ${load(m.loadBefore)} at the start${m.waitedMinutes ? ` after waiting up to ${m.waitedMinutes} minutes for it to fall below 2.5` : ''}. ` +
+  const busiest = Math.max(m.loadBefore[0], ...(m.loadSamples || []));
+  const noisy = !m.quiet || busiest >= 2.5
+    ? `\n**The machine was not quiet**: load average ${load(m.loadBefore)} at the start${m.waitedMinutes ? ` (after waiting up to ${m.waitedMinutes} minutes for it to fall below 2.5${m.quiet ? '' : ', which it never did'})` : ''}, up to ${fmt(busiest, 1)} during the run. ` +
       'Other work shared the 2 cores, so absolute times are inflated and spread; the ratios, measured side by side with the pages alternating, are what to read.\n'
     : '';
   const markdown = `# Benchmarks
@@ -170,7 +171,7 @@ ${noisy}
 | --- | --- |
 | CPU | ${m.cpu}, ${m.memory} |
 | system | ${m.system} |
-| load average (1, 5, 15 min) | ${load(m.loadBefore)} at the start, ${load(m.loadAfter)} at the end |
+| load average (1, 5, 15 min) | ${load(m.loadBefore)} at the start, ${load(m.loadAfter)} at the end${m.loadSamples ? `; the 1-minute figure every 30 s of the run: median ${fmt(median(m.loadSamples), 1)}, from ${fmt(Math.min(...m.loadSamples), 1)} to ${fmt(Math.max(...m.loadSamples), 1)}` : ''} |
 | browser | Chromium ${results.browser.version}, headless, WebGL2 on ${results.browser.webgl} |
 | native GL | ${mesa} |
 | tools | Node ${m.node}, three ${m.three}, esbuild ${m.esbuild} (three.js bundle), playwright-core ${m.playwright}, ${m.emscripten} |
