@@ -16,6 +16,7 @@
   const progress = {faces: 0, normalMap: false};
 
   function fail(message) {
+    console.error(`envmap: ${message}`);
     body.dataset.state = 'error';
     $('progress').textContent = '';
     const alert = $('alert');
@@ -24,7 +25,7 @@
   }
 
   function showProgress() {
-    $('progress').textContent = `Loading ${progress.faces} / 6 faces` +
+    if (body.dataset.state !== 'error') $('progress').textContent = `Loading ${progress.faces} / 6 faces` +
       (progress.normalMap ? ', normal map ✓' : ', normal map …');
   }
 
@@ -39,9 +40,22 @@
   const call = (name, ...args) =>
     M.ccall(name, 'string', args.map((a) => (typeof a === 'string' ? 'string' : 'number')), args);
 
-  // Fetches one image and has the browser decode it to RGBA with the file's own values: no colour
-  // management, no premultiplied alpha. Errors name the file and what went wrong.
-  async function decode(url) {
+  // [width, height] from a PNG's or JPEG's header; 0 for neither, null when no size is found.
+  function imageSize(b) {
+    const u16 = (i) => b[i] << 8 | b[i + 1], u32 = (i) => (u16(i) << 16 | u16(i + 2)) >>> 0;
+    if (u32(0) === 0x89504e47) return u32(12) === 0x49484452 ? [u32(16), u32(20)].map((n) => Math.min(n, 2 ** 31 - 1)) : null;
+    if (u16(0) !== 0xffd8) return 0;
+    for (let i = 2, m; i + 9 < b.length && b[i] === 0xff; i += m === 0xff ? 1 : m === 1 || (m & 0xf8) === 0xd0 ? 2 : 2 + u16(i + 2)) {
+      m = b[i + 1];
+      if (m >= 0xc0 && m <= 0xcf && m !== 0xc4 && m !== 0xc8 && m !== 0xcc) return [u16(i + 7), u16(i + 5)];
+    }
+    return null;
+  }
+
+  // Fetches one image, checks the size in its header before anything is decoded, and has the
+  // browser decode it to RGBA with the file's own values: no colour management, no premultiplied
+  // alpha. Errors name the file and what went wrong.
+  async function decode(url, kind) {
     let response;
     try {
       response = await fetch(url);
@@ -49,12 +63,18 @@
       throw new Error(`${url}: could not be fetched (${error.message})`);
     }
     if (!response.ok) throw new Error(`${url}: HTTP ${response.status} ${response.statusText}`.trim());
-    const blob = await response.blob();
+    const bytes = new Uint8Array(await response.arrayBuffer());
+    const size = imageSize(bytes);
+    const bad = new Error(`${url}: ${size === 0 ? 'not a PNG or JPEG image' : 'cannot be decoded (not a complete PNG or JPEG image)'}`);
+    if (!size) throw bad;
+    // A face (kind 0) or normal map (1) that large: the core's caps, the device's limits, the budget.
+    const tooLarge = call('envmap_check_image', kind, ...size, url);
+    if (tooLarge) throw new Error(tooLarge);
     let bitmap;
     try {
-      bitmap = await createImageBitmap(blob, {colorSpaceConversion: 'none', premultiplyAlpha: 'none'});
-    } catch (error) {
-      throw new Error(`${url}: cannot be decoded (not a complete PNG or JPEG image)`);
+      bitmap = await createImageBitmap(new Blob([bytes]), {colorSpaceConversion: 'none', premultiplyAlpha: 'none'});
+    } catch {
+      throw bad;
     }
     const {width, height} = bitmap;
     const context = new OffscreenCanvas(width, height).getContext('2d', {willReadFrequently: true});
@@ -94,7 +114,7 @@
     showProgress();
     const mine = generation;
     return Promise.all(layout.stems.map(async (stem) => {
-      const face = await decode(`${folder}/${stem}${extension}`);
+      const face = await decode(`${folder}/${stem}${extension}`, 0);
       if (mine === generation) ++progress.faces, showProgress();
       return face;
     }));
@@ -107,7 +127,7 @@
     faces.forEach((face, i) => {
       const pointer = M.ccall('envmap_face_pixels', 'number', ['number', 'number', 'number', 'string'],
                               [i, face.width, face.height, face.url]);
-      if (!pointer) throw new Error(`${face.url}: ${face.width}x${face.height} is too large`);
+      if (!pointer) throw new Error(call('envmap_check_image', 0, face.width, face.height, face.url));
       M.HEAPU8.set(face.data, pointer);
     });
     const error = call('envmap_end_cube_map', layout.flip);
@@ -127,7 +147,7 @@
 
   function useNormalMap(image) {
     const pointer = M._envmap_normal_map_pixels(image.width, image.height);
-    if (!pointer) throw new Error(`${image.url}: ${image.width}x${image.height} is too large`);
+    if (!pointer) throw new Error(call('envmap_check_image', 1, image.width, image.height, image.url));
     M.HEAPU8.set(image.data, pointer);
     M._envmap_end_normal_map();
   }
@@ -357,7 +377,7 @@
     mark('layout');
     const textures = Promise.all([
       fetchFaces(cubemap, found),
-      decode(normalmap).then((image) => (progress.normalMap = true, showProgress(), image)),
+      decode(normalmap, 1).then((image) => (progress.normalMap = true, showProgress(), image)),
     ]);
     textures.catch(() => {});  // handled below, after the context and the shaders
 

@@ -4,9 +4,11 @@
 // downloading anything again) and the Renderer. JavaScript does the DOM, the fetches and the image
 // decoding, and calls these functions; every "const char*" they return is "" for success or a
 // message for the page to show as text.
+#include <emscripten/em_js.h>
 #include <emscripten/emscripten.h>
 #include <emscripten/html5.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -39,6 +41,8 @@ struct Page {
 
     EMSCRIPTEN_WEBGL_CONTEXT_HANDLE context = 0;
     bool context_lost = false;
+    TextureLimits limits;  // the core's caps and budget; the device's limits once the context is made
+    std::size_t claimed[2] = {};  // texture bytes of the cube map (0) and normal map (1) let through
     std::optional<Renderer> renderer;
 
     // What the renderer was given, kept to rebuild it after a context loss.
@@ -57,6 +61,9 @@ struct Page {
 };
 
 Page page;
+
+// One integer of the context (glGetIntegerv would bring in emscripten's whole glGet, 0.5 KB gzip).
+EM_JS(int, gl_parameter, (int name), { return GLctx.getParameter(name); });
 
 const char* reply(std::string message) {
     page.message = std::move(message);
@@ -82,6 +89,29 @@ std::string build_renderer() {
     if (page.cube_map) page.renderer->set_cube_map(*page.cube_map);
     if (page.normal_map) page.renderer->set_normal_map(*page.normal_map);
     page.dirty = true;
+    return {};
+}
+
+// "511.6 MiB".
+std::string mebibytes(std::uint64_t bytes) {  // 64 bits: size_t is 32 on wasm32
+    const int tenths = int((bytes * 10 + (1 << 19)) >> 20);
+    return std::to_string(tenths / 10) + (tenths % 10 ? "." + std::to_string(tenths % 10) : "") + " MiB";
+}
+
+// Whether a cube-map face (kind 0) or a normal map (1) of this size may be decoded and kept: the
+// core's caps, the device's limits, and the texture memory budget for one cube map and one normal
+// map together. "" or the message; what passes is counted against the budget.
+std::string check_image(int kind, int width, int height, const std::string& name) {
+    if (width <= 0 || height <= 0) return name + ": no pixels";
+    Status fits = kind ? check_normal_map_size(name, width, height, page.limits)
+                       : check_cube_face_size(name, width, height, page.limits);
+    if (!fits) return fits.error();
+    const std::size_t bytes = kind ? std::size_t(width) * height * 4 : cube_map_bytes(std::max(width, height));
+    if (bytes + page.claimed[!kind] > page.limits.max_bytes)
+        return name + ": at " + std::to_string(width) + "x" + std::to_string(height) +
+               " the cube map and normal map would take " + mebibytes(bytes + page.claimed[!kind]) +
+               ", more than the limit of " + mebibytes(page.limits.max_bytes) + " for textures";
+    page.claimed[kind] = bytes;
     return {};
 }
 
@@ -168,7 +198,15 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_start(const char* canvas) {
         return reply("This browser could not give the page a WebGL2 context, which it needs to draw. "
                      "Try a current Firefox, Chrome, Edge or Safari, with hardware acceleration on.");
     emscripten_webgl_make_context_current(page.context);
+    page.limits.device_max_cube_face = gl_parameter(GL_MAX_CUBE_MAP_TEXTURE_SIZE);
+    page.limits.device_max_texture = gl_parameter(GL_MAX_TEXTURE_SIZE);
     return ok();
+}
+
+// The size in an image file's header, before the browser decodes it: "" when a cube-map face
+// (kind 0) or normal map (1) that large may be decoded, else why not (with both sizes).
+EMSCRIPTEN_KEEPALIVE const char* envmap_check_image(int kind, int width, int height, const char* name) {
+    return reply(check_image(kind, width, height, name));
 }
 
 // The browser took the context away (webglcontextlost): the renderer's GL objects are gone.
@@ -207,9 +245,7 @@ EMSCRIPTEN_KEEPALIVE void envmap_begin_cube_map() {
 // Room for one decoded face (RGBA, top row first, as the browser decoded it); JavaScript copies
 // the pixels into the returned memory.
 EMSCRIPTEN_KEEPALIVE std::uint8_t* envmap_face_pixels(int face, int width, int height, const char* name) {
-    if (face < 0 || face >= kFaceCount || width <= 0 || height <= 0 || width > kMaxImageSide ||
-        height > kMaxImageSide)
-        return nullptr;
+    if (face < 0 || face >= kFaceCount || !check_image(0, width, height, name).empty()) return nullptr;
     Image& image = page.pending.faces[face];
     image.width = width;
     image.height = height;
@@ -236,7 +272,7 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_end_cube_map(int flip_rows_of_faces) {
 
 // Room for the decoded normal map; envmap_end_normal_map() then hands it to the renderer.
 EMSCRIPTEN_KEEPALIVE std::uint8_t* envmap_normal_map_pixels(int width, int height) {
-    if (width <= 0 || height <= 0 || width > kMaxImageSide || height > kMaxImageSide) return nullptr;
+    if (!check_image(1, width, height, "the normal map").empty()) return nullptr;
     page.pending_normal_map = Image{width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 4)};
     return page.pending_normal_map.rgba.data();
 }

@@ -12,7 +12,7 @@
 // ENVMAP_WEB_TEST_OUT=DIR keeps the renders, references, masks and screenshots there.
 import assert from 'node:assert/strict';
 import {execFileSync} from 'node:child_process';
-import {mkdirSync, mkdtempSync, rmSync, unlinkSync, writeFileSync} from 'node:fs';
+import {copyFileSync, mkdirSync, mkdtempSync, readFileSync, rmSync, unlinkSync, writeFileSync} from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import {pathToFileURL} from 'node:url';
@@ -31,6 +31,28 @@ const TIMEOUT = 90_000;  // SwiftShader on a busy 2-core machine: a page can tak
 let data, out, server, base, browser;
 
 const tool = (...args) => execFileSync(TOOL, args, {encoding: 'utf8'});
+const FACES = ['posx', 'negx', 'posy', 'negy', 'posz', 'negz'];
+
+// Only the start of a PNG, up to its IHDR chunk (CRC left zero): a header that claims a size.
+function pngHeader(width, height) {
+  const bytes = Buffer.alloc(33);
+  Buffer.from('89504e470d0a1a0a0000000d49484452', 'hex').copy(bytes);
+  bytes.writeUInt32BE(width, 16);
+  bytes.writeUInt32BE(height, 20);
+  bytes[24] = 8, bytes[25] = 6;  // 8-bit RGBA
+  return bytes;
+}
+// Only the start of a baseline JPEG: SOI, a JFIF APP0 segment (to be skipped) and SOF0.
+function jpegHeader(width, height) {
+  const bytes = Buffer.from('ffd8ffe000104a46494600010100000100010000ffc0001108000000000301220002110103110100', 'hex');
+  bytes.writeUInt16BE(height, 25);
+  bytes.writeUInt16BE(width, 27);
+  return bytes;
+}
+function writeFaces(folder, extension, bytes) {
+  mkdirSync(path.join(data, folder));
+  for (const face of FACES) writeFileSync(path.join(data, folder, face + extension), bytes);
+}
 
 before(async () => {
   data = mkdtempSync(path.join(os.tmpdir(), 'envmap-web-'));
@@ -45,11 +67,25 @@ before(async () => {
   tool('cubemap', '--out', path.join(data, 'missing'), '--layout', '0', '--face-size', '16', '--seed', '1');
   unlinkSync(path.join(data, 'missing', 'negy.png'));
   tool('cubemap', '--out', path.join(data, 'corrupt'), '--layout', '0', '--face-size', '16', '--seed', '1');
-  writeFileSync(path.join(data, 'corrupt', 'negz.png'), Buffer.from('\x89PNG\r\n\x1a\nthis is not the rest of a PNG'));
+  writeFileSync(path.join(data, 'corrupt', 'negz.png'), Buffer.from('\x89PNG\r\n\x1a\nthis is not the rest of a PNG', 'latin1'));
+  // Half a download: a real face cut in the middle of its pixel data.
+  tool('cubemap', '--out', path.join(data, 'half'), '--layout', '0', '--face-size', '64', '--seed', '3');
+  const whole = readFileSync(path.join(data, 'half', 'posy.png'));
+  writeFileSync(path.join(data, 'half', 'posy.png'), whole.subarray(0, whole.length >> 1));
   tool('cubemap', '--out', path.join(data, 'mixed'), '--layout', '0', '--face-size', '16', '--seed', '1',
        '--face', '3:8x8');
   tool('cubemap', '--out', path.join(data, 'oblong'), '--layout', '1', '--face-size', '16', '--seed', '1',
        '--face', '2:16x12');
+  tool('cubemap', '--out', path.join(data, 'gif'), '--layout', '0', '--face-size', '16', '--seed', '1');
+  writeFileSync(path.join(data, 'gif', 'posz.png'), Buffer.from('474946383961010001000000002c00000000010001000002003b', 'hex'));
+  // Headers that claim more than the page may take: over the core's 8192 cap (PNG and JPEG), over
+  // the 512 MiB budget alone (6000^2 faces), and just under it alone but over it with the default
+  // 512x256 normal map (4728^2 faces: 511.6 MiB + 0.5 MiB).
+  writeFaces('huge-png', '.png', pngHeader(9000, 9000));
+  writeFaces('huge-jpeg', '.jpg', jpegHeader(10000, 10000));
+  writeFaces('over-budget', '.png', pngHeader(6000, 6000));
+  writeFaces('budget', '.png', pngHeader(4728, 4728));
+  writeFileSync(path.join(data, 'huge-normal.png'), pngHeader(9000, 9000));
   ({server, url: base} = await serve(SITE, {port: 0, mounts: {'/test-data/': data}}));
   browser = await launch();
 });
@@ -73,6 +109,10 @@ async function open(query = '', {viewport = {width: 1280, height: 800}, setup, w
   });
   page.errors = [];
   page.on('pageerror', (error) => page.errors.push(error.message));
+  page.console = [];
+  page.on('console', (message) => message.type() === 'error' && page.console.push(message.text()));
+  page.dialogs = [];
+  page.on('dialog', (dialog) => (page.dialogs.push(dialog.message()), dialog.dismiss()));
   if (setup) await setup(page);
   await page.goto(base + query);
   if (wait) await settled(page);
@@ -194,6 +234,8 @@ describe('errors', {timeout: 10 * TIMEOUT}, () => {
     ['an unknown part', '?part=7', ['part', 'expected 1, 2, 3 or 4']],
     ['the eye at the target', '?eye=0,0,0', ['eye', 'target']],
     ['a cube map from another site', '?cubemap=//example.invalid/sky', ['only paths on this site']],
+    ['a half-downloaded face', '?cubemap=test-data/half', ['test-data/half/posy.png', 'cannot be decoded']],
+    ['a face that is a GIF', '?cubemap=test-data/gif', ['test-data/gif/posz.png', 'not a PNG or JPEG image']],
   ];
   for (const [what, query, words] of cases) {
     test(what, async () => {
@@ -347,3 +389,78 @@ describe('the page and its controls', {timeout: 6 * TIMEOUT}, () => {
     await page.close();
   });
 });
+
+// Runs `check(value)` for every value, a few pages at a time.
+async function eachOf(values, check, at = 2) {
+  for (let i = 0; i < values.length; i += at) await Promise.all(values.slice(i, i + at).map(check));
+}
+
+describe('texture limits, checked from the file headers before anything is decoded', {timeout: 10 * TIMEOUT}, () => {
+  // Records the size of every file the page has the browser decode (the refused ones here are
+  // headers of at most 41 bytes).
+  const countDecodes = (p) => p.addInitScript(() => {
+    window.decoded = [];
+    const decode = window.createImageBitmap;
+    window.createImageBitmap = (blob, ...rest) => (window.decoded.push(blob.size), decode(blob, ...rest));
+  });
+  const headersDecoded = (page) => page.evaluate(() => window.decoded.filter((size) => size <= 41).length);
+  // A device with smaller limits than SwiftShader's (16384 cube map, 8192 texture), e.g. a phone.
+  const deviceLimit = (name, value) => (p) => p.addInitScript(([name, value]) => {
+    const get = WebGL2RenderingContext.prototype.getParameter;
+    WebGL2RenderingContext.prototype.getParameter = function (which) {
+      return which === name ? value : get.call(this, which);
+    };
+  }, [name, value]);
+  const MAX_CUBE_MAP_TEXTURE_SIZE = 0x851c, MAX_TEXTURE_SIZE = 0x0d33;
+  const normalSize = () => {
+    const png = readFileSync(path.join(data, 'normal.png'));
+    return `${png.readUInt32BE(16)}x${png.readUInt32BE(20)}`;
+  };
+
+  const cases = [
+    ['PNG faces over the 8192 cap', '?cubemap=test-data/huge-png', countDecodes,
+     [/test-data\/huge-png\/\w+\.png: 9000x9000 is larger than the limit of 8192 pixels a side for a cube-map face/]],
+    ['JPEG faces over the 8192 cap', '?cubemap=test-data/huge-jpeg', countDecodes,
+     [/test-data\/huge-jpeg\/\w+\.jpg: 10000x10000 is larger than the limit of 8192 pixels a side for a cube-map face/]],
+    ['a normal map over the 8192 cap', '?cubemap=test-data/random-0&normalmap=test-data/huge-normal.png', countDecodes,
+     [/^test-data\/huge-normal\.png: 9000x9000 is larger than (this device's )?limit of 8192 pixels a side for a normal map$/]],
+    ['faces larger than the device takes', '?cubemap=test-data/random-0', deviceLimit(MAX_CUBE_MAP_TEXTURE_SIZE, 8),
+     [/test-data\/random-0\/\w+\.png: 16x16 is larger than this device's limit of 8 pixels a side for a cube-map face/]],
+    ['a normal map larger than the device takes', '?cubemap=test-data/random-0&normalmap=test-data/normal.png',
+     deviceLimit(MAX_TEXTURE_SIZE, 8),
+     [() => new RegExp(`^test-data/normal\\.png: ${normalSize()} is larger than this device's limit of 8 pixels a ` +
+                       'side for a normal map$')]],
+    ['faces over the texture memory budget', '?cubemap=test-data/over-budget', countDecodes,
+     [/test-data\/over-budget\/\w+\.png: at 6000x6000 the cube map and normal map would take 824(\.5)? MiB, more than the limit of 512 MiB for textures/]],
+  ];
+  for (const [what, query, setup, patterns] of cases) {
+    test(what, async () => {
+      const page = await open(query, {setup});
+      assert.equal(await state(page), 'error');
+      const text = await alertText(page);
+      for (const pattern of patterns) assert.match(text, typeof pattern === 'function' ? pattern() : pattern);
+      if (setup === countDecodes)
+        assert.equal(await headersDecoded(page), 0, 'none of the refused images was decoded');
+      assert.ok(page.console.some((line) => line.includes(text)), 'the message is in the console too');
+      await page.waitForTimeout(200);  // the other downloads finish meanwhile: no progress over the message
+      assert.equal(await page.locator('#progress').textContent(), '');
+      assert.deepEqual(page.errors, []);
+      await page.screenshot({path: path.join(out, `limit-${what.replaceAll(' ', '-')}.png`)});
+      await page.close();
+    });
+  }
+
+  test('the budget is for the cube map and the normal map together', async () => {
+    // 4728^2 faces alone (511.6 MiB) would fit in 512 MiB; with the default normal map they do not.
+    const page = await open('?animate=0&size=64x64', {setup: countDecodes});
+    assert.equal(await state(page), 'ready', await alertText(page));
+    await page.evaluate(() => document.getElementById('cubemap').add(new Option('budget', 'test-data/budget')));
+    await page.locator('#cubemap').selectOption('test-data/budget');
+    await page.waitForFunction(() => document.body.dataset.state === 'error', null, {timeout: TIMEOUT});
+    assert.match(await alertText(page), /^test-data\/budget\/\w+\.png: at 4728x4728 the cube map and normal map would take 512\.1 MiB, more than the limit of 512 MiB for textures$/);
+    assert.equal(await headersDecoded(page), 0, 'none of the faces was decoded');
+    assert.ok(await snapshot(page), 'the sky is still there to draw');
+    await page.close();
+  });
+});
+
