@@ -307,7 +307,8 @@
     canvas.addEventListener('webglcontextlost', (e) => {
       e.preventDefault();
       M._envmap_context_lost();
-      if (body.dataset.state !== 'error') body.dataset.state = 'loading';
+      if (body.dataset.state === 'error') return;
+      body.dataset.state = 'restoring';
       $('progress').textContent = 'The graphics context was lost; restoring it…';
     });
     canvas.addEventListener('webglcontextrestored', () => {
@@ -318,7 +319,7 @@
 
   // Draws on every animation frame that has something new; "ready" after the first complete one.
   function loop(time) {
-    if (M._envmap_frame(time) && body.dataset.state === 'loading') {
+    if (M._envmap_frame(time) && /^(loading|restoring)$/.test(body.dataset.state)) {
       body.dataset.state = 'ready';
       $('progress').textContent = '';
       performance.mark('envmap-first-frame');

@@ -313,8 +313,9 @@ EMSCRIPTEN_KEEPALIVE void envmap_resize(int width, int height) {
 }
 
 // Called once per animation frame with its time stamp: moves the orbit and draws when something
-// changed. Returns 1 when it drew a complete frame.
+// changed. Returns 1 when it drew a complete frame. While the context is lost, time stands still.
 EMSCRIPTEN_KEEPALIVE int envmap_frame(double time_ms) {
+    if (page.context_lost) return page.last_time_ms = -1.0, 0;
     if (page.animate) {
         if (page.last_time_ms >= 0.0) {
             const double seconds = std::fmin((time_ms - page.last_time_ms) / 1000.0, 0.1);

@@ -372,20 +372,50 @@ describe('the page and its controls', {timeout: 6 * TIMEOUT}, () => {
     await page.close();
   });
 
-  test('a lost WebGL context comes back with the same picture, without downloading again', async () => {
-    const page = await open('?animate=0&size=128x128&part=4');
+  test('a lost WebGL context: drawing stops, the page says it is restoring, then the same picture comes back ' +
+       'without downloading anything', async () => {
+    // Counts the draw calls the page makes.
+    const page = await open('?animate=0&size=128x128&part=4&cubemap=test-data/random-0', {
+      setup: (p) => p.addInitScript(() => {
+        window.draws = 0;
+        for (const name of ['drawArrays', 'drawElements']) {
+          const draw = WebGL2RenderingContext.prototype[name];
+          WebGL2RenderingContext.prototype[name] = function (...args) {
+            ++window.draws;
+            return draw.apply(this, args);
+          };
+        }
+      }),
+    });
     assert.equal(await state(page), 'ready', await alertText(page));
-    const before = (await snapshot(page)).toString('base64');
+    const before = await snapshot(page);
     const fetched = page.requested.length;
     await page.evaluate(() => {
       window.loseContext = document.getElementById('view').getContext('webgl2').getExtension('WEBGL_lose_context');
-      window.loseContext.loseContext();
     });
-    await page.waitForFunction(() => document.body.dataset.state === 'loading', null, {timeout: TIMEOUT});
-    await page.evaluate(() => window.loseContext.restoreContext());
-    assert.equal(await settled(page), 'ready', await alertText(page));
-    assert.equal((await snapshot(page)).toString('base64'), before);
-    assert.deepEqual(page.requested.slice(fetched), []);
+    for (let round = 1; round <= 2; ++round) {
+      await page.evaluate(() => window.loseContext.loseContext());
+      await page.waitForFunction(() => document.body.dataset.state === 'restoring', null, {timeout: TIMEOUT});
+      assert.ok(await page.locator('#progress').isVisible(), 'the restoring message is shown');
+      assert.match(await page.locator('#progress').textContent(), /lost; restoring/);
+      assert.equal(await alertText(page), '');
+      if (round === 1) await page.screenshot({path: path.join(out, 'context-lost.png')});
+      assert.equal(await snapshot(page), null, 'nothing can be drawn without a context');
+      // With the orbit on, a page that kept drawing would draw every frame.
+      const draws = await page.evaluate(() => window.draws);
+      await page.locator('#animate').check();
+      await page.waitForTimeout(400);
+      await page.locator('#animate').uncheck();
+      assert.equal(await page.evaluate(() => window.draws), draws, 'no draw calls while the context is lost');
+      assert.equal(await state(page), 'restoring');
+
+      await page.evaluate(() => window.loseContext.restoreContext());
+      assert.equal(await settled(page), 'ready', await alertText(page));
+      assert.equal(await page.locator('#progress').textContent(), '');
+      assert.ok((await snapshot(page)).equals(before), `round ${round}: the same picture as before the loss`);
+    }
+    assert.deepEqual(page.requested.slice(fetched), [], 'nothing downloaded again (shaders and textures kept)');
+    assert.deepEqual(page.errors, []);
     await page.close();
   });
 });
