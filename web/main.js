@@ -152,11 +152,16 @@
     M._envmap_end_normal_map();
   }
 
-  // Same-origin relative paths only (a folder or file of this site).
+  // Same-origin relative paths only: a folder or file under this page's own folder. No scheme, no
+  // "//host", no absolute path, no backslash, nothing percent-encoded, no "?" or "#", and no ".."
+  // that climbs out of the page's folder (even where the URL would stop at the server's root).
   function localPath(path, what) {
-    const url = new URL(path, location.href);
-    if (url.origin !== location.origin || /^[a-z][a-z0-9+.-]*:|^\/\//i.test(path))
-      throw new Error(`${what}=${path}: only paths on this site are allowed (e.g. textures/debug)`);
+    let depth = 0, out = false;
+    for (const part of path.split('/')) if (part === '..') out ||= --depth < 0; else if (part && part !== '.') ++depth;
+    if (out || /^\/|^[a-z][\w+.-]*:|[\\%?#\0-\x1f]/i.test(path) ||
+        !new URL(path, location.href).href.startsWith(new URL('.', location.href).href))
+      throw new Error(`${what}=${path}: only paths on this site, inside this page's folder, are allowed ` +
+                      '(such as textures/debug)');
     return path.replace(/\/+$/, '');
   }
 

@@ -249,15 +249,6 @@ describe('errors', {timeout: 10 * TIMEOUT}, () => {
     });
   }
 
-  test('messages are text, never markup', async () => {
-    const evil = '<img src=x id=injected onerror="document.title=1">';
-    const page = await open(`?cubemap=${encodeURIComponent(evil)}`);
-    assert.equal(await state(page), 'error');
-    assert.ok((await alertText(page)).includes(evil));
-    assert.equal(await page.evaluate(() => document.querySelectorAll('#injected, [role=alert] *').length), 0);
-    await page.close();
-  });
-
   test('opened from file:// it says to serve it over http, with the README command', async () => {
     const page = await browser.newPage();
     await page.goto(pathToFileURL(path.join(SITE, 'index.html')).href);
@@ -491,6 +482,65 @@ describe('texture limits, checked from the file headers before anything is decod
     assert.equal(await headersDecoded(page), 0, 'none of the faces was decoded');
     assert.ok(await snapshot(page), 'the sky is still there to draw');
     await page.close();
+  });
+});
+
+describe('hostile addresses', {timeout: 10 * TIMEOUT}, () => {
+  const refused = [
+    '//example.invalid/sky', 'http://example.invalid/sky', 'https://example.invalid/sky', 'javascript:alert(1)',
+    'JaVaScRiPt:alert(1)', ' javascript:alert(1)', 'data:image/png;base64,iVBORw0KGgo=', 'blob:x', 'textures\\sky',
+    '\\\\example.invalid\\sky', '/textures/sky', '../textures/sky', 'textures/../../textures/sky', '%2e%2e/textures/sky',
+    'textures/%2f/sky', 'textures/sky#x', 'textures/sky?x=1', 'textures/sk\ty',
+  ];
+  // normalmap= goes through the same check: a few of them.
+  for (const [name, values] of [['cubemap', refused], ['normalmap', refused.filter((v, i) => i % 3 === 0)]]) {
+    test(`${name}= outside the site is refused`, async () => {
+      await eachOf(values, async (value) => {
+        const page = await open(`?${new URLSearchParams({[name]: value})}`);
+        assert.equal(await state(page), 'error', value);
+        const text = await alertText(page);
+        assert.equal(text, `${name}=${value}: only paths on this site, inside this page's folder, are allowed ` +
+                           '(such as textures/debug)', JSON.stringify(value));
+        assert.deepEqual(page.requested.filter((p) => p.startsWith('/textures/')), [], `${value}: nothing fetched`);
+        assert.deepEqual(page.foreign, [], value);
+        assert.deepEqual(page.dialogs, [], value);
+        assert.deepEqual(page.errors, [], value);
+        if (value === values[0]) await page.screenshot({path: path.join(out, `refused-${name}.png`)});
+        await page.close();
+      }, 2);
+    });
+  }
+
+  test('".." that stays inside the page\'s folder is fine', async () => {
+    const page = await open('?animate=0&size=64x64&cubemap=test-data/../textures/debug/&normalmap=./textures/normalmap.png');
+    assert.equal(await state(page), 'ready', await alertText(page));
+    assert.ok(page.requested.includes('/textures/debug/negz.png'));
+    await page.close();
+  });
+
+  test('no parameter reaches the page as markup', async () => {
+    const markup = '<img src=x id=injected onerror="window.pwned=1"><script>window.pwned=2</script>' +
+                   '<svg onload="window.pwned=3"></svg>';
+    const names = ['part', 'eye', 'target', 'up', 'fovy', 'near', 'far', 'size', 'animate', 'subdivisions',
+                   'cubemap', 'normalmap'];
+    await eachOf([...names, 'unknown', markup], async (name) => {
+      const query = new URLSearchParams(name === markup ? {[markup]: '1'} : {[name]: markup});
+      const page = await open(`?animate=0&size=64x64&${query}`);
+      const known = names.includes(name);
+      assert.equal(await state(page), known ? 'error' : 'ready', `${name}: ${await alertText(page)}`);
+      // (the core quotes at most 64 characters of a bad value)
+      if (known) assert.ok((await alertText(page)).includes(markup.slice(0, 64)), `${name}: the value shown as text`);
+      const found = await page.evaluate(() => ({
+        pwned: window.pwned ?? null,
+        injected: document.querySelectorAll('#injected, img, svg, [role=alert] *, [onerror], [onload]').length,
+        scripts: [...document.scripts].map((s) => s.getAttribute('src')),
+      }));
+      assert.deepEqual(found, {pwned: null, injected: 0, scripts: ['envmap.js', 'main.js']}, name);
+      assert.ok(!page.requested.includes('/x'), `${name}: no <img src=x> was made`);
+      assert.deepEqual(page.dialogs, [], name);
+      assert.deepEqual(page.errors, [], name);
+      await page.close();
+    });
   });
 });
 
