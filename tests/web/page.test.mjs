@@ -544,3 +544,45 @@ describe('hostile addresses', {timeout: 10 * TIMEOUT}, () => {
   });
 });
 
+describe('shaders the driver cannot compile', {timeout: 4 * TIMEOUT}, () => {
+  // The page from a server whose shaders/ folder holds a broken copy of one stage.
+  const stages = [
+    ['fragment', 'envmap.frag', (text) => text.replace('texture(u_cube_map, direction)', 'texture(u_cube_mapp, direction)'),
+     'u_cube_mapp'],
+    ['vertex', 'envmap.vert', (text) => text.replace('u_model * p', 'u_modell * p'), 'u_modell'],
+  ];
+  for (const [stage, file, breakIt, word] of stages) {
+    test(`a broken ${stage} shader shows the driver's log on the page and in the console`, async () => {
+      const shaders = path.join(data, `broken-${stage}`);
+      mkdirSync(shaders);
+      for (const name of ['envmap.vert', 'envmap.frag']) copyFileSync(path.join(SITE, 'shaders', name), path.join(shaders, name));
+      const text = readFileSync(path.join(shaders, file), 'utf8');
+      assert.ok(breakIt(text) !== text, `the ${file} the test breaks still has the line it changes`);
+      writeFileSync(path.join(shaders, file), breakIt(text));
+      const broken = await serve(SITE, {port: 0, mounts: {'/shaders/': shaders}});
+      try {
+        const page = await browser.newPage({viewport: {width: 1280, height: 800}});
+        const logged = [];
+        page.on('console', (message) => message.type() === 'error' && logged.push(message.text()));
+        await page.goto(`${broken.url}?animate=0`);
+        assert.equal(await settled(page), 'error');
+        const shown = await alertText(page);
+        assert.match(shown, new RegExp(`^shaders/${file.replace('.', '\\.')}: ${stage} shader failed to compile:\n`));
+        assert.ok(shown.includes(word), `the driver's log names ${word}: "${shown}"`);
+        assert.match(shown, /ERROR|error/, 'the log is the driver\'s');
+        assert.ok(logged.some((line) => line.includes(shown)), `the log is in the console: ${logged}`);
+        await page.waitForTimeout(200);
+        assert.equal(await page.locator('#progress').textContent(), '', 'no progress over the log');
+        // Shown over the canvas, not a blank canvas.
+        const [alert, canvas] = await Promise.all(['#alert', '#view'].map((s) => page.locator(s).boundingBox()));
+        assert.ok(await page.locator('#alert').isVisible());
+        assert.ok(alert.x >= canvas.x && alert.y >= canvas.y && alert.x + alert.width <= canvas.x + canvas.width &&
+                  alert.y + alert.height <= canvas.y + canvas.height, 'the log is shown on the canvas');
+        await page.screenshot({path: path.join(out, `broken-${stage}-shader.png`)});
+        await page.close();
+      } finally {
+        broken.server.close();
+      }
+    });
+  }
+});
