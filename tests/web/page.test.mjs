@@ -8,6 +8,10 @@
 // - Errors: a 404 face, a corrupt face, faces of mixed sizes, a face that is not square, file://,
 //   no WebGL2, bad URL values; messages name the file and the problem, and are text, not HTML.
 // - The course layout, and the controls: part buttons and keys, the cube-map menu, drag and wheel.
+// - Hardening: texture limits from the file headers before anything is decoded (the core's caps,
+//   the device's limits, the memory budget); a lost WebGL context comes back by itself with the
+//   same picture; cubemap=/normalmap= only inside the site; no parameter reaches the DOM as markup;
+//   a shader the driver cannot compile shows its log on the page and in the console.
 //
 // ENVMAP_WEB_TEST_OUT=DIR keeps the renders, references, masks and screenshots there.
 import assert from 'node:assert/strict';
@@ -215,6 +219,9 @@ describe('loading', {timeout: 4 * TIMEOUT}, () => {
     for (const stem of ['posx', 'negx', 'posy', 'negy', 'posz', 'negz'])
       assert.ok(page.requested.includes(`/textures/sky/${stem}.jpg`), `the sky's ${stem}.jpg requested`);
     assert.deepEqual(page.foreign, [], 'nothing from another origin');
+    // The icon is inline, so no request for /favicon.ico (a 404 on most servers).
+    assert.match(await page.locator('link[rel=icon]').getAttribute('href'), /^data:image\/svg\+xml,<svg /);
+    assert.ok(!page.requested.includes('/favicon.ico'));
     assert.deepEqual(page.errors, []);
     await page.close();
   });
