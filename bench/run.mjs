@@ -250,7 +250,7 @@ function nativeBench(options, config) {
   const bench = path.join(BUILD, 'native', 'bench', 'envmap-bench');
   const render = path.join(BUILD, 'native', 'src', 'envmap-render');
   const backends = ['osmesa', 'egl'];
-  const results = {backends, sizes: config.nativeSizes, parts: [1, 2, 3, 4], gl: {}, frames: {}, startup: {}};
+  const results = {backends, sizes: config.nativeSizes, parts: [1, 2, 3, 4], gl: {}, frames: {}, startup: {}, phases: {}};
   for (const b of backends) {
     results.frames[b] = {};
     for (const size of config.nativeSizes) {
@@ -265,6 +265,8 @@ function nativeBench(options, config) {
                               '--frames', String(config.nativeFrames)]);
       const json = JSON.parse(out);
       results.gl[b] = json.gl;
+      const phases = (results.phases[b] ||= {load: [], context: [], setup: []});
+      phases.load.push(json.load_ms), phases.context.push(json.context_ms), phases.setup.push(json.setup_ms);
       for (const entry of json.results) {
         const slot = results.frames[b][entry.size][entry.part];
         slot.finish.push(median(entry.finish_ms));

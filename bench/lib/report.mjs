@@ -123,8 +123,10 @@ function nativeTables(results) {
   const readback = table(['backend', 'size', ...n.parts.map((p) => `W07P${p} draw + read_pixels`)], readRows);
   const startRows = Object.entries(n.startup).map(([set, byBackend]) =>
     [set, ...n.backends.map((b) => `${spread(summary(byBackend[b]))} ms`)]);
+  const phases = n.phases ? table(['backend', 'read + decode the faces and normal map (stb_image)', 'make the context', 'compile + upload the textures'],
+    n.backends.map((b) => [b, ...['load', 'context', 'setup'].map((k) => `${spread(summary(n.phases[b][k]))} ms`)])) : '';
   const startup = table(['cube map', ...n.backends.map((b) => `${b}: envmap-render --part 3 --size 512x512`)], startRows);
-  return {frames, readback, startup};
+  return {frames, readback, startup, phases};
 }
 
 function scalingTables(results) {
@@ -193,6 +195,8 @@ ${chart('first-frame')}
 
 ### Where the time goes (${main.label})
 
+What these figures mean, step by step, with traces and the fixes they suggest: [PROFILE.md](PROFILE.md).
+
 ${profileTable(results, main.name)}
 
 The same loads again (${m.runs} runs, alternating) with the browser's loading, decoding, upload,
@@ -234,6 +238,11 @@ Start-up to the first PNG: the wall time of one \`envmap-render\` process (load 
 context, compile, upload, draw, read back, write the PNG).
 
 ${native.startup}
+
+Inside \`envmap-bench\` (the same steps as \`envmap-render\`, timed with the clock of the process; the
+rest of the wall time is process start, the draw, the read-back and writing the PNG):
+
+${native.phases}
 
 ${chart('native-startup')}
 
