@@ -123,7 +123,8 @@ function nativeTables(results) {
   const readback = table(['backend', 'size', ...n.parts.map((p) => `W07P${p} draw + read_pixels`)], readRows);
   const startRows = Object.entries(n.startup).map(([set, byBackend]) =>
     [set, ...n.backends.map((b) => `${spread(summary(byBackend[b]))} ms`)]);
-  const phases = n.phases ? table(['backend', 'read + decode the faces and normal map (stb_image)', 'make the context', 'compile + upload the textures'],
+  const phases = n.phases ? '\nInside `envmap-bench` (the same steps as `envmap-render`, timed with the clock of the process; the\n' +
+    'rest of the wall time is process start, the draw, the read-back and writing the PNG):\n\n' + table(['backend', 'read + decode the faces and normal map (stb_image)', 'make the context', 'compile + upload the textures'],
     n.backends.map((b) => [b, ...['load', 'context', 'setup'].map((k) => `${spread(summary(n.phases[b][k]))} ms`)])) : '';
   const startup = table(['cube map', ...n.backends.map((b) => `${b}: envmap-render --part 3 --size 512x512`)], startRows);
   return {frames, readback, startup, phases};
@@ -238,10 +239,6 @@ Start-up to the first PNG: the wall time of one \`envmap-render\` process (load 
 context, compile, upload, draw, read back, write the PNG).
 
 ${native.startup}
-
-Inside \`envmap-bench\` (the same steps as \`envmap-render\`, timed with the clock of the process; the
-rest of the wall time is process start, the draw, the read-back and writing the PNG):
-
 ${native.phases}
 
 ${chart('native-startup')}
