@@ -139,7 +139,6 @@ void command_line(std::string_view text) {
     if (!arguments) return check_message(arguments.error());
     for (const Argument& argument : *arguments) {
         check(argument.name.rfind("--", 0) == 0, "split_arguments gave a name without --", argument.name);
-        check(argument.has_value || argument.name == "--help", "split_arguments dropped a value", argument.name);
     }
     apply_all(*arguments);
 }

@@ -79,44 +79,56 @@ bool jpeg_complete(std::string_view bytes) {
     return scan != std::string_view::npos && bytes.find("\xff\xd9", scan) != std::string_view::npos;
 }
 
-// stb_image keeps its quantization and Huffman tables in memory it does not clear: a scan that
-// uses a table the file never defines (a Motion-JPEG frame, a damaged file) decodes from whatever
-// that memory held. Walks the markers and names the first table a scan needs and lacks ("" if none).
-std::string jpeg_missing_table(std::string_view bytes) {
-    auto byte = [&](std::size_t at) { return static_cast<unsigned char>(bytes[at]); };
+// What stb_image (2.27, as Debian ships it) gets wrong with hostile JPEGs, checked before it runs:
+//  - a DHT table of more than 256 codes overflows its Huffman arrays (stb_image 2.28 refuses it);
+//  - a scan that uses a quantization or Huffman table the file never defines is decoded from
+//    memory stb_image never cleared (a Motion-JPEG frame, a damaged file).
+// Walks the markers the way stb_image reads them (fill bytes and padding skipped, each DHT table by
+// table, entropy-coded data to the first marker) and names the first problem ("" if none). The walk
+// sees every segment stb_image would parse, and more: where the two part ways (padding after the
+// frame header, a marker stb_image does not know), stb_image refuses the file.
+std::string jpeg_table_problem(std::string_view bytes) {
+    auto byte = [&](std::size_t at) { return at < bytes.size() ? static_cast<unsigned char>(bytes[at]) : 0u; };
     unsigned quantization = 0, dc = 0, ac = 0;  // bit i: table i defined
     int component_table[256];
     for (int& table : component_table) table = -1;
     bool progressive = false;
     for (std::size_t at = 2; at + 4 <= bytes.size();) {
-        if (byte(at) != 0xff) return {};  // not a marker where one belongs: stb_image judges
+        if (byte(at) != 0xff) { ++at; continue; }  // padding between segments
         const unsigned marker = byte(at + 1);
         if (marker == 0xff) { ++at; continue; }  // fill byte
         if (marker == 0xd9) return {};
         if (marker == 0x01 || (marker >= 0xd0 && marker <= 0xd7)) { at += 2; continue; }
         const std::size_t length = std::size_t(byte(at + 2)) << 8 | byte(at + 3);
-        if (length < 2 || at + 2 + length > bytes.size()) return {};
         const std::size_t begin = at + 4, end = at + 2 + length;
-        if (marker == 0xdb) {  // DQT: (precision, table), then 64 entries of 1 or 2 bytes
+        if (length < 2) return {};
+        if (marker == 0xc4) {  // DHT, read as stb_image reads it: (class, table), 16 counts, symbols
+            std::size_t p = begin;
+            long left = long(length) - 2;
+            while (left > 0) {
+                const unsigned kind = byte(p) >> 4, table = byte(p) & 15;
+                if (kind > 1 || table > 3) return {};  // stb_image refuses it
+                unsigned codes = 0;
+                for (int i = 1; i <= 16; ++i) codes += byte(p + i);
+                if (codes > 256) return "Huffman table of " + std::to_string(codes) + " codes (at most 256)";
+                (kind ? ac : dc) |= 1u << table;
+                p += 17 + codes;
+                left -= 17 + long(codes);
+            }
+            if (left != 0) return {};  // stb_image refuses it
+        } else if (end > bytes.size()) {
+            return {};
+        } else if (marker == 0xdb) {  // DQT: (precision, table), then 64 entries of 1 or 2 bytes
             for (std::size_t p = begin; p < end;) {
                 const unsigned table = byte(p) & 15, size = (byte(p) >> 4) ? 128 : 64;
                 if (p + 1 + size > end) break;
                 if (table < 4) quantization |= 1u << table;
                 p += 1 + size;
             }
-        } else if (marker == 0xc4) {  // DHT: (class, table), 16 counts, then the symbols
-            for (std::size_t p = begin; p + 17 <= end;) {
-                std::size_t symbols = 0;
-                for (int i = 1; i <= 16; ++i) symbols += byte(p + i);
-                if (p + 17 + symbols > end) break;
-                const unsigned table = byte(p) & 15;
-                if (table < 4) ((byte(p) >> 4) ? ac : dc) |= 1u << table;
-                p += 17 + symbols;
-            }
         } else if (marker >= 0xc0 && marker <= 0xc2 && length >= 8) {  // SOF0-2: the components' tables
             progressive = marker == 0xc2;
             for (std::size_t p = begin + 6, n = 0; n < byte(begin + 5) && p + 3 <= end; ++n, p += 3)
-                component_table[byte(p)] = byte(p + 2);
+                component_table[byte(p)] = int(byte(p + 2));
         } else if (marker == 0xda && length >= 3) {  // SOS: check, then skip the entropy-coded data
             const std::size_t count = byte(begin);
             if (begin + 1 + 2 * count + 3 > end) return {};
@@ -124,21 +136,39 @@ std::string jpeg_missing_table(std::string_view bytes) {
             for (std::size_t n = 0; n < count; ++n) {
                 const int table = component_table[byte(begin + 1 + 2 * n)];
                 const unsigned huffman = byte(begin + 2 + 2 * n), dc_table = huffman >> 4, ac_table = huffman & 15;
-                if (table >= 0 && table < 4 && !(quantization >> table & 1)) return "quantization";
+                if (table >= 0 && table < 4 && !(quantization >> table & 1))
+                    return "scan that uses a quantization table the file does not define";
                 const bool uses_dc = !progressive || (start == 0 && high == 0), uses_ac = !progressive || start > 0;
-                if (uses_dc && dc_table < 4 && !(dc >> dc_table & 1)) return "Huffman";
-                if (uses_ac && ac_table < 4 && !(ac >> ac_table & 1)) return "Huffman";
+                if ((uses_dc && dc_table < 4 && !(dc >> dc_table & 1)) || (uses_ac && ac_table < 4 && !(ac >> ac_table & 1)))
+                    return "scan that uses a Huffman table the file does not define";
             }
+            // Entropy-coded data ends at the first marker other than a restart. As stb_image reads
+            // it, FF (FF...) 00 is a data byte and FF (FF...) followed by anything else a marker.
             std::size_t p = end;
-            while (p + 1 < bytes.size() &&
-                   !(byte(p) == 0xff && byte(p + 1) != 0 && !(byte(p + 1) >= 0xd0 && byte(p + 1) <= 0xd7)))
-                ++p;
+            while (p < bytes.size()) {
+                if (byte(p) != 0xff) { ++p; continue; }
+                std::size_t q = p + 1;
+                while (q < bytes.size() && byte(q) == 0xff) ++q;
+                if (q >= bytes.size()) return {};
+                if (byte(q) == 0 || (byte(q) >= 0xd0 && byte(q) <= 0xd7)) { p = q + 1; continue; }
+                break;
+            }
             at = p;
             continue;
         }
         at = end;
     }
     return {};
+}
+
+// stb_image's reason for refusing a file, fit for a one-line message: it quotes the type of an
+// unknown PNG chunk byte for byte, and those four bytes can be anything.
+std::string stb_reason() {
+    const char* why = stbi_failure_reason();
+    std::string text = why ? why : "unknown reason";
+    for (char& c : text)
+        if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
+    return text;
 }
 
 }  // namespace
@@ -163,21 +193,21 @@ Result<ImageInfo> read_image_info(std::string_view bytes, const std::string& nam
             return too_large(width, height);
     }
 
+    // Before stb_image reads a byte of it (its header reader processes the DHT segments too).
+    if (jpeg) {
+        if (const std::string problem = jpeg_table_problem(bytes); !problem.empty())
+            return Error{name + ": cannot decode (corrupt JPEG: a " + problem + ")"};
+    }
+
     const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
     int width = 0, height = 0, channels = 0;
     // stbi_info reads only the header: the size is checked before decoding allocates.
     if (!stbi_info_from_memory(data, int(bytes.size()), &width, &height, &channels)) {
-        const char* why = stbi_failure_reason();
-        return Error{name + ": cannot decode (" + (why ? why : "unknown reason") + ")"};
+        return Error{name + ": cannot decode (" + stb_reason() + ")"};
     }
     if (width <= 0 || height <= 0)
         return Error{name + ": " + std::to_string(width) + "x" + std::to_string(height) + " has no pixels"};
     if (width > kMaxImageSide || height > kMaxImageSide) return too_large(width, height);
-    if (jpeg) {
-        if (const std::string table = jpeg_missing_table(bytes); !table.empty())
-            return Error{name + ": cannot decode (a scan of the JPEG uses a " + table +
-                         " table that the file does not define)"};
-    }
     if (png && !png_data_can_hold(bytes, chunks, width, height))
         return Error{name + ": truncated or corrupt PNG (its compressed data is too short for " + std::to_string(width) +
                      "x" + std::to_string(height) + " pixels)"};
@@ -192,8 +222,7 @@ Result<Image> decode_image(std::string_view bytes, const std::string& name) {
     int width = 0, height = 0, channels = 0;
     stbi_uc* pixels = stbi_load_from_memory(data, int(bytes.size()), &width, &height, &channels, 4);
     if (!pixels) {
-        const char* why = stbi_failure_reason();
-        return Error{name + ": cannot decode (" + (why ? why : "unknown reason") + ")"};
+        return Error{name + ": cannot decode (" + stb_reason() + ")"};
     }
     Image image;
     image.width = width;

@@ -1,12 +1,25 @@
 #include "options.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <glm/geometric.hpp>
 
 #include "parse.hpp"
 
 namespace envmap {
+namespace {
+
+// A word of the command line as a message may show it: control characters (a newline, an escape
+// sequence) become '?', so that every message stays one line of plain text.
+std::string printable(std::string_view text) {
+    std::string out(text.substr(0, 200));
+    for (char& c : out)
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+    return out + (text.size() > 200 ? "..." : "");
+}
+
+}  // namespace
 
 Result<std::vector<Argument>> split_arguments(int argc, const char* const* argv,
                                               std::initializer_list<std::string_view> flags) {
@@ -14,7 +27,7 @@ Result<std::vector<Argument>> split_arguments(int argc, const char* const* argv,
     for (int i = 1; i < argc; ++i) {
         const std::string_view text = argv[i];
         if (text.size() < 3 || text.substr(0, 2) != "--")
-            return Error{"unexpected argument \"" + std::string(text) + "\" (options start with --; see --help)"};
+            return Error{"unexpected argument \"" + printable(text) + "\" (options start with --; see --help)"};
         Argument argument;
         const std::size_t equals = text.find('=');
         argument.name = std::string(text.substr(0, equals));
@@ -98,6 +111,22 @@ Status validate_scene(const SceneOptions& options) {
     if (glm::length(glm::cross(sight, camera.up)) <= 1e-6f * glm::length(sight) * glm::length(camera.up))
         return Error{"--up: must not be zero or along the line of sight from --eye to --target"};
     if (camera.near_plane >= camera.far_plane) return Error{"--near and --far: near must be less than far"};
+    // Numbers that are finite one by one can still overflow together (a target at 3e38, a far plane
+    // of 3e38 with a near plane of 1e10, a field of view of 1e-38 degrees): the renderer needs
+    // finite matrices, or it draws nothing and says nothing.
+    auto finite = [](const glm::mat4& m) {
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r)
+                if (!std::isfinite(m[c][r])) return false;
+        return true;
+    };
+    const glm::mat4 view = camera.view();
+    if (!finite(view))
+        return Error{"--eye, --target and --up: the numbers are too large to compute the camera with"};
+    const Frame& frame = options.frame;
+    const glm::mat4 projection = camera.projection(float(frame.width) / float(frame.height));
+    if (!finite(projection) || !finite(texture_matrix(view, projection)))
+        return Error{"--fovy, --near and --far: the numbers are too extreme to compute the projection with"};
     return Ok{};
 }
 

@@ -168,16 +168,36 @@ TEST(HeaderOnlyImages, AreWhatTheTestsThinkTheyAre) {
     for (std::size_t i = 0; i < small->rgba.size(); ++i) EXPECT_EQ(small->rgba[i], i % 4 == 3 ? 255 : 128) << i;
 }
 
+TEST(JpegTables, AHuffmanTableOfMoreThan256CodesIsRefused) {
+    // Found by fuzz_images: stb_image 2.27 writes such a table past the end of its arrays.
+    std::string jpeg = jpeg_claiming(16, 16);
+    const std::size_t dht = jpeg.find("\xff\xc4");
+    // The DC table (counts at dht + 5 ... dht + 20 for code lengths 1 ... 16): 1 + 1 + 255 codes.
+    jpeg[dht + 19] = char(1);
+    jpeg[dht + 20] = char(255);
+    jpeg.insert(dht + 21, std::string(256, '\0'));
+    const int length = 0x26 + 256;
+    jpeg[dht + 2] = char(length >> 8), jpeg[dht + 3] = char(length & 0xff);
+    EXPECT_EQ(decode_image(jpeg, "huffman.jpg").error(),
+              "huffman.jpg: cannot decode (corrupt JPEG: a Huffman table of 257 codes (at most 256))");
+    // 256 codes are a full table, and fine.
+    jpeg[dht + 20] = char(254);
+    jpeg.erase(dht + 21, 1);
+    jpeg[dht + 3] = char((length - 1) & 0xff);
+    Result<ImageInfo> info = read_image_info(jpeg, "huffman.jpg");
+    EXPECT_TRUE(info) << info.error();
+}
+
 TEST(JpegTables, AScanWithATableTheFileDoesNotDefineIsRefused) {
     // stb_image would decode it from memory it never cleared (different pictures from run to run).
     std::string no_huffman = jpeg_claiming(16, 16);
     no_huffman.erase(no_huffman.find("\xff\xc4"), 2 + 0x26);
     EXPECT_EQ(decode_image(no_huffman, "mjpeg.jpg").error(),
-              "mjpeg.jpg: cannot decode (a scan of the JPEG uses a Huffman table that the file does not define)");
+              "mjpeg.jpg: cannot decode (corrupt JPEG: a scan that uses a Huffman table the file does not define)");
     std::string no_quantization = jpeg_claiming(16, 16);
     no_quantization.erase(no_quantization.find("\xff\xdb"), 2 + 0x43);
     EXPECT_EQ(decode_image(no_quantization, "q.jpg").error(),
-              "q.jpg: cannot decode (a scan of the JPEG uses a quantization table that the file does not define)");
+              "q.jpg: cannot decode (corrupt JPEG: a scan that uses a quantization table the file does not define)");
 }
 
 TEST(CubeMapLimits, FaceAboveTheFixedCapIsRefusedFromItsHeader) {
