@@ -9,6 +9,10 @@
   const SHADERS = ['shaders/envmap.vert', 'shaders/envmap.frag'];
   const DEFAULT_CUBEMAP = 'textures/sky';
   const DEFAULT_NORMALMAP = 'textures/normalmap.png';
+  // The default faces' names (tools/make_textures.cpp, the core's first layout): known before the
+  // wasm is, so that they download while it compiles.
+  const DEFAULT_FACES = 'posx negx posy negy posz negz'.split(' ').map((stem) => `${DEFAULT_CUBEMAP}/${stem}.jpg`);
+  const early = new Map();  // url -> its fetch, started at once
   const TITLES = ['', 'Cube-mapped sphere', 'Environment background', 'Mirror sphere', 'Bump-mapped mirror'];
 
   let M = null;  // the wasm module
@@ -58,7 +62,8 @@
   async function decode(url, kind) {
     let response;
     try {
-      response = await fetch(url);
+      response = await (early.get(url) || fetch(url));
+      early.delete(url);
     } catch (error) {
       throw new Error(`${url}: could not be fetched (${error.message})`);
     }
@@ -99,6 +104,7 @@
   // its first face is asked for (HEAD) with every extension at once.
   async function findLayout(folder) {
     const {layouts, extensions} = cubeMapLayouts();
+    if (folder === DEFAULT_CUBEMAP) return {layout: layouts[0], extension: '.jpg'};
     for (const layout of layouts) {
       const found = await Promise.all(extensions.map((extension) =>
         fetch(`${folder}/${layout.stems[0]}${extension}`, {method: 'HEAD'}).then((r) => r.ok, () => false)));
@@ -350,6 +356,12 @@
   const mark = (name) => performance.mark(`envmap-${name}`);
 
   async function start() {
+    const given = new URLSearchParams(location.search);
+    for (const url of [...(given.has('cubemap') ? [] : DEFAULT_FACES), ...(given.has('normalmap') ? [] : [DEFAULT_NORMALMAP])]) {
+      const response = fetch(url);
+      response.catch(() => {});  // an error is reported where the response is used
+      early.set(url, response);
+    }
     const shaderTexts = Promise.all(SHADERS.map(async (path) => {
       const response = await fetch(path);
       if (!response.ok) throw new Error(`${path}: HTTP ${response.status} ${response.statusText}`.trim());

@@ -508,7 +508,12 @@ describe('hostile addresses', {timeout: 10 * TIMEOUT}, () => {
         const text = await alertText(page);
         assert.equal(text, `${name}=${value}: only paths on this site, inside this page's folder, are allowed ` +
                            '(such as textures/debug)', JSON.stringify(value));
-        assert.deepEqual(page.requested.filter((p) => p.startsWith('/textures/')), [], `${value}: nothing fetched`);
+        // The default textures are requested before the address is read (they download while the
+        // wasm compiles); nothing else is.
+        const defaults = ['posx', 'negx', 'posy', 'negy', 'posz', 'negz'].map((s) => `/textures/sky/${s}.jpg`)
+          .concat('/textures/normalmap.png');
+        assert.deepEqual(page.requested.filter((p) => p.startsWith('/textures/') && !defaults.includes(p)), [],
+                         `${value}: nothing fetched`);
         assert.deepEqual(page.foreign, [], value);
         assert.deepEqual(page.dialogs, [], value);
         assert.deepEqual(page.errors, [], value);
