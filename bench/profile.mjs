@@ -38,7 +38,7 @@ function parse(argv) {
 }
 
 const URLS = {
-  ours: (c) => `/?part=3&animate=0&size=512x512&eye=0,0,3&cubemap=${c}`,
+  ours: (c) => `/?part=3&animate=0&size=512x512&eye=0,0,3&cubemap=${c.replace(/^\/+/, '')}`,
   hand: (c) => `/peers/handwritten/?part=3&cubemap=${c}&ext=jpg`,
   three: (c) => `/peers/three/?cubemap=${c}&ext=jpg`,
 };

@@ -125,7 +125,11 @@ const PAGE_ORDER = ['ours', 'hand', 'three'];
 
 function pageUrl(base, page, {cubemap, part = 3, subdivisions = 6}) {
   const common = `subdivisions=${subdivisions}&cubemap=${encodeURIComponent(cubemap)}`;
-  if (page === 'ours') return `${base}/?part=${part}&animate=0&size=512x512&eye=0,0,3&${common}`;
+  // The course page takes only folders inside its own (a relative path); the peers take any path on the site.
+  if (page === 'ours') {
+    const relative = `subdivisions=${subdivisions}&cubemap=${encodeURIComponent(cubemap.replace(/^\/+/, ''))}`;
+    return `${base}/?part=${part}&animate=0&size=512x512&eye=0,0,3&${relative}`;
+  }
   if (page === 'hand') return `${base}/peers/handwritten/?part=${part}&${common}&ext=jpg`;
   return `${base}/peers/three/?${common}&ext=jpg`;
 }
