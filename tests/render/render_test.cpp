@@ -111,21 +111,6 @@ const View kViews[] = {
     {"below-behind", {-2.1f, -1.3f, -1.6f}, {0.25f, 1.0f, -0.15f}, 55.0f, 7},
 };
 
-// A random normal map that bumps clearly but stays a plausible one: tangent x and y within about
-// +-0.3 of 0, z towards the outside. Much stronger bumps turn the mirror into noise, where the
-// slightest difference in a lookup direction decides the colour.
-Image random_normal_map(int width, int height, std::uint32_t seed) {
-    std::mt19937 random(seed);
-    Image image{width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 4)};
-    for (std::size_t p = 0; p < std::size_t(width) * height; ++p) {
-        image.rgba[p * 4 + 0] = std::uint8_t(88 + random() % 81);
-        image.rgba[p * 4 + 1] = std::uint8_t(88 + random() % 81);
-        image.rgba[p * 4 + 2] = std::uint8_t(215 + random() % 41);
-        image.rgba[p * 4 + 3] = 255;
-    }
-    return image;
-}
-
 int max_channel_difference(const Image& a, const Image& b, const std::vector<std::uint8_t>& mask = {}) {
     if (a.width != b.width || a.height != b.height) return 256;
     int worst = 0;
@@ -197,7 +182,7 @@ TEST_P(ReferenceMatch, RandomCubeMapThroughEveryLayout) {
     test::write_cube_map(dir.path(), layout, written);
     Result<CubeMap> loaded = load_cube_map(dir.path());
     ASSERT_TRUE(loaded) << loaded.error();
-    const Image normal_map = random_normal_map(32, 16, seed + 1);
+    const Image normal_map = test::random_normal_map(32, 16, seed + 1);
     gl->renderer()->set_cube_map(*loaded);
     gl->renderer()->set_normal_map(normal_map);
 
@@ -353,7 +338,7 @@ TEST(CourseLayout, SameFacesGiveTheIdenticalPicture) {
     Result<CubeMap> from_course = load_cube_map(course_dir.path());
     ASSERT_TRUE(from_standard) << from_standard.error();
     ASSERT_TRUE(from_course) << from_course.error();
-    const Image normal_map = random_normal_map(32, 16, 78);
+    const Image normal_map = test::random_normal_map(32, 16, 78);
     gl->renderer()->set_normal_map(normal_map);
     for (int part = 1; part <= kPartCount; ++part) {
         const Frame frame = make_frame(Part(part), kViews[0].eye, kViews[0].up, kViews[0].fovy, 6);

@@ -30,6 +30,18 @@ Image random_image(int width, int height, std::uint32_t seed) {
     return image;
 }
 
+Image random_normal_map(int width, int height, std::uint32_t seed) {
+    std::mt19937 random(seed);
+    Image image{width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 4)};
+    for (std::size_t p = 0; p < std::size_t(width) * height; ++p) {
+        image.rgba[p * 4 + 0] = std::uint8_t(88 + random() % 81);
+        image.rgba[p * 4 + 1] = std::uint8_t(88 + random() % 81);
+        image.rgba[p * 4 + 2] = std::uint8_t(215 + random() % 41);
+        image.rgba[p * 4 + 3] = 255;
+    }
+    return image;
+}
+
 CubeMap random_cube_map(int size, std::uint32_t seed) {
     CubeMap cube_map;
     for (int i = 0; i < kFaceCount; ++i) cube_map.faces[i] = random_image(size, size, seed * 7 + i);

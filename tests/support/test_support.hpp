@@ -28,6 +28,10 @@ private:
 // Every texel a random colour (deterministic for a seed).
 Image random_image(int width, int height, std::uint32_t seed);
 CubeMap random_cube_map(int size, std::uint32_t seed);
+// A random normal map that bumps clearly but stays a plausible one: tangent x and y within about
+// +-0.3 of 0, z towards the outside. Much stronger bumps turn the mirror into noise, where the
+// slightest difference in a lookup direction decides the colour.
+Image random_normal_map(int width, int height, std::uint32_t seed);
 
 // Writes the faces as PNGs named by `layout`, undoing the layout's row flip so that loading the
 // folder gives `cube_map` back.

@@ -62,18 +62,6 @@ Result<int> integer(const Options& options, const std::string& name, int min, in
     return value;
 }
 
-Image random_normal_map(int width, int height, std::uint32_t seed) {
-    std::mt19937 random(seed);
-    Image image{width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 4)};
-    for (std::size_t p = 0; p < std::size_t(width) * height; ++p) {
-        image.rgba[p * 4 + 0] = std::uint8_t(88 + random() % 81);
-        image.rgba[p * 4 + 1] = std::uint8_t(88 + random() % 81);
-        image.rgba[p * 4 + 2] = std::uint8_t(215 + random() % 41);
-        image.rgba[p * 4 + 3] = 255;
-    }
-    return image;
-}
-
 int write_cube(const Options& options) {
     const std::string out = options.get("--out");
     Result<int> layout = integer(options, "--layout", 0, int(kCubeMapLayouts.size()) - 1);
@@ -109,7 +97,7 @@ int write_normal_map(const Options& options) {
     Result<int> seed = integer(options, "--seed", 0, 1 << 30);
     if (out.empty()) return fail(2, "--out: required");
     if (!seed) return fail(2, seed.error());
-    if (Status written = write_png(out, random_normal_map(32, 16, std::uint32_t(*seed))); !written)
+    if (Status written = write_png(out, test::random_normal_map(32, 16, std::uint32_t(*seed))); !written)
         return fail(3, written.error());
     return 0;
 }
