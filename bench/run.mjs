@@ -125,10 +125,13 @@ const PAGE_ORDER = ['ours', 'hand', 'three'];
 
 function pageUrl(base, page, {cubemap, part = 3, subdivisions = 6}) {
   const common = `subdivisions=${subdivisions}&cubemap=${encodeURIComponent(cubemap)}`;
-  // The course page takes only folders inside its own (a relative path); the peers take any path on the site.
+  // The course page takes only folders inside its own (a relative path), and its own sky is its
+  // default (no cubemap=, as a student opens it: the page then fetches the faces at once); the peers
+  // take any path on the site.
   if (page === 'ours') {
-    const relative = `subdivisions=${subdivisions}&cubemap=${encodeURIComponent(cubemap.replace(/^\/+/, ''))}`;
-    return `${base}/?part=${part}&animate=0&size=512x512&eye=0,0,3&${relative}`;
+    const folder = cubemap.replace(/^\/+/, '');
+    const given = folder === 'textures/sky' ? '' : `&cubemap=${encodeURIComponent(folder)}`;
+    return `${base}/?part=${part}&animate=0&size=512x512&eye=0,0,3&subdivisions=${subdivisions}${given}`;
   }
   if (page === 'hand') return `${base}/peers/handwritten/?part=${part}&${common}&ext=jpg`;
   return `${base}/peers/three/?${common}&ext=jpg`;
