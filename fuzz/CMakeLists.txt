@@ -9,6 +9,10 @@
 # short runs (label "fuzz-short", FUZZ_SECONDS each). scripts/fuzz runs them for longer.
 option(ENVMAP_FUZZ "Build the libFuzzer targets (clang only; see the fuzz preset)" OFF)
 set(FUZZ_SECONDS 60 CACHE STRING "Seconds of each short fuzz run in the fuzz preset's tests")
+# The short runs are part of the test suite, so they start from the same random seed every time: a
+# faster machine gets further along the same sequence of inputs, not onto a different one. The long
+# runs of scripts/fuzz take a fresh seed each time, to explore.
+set(FUZZ_SEED 1 CACHE STRING "libFuzzer -seed of the short fuzz runs")
 
 if(ENVMAP_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "ENVMAP_FUZZ=ON needs clang (libFuzzer): configure with the fuzz preset, "
@@ -47,7 +51,7 @@ foreach(target fuzz_images fuzz_text)
     set(artifacts ${CMAKE_CURRENT_BINARY_DIR}/artifacts/)
     file(MAKE_DIRECTORY ${corpus} ${artifacts})
     add_test(NAME fuzz_short.${target}
-      COMMAND ${target} -max_total_time=${FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
+      COMMAND ${target} -seed=${FUZZ_SEED} -max_total_time=${FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
               -dict=${CMAKE_CURRENT_SOURCE_DIR}/${target}.dict -artifact_prefix=${artifacts}
               ${corpus} ${seeds_dir}/${target})
     set_tests_properties(fuzz_short.${target} PROPERTIES LABELS "fuzz-short" TIMEOUT 600)

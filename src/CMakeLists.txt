@@ -8,9 +8,12 @@ add_library(envmap_core STATIC
   core/mapping.cpp
   core/options.cpp
   core/parse.cpp
-  core/sphere.cpp)
+  core/sphere.cpp
+  core/stb_image.cpp)
 target_include_directories(envmap_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(envmap_core PUBLIC glm::glm PRIVATE envmap_stb envmap_warnings)
+# Third-party code: stb_image 2.27 shifts by negative amounts on some corrupt JPEGs (why: the file).
+set_source_files_properties(core/stb_image.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=shift-exponent)
 if(NOT EMSCRIPTEN)
   target_sources(envmap_core PRIVATE core/cubemap_folder.cpp core/image_file.cpp)
 endif()
