@@ -43,6 +43,9 @@
   // Calls into C++: strings in, "" or a message out.
   const call = (name, ...args) =>
     M.ccall(name, 'string', args.map((a) => (typeof a === 'string' ? 'string' : 'number')), args);
+  const check = (message) => {
+    if (message) throw new Error(message);
+  };
 
   // [width, height] from a PNG's or JPEG's header; 0 for neither, null when no size is found.
   function imageSize(b) {
@@ -57,9 +60,10 @@
   }
 
   // Fetches one image, checks the size in its header before anything is decoded, and has the
-  // browser decode it to RGBA with the file's own values: no colour management, no premultiplied
-  // alpha. Errors name the file and what went wrong.
-  async function decode(url, kind) {
+  // browser decode it with the file's own values (no colour management, no premultiplied alpha),
+  // upside down if `flip`. The ImageBitmap goes to WebGL as it is. Errors name the file and what
+  // went wrong.
+  async function decode(url, kind, flip) {
     let response;
     try {
       response = await (early.get(url) || fetch(url));
@@ -73,19 +77,14 @@
     const bad = new Error(`${url}: ${size === 0 ? 'not a PNG or JPEG image' : 'cannot be decoded (not a complete PNG or JPEG image)'}`);
     if (!size) throw bad;
     // A face (kind 0) or normal map (1) that large: the core's caps, the device's limits, the budget.
-    const tooLarge = call('envmap_check_image', kind, ...size, url);
-    if (tooLarge) throw new Error(tooLarge);
-    let bitmap;
+    check(call('envmap_check_image', kind, ...size, url));
     try {
-      bitmap = await createImageBitmap(new Blob([bytes]), {colorSpaceConversion: 'none', premultiplyAlpha: 'none'});
+      const bitmap = await createImageBitmap(new Blob([bytes]), {colorSpaceConversion: 'none', premultiplyAlpha: 'none',
+                                                                 imageOrientation: flip ? 'flipY' : 'from-image'});
+      return {url, bitmap};
     } catch {
       throw bad;
     }
-    const {width, height} = bitmap;
-    const context = new OffscreenCanvas(width, height).getContext('2d', {willReadFrequently: true});
-    context.drawImage(bitmap, 0, 0);
-    bitmap.close();
-    return {url, width, height, data: context.getImageData(0, 0, width, height).data};
   }
 
   // The cube-map layouts of the core (cubemap.hpp), read from the wasm so that the page looks for
@@ -120,24 +119,22 @@
     showProgress();
     const mine = generation;
     return Promise.all(layout.stems.map(async (stem) => {
-      const face = await decode(`${folder}/${stem}${extension}`, 0);
+      const face = await decode(`${folder}/${stem}${extension}`, 0, layout.flip);
       if (mine === generation) ++progress.faces, showProgress();
       return face;
     }));
   }
 
-  // Hands six decoded faces to C++, which checks them as the native build does (square, all the
-  // same size) and only then replaces the cube map: a ready counter of six gates the drawing.
-  function useCubeMap(faces, {layout}) {
+  // Six decoded faces become the cube map once C++ has checked them as the native build does
+  // (square, all the same size): a ready counter of six gates the drawing. The bitmaps are kept,
+  // to build the textures again after a lost context.
+  function useCubeMap(faces) {
     M._envmap_begin_cube_map();
-    faces.forEach((face, i) => {
-      const pointer = M.ccall('envmap_face_pixels', 'number', ['number', 'number', 'number', 'string'],
-                              [i, face.width, face.height, face.url]);
-      if (!pointer) throw new Error(call('envmap_check_image', 0, face.width, face.height, face.url));
-      M.HEAPU8.set(face.data, pointer);
-    });
-    const error = call('envmap_end_cube_map', layout.flip);
-    if (error) throw new Error(error);
+    faces.forEach(({url, bitmap}, i) => check(call('envmap_face', i, bitmap.width, bitmap.height, url)));
+    check(call('envmap_check_faces'));
+    M.faces?.forEach((bitmap) => bitmap.close());
+    M.faces = faces.map((face) => face.bitmap);
+    M._envmap_use_faces();
     mark('cube-map');
   }
 
@@ -148,14 +145,13 @@
     $('alert').hidden = true;
     const found = await findLayout(folder);
     const faces = await fetchFaces(folder, found);
-    if (mine === generation) useCubeMap(faces, found);
+    if (mine === generation) useCubeMap(faces);
   }
 
-  function useNormalMap(image) {
-    const pointer = M._envmap_normal_map_pixels(image.width, image.height);
-    if (!pointer) throw new Error(call('envmap_check_image', 1, image.width, image.height, image.url));
-    M.HEAPU8.set(image.data, pointer);
-    M._envmap_end_normal_map();
+  function useNormalMap({url, bitmap}) {
+    check(call('envmap_check_image', 1, bitmap.width, bitmap.height, url));
+    M.normalMap = bitmap;
+    M._envmap_use_normal_map();
   }
 
   // Same-origin relative paths only: a folder or file under this page's own folder. No scheme, no
@@ -329,11 +325,13 @@
   }
 
   // Draws on every animation frame that has something new; "ready" after the first complete one.
+  let afterFirstFrame = null;
   function loop(time) {
     if (M._envmap_frame(time) && /^(loading|restoring)$/.test(body.dataset.state)) {
       body.dataset.state = 'ready';
       $('progress').textContent = '';
       performance.mark('envmap-first-frame');
+      if (afterFirstFrame) setTimeout(afterFirstFrame), afterFirstFrame = null;
     }
     requestAnimationFrame(loop);
   }
@@ -395,13 +393,12 @@
     mark('layout');
     const textures = Promise.all([
       fetchFaces(cubemap, found),
-      decode(normalmap, 1).then((image) => (progress.normalMap = true, showProgress(), image)),
+      decode(normalmap, 1, true).then((image) => (progress.normalMap = true, showProgress(), image)),
     ]);
     textures.catch(() => {});  // handled below, after the context and the shaders
 
     sizeCanvas();
-    const noGl = call('envmap_start', '#view');
-    if (noGl) throw new Error(noGl);
+    check(call('envmap_start', '#view'));
     mark('context');
 
     const select = $('cubemap');
@@ -413,14 +410,18 @@
     wireControls();
     window.envmap = {snapshot};
 
+    // The source listings are built once the first frame is out (or the shaders have failed).
     const sources = await shaderTexts;
-    showSources(sources);
+    afterFirstFrame = () => showSources(sources);
     const error = call('envmap_set_shaders', sources[0].path, sources[0].text, sources[1].path, sources[1].text);
-    if (error) throw new Error(error);
+    if (error) {
+      afterFirstFrame();  // the listings beside the driver's log
+      throw new Error(error);
+    }
     mark('shaders');
 
     const [faces, normalMap] = await textures;
-    useCubeMap(faces, found);
+    useCubeMap(faces);
     useNormalMap(normalMap);
     requestAnimationFrame(loop);
   }

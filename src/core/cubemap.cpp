@@ -23,21 +23,6 @@ namespace {
 
 std::string size_text(int width, int height) { return std::to_string(width) + "x" + std::to_string(height); }
 
-// Square and all alike: the same messages whether the sizes come from headers or decoded faces.
-Status check_face_shapes(const std::array<ImageInfo, kFaceCount>& sizes,
-                         const std::array<std::string, kFaceCount>& names) {
-    for (int i = 0; i < kFaceCount; ++i) {
-        const ImageInfo& face = sizes[i];
-        if (face.width != face.height)
-            return Error{names[i] + ": " + size_text(face.width, face.height) +
-                         ", but cube map faces must be square"};
-        if (face.width != sizes[0].width)
-            return Error{names[i] + ": " + size_text(face.width, face.height) + ", but " + names[0] + " is " +
-                         size_text(sizes[0].width, sizes[0].height) + "; all six faces must be the same size"};
-    }
-    return Ok{};
-}
-
 Status check_side(const std::string& name, int width, int height, int cap, int device, const char* what) {
     const int side = std::max(width, height);
     if (device > 0 && device <= cap && side > device)
@@ -59,11 +44,18 @@ std::string mebibytes(std::size_t bytes) {
 
 }  // namespace
 
-Status validate_faces(const std::array<Image, kFaceCount>& faces,
+Status validate_faces(const std::array<ImageInfo, kFaceCount>& sizes,
                       const std::array<std::string, kFaceCount>& names) {
-    std::array<ImageInfo, kFaceCount> sizes;
-    for (int i = 0; i < kFaceCount; ++i) sizes[i] = {faces[i].width, faces[i].height};
-    return check_face_shapes(sizes, names);
+    for (int i = 0; i < kFaceCount; ++i) {
+        const ImageInfo& face = sizes[i];
+        if (face.width != face.height)
+            return Error{names[i] + ": " + size_text(face.width, face.height) +
+                         ", but cube map faces must be square"};
+        if (face.width != sizes[0].width)
+            return Error{names[i] + ": " + size_text(face.width, face.height) + ", but " + names[0] + " is " +
+                         size_text(sizes[0].width, sizes[0].height) + "; all six faces must be the same size"};
+    }
+    return Ok{};
 }
 
 Status check_cube_face_size(const std::string& name, int width, int height, const TextureLimits& limits) {
@@ -88,7 +80,7 @@ Result<CubeMap> decode_cube_map(const std::array<std::string_view, kFaceCount>& 
             return Error{fits.error()};
         sizes[i] = *info;
     }
-    if (Status shapes = check_face_shapes(sizes, names); !shapes) return Error{shapes.error()};
+    if (Status shapes = validate_faces(sizes, names); !shapes) return Error{shapes.error()};
     const int size = sizes[0].width;
     if (cube_map_bytes(size) > limits.max_bytes)
         return Error{names[0] + ": six faces of " + size_text(size, size) + " need " + mebibytes(cube_map_bytes(size)) +
@@ -100,8 +92,9 @@ Result<CubeMap> decode_cube_map(const std::array<std::string_view, kFaceCount>& 
         if (!face) return Error{face.error()};
         cube.faces[i] = std::move(face).value();
         if (flip) flip_rows(cube.faces[i]);
+        sizes[i] = {cube.faces[i].width, cube.faces[i].height};  // as decoded, which should be as declared
     }
-    if (Status valid = validate_faces(cube.faces, names); !valid) return Error{valid.error()};
+    if (Status valid = validate_faces(sizes, names); !valid) return Error{valid.error()};
     return cube;
 }
 

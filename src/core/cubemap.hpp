@@ -35,9 +35,10 @@ struct CubeMap {
     int size() const { return faces[0].width; }
 };
 
-// Checks that six decoded faces make a cube map: all square, all the same size. `names` are the
-// file names for messages. Used by every target, whoever decoded the images.
-Status validate_faces(const std::array<Image, kFaceCount>& faces,
+// Checks that six faces of these sizes make a cube map: all square, all the same size. `names` are
+// the file names for messages. Used by every target, whoever decodes the images (the course page
+// gives the sizes of the images the browser decoded).
+Status validate_faces(const std::array<ImageInfo, kFaceCount>& sizes,
                       const std::array<std::string, kFaceCount>& names);
 
 // How large textures may be. Checked from the file headers, before any pixel memory is allocated.

@@ -26,6 +26,26 @@ void upload_rgba(GLenum target, const Image& image) {
                  image.rgba.data());
 }
 
+// Binds a texture, has `upload(target, i)` give it its pixels, and sets its sampling.
+template <typename Upload>
+void fill_cube_map(const Texture& texture, Upload&& upload) {
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, texture.id());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (int i = 0; i < kFaceCount; ++i) upload(GL_TEXTURE_CUBE_MAP_POSITIVE_X + i, i);
+    set_sampling(GL_TEXTURE_CUBE_MAP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+}
+template <typename Upload>
+void fill_normal_map(const Texture& texture, Upload&& upload) {
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, texture.id());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    upload(GL_TEXTURE_2D, 0);
+    // u wraps around the sphere; v runs pole to pole.
+    set_sampling(GL_TEXTURE_2D, GL_REPEAT, GL_CLAMP_TO_EDGE);
+    glActiveTexture(GL_TEXTURE0);
+}
+
 }  // namespace
 
 Result<Renderer> Renderer::create(const ShaderSources& shaders) {
@@ -79,25 +99,17 @@ void Renderer::use_program(Program program) {
 }
 
 void Renderer::set_cube_map(const CubeMap& cube_map) {
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_CUBE_MAP, cube_map_.id());
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    for (int i = 0; i < kFaceCount; ++i) upload_rgba(GL_TEXTURE_CUBE_MAP_POSITIVE_X + i, cube_map.faces[i]);
-    set_sampling(GL_TEXTURE_CUBE_MAP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+    fill_cube_map(cube_map_, [&](GLenum target, int i) { upload_rgba(target, cube_map.faces[i]); });
 }
+void Renderer::set_cube_map(ImageUpload upload) { fill_cube_map(cube_map_, upload); }
 
 void Renderer::set_normal_map(const Image& normal_map) {
     // The course uploads with UNPACK_FLIP_Y_WEBGL: t = 0 is the image's bottom row.
     Image flipped = normal_map;
     flip_rows(flipped);
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, normal_map_.id());
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    upload_rgba(GL_TEXTURE_2D, flipped);
-    // u wraps around the sphere; v runs pole to pole.
-    set_sampling(GL_TEXTURE_2D, GL_REPEAT, GL_CLAMP_TO_EDGE);
-    glActiveTexture(GL_TEXTURE0);
+    fill_normal_map(normal_map_, [&](GLenum target, int) { upload_rgba(target, flipped); });
 }
+void Renderer::set_normal_map(ImageUpload upload) { fill_normal_map(normal_map_, upload); }
 
 void Renderer::build_sphere(int level) {
     const SphereMesh mesh = make_sphere(level);

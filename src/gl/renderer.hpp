@@ -24,6 +24,14 @@ public:
     // Uploads a normal map (rows top first, as decoded) to texture unit 1.
     void set_normal_map(const Image& normal_map);
 
+    // The same, for images the shell keeps and uploads itself (the course page hands the browser's
+    // decoded images straight to WebGL): the renderer binds its texture and sets its sampling, and
+    // calls upload(target, i) for face i (GL order, rows bottom first, as GL reads them) or for the
+    // normal map (i = 0, rows already bottom first, as set_normal_map turns them).
+    using ImageUpload = void (*)(GLenum target, int index);
+    void set_cube_map(ImageUpload upload);
+    void set_normal_map(ImageUpload upload);
+
     // Clears and draws the frame into the bound framebuffer, viewport (0, 0, width, height).
     void draw(const Frame& frame);
 

@@ -1,9 +1,9 @@
 // The web shell: the course page's WebGL2 canvas, driven by web/main.js through the functions
 // below. C++ owns the scene: the Frame and camera (URL values go through the same parser as the
-// command line), the decoded textures (kept, so that a lost context can be rebuilt without
-// downloading anything again) and the Renderer. JavaScript does the DOM, the fetches and the image
-// decoding, and calls these functions; every "const char*" they return is "" for success or a
-// message for the page to show as text.
+// command line), the checks on every texture (the same limits and messages as natively) and the
+// Renderer. JavaScript does the DOM, the fetches and the image decoding, and keeps the decoded
+// images (ImageBitmaps, which WebGL takes as they are, and which outlive a lost context); every
+// "const char*" these functions return is "" for success or a message for the page to show as text.
 #include <emscripten/em_js.h>
 #include <emscripten/emscripten.h>
 #include <emscripten/html5.h>
@@ -45,16 +45,15 @@ struct Page {
     std::size_t claimed[2] = {};  // texture bytes of the cube map (0) and normal map (1) let through
     std::optional<Renderer> renderer;
 
-    // What the renderer was given, kept to rebuild it after a context loss.
+    // What the renderer was given, kept to rebuild it after a context loss: the shader sources, and
+    // whether web/main.js holds a checked cube map and normal map (upload_kept_image).
     std::optional<ShaderSources> shaders;
-    std::optional<CubeMap> cube_map;
-    std::optional<Image> normal_map;
+    bool have_cube_map = false, have_normal_map = false;
 
     // Faces arrive one by one; they become the cube map only when all six are there and valid.
-    CubeMap pending;
+    std::array<ImageInfo, kFaceCount> pending_sizes;
     std::array<std::string, kFaceCount> pending_names;
     int pending_count = 0;
-    Image pending_normal_map;
 
     std::string message;  // the last message returned to JavaScript
     Image snapshot;
@@ -64,6 +63,14 @@ Page page;
 
 // One integer of the context (glGetIntegerv would bring in emscripten's whole glGet, 0.5 KB gzip).
 EM_JS(int, gl_parameter, (int name), { return GLctx.getParameter(name); });
+
+// Uploads one of the images web/main.js keeps into the bound texture as RGBA8: a face (Module.faces,
+// GL order, already oriented by createImageBitmap) or the normal map (index -1, Module.normalMap,
+// already flipped). WebGL reads an ImageBitmap as it was made and ignores the UNPACK_* settings.
+EM_JS(void, upload_kept_image, (GLenum target, int index), {
+    GLctx.texImage2D(target, 0, 0x8058, 0x1908, 0x1401, index < 0 ? Module.normalMap : Module.faces[index]);
+});
+void upload_normal_map(GLenum target, int) { upload_kept_image(target, -1); }
 
 const char* reply(std::string message) {
     page.message = std::move(message);
@@ -77,7 +84,7 @@ std::string without_dashes(std::string text) {
     return text;
 }
 
-bool ready() { return page.renderer && page.cube_map && page.normal_map && !page.context_lost; }
+bool ready() { return page.renderer && page.have_cube_map && page.have_normal_map && !page.context_lost; }
 
 // Creates the renderer from what is kept: at start and after the context comes back.
 std::string build_renderer() {
@@ -86,8 +93,8 @@ std::string build_renderer() {
     Result<Renderer> renderer = Renderer::create(*page.shaders);
     if (!renderer) return renderer.error();
     page.renderer.emplace(std::move(renderer).value());
-    if (page.cube_map) page.renderer->set_cube_map(*page.cube_map);
-    if (page.normal_map) page.renderer->set_normal_map(*page.normal_map);
+    if (page.have_cube_map) page.renderer->set_cube_map(upload_kept_image);
+    if (page.have_normal_map) page.renderer->set_normal_map(upload_normal_map);
     page.dirty = true;
     return {};
 }
@@ -237,49 +244,35 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_set_shaders(const char* vertex_path, con
 }
 
 // Starts a new cube map: the faces that arrive next replace the current map when all six are in.
-EMSCRIPTEN_KEEPALIVE void envmap_begin_cube_map() {
-    page.pending = CubeMap{};
-    page.pending_count = 0;
-}
+EMSCRIPTEN_KEEPALIVE void envmap_begin_cube_map() { page.pending_count = 0; }
 
-// Room for one decoded face (RGBA, top row first, as the browser decoded it); JavaScript copies
-// the pixels into the returned memory.
-EMSCRIPTEN_KEEPALIVE std::uint8_t* envmap_face_pixels(int face, int width, int height, const char* name) {
-    if (face < 0 || face >= kFaceCount || !check_image(0, width, height, name).empty()) return nullptr;
-    Image& image = page.pending.faces[face];
-    image.width = width;
-    image.height = height;
-    image.rgba.assign(std::size_t(width) * height * 4, 0);
+// The size of one decoded face: "" when it may be a face, else why not.
+EMSCRIPTEN_KEEPALIVE const char* envmap_face(int face, int width, int height, const char* name) {
+    if (face < 0 || face >= kFaceCount) return reply("no such face");
+    if (std::string error = check_image(0, width, height, name); !error.empty()) return reply(error);
+    page.pending_sizes[face] = {width, height};
     page.pending_names[face] = name;
     ++page.pending_count;
-    return image.rgba.data();
-}
-
-// All six faces are in: checks them as the native build does, turns the layout's rows the GL way
-// (flip = the course's cm_* files) and hands them to the renderer.
-EMSCRIPTEN_KEEPALIVE const char* envmap_end_cube_map(int flip_rows_of_faces) {
-    if (page.pending_count != kFaceCount) return reply("the cube map needs all six faces");
-    if (Status valid = validate_faces(page.pending.faces, page.pending_names); !valid) return reply(valid.error());
-    if (flip_rows_of_faces)
-        for (Image& face : page.pending.faces) flip_rows(face);
-    page.cube_map = std::move(page.pending);
-    page.pending = CubeMap{};
-    page.pending_count = 0;
-    if (page.renderer) page.renderer->set_cube_map(*page.cube_map);
-    page.dirty = true;
     return ok();
 }
 
-// Room for the decoded normal map; envmap_end_normal_map() then hands it to the renderer.
-EMSCRIPTEN_KEEPALIVE std::uint8_t* envmap_normal_map_pixels(int width, int height) {
-    if (!check_image(1, width, height, "the normal map").empty()) return nullptr;
-    page.pending_normal_map = Image{width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 4)};
-    return page.pending_normal_map.rgba.data();
+// All six faces are in: checks them as the native build does (square, all the same size).
+EMSCRIPTEN_KEEPALIVE const char* envmap_check_faces() {
+    if (page.pending_count != kFaceCount) return reply("the cube map needs all six faces");
+    Status valid = validate_faces(page.pending_sizes, page.pending_names);
+    return valid ? ok() : reply(valid.error());
 }
-EMSCRIPTEN_KEEPALIVE void envmap_end_normal_map() {
-    page.normal_map = std::move(page.pending_normal_map);
-    page.pending_normal_map = Image{};
-    if (page.renderer) page.renderer->set_normal_map(*page.normal_map);
+
+// web/main.js now keeps the checked faces (Module.faces) or normal map (Module.normalMap, checked by
+// envmap_check_image): they become the renderer's textures.
+EMSCRIPTEN_KEEPALIVE void envmap_use_faces() {
+    page.have_cube_map = true;
+    if (page.renderer) page.renderer->set_cube_map(upload_kept_image);
+    page.dirty = true;
+}
+EMSCRIPTEN_KEEPALIVE void envmap_use_normal_map() {
+    page.have_normal_map = true;
+    if (page.renderer) page.renderer->set_normal_map(upload_normal_map);
     page.dirty = true;
 }
 

@@ -261,18 +261,18 @@ TEST(CubeMapErrors, NonImageFace) {
 TEST(CubeMapErrors, EmptyFace) { expect_face_error(4, "", {"empty file"}); }
 
 TEST(ValidateFaces, NamesTheOffendingFace) {
-    std::array<Image, kFaceCount> faces;
+    std::array<ImageInfo, kFaceCount> faces;
     std::array<std::string, kFaceCount> names;
     for (int i = 0; i < kFaceCount; ++i) {
-        faces[i] = test::random_image(4, 4, i);
+        faces[i] = {4, 4};
         names[i] = kGlOrder[i] + std::string(".png");
     }
     EXPECT_TRUE(validate_faces(faces, names));
-    faces[3] = test::random_image(4, 5, 0);
+    faces[3] = {4, 5};
     Status status = validate_faces(faces, names);
     ASSERT_FALSE(status);
-    EXPECT_CONTAINS(status.error(), "-Y.png: 4x5");
-    faces[3] = test::random_image(2, 2, 0);
+    EXPECT_CONTAINS(status.error(), "-Y.png: 4x5, but cube map faces must be square");
+    faces[3] = {2, 2};
     status = validate_faces(faces, names);
     ASSERT_FALSE(status);
     EXPECT_CONTAINS(status.error(), "-Y.png: 2x2, but +X.png is 4x4");

@@ -291,6 +291,7 @@ describe('the page and its controls', {timeout: 6 * TIMEOUT}, () => {
       assert.ok((await section.locator('p').count()) >= 2);
       assert.ok((await section.locator('math').count()) >= 1, `part ${part} has a formula`);
       await section.locator('summary').click();
+      await section.locator('details pre').first().waitFor();  // the listings come after the first frame
       const source = await section.locator('details').textContent();
       for (const text of ['shaders/envmap.vert', 'shaders/envmap.frag', 'u_mode', 'samplerCube'])
         assert.ok(source.includes(text), `part ${part}'s source shows ${text}`);
