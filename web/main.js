@@ -9,10 +9,13 @@
   const SHADERS = ['shaders/envmap.vert', 'shaders/envmap.frag'];
   const DEFAULT_CUBEMAP = 'textures/sky';
   const DEFAULT_NORMALMAP = 'textures/normalmap.png';
-  // The default faces' names (tools/make_textures.cpp, the core's first layout): known before the
-  // wasm is, so that they download while it compiles.
-  const DEFAULT_FACES = 'posx negx posy negy posz negz'.split(' ').map((stem) => `${DEFAULT_CUBEMAP}/${stem}.jpg`);
+  // The core's first cube-map layout and its file extensions (cubemap.cpp), known before the wasm
+  // is, so that faces download while it compiles: the default sky's (tools/make_textures.cpp), and
+  // a cubemap= folder's if it has that layout. findLayout checks these against the core's.
+  const FIRST_LAYOUT = 'posx negx posy negy posz negz'.split(' ');
+  const EXTENSIONS = ['.png', '.jpg', '.jpeg'];
   const early = new Map();  // url -> its fetch, started at once
+  let probe = null;  // {folder, extension: a promise} of the early look at a cubemap= folder
   const TITLES = ['', 'Cube-mapped sphere', 'Environment background', 'Mirror sphere', 'Bump-mapped mirror'];
 
   let M = null;  // the wasm module
@@ -99,11 +102,35 @@
     return {layouts, extensions};
   }
 
+  function fetchEarly(url) {
+    const response = fetch(url);
+    response.catch(() => {});  // an error is reported where the response is used
+    early.set(url, response);
+    return response;
+  }
+
+  // Before the wasm is there: the first layout's first face is asked for in every extension at
+  // once (GET, kept for decoding), and as soon as one is found the other five are asked for too.
+  // Resolves to that extension, or null.
+  async function probeFirstLayout(folder) {
+    const urls = EXTENSIONS.map((extension) => `${folder}/${FIRST_LAYOUT[0]}${extension}`);
+    const found = await Promise.all(urls.map((url) => fetchEarly(url).then((r) => r.ok, () => false)));
+    urls.forEach((url, i) => i !== found.indexOf(true) && early.delete(url));
+    if (!found.includes(true)) return null;
+    const extension = EXTENSIONS[found.indexOf(true)];
+    for (const stem of FIRST_LAYOUT.slice(1)) fetchEarly(`${folder}/${stem}${extension}`);
+    return extension;
+  }
+
   // Which layout and extension a folder uses. The core's order decides: for each layout in turn,
-  // its first face is asked for (HEAD) with every extension at once.
+  // its first face is asked for (HEAD) with every extension at once (the first layout may have
+  // been looked for already, by probeFirstLayout).
   async function findLayout(folder) {
     const {layouts, extensions} = cubeMapLayouts();
-    if (folder === DEFAULT_CUBEMAP) return {layout: layouts[0], extension: '.jpg'};
+    const same = layouts[0].stems.join() === FIRST_LAYOUT.join() && extensions.join() === EXTENSIONS.join();
+    if (folder === DEFAULT_CUBEMAP && same) return {layout: layouts[0], extension: '.jpg'};
+    const probed = same && probe?.folder === folder && await probe.extension;
+    if (probed) return {layout: layouts[0], extension: probed};
     for (const layout of layouts) {
       const found = await Promise.all(extensions.map((extension) =>
         fetch(`${folder}/${layout.stems[0]}${extension}`, {method: 'HEAD'}).then((r) => r.ok, () => false)));
@@ -355,11 +382,15 @@
 
   async function start() {
     const given = new URLSearchParams(location.search);
-    for (const url of [...(given.has('cubemap') ? [] : DEFAULT_FACES), ...(given.has('normalmap') ? [] : [DEFAULT_NORMALMAP])]) {
-      const response = fetch(url);
-      response.catch(() => {});  // an error is reported where the response is used
-      early.set(url, response);
+    if (!given.has('cubemap')) for (const stem of FIRST_LAYOUT) fetchEarly(`${DEFAULT_CUBEMAP}/${stem}.jpg`);
+    else if (given.getAll('cubemap').length === 1) {
+      let folder = null;
+      try {
+        folder = localPath(given.get('cubemap'), 'cubemap');  // checked again, and reported, below
+      } catch {}
+      if (folder) probe = {folder, extension: probeFirstLayout(folder)};
     }
+    if (!given.has('normalmap')) fetchEarly(DEFAULT_NORMALMAP);
     const shaderTexts = Promise.all(SHADERS.map(async (path) => {
       const response = await fetch(path);
       if (!response.ok) throw new Error(`${path}: HTTP ${response.status} ${response.statusText}`.trim());
