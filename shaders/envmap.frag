@@ -2,15 +2,19 @@
 precision highp float;
 precision highp int;
 
-// u_mode picks what the cube map is looked up with:
-const int MODE_NORMAL = 0;       // W07P1/P2 sphere: the world-space normal
-const int MODE_BACKGROUND = 1;   // W07P2 background: the direction M_tex * p_ndc
-const int MODE_MIRROR = 2;       // W07P3: reflect(p_w - e, n_w)
-const int MODE_BUMP_MIRROR = 3;  // W07P4: reflect(p_w - e, n_bump), n_bump from the normal map
+// MODE picks what the cube map is looked up with. The renderer builds one program per mode from
+// this file, defining MODE above its first line, so that each program holds only its own lines
+// (a GPU, or a software renderer, may run every branch of an `if` on a uniform).
+#define MODE_NORMAL 0       // W07P1/P2 sphere: the world-space normal
+#define MODE_BACKGROUND 1   // W07P2 background: the direction M_tex * p_ndc
+#define MODE_MIRROR 2       // W07P3: reflect(p_w - e, n_w)
+#define MODE_BUMP_MIRROR 3  // W07P4: reflect(p_w - e, n_bump), n_bump from the normal map
+#ifndef MODE
+#error MODE is not defined: the renderer (src/gl/renderer.cpp) defines it for each program
+#endif
 
 uniform samplerCube u_cube_map;  // texture unit 0
 uniform sampler2D u_normal_map;  // texture unit 1, linear data (never sRGB-decoded)
-uniform int u_mode;
 uniform vec3 u_eye;
 
 in vec3 v_position;
@@ -37,19 +41,17 @@ vec2 spherical_uv(vec3 n) {
 }
 
 void main() {
+#if MODE == MODE_NORMAL
+    vec3 direction = normalize(v_normal);  // interpolation shortens the normal
+#elif MODE == MODE_BACKGROUND
     vec3 direction = v_direction;
-    if (u_mode != MODE_BACKGROUND) {
-        vec3 n = normalize(v_normal);  // interpolation shortens the normal
-        if (u_mode == MODE_NORMAL) {
-            direction = n;
-        } else {
-            if (u_mode == MODE_BUMP_MIRROR) {
-                vec3 n_tangent = 2.0*texture(u_normal_map, spherical_uv(n)).rgb - 1.0;
-                // 8-bit texels are not quite unit length; reflect() needs a unit normal.
-                n = normalize(rotate_to_normal(n, n_tangent));
-            }
-            direction = reflect(v_position - u_eye, n);
-        }
-    }
+#elif MODE == MODE_MIRROR
+    vec3 direction = reflect(v_position - u_eye, normalize(v_normal));
+#elif MODE == MODE_BUMP_MIRROR
+    vec3 n = normalize(v_normal);
+    vec3 n_tangent = 2.0*texture(u_normal_map, spherical_uv(n)).rgb - 1.0;
+    // 8-bit texels are not quite unit length; reflect() needs a unit normal.
+    vec3 direction = reflect(v_position - u_eye, normalize(rotate_to_normal(n, n_tangent)));
+#endif
     frag_colour = vec4(texture(u_cube_map, direction).rgb, 1.0);
 }

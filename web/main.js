@@ -111,15 +111,13 @@
 
   // Before the wasm is there: the first layout's first face is asked for in every extension at
   // once (GET, kept for decoding), and as soon as one is found the other five are asked for too.
-  // Resolves to that extension, or null.
+  // Resolves to that extension, or undefined.
   async function probeFirstLayout(folder) {
     const urls = EXTENSIONS.map((extension) => `${folder}/${FIRST_LAYOUT[0]}${extension}`);
-    const found = await Promise.all(urls.map((url) => fetchEarly(url).then((r) => r.ok, () => false)));
-    urls.forEach((url, i) => i !== found.indexOf(true) && early.delete(url));
-    if (!found.includes(true)) return null;
-    const extension = EXTENSIONS[found.indexOf(true)];
-    for (const stem of FIRST_LAYOUT.slice(1)) fetchEarly(`${folder}/${stem}${extension}`);
-    return extension;
+    const found = (await Promise.all(urls.map((url) => fetchEarly(url).then((r) => r.ok, () => false)))).indexOf(true);
+    urls.forEach((url, i) => i !== found && early.delete(url));
+    if (found >= 0) for (const stem of FIRST_LAYOUT.slice(1)) fetchEarly(`${folder}/${stem}${EXTENSIONS[found]}`);
+    return EXTENSIONS[found];
   }
 
   // Which layout and extension a folder uses. The core's order decides: for each layout in turn,
@@ -234,10 +232,10 @@
   // The shader sources, shown in each part's "Read the shader source", with the lines that matter
   // for that part marked.
   const MARKS = {
-    1: [/MODE_NORMAL|v_normal|direction = n;|texture\(u_cube_map/],
+    1: [/MODE_NORMAL|v_normal|texture\(u_cube_map/],
     2: [/MODE_BACKGROUND|v_direction|u_texture_matrix|texture\(u_cube_map/],
     3: [/MODE_MIRROR|reflect\(v_position|u_eye|v_position|texture\(u_cube_map/],
-    4: [/MODE_BUMP_MIRROR|u_normal_map|n_tangent|rotate_to_normal\(n|reflect\(v_position|texture\(u_cube_map/,
+    4: [/MODE_BUMP_MIRROR|u_normal_map|n_tangent|vec3 n = |rotate_to_normal\(n|reflect\(v_position|texture\(u_cube_map/,
         /^vec[23] (rotate_to_normal|spherical_uv)\(/],
   };
   function showSources(sources) {
@@ -365,11 +363,12 @@
 
   // For tests and bug reports: the current frame, read back from GL, as a PNG data URL.
   function snapshot() {
-    const pointer = M._envmap_snapshot();
-    if (!pointer) return null;
-    const width = M._envmap_value(1), height = M._envmap_value(2);
-    const pixels = new ImageData(new Uint8ClampedArray(M.HEAPU8.buffer, pointer, width * height * 4).slice(),
-                                 width, height);
+    if (!M._envmap_snapshot()) return null;
+    const width = M._envmap_value(1), height = M._envmap_value(2), row = width * 4;
+    const gl = canvas.getContext('webgl2'), read = new Uint8Array(row * height);
+    gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, read);
+    const pixels = new ImageData(width, height);  // top row first; GL's rows start at the bottom
+    for (let y = 0; y < height; ++y) pixels.data.set(read.subarray((height - 1 - y) * row, (height - y) * row), y * row);
     const copy = document.createElement('canvas');
     copy.width = width;
     copy.height = height;

@@ -1,6 +1,7 @@
 #include "sphere.hpp"
 
-#include <unordered_map>
+#include <algorithm>
+#include <cstdint>
 
 #include <glm/geometric.hpp>
 
@@ -8,14 +9,25 @@ namespace envmap {
 namespace {
 
 // Splits every triangle into four at its edge midpoints. Midpoints are shared between the two
-// triangles of an edge, so the mesh stays closed and indexed.
+// triangles of an edge, so the mesh stays closed and indexed: every edge is listed once, sorted,
+// and its midpoint is vertex (count so far + its place in the list). A sorted list is smaller
+// code than a hash map, which counts on the web.
 void subdivide(SphereMesh& mesh) {
-    std::unordered_map<std::uint64_t, std::uint32_t> midpoints;
+    auto edge = [](std::uint32_t a, std::uint32_t b) {
+        return a < b ? (std::uint64_t(a) << 32) | b : (std::uint64_t(b) << 32) | a;
+    };
+    std::vector<std::uint64_t> edges;
+    edges.reserve(mesh.indices.size());
+    for (std::size_t i = 0; i < mesh.indices.size(); i += 3)
+        for (int k = 0; k < 3; ++k) edges.push_back(edge(mesh.indices[i + k], mesh.indices[i + (k + 1) % 3]));
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+
+    const auto first = std::uint32_t(mesh.positions.size());
+    for (std::uint64_t e : edges)
+        mesh.positions.push_back(glm::normalize(mesh.positions[e >> 32] + mesh.positions[e & 0xffffffffu]));
     auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
-        const std::uint64_t key = a < b ? (std::uint64_t(a) << 32) | b : (std::uint64_t(b) << 32) | a;
-        auto [slot, inserted] = midpoints.try_emplace(key, std::uint32_t(mesh.positions.size()));
-        if (inserted) mesh.positions.push_back(glm::normalize(mesh.positions[a] + mesh.positions[b]));
-        return slot->second;
+        return first + std::uint32_t(std::lower_bound(edges.begin(), edges.end(), edge(a, b)) - edges.begin());
     };
 
     std::vector<std::uint32_t> finer;

@@ -33,10 +33,10 @@ std::string info_log(GLuint id, Get get, GetLog get_log) {
     return text.empty() ? "(the driver gave no log)" : text;
 }
 
-Result<Shader> compile(GLenum stage, const ShaderSource& source, GlslDialect dialect) {
+Result<Shader> compile(GLenum stage, const ShaderSource& source, GlslDialect dialect, const std::string& defines) {
     const char* stage_name = stage == GL_VERTEX_SHADER ? "vertex" : "fragment";
-    // Swap the file's #version line for the context's, then "#line 2" so that the driver counts
-    // the rest of the file from its own second line.
+    // Swap the file's #version line for the context's, add the defines, then "#line 2" so that the
+    // driver counts the rest of the file from its own second line.
     std::string body = source.text;
     if (body.compare(0, 8, "#version") == 0) {
         const std::size_t end = body.find('\n');
@@ -44,10 +44,10 @@ Result<Shader> compile(GLenum stage, const ShaderSource& source, GlslDialect dia
     }
     const char* version = dialect == GlslDialect::Es300 ? "#version 300 es\n" : "#version 330 core\n";
     body = "#line 2\n" + body;
-    const char* strings[] = {version, body.c_str()};
+    const char* strings[] = {version, defines.c_str(), body.c_str()};
 
     Shader shader(glCreateShader(stage));
-    glShaderSource(shader.id(), 2, strings, nullptr);
+    glShaderSource(shader.id(), 3, strings, nullptr);
     glCompileShader(shader.id());
     GLint ok = GL_FALSE;
     glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
@@ -59,10 +59,10 @@ Result<Shader> compile(GLenum stage, const ShaderSource& source, GlslDialect dia
 
 }  // namespace
 
-Result<Program> build_program(const ShaderSources& sources, GlslDialect dialect) {
-    Result<Shader> vertex = compile(GL_VERTEX_SHADER, sources.vertex, dialect);
+Result<Program> build_program(const ShaderSources& sources, GlslDialect dialect, const std::string& defines) {
+    Result<Shader> vertex = compile(GL_VERTEX_SHADER, sources.vertex, dialect, defines);
     if (!vertex) return Error{vertex.error()};
-    Result<Shader> fragment = compile(GL_FRAGMENT_SHADER, sources.fragment, dialect);
+    Result<Shader> fragment = compile(GL_FRAGMENT_SHADER, sources.fragment, dialect, defines);
     if (!fragment) return Error{fragment.error()};
 
     Program program = Program::create();

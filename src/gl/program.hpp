@@ -1,5 +1,6 @@
 // Shader programs from the files in shaders/. The files are GLSL ES 3.00; the loader changes only
-// the #version line where a context needs another one, and keeps the file's own line numbers.
+// the #version line where a context needs another one, may add #define lines after it, and keeps
+// the file's own line numbers.
 #pragma once
 
 #include <string>
@@ -24,7 +25,8 @@ struct ShaderSources {
 enum class GlslDialect { Es300, Core330 };
 GlslDialect detect_glsl_dialect();
 
-// Compiles and links. A failure names the stage and the file and carries the driver's log.
-Result<Program> build_program(const ShaderSources& sources, GlslDialect dialect);
+// Compiles and links, with `defines` ("#define MODE 2\n" lines) before each file's second line. A
+// failure names the stage and the file and carries the driver's log.
+Result<Program> build_program(const ShaderSources& sources, GlslDialect dialect, const std::string& defines = {});
 
 }  // namespace envmap

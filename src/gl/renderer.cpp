@@ -7,8 +7,8 @@
 namespace envmap {
 namespace {
 
-// Must match the constants in shaders/envmap.frag.
-enum ShaderMode : GLint { kModeNormal = 0, kModeBackground = 1, kModeMirror = 2, kModeBumpMirror = 3 };
+// The MODE values of shaders/envmap.frag.
+enum ShaderMode : int { kModeNormal = 0, kModeBackground = 1, kModeMirror = 2, kModeBumpMirror = 3 };
 constexpr GLuint kPositionAttribute = 0;  // layout(location = 0) in shaders/envmap.vert
 
 // The background quad of the slides: the whole NDC square, just in front of the far plane.
@@ -22,6 +22,7 @@ void set_sampling(GLenum target, GLint wrap_s, GLint wrap_t) {
 }
 
 void upload_rgba(GLenum target, const Image& image) {
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexImage2D(target, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                  image.rgba.data());
 }
@@ -31,7 +32,6 @@ template <typename Upload>
 void fill_cube_map(const Texture& texture, Upload&& upload) {
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_CUBE_MAP, texture.id());
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     for (int i = 0; i < kFaceCount; ++i) upload(GL_TEXTURE_CUBE_MAP_POSITIVE_X + i, i);
     set_sampling(GL_TEXTURE_CUBE_MAP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
 }
@@ -39,7 +39,6 @@ template <typename Upload>
 void fill_normal_map(const Texture& texture, Upload&& upload) {
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, texture.id());
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     upload(GL_TEXTURE_2D, 0);
     // u wraps around the sphere; v runs pole to pole.
     set_sampling(GL_TEXTURE_2D, GL_REPEAT, GL_CLAMP_TO_EDGE);
@@ -48,12 +47,32 @@ void fill_normal_map(const Texture& texture, Upload&& upload) {
 
 }  // namespace
 
+Result<Renderer::Programs> Renderer::build_programs(const ShaderSources& shaders, GlslDialect dialect) {
+    Programs programs;
+    for (int mode = 0; mode < kModeCount; ++mode) {
+        Result<Program> program = build_program(shaders, dialect, std::string("#define MODE ") + char('0' + mode) + '\n');
+        if (!program) return Error{program.error()};
+        ModeProgram& p = programs[mode];
+        p.program = std::move(program).value();
+        const GLuint id = p.program.id();
+        p.model = glGetUniformLocation(id, "u_model");
+        p.view = glGetUniformLocation(id, "u_view");
+        p.projection = glGetUniformLocation(id, "u_projection");
+        p.texture_matrix = glGetUniformLocation(id, "u_texture_matrix");
+        p.eye = glGetUniformLocation(id, "u_eye");
+        glUseProgram(id);
+        glUniform1i(glGetUniformLocation(id, "u_cube_map"), 0);
+        glUniform1i(glGetUniformLocation(id, "u_normal_map"), 1);
+    }
+    return programs;
+}
+
 Result<Renderer> Renderer::create(const ShaderSources& shaders) {
     Renderer renderer;
     renderer.dialect_ = detect_glsl_dialect();
-    Result<Program> program = build_program(shaders, renderer.dialect_);
-    if (!program) return Error{program.error()};
-    renderer.use_program(std::move(program).value());
+    Result<Programs> programs = build_programs(shaders, renderer.dialect_);
+    if (!programs) return Error{programs.error()};
+    renderer.programs_ = std::move(programs).value();
 
     renderer.quad_vao_ = VertexArray::create();
     renderer.quad_positions_ = Buffer::create();
@@ -64,13 +83,10 @@ Result<Renderer> Renderer::create(const ShaderSources& shaders) {
     glVertexAttribPointer(kPositionAttribute, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
     glBindVertexArray(0);
 
-    // Until the shell provides textures: a black environment and a flat normal map.
+    // Until the shell gives it images, a texture samples as black (GL's rule for a texture with no
+    // image), and part 4 is drawn as part 3 (a flat normal map).
     renderer.cube_map_ = Texture::create();
-    CubeMap black;
-    black.faces.fill(solid_image(1, 1, 0, 0, 0));
-    renderer.set_cube_map(black);
     renderer.normal_map_ = Texture::create();
-    renderer.set_normal_map(solid_image(1, 1, 128, 128, 255));
 #if defined(GL_TEXTURE_CUBE_MAP_SEAMLESS)
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);  // desktop GL; GLES3 and WebGL2 filter across faces anyway
 #endif
@@ -78,24 +94,10 @@ Result<Renderer> Renderer::create(const ShaderSources& shaders) {
 }
 
 Status Renderer::reload_shaders(const ShaderSources& shaders) {
-    Result<Program> program = build_program(shaders, dialect_);
-    if (!program) return Error{program.error()};
-    use_program(std::move(program).value());
+    Result<Programs> programs = build_programs(shaders, dialect_);
+    if (!programs) return Error{programs.error()};
+    programs_ = std::move(programs).value();
     return Ok{};
-}
-
-void Renderer::use_program(Program program) {
-    program_ = std::move(program);
-    const GLuint id = program_.id();
-    uniforms_.model = glGetUniformLocation(id, "u_model");
-    uniforms_.view = glGetUniformLocation(id, "u_view");
-    uniforms_.projection = glGetUniformLocation(id, "u_projection");
-    uniforms_.texture_matrix = glGetUniformLocation(id, "u_texture_matrix");
-    uniforms_.eye = glGetUniformLocation(id, "u_eye");
-    uniforms_.mode = glGetUniformLocation(id, "u_mode");
-    glUseProgram(id);
-    glUniform1i(glGetUniformLocation(id, "u_cube_map"), 0);
-    glUniform1i(glGetUniformLocation(id, "u_normal_map"), 1);
 }
 
 void Renderer::set_cube_map(const CubeMap& cube_map) {
@@ -108,8 +110,12 @@ void Renderer::set_normal_map(const Image& normal_map) {
     Image flipped = normal_map;
     flip_rows(flipped);
     fill_normal_map(normal_map_, [&](GLenum target, int) { upload_rgba(target, flipped); });
+    has_normal_map_ = true;
 }
-void Renderer::set_normal_map(ImageUpload upload) { fill_normal_map(normal_map_, upload); }
+void Renderer::set_normal_map(ImageUpload upload) {
+    fill_normal_map(normal_map_, upload);
+    has_normal_map_ = true;
+}
 
 void Renderer::build_sphere(int level) {
     const SphereMesh mesh = make_sphere(level);
@@ -143,7 +149,6 @@ void Renderer::draw(const Frame& frame) {
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
 
-    glUseProgram(program_.id());
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_CUBE_MAP, cube_map_.id());
     glActiveTexture(GL_TEXTURE1);
@@ -152,26 +157,25 @@ void Renderer::draw(const Frame& frame) {
     const glm::mat4 identity(1.0f);
     const glm::mat4 view = frame.camera.view();
     const glm::mat4 projection = frame.camera.projection(float(frame.width) / float(frame.height));
-    auto set_matrices = [&](const glm::mat4& model, const glm::mat4& v, const glm::mat4& p, const glm::mat4& tex) {
-        glUniformMatrix4fv(uniforms_.model, 1, GL_FALSE, glm::value_ptr(model));
-        glUniformMatrix4fv(uniforms_.view, 1, GL_FALSE, glm::value_ptr(v));
-        glUniformMatrix4fv(uniforms_.projection, 1, GL_FALSE, glm::value_ptr(p));
-        glUniformMatrix4fv(uniforms_.texture_matrix, 1, GL_FALSE, glm::value_ptr(tex));
+    auto use = [&](ShaderMode mode, const glm::mat4& v, const glm::mat4& p, const glm::mat4& tex) {
+        const ModeProgram& program = programs_[mode];
+        glUseProgram(program.program.id());
+        glUniformMatrix4fv(program.model, 1, GL_FALSE, glm::value_ptr(identity));
+        glUniformMatrix4fv(program.view, 1, GL_FALSE, glm::value_ptr(v));
+        glUniformMatrix4fv(program.projection, 1, GL_FALSE, glm::value_ptr(p));
+        glUniformMatrix4fv(program.texture_matrix, 1, GL_FALSE, glm::value_ptr(tex));
+        glUniform3fv(program.eye, 1, glm::value_ptr(frame.camera.eye));
     };
 
     // The sphere first, so that depth testing spares the background's hidden pixels.
-    const GLint sphere_mode = frame.part == Part::Mirror       ? kModeMirror
-                              : frame.part == Part::BumpMirror ? kModeBumpMirror
-                                                               : kModeNormal;
-    set_matrices(identity, view, projection, identity);
-    glUniform3fv(uniforms_.eye, 1, glm::value_ptr(frame.camera.eye));
-    glUniform1i(uniforms_.mode, sphere_mode);
+    const bool mirror = frame.part == Part::Mirror || frame.part == Part::BumpMirror;
+    const bool bumps = frame.part == Part::BumpMirror && has_normal_map_;
+    use(bumps ? kModeBumpMirror : mirror ? kModeMirror : kModeNormal, view, projection, identity);
     glBindVertexArray(sphere_vao_.id());
     glDrawElements(GL_TRIANGLES, sphere_index_count_, GL_UNSIGNED_INT, nullptr);
 
     if (frame.part != Part::Sphere) {
-        set_matrices(identity, identity, identity, texture_matrix(view, projection));
-        glUniform1i(uniforms_.mode, kModeBackground);
+        use(kModeBackground, identity, identity, texture_matrix(view, projection));
         glBindVertexArray(quad_vao_.id());
         glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     }

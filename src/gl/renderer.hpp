@@ -3,6 +3,8 @@
 // pixels go (a canvas, a window, a PNG).
 #pragma once
 
+#include <array>
+
 #include "core/cubemap.hpp"
 #include "core/frame.hpp"
 #include "core/image.hpp"
@@ -14,9 +16,10 @@ namespace envmap {
 class Renderer {
 public:
     // Needs a current context with the GL functions loaded. Fails if the shaders do not build.
+    // Until the shell gives the textures, the cube map is black and part 4 is drawn as part 3.
     static Result<Renderer> create(const ShaderSources& shaders);
 
-    // Rebuilds the program. On failure the last good program stays in use and the error says why.
+    // Rebuilds the programs. On failure the last good ones stay in use and the error says why.
     Status reload_shaders(const ShaderSources& shaders);
 
     // Uploads the six faces (GL order, already oriented) to texture unit 0.
@@ -36,15 +39,21 @@ public:
     void draw(const Frame& frame);
 
 private:
+    // One program per MODE of shaders/envmap.frag (the sphere of each part, and the background),
+    // with its uniform locations.
+    struct ModeProgram {
+        Program program;
+        GLint model = -1, view = -1, projection = -1, texture_matrix = -1, eye = -1;
+    };
+    static constexpr int kModeCount = 4;
+    using Programs = std::array<ModeProgram, kModeCount>;
+    static Result<Programs> build_programs(const ShaderSources& shaders, GlslDialect dialect);
+
     Renderer() = default;
-    void use_program(Program program);
     void build_sphere(int level);
 
     GlslDialect dialect_ = GlslDialect::Es300;
-    Program program_;
-    struct Uniforms {
-        GLint model = -1, view = -1, projection = -1, texture_matrix = -1, eye = -1, mode = -1;
-    } uniforms_;
+    Programs programs_;
 
     VertexArray sphere_vao_;
     Buffer sphere_positions_, sphere_indices_;
@@ -55,6 +64,7 @@ private:
     Buffer quad_positions_;
 
     Texture cube_map_, normal_map_;
+    bool has_normal_map_ = false;
 };
 
 // Reads the bound framebuffer's colour into an image, top row first.

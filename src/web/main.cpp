@@ -56,7 +56,6 @@ struct Page {
     int pending_count = 0;
 
     std::string message;  // the last message returned to JavaScript
-    Image snapshot;
 };
 
 Page page;
@@ -322,13 +321,12 @@ EMSCRIPTEN_KEEPALIVE int envmap_frame(double time_ms) {
     return 1;
 }
 
-// Draws the current frame and reads it back (RGBA, top row first, width x height of
-// envmap_value(1), envmap_value(2)); null until the textures are in. For tests and bug reports.
-EMSCRIPTEN_KEEPALIVE const std::uint8_t* envmap_snapshot() {
-    if (!ready()) return nullptr;
+// Draws the current frame, for web/main.js to read back at once (its snapshot(), for tests and
+// bug reports). 0 until the textures are in.
+EMSCRIPTEN_KEEPALIVE int envmap_snapshot() {
+    if (!ready()) return 0;
     draw();
-    page.snapshot = read_pixels(page.scene.frame.width, page.scene.frame.height);
-    return page.snapshot.rgba.data();
+    return 1;
 }
 
 }  // extern "C"

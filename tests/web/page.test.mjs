@@ -293,7 +293,7 @@ describe('the page and its controls', {timeout: 6 * TIMEOUT}, () => {
       await section.locator('summary').click();
       await section.locator('details pre').first().waitFor();  // the listings come after the first frame
       const source = await section.locator('details').textContent();
-      for (const text of ['shaders/envmap.vert', 'shaders/envmap.frag', 'u_mode', 'samplerCube'])
+      for (const text of ['shaders/envmap.vert', 'shaders/envmap.frag', 'MODE_MIRROR', 'samplerCube'])
         assert.ok(source.includes(text), `part ${part}'s source shows ${text}`);
       assert.ok((await section.locator('details .mark').count()) > 0, `part ${part} marks its lines`);
     }
