@@ -2,7 +2,7 @@
 precision highp float;
 precision highp int;
 
-// One program draws all of week 7: the sphere, and the background quad at the far plane.
+// The vertex stage of every program of week 7: the sphere, and the background quad at the far plane.
 //   sphere:     a_position is the object-space vertex (= its normal on the unit sphere);
 //               model, view and projection as usual, M_tex = I.
 //   background: a_position is an NDC corner (x, y, 0.999); model, view and projection are
