@@ -33,7 +33,9 @@ std::string info_log(GLuint id, Get get, GetLog get_log) {
     return text.empty() ? "(the driver gave no log)" : text;
 }
 
-Result<Shader> compile(GLenum stage, const ShaderSource& source, GlslDialect dialect, const std::string& defines) {
+}  // namespace
+
+Result<Shader> compile_shader(GLenum stage, const ShaderSource& source, GlslDialect dialect, const std::string& defines) {
     const char* stage_name = stage == GL_VERTEX_SHADER ? "vertex" : "fragment";
     // Swap the file's #version line for the context's, add the defines, then "#line 2" so that the
     // driver counts the rest of the file from its own second line.
@@ -57,24 +59,17 @@ Result<Shader> compile(GLenum stage, const ShaderSource& source, GlslDialect dia
     return shader;
 }
 
-}  // namespace
-
-Result<Program> build_program(const ShaderSources& sources, GlslDialect dialect, const std::string& defines) {
-    Result<Shader> vertex = compile(GL_VERTEX_SHADER, sources.vertex, dialect, defines);
-    if (!vertex) return Error{vertex.error()};
-    Result<Shader> fragment = compile(GL_FRAGMENT_SHADER, sources.fragment, dialect, defines);
-    if (!fragment) return Error{fragment.error()};
-
+Result<Program> link_program(const Shader& vertex, const Shader& fragment, const ShaderSources& sources) {
     Program program = Program::create();
-    glAttachShader(program.id(), vertex->id());
-    glAttachShader(program.id(), fragment->id());
+    glAttachShader(program.id(), vertex.id());
+    glAttachShader(program.id(), fragment.id());
     glLinkProgram(program.id());
     GLint ok = GL_FALSE;
     glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
     if (!ok)
         return Error{sources.vertex.path + " + " + sources.fragment.path + ": program failed to link:\n" +
                      info_log(program.id(), glGetProgramiv, glGetProgramInfoLog)};
-    return program;  // the shaders are flagged for deletion and go with the program
+    return program;  // the shaders are deleted with their Shader objects, once detached or unused
 }
 
 }  // namespace envmap

@@ -25,8 +25,13 @@ struct ShaderSources {
 enum class GlslDialect { Es300, Core330 };
 GlslDialect detect_glsl_dialect();
 
-// Compiles and links, with `defines` ("#define MODE 2\n" lines) before each file's second line. A
+// Compiles one stage, with `defines` ("#define MODE 2\n" lines) before the file's second line. A
 // failure names the stage and the file and carries the driver's log.
-Result<Program> build_program(const ShaderSources& sources, GlslDialect dialect, const std::string& defines = {});
+Result<Shader> compile_shader(GLenum stage, const ShaderSource& source, GlslDialect dialect,
+                              const std::string& defines = {});
+
+// Links a vertex and a fragment shader (of `sources`, named in a failure with the driver's log).
+// One vertex shader may serve several programs.
+Result<Program> link_program(const Shader& vertex, const Shader& fragment, const ShaderSources& sources);
 
 }  // namespace envmap

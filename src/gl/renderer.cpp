@@ -48,9 +48,14 @@ void fill_normal_map(const Texture& texture, Upload&& upload) {
 }  // namespace
 
 Result<Renderer::Programs> Renderer::build_programs(const ShaderSources& shaders, GlslDialect dialect) {
+    Result<Shader> vertex = compile_shader(GL_VERTEX_SHADER, shaders.vertex, dialect);
+    if (!vertex) return Error{vertex.error()};
     Programs programs;
     for (int mode = 0; mode < kModeCount; ++mode) {
-        Result<Program> program = build_program(shaders, dialect, std::string("#define MODE ") + char('0' + mode) + '\n');
+        const std::string define = std::string("#define MODE ") + char('0' + mode) + '\n';
+        Result<Shader> fragment = compile_shader(GL_FRAGMENT_SHADER, shaders.fragment, dialect, define);
+        if (!fragment) return Error{fragment.error()};
+        Result<Program> program = link_program(*vertex, *fragment, shaders);
         if (!program) return Error{program.error()};
         ModeProgram& p = programs[mode];
         p.program = std::move(program).value();
