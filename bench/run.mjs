@@ -355,6 +355,7 @@ async function main() {
   // Wait for a quiet machine first, then build (incremental: quick, and it measures the newest code).
   let quiet = true;
   if (options.waitQuiet > 0) quiet = await waitForQuiet(options.waitQuiet);
+  const facts = machine();  // the commit and whether the tree is clean: as built, not as it ends
   if (options.build) await build();
   prepareThreePeer();
 
@@ -403,7 +404,7 @@ async function main() {
     meta: {
       date: started.toISOString(), finished: new Date().toISOString(), quick: options.quick, runs: options.runs,
       frames: options.frames, scaleFrames: config.scaleFrames, nativeFrames: config.nativeFrames,
-      loadBefore, loadAfter: os.loadavg(), loadSamples, quiet, waitedMinutes: options.waitQuiet, ...machine(),
+      loadBefore, loadAfter: os.loadavg(), loadSamples, quiet, waitedMinutes: options.waitQuiet, ...facts,
     },
     pages: Object.fromEntries(PAGE_ORDER.map((p) => [p, PAGES[p]])),
     sets: sets.map(({name, label}) => ({name, label})),
