@@ -295,8 +295,8 @@
     canvas.addEventListener('keydown', (e) => {
       const moves = {ArrowLeft: [-20, 0], ArrowRight: [20, 0], ArrowUp: [0, -20], ArrowDown: [0, 20]};
       if (moves[e.key]) M._envmap_drag(...moves[e.key], canvas.clientHeight);
-      else if (e.key === '+' || e.key === '=') M._envmap_zoom(0.9);
-      else if (e.key === '-') M._envmap_zoom(1 / 0.9);
+      else if (e.key === '+' || e.key === '=') M._envmap_zoom_steps(1);
+      else if (e.key === '-') M._envmap_zoom_steps(-1);
       else return;
       e.preventDefault();
     });
@@ -331,7 +331,7 @@
     canvas.addEventListener('pointercancel', release);
     canvas.addEventListener('wheel', (e) => {
       e.preventDefault();
-      M._envmap_zoom(Math.exp(e.deltaY * (e.deltaMode === 1 ? 0.05 : 0.0015)));
+      M._envmap_zoom_steps(-e.deltaY / (e.deltaMode === 1 ? 3 : 100));  // a notch: 3 lines or 100 pixels
     }, {passive: false});
 
     // Context loss: stop drawing and ask for the context back; when it comes back, C++ makes every
@@ -429,6 +429,11 @@
 
     sizeCanvas();
     check(call('envmap_start', '#view'));
+    // size=WxH asks for that drawing buffer exactly; a browser gives a smaller one where it cannot
+    // (its size and memory limits), and the pictures would not be the size asked for.
+    const gl = canvas.getContext('webgl2'), buffer = `${gl.drawingBufferWidth}x${gl.drawingBufferHeight}`;
+    if (M._envmap_value(3) && buffer !== `${canvas.width}x${canvas.height}`)
+      throw new Error(`size=${canvas.width}x${canvas.height}: this browser gives the canvas only ${buffer} pixels`);
     mark('context');
 
     const select = $('cubemap');

@@ -292,9 +292,14 @@ EMSCRIPTEN_KEEPALIVE void envmap_drag(float dx, float dy, float height) {
     page.scene.frame.camera = orbit_by_drag(page.scene.frame.camera, dx, dy, height);
     page.dirty = true;
 }
-// factor < 1 moves closer.
+// factor < 1 moves closer (a pinch).
 EMSCRIPTEN_KEEPALIVE void envmap_zoom(float factor) {
     page.scene.frame.camera = zoom(page.scene.frame.camera, factor);
+    page.dirty = true;
+}
+// Wheel notches or +/- presses, as in the desktop window (core's zoom_by_steps): > 0 moves closer.
+EMSCRIPTEN_KEEPALIVE void envmap_zoom_steps(float steps) {
+    page.scene.frame.camera = zoom_by_steps(page.scene.frame.camera, steps);
     page.dirty = true;
 }
 // The canvas's drawing buffer size (ignored when size=WxH fixed it).

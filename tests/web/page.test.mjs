@@ -256,6 +256,19 @@ describe('errors', {timeout: 10 * TIMEOUT}, () => {
     });
   }
 
+  test('a size= larger than the browser gives the canvas is refused with both sizes', async () => {
+    // Browsers shrink a drawing buffer they cannot allocate; this one is made to give 320 wide.
+    const page = await open('?size=640x480', {setup: (p) => p.addInitScript(() => {
+      const width = Object.getOwnPropertyDescriptor(WebGL2RenderingContext.prototype, 'drawingBufferWidth');
+      Object.defineProperty(WebGL2RenderingContext.prototype, 'drawingBufferWidth',
+                            {get() { return Math.min(width.get.call(this), 320); }});
+    })});
+    assert.equal(await state(page), 'error');
+    assert.equal(await alertText(page), 'size=640x480: this browser gives the canvas only 320x480 pixels');
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
   test('opened from file:// it says to serve it over http, with the README command', async () => {
     const page = await browser.newPage();
     await page.goto(pathToFileURL(path.join(SITE, 'index.html')).href);
