@@ -230,28 +230,32 @@
   }
 
   // The shader sources, shown in each part's "Read the shader source", with the lines that matter
-  // for that part marked.
+  // for that part marked: in main(), the part's own `#if MODE ==` block; elsewhere the lines that
+  // match, and for part 4 its two functions.
   const MARKS = {
-    1: [/MODE_NORMAL|v_normal|texture\(u_cube_map/],
-    2: [/MODE_BACKGROUND|v_direction|u_texture_matrix|texture\(u_cube_map/],
-    3: [/MODE_MIRROR|reflect\(v_position|u_eye|v_position|texture\(u_cube_map/],
-    4: [/MODE_BUMP_MIRROR|u_normal_map|n_tangent|vec3 n = |rotate_to_normal\(n|reflect\(v_position|texture\(u_cube_map/,
+    1: ['MODE_NORMAL', /MODE_NORMAL|v_normal|texture\(u_cube_map/],
+    2: ['MODE_BACKGROUND', /MODE_BACKGROUND|v_direction|u_texture_matrix|texture\(u_cube_map/],
+    3: ['MODE_MIRROR', /MODE_MIRROR|u_eye|v_position|v_normal|texture\(u_cube_map/],
+    4: ['MODE_BUMP_MIRROR', /MODE_BUMP_MIRROR|u_normal_map|u_eye|v_position|v_normal|texture\(u_cube_map/,
         /^vec[23] (rotate_to_normal|spherical_uv)\(/],
   };
   function showSources(sources) {
     for (const details of document.querySelectorAll('details[data-source]')) {
-      const [lineMark, blockMark] = MARKS[details.dataset.source];
+      const [mode, lineMark, blockMark] = MARKS[details.dataset.source];
       sources.forEach(({path, text}) => {
         const title = document.createElement('p');
         title.className = 'file';
         title.textContent = path;
         const pre = document.createElement('pre');
-        let inBlock = false;
+        let inBlock = false, chain = null;  // chain: in main()'s #if MODE blocks, whether in this part's
         for (const line of text.replace(/\n$/, '').split('\n')) {
+          const branch = /^#(el)?if MODE == (\w+)/.exec(line);
+          if (branch) chain = branch[2] === mode;
           if (blockMark && blockMark.test(line)) inBlock = true;
           const span = document.createElement('span');
           span.textContent = line + '\n';
-          if (inBlock || lineMark.test(line)) span.className = 'mark';
+          if (chain ?? (inBlock || lineMark.test(line))) span.className = 'mark';
+          if (line === '#endif' && chain !== null) chain = null;
           if (inBlock && line === '}') inBlock = false;
           pre.append(span);
         }
