@@ -227,6 +227,7 @@
     if (size) setCanvasSize(Number(size[1]), Number(size[2]), true);
     else setCanvasSize(...cssSize(), false);
     canvas.getContext('webgl2', {alpha: false, antialias: false, depth: true, stencil: false, premultipliedAlpha: false});
+    watchContext();
   }
 
   // The shader sources, shown in each part's "Read the shader source", with the lines that matter
@@ -337,18 +338,21 @@
       e.preventDefault();
       M._envmap_zoom_steps(-e.deltaY / (e.deltaMode === 1 ? 3 : 100));  // a notch: 3 lines or 100 pixels
     }, {passive: false});
+  }
 
-    // Context loss: stop drawing and ask for the context back; when it comes back, C++ makes every
-    // GL object again from the shaders and textures it kept, and the next frame makes it "ready".
+  // Context loss, from the moment the context exists (it can go while the faces download): stop
+  // drawing and ask for the context back; when it comes back, C++ makes every GL object again from
+  // the shaders and textures kept, and the next frame makes the page "ready".
+  function watchContext() {
     canvas.addEventListener('webglcontextlost', (e) => {
       e.preventDefault();
-      M._envmap_context_lost();
+      M?._envmap_context_lost();
       if (body.dataset.state === 'error') return;
       body.dataset.state = 'restoring';
       $('progress').textContent = 'The graphics context was lost; restoring it…';
     });
     canvas.addEventListener('webglcontextrestored', () => {
-      const error = call('envmap_context_restored');
+      const error = M && call('envmap_context_restored');
       if (error) fail(error);
     });
   }
@@ -432,11 +436,13 @@
     textures.catch(() => {});  // handled below, after the context and the shaders
 
     sizeCanvas();
+    const gl = canvas.getContext('webgl2');
+    if (gl?.isContextLost()) M._envmap_context_lost();  // lost before the wasm was in
     check(call('envmap_start', '#view'));
     // size=WxH asks for that drawing buffer exactly; a browser gives a smaller one where it cannot
     // (its size and memory limits), and the pictures would not be the size asked for.
-    const gl = canvas.getContext('webgl2'), buffer = `${gl.drawingBufferWidth}x${gl.drawingBufferHeight}`;
-    if (M._envmap_value(3) && buffer !== `${canvas.width}x${canvas.height}`)
+    const buffer = `${gl.drawingBufferWidth}x${gl.drawingBufferHeight}`;
+    if (M._envmap_value(3) && !gl.isContextLost() && buffer !== `${canvas.width}x${canvas.height}`)
       throw new Error(`size=${canvas.width}x${canvas.height}: this browser gives the canvas only ${buffer} pixels`);
     mark('context');
 

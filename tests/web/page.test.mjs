@@ -384,6 +384,44 @@ describe('the page and its controls', {timeout: 6 * TIMEOUT}, () => {
     await page.close();
   });
 
+  test('a WebGL context lost before the wasm is in comes back, and the page is ready with the same picture',
+       async () => {
+    const query = '?animate=0&size=128x128&part=4&cubemap=test-data/random-0';
+    const plain = await open(query);
+    assert.equal(await state(plain), 'ready', await alertText(plain));
+    const expected = await snapshot(plain);
+    await plain.close();
+
+    // The wasm is held back: the page has made its context, but nothing of C++ is there yet.
+    let release, asked;
+    const held = new Promise((resolve) => (release = resolve));
+    const requested = new Promise((resolve) => (asked = resolve));
+    const page = await open(query, {
+      wait: false,
+      setup: (p) => p.route('**/envmap.wasm', async (route) => {
+        asked();
+        await held;
+        await route.continue();
+      }),
+    });
+    await requested;
+    await page.waitForTimeout(500);
+    await page.evaluate(() => {
+      window.loseContext = document.getElementById('view').getContext('webgl2').getExtension('WEBGL_lose_context');
+      window.loseContext.loseContext();
+    });
+    await page.waitForFunction(() => document.body.dataset.state === 'restoring', null, {timeout: TIMEOUT});
+    release();  // C++ starts on a lost context ...
+    await page.waitForTimeout(1000);
+    assert.equal(await state(page), 'restoring', await alertText(page));
+    await page.evaluate(() => window.loseContext.restoreContext());  // ... and builds everything when it is back
+    await page.waitForFunction(() => document.body.dataset.state !== 'restoring', null, {timeout: TIMEOUT});
+    assert.equal(await state(page), 'ready', await alertText(page));
+    assert.ok((await snapshot(page)).equals(expected), 'the same picture as a load without the loss');
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
   test('a lost WebGL context: drawing stops, the page says it is restoring, then the same picture comes back ' +
        'without downloading anything', async () => {
     // Counts the draw calls the page makes.
