@@ -405,7 +405,8 @@ describe('the page and its controls', {timeout: 6 * TIMEOUT}, () => {
       }),
     });
     await requested;
-    await page.waitForTimeout(500);
+    // The page sizes the canvas (size=128x128) and makes its context in the same task.
+    await page.waitForFunction(() => document.getElementById('view').width === 128, null, {timeout: TIMEOUT});
     await page.evaluate(() => {
       window.loseContext = document.getElementById('view').getContext('webgl2').getExtension('WEBGL_lose_context');
       window.loseContext.loseContext();
