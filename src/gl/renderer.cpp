@@ -7,8 +7,6 @@
 namespace envmap {
 namespace {
 
-// The MODE values of shaders/envmap.frag.
-enum ShaderMode : int { kModeNormal = 0, kModeBackground = 1, kModeMirror = 2, kModeBumpMirror = 3 };
 constexpr GLuint kPositionAttribute = 0;  // layout(location = 0) in shaders/envmap.vert
 
 // The background quad of the slides: the whole NDC square, just in front of the far plane.
@@ -162,7 +160,7 @@ void Renderer::draw(const Frame& frame) {
     const glm::mat4 identity(1.0f);
     const glm::mat4 view = frame.camera.view();
     const glm::mat4 projection = frame.camera.projection(float(frame.width) / float(frame.height));
-    auto use = [&](ShaderMode mode, const glm::mat4& v, const glm::mat4& p, const glm::mat4& tex) {
+    auto use = [&](Mode mode, const glm::mat4& v, const glm::mat4& p, const glm::mat4& tex) {
         const ModeProgram& program = programs_[mode];
         glUseProgram(program.program.id());
         glUniformMatrix4fv(program.model, 1, GL_FALSE, glm::value_ptr(identity));

@@ -45,7 +45,8 @@ private:
         Program program;
         GLint model = -1, view = -1, projection = -1, texture_matrix = -1, eye = -1;
     };
-    static constexpr int kModeCount = 4;
+    // The MODE values of shaders/envmap.frag.
+    enum Mode : int { kModeNormal = 0, kModeBackground = 1, kModeMirror = 2, kModeBumpMirror = 3, kModeCount };
     using Programs = std::array<ModeProgram, kModeCount>;
     static Result<Programs> build_programs(const ShaderSources& shaders, GlslDialect dialect);
 
