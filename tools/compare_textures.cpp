@@ -3,9 +3,10 @@
 //   envmap-compare-textures GENERATED_DIR COMMITTED_DIR
 //
 // For every file under GENERATED_DIR (recursively) ending in .png, .jpg or .jpeg, the file of the
-// same relative path under COMMITTED_DIR must exist and decode (stb_image) to the same size,
-// channel count and pixels: every channel equal for PNG, within 2 for JPEG (so that small libm
-// differences between machines, which move a few JPEG coefficients, are tolerated).
+// same relative path under COMMITTED_DIR must exist and decode to the same size and pixels. A PNG
+// must be the same file byte for byte (so that its colour type and encoding are checked too); a
+// JPEG need only decode to channels within 2 of the committed ones (so that small libm differences
+// between machines, which move a few JPEG coefficients, are tolerated).
 // Exit status 0 when everything matches, 1 on any mismatch, 2 on bad usage.
 
 #include <algorithm>
@@ -15,46 +16,37 @@
 #include <filesystem>
 #include <string>
 #include <system_error>
+#include <utility>
 #include <vector>
 
-#if defined(__GNUC__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#pragma GCC diagnostic ignored "-Wunused-parameter"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wtype-limits"
-#pragma GCC diagnostic ignored "-Wimplicit-fallthrough"
-#pragma GCC diagnostic ignored "-Wconversion"
-#pragma GCC diagnostic ignored "-Wdouble-promotion"
-#endif
-#define STB_IMAGE_IMPLEMENTATION
-#define STBI_ONLY_PNG
-#define STBI_ONLY_JPEG
-#include <stb_image.h>
-#if defined(__GNUC__)
-#pragma GCC diagnostic pop
-#endif
+#include "core/image.hpp"
+#include "native/files.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
+// A file's bytes and what they decode to, or why either failed.
 struct Decoded {
-    int w = 0, h = 0, channels = 0;
-    std::vector<unsigned char> pixels;
+    std::string bytes;
+    envmap::Image image;
     std::string error;
 };
 
 Decoded decode(const fs::path& p) {
     Decoded d;
-    unsigned char* data = stbi_load(p.string().c_str(), &d.w, &d.h, &d.channels, 0);
-    if (!data) {
-        d.error = stbi_failure_reason() ? stbi_failure_reason() : "unknown error";
+    envmap::Result<std::string> bytes = envmap::read_file(p.string());
+    if (!bytes) {
+        d.error = bytes.error();
         return d;
     }
-    d.pixels.assign(data, data + static_cast<size_t>(d.w) * d.h * d.channels);
-    stbi_image_free(data);
+    envmap::Result<envmap::Image> image = envmap::decode_image(*bytes, p.string());
+    if (!image) {
+        d.error = image.error();
+        return d;
+    }
+    d.bytes = std::move(*bytes);
+    d.image = std::move(*image);
     return d;
 }
 
@@ -103,29 +95,32 @@ int main(int argc, char** argv) {
         const Decoded a = decode(generated / rel);
         const Decoded b = decode(committed / rel);
         if (!a.error.empty() || !b.error.empty()) {
-            std::printf("FAIL %-16s cannot decode: %s%s\n", name.c_str(),
+            std::printf("FAIL %-16s cannot read or decode: %s%s\n", name.c_str(),
                         !a.error.empty() ? ("generated: " + a.error + " ").c_str() : "",
                         !b.error.empty() ? ("committed: " + b.error).c_str() : "");
             ++failures;
             continue;
         }
-        if (a.w != b.w || a.h != b.h || a.channels != b.channels) {
-            std::printf("FAIL %-16s generated %dx%dx%d, committed %dx%dx%d\n", name.c_str(), a.w, a.h,
-                        a.channels, b.w, b.h, b.channels);
+        const envmap::Image &ia = a.image, &ib = b.image;
+        if (ia.width != ib.width || ia.height != ib.height) {
+            std::printf("FAIL %-16s generated %dx%d, committed %dx%d\n", name.c_str(), ia.width, ia.height,
+                        ib.width, ib.height);
             ++failures;
             continue;
         }
         int maxDiff = 0;
         size_t over = 0;
-        for (size_t i = 0; i < a.pixels.size(); ++i) {
-            const int diff = std::abs(static_cast<int>(a.pixels[i]) - static_cast<int>(b.pixels[i]));
+        for (size_t i = 0; i < ia.rgba.size(); ++i) {
+            const int diff = std::abs(static_cast<int>(ia.rgba[i]) - static_cast<int>(ib.rgba[i]));
             maxDiff = std::max(maxDiff, diff);
             if (diff > limit) ++over;
         }
-        const bool ok = maxDiff <= limit;
-        std::printf("%s %-16s %dx%dx%d  max channel difference %d (limit %d)", ok ? "ok  " : "FAIL", name.c_str(),
-                    a.w, a.h, a.channels, maxDiff, limit);
-        if (!ok) std::printf(", %zu values over the limit", over);
+        const bool sameBytes = a.bytes == b.bytes;
+        const bool ok = maxDiff <= limit && (jpeg || sameBytes);
+        std::printf("%s %-16s %dx%d  max channel difference %d (limit %d)%s", ok ? "ok  " : "FAIL", name.c_str(),
+                    ia.width, ia.height, maxDiff, limit, sameBytes ? ", same bytes" : "");
+        if (over) std::printf(", %zu values over the limit", over);
+        if (!jpeg && !sameBytes) std::printf(", the files differ");
         std::printf("\n");
         if (!ok) ++failures;
     }

@@ -1,0 +1,41 @@
+// The three generators of envmap-make-textures. Each computes its pixels in memory, opaque RGBA;
+// make_textures.cpp encodes and writes them.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/image.hpp"
+#include "maths.hpp"
+
+namespace envmap::textures {
+
+// The six faces of the sky (sky.cpp): a sunny afternoon above a lake in a meadow, hills and snowy
+// mountains all round; size x size each, rendered in parallel.
+std::array<Image, 6> sky_faces(int size);
+
+// One face of the debug cube map (debug_faces.cpp), 256x256: a colour per face, a grid, its label,
+// a corner marker and the labels of its neighbours.
+Image debug_face(int face);
+
+// The hammered-metal normal map (normal_map.cpp), 512x256, for the sphere's (u, v).
+Image hammered_metal_normals();
+
+// An opaque black image.
+inline Image opaque_image(int width, int height) {
+    Image image{width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 4, 0)};
+    for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
+    return image;
+}
+
+// Sets pixel (x, y) from a colour in [0, 1] (clamped), alpha left opaque.
+inline void set_pixel(Image& image, int x, int y, dvec3 c) {
+    std::uint8_t* p = &image.rgba[(std::size_t(y) * image.width + x) * 4];
+    p[0] = to_byte(c.x);
+    p[1] = to_byte(c.y);
+    p[2] = to_byte(c.z);
+}
+
+}  // namespace envmap::textures
