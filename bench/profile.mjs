@@ -15,7 +15,7 @@ import path from 'node:path';
 import {fileURLToPath} from 'node:url';
 
 import {launchBrowser, loadPage} from './lib/browser.mjs';
-import {startServer} from './lib/server.mjs';
+import {serve} from '../web/serve.mjs';
 import {median} from './lib/stats.mjs';
 import {summarizeCalls, wrapApis} from './lib/apis.mjs';
 
@@ -44,16 +44,16 @@ const URLS = {
 };
 
 const options = parse(process.argv.slice(2));
-const server = await startServer({
+const server = await serve({
   '/': path.join(BUILD, 'web', 'site'), '/peers/handwritten/': path.join(ROOT, 'bench', 'peers', 'handwritten'),
   '/peers/three/': path.join(BUILD, 'three'), '/data/humus/': HUMUS, '/data/faces/': path.join(BUILD, 'faces'),
   '/probes/': path.join(ROOT, 'bench', 'probes'),
-});
+}, {cacheControl: 'no-store', lifetimeMs: 3 * 60 * 60 * 1000});
 const browser = await launchBrowser();
 const PIPELINES = ['bitmap-readback-array', 'bitmap-upload', 'bitmap-default-upload', 'img-decode-upload',
                    'img-decode-readback-array', 'img-onload-upload'];
 async function uploadProbe() {
-  const url = (pipeline) => `${server.url}/probes/upload.html?pipeline=${pipeline}&cubemap=${options.cubemap}`;
+  const url = (pipeline) => `${server.origin}/probes/upload.html?pipeline=${pipeline}&cubemap=${options.cubemap}`;
   for (const pipeline of PIPELINES) await (await loadPage(browser, url(pipeline))).close();  // warm-up
   const times = Object.fromEntries(PIPELINES.map((p) => [p, []]));
   for (let r = 0; r < options.runs; ++r) {
@@ -80,11 +80,11 @@ async function pageProfile() {
     // loadPage's own instrumentation goes in first; the wrappers come next in the same context.
     return loadPage(browser, url, {initScripts: [wrapApis]});
   };
-  for (const page of options.pages) await (await wrapped(server.url + URLS[page](options.cubemap))).close();  // warm-up
+  for (const page of options.pages) await (await wrapped(server.origin + URLS[page](options.cubemap))).close();  // warm-up
   const report = {};
   for (let r = 0; r < options.runs; ++r) {
     for (const page of options.pages.map((_, i) => options.pages[(i + r) % options.pages.length])) {
-      const loaded = await wrapped(server.url + URLS[page](options.cubemap));
+      const loaded = await wrapped(server.origin + URLS[page](options.cubemap));
       const calls = await loaded.page.evaluate(() => window.__calls);
       await loaded.close();
       if (options.timeline && r === options.runs - 1) {

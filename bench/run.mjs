@@ -17,7 +17,7 @@ import path from 'node:path';
 import {fileURLToPath} from 'node:url';
 
 import {codeBytes, describeBrowser, frameTimes, launchBrowser, loadPage} from './lib/browser.mjs';
-import {startServer} from './lib/server.mjs';
+import {serve} from '../web/serve.mjs';
 import {median, summary} from './lib/stats.mjs';
 import {writeReport} from './lib/report.mjs';
 import {summarizeCalls, wrapApis} from './lib/apis.mjs';
@@ -255,7 +255,7 @@ async function browserBench(options, config, base) {
 // Native measurements
 function nativeBench(options, config) {
   const bench = path.join(BUILD, 'native', 'bench', 'envmap-bench');
-  const render = path.join(BUILD, 'native', 'src', 'envmap-render');
+  const render = path.join(BUILD, 'native', 'bin', 'envmap-render');
   const backends = ['osmesa', 'egl'];
   const results = {backends, sizes: config.nativeSizes, parts: [1, 2, 3, 4], gl: {}, frames: {}, startup: {}, phases: {}};
   for (const b of backends) {
@@ -389,13 +389,16 @@ async function main() {
     '/data/faces/': path.join(BUILD, 'faces'),
   };
   if (humus) mounts['/data/humus/'] = HUMUS;
-  const server = await startServer(mounts);
+  // Nothing cached (every page load fetches everything again); closed after three hours at most.
+  const server = await serve(mounts, {cacheControl: 'no-store', lifetimeMs: 3 * 60 * 60 * 1000});
   let browserResults;
   try {
-    browserResults = await browserBench(options, config, server.url);
+    browserResults = await browserBench(options, config, server.origin);
   } finally {
     await server.close();
   }
+  const {requests, failed, bytes} = server.served;
+  log(`the server answered ${requests} requests (${failed} not with a file), ${(bytes / 2 ** 20).toFixed(1)} MiB of files`);
   const nativeResults = nativeBench(options, config);
   clearInterval(sampler);
   loadSamples.push(os.loadavg()[0]);

@@ -1,10 +1,11 @@
-// A tiny static file server for the course page (scripts/run) and the browser tests.
+// The one static file server: the course page (scripts/run), the browser tests (tests/web) and the
+// benchmark (bench/run.mjs, bench/profile.mjs).
 //
 //   node web/serve.mjs [--port N] [--host ADDRESS] [--root DIR]
 //
 // Serves DIR (default build/web/site) on 127.0.0.1 (loopback only, unless --host says otherwise),
 // port 8000 by default (0 picks a free one), and prints the page's URL. GET and HEAD only; nothing
-// outside the root is served; no directory listings.
+// outside the served folders; no directory listings.
 import {createReadStream, promises as fs} from 'node:fs';
 import http from 'node:http';
 import path from 'node:path';
@@ -19,15 +20,30 @@ const TYPES = {
   '.png': 'image/png', '.jpg': 'image/jpeg', '.jpeg': 'image/jpeg', '.svg': 'image/svg+xml',
 };
 
-// Starts serving. `mounts` maps URL prefixes ("/test-data/") to more folders (for the tests).
-// Resolves to {server, url}.
-export function serve(root, {host = '127.0.0.1', port = 8000, mounts = {}, log = false} = {}) {
-  const folders = Object.entries({...mounts, '/': root}).map(([prefix, dir]) => [prefix, path.resolve(dir)]);
+// Starts serving `mounts`, {'/': site, '/test-data/': folder, ...}: URL prefixes (each beginning and
+// ending with '/') to folders; the longest prefix that matches a request wins. Options:
+//   host         '127.0.0.1' (loopback only) unless given
+//   port         0 (any free one) unless given
+//   cacheControl the Cache-Control of every file: 'no-cache' (the browser asks again each time, so
+//                a rebuilt page is seen at once); the benchmark gives 'no-store' (nothing kept)
+//   lifetimeMs   when given, the server closes itself that long after it started, even if the
+//                caller never does (servers for tests and benchmarks): a forgotten one keeps node
+//                running that long at most
+// Resolves to {url, origin, served, close}: url ends in '/' (http://127.0.0.1:PORT/), origin does
+// not; served counts {requests, failed (answered other than 200), bytes (of files sent)}; close()
+// drops the open connections and resolves once the server is closed.
+export function serve(mounts, {host = '127.0.0.1', port = 0, cacheControl = 'no-cache', lifetimeMs} = {}) {
+  const folders = Object.entries(mounts).map(([prefix, dir]) => {
+    if (!prefix.startsWith('/') || !prefix.endsWith('/')) throw new Error(`serve: mount "${prefix}" must begin and end with /`);
+    return [prefix, path.resolve(dir)];
+  }).sort((a, b) => b[0].length - a[0].length);
+  const served = {requests: 0, failed: 0, bytes: 0};
   const server = http.createServer(async (request, response) => {
+    ++served.requests;
     const reply = (status, text) => {
+      ++served.failed;
       response.writeHead(status, {'Content-Type': 'text/plain; charset=utf-8'});
       response.end(request.method === 'HEAD' ? undefined : `${status} ${text}\n`);
-      if (log) console.log(`${status} ${request.method} ${request.url}`);
     };
     if (request.method !== 'GET' && request.method !== 'HEAD') return reply(405, 'Method Not Allowed');
     let pathname;
@@ -37,7 +53,9 @@ export function serve(root, {host = '127.0.0.1', port = 8000, mounts = {}, log =
       return reply(400, 'Bad Request');
     }
     if (pathname.endsWith('/')) pathname += 'index.html';
-    const [prefix, dir] = folders.find(([p]) => pathname.startsWith(p));
+    const mount = folders.find(([prefix]) => pathname.startsWith(prefix));
+    if (!mount) return reply(404, 'Not Found');
+    const [prefix, dir] = mount;
     const file = path.join(dir, pathname.slice(prefix.length));
     if (file !== dir && !file.startsWith(dir + path.sep)) return reply(403, 'Forbidden');
     let stat;
@@ -50,17 +68,29 @@ export function serve(root, {host = '127.0.0.1', port = 8000, mounts = {}, log =
     response.writeHead(200, {
       'Content-Type': TYPES[path.extname(file).toLowerCase()] || 'application/octet-stream',
       'Content-Length': stat.size,
-      'Cache-Control': 'no-cache',
+      'Cache-Control': cacheControl,
     });
     if (request.method === 'HEAD') return response.end();
-    createReadStream(file).pipe(response);
+    served.bytes += stat.size;
+    createReadStream(file).on('error', () => response.destroy()).pipe(response);
+  });
+  let timer;
+  const close = () => new Promise((done) => {
+    clearTimeout(timer);
+    server.close(() => done());
+    server.closeAllConnections();
   });
   return new Promise((resolve, reject) => {
     server.once('error', reject);
     server.listen(port, host, () => {
+      if (lifetimeMs !== undefined) {
+        timer = setTimeout(close, lifetimeMs);
+        timer.unref();
+      }
       const address = server.address();
       const shown = address.family === 'IPv6' ? `[${address.address}]` : address.address;
-      resolve({server, url: `http://${shown}:${address.port}/`});
+      const origin = `http://${shown}:${address.port}`;
+      resolve({url: `${origin}/`, origin, served, close});
     });
   });
 }
@@ -93,7 +123,7 @@ if (process.argv[1] && fileURLToPath(import.meta.url) === path.resolve(process.a
   } catch {
     usage(`${options.root}/index.html is missing: build the page first (cmake --preset web && cmake --build --preset web)`);
   }
-  serve(options.root, {host: options.host, port: options.port, log: false}).then(({url}) => {
+  serve({'/': options.root}, {host: options.host, port: options.port}).then(({url}) => {
     console.log(`envmap: the course page is at ${url}  (Ctrl+C stops the server)`);
   }, (error) => {
     const hint = error.code === 'EADDRINUSE' ? ' (the port is taken: choose another with --port N, or 0 for any)' : '';

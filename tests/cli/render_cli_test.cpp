@@ -1,26 +1,17 @@
 // envmap-render as a user runs it: the real binary, its exit status, its one line on stderr, and
 // the PNG it writes (or does not write).
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <array>
-#include <chrono>
-#include <cstring>
 #include <filesystem>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "native/files.hpp"
 #include "core/image_bytes.hpp"
 #include "core/text_matchers.hpp"
+#include "support/process.hpp"
 #include "support/test_support.hpp"
-
-extern char** environ;
 
 namespace envmap {
 namespace {
@@ -28,63 +19,19 @@ namespace {
 namespace fs = std::filesystem;
 using test::TempDir;
 
-struct Outcome {
-    int exit_status = -1;  // the exit code, or -1 if it did not exit normally
-    int signal = 0;        // the signal that ended it, if one did
-    std::string out, err;
-};
-
-// Runs envmap-render with `args` (and `env` added to this process's environment), stdout and
+// Runs envmap-render with `args` (and `env` changed in this process's environment), stdout and
 // stderr captured in files. Killed if it takes longer than a minute: a hang is a failure too.
-Outcome run_render(const std::vector<std::string>& args, const std::vector<std::string>& env = {}) {
+test::Completed run_render(const std::vector<std::string>& args, const test::Environment& env = {}) {
     TempDir capture;
-    const std::string out_path = capture.file("stdout"), err_path = capture.file("stderr");
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-
-    std::vector<std::string> argv_strings{ENVMAP_RENDER_EXE};
-    argv_strings.insert(argv_strings.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (std::string& arg : argv_strings) argv.push_back(arg.data());
-    argv.push_back(nullptr);
-    std::vector<std::string> env_strings;
-    for (char** e = environ; *e; ++e) env_strings.emplace_back(*e);
-    env_strings.insert(env_strings.end(), env.begin(), env.end());
-    std::vector<char*> envp;
-    for (std::string& e : env_strings) envp.push_back(e.data());
-    envp.push_back(nullptr);
-
-    Outcome run;
-    pid_t pid = 0;
-    const int spawned = posix_spawn(&pid, ENVMAP_RENDER_EXE, &actions, nullptr, argv.data(), envp.data());
-    posix_spawn_file_actions_destroy(&actions);
-    if (spawned != 0) {
-        ADD_FAILURE() << "cannot run " << ENVMAP_RENDER_EXE << ": " << std::strerror(spawned);
-        return run;
-    }
-    int status = 0;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-    while (waitpid(pid, &status, WNOHANG) == 0) {
-        if (std::chrono::steady_clock::now() > deadline) {
-            kill(pid, SIGKILL);
-            waitpid(pid, &status, 0);
-            ADD_FAILURE() << "envmap-render hung; killed after 60 s";
-            break;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    if (WIFEXITED(status)) run.exit_status = WEXITSTATUS(status);
-    if (WIFSIGNALED(status)) run.signal = WTERMSIG(status);
-    run.out = test::read_file_or_die(out_path);
-    run.err = test::read_file_or_die(err_path);
+    std::vector<std::string> argv{ENVMAP_RENDER_EXE};
+    argv.insert(argv.end(), args.begin(), args.end());
+    const test::Completed run = test::run(argv, capture.path(), test::Seconds(60), env);
+    if (run.status == -1) ADD_FAILURE() << "envmap-render hung; killed after 60 s";
     return run;
 }
 
-std::string describe(const Outcome& run) {
-    return "exit " + std::to_string(run.exit_status) + (run.signal ? ", signal " + std::to_string(run.signal) : "") +
+std::string describe(const test::Completed& run) {
+    return "exit " + std::to_string(run.status) + (run.signal ? ", signal " + std::to_string(run.signal) : "") +
            "\nstderr: " + run.err + "\nstdout: " + run.out.substr(0, 400);
 }
 
@@ -126,8 +73,8 @@ TEST(RenderCli, DefaultTexturesPart3Writes512x512) {
     ASSERT_TRUE(fs::is_directory(ENVMAP_SOURCE_DIR "/textures/sky")) << "the default textures are part of the repo";
     TempDir dir;
     const std::string output = dir.file("mirror.png");
-    const Outcome run = run_render({"--part", "3", "--output", output});
-    ASSERT_EQ(run.exit_status, 0) << describe(run);
+    const test::Completed run = run_render({"--part", "3", "--output", output});
+    ASSERT_EQ(run.status, 0) << describe(run);
     const Image image = load_output(output);
     ASSERT_EQ(image.width, 512);
     ASSERT_EQ(image.height, 512);
@@ -137,8 +84,8 @@ TEST(RenderCli, DefaultTexturesPart3Writes512x512) {
 
 TEST(RenderCli, OwnCubeMapPart3Writes512x512) {
     const Scene scene;
-    const Outcome run = run_render({"--part", "3", "--cubemap", scene.cubemap, "--output", scene.output});
-    ASSERT_EQ(run.exit_status, 0) << describe(run);
+    const test::Completed run = run_render({"--part", "3", "--cubemap", scene.cubemap, "--output", scene.output});
+    ASSERT_EQ(run.status, 0) << describe(run);
     const Image image = load_output(scene.output);
     ASSERT_EQ(image.width, 512);
     ASSERT_EQ(image.height, 512);
@@ -147,8 +94,8 @@ TEST(RenderCli, OwnCubeMapPart3Writes512x512) {
 
 TEST(RenderCli, SizeAndJoinedNegativeEye) {
     const Scene scene;
-    const Outcome run = run_render(scene.args({"--part", "2", "--size", "64x32", "--eye=-1.2,0.8,2.5"}));
-    ASSERT_EQ(run.exit_status, 0) << describe(run);
+    const test::Completed run = run_render(scene.args({"--part", "2", "--size", "64x32", "--eye=-1.2,0.8,2.5"}));
+    ASSERT_EQ(run.status, 0) << describe(run);
     const Image image = load_output(scene.output);
     EXPECT_EQ(image.width, 64);
     EXPECT_EQ(image.height, 32);
@@ -156,11 +103,11 @@ TEST(RenderCli, SizeAndJoinedNegativeEye) {
 
 TEST(RenderCli, SeparateNegativeEyeGivesTheSamePictureAsJoined) {
     const Scene scene;
-    ASSERT_EQ(run_render(scene.args({"--part", "3", "--eye", "-1.2,0.8,2.5"})).exit_status, 0);
+    ASSERT_EQ(run_render(scene.args({"--part", "3", "--eye", "-1.2,0.8,2.5"})).status, 0);
     const Image separate = load_output(scene.output);
-    ASSERT_EQ(run_render(scene.args({"--part", "3", "--eye=-1.2,0.8,2.5"})).exit_status, 0);
+    ASSERT_EQ(run_render(scene.args({"--part", "3", "--eye=-1.2,0.8,2.5"})).status, 0);
     EXPECT_EQ(load_output(scene.output).rgba, separate.rgba);
-    ASSERT_EQ(run_render(scene.args({"--part", "3"})).exit_status, 0);
+    ASSERT_EQ(run_render(scene.args({"--part", "3"})).status, 0);
     EXPECT_NE(load_output(scene.output).rgba, separate.rgba) << "--eye moved the camera";
 }
 
@@ -169,8 +116,8 @@ TEST(RenderCli, EveryPartRenders) {
     // Part 1 has no background quad: the corner is the clear colour (0.09, 0.10, 0.12).
     std::vector<Image> images;
     for (const char* part : {"1", "2", "3", "4"}) {
-        const Outcome run = run_render(scene.args({"--part", part}));
-        ASSERT_EQ(run.exit_status, 0) << "part " << part << ": " << describe(run);
+        const test::Completed run = run_render(scene.args({"--part", part}));
+        ASSERT_EQ(run.status, 0) << "part " << part << ": " << describe(run);
         EXPECT_EQ(run.err, "") << "part " << part;
         images.push_back(load_output(scene.output));
         ASSERT_EQ(images.back().width, 32);
@@ -189,11 +136,11 @@ TEST(RenderCli, EglBackendMakesTheSamePictureAsOsmesa) {
     std::vector<std::string> egl = scene.args(picture), osmesa = scene.args(picture);
     egl.insert(egl.end(), {"--backend", "egl"});
     osmesa.insert(osmesa.end(), {"--backend", "osmesa"});
-    const Outcome egl_run = run_render(egl);
-    ASSERT_EQ(egl_run.exit_status, 0) << describe(egl_run);
+    const test::Completed egl_run = run_render(egl);
+    ASSERT_EQ(egl_run.status, 0) << describe(egl_run);
     const Image egl_image = load_output(scene.output);
-    const Outcome osmesa_run = run_render(osmesa);
-    ASSERT_EQ(osmesa_run.exit_status, 0) << describe(osmesa_run);
+    const test::Completed osmesa_run = run_render(osmesa);
+    ASSERT_EQ(osmesa_run.status, 0) << describe(osmesa_run);
     const Image osmesa_image = load_output(scene.output);
     ASSERT_EQ(egl_image.width, 48);
     ASSERT_EQ(egl_image.height, 40);
@@ -201,8 +148,8 @@ TEST(RenderCli, EglBackendMakesTheSamePictureAsOsmesa) {
 }
 
 TEST(RenderCli, HelpGoesToStdout) {
-    const Outcome run = run_render({"--help"});
-    EXPECT_EQ(run.exit_status, 0) << describe(run);
+    const test::Completed run = run_render({"--help"});
+    EXPECT_EQ(run.status, 0) << describe(run);
     EXPECT_EQ(run.err, "");
     EXPECT_CONTAINS(run.out, "--part");
     EXPECT_CONTAINS(run.out, "--backend");
@@ -213,11 +160,11 @@ TEST(RenderCli, HelpGoesToStdout) {
 
 // Runs, and checks everything a failure must be. `needles` must all be on the line.
 void expect_failure(const std::vector<std::string>& args, const std::string& output,
-                    std::initializer_list<std::string> needles, const std::vector<std::string>& env = {}) {
-    const Outcome run = run_render(args, env);
+                    std::initializer_list<std::string> needles, const test::Environment& env = {}) {
+    const test::Completed run = run_render(args, env);
     EXPECT_EQ(run.signal, 0) << "no crash: " << describe(run);
-    EXPECT_GE(run.exit_status, 1) << describe(run);
-    EXPECT_LE(run.exit_status, 127) << describe(run);
+    EXPECT_GE(run.status, 1) << describe(run);
+    EXPECT_LE(run.status, 127) << describe(run);
     EXPECT_FALSE(fs::exists(output)) << "no image is written on failure";
     ASSERT_FALSE(run.err.empty()) << describe(run);
     EXPECT_EQ(run.err.back(), '\n') << describe(run);
@@ -370,9 +317,9 @@ TEST(RenderCliErrors, EglThatCannotStartSaysSoAndSuggestsOsmesa) {
     // glvnd (Debian's and Ubuntu's libEGL) then finds no vendor library, so no EGL display can be
     // made. Another libEGL may ignore the variable and render: that proves nothing either way.
     const Scene scene;
-    const std::vector<std::string> env{"__EGL_VENDOR_LIBRARY_FILENAMES=" + scene.dir.file("no-such-vendor.json")};
+    const test::Environment env{{"__EGL_VENDOR_LIBRARY_FILENAMES", scene.dir.file("no-such-vendor.json")}};
     const std::vector<std::string> args = scene.args({"--backend", "egl"});
-    if (run_render(args, env).exit_status == 0) {
+    if (run_render(args, env).status == 0) {
         fs::remove(scene.output);
         GTEST_SKIP() << "this libEGL is not glvnd: it ignores __EGL_VENDOR_LIBRARY_FILENAMES";
     }
@@ -390,14 +337,14 @@ TEST(RenderCliErrors, MissingShadersNameTheFile) {
     const Scene scene;
     const std::string shaders = scene.dir.file("no-shaders");
     expect_failure(scene.args({}), scene.output, {shaders + "/envmap.vert", "cannot open"},
-                   {"ENVMAP_SHADER_DIR=" + shaders});
+                   {{"ENVMAP_SHADER_DIR", shaders}});
 }
 
 TEST(RenderCliErrors, AnOldOutputIsLeftAsItWas) {
     const Scene scene;
     test::write_file(scene.output, "previous picture");
-    const Outcome run = run_render(scene.args({"--part", "5"}));
-    EXPECT_NE(run.exit_status, 0);
+    const test::Completed run = run_render(scene.args({"--part", "5"}));
+    EXPECT_NE(run.status, 0);
     EXPECT_EQ(test::read_file_or_die(scene.output), "previous picture");
 }
 
