@@ -297,12 +297,12 @@
       if (e.altKey || e.ctrlKey || e.metaKey || e.target.matches('select, textarea, input[type=text]')) return;
       if (e.key >= '1' && e.key <= '4') setPart(Number(e.key));
     });
+    // The keys that move the camera: core/viewer.hpp's ViewerKey numbers, as in the desktop window.
+    const KEYS = {ArrowLeft: 0, ArrowRight: 1, ArrowUp: 2, ArrowDown: 3, '+': 4, '=': 4, '-': 5};
     canvas.addEventListener('keydown', (e) => {
-      const moves = {ArrowLeft: [-20, 0], ArrowRight: [20, 0], ArrowUp: [0, -20], ArrowDown: [0, 20]};
-      if (moves[e.key]) M._envmap_drag(...moves[e.key], canvas.clientHeight);
-      else if (e.key === '+' || e.key === '=') M._envmap_zoom_steps(1);
-      else if (e.key === '-') M._envmap_zoom_steps(-1);
-      else return;
+      const key = KEYS[e.key];
+      if (typeof key !== 'number') return;
+      M._envmap_key(key);
       e.preventDefault();
     });
 

@@ -7,5 +7,5 @@ add_library(envmap_desktop STATIC desktop_options.cpp gl_version.cpp)
 target_include_directories(envmap_desktop PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(envmap_desktop PUBLIC envmap_core PRIVATE envmap_warnings)
 
-add_executable(envmap main.cpp app.cpp)
+add_executable(envmap main.cpp app.cpp window.cpp)
 target_link_libraries(envmap PRIVATE envmap_desktop envmap_native glfw envmap_warnings)

@@ -1,47 +1,21 @@
 #include "app.hpp"
 
-#include <algorithm>
-#include <cstdarg>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/viewer.hpp"
 #include "gl/renderer.hpp"
-#include "gl_version.hpp"
 #include "native/assets.hpp"
+#include "window.hpp"
 
-#define GLFW_INCLUDE_NONE  // GL comes from gl/gl.hpp's loader, not from a system header
-#include <GLFW/glfw3.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>  // the key codes
 
 namespace envmap::desktop {
 namespace {
-
-// Lines for the user: stdout for what happened, stderr for what went wrong. Flushed at once, so
-// that a script reading the output sees each line when it happens.
-void say(const char* format, ...) {
-    std::va_list args;
-    va_start(args, format);
-    std::vfprintf(stdout, format, args);
-    va_end(args);
-    std::fputc('\n', stdout);
-    std::fflush(stdout);
-}
-void complain(const std::string& message) { std::fprintf(stderr, "envmap: %s\n", message.c_str()); }
-
-// GLFW reports errors through a callback: the last one is kept for the message that explains a
-// failed start; once running, each is printed.
-std::string g_last_glfw_error;
-bool g_print_glfw_errors = false;
-void on_glfw_error(int code, const char* description) {
-    char number[32];
-    std::snprintf(number, sizeof number, " (GLFW error 0x%X)", unsigned(code));
-    g_last_glfw_error = std::string(description ? description : "no description") + number;
-    if (g_print_glfw_errors) complain("GLFW: " + g_last_glfw_error);
-}
-
-void* get_proc_address(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
 
 // A cube map that C can switch to.
 struct CubeMapChoice {
@@ -49,24 +23,30 @@ struct CubeMapChoice {
     std::string folder;
 };
 
-class Shell {
+// The keys that move the camera as they do on the course page.
+std::optional<ViewerKey> viewer_key(int key) {
+    switch (key) {
+        case GLFW_KEY_LEFT: return ViewerKey::OrbitLeft;
+        case GLFW_KEY_RIGHT: return ViewerKey::OrbitRight;
+        case GLFW_KEY_UP: return ViewerKey::OrbitUp;
+        case GLFW_KEY_DOWN: return ViewerKey::OrbitDown;
+        case GLFW_KEY_EQUAL: case GLFW_KEY_KP_ADD: return ViewerKey::ZoomIn;
+        case GLFW_KEY_MINUS: case GLFW_KEY_KP_SUBTRACT: return ViewerKey::ZoomOut;
+    }
+    return std::nullopt;
+}
+
+class App final : Window::Listener {
 public:
-    explicit Shell(const DesktopOptions& options) : options_(options), frame_(options.scene.frame) {
+    explicit App(const DesktopOptions& options)
+        : options_(options), viewer_(options.scene.frame, options.animate_at_start()), window_(*this) {
         cube_maps_.push_back({"sky (default)", default_cubemap_dir()});
         cube_maps_.push_back({"debug", debug_cubemap_dir()});
         if (!options.scene.cubemap.empty()) {
             cube_maps_.push_back({"--cubemap", options.scene.cubemap});
             cube_map_index_ = 2;
         }
-        animate_ = options.animate_at_start();
     }
-    ~Shell() {
-        renderer_.reset();  // its GL objects go while the context is still there
-        if (window_) glfwDestroyWindow(window_);
-        glfwTerminate();
-    }
-    Shell(const Shell&) = delete;
-    Shell& operator=(const Shell&) = delete;
 
     int run() {
         // Every input is checked before a window opens, as envmap-render does before its context.
@@ -75,7 +55,7 @@ public:
         Result<ShaderSources> shaders = load_shaders();
         if (!shaders) return complain(shaders.error()), kExitBadInput;
 
-        if (int status = open_window(); status != kExitOk) return status;
+        if (!window_.open(viewer_.frame().width, viewer_.frame().height, title())) return kExitNoContext;
         if (Status fits = check_device_limits(*textures); !fits) return complain(fits.error()), kExitBadInput;
 
         Result<Renderer> renderer = Renderer::create(*shaders);
@@ -87,117 +67,30 @@ public:
     }
 
 private:
-    int open_window() {
-        glfwSetErrorCallback(on_glfw_error);
-        if (!glfwInit()) {
-            complain("cannot open a window: GLFW did not start: " + g_last_glfw_error);
-            return kExitNoContext;
-        }
-        glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, kRequiredGlVersion.major);
-        glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, kRequiredGlVersion.minor);
-        glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-        glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-        glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
-        glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);  // HiDPI on Windows and X11; macOS: retina framebuffer
-        glfwWindowHint(GLFW_DEPTH_BITS, 24);
-        window_ = glfwCreateWindow(frame_.width, frame_.height, title().c_str(), nullptr, nullptr);
-        if (!window_) {
-            const std::string reported = g_last_glfw_error;
-            complain("no OpenGL 3.3 context: asked GLFW for a " + std::to_string(frame_.width) + "x" +
-                     std::to_string(frame_.height) +
-                     " window with an OpenGL 3.3 core profile, forward-compatible context; GLFW reported: " +
-                     reported + "; " + offered_context());
-            return kExitNoContext;
-        }
-        glfwMakeContextCurrent(window_);
-
-        // The version the driver actually gave, before anything else is asked of it.
-        auto get_string = reinterpret_cast<PFNGLGETSTRINGPROC>(glfwGetProcAddress("glGetString"));
-        const GLubyte* version_text = get_string ? get_string(GL_VERSION) : nullptr;
-        const std::string version_string = version_text ? reinterpret_cast<const char*>(version_text) : "";
-        Result<GlVersion> version = parse_gl_version(version_string);
-        if (!version) {
-            complain("asked for an OpenGL 3.3 core context and got one whose version cannot be read: " +
-                     (version_string.empty() ? std::string("glGetString(GL_VERSION) gave nothing") : version.error()));
-            return kExitNoContext;
-        }
-        if (!at_least(*version, kRequiredGlVersion)) {
-            complain("asked for OpenGL 3.3 core and got OpenGL " + version_string + ": the shaders need 3.3 or later");
-            return kExitNoContext;
-        }
-        if (Status loaded = load_gl(get_proc_address); !loaded) {
-            complain("OpenGL " + version_string + ": " + loaded.error());
-            return kExitNoContext;
-        }
-        g_print_glfw_errors = true;
-        glfwSwapInterval(1);  // vsync
-
-        glfwSetWindowUserPointer(window_, this);
-        glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
-            if (action == GLFW_PRESS) self(w).on_key(key);
-        });
-        glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int) {
-            self(w).on_mouse_button(button, action);
-        });
-        glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) { self(w).on_cursor(x, y); });
-        glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double y) { self(w).on_scroll(y); });
-        glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) { self(w).dirty_ = true; });
-        glfwSetWindowRefreshCallback(window_, [](GLFWwindow* w) { self(w).dirty_ = true; });
-
-        int window_width = 0, window_height = 0, fb_width = 0, fb_height = 0;
-        glfwGetWindowSize(window_, &window_width, &window_height);
-        glfwGetFramebufferSize(window_, &fb_width, &fb_height);
-        say("envmap: OpenGL %s; window %dx%d, framebuffer %dx%d; keys 1-4 Space C R S F Esc (see --help)",
-            gl_description().c_str(), window_width, window_height, fb_width, fb_height);
-        return kExitOk;
-    }
-
-    // What the display gives when nothing is asked for: names what is there when 3.3 core is not.
-    static std::string offered_context() {
-        glfwDefaultWindowHints();
-        glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
-        GLFWwindow* probe = glfwCreateWindow(64, 64, "envmap probe", nullptr, nullptr);
-        if (!probe) return "no OpenGL context at all could be made either (" + g_last_glfw_error + ")";
-        glfwMakeContextCurrent(probe);
-        auto get_string = reinterpret_cast<PFNGLGETSTRINGPROC>(glfwGetProcAddress("glGetString"));
-        const GLubyte* version = get_string ? get_string(GL_VERSION) : nullptr;
-        const GLubyte* renderer = get_string ? get_string(GL_RENDERER) : nullptr;
-        std::string offered = "the most this display gives without those requests is OpenGL " +
-                              std::string(version ? reinterpret_cast<const char*>(version) : "(unknown version)") +
-                              (renderer ? ", " + std::string(reinterpret_cast<const char*>(renderer)) : "");
-        glfwMakeContextCurrent(nullptr);
-        glfwDestroyWindow(probe);
-        return offered;
-    }
-
-    static Shell& self(GLFWwindow* window) { return *static_cast<Shell*>(glfwGetWindowUserPointer(window)); }
-
     int loop() {
         const bool scripted = options_.frames > 0;
-        double last_time = glfwGetTime();
-        double title_time = last_time, frame_seconds_sum = 0.0;
+        double title_time = window_.time(), frame_seconds_sum = 0.0;
         int frames_since_title = 0, drawn = 0;
-        while (!glfwWindowShouldClose(window_)) {
+        viewer_.advance_to(title_time);  // the clock starts
+        while (!window_.should_close()) {
             // Scripted runs and animation draw every frame; otherwise the window sleeps until an
             // event changes something.
-            if (scripted || animate_ || dirty_ || screenshot_wanted_)
-                glfwPollEvents();
+            if (scripted || viewer_.animating() || viewer_.needs_redraw() || screenshot_wanted_)
+                window_.poll();
             else
-                glfwWaitEventsTimeout(0.5);
-            if (glfwWindowShouldClose(window_)) break;
+                window_.wait(0.5);
+            if (window_.should_close()) break;
 
-            const double now = glfwGetTime();
-            const double elapsed = std::min(now - last_time, 0.1);  // no jump after a pause
-            last_time = now;
-            if (animate_) frame_.camera = animate_orbit(frame_.camera, float(elapsed)), dirty_ = true;
-            if (!(scripted || dirty_ || screenshot_wanted_)) continue;
+            const double now = window_.time();
+            viewer_.advance_to(now);
+            if (!(scripted || viewer_.needs_redraw() || screenshot_wanted_)) continue;
 
-            const double start = glfwGetTime();
+            const double start = window_.time();
             if (!draw()) {  // minimized: nothing to draw into until it comes back
-                glfwWaitEventsTimeout(0.1);
+                window_.wait(0.1);
                 continue;
             }
-            dirty_ = false;
+            viewer_.drawn();
             ++drawn;
             // Read before the swap: the back buffer is the frame just drawn, at framebuffer size.
             if (screenshot_wanted_) {
@@ -207,10 +100,10 @@ private:
             const bool last = scripted && drawn >= options_.frames;
             if (last && !options_.screenshot.empty())
                 return save_screenshot(options_.screenshot, true) ? kExitOk : kExitBadInput;
-            glfwSwapBuffers(window_);
+            window_.swap();
             if (last) return kExitOk;
 
-            frame_seconds_sum += glfwGetTime() - start;
+            frame_seconds_sum += window_.time() - start;
             ++frames_since_title;
             if (now - title_time >= 0.5) {
                 frame_ms_ = 1000.0 * frame_seconds_sum / frames_since_title;
@@ -229,15 +122,15 @@ private:
     // Draws the frame at the framebuffer's size (pixels, not screen coordinates: HiDPI).
     bool draw() {
         int width = 0, height = 0;
-        glfwGetFramebufferSize(window_, &width, &height);
+        window_.framebuffer_size(width, height);
         if (width <= 0 || height <= 0) return false;
-        frame_.width = width, frame_.height = height;
-        renderer_->draw(frame_);
+        viewer_.resize(width, height);
+        renderer_->draw(viewer_.frame());
         return true;
     }
 
     bool save_screenshot(const std::string& path, bool final_frame) {
-        const Image image = read_pixels(frame_.width, frame_.height);
+        const Image image = read_pixels(viewer_.frame().width, viewer_.frame().height);
         if (Status written = write_png(path, image); !written) {
             complain((final_frame ? "--screenshot: " : "screenshot: ") + written.error());
             return false;
@@ -253,14 +146,15 @@ private:
     std::string next_screenshot_path() const {
         for (int number = 1;; ++number) {
             char name[64];
-            std::snprintf(name, sizeof name, "envmap-%s-%03d.png", part_code(frame_.part), number);
+            std::snprintf(name, sizeof name, "envmap-%s-%03d.png", part_code(viewer_.frame().part), number);
             std::error_code error;
             if (!std::filesystem::exists(name, error) || number >= 9999) return name;
         }
     }
 
     std::string title() const {
-        std::string text = std::string(part_code(frame_.part)) + " " + part_title(frame_.part) + " \u2014 envmap";
+        const Part part = viewer_.frame().part;
+        std::string text = std::string(part_code(part)) + " " + part_title(part) + " \u2014 envmap";
         if (frame_ms_ > 0.0) {
             char ms[32];
             std::snprintf(ms, sizeof ms, " \u2014 %.1f ms", frame_ms_);
@@ -268,51 +162,31 @@ private:
         }
         return text;
     }
-    void update_title() { glfwSetWindowTitle(window_, title().c_str()); }
+    void update_title() { window_.set_title(title()); }
 
-    void on_key(int key) {
+    // The window's events. Keys are GLFW's codes: the physical keys of a US layout.
+    void key_pressed(int key) override {
         switch (key) {
             case GLFW_KEY_1: case GLFW_KEY_2: case GLFW_KEY_3: case GLFW_KEY_4:
-                frame_.part = Part(key - GLFW_KEY_1 + 1);
+                viewer_.set_part(key - GLFW_KEY_1 + 1);
                 update_title();  // at once: the title names the part
-                say("envmap: %s %s", part_code(frame_.part), part_title(frame_.part));
+                say("envmap: %s %s", part_code(viewer_.frame().part), part_title(viewer_.frame().part));
                 break;
-            case GLFW_KEY_SPACE:
-                animate_ = !animate_;
-                say("envmap: orbit animation %s", animate_ ? "on" : "off");
-                break;
+            case GLFW_KEY_SPACE: say("envmap: orbit animation %s", viewer_.toggle_animate() ? "on" : "off"); break;
             case GLFW_KEY_C: cycle_cube_map(); break;
             case GLFW_KEY_R: reload(); break;
             case GLFW_KEY_S: screenshot_wanted_ = true; break;
-            case GLFW_KEY_F: case GLFW_KEY_F11: toggle_fullscreen(); break;
-            case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(window_, GLFW_TRUE); break;
-            default: return;
+            case GLFW_KEY_F: case GLFW_KEY_F11: window_.toggle_fullscreen(); break;
+            case GLFW_KEY_ESCAPE: window_.close(); break;
+            default:
+                if (std::optional<ViewerKey> moves = viewer_key(key)) viewer_.key(*moves);
+                return;
         }
-        dirty_ = true;
+        viewer_.invalidate();
     }
-
-    void on_mouse_button(int button, int action) {
-        if (button != GLFW_MOUSE_BUTTON_LEFT) return;
-        dragging_ = action == GLFW_PRESS;
-        // The drag starts where the last pointer event left the cursor, not where it is now: events
-        // queue up, and by the time this press is handled the pointer may have moved on.
-        if (dragging_ && !cursor_known_) glfwGetCursorPos(window_, &cursor_x_, &cursor_y_), cursor_known_ = true;
-    }
-
-    void on_cursor(double x, double y) {
-        if (dragging_ && cursor_known_) {
-            int width = 0, height = 0;
-            glfwGetWindowSize(window_, &width, &height);  // cursor positions are in screen coordinates too
-            frame_.camera = orbit_by_drag(frame_.camera, float(x - cursor_x_), float(y - cursor_y_), float(height));
-            dirty_ = true;
-        }
-        cursor_x_ = x, cursor_y_ = y, cursor_known_ = true;
-    }
-
-    void on_scroll(double steps) {
-        frame_.camera = zoom_by_steps(frame_.camera, float(steps));
-        dirty_ = true;
-    }
+    void dragged(float dx, float dy, float view_height) override { viewer_.drag(dx, dy, view_height); }
+    void scrolled(float steps) override { viewer_.wheel(steps); }
+    void exposed() override { viewer_.invalidate(); }
 
     // C: the next cube map that loads; one that does not is reported and passed over.
     void cycle_cube_map() {
@@ -366,44 +240,21 @@ private:
         return textures;
     }
 
-    void toggle_fullscreen() {
-        if (glfwGetWindowMonitor(window_)) {
-            glfwSetWindowMonitor(window_, nullptr, windowed_x_, windowed_y_, windowed_width_, windowed_height_, 0);
-            say("envmap: windowed %dx%d", windowed_width_, windowed_height_);
-        } else {
-            GLFWmonitor* monitor = glfwGetPrimaryMonitor();
-            const GLFWvidmode* mode = monitor ? glfwGetVideoMode(monitor) : nullptr;
-            if (!mode) return complain("fullscreen: no monitor to go fullscreen on");
-            glfwGetWindowPos(window_, &windowed_x_, &windowed_y_);
-            glfwGetWindowSize(window_, &windowed_width_, &windowed_height_);
-            glfwSetWindowMonitor(window_, monitor, 0, 0, mode->width, mode->height, mode->refreshRate);
-            say("envmap: fullscreen %dx%d", mode->width, mode->height);
-        }
-        glfwSwapInterval(1);
-    }
-
     const DesktopOptions& options_;
-    Frame frame_;
-    GLFWwindow* window_ = nullptr;
+    Viewer viewer_;
+    Window window_;                   // before the renderer: its GL objects go while the context is there
     std::optional<Renderer> renderer_;
     std::vector<CubeMapChoice> cube_maps_;
     std::size_t cube_map_index_ = 0;
-
-    bool animate_ = false;
-    bool dirty_ = true;
     bool screenshot_wanted_ = false;
-    bool dragging_ = false;
-    bool cursor_known_ = false;  // cursor_x_/y_ hold the position of the last pointer event
-    double cursor_x_ = 0, cursor_y_ = 0;
     double frame_ms_ = 0.0;
-    int windowed_x_ = 0, windowed_y_ = 0, windowed_width_ = 0, windowed_height_ = 0;
 };
 
 }  // namespace
 
 int run(const DesktopOptions& options) {
-    Shell shell(options);
-    return shell.run();
+    App app(options);
+    return app.run();
 }
 
 }  // namespace envmap::desktop

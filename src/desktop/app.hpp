@@ -1,5 +1,6 @@
-// The desktop shell: a GLFW window with a GL 3.3 core context, whose inputs become a Frame that the
-// shared renderer draws. Everything but the window and its events comes from the core.
+// The desktop shell: the app loop. The window's events (window.hpp) become the core's Viewer
+// events (core/viewer.hpp), the shared renderer draws the viewer's Frame, and the keys that only
+// the desktop has (cube maps, reload, screenshots, fullscreen, quit) are handled here.
 #pragma once
 
 #include "desktop_options.hpp"

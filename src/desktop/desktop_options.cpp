@@ -59,6 +59,8 @@ std::string desktop_help() {
            "  Space                orbit animation on/off\n"
            "  left-drag            orbit the camera about the target\n"
            "  wheel                zoom\n"
+           "  arrow keys           orbit a step (a 24th of the window's height dragged)\n"
+           "  + and -              zoom a wheel notch in and out\n"
            "  C                    cycle cube maps: textures/sky, textures/debug, and --cubemap if given\n"
            "  R                    reload shaders and textures from disk (a shader that fails to\n"
            "                       compile prints its log; the last good program stays in use)\n"

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "core/exit.hpp"
 #include "core/options.hpp"
 
 namespace envmap::desktop {
@@ -29,8 +30,5 @@ Result<DesktopOptions> parse_desktop_options(int argc, const char* const* argv);
 
 // The whole --help text: usage, controls, options, exit statuses.
 std::string desktop_help();
-
-// Exit statuses, the same as envmap-render's.
-enum Exit { kExitOk = 0, kExitBadOption = 2, kExitBadInput = 3, kExitNoContext = 4, kExitRenderFailed = 5 };
 
 }  // namespace envmap::desktop

@@ -4,6 +4,7 @@
 #include "app.hpp"
 #include "desktop_options.hpp"
 
+using namespace envmap;
 using namespace envmap::desktop;
 
 int main(int argc, char** argv) {

@@ -1,0 +1,73 @@
+// The live view that the desktop window and the course page both show: one Frame that input
+// events change (part, drag, wheel, pinch, keys, size, subdivisions) and that time moves (the orbit
+// animation), and whether it needs drawing again. The shells keep only their event plumbing: they
+// turn their own events (GLFW callbacks, DOM events) into these calls, draw frame() when
+// needs_redraw() says so, and then call drawn().
+#pragma once
+
+#include <optional>
+
+#include "frame.hpp"
+
+namespace envmap {
+
+// A longer step of the clock is cut to this: after a pause (a busy machine, a hidden tab, a window
+// being dragged) the orbit goes on from where it was instead of jumping.
+constexpr double kMaxTimeStep = 0.1;  // seconds
+
+// An arrow key turns the eye as a drag across this fraction of the view's height does (pi/24).
+constexpr float kKeyOrbitFraction = 1.0f / 24.0f;
+
+// The keys that move the camera, the same in every shell; each shell maps its own key codes to
+// these (arrow keys, + and -). web/main.js sends them as these numbers.
+enum class ViewerKey : int {
+    OrbitLeft = 0,   // as a drag to the left
+    OrbitRight = 1,
+    OrbitUp = 2,     // as a drag up the screen
+    OrbitDown = 3,
+    ZoomIn = 4,      // one wheel notch towards the screen
+    ZoomOut = 5,
+};
+
+class Viewer {
+public:
+    Viewer() = default;
+    Viewer(const Frame& frame, bool animate) : frame_(frame), animate_(animate) {}
+
+    const Frame& frame() const { return frame_; }
+    bool animating() const { return animate_; }
+
+    // A whole new frame (the shell's settings, read before the first draw).
+    void set_frame(const Frame& frame);
+
+    // Input events; each that changes the view marks a redraw.
+    bool set_part(int number);        // 1..kPartCount; false (nothing changes) for any other number
+    bool set_subdivisions(int level);  // kMinSubdivisions..kMaxSubdivisions; false for any other level
+    void set_animate(bool on);
+    bool toggle_animate();             // returns whether the animation is now on
+    // A drag of (dx, dy) over a view view_height tall, in the units of the pointer (core's orbit_by_drag).
+    void drag(float dx, float dy, float view_height);
+    void wheel(float steps);           // notches, > 0 towards the screen (core's zoom_by_steps)
+    void pinch(float factor);          // the distance times factor, < 1 closer (core's zoom)
+    bool key(ViewerKey key);           // false for a number that is no ViewerKey
+    void resize(int width, int height);  // the drawing buffer in pixels; ignored unless both are > 0
+    void invalidate() { redraw_ = true; }  // what is drawn changed outside the frame (textures, shaders, window)
+
+    // Time: `seconds` since the last step, cut to [0, kMaxTimeStep]; turns the orbit while animating.
+    void advance(double seconds);
+    // The same from a clock's reading (seconds, only going forward): the step is the time since the
+    // last reading, 0 for the first one and for the first after reset_clock() (time stood still).
+    void advance_to(double now_seconds);
+    void reset_clock() { last_time_.reset(); }
+
+    bool needs_redraw() const { return redraw_; }
+    void drawn() { redraw_ = false; }
+
+private:
+    Frame frame_;
+    bool animate_ = false;
+    bool redraw_ = true;  // nothing is drawn yet
+    std::optional<double> last_time_;
+};
+
+}  // namespace envmap

@@ -1,0 +1,251 @@
+// The viewer state that the desktop window and the course page share: its events, its clock (the
+// 0.1 s cut, the animation) and when it asks to be drawn again.
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+
+#include "core/viewer.hpp"
+
+namespace envmap {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A frame whose eye is 3 from the target, on the +z axis, up +y: yaw turns the eye in the xz plane.
+Frame test_frame() {
+    Frame frame;
+    frame.part = Part::Mirror;
+    frame.camera.eye = {0.0f, 0.0f, 3.0f};
+    frame.width = 320, frame.height = 240;
+    frame.subdivisions = 4;
+    return frame;
+}
+
+// The angle (radians) the eye turned about the target between two cameras.
+double turned(const Camera& before, const Camera& after) {
+    const glm::vec3 a = glm::normalize(before.eye - before.target), b = glm::normalize(after.eye - after.target);
+    return std::acos(std::fmin(1.0, double(glm::dot(a, b))));
+}
+double distance(const Camera& camera) { return glm::length(camera.eye - camera.target); }
+
+void expect_same_eye(const Camera& actual, const Camera& expected) {
+    EXPECT_EQ(actual.eye.x, expected.eye.x);
+    EXPECT_EQ(actual.eye.y, expected.eye.y);
+    EXPECT_EQ(actual.eye.z, expected.eye.z);
+}
+
+TEST(Viewer, StartsWithTheFrameItIsGivenAndAsksToBeDrawn) {
+    Viewer viewer(test_frame(), true);
+    EXPECT_EQ(viewer.frame().part, Part::Mirror);
+    EXPECT_EQ(viewer.frame().width, 320);
+    EXPECT_EQ(viewer.frame().height, 240);
+    EXPECT_EQ(viewer.frame().subdivisions, 4);
+    EXPECT_TRUE(viewer.animating());
+    EXPECT_TRUE(viewer.needs_redraw());
+    viewer.drawn();
+    EXPECT_FALSE(viewer.needs_redraw());
+    viewer.invalidate();
+    EXPECT_TRUE(viewer.needs_redraw());
+}
+
+TEST(Viewer, AnimationTurnsTheEyeByHalfARadianPerSecond) {
+    Viewer viewer(test_frame(), true);
+    viewer.drawn();
+    viewer.advance(0.04);
+    EXPECT_NEAR(turned(test_frame().camera, viewer.frame().camera), 0.02, 1e-5);
+    EXPECT_NEAR(distance(viewer.frame().camera), 3.0, 1e-5);
+    EXPECT_NEAR(viewer.frame().camera.eye.y, 0.0, 1e-6) << "the orbit turns about the up vector";
+    expect_same_eye(viewer.frame().camera, animate_orbit(test_frame().camera, 0.04f));
+    EXPECT_TRUE(viewer.needs_redraw());
+}
+
+TEST(Viewer, AStepLongerThanATenthOfASecondIsCut) {
+    for (double seconds : {0.1, 0.5, 5.0, 3600.0}) {
+        Viewer viewer(test_frame(), true);
+        viewer.advance(seconds);
+        EXPECT_NEAR(turned(test_frame().camera, viewer.frame().camera), 0.05, 1e-5) << seconds << " s";
+        expect_same_eye(viewer.frame().camera, animate_orbit(test_frame().camera, 0.1f));
+    }
+    EXPECT_EQ(kMaxTimeStep, 0.1);
+}
+
+TEST(Viewer, NoStepBackwardsOrFromNotANumber) {
+    for (double seconds : {-1.0, -0.01, 0.0, std::numeric_limits<double>::quiet_NaN()}) {
+        Viewer viewer(test_frame(), true);
+        viewer.advance(seconds);
+        expect_same_eye(viewer.frame().camera, test_frame().camera);
+    }
+}
+
+TEST(Viewer, WithTheAnimationOffTimeMovesNothingAndAsksForNoRedraw) {
+    Viewer viewer(test_frame(), false);
+    viewer.drawn();
+    viewer.advance(0.05);
+    viewer.advance_to(1.0);
+    viewer.advance_to(1.05);
+    expect_same_eye(viewer.frame().camera, test_frame().camera);
+    EXPECT_FALSE(viewer.needs_redraw());
+
+    viewer.set_animate(true);
+    viewer.advance(0.05);
+    EXPECT_NEAR(turned(test_frame().camera, viewer.frame().camera), 0.025, 1e-5);
+    EXPECT_TRUE(viewer.needs_redraw());
+}
+
+TEST(Viewer, ToggleAnimateReturnsTheNewState) {
+    Viewer viewer(test_frame(), false);
+    EXPECT_TRUE(viewer.toggle_animate());
+    EXPECT_TRUE(viewer.animating());
+    EXPECT_FALSE(viewer.toggle_animate());
+    EXPECT_FALSE(viewer.animating());
+}
+
+TEST(Viewer, TheClockStepsFromItsLastReadingAndStandsStillAfterAReset) {
+    Viewer viewer(test_frame(), true);
+    viewer.advance_to(100.0);  // the first reading: nothing to step from
+    expect_same_eye(viewer.frame().camera, test_frame().camera);
+    viewer.advance_to(100.06);
+    EXPECT_NEAR(turned(test_frame().camera, viewer.frame().camera), 0.03, 1e-4);
+
+    Camera before = viewer.frame().camera;
+    viewer.advance_to(130.0);  // half a minute later: cut to 0.1 s
+    EXPECT_NEAR(turned(before, viewer.frame().camera), 0.05, 1e-4);
+
+    before = viewer.frame().camera;
+    viewer.reset_clock();  // e.g. while the page's context was lost
+    viewer.advance_to(500.0);
+    expect_same_eye(viewer.frame().camera, before);
+    viewer.advance_to(500.02);
+    EXPECT_NEAR(turned(before, viewer.frame().camera), 0.01, 1e-4);
+}
+
+TEST(Viewer, DragIsTheCoresOrbitByDrag) {
+    Viewer viewer(test_frame(), false);
+    viewer.drawn();
+    viewer.drag(30.0f, -12.0f, 240.0f);
+    expect_same_eye(viewer.frame().camera, orbit_by_drag(test_frame().camera, 30.0f, -12.0f, 240.0f));
+    EXPECT_TRUE(viewer.needs_redraw());
+
+    Viewer across(test_frame(), false);
+    across.drag(120.0f, 0.0f, 240.0f);  // half the view's height: a quarter turn
+    EXPECT_NEAR(turned(test_frame().camera, across.frame().camera), kPi / 2, 1e-5);
+    EXPECT_NEAR(distance(across.frame().camera), 3.0, 1e-5);
+}
+
+TEST(Viewer, WheelAndPinchZoom) {
+    Viewer viewer(test_frame(), false);
+    viewer.drawn();
+    viewer.wheel(1.0f);
+    EXPECT_NEAR(distance(viewer.frame().camera), 2.7, 1e-5);
+    EXPECT_TRUE(viewer.needs_redraw());
+    viewer.wheel(-2.0f);
+    EXPECT_NEAR(distance(viewer.frame().camera), 2.7 / 0.81, 1e-5);
+    expect_same_eye(viewer.frame().camera, zoom_by_steps(zoom_by_steps(test_frame().camera, 1.0f), -2.0f));
+
+    Viewer pinched(test_frame(), false);
+    pinched.pinch(0.8f);
+    EXPECT_NEAR(distance(pinched.frame().camera), 2.4, 1e-5);
+    pinched.pinch(0.1f);
+    EXPECT_NEAR(distance(pinched.frame().camera), kMinZoomDistance, 1e-5);
+}
+
+TEST(Viewer, KeysOrbitByATwentyFourthOfTheViewAndZoomByANotch) {
+    struct Case {
+        ViewerKey key;
+        float dx, dy;
+    };
+    for (const Case& c : {Case{ViewerKey::OrbitLeft, -1, 0}, Case{ViewerKey::OrbitRight, 1, 0},
+                          Case{ViewerKey::OrbitUp, 0, -1}, Case{ViewerKey::OrbitDown, 0, 1}}) {
+        Viewer viewer(test_frame(), false);
+        viewer.drawn();
+        EXPECT_TRUE(viewer.key(c.key));
+        EXPECT_TRUE(viewer.needs_redraw());
+        EXPECT_NEAR(turned(test_frame().camera, viewer.frame().camera), kPi / 24, 1e-5) << int(c.key);
+        expect_same_eye(viewer.frame().camera, orbit_by_drag(test_frame().camera, c.dx, c.dy, 24.0f));
+    }
+    Viewer viewer(test_frame(), false);
+    EXPECT_TRUE(viewer.key(ViewerKey::ZoomIn));
+    EXPECT_NEAR(distance(viewer.frame().camera), 2.7, 1e-5);
+    EXPECT_TRUE(viewer.key(ViewerKey::ZoomOut));
+    EXPECT_NEAR(distance(viewer.frame().camera), 3.0, 1e-5);
+
+    // The numbers web/main.js sends.
+    EXPECT_EQ(int(ViewerKey::OrbitLeft), 0);
+    EXPECT_EQ(int(ViewerKey::OrbitRight), 1);
+    EXPECT_EQ(int(ViewerKey::OrbitUp), 2);
+    EXPECT_EQ(int(ViewerKey::OrbitDown), 3);
+    EXPECT_EQ(int(ViewerKey::ZoomIn), 4);
+    EXPECT_EQ(int(ViewerKey::ZoomOut), 5);
+}
+
+TEST(Viewer, ANumberThatIsNoKeyChangesNothing) {
+    Viewer viewer(test_frame(), false);
+    viewer.drawn();
+    for (int number : {-1, 6, 99}) EXPECT_FALSE(viewer.key(ViewerKey(number))) << number;
+    expect_same_eye(viewer.frame().camera, test_frame().camera);
+    EXPECT_FALSE(viewer.needs_redraw());
+}
+
+TEST(Viewer, PartsOneToFourAndNothingElse) {
+    Viewer viewer(test_frame(), false);
+    const Part parts[] = {Part::Sphere, Part::Background, Part::Mirror, Part::BumpMirror};
+    for (int number = 1; number <= kPartCount; ++number) {
+        viewer.drawn();
+        EXPECT_TRUE(viewer.set_part(number));
+        EXPECT_EQ(viewer.frame().part, parts[number - 1]);
+        EXPECT_TRUE(viewer.needs_redraw());
+    }
+    viewer.drawn();
+    for (int number : {0, 5, -3}) EXPECT_FALSE(viewer.set_part(number)) << number;
+    EXPECT_EQ(viewer.frame().part, Part::BumpMirror);
+    EXPECT_FALSE(viewer.needs_redraw());
+}
+
+TEST(Viewer, SubdivisionsWithinTheRendererRange) {
+    Viewer viewer(test_frame(), false);
+    for (int level : {kMinSubdivisions, 2, kMaxSubdivisions}) {
+        viewer.drawn();
+        EXPECT_TRUE(viewer.set_subdivisions(level));
+        EXPECT_EQ(viewer.frame().subdivisions, level);
+        EXPECT_TRUE(viewer.needs_redraw());
+    }
+    viewer.drawn();
+    for (int level : {-1, 9, 100}) EXPECT_FALSE(viewer.set_subdivisions(level)) << level;
+    EXPECT_EQ(viewer.frame().subdivisions, 8);
+    EXPECT_FALSE(viewer.needs_redraw());
+}
+
+TEST(Viewer, ResizeRedrawsOnlyForANewSize) {
+    Viewer viewer(test_frame(), false);
+    viewer.drawn();
+    viewer.resize(320, 240);
+    EXPECT_FALSE(viewer.needs_redraw()) << "the same size";
+    viewer.resize(0, 200);
+    viewer.resize(200, -1);
+    EXPECT_FALSE(viewer.needs_redraw()) << "no pixels";
+    EXPECT_EQ(viewer.frame().width, 320);
+    EXPECT_EQ(viewer.frame().height, 240);
+    viewer.resize(640, 480);
+    EXPECT_TRUE(viewer.needs_redraw());
+    EXPECT_EQ(viewer.frame().width, 640);
+    EXPECT_EQ(viewer.frame().height, 480);
+}
+
+TEST(Viewer, SetFrameReplacesTheFrameAndKeepsTheAnimation) {
+    Viewer viewer;
+    EXPECT_FALSE(viewer.animating());
+    viewer.set_animate(true);
+    viewer.drawn();
+    Frame frame = test_frame();
+    frame.part = Part::Background;
+    viewer.set_frame(frame);
+    EXPECT_EQ(viewer.frame().part, Part::Background);
+    EXPECT_EQ(viewer.frame().width, 320);
+    EXPECT_TRUE(viewer.animating());
+    EXPECT_TRUE(viewer.needs_redraw());
+}
+
+}  // namespace
+}  // namespace envmap
