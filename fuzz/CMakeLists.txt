@@ -32,7 +32,7 @@ endif()
 
 foreach(target fuzz_images fuzz_text)
   add_executable(${target}_replay ${target}.cpp replay_main.cpp)
-  target_link_libraries(${target}_replay PRIVATE envmap_core envmap_warnings)
+  target_link_libraries(${target}_replay PRIVATE envmap_files envmap_warnings)
 
   file(GLOB inputs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target}/*)
   foreach(input ${inputs})
@@ -43,7 +43,7 @@ foreach(target fuzz_images fuzz_text)
 
   if(ENVMAP_FUZZ)
     add_executable(${target} ${target}.cpp)
-    target_link_libraries(${target} PRIVATE envmap_core envmap_warnings)
+    target_link_libraries(${target} PRIVATE envmap_files envmap_warnings)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
     add_dependencies(${target} fuzz_seeds)
     # The short run: new inputs go to the corpus folder (kept between runs), crashes to artifacts/.

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <string>
 
+#include "native/files.hpp"
 #include "core/cubemap.hpp"
 #include "core/image.hpp"
 #include "fuzz_common.hpp"

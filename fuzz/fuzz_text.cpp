@@ -2,14 +2,19 @@
 //
 // The first input byte picks what the rest is fed to:
 //   0  every value parser (parse_float, parse_int, parse_vec3, parse_size, parse_part, parse_bool),
-//      each checked against its promise and, where one exists, against std::from_chars
+//      each checked against its promise and, where one exists, against std::from_chars (so the
+//      short fuzz run checks the one float parser against the C++ library's over its whole corpus)
 //   1  a command line: the rest split at NUL bytes into argv, then split_arguments,
 //      apply_scene_option for each option and validate_scene
 //   2  a URL query: "name=value&name=value", applied as the web page does (Argument{"--" + name,
 //      value}) and validated
 // A scene that validate_scene accepts must give finite view, projection and texture matrices.
 #include <algorithm>
+#include <cfloat>
 #include <charconv>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <cmath>
 #include <string>
 #include <string_view>
@@ -35,6 +40,15 @@ bool finite(const glm::mat4& m) {
     return true;
 }
 
+// How many floats lie between a and b (of the same sign; a different sign counts as far apart).
+std::int64_t ulps_apart(float a, float b) {
+    if (std::signbit(a) != std::signbit(b)) return a == b ? 0 : INT64_MAX;
+    std::int32_t ia, ib;
+    std::memcpy(&ia, &a, sizeof ia);
+    std::memcpy(&ib, &b, sizeof ib);
+    return std::llabs(std::int64_t(ia) - std::int64_t(ib));
+}
+
 bool all_digits(std::string_view text) {
     return !text.empty() && text.find_first_not_of("0123456789") == std::string_view::npos;
 }
@@ -45,11 +59,17 @@ void value_parsers(std::string_view text) {
     Result<float> number = parse_float(text);
     if (number) {
         check(std::isfinite(*number), "parse_float gave a non-finite value", shown);
+        // The project's parser (core/decimal.hpp) against the C++ library's correctly rounded one:
+        // the same float, or one unit in the last place apart (the halfway cases decimal.hpp names),
+        // and at the edges of the float range a number one of them just takes and the other not.
         float expected = 0.0f;
         std::string_view plain = text.substr(!text.empty() && text[0] == '+');  // from_chars takes no '+'
         const auto [end, error] = std::from_chars(plain.data(), plain.data() + plain.size(), expected);
-        check(error == std::errc() && end == plain.data() + plain.size() && expected == *number,
-              "parse_float disagrees with from_chars", shown);
+        const bool edge = std::fabs(*number) >= std::nextafter(FLT_MAX, 0.0f) || std::fabs(*number) <= FLT_MIN * 1.0001f;
+        check(end == plain.data() + plain.size() &&
+                  (error == std::errc() ? ulps_apart(expected, *number) <= 1
+                                        : error == std::errc::result_out_of_range && edge),
+              "parse_float disagrees with from_chars by more than one unit in the last place", shown);
     } else {
         check_message(number.error());
     }

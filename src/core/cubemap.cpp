@@ -19,31 +19,6 @@ const char* face_label(Face face) {
     return labels[int(face)];
 }
 
-namespace {
-
-std::string size_text(int width, int height) { return std::to_string(width) + "x" + std::to_string(height); }
-
-Status check_side(const std::string& name, int width, int height, int cap, int device, const char* what) {
-    const int side = std::max(width, height);
-    if (device > 0 && device <= cap && side > device)
-        return Error{name + ": " + size_text(width, height) + " is larger than this device's limit of " +
-                     std::to_string(device) + " pixels a side for " + what};
-    if (side > cap)
-        return Error{name + ": " + size_text(width, height) + " is larger than the limit of " + std::to_string(cap) +
-                     " pixels a side for " + what};
-    return Ok{};
-}
-
-// "1536 MiB", "1.5 MiB".
-std::string mebibytes(std::size_t bytes) {
-    const std::size_t mib = std::size_t(1) << 20;
-    if (bytes % mib == 0) return std::to_string(bytes / mib) + " MiB";
-    const std::size_t tenths = (bytes * 10 + mib / 2) / mib;
-    return std::to_string(tenths / 10) + "." + std::to_string(tenths % 10) + " MiB";
-}
-
-}  // namespace
-
 Status validate_faces(const std::array<ImageInfo, kFaceCount>& sizes,
                       const std::array<std::string, kFaceCount>& names) {
     for (int i = 0; i < kFaceCount; ++i) {
@@ -57,16 +32,6 @@ Status validate_faces(const std::array<ImageInfo, kFaceCount>& sizes,
     }
     return Ok{};
 }
-
-Status check_cube_face_size(const std::string& name, int width, int height, const TextureLimits& limits) {
-    return check_side(name, width, height, limits.max_cube_face, limits.device_max_cube_face, "a cube-map face");
-}
-
-Status check_normal_map_size(const std::string& name, int width, int height, const TextureLimits& limits) {
-    return check_side(name, width, height, limits.max_normal_map, limits.device_max_texture, "a normal map");
-}
-
-std::size_t cube_map_bytes(int size) { return std::size_t(kFaceCount) * std::size_t(size) * std::size_t(size) * 4; }
 
 Result<CubeMap> decode_cube_map(const std::array<std::string_view, kFaceCount>& bytes,
                                 const std::array<std::string, kFaceCount>& names, bool flip,
@@ -82,9 +47,10 @@ Result<CubeMap> decode_cube_map(const std::array<std::string_view, kFaceCount>& 
     }
     if (Status shapes = validate_faces(sizes, names); !shapes) return Error{shapes.error()};
     const int size = sizes[0].width;
-    if (cube_map_bytes(size) > limits.max_bytes)
-        return Error{names[0] + ": six faces of " + size_text(size, size) + " need " + mebibytes(cube_map_bytes(size)) +
-                     " of texture memory, more than the limit of " + mebibytes(limits.max_bytes)};
+    if (Status fits = check_texture_budget(names[0], "six faces of " + size_text(size, size) + " need", cube_map_bytes(size), 0,
+                                           limits);
+        !fits)
+        return Error{fits.error()};
 
     CubeMap cube;
     for (int i = 0; i < kFaceCount; ++i) {
@@ -98,16 +64,57 @@ Result<CubeMap> decode_cube_map(const std::array<std::string_view, kFaceCount>& 
     return cube;
 }
 
-Result<Image> decode_normal_map(std::string_view bytes, const std::string& name, const TextureLimits& limits) {
+Result<Image> decode_normal_map(std::string_view bytes, const std::string& name, const TextureLimits& limits,
+                                std::uint64_t taken) {
     Result<ImageInfo> info = read_image_info(bytes, name);
     if (!info) return Error{info.error()};
     if (Status fits = check_normal_map_size(name, info->width, info->height, limits); !fits) return Error{fits.error()};
-    const std::size_t needed = std::size_t(info->width) * std::size_t(info->height) * 4;
-    if (needed > limits.max_bytes)
-        return Error{name + ": " + size_text(info->width, info->height) + " needs " + mebibytes(needed) +
-                     " of texture memory, more than the " + mebibytes(limits.max_bytes) +
-                     " left (all textures together may take " + mebibytes(kMaxTextureBytes) + ")"};
+    if (Status fits = check_texture_budget(name, size_text(info->width, info->height) + " needs",
+                                           texture_bytes(info->width, info->height), taken, limits);
+        !fits)
+        return Error{fits.error()};
     return decode_image(bytes, name);
+}
+
+Result<CubeMapFiles> match_cube_map_files(const std::string& folder, const std::vector<std::string>& file_names) {
+    auto present = [&](const std::string& name) {
+        return std::find(file_names.begin(), file_names.end(), name) != file_names.end();
+    };
+    // The file of `stem` with the first image extension there is, or "".
+    auto face_file = [&](const char* stem) -> std::string {
+        for (const char* extension : kImageExtensions)
+            if (present(std::string(stem) + extension)) return folder + "/" + stem + extension;
+        return {};
+    };
+
+    // The layout with the most faces present is what the user meant; name what it lacks.
+    const CubeMapLayout* best = nullptr;
+    int best_found = 0;
+    std::string best_missing;
+    for (const CubeMapLayout& layout : kCubeMapLayouts) {
+        CubeMapFiles files{&layout, {}};
+        int found = 0;
+        std::string missing;
+        for (int i = 0; i < kFaceCount; ++i) {
+            files.paths[i] = face_file(layout.stems[i]);
+            if (!files.paths[i].empty()) ++found;
+            else if (missing.empty())
+                missing = std::string(layout.stems[i]) + " (" + face_label(Face(i)) + ")";
+        }
+        if (found == kFaceCount) return files;
+        if (found > best_found) best = &layout, best_found = found, best_missing = missing;
+    }
+
+    std::string looked_for;
+    for (const CubeMapLayout& layout : kCubeMapLayouts) {
+        looked_for += looked_for.empty() ? "" : "; ";
+        for (int i = 0; i < kFaceCount; ++i) looked_for += std::string(i ? " " : "") + layout.stems[i];
+    }
+    if (best)
+        return Error{folder + ": face " + best_missing + " is missing (found " + std::to_string(best_found) +
+                     " of 6 faces of the " + best->name + " layout; layouts looked for: " + looked_for +
+                     "; .png, .jpg or .jpeg)"};
+    return Error{folder + ": no cube map faces found (layouts looked for: " + looked_for + "; .png, .jpg or .jpeg)"};
 }
 
 }  // namespace envmap

@@ -1,5 +1,4 @@
-// Decimal numbers to float and double, for the web build's strtof (libc_overrides.cpp): see
-// decimal.hpp.
+// Decimal numbers to float and double: see decimal.hpp.
 #include <cerrno>
 #include <cfloat>
 #include <cmath>
@@ -7,7 +6,7 @@
 
 #include "decimal.hpp"
 
-namespace envmap::web {
+namespace envmap {
 namespace {
 
 struct Decimal {
@@ -100,4 +99,4 @@ double decimal_to_double(const char* text, char** end) {
     return number.negative ? -value : value;
 }
 
-}  // namespace envmap::web
+}  // namespace envmap

@@ -1,4 +1,5 @@
-// Decimal text to float and double, as strtof and strtod do for what core/parse.cpp passes them:
+// Decimal text to float and double, as strtof and strtod do for what core/parse.cpp passes them, on
+// every target (the web build also puts these in place of the C library's strtof and strtod):
 // [+-]digits[.digits][(e|E)[+-]digits]. *end is set past the number (to `text` when there is
 // none); errno = ERANGE on overflow and on underflow below the normal range.
 //
@@ -8,9 +9,9 @@
 // differ from a correctly rounded float in the last bit, in rare halfway cases.
 #pragma once
 
-namespace envmap::web {
+namespace envmap {
 
 float decimal_to_float(const char* text, char** end);
 double decimal_to_double(const char* text, char** end);
 
-}  // namespace envmap::web
+}  // namespace envmap

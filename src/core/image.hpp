@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "limits.hpp"
 #include "result.hpp"
 
 namespace envmap {
@@ -15,9 +16,6 @@ struct Image {
     int height = 0;
     std::vector<std::uint8_t> rgba;  // width * height * 4 bytes, top row first
 };
-
-// Faces and normal maps larger than this on a side are refused before anything is allocated.
-constexpr int kMaxImageSide = 16384;
 
 // What an image file's header says. Reading it allocates nothing for pixels.
 struct ImageInfo {
@@ -35,14 +33,10 @@ Result<ImageInfo> read_image_info(std::string_view bytes, const std::string& nam
 // and absurd dimensions with a message naming the file.
 Result<Image> decode_image(std::string_view bytes, const std::string& name);
 
-// Reads a whole file.
-Result<std::string> read_file(const std::string& path);
-
-// Reads and decodes a file.
-Result<Image> load_image(const std::string& path);
-
-// Writes an RGBA image as PNG.
-Status write_png(const std::string& path, const Image& image);
+// Encodes the first `channels` (1 gray, 2 gray+alpha, 3 RGB, 4 RGBA) of every pixel as a PNG, or
+// as a JPEG of that quality (1-100). The bytes, in memory: writing them is the shells' business.
+Result<std::string> encode_png(const Image& image, int channels = 4);
+Result<std::string> encode_jpeg(const Image& image, int channels, int quality);
 
 // Mirrors the rows, top to bottom (the course uploads with UNPACK_FLIP_Y_WEBGL).
 void flip_rows(Image& image);

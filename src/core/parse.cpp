@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <string>
 
+#include "decimal.hpp"
+
 namespace envmap {
 namespace {
 
@@ -17,11 +19,11 @@ std::string quoted(std::string_view text) {
 }  // namespace
 
 Result<float> parse_float(std::string_view text) {
-    const std::string copy(text);  // strtof needs a terminated string
+    const std::string copy(text);  // the parser needs a terminated string
     const bool plain = !copy.empty() && copy.find_first_not_of("+-.0123456789eE") == std::string::npos;
     char* end = nullptr;
     errno = 0;
-    const float value = plain ? std::strtof(copy.c_str(), &end) : 0.0f;
+    const float value = plain ? decimal_to_float(copy.c_str(), &end) : 0.0f;
     if (!plain || end != copy.c_str() + copy.size() || errno == ERANGE || !std::isfinite(value))
         return Error{"expected a number, got " + quoted(text)};
     return value;

@@ -7,6 +7,7 @@
 #include <glm/vec3.hpp>
 
 #include "frame.hpp"
+#include "limits.hpp"
 #include "result.hpp"
 
 namespace envmap {
@@ -15,7 +16,6 @@ struct Size {
     int width = 0;
     int height = 0;
 };
-constexpr int kMaxFramebufferSide = 8192;
 
 Result<float> parse_float(std::string_view text);            // finite decimal number
 Result<int> parse_int(std::string_view text, int min, int max);

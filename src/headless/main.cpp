@@ -3,6 +3,7 @@
 #include <string>
 
 #include "context.hpp"
+#include "core/exit.hpp"
 #include "core/options.hpp"
 #include "gl/renderer.hpp"
 #include "native/assets.hpp"
@@ -10,9 +11,6 @@
 using namespace envmap;
 
 namespace {
-
-// Exit statuses: what went wrong, for scripts.
-enum Exit { kOk = 0, kBadOption = 2, kBadInput = 3, kNoContext = 4, kRenderFailed = 5 };
 
 int fail(int status, const std::string& message) {
     std::fprintf(stderr, "envmap-render: %s\n", message.c_str());
@@ -34,49 +32,49 @@ void print_usage() {
 
 int main(int argc, char** argv) {
     Result<std::vector<Argument>> arguments = split_arguments(argc, argv, {"--help"});
-    if (!arguments) return fail(kBadOption, arguments.error());
+    if (!arguments) return fail(kExitBadOption, arguments.error());
 
     SceneOptions scene;
     std::string output;
     Backend backend = Backend::OSMesa;
     for (const Argument& argument : *arguments) {
-        if (argument.name == "--help") return print_usage(), kOk;
+        if (argument.name == "--help") return print_usage(), kExitOk;
         Result<bool> applied = apply_scene_option(argument, scene);
-        if (!applied) return fail(kBadOption, applied.error());
+        if (!applied) return fail(kExitBadOption, applied.error());
         if (*applied) continue;
         if (argument.name == "--output") {
             output = argument.value;
         } else if (argument.name == "--backend") {
             if (argument.value != "osmesa" && argument.value != "egl")
-                return fail(kBadOption, "--backend: expected osmesa or egl, got \"" + argument.value + "\"");
+                return fail(kExitBadOption, "--backend: expected osmesa or egl, got \"" + argument.value + "\"");
             backend = argument.value == "egl" ? Backend::Egl : Backend::OSMesa;
         } else {
-            return fail(kBadOption, argument.name + ": unknown option (see --help)");
+            return fail(kExitBadOption, argument.name + ": unknown option (see --help)");
         }
     }
-    if (output.empty()) return fail(kBadOption, "--output: required (the PNG file to write)");
-    if (Status valid = validate_scene(scene); !valid) return fail(kBadOption, valid.error());
+    if (output.empty()) return fail(kExitBadOption, "--output: required (the PNG file to write)");
+    if (Status valid = validate_scene(scene); !valid) return fail(kExitBadOption, valid.error());
 
     // Every input is checked before a context is made: bad files fail fast, with no GL involved.
     Result<SceneTextures> textures = load_scene_textures(scene);
-    if (!textures) return fail(kBadInput, textures.error());
+    if (!textures) return fail(kExitBadInput, textures.error());
     Result<ShaderSources> shaders = load_shaders();
-    if (!shaders) return fail(kBadInput, shaders.error());
+    if (!shaders) return fail(kExitBadInput, shaders.error());
 
     Result<std::unique_ptr<HeadlessContext>> context = HeadlessContext::create(backend);
-    if (!context) return fail(kNoContext, context.error());
-    if (Status fits = check_device_limits(*textures); !fits) return fail(kBadInput, fits.error());
+    if (!context) return fail(kExitNoContext, context.error());
+    if (Status fits = check_device_limits(*textures); !fits) return fail(kExitBadInput, fits.error());
     const Frame& frame = scene.frame;
     Result<RenderTarget> target = RenderTarget::create(frame.width, frame.height);
-    if (!target) return fail(kRenderFailed, target.error());
+    if (!target) return fail(kExitRenderFailed, target.error());
     target->bind();
     Result<Renderer> renderer = Renderer::create(*shaders);
-    if (!renderer) return fail(kRenderFailed, renderer.error());
+    if (!renderer) return fail(kExitRenderFailed, renderer.error());
     renderer->set_cube_map(textures->cube_map);
     renderer->set_normal_map(textures->normal_map);
     renderer->draw(frame);
 
     if (Status written = write_png(output, read_pixels(frame.width, frame.height)); !written)
-        return fail(kBadInput, written.error());
-    return kOk;
+        return fail(kExitBadInput, written.error());
+    return kExitOk;
 }

@@ -1,20 +1,42 @@
 #include "assets.hpp"
 
-#include <algorithm>
 #include <cstdlib>
+#include <filesystem>
+#include <system_error>
 
 #include "gl/gl.hpp"
 
 namespace envmap {
 
-std::string shader_dir() {
-    const char* override_dir = std::getenv("ENVMAP_SHADER_DIR");
-    return override_dir && *override_dir ? override_dir : ENVMAP_SOURCE_DIR "/shaders";
+namespace {
+
+std::string environment(const char* name) {
+    const char* value = std::getenv(name);
+    return value && *value ? value : "";
 }
-std::string texture_dir() { return ENVMAP_SOURCE_DIR "/textures"; }
-std::string default_cubemap_dir() { return texture_dir() + "/sky"; }
-std::string debug_cubemap_dir() { return texture_dir() + "/debug"; }
-std::string default_normalmap() { return texture_dir() + "/normalmap.png"; }
+
+// The folder of the running program, from the kernel (not argv[0], which a shell may have found
+// on PATH or a caller may have set to anything).
+std::filesystem::path program_dir() {
+    std::error_code error;
+    const std::filesystem::path program = std::filesystem::read_symlink("/proc/self/exe", error);
+    return error ? std::filesystem::path(".") : program.parent_path();
+}
+
+}  // namespace
+
+std::string data_dir() {
+    if (std::string given = environment("ENVMAP_DATA_DIR"); !given.empty()) return given;
+    return (program_dir().parent_path() / "share" / "envmap").lexically_normal().string();
+}
+
+std::string shader_dir() {
+    if (std::string given = environment("ENVMAP_SHADER_DIR"); !given.empty()) return given;
+    return data_dir() + "/shaders";
+}
+std::string default_cubemap_dir() { return data_dir() + "/textures/sky"; }
+std::string debug_cubemap_dir() { return data_dir() + "/textures/debug"; }
+std::string default_normalmap() { return data_dir() + "/textures/normalmap.png"; }
 
 Result<ShaderSources> load_shaders() {
     ShaderSources sources{{shader_dir() + "/envmap.vert", {}}, {shader_dir() + "/envmap.frag", {}}};
@@ -33,10 +55,8 @@ Result<SceneTextures> load_scene_textures(const SceneOptions& options, const Tex
     Result<CubeMap> cube_map = load_cube_map(cubemap_dir, limits);
     if (!cube_map) return Error{cube_map.error()};
     // The normal map gets what the cube map left of the texture memory.
-    TextureLimits rest = limits;
-    rest.max_bytes -= std::min(rest.max_bytes, cube_map_bytes(cube_map->size()));
     const std::string normalmap_path = options.normalmap.empty() ? default_normalmap() : options.normalmap;
-    Result<Image> normal_map = load_normal_map(normalmap_path, rest);
+    Result<Image> normal_map = load_normal_map(normalmap_path, limits, cube_map_bytes(cube_map->size()));
     if (!normal_map) return Error{normal_map.error()};
     return SceneTextures{std::move(cube_map).value(), std::move(normal_map).value(), files->paths[0], normalmap_path};
 }

@@ -1,5 +1,5 @@
-// What the native shells (desktop window, headless renderer) read from disk: the shaders and the
-// textures of a scene. The web shell fetches the same files over http instead.
+// What the native programs (desktop window, headless renderer) read from disk: the shaders and the
+// textures of a scene. The web page fetches the same files over http instead.
 #pragma once
 
 #include <string>
@@ -7,12 +7,15 @@
 #include "core/cubemap.hpp"
 #include "core/options.hpp"
 #include "gl/program.hpp"
+#include "native/files.hpp"
 
 namespace envmap {
 
-// The folders of the source tree (set at build time; ENVMAP_SHADER_DIR overrides the shaders').
+// The data folder: ENVMAP_DATA_DIR if set, else share/envmap beside the program's own bin/ folder
+// (PREFIX/bin/envmap-render reads PREFIX/share/envmap; the build tree has the same layout).
+std::string data_dir();
+// Its parts; ENVMAP_SHADER_DIR overrides the shaders' folder (for R-reloading edited shaders).
 std::string shader_dir();
-std::string texture_dir();
 std::string default_cubemap_dir();  // textures/sky
 std::string debug_cubemap_dir();    // textures/debug
 std::string default_normalmap();    // textures/normalmap.png

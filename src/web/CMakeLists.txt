@@ -3,7 +3,7 @@
 #   build/web/site/index.html style.css main.js envmap.js envmap.wasm shaders/ textures/
 set(ENVMAP_SITE_DIR "${PROJECT_BINARY_DIR}/site" CACHE PATH "Where the page is assembled")
 
-add_executable(envmap_web main.cpp decimal.cpp libc_overrides.cpp)
+add_executable(envmap_web main.cpp libc_overrides.cpp)
 target_link_libraries(envmap_web PRIVATE envmap_gl envmap_warnings)
 set_target_properties(envmap_web PROPERTIES
   OUTPUT_NAME envmap

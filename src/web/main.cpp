@@ -9,14 +9,13 @@
 #include <emscripten/html5.h>
 
 #include <algorithm>
-#include <cmath>
 #include <optional>
 #include <string>
 
-#include "core/camera.hpp"
 #include "core/cubemap.hpp"
 #include "core/options.hpp"
 #include "core/parse.hpp"
+#include "core/viewer.hpp"
 #include "gl/renderer.hpp"
 
 using namespace envmap;
@@ -33,16 +32,14 @@ SceneOptions initial_scene() {
 }
 
 struct Page {
-    SceneOptions scene = initial_scene();
+    SceneOptions scene = initial_scene();  // the address's settings; envmap_check_settings hands its frame to the viewer
     bool fixed_size = false;  // size=WxH was given: the canvas keeps exactly that drawing buffer
-    bool animate = true;
-    double last_time_ms = -1.0;
-    bool dirty = true;  // something changed since the last frame
+    Viewer viewer{scene.frame, true};  // what is shown and how it moves
 
     EMSCRIPTEN_WEBGL_CONTEXT_HANDLE context = 0;
     bool context_lost = false;
     TextureLimits limits;  // the core's caps and budget; the device's limits once the context is made
-    std::size_t claimed[2] = {};  // texture bytes of the cube map (0) and normal map (1) let through
+    std::uint64_t claimed[2] = {};  // texture bytes of the cube map (0) and normal map (1) let through
     std::optional<Renderer> renderer;
 
     // What the renderer was given, kept to rebuild it after a context loss: the shader sources, and
@@ -94,14 +91,8 @@ std::string build_renderer() {
     page.renderer.emplace(std::move(renderer).value());
     if (page.have_cube_map) page.renderer->set_cube_map(upload_kept_image);
     if (page.have_normal_map) page.renderer->set_normal_map(upload_normal_map);
-    page.dirty = true;
+    page.viewer.invalidate();
     return {};
-}
-
-// "511.6 MiB".
-std::string mebibytes(std::uint64_t bytes) {  // 64 bits: size_t is 32 on wasm32
-    const int tenths = int((bytes * 10 + (1 << 19)) >> 20);
-    return std::to_string(tenths / 10) + (tenths % 10 ? "." + std::to_string(tenths % 10) : "") + " MiB";
 }
 
 // Whether a cube-map face (kind 0) or a normal map (1) of this size may be decoded and kept: the
@@ -112,19 +103,18 @@ std::string check_image(int kind, int width, int height, const std::string& name
     Status fits = kind ? check_normal_map_size(name, width, height, page.limits)
                        : check_cube_face_size(name, width, height, page.limits);
     if (!fits) return fits.error();
-    const std::size_t bytes = kind ? std::size_t(width) * height * 4 : cube_map_bytes(std::max(width, height));
-    if (bytes + page.claimed[!kind] > page.limits.max_bytes)
-        return name + ": at " + std::to_string(width) + "x" + std::to_string(height) +
-               " the cube map and normal map would take " + mebibytes(bytes + page.claimed[!kind]) +
-               ", more than the limit of " + mebibytes(page.limits.max_bytes) + " for textures";
+    const int side = std::max(width, height);
+    const std::uint64_t bytes = kind ? texture_bytes(width, height) : cube_map_bytes(side);
+    const std::string what = kind ? size_text(width, height) + " needs" : "six faces of " + size_text(side, side) + " need";
+    if (Status budget = check_texture_budget(name, what, bytes, page.claimed[!kind], page.limits); !budget)
+        return budget.error();
     page.claimed[kind] = bytes;
     return {};
 }
 
 void draw() {
-    Frame& frame = page.scene.frame;
-    page.renderer->draw(frame);
-    page.dirty = false;
+    page.renderer->draw(page.viewer.frame());
+    page.viewer.drawn();
 }
 
 }  // namespace
@@ -137,7 +127,7 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_setting(const char* name, const char* va
     if (key == "animate") {
         Result<bool> animate = parse_bool(value);
         if (!animate) return reply("animate: " + animate.error());
-        page.animate = *animate;
+        page.viewer.set_animate(*animate);
         return ok();
     }
     Result<bool> applied = apply_scene_option(Argument{"--" + key, value, true}, page.scene);
@@ -149,19 +139,21 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_setting(const char* name, const char* va
 // After the settings: what no single one can check (the eye at the target, up along the sight).
 EMSCRIPTEN_KEEPALIVE const char* envmap_check_settings() {
     Status valid = validate_scene(page.scene);
-    return valid ? ok() : reply(without_dashes(valid.error()));
+    if (!valid) return reply(without_dashes(valid.error()));
+    page.viewer.set_frame(page.scene.frame);
+    return ok();
 }
 
 // Settings the page reads back: 0 part, 1 width, 2 height, 3 fixed size, 4 animate, 5 subdivisions,
 // 6 ready (textures and shaders in place).
 EMSCRIPTEN_KEEPALIVE int envmap_value(int what) {
-    const Frame& frame = page.scene.frame;
+    const Frame& frame = page.viewer.frame();
     switch (what) {
         case 0: return int(frame.part);
         case 1: return frame.width;
         case 2: return frame.height;
         case 3: return page.fixed_size;
-        case 4: return page.animate;
+        case 4: return page.viewer.animating();
         case 5: return frame.subdivisions;
         case 6: return ready();
     }
@@ -234,7 +226,7 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_set_shaders(const char* vertex_path, con
     page.shaders = ShaderSources{{vertex_path, vertex}, {fragment_path, fragment}};
     if (page.renderer) {
         Status reloaded = page.renderer->reload_shaders(*page.shaders);
-        page.dirty = true;
+        page.viewer.invalidate();
         return reloaded ? ok() : reply(reloaded.error());
     }
     const std::string error = build_renderer();
@@ -267,61 +259,37 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_check_faces() {
 EMSCRIPTEN_KEEPALIVE void envmap_use_faces() {
     page.have_cube_map = true;
     if (page.renderer) page.renderer->set_cube_map(upload_kept_image);
-    page.dirty = true;
+    page.viewer.invalidate();
 }
 EMSCRIPTEN_KEEPALIVE void envmap_use_normal_map() {
     page.have_normal_map = true;
     if (page.renderer) page.renderer->set_normal_map(upload_normal_map);
-    page.dirty = true;
+    page.viewer.invalidate();
 }
 
-// The controls.
-EMSCRIPTEN_KEEPALIVE void envmap_set_part(int part) {
-    if (part >= 1 && part <= kPartCount) page.scene.frame.part = Part(part), page.dirty = true;
-}
-EMSCRIPTEN_KEEPALIVE void envmap_set_subdivisions(int level) {
-    if (level >= kMinSubdivisions && level <= kMaxSubdivisions) page.scene.frame.subdivisions = level, page.dirty = true;
-}
-EMSCRIPTEN_KEEPALIVE void envmap_set_animate(int on) {
-    page.animate = on;
-    page.last_time_ms = -1.0;
-}
-// A drag of (dx, dy) CSS pixels over a view `height` CSS pixels tall: the sphere follows the
-// pointer, with the same feel as the desktop window (core's orbit_by_drag).
-EMSCRIPTEN_KEEPALIVE void envmap_drag(float dx, float dy, float height) {
-    page.scene.frame.camera = orbit_by_drag(page.scene.frame.camera, dx, dy, height);
-    page.dirty = true;
-}
+// The controls: events for the viewer (core/viewer.hpp), the same as the desktop window's.
+EMSCRIPTEN_KEEPALIVE void envmap_set_part(int part) { page.viewer.set_part(part); }
+EMSCRIPTEN_KEEPALIVE void envmap_set_subdivisions(int level) { page.viewer.set_subdivisions(level); }
+EMSCRIPTEN_KEEPALIVE void envmap_set_animate(int on) { page.viewer.set_animate(on); }
+// A drag of (dx, dy) CSS pixels over a view `height` CSS pixels tall: the sphere follows the pointer.
+EMSCRIPTEN_KEEPALIVE void envmap_drag(float dx, float dy, float height) { page.viewer.drag(dx, dy, height); }
 // factor < 1 moves closer (a pinch).
-EMSCRIPTEN_KEEPALIVE void envmap_zoom(float factor) {
-    page.scene.frame.camera = zoom(page.scene.frame.camera, factor);
-    page.dirty = true;
-}
-// Wheel notches or +/- presses, as in the desktop window (core's zoom_by_steps): > 0 moves closer.
-EMSCRIPTEN_KEEPALIVE void envmap_zoom_steps(float steps) {
-    page.scene.frame.camera = zoom_by_steps(page.scene.frame.camera, steps);
-    page.dirty = true;
-}
+EMSCRIPTEN_KEEPALIVE void envmap_zoom(float factor) { page.viewer.pinch(factor); }
+// Wheel notches: > 0 moves closer.
+EMSCRIPTEN_KEEPALIVE void envmap_zoom_steps(float steps) { page.viewer.wheel(steps); }
+// A key that moves the camera: a ViewerKey's number (arrows 0-3, + 4, - 5).
+EMSCRIPTEN_KEEPALIVE void envmap_key(int key) { page.viewer.key(ViewerKey(key)); }
 // The canvas's drawing buffer size (ignored when size=WxH fixed it).
 EMSCRIPTEN_KEEPALIVE void envmap_resize(int width, int height) {
-    if (page.fixed_size || width <= 0 || height <= 0) return;
-    Frame& frame = page.scene.frame;
-    if (frame.width != width || frame.height != height) frame.width = width, frame.height = height, page.dirty = true;
+    if (!page.fixed_size) page.viewer.resize(width, height);
 }
 
 // Called once per animation frame with its time stamp: moves the orbit and draws when something
 // changed. Returns 1 when it drew a complete frame. While the context is lost, time stands still.
 EMSCRIPTEN_KEEPALIVE int envmap_frame(double time_ms) {
-    if (page.context_lost) return page.last_time_ms = -1.0, 0;
-    if (page.animate) {
-        if (page.last_time_ms >= 0.0) {
-            const double seconds = std::fmin((time_ms - page.last_time_ms) / 1000.0, 0.1);
-            page.scene.frame.camera = animate_orbit(page.scene.frame.camera, float(seconds));
-            page.dirty = true;
-        }
-        page.last_time_ms = time_ms;
-    }
-    if (!ready() || !page.dirty) return 0;
+    if (page.context_lost) return page.viewer.reset_clock(), 0;
+    page.viewer.advance_to(time_ms / 1000.0);
+    if (!ready() || !page.viewer.needs_redraw()) return 0;
     draw();
     return 1;
 }

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "native/files.hpp"
 #include "core/cubemap.hpp"
 #include "core/image_bytes.hpp"
 #include "core/text_matchers.hpp"

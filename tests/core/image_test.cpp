@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "native/files.hpp"
 #include "core/image.hpp"
 #include "core/image_bytes.hpp"
 #include "core/text_matchers.hpp"

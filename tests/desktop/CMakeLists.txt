@@ -1,11 +1,6 @@
 # The desktop window, as a user drives it: its command line (no display needed) and the window
 # itself under X (xvfb-run), with real input from xdotool. Window tests skip when DISPLAY is unset.
-if(NOT TARGET envmap OR NOT TARGET envmap_reference)
-  message(STATUS "tests/desktop: needs the envmap program and the CPU reference (tests/render/reference.cpp)")
-  return()
-endif()
-
-add_executable(envmap_desktop_tests options_test.cpp window_test.cpp process.cpp)
+add_executable(envmap_desktop_tests options_test.cpp window_test.cpp)
 target_link_libraries(envmap_desktop_tests PRIVATE envmap_desktop envmap_test_support envmap_reference
                       GTest::gtest_main envmap_warnings)
 target_compile_definitions(envmap_desktop_tests PRIVATE ENVMAP_DESKTOP_EXE="$<TARGET_FILE:envmap>")

@@ -6,10 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include "native/files.hpp"
 #include "core/camera.hpp"
 #include "desktop/desktop_options.hpp"
 #include "desktop/gl_version.hpp"
-#include "desktop/process.hpp"
+#include "support/process.hpp"
 #include "support/test_support.hpp"
 
 namespace envmap {

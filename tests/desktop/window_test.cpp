@@ -15,12 +15,13 @@
 
 #include <gtest/gtest.h>
 
+#include "native/files.hpp"
 #include "core/camera.hpp"
 #include "core/cubemap.hpp"
 #include "core/frame.hpp"
 #include "core/image.hpp"
-#include "desktop/process.hpp"
 #include "render/reference.hpp"
+#include "support/process.hpp"
 #include "support/test_support.hpp"
 
 namespace envmap {
@@ -204,7 +205,7 @@ Frame view(Part part, int width, int height, const glm::vec3& eye) {
     return frame;
 }
 
-// (1) The scripted run of the issue: its screenshot is the headless picture of the same view.
+// (1) A scripted run: its screenshot is the headless picture of the same view.
 TEST_F(DesktopWindow, ScriptedScreenshotMatchesHeadlessAndReference) {
     const std::string shot = scratch_.file("shot.png");
     const test::Completed run =

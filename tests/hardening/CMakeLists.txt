@@ -1,4 +1,4 @@
-# Hardening (issue 5, native half):
+# Hardening:
 #   envmap_hardening_tests  texture limits enforced from the headers, before anything is allocated
 #   valgrind.*              one headless render per backend under valgrind memcheck (plain builds)
 #   fuzz_regression.*       the fuzz targets' kept crash inputs, replayed (../../fuzz)

@@ -3,23 +3,22 @@
 // is allocated. Where it matters, the call runs in a child process whose address space is capped
 // at 128 MiB above what it already uses: had the decoder allocated the picture first (256 MiB and
 // more here), the message would be stb_image's "out of memory", or the child would die.
-#include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "core/cubemap.hpp"
 #include "core/image.hpp"
 #include "native/assets.hpp"
+#include "support/process.hpp"
 #include "support/test_support.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -102,33 +101,20 @@ std::string message_with_capped_memory(const std::function<std::string()>& call)
 #if defined(ENVMAP_ASAN)
     return call();
 #else
-    int pipe_ends[2];
-    if (pipe(pipe_ends) != 0) return "pipe failed";
-    std::fflush(nullptr);
-    const pid_t child = fork();
-    if (child == 0) {
-        close(pipe_ends[0]);
-        long pages = 0;
-        if (std::FILE* statm = std::fopen("/proc/self/statm", "r")) {
-            if (std::fscanf(statm, "%ld", &pages) != 1) pages = 0;
-            std::fclose(statm);
-        }
-        const rlim_t cap = rlim_t(pages) * rlim_t(sysconf(_SC_PAGESIZE)) + (rlim_t(128) << 20);
-        const rlimit limit{cap, cap};
-        if (pages == 0 || setrlimit(RLIMIT_AS, &limit) != 0) _exit(2);
-        const std::string message = call();
-        if (write(pipe_ends[1], message.data(), message.size()) != ssize_t(message.size())) _exit(3);
-        _exit(0);
-    }
-    close(pipe_ends[1]);
-    std::string message;
-    char buffer[512];
-    for (ssize_t got; (got = read(pipe_ends[0], buffer, sizeof buffer)) > 0;) message.append(buffer, std::size_t(got));
-    close(pipe_ends[0]);
-    int status = 0;
-    waitpid(child, &status, 0);
-    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the child died (status " << status << ")";
-    return message;
+    TempDir dir;
+    test::Process::Options options;
+    options.stdout_path = dir.file("message");
+    options.stderr_path = dir.file("stderr");
+    options.address_space_headroom = std::size_t(128) << 20;
+    test::Process child(
+        [&] {
+            const std::string message = call();
+            return write(1, message.data(), message.size()) == ssize_t(message.size()) ? 0 : 3;
+        },
+        options);
+    const test::Completed run = child.finish(test::Seconds(60));
+    EXPECT_EQ(run.status, 0) << "the child died (status " << run.status << ")\n" << run.err;
+    return run.out;
 #endif
 }
 
@@ -137,8 +123,8 @@ std::string cube_message(const std::array<std::string, kFaceCount>& bytes, const
     return cube ? std::string() : cube.error();
 }
 
-std::string normal_map_message(const std::string& bytes, const TextureLimits& limits = {}) {
-    Result<Image> image = decode_normal_map(bytes, "normalmap.jpg", limits);
+std::string normal_map_message(const std::string& bytes, const TextureLimits& limits = {}, std::uint64_t taken = 0) {
+    Result<Image> image = decode_normal_map(bytes, "normalmap.jpg", limits, taken);
     return image ? std::string() : image.error();
 }
 
@@ -286,12 +272,15 @@ TEST(NormalMapLimits, AboveTheDeviceLimitGivesBothSizes) {
 }
 
 TEST(NormalMapLimits, BeyondWhatIsLeftOfTheBudget) {
-    TextureLimits limits;
-    limits.max_bytes = std::size_t(3) << 20;
-    EXPECT_EQ(normal_map_message(jpeg_claiming(1024, 1024), limits),
+    const std::uint64_t cube_map = kMaxTextureBytes - (std::uint64_t(3) << 20);  // 3 MiB left
+    EXPECT_EQ(normal_map_message(jpeg_claiming(1024, 1024), {}, cube_map),
               "normalmap.jpg: 1024x1024 needs 4 MiB of texture memory, more than the 3 MiB left (all textures "
               "together may take 512 MiB)");
-    EXPECT_EQ(normal_map_message(jpeg_claiming(512, 512), limits), "");
+    EXPECT_EQ(normal_map_message(jpeg_claiming(512, 512), {}, cube_map), "");
+    TextureLimits limits;
+    limits.max_bytes = std::uint64_t(3) << 20;
+    EXPECT_EQ(normal_map_message(jpeg_claiming(1024, 1024), limits),
+              "normalmap.jpg: 1024x1024 needs 4 MiB of texture memory, more than the limit of 3 MiB");
 }
 
 TEST(PngLimits, CompressedDataTooShortForTheHeaderIsRefusedBeforeAllocating) {
@@ -347,7 +336,7 @@ TEST(SceneTextures, TheNormalMapGetsWhatTheCubeMapLeaves) {
     Result<SceneTextures> refused = load_scene_textures(options, limits);
     ASSERT_FALSE(refused);
     EXPECT_EQ(refused.error(), dir.file("normal.png") + ": 1024x512 needs 2 MiB of texture memory, more than the "
-                                                        "1.5 MiB left (all textures together may take 512 MiB)");
+                                                        "1.5 MiB left (all textures together may take 3 MiB)");
 }
 
 // envmap-render as a user meets the limits: exit status 3 (bad input) and the message, at once.
@@ -356,22 +345,20 @@ struct RenderRun {
     std::string output;
 };
 
-RenderRun run_render(const std::string& arguments) {
+RenderRun run_render(std::vector<std::string> arguments) {
     TempDir dir;
-    const std::string command = std::string(ENVMAP_RENDER_EXE) + " " + arguments + " --output " +
-                                dir.file("out.png") + " 2>&1";
-    std::FILE* pipe = popen(command.c_str(), "r");
-    std::string output;
-    char buffer[512];
-    for (std::size_t got; (got = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) output.append(buffer, got);
-    const int status = pclose(pipe);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+    arguments.insert(arguments.begin(), ENVMAP_RENDER_EXE);
+    arguments.insert(arguments.end(), {"--output", dir.file("out.png")});
+    test::Process::Options options;
+    options.stdout_path = options.stderr_path = dir.file("output");  // one stream, as a terminal shows it
+    const test::Completed run = test::Process(arguments, options).finish(test::Seconds(60));
+    return {run.status, run.out};
 }
 
 TEST(RenderLimits, GiantFacesAreRefusedWithExitStatus3) {
     TempDir dir;
     for (const char* stem : kCubeMapLayouts[0].stems) test::write_file(dir.file(std::string(stem) + ".jpg"), jpeg_claiming(12000, 12000));
-    const RenderRun run = run_render("--part 3 --size 64x64 --cubemap " + dir.path());
+    const RenderRun run = run_render({"--part", "3", "--size", "64x64", "--cubemap", dir.path()});
     EXPECT_EQ(run.status, 3) << run.output;
     EXPECT_EQ(run.output, "envmap-render: " + dir.file("posx.jpg") +
                               ": 12000x12000 is larger than the limit of 8192 pixels a side for a cube-map face\n");
@@ -380,7 +367,7 @@ TEST(RenderLimits, GiantFacesAreRefusedWithExitStatus3) {
 TEST(RenderLimits, AGiantNormalMapClaimIsRefused) {
     TempDir dir;
     test::write_file(dir.file("normal.png"), png_claiming(16000, 16000, 100));
-    const RenderRun run = run_render("--part 4 --size 64x64 --normalmap " + dir.file("normal.png"));
+    const RenderRun run = run_render({"--part", "4", "--size", "64x64", "--normalmap", dir.file("normal.png")});
     EXPECT_EQ(run.status, 3) << run.output;
     EXPECT_NE(run.output.find("normal.png: truncated or corrupt PNG (its compressed data is too short for 16000x16000"),
               std::string::npos)

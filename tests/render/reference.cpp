@@ -50,7 +50,7 @@ double hit_sphere(const glm::dvec3& origin, const glm::dvec3& direction) {
 
 glm::dvec3 reflect(const glm::dvec3& d, const glm::dvec3& n) { return d - 2.0 * glm::dot(n, d) * n; }
 
-// The slides' rotate_to_normal, transcribed from the issue (double precision; sign(0) = 0 as GLSL).
+// The slides' rotate_to_normal, transcribed from the slides (double precision; sign(0) = 0 as GLSL).
 glm::dvec3 rotate_to_normal(const glm::dvec3& n, const glm::dvec3& v) {
     const double z = n.z + 1.0e-12;
     const double sgn_nz = z > 0.0 ? 1.0 : (z < 0.0 ? -1.0 : 0.0);

@@ -162,7 +162,7 @@ std::string layout_tag(const CubeMapLayout& layout) {
 // ---------------------------------------------------------------------------------------------
 // Every part, every folder layout, two views: the render matches the reference.
 
-// The bar. Measured here (Mesa 22.3.6 llvmpipe): 45-61 dB. What is left is rounding, the mesh's
+// The bar every render meets. Measured here (Mesa 22.3.6 llvmpipe): 45-61 dB. What is left is rounding, the mesh's
 // facets against the exact sphere (largest at grazing angles on the mirror) and llvmpipe's 8-bit
 // filter weights; part 4's 8-bit normal-map filtering is allowed for by the reference (Margins).
 constexpr double kMinPsnr = 40.0;

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "native/files.hpp"
+
 namespace envmap::test {
 
 TempDir::TempDir() {

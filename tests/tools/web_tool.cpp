@@ -30,6 +30,7 @@
 #include <random>
 #include <string>
 
+#include "native/files.hpp"
 #include "core/cubemap.hpp"
 #include "core/image.hpp"
 #include "core/options.hpp"

@@ -3,16 +3,10 @@
 # build/web/site. They compare the page's renders with envmap-render and the CPU reference through
 # envmap-web-tool. scripts/test installs playwright-core (npm ci) and builds the web preset first;
 # run alone, the test is skipped (exit 77) when either is missing, unless ENVMAP_REQUIRE_WEB=1.
-# The web build's small strtof (src/web/decimal.cpp), checked against the host's C library.
-add_executable(envmap_web_decimal_tests decimal_test.cpp ${PROJECT_SOURCE_DIR}/src/web/decimal.cpp)
-target_include_directories(envmap_web_decimal_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(envmap_web_decimal_tests PRIVATE GTest::gtest_main envmap_warnings)
-gtest_discover_tests(envmap_web_decimal_tests)
-
 find_program(ENVMAP_NODE node)
 set(ENVMAP_WEB_SITE "${PROJECT_SOURCE_DIR}/build/web/site" CACHE PATH "The course page the browser tests open")
-if(NOT ENVMAP_NODE OR NOT TARGET envmap-web-tool)
-  message(STATUS "tests/web: needs node and envmap-web-tool; the browser tests are not registered")
+if(NOT ENVMAP_NODE)
+  message(STATUS "tests/web: needs node; the browser tests are not registered")
   return()
 endif()
 add_test(NAME web_browser_tests

@@ -31,6 +31,9 @@ const TOOL = process.env.ENVMAP_WEB_TOOL;
 const MIN_PSNR = 40;
 const FACE_SIZE = 16;
 const TIMEOUT = 90_000;  // SwiftShader on a busy 2-core machine: a page can take several seconds
+// The test servers (loopback, any free port) close themselves after this, should the suite never get
+// to its after(): longer than ctest lets the whole suite run (600 s).
+const SERVER_LIFETIME = 20 * 60_000;
 
 let data, out, server, base, browser;
 
@@ -90,13 +93,14 @@ before(async () => {
   writeFaces('over-budget', '.png', pngHeader(6000, 6000));
   writeFaces('budget', '.png', pngHeader(4728, 4728));
   writeFileSync(path.join(data, 'huge-normal.png'), pngHeader(9000, 9000));
-  ({server, url: base} = await serve(SITE, {port: 0, mounts: {'/test-data/': data}}));
+  server = await serve({'/': SITE, '/test-data/': data}, {lifetimeMs: SERVER_LIFETIME});
+  base = server.url;
   browser = await launch();
 });
 
 after(async () => {
   await browser?.close();
-  server?.close();
+  await server?.close();
   if (!process.env.ENVMAP_WEB_TEST_OUT) rmSync(data, {recursive: true, force: true});
 });
 
@@ -512,7 +516,7 @@ describe('texture limits, checked from the file headers before anything is decod
      [() => new RegExp(`^test-data/normal\\.png: ${normalSize()} is larger than this device's limit of 8 pixels a ` +
                        'side for a normal map$')]],
     ['faces over the texture memory budget', '?cubemap=test-data/over-budget', countDecodes,
-     [/test-data\/over-budget\/\w+\.png: at 6000x6000 the cube map and normal map would take 824(\.5)? MiB, more than the limit of 512 MiB for textures/]],
+     [/test-data\/over-budget\/\w+\.png: six faces of 6000x6000 need 824 MiB of texture memory, more than (the limit of 512 MiB|the 511\.5 MiB left \(all textures together may take 512 MiB\))/]],
   ];
   for (const [what, query, setup, patterns] of cases) {
     test(what, async () => {
@@ -538,7 +542,7 @@ describe('texture limits, checked from the file headers before anything is decod
     await page.evaluate(() => document.getElementById('cubemap').add(new Option('budget', 'test-data/budget')));
     await page.locator('#cubemap').selectOption('test-data/budget');
     await page.waitForFunction(() => document.body.dataset.state === 'error', null, {timeout: TIMEOUT});
-    assert.match(await alertText(page), /^test-data\/budget\/\w+\.png: at 4728x4728 the cube map and normal map would take 512\.1 MiB, more than the limit of 512 MiB for textures$/);
+    assert.match(await alertText(page), /^(test-data\/budget\/\w+\.png: six faces of 4728x4728 need 511\.6 MiB of texture memory, more than the 511\.5 MiB left|textures\/normalmap\.png: 512x256 needs 0\.5 MiB of texture memory, more than the 0\.4 MiB left) \(all textures together may take 512 MiB\)$/);
     assert.equal(await headersDecoded(page), 0, 'none of the faces was decoded');
     assert.ok(await snapshot(page), 'the sky is still there to draw');
     await page.close();
@@ -624,7 +628,7 @@ describe('shaders the driver cannot compile', {timeout: 4 * TIMEOUT}, () => {
       const text = readFileSync(path.join(shaders, file), 'utf8');
       assert.ok(breakIt(text) !== text, `the ${file} the test breaks still has the line it changes`);
       writeFileSync(path.join(shaders, file), breakIt(text));
-      const broken = await serve(SITE, {port: 0, mounts: {'/shaders/': shaders}});
+      const broken = await serve({'/': SITE, '/shaders/': shaders}, {lifetimeMs: SERVER_LIFETIME});
       try {
         const page = await browser.newPage({viewport: {width: 1280, height: 800}});
         const logged = [];
@@ -646,7 +650,7 @@ describe('shaders the driver cannot compile', {timeout: 4 * TIMEOUT}, () => {
         await page.screenshot({path: path.join(out, `broken-${stage}-shader.png`)});
         await page.close();
       } finally {
-        broken.server.close();
+        await broken.close();
       }
     });
   }

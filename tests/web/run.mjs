@@ -11,7 +11,7 @@ const root = path.resolve(here, '..', '..');
 const site = process.env.ENVMAP_WEB_SITE || path.join(root, 'build', 'web', 'site');
 const chromium = process.env.ENVMAP_CHROMIUM || '/usr/bin/chromium';
 // ctest sets these; run by hand (npm test), the native preset's build is used.
-process.env.ENVMAP_RENDER_EXE ||= path.join(root, 'build', 'native', 'src', 'envmap-render');
+process.env.ENVMAP_RENDER_EXE ||= path.join(root, 'build', 'native', 'bin', 'envmap-render');
 process.env.ENVMAP_WEB_TOOL ||= path.join(root, 'build', 'native', 'tests', 'tools', 'envmap-web-tool');
 
 const missing = [];

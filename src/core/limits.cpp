@@ -1,0 +1,49 @@
+#include "limits.hpp"
+
+#include <algorithm>
+
+namespace envmap {
+namespace {
+
+Status check_side(const std::string& name, int width, int height, int cap, int device, const char* what) {
+    const int side = std::max(width, height);
+    if (device > 0 && device <= cap && side > device)
+        return Error{name + ": " + size_text(width, height) + " is larger than this device's limit of " +
+                     std::to_string(device) + " pixels a side for " + what};
+    if (side > cap)
+        return Error{name + ": " + size_text(width, height) + " is larger than the limit of " + std::to_string(cap) +
+                     " pixels a side for " + what};
+    return Ok{};
+}
+
+}  // namespace
+
+Status check_cube_face_size(const std::string& name, int width, int height, const TextureLimits& limits) {
+    return check_side(name, width, height, limits.max_cube_face, limits.device_max_cube_face, "a cube-map face");
+}
+
+Status check_normal_map_size(const std::string& name, int width, int height, const TextureLimits& limits) {
+    return check_side(name, width, height, limits.max_normal_map, limits.device_max_texture, "a normal map");
+}
+
+std::uint64_t cube_map_bytes(int side) { return 6 * texture_bytes(side, side); }
+std::uint64_t texture_bytes(int width, int height) { return std::uint64_t(width) * std::uint64_t(height) * 4; }
+
+Status check_texture_budget(const std::string& name, const std::string& what, std::uint64_t bytes,
+                            std::uint64_t taken, const TextureLimits& limits) {
+    const std::uint64_t left = limits.max_bytes - std::min(taken, limits.max_bytes);
+    if (bytes <= left) return Ok{};
+    const std::string needs = name + ": " + what + " " + mebibytes(bytes) + " of texture memory, more than ";
+    if (taken == 0) return Error{needs + "the limit of " + mebibytes(limits.max_bytes)};
+    return Error{needs + "the " + mebibytes(left) + " left (all textures together may take " +
+                 mebibytes(limits.max_bytes) + ")"};
+}
+
+std::string mebibytes(std::uint64_t bytes) {
+    const std::uint64_t tenths = (bytes * 10 + (std::uint64_t(1) << 19)) >> 20;
+    return std::to_string(tenths / 10) + (tenths % 10 ? "." + std::to_string(tenths % 10) : "") + " MiB";
+}
+
+std::string size_text(int width, int height) { return std::to_string(width) + "x" + std::to_string(height); }
+
+}  // namespace envmap
