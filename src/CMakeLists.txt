@@ -2,6 +2,7 @@
 # options. It takes bytes and names and touches no file (tests/core checks its undefined symbols).
 add_library(envmap_core STATIC
   core/camera.cpp
+  core/compare.cpp
   core/cubemap.cpp
   core/decimal.cpp
   core/frame.cpp
