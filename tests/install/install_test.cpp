@@ -58,6 +58,11 @@ TEST_F(Installed, ThePrograms_TheShadersAndTheTexturesAreInPlace) {
 // In the programs' constant data, that is: a build with debug information names its source files
 // in the debug sections, which the programs never read.
 TEST_F(Installed, NoPathOfTheSourceOrBuildTreeIsInsideThePrograms) {
+#if defined(__SANITIZE_ADDRESS__)
+    // The sanitizers put every source file's path into the constant data, for their reports; the
+    // plain build is the one that ships, and the one this checks.
+    GTEST_SKIP() << "a sanitizer build names its source files in its constant data";
+#endif
     for (const char* program : {"bin/envmap-render", "bin/envmap"}) {
         const std::string rodata = scratch_->file("rodata.bin");
         const test::Completed extracted =
