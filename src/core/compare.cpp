@@ -118,6 +118,8 @@ std::vector<std::uint8_t> comparison_mask(const Frame& frame, double band) {
     return mask;
 }
 
+double default_min_psnr(Part part) { return part == Part::BumpMirror ? kBumpMirrorMinPsnr : kDefaultMinPsnr; }
+
 Status check_picture_size(const Image& picture, int width, int height, const std::string& name) {
     if (picture.width == width && picture.height == height) return Ok{};
     auto size = [](int w, int h) { return std::to_string(w) + "x" + std::to_string(h); };

@@ -17,6 +17,13 @@ namespace envmap {
 
 // A picture matches when its PSNR over the compared pixels is at least this (--min-psnr).
 constexpr double kDefaultMinPsnr = 35.0;
+// Part 4's bumps turn the 8-bit filtering of the normal map into visible differences: a correct
+// picture from the CPU reference gets 33.0-36.2 dB against the GL render (default textures, seven
+// views), every wrong one measured 22.6 dB or less (a face swapped, a mirrored picture, the normal
+// map upside down or mirrored, part 3's picture). Parts 1-3: 45-50 dB correct, 28.2 dB or less wrong.
+constexpr double kBumpMirrorMinPsnr = 30.0;
+// The threshold of a part when --min-psnr is not given.
+double default_min_psnr(Part part);
 constexpr double kMinPsnrLowest = 1.0, kMinPsnrHighest = 100.0;  // the range --min-psnr takes
 // Pixels whose centre lies within this many pixels of the sphere's projected silhouette, on either
 // side, are left out: a student's own mesh and rasteriser differ legitimately there (subdivision 5

@@ -318,6 +318,13 @@ TEST(DifferenceMap, BlackRedYellowWhiteAndGreyWhereLeftOut) {
     EXPECT_EQ(difference_map(reference, reference, mask).rgba[0], 48);  // left out, agreeing: dim grey
 }
 
+TEST(MinPsnr, DefaultsTo35AndTo30ForTheBumpyMirror) {
+    EXPECT_EQ(default_min_psnr(Part::Sphere), 35.0);
+    EXPECT_EQ(default_min_psnr(Part::Background), 35.0);
+    EXPECT_EQ(default_min_psnr(Part::Mirror), 35.0);
+    EXPECT_EQ(default_min_psnr(Part::BumpMirror), 30.0);
+}
+
 TEST(MinPsnr, ParsedWithinItsRange) {
     for (const auto& [text, value] : {std::pair{"35", 35.0}, std::pair{"1", 1.0}, std::pair{"100", 100.0},
                                       std::pair{"40.5", 40.5}})
