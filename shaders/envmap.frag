@@ -4,18 +4,34 @@ precision highp int;
 
 // MODE picks what the cube map is looked up with. The renderer builds one program per mode from
 // this file, defining MODE above its first line, so that each program holds only its own lines
-// (a GPU, or a software renderer, may run every branch of an `if` on a uniform).
+// (a GPU, or a software renderer, may run every branch of an `if` on a uniform). It builds each
+// program the first time a frame needs it.
 #define MODE_NORMAL 0       // W07P1/P2 sphere: the world-space normal
 #define MODE_BACKGROUND 1   // W07P2 background: the direction M_tex * p_ndc
 #define MODE_MIRROR 2       // W07P3: reflect(p_w - e, n_w)
 #define MODE_BUMP_MIRROR 3  // W07P4: reflect(p_w - e, n_bump), n_bump from the normal map
+#define MODE_GLASS 4        // beyond week 7: a solid glass ball, refracted in and out, with Fresnel
 #ifndef MODE
 #error MODE is not defined: the renderer (src/gl/renderer.cpp) defines it for each program
+#endif
+// GLOSSY 1 (defined by the renderer beside MODE, for the sphere of parts 3-5 with a roughness
+// above 0): the sphere's lookups read the environment prefiltered with the GGX lobe
+// (shaders/prefilter.frag) at the surface's roughness, instead of the environment itself.
+#ifndef GLOSSY
+#define GLOSSY 0
 #endif
 
 uniform samplerCube u_cube_map;  // texture unit 0
 uniform sampler2D u_normal_map;  // texture unit 1, linear data (never sRGB-decoded)
 uniform vec3 u_eye;
+#if GLOSSY
+uniform samplerCube u_glossy;  // texture unit 2: mip level k prefiltered for roughness k / (levels - 1)
+uniform float u_glossy_lod;    // roughness * (levels - 1): the level, between two levels interpolated
+#endif
+#if MODE == MODE_GLASS
+uniform vec3 u_ior;            // eta for red, green, blue: eta - S, eta, eta + S (dispersion S)
+uniform float u_fresnel;       // 1: Schlick's reflection mixed in; 0: the light through the ball alone
+#endif
 
 in vec3 v_position;
 in vec3 v_normal;
@@ -40,18 +56,59 @@ vec2 spherical_uv(vec3 n) {
     return vec2(1.0 - atan(n.z, n.x)/(2.0*PI), acos(clamp(n.y, -1.0, 1.0))/PI);
 }
 
+// The colour the sphere sees in a direction: the environment, or with roughness its GGX-blurred copy.
+vec3 environment(vec3 direction) {
+#if GLOSSY
+    return textureLod(u_glossy, direction, u_glossy_lod).rgb;
+#else
+    return texture(u_cube_map, direction).rgb;
+#endif
+}
+
+#if MODE == MODE_GLASS
+// The way out of the unit ball for the unit ray i that enters at n (n is also the point: the
+// sphere is at the origin) into glass of index eta: refract in, cross the chord to
+// p2 = n + L*t1 with L = -2 n.t1, refract out through the inner normal -p2. A ball entered from
+// outside never reflects totally inside; should refract() return 0 through rounding, reflect.
+vec3 through_ball(vec3 i, vec3 n, float eta) {
+    vec3 t1 = refract(i, n, 1.0/eta);
+    vec3 p2 = n - 2.0*dot(n, t1)*t1;
+    vec3 t2 = refract(t1, -p2, eta);
+    return dot(t2, t2) > 0.0 ? t2 : reflect(t1, -p2);  // a select, not a branch around a lookup
+}
+
+// Schlick's approximation of the reflected fraction: F0 + (1 - F0)(1 - cos theta)^5.
+float schlick(float eta, float cos_theta) {
+    float f0 = (eta - 1.0)/(eta + 1.0);
+    f0 *= f0;
+    return f0 + (1.0 - f0)*pow(1.0 - cos_theta, 5.0);
+}
+#endif
+
 void main() {
 #if MODE == MODE_NORMAL
-    vec3 direction = normalize(v_normal);  // interpolation shortens the normal
+    vec3 colour = texture(u_cube_map, normalize(v_normal)).rgb;  // interpolation shortens the normal
 #elif MODE == MODE_BACKGROUND
-    vec3 direction = v_direction;
+    vec3 colour = texture(u_cube_map, v_direction).rgb;
 #elif MODE == MODE_MIRROR
-    vec3 direction = reflect(v_position - u_eye, normalize(v_normal));
+    vec3 colour = environment(reflect(v_position - u_eye, normalize(v_normal)));
 #elif MODE == MODE_BUMP_MIRROR
     vec3 n = normalize(v_normal);
     vec3 n_tangent = 2.0*texture(u_normal_map, spherical_uv(n)).rgb - 1.0;
     // 8-bit texels are not quite unit length; reflect() needs a unit normal.
-    vec3 direction = reflect(v_position - u_eye, normalize(rotate_to_normal(n, n_tangent)));
+    vec3 colour = environment(reflect(v_position - u_eye, normalize(rotate_to_normal(n, n_tangent))));
+#elif MODE == MODE_GLASS
+    vec3 n = normalize(v_normal);
+    vec3 i = normalize(v_position - u_eye);
+    vec3 reflected = environment(reflect(i, n));
+    // Each channel goes its own way through the ball (dispersion): red with eta - S, blue with eta + S.
+    vec3 transmitted = vec3(environment(through_ball(i, n, u_ior.r)).r,
+                            environment(through_ball(i, n, u_ior.g)).g,
+                            environment(through_ball(i, n, u_ior.b)).b);
+    float cos_theta = clamp(-dot(i, n), 0.0, 1.0);
+    vec3 fresnel = u_fresnel*vec3(schlick(u_ior.r, cos_theta), schlick(u_ior.g, cos_theta),
+                                  schlick(u_ior.b, cos_theta));
+    vec3 colour = mix(transmitted, reflected, fresnel);  // F C(r) + (1 - F) C(t2)
 #endif
-    frag_colour = vec4(texture(u_cube_map, direction).rgb, 1.0);
+    frag_colour = vec4(colour, 1.0);
 }

@@ -8,6 +8,7 @@ const char* part_code(Part part) {
         case Part::Background: return "W07P2";
         case Part::Mirror: return "W07P3";
         case Part::BumpMirror: return "W07P4";
+        case Part::Glass: return "Glass";
     }
     return "W07P?";
 }
@@ -18,6 +19,7 @@ const char* part_title(Part part) {
         case Part::Background: return "environment background";
         case Part::Mirror: return "mirror sphere";
         case Part::BumpMirror: return "bump-mapped mirror";
+        case Part::Glass: return "glass sphere";
     }
     return "unknown part";
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <glm/geometric.hpp>
 
@@ -72,9 +73,20 @@ Result<bool> apply_scene_option(const Argument& argument, SceneOptions& options)
     const std::string& name = argument.name;
     const bool takes_value = name == "--part" || name == "--size" || name == "--eye" || name == "--target" ||
                              name == "--up" || name == "--fovy" || name == "--near" || name == "--far" ||
-                             name == "--cubemap" || name == "--normalmap" || name == "--subdivisions";
+                             name == "--cubemap" || name == "--normalmap" || name == "--subdivisions" ||
+                             name == "--ior" || name == "--dispersion" || name == "--fresnel" ||
+                             name == "--roughness" || name == "--mipmaps";
     if (!takes_value) return false;
     if (!argument.has_value) return Error{name + ": missing value"};
+
+    auto number_from = [](float min, float max) {
+        return [min, max](std::string_view text) { return parse_float(text, min, max); };
+    };
+    if (name == "--ior") return store(argument, frame.ior, number_from(kMinIor, kMaxIor));
+    if (name == "--dispersion") return store(argument, frame.dispersion, number_from(0.0f, kMaxDispersion));
+    if (name == "--roughness") return store(argument, frame.roughness, number_from(0.0f, kMaxRoughness));
+    if (name == "--fresnel") return store(argument, frame.fresnel, parse_bool);
+    if (name == "--mipmaps") return store(argument, frame.mipmaps, parse_bool);
 
     if (name == "--part") return store(argument, frame.part, parse_part);
     if (name == "--eye") return store(argument, camera.eye, parse_vec3);
@@ -111,6 +123,13 @@ Status validate_scene(const SceneOptions& options) {
     if (glm::length(glm::cross(sight, camera.up)) <= 1e-6f * glm::length(sight) * glm::length(camera.up))
         return Error{"--up: must not be zero or along the line of sight from --eye to --target"};
     if (camera.near_plane >= camera.far_plane) return Error{"--near and --far: near must be less than far"};
+    if (!ior_and_dispersion_fit(options.frame.ior, options.frame.dispersion)) {
+        char numbers[96];
+        std::snprintf(numbers, sizeof numbers, "got %g - %g = %g", double(options.frame.ior),
+                      double(options.frame.dispersion), double(options.frame.ior) - double(options.frame.dispersion));
+        return Error{"--ior and --dispersion: ior - dispersion must be at least 1 (below 1, light "
+                     "entering the glass would reflect totally); " + std::string(numbers)};
+    }
     // Numbers that are finite one by one can still overflow together (a target at 3e38, a far plane
     // of 3e38 with a near plane of 1e10, a field of view of 1e-38 degrees): the renderer needs
     // finite matrices, or it draws nothing and says nothing.
@@ -132,7 +151,7 @@ Status validate_scene(const SceneOptions& options) {
 
 const char* scene_options_help() {
     return "  --part N             exercise: 1 cube-mapped sphere, 2 background, 3 mirror,\n"
-           "                       4 bump-mapped mirror (default 3)\n"
+           "                       4 bump-mapped mirror, 5 glass sphere (beyond week 7) (default 3)\n"
            "  --size WxH           image size in pixels (default 512x512)\n"
            "  --eye x,y,z          camera position (default 0,0,3)\n"
            "  --target x,y,z       point looked at (default 0,0,0)\n"
@@ -142,7 +161,15 @@ const char* scene_options_help() {
            "  --cubemap DIR        cube-map folder: posx..negz, px..nz, right..back or the\n"
            "                       course's cm_left..cm_front, as PNG or JPEG (default: textures/sky)\n"
            "  --normalmap FILE     normal map for part 4 (default: textures/normalmap.png)\n"
-           "  --subdivisions L     sphere subdivision level 0-8 (default 6)\n";
+           "  --subdivisions L     sphere subdivision level 0-8 (default 6)\n"
+           "  --ior X              part 5: index of refraction of the glass, 1-3 (default 1.5)\n"
+           "  --dispersion S       part 5: red, green and blue see ior-S, ior and ior+S; 0-0.2,\n"
+           "                       and ior - S at least 1 (default 0)\n"
+           "  --fresnel on|off     part 5: Schlick's Fresnel reflection on the glass (default on;\n"
+           "                       off shows the light through the ball alone)\n"
+           "  --roughness R        parts 3-5: GGX roughness 0-1; 0 is the exact mirror (default 0)\n"
+           "  --mipmaps on|off     trilinear filtering (mipmaps) of the cube map (default off,\n"
+           "                       as in the course)\n";
 }
 
 }  // namespace envmap

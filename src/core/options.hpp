@@ -33,11 +33,18 @@ Result<std::vector<Argument>> split_arguments(int argc, const char* const* argv,
                                               std::initializer_list<std::string_view> flags);
 
 // Applies one scene option (--part, --size, --eye, --target, --up, --fovy, --near, --far,
-// --cubemap, --normalmap, --subdivisions). Returns false for an option that is not a scene
-// option, and an error naming the option for a bad value.
+// --cubemap, --normalmap, --subdivisions, --ior, --dispersion, --fresnel, --roughness, --mipmaps).
+// Returns false for an option that is not a scene option, and an error naming the option and what
+// it takes for a bad value.
 Result<bool> apply_scene_option(const Argument& argument, SceneOptions& options);
 
-// Checks what single options cannot: eye != target, up not along the line of sight, near < far.
+// Whether part 5's pair is allowed: eta - S at least 1 (within float rounding: 1.05 - 0.05 is 1).
+inline bool ior_and_dispersion_fit(float ior, float dispersion) {
+    return double(ior) - double(dispersion) >= 1.0 - 1e-6;
+}
+
+// Checks what single options cannot: eye != target, up not along the line of sight, near < far,
+// ior - dispersion at least 1.
 Status validate_scene(const SceneOptions& options);
 
 // Help lines for the scene options, for --help.

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -26,6 +27,16 @@ Result<float> parse_float(std::string_view text) {
     const float value = plain ? decimal_to_float(copy.c_str(), &end) : 0.0f;
     if (!plain || end != copy.c_str() + copy.size() || errno == ERANGE || !std::isfinite(value))
         return Error{"expected a number, got " + quoted(text)};
+    return value;
+}
+
+Result<float> parse_float(std::string_view text, float min, float max) {
+    Result<float> value = parse_float(text);
+    if (!value || *value < min || *value > max) {
+        char range[64];
+        std::snprintf(range, sizeof range, "from %g to %g", double(min), double(max));
+        return Error{"expected a number " + std::string(range) + ", got " + quoted(text)};
+    }
     return value;
 }
 
@@ -71,14 +82,15 @@ Result<Size> parse_size(std::string_view text) {
 
 Result<Part> parse_part(std::string_view text) {
     Result<int> part = parse_int(text, 1, kPartCount);
-    if (!part) return Error{"unknown part " + quoted(text) + ": expected 1, 2, 3 or 4 (W07P1 to W07P4)"};
+    if (!part)
+        return Error{"unknown part " + quoted(text) + ": expected 1, 2, 3 or 4 (W07P1 to W07P4), or 5 (the glass sphere)"};
     return Part(*part);
 }
 
 Result<bool> parse_bool(std::string_view text) {
     if (text == "1" || text == "true" || text == "on" || text == "yes") return true;
     if (text == "0" || text == "false" || text == "off" || text == "no") return false;
-    return Error{"expected 0 or 1, got " + quoted(text)};
+    return Error{"expected on or off (or 1 or 0), got " + quoted(text)};
 }
 
 }  // namespace envmap

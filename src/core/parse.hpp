@@ -18,10 +18,11 @@ struct Size {
 };
 
 Result<float> parse_float(std::string_view text);            // finite decimal number
+Result<float> parse_float(std::string_view text, float min, float max);  // ... from min to max
 Result<int> parse_int(std::string_view text, int min, int max);
 Result<glm::vec3> parse_vec3(std::string_view text);         // "x,y,z", finite
 Result<Size> parse_size(std::string_view text);              // "WxH", 1..kMaxFramebufferSide
-Result<Part> parse_part(std::string_view text);              // 1..4
-Result<bool> parse_bool(std::string_view text);              // 0/1, true/false, on/off
+Result<Part> parse_part(std::string_view text);              // 1..5
+Result<bool> parse_bool(std::string_view text);              // on/off, 1/0, true/false, yes/no
 
 }  // namespace envmap

@@ -1,6 +1,9 @@
 #include "viewer.hpp"
 
 #include <algorithm>
+#include <cmath>
+
+#include "options.hpp"
 
 namespace envmap {
 
@@ -58,6 +61,71 @@ void Viewer::resize(int width, int height) {
     if (width <= 0 || height <= 0 || (width == frame_.width && height == frame_.height)) return;
     frame_.width = width, frame_.height = height;
     redraw_ = true;
+}
+
+bool Viewer::set_ior(float ior) {
+    if (!(ior >= kMinIor && ior <= kMaxIor)) return false;  // NaN too
+    frame_.ior = ior;
+    if (!ior_and_dispersion_fit(frame_.ior, frame_.dispersion)) frame_.dispersion = ior - 1.0f;
+    redraw_ = true;
+    return true;
+}
+
+bool Viewer::set_dispersion(float dispersion) {
+    if (!(dispersion >= 0.0f && dispersion <= kMaxDispersion)) return false;
+    frame_.dispersion = dispersion;
+    if (!ior_and_dispersion_fit(frame_.ior, frame_.dispersion)) frame_.ior = 1.0f + dispersion;
+    redraw_ = true;
+    return true;
+}
+
+bool Viewer::set_roughness(float roughness) {
+    if (!(roughness >= 0.0f && roughness <= kMaxRoughness)) return false;
+    frame_.roughness = roughness;
+    redraw_ = true;
+    return true;
+}
+
+void Viewer::set_fresnel(bool on) {
+    frame_.fresnel = on;
+    redraw_ = true;
+}
+
+void Viewer::set_mipmaps(bool on) {
+    frame_.mipmaps = on;
+    redraw_ = true;
+}
+
+bool Viewer::toggle_fresnel() {
+    set_fresnel(!frame_.fresnel);
+    return frame_.fresnel;
+}
+
+bool Viewer::toggle_mipmaps() {
+    set_mipmaps(!frame_.mipmaps);
+    return frame_.mipmaps;
+}
+
+namespace {
+
+// `value` moved by `steps` steps onto the grid of `step` (1.52 up one 0.05 step is 1.55, not 1.57),
+// kept within [min, max].
+float stepped(float value, int steps, float step, float min, float max) {
+    // The grid point at or below the value when going up, at or above it when going down (the
+    // 1e-3 absorbs the float rounding of a value already on the grid: 1.9f / 0.05f is 37.999999).
+    const double ratio = double(value) / double(step);
+    const double from = steps > 0 ? std::floor(ratio + 1e-3) : std::ceil(ratio - 1e-3);
+    return float(std::clamp((from + steps) * double(step), double(min), double(max)));
+}
+
+}  // namespace
+
+void Viewer::step_ior(int steps) { set_ior(stepped(frame_.ior, steps, kIorStep, kMinIor, kMaxIor)); }
+void Viewer::step_dispersion(int steps) {
+    set_dispersion(stepped(frame_.dispersion, steps, kDispersionStep, 0.0f, kMaxDispersion));
+}
+void Viewer::step_roughness(int steps) {
+    set_roughness(stepped(frame_.roughness, steps, kRoughnessStep, 0.0f, kMaxRoughness));
 }
 
 void Viewer::advance(double seconds) {

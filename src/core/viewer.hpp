@@ -1,5 +1,5 @@
 // The live view that the desktop window and the course page both show: one Frame that input
-// events change (part, drag, wheel, pinch, keys, size, subdivisions) and that time moves (the orbit
+// events change (part, drag, wheel, pinch, keys, size, subdivisions, the glass and the surface) and that time moves (the orbit
 // animation), and whether it needs drawing again. The shells keep only their event plumbing: they
 // turn their own events (GLFW callbacks, DOM events) into these calls, draw frame() when
 // needs_redraw() says so, and then call drawn().
@@ -17,6 +17,11 @@ constexpr double kMaxTimeStep = 0.1;  // seconds
 
 // An arrow key turns the eye as a drag across this fraction of the view's height does (pi/24).
 constexpr float kKeyOrbitFraction = 1.0f / 24.0f;
+
+// One key press's change of the glass and the surface (Viewer::step_ior and the others).
+constexpr float kIorStep = 0.05f;
+constexpr float kDispersionStep = 0.01f;
+constexpr float kRoughnessStep = 0.05f;
 
 // The keys that move the camera, the same in every shell; each shell maps its own key codes to
 // these (arrow keys, + and -). web/main.js sends them as these numbers.
@@ -41,7 +46,7 @@ public:
     void set_frame(const Frame& frame);
 
     // Input events; each that changes the view marks a redraw.
-    bool set_part(int number);        // 1..kPartCount; false (nothing changes) for any other number
+    bool set_part(int number);        // 1..kPartCount (5 the glass); false (nothing changes) for any other number
     bool set_subdivisions(int level);  // kMinSubdivisions..kMaxSubdivisions; false for any other level
     void set_animate(bool on);
     bool toggle_animate();             // returns whether the animation is now on
@@ -51,6 +56,24 @@ public:
     void pinch(float factor);          // the distance times factor, < 1 closer (core's zoom)
     bool key(ViewerKey key);           // false for a number that is no ViewerKey
     void resize(int width, int height);  // the drawing buffer in pixels; ignored unless both are > 0
+
+    // The glass and the surface (Frame's ior, dispersion, fresnel, roughness, mipmaps): sliders and
+    // switches. A value outside its range (kMinIor..kMaxIor, 0..kMaxDispersion, 0..kMaxRoughness)
+    // returns false and changes nothing. The value set wins when the pair would break
+    // ior - dispersion >= 1: set_ior lowers the dispersion to ior - 1, set_dispersion raises the ior
+    // to 1 + dispersion.
+    bool set_ior(float ior);
+    bool set_dispersion(float dispersion);
+    bool set_roughness(float roughness);
+    void set_fresnel(bool on);
+    void set_mipmaps(bool on);
+    bool toggle_fresnel();  // returns whether it is now on
+    bool toggle_mipmaps();
+    // Keys: `steps` steps up (> 0) or down of kIorStep, kDispersionStep or kRoughnessStep, onto that
+    // step's grid and kept inside the range (and ior - dispersion >= 1, as above).
+    void step_ior(int steps);
+    void step_dispersion(int steps);
+    void step_roughness(int steps);
     void invalidate() { redraw_ = true; }  // what is drawn changed outside the frame (textures, shaders, window)
 
     // Time: `seconds` since the last step, cut to [0, kMaxTimeStep]; turns the orbit while animating.

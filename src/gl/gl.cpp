@@ -1,5 +1,19 @@
 #include "gl.hpp"
 
+#if defined(__EMSCRIPTEN__)
+#include <emscripten/em_js.h>
+#include <emscripten/html5.h>
+#endif
+
+#if defined(__EMSCRIPTEN__)
+// The WebGL framebuffer object bound now, by the id Emscripten gave it (its `name`): emscripten's
+// glGetIntegerv would bring in its whole glGet (0.5 KB gzip) for this one number.
+EM_JS(GLuint, envmap_bound_framebuffer, (), {
+    var framebuffer = GLctx.getParameter(0x8CA6 /* FRAMEBUFFER_BINDING */);
+    return framebuffer ? framebuffer.name : 0;
+});
+#endif
+
 namespace envmap {
 
 #if !defined(__EMSCRIPTEN__)
@@ -27,6 +41,24 @@ std::string gl_description() {
         return value ? std::string(reinterpret_cast<const char*>(value)) : std::string("?");
     };
     return text(GL_VERSION) + ", " + text(GL_RENDERER);
+}
+
+bool enable_float_render_targets() {
+#if defined(__EMSCRIPTEN__)
+    return emscripten_webgl_enable_extension(emscripten_webgl_get_current_context(), "EXT_color_buffer_float");
+#else
+    return true;
+#endif
+}
+
+GLuint bound_framebuffer() {
+#if defined(__EMSCRIPTEN__)
+    return envmap_bound_framebuffer();
+#else
+    GLint framebuffer = 0;
+    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &framebuffer);
+    return GLuint(framebuffer);
+#endif
 }
 
 }  // namespace envmap

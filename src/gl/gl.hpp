@@ -40,7 +40,9 @@
     X(PFNGLENABLEVERTEXATTRIBARRAYPROC, glEnableVertexAttribArray)      \
     X(PFNGLFINISHPROC, glFinish)                                        \
     X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, glFramebufferRenderbuffer)      \
+    X(PFNGLFRAMEBUFFERTEXTURE2DPROC, glFramebufferTexture2D)            \
     X(PFNGLGENBUFFERSPROC, glGenBuffers)                                \
+    X(PFNGLGENERATEMIPMAPPROC, glGenerateMipmap)                        \
     X(PFNGLGENFRAMEBUFFERSPROC, glGenFramebuffers)                      \
     X(PFNGLGENRENDERBUFFERSPROC, glGenRenderbuffers)                    \
     X(PFNGLGENTEXTURESPROC, glGenTextures)                              \
@@ -61,6 +63,7 @@
     X(PFNGLSHADERSOURCEPROC, glShaderSource)                            \
     X(PFNGLTEXIMAGE2DPROC, glTexImage2D)                                \
     X(PFNGLTEXPARAMETERIPROC, glTexParameteri)                          \
+    X(PFNGLUNIFORM1FPROC, glUniform1f)                                  \
     X(PFNGLUNIFORM1IPROC, glUniform1i)                                  \
     X(PFNGLUNIFORM3FVPROC, glUniform3fv)                                \
     X(PFNGLUNIFORMMATRIX4FVPROC, glUniformMatrix4fv)                    \
@@ -91,5 +94,13 @@ Status load_gl(GlProcAddress get_proc_address);
 
 // "4.5 (Core Profile) Mesa 22.3.6, llvmpipe (LLVM 15.0.6, 256 bits)"
 std::string gl_description();
+
+// Whether the current context can render into half-float (RGBA16F) textures. Desktop GL 3.0 and
+// later always can. WebGL2 can with EXT_color_buffer_float, which this enables on the current
+// context (the page's build turns the automatic enabling of extensions off).
+bool enable_float_render_targets();
+
+// The framebuffer bound for drawing, to bind again after drawing elsewhere.
+GLuint bound_framebuffer();
 
 }  // namespace envmap

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 
 #include "core/result.hpp"
 #include "objects.hpp"
@@ -15,9 +16,15 @@ struct ShaderSource {
     std::string text;
 };
 
+// The shader files: envmap.vert and envmap.frag, and prefilter.frag (glossy reflections; it may be
+// left empty, and then a roughness above 0 draws the exact mirror and Renderer::prepare says why).
 struct ShaderSources {
+    ShaderSources() = default;
+    ShaderSources(ShaderSource vertex, ShaderSource fragment, ShaderSource prefilter = {})
+        : vertex(std::move(vertex)), fragment(std::move(fragment)), prefilter(std::move(prefilter)) {}
     ShaderSource vertex;
     ShaderSource fragment;
+    ShaderSource prefilter;
 };
 
 // Which #version the current context takes: "300 es" on WebGL2 and on desktop contexts with

@@ -1,5 +1,8 @@
 #include "renderer.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/sphere.hpp"
@@ -43,39 +46,133 @@ void fill_normal_map(const Texture& texture, Upload&& upload) {
     glActiveTexture(GL_TEXTURE0);
 }
 
-}  // namespace
-
-Result<Renderer::Programs> Renderer::build_programs(const ShaderSources& shaders, GlslDialect dialect) {
-    Result<Shader> vertex = compile_shader(GL_VERTEX_SHADER, shaders.vertex, dialect);
-    if (!vertex) return Error{vertex.error()};
-    Programs programs;
-    for (int mode = 0; mode < kModeCount; ++mode) {
-        const std::string define = std::string("#define MODE ") + char('0' + mode) + '\n';
-        Result<Shader> fragment = compile_shader(GL_FRAGMENT_SHADER, shaders.fragment, dialect, define);
-        if (!fragment) return Error{fragment.error()};
-        Result<Program> program = link_program(*vertex, *fragment, shaders);
-        if (!program) return Error{program.error()};
-        ModeProgram& p = programs[mode];
-        p.program = std::move(program).value();
-        const GLuint id = p.program.id();
-        p.model = glGetUniformLocation(id, "u_model");
-        p.view = glGetUniformLocation(id, "u_view");
-        p.projection = glGetUniformLocation(id, "u_projection");
-        p.texture_matrix = glGetUniformLocation(id, "u_texture_matrix");
-        p.eye = glGetUniformLocation(id, "u_eye");
-        glUseProgram(id);
-        glUniform1i(glGetUniformLocation(id, "u_cube_map"), 0);
-        glUniform1i(glGetUniformLocation(id, "u_normal_map"), 1);
-    }
-    return programs;
+// The prefilter's draws: per face, M_tex turning the quad's NDC corner (x, y, 0.999, 1) into the
+// face's direction for (sc, tc) = (x, y) (the GL spec's major-axis table run backwards; window row
+// j of a face's framebuffer is its t row j): columns for x, y, z (unused) and w.
+glm::mat4 face_matrix(int face) {
+    static const float kAxes[kFaceCount][3][3] = {
+        // sc axis      tc axis      major axis
+        {{0, 0, -1}, {0, -1, 0}, {1, 0, 0}},   // +X: (1, -tc, -sc)
+        {{0, 0, 1}, {0, -1, 0}, {-1, 0, 0}},   // -X: (-1, -tc, sc)
+        {{1, 0, 0}, {0, 0, 1}, {0, 1, 0}},     // +Y: (sc, 1, tc)
+        {{1, 0, 0}, {0, 0, -1}, {0, -1, 0}},   // -Y: (sc, -1, -tc)
+        {{1, 0, 0}, {0, -1, 0}, {0, 0, 1}},    // +Z: (sc, -tc, 1)
+        {{-1, 0, 0}, {0, -1, 0}, {0, 0, -1}},  // -Z: (-sc, -tc, -1)
+    };
+    const auto& a = kAxes[face];
+    return glm::mat4(glm::vec4(a[0][0], a[0][1], a[0][2], 0), glm::vec4(a[1][0], a[1][1], a[1][2], 0), glm::vec4(0.0f),
+                     glm::vec4(a[2][0], a[2][1], a[2][2], 0));
 }
 
-Result<Renderer> Renderer::create(const ShaderSources& shaders) {
+// Samples of the GGX lobe per texel, by level (level 0 is the mirror: one lookup). With filtered
+// importance sampling the narrow lobes need few; the wide ones need more (at r = 1, 64 samples
+// were 36 dB from the exact integral, 512 are 38-46 dB) and cost little, their levels being
+// small: the 128x128 faces of level 1 are most of the work. Measured on llvmpipe: 135 ms for all
+// levels from the default 512x512 sky, 145 ms from 1024x1024 faces.
+constexpr int kGlossySamples[Renderer::kGlossyLevels] = {1, 64, 96, 128, 256, 512, 512};
+
+// The face size of a cube map given by ImageUpload without one: the default sky's.
+constexpr int kAssumedFaceSize = 512;
+
+std::string mode_label(int mode, bool glossy) {
+    return std::string(" (MODE ") + char('0' + mode) + (glossy ? ", GLOSSY 1)" : ")");
+}
+
+}  // namespace
+
+Status Renderer::build_mode(Programs& programs, GlslDialect dialect, Mode mode, bool glossy) {
+    const int index = program_index(mode, glossy);
+    if (programs.modes[index].program) return Ok{};
+    if (!programs.failures[index].empty()) return Error{programs.failures[index]};
+    std::string defines = std::string("#define MODE ") + char('0' + mode) + '\n';
+    if (glossy) defines += "#define GLOSSY 1\n";
+    // The file's path in messages says which program it was: "shaders/envmap.frag (MODE 4): ...".
+    const ShaderSource source{programs.sources.fragment.path + mode_label(mode, glossy), programs.sources.fragment.text};
+    Result<Shader> fragment = compile_shader(GL_FRAGMENT_SHADER, source, dialect, defines);
+    Result<Program> program = fragment ? link_program(programs.vertex, *fragment, programs.sources)
+                                       : Result<Program>(Error{fragment.error()});
+    if (!program) {
+        programs.failures[index] = program.error();
+        return Error{program.error()};
+    }
+    ModeProgram& p = programs.modes[index];
+    p.program = std::move(program).value();
+    const GLuint id = p.program.id();
+    p.model = glGetUniformLocation(id, "u_model");
+    p.view = glGetUniformLocation(id, "u_view");
+    p.projection = glGetUniformLocation(id, "u_projection");
+    p.texture_matrix = glGetUniformLocation(id, "u_texture_matrix");
+    p.eye = glGetUniformLocation(id, "u_eye");
+    p.glossy_lod = glGetUniformLocation(id, "u_glossy_lod");
+    p.ior = glGetUniformLocation(id, "u_ior");
+    p.fresnel = glGetUniformLocation(id, "u_fresnel");
+    glUseProgram(id);
+    glUniform1i(glGetUniformLocation(id, "u_cube_map"), 0);
+    glUniform1i(glGetUniformLocation(id, "u_normal_map"), 1);
+    glUniform1i(glGetUniformLocation(id, "u_glossy"), 2);
+    return Ok{};
+}
+
+Status Renderer::build_prefilter(Programs& programs, GlslDialect dialect) {
+    if (programs.prefilter.program) return Ok{};
+    if (!programs.prefilter_failure.empty()) return Error{programs.prefilter_failure};
+    const ShaderSource& source = programs.sources.prefilter;
+    Result<Program> program = Error{"the prefilter shader (shaders/prefilter.frag) was not given: glossy "
+                                    "reflections need it, and a roughness above 0 draws the exact mirror"};
+    if (!source.text.empty()) {
+        Result<Shader> fragment = compile_shader(GL_FRAGMENT_SHADER, source, dialect);
+        const ShaderSources pair{programs.sources.vertex, source};
+        program = fragment ? link_program(programs.vertex, *fragment, pair) : Result<Program>(Error{fragment.error()});
+    }
+    if (!program) {
+        programs.prefilter_failure = program.error();
+        return Error{program.error()};
+    }
+    PrefilterProgram& p = programs.prefilter;
+    p.program = std::move(program).value();
+    const GLuint id = p.program.id();
+    p.model = glGetUniformLocation(id, "u_model");
+    p.view = glGetUniformLocation(id, "u_view");
+    p.projection = glGetUniformLocation(id, "u_projection");
+    p.texture_matrix = glGetUniformLocation(id, "u_texture_matrix");
+    p.roughness = glGetUniformLocation(id, "u_roughness");
+    p.source_size = glGetUniformLocation(id, "u_source_size");
+    p.min_lod = glGetUniformLocation(id, "u_min_lod");
+    p.samples = glGetUniformLocation(id, "u_samples");
+    glUseProgram(id);
+    glUniform1i(glGetUniformLocation(id, "u_cube_map"), 0);
+    return Ok{};
+}
+
+Renderer::Mode Renderer::sphere_mode(const Frame& frame) const {
+    switch (frame.part) {
+        case Part::Sphere: case Part::Background: return kModeNormal;
+        case Part::Mirror: return kModeMirror;
+        case Part::BumpMirror: return has_normal_map_ ? kModeBumpMirror : kModeMirror;
+        case Part::Glass: return kModeGlass;
+    }
+    return kModeNormal;
+}
+
+Status Renderer::build_for(Programs& programs, const Frame& frame) const {
+    const Mode mode = sphere_mode(frame);
+    Status sphere = build_mode(programs, dialect_, mode, false);
+    Status glossy_sphere = glossy(frame) ? build_mode(programs, dialect_, mode, true) : Status(Ok{});
+    Status prefilter = glossy(frame) ? build_prefilter(programs, dialect_) : Status(Ok{});
+    Status background = frame.part != Part::Sphere ? build_mode(programs, dialect_, kModeBackground, false) : Status(Ok{});
+    for (const Status* status : {&sphere, &glossy_sphere, &prefilter, &background})
+        if (!*status) return *status;
+    return Ok{};
+}
+
+Result<Renderer> Renderer::create(const ShaderSources& shaders, const Frame& first) {
     Renderer renderer;
     renderer.dialect_ = detect_glsl_dialect();
-    Result<Programs> programs = build_programs(shaders, renderer.dialect_);
-    if (!programs) return Error{programs.error()};
-    renderer.programs_ = std::move(programs).value();
+    renderer.programs_.sources = shaders;
+    Result<Shader> vertex = compile_shader(GL_VERTEX_SHADER, shaders.vertex, renderer.dialect_);
+    if (!vertex) return Error{vertex.error()};
+    renderer.programs_.vertex = std::move(vertex).value();
+    if (Status built = renderer.build_for(renderer.programs_, first); !built) return Error{built.error()};
 
     renderer.quad_vao_ = VertexArray::create();
     renderer.quad_positions_ = Buffer::create();
@@ -97,16 +194,49 @@ Result<Renderer> Renderer::create(const ShaderSources& shaders) {
 }
 
 Status Renderer::reload_shaders(const ShaderSources& shaders) {
-    Result<Programs> programs = build_programs(shaders, dialect_);
-    if (!programs) return Error{programs.error()};
-    programs_ = std::move(programs).value();
+    Programs programs;
+    programs.sources = shaders;
+    Result<Shader> vertex = compile_shader(GL_VERTEX_SHADER, shaders.vertex, dialect_);
+    if (!vertex) return Error{vertex.error()};
+    programs.vertex = std::move(vertex).value();
+    for (int mode = 0; mode < kModeCount; ++mode) {
+        for (bool glossy : {false, true}) {
+            if (glossy && !has_glossy_variant(Mode(mode))) continue;
+            if (Status built = build_mode(programs, dialect_, Mode(mode), glossy); !built) return built;
+        }
+    }
+    // An empty prefilter source is no error here: the shell gave none (glossy draws as a mirror).
+    if (!shaders.prefilter.text.empty())
+        if (Status built = build_prefilter(programs, dialect_); !built) return built;
+    programs_ = std::move(programs);
+    glossy_state_.built = false;  // the prefilter may have changed: made again when next needed
+    glossy_failure_.clear();
     return Ok{};
+}
+
+int Renderer::built_programs() const {
+    int count = programs_.prefilter.program ? 1 : 0;
+    for (const ModeProgram& program : programs_.modes) count += program.program ? 1 : 0;
+    return count;
+}
+
+void Renderer::cube_map_changed(int face_size) {
+    has_cube_map_ = true;
+    cube_face_size_ = face_size;
+    cube_mipmaps_ = false;  // the new images have no mipmaps yet; set_sampling made the filter LINEAR
+    cube_trilinear_ = false;
+    glossy_state_.built = false;
+    glossy_failure_.clear();
 }
 
 void Renderer::set_cube_map(const CubeMap& cube_map) {
     fill_cube_map(cube_map_, [&](GLenum target, int i) { upload_rgba(target, cube_map.faces[i]); });
+    cube_map_changed(cube_map.size());
 }
-void Renderer::set_cube_map(ImageUpload upload) { fill_cube_map(cube_map_, upload); }
+void Renderer::set_cube_map(ImageUpload upload, int face_size) {
+    fill_cube_map(cube_map_, upload);
+    cube_map_changed(face_size > 0 ? face_size : kAssumedFaceSize);
+}
 
 void Renderer::set_normal_map(const Image& normal_map) {
     // The course uploads with UNPACK_FLIP_Y_WEBGL: t = 0 is the image's bottom row.
@@ -118,6 +248,98 @@ void Renderer::set_normal_map(const Image& normal_map) {
 void Renderer::set_normal_map(ImageUpload upload) {
     fill_normal_map(normal_map_, upload);
     has_normal_map_ = true;
+}
+
+void Renderer::set_environment_filter(bool mipmaps) {
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, cube_map_.id());
+    if (mipmaps && has_cube_map_ && !cube_mipmaps_) {
+        glGenerateMipmap(GL_TEXTURE_CUBE_MAP);
+        cube_mipmaps_ = true;
+    }
+    const bool trilinear = mipmaps && cube_mipmaps_;
+    if (trilinear != cube_trilinear_) {
+        glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, trilinear ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+        cube_trilinear_ = trilinear;
+    }
+}
+
+Status Renderer::build_glossy() {
+    if (glossy_state_.built) return Ok{};
+    if (!glossy_failure_.empty()) return Error{glossy_failure_};
+    if (Status built = build_prefilter(programs_, dialect_); !built) return built;
+    if (!has_cube_map_) return Ok{};  // nothing to filter yet: made when the cube map comes
+
+    // The texture: every level of every face, in half floats if the context renders into them.
+    const bool first_time = !glossy_;
+    if (first_time) {
+        glossy_ = Texture::create();
+        glossy_framebuffer_ = Framebuffer::create();
+    }
+    const GLuint previous_framebuffer = bound_framebuffer();
+    glBindFramebuffer(GL_FRAMEBUFFER, glossy_framebuffer_.id());
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, glossy_.id());
+    auto allocate = [&](bool half_float) {
+        for (int level = 0; level < kGlossyLevels; ++level)
+            for (int face = 0; face < kFaceCount; ++face)
+                glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, level, half_float ? GL_RGBA16F : GL_RGBA8,
+                             kGlossyBaseSize >> level, kGlossyBaseSize >> level, 0, GL_RGBA,
+                             half_float ? GL_HALF_FLOAT : GL_UNSIGNED_BYTE, nullptr);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_CUBE_MAP_POSITIVE_X, glossy_.id(), 0);
+        return glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    };
+    if (first_time) {
+        glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+        glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, kGlossyLevels - 1);
+        glossy_state_.half_float = enable_float_render_targets() && allocate(true);
+        if (!glossy_state_.half_float && !allocate(false)) {  // RGBA8: where half floats do not render
+            glBindFramebuffer(GL_FRAMEBUFFER, previous_framebuffer);
+            glossy_failure_ = "glossy reflections: the context cannot render into a cube-map texture";
+            return Error{glossy_failure_};
+        }
+    }
+
+    // The source: the environment with its mipmaps, sampled trilinearly while the levels are drawn.
+    set_environment_filter(true);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    const PrefilterProgram& p = programs_.prefilter;
+    glUseProgram(p.program.id());
+    const glm::mat4 identity(1.0f);
+    glUniformMatrix4fv(p.model, 1, GL_FALSE, glm::value_ptr(identity));
+    glUniformMatrix4fv(p.view, 1, GL_FALSE, glm::value_ptr(identity));
+    glUniformMatrix4fv(p.projection, 1, GL_FALSE, glm::value_ptr(identity));
+    glUniform1f(p.source_size, float(cube_face_size_));
+    glBindVertexArray(quad_vao_.id());
+    for (int level = 0; level < kGlossyLevels; ++level) {
+        const int size = kGlossyBaseSize >> level;
+        glViewport(0, 0, size, size);
+        glUniform1f(p.roughness, float(level) / float(kGlossyLevels - 1));
+        glUniform1f(p.min_lod, std::max(0.0f, std::log2(float(cube_face_size_) / float(size))));
+        glUniform1i(p.samples, kGlossySamples[level]);
+        for (int face = 0; face < kFaceCount; ++face) {
+            glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_CUBE_MAP_POSITIVE_X + face,
+                                   glossy_.id(), level);
+            glUniformMatrix4fv(p.texture_matrix, 1, GL_FALSE, glm::value_ptr(face_matrix(face)));
+            glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+        }
+    }
+    glBindVertexArray(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, previous_framebuffer);
+    glossy_state_.built = true;
+    ++glossy_state_.builds;
+    return Ok{};
+}
+
+Status Renderer::prepare(const Frame& frame) {
+    Status programs = build_for(programs_, frame);
+    if (frame.mipmaps) set_environment_filter(true);
+    Status glossy_map = glossy(frame) ? build_glossy() : Status(Ok{});
+    return programs ? glossy_map : programs;
 }
 
 void Renderer::build_sphere(int level) {
@@ -142,7 +364,9 @@ void Renderer::build_sphere(int level) {
 }
 
 void Renderer::draw(const Frame& frame) {
+    static_cast<void>(prepare(frame));  // what failed is left out (see draw's comment); prepare() tells
     if (frame.subdivisions != sphere_level_) build_sphere(frame.subdivisions);
+    set_environment_filter(frame.mipmaps);
 
     glViewport(0, 0, frame.width, frame.height);
     glClearColor(frame.clear_colour.r, frame.clear_colour.g, frame.clear_colour.b, 1.0f);
@@ -156,12 +380,13 @@ void Renderer::draw(const Frame& frame) {
     glBindTexture(GL_TEXTURE_CUBE_MAP, cube_map_.id());
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, normal_map_.id());
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, glossy_.id());
 
     const glm::mat4 identity(1.0f);
     const glm::mat4 view = frame.camera.view();
     const glm::mat4 projection = frame.camera.projection(float(frame.width) / float(frame.height));
-    auto use = [&](Mode mode, const glm::mat4& v, const glm::mat4& p, const glm::mat4& tex) {
-        const ModeProgram& program = programs_[mode];
+    auto use = [&](const ModeProgram& program, const glm::mat4& v, const glm::mat4& p, const glm::mat4& tex) {
         glUseProgram(program.program.id());
         glUniformMatrix4fv(program.model, 1, GL_FALSE, glm::value_ptr(identity));
         glUniformMatrix4fv(program.view, 1, GL_FALSE, glm::value_ptr(v));
@@ -170,15 +395,28 @@ void Renderer::draw(const Frame& frame) {
         glUniform3fv(program.eye, 1, glm::value_ptr(frame.camera.eye));
     };
 
-    // The sphere first, so that depth testing spares the background's hidden pixels.
-    const bool mirror = frame.part == Part::Mirror || frame.part == Part::BumpMirror;
-    const bool bumps = frame.part == Part::BumpMirror && has_normal_map_;
-    use(bumps ? kModeBumpMirror : mirror ? kModeMirror : kModeNormal, view, projection, identity);
-    glBindVertexArray(sphere_vao_.id());
-    glDrawElements(GL_TRIANGLES, sphere_index_count_, GL_UNSIGNED_INT, nullptr);
+    // The sphere first, so that depth testing spares the background's hidden pixels. Glossy where
+    // the prefiltered map is there; else the exact lookups.
+    const Mode mode = sphere_mode(frame);
+    const ModeProgram& glossy_program = programs_.modes[program_index(mode, true)];
+    const bool glossy_sphere = glossy(frame) && glossy_state_.built && glossy_program.program;
+    const ModeProgram& sphere = glossy_sphere ? glossy_program : programs_.modes[program_index(mode, false)];
+    if (sphere.program) {
+        use(sphere, view, projection, identity);
+        if (glossy_sphere) glUniform1f(sphere.glossy_lod, frame.roughness * float(kGlossyLevels - 1));
+        if (mode == kModeGlass) {
+            // eta - S, eta, eta + S; the options keep eta - S >= 1 (up to rounding, cut off here).
+            const glm::vec3 ior(std::max(1.0f, frame.ior - frame.dispersion), frame.ior, frame.ior + frame.dispersion);
+            glUniform3fv(sphere.ior, 1, glm::value_ptr(ior));
+            glUniform1f(sphere.fresnel, frame.fresnel ? 1.0f : 0.0f);
+        }
+        glBindVertexArray(sphere_vao_.id());
+        glDrawElements(GL_TRIANGLES, sphere_index_count_, GL_UNSIGNED_INT, nullptr);
+    }
 
-    if (frame.part != Part::Sphere) {
-        use(kModeBackground, identity, identity, texture_matrix(view, projection));
+    const ModeProgram& background = programs_.modes[program_index(kModeBackground, false)];
+    if (frame.part != Part::Sphere && background.program) {
+        use(background, identity, identity, texture_matrix(view, projection));
         glBindVertexArray(quad_vao_.id());
         glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     }

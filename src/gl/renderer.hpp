@@ -1,9 +1,10 @@
-// Draws a Frame with GL. Owns every GL object it uses: the program, the sphere and quad buffers,
-// and the two textures. It draws into whatever framebuffer is bound; the shells decide where the
+// Draws a Frame with GL. Owns every GL object it uses: the programs, the sphere and quad buffers,
+// and the textures. It draws into whatever framebuffer is bound; the shells decide where the
 // pixels go (a canvas, a window, a PNG).
 #pragma once
 
 #include <array>
+#include <string>
 
 #include "core/cubemap.hpp"
 #include "core/frame.hpp"
@@ -15,11 +16,14 @@ namespace envmap {
 
 class Renderer {
 public:
-    // Needs a current context with the GL functions loaded. Fails if the shaders do not build.
+    // Needs a current context with the GL functions loaded. Compiles the vertex stage and the
+    // programs that `first` needs, and no others: it fails, with the driver's log, if those do not
+    // build. Every other program is built the first time a frame needs it (prepare, draw).
     // Until the shell gives the textures, the cube map is black and part 4 is drawn as part 3.
-    static Result<Renderer> create(const ShaderSources& shaders);
+    static Result<Renderer> create(const ShaderSources& shaders, const Frame& first = Frame{});
 
-    // Rebuilds the programs. On failure the last good ones stay in use and the error says why.
+    // Builds every program from these sources at once, so that a broken shader shows now whichever
+    // part it breaks. On failure the last good programs (and sources) stay in use and the error says why.
     Status reload_shaders(const ShaderSources& shaders);
 
     // Uploads the six faces (GL order, already oriented) to texture unit 0.
@@ -30,28 +34,82 @@ public:
     // The same, for images the shell keeps and uploads itself (the course page hands the browser's
     // decoded images straight to WebGL): the renderer binds its texture and sets its sampling, and
     // calls upload(target, i) for face i (GL order, rows bottom first, as GL reads them) or for the
-    // normal map (i = 0, rows already bottom first, as set_normal_map turns them).
+    // normal map (i = 0, rows already bottom first, as set_normal_map turns them). `face_size` is
+    // the faces' width in texels: the glossy prefilter picks its mipmap levels by it (0: unknown,
+    // taken as 512, the default sky's).
     using ImageUpload = void (*)(GLenum target, int index);
-    void set_cube_map(ImageUpload upload);
+    void set_cube_map(ImageUpload upload, int face_size = 0);
     void set_normal_map(ImageUpload upload);
 
-    // Clears and draws the frame into the bound framebuffer, viewport (0, 0, width, height).
+    // Makes what `frame` needs and is not there yet: the programs of its parts (a program that
+    // failed is not tried again until reload_shaders); with mipmaps on, the environment's mipmaps;
+    // with a roughness above 0, the glossy cube map, once per cube map (prefiltered with the GGX
+    // lobe: see shaders/prefilter.frag). draw() calls it; a shell may call it before, to learn of
+    // a shader that does not build (the error names the file, MODE and the driver's log) or to
+    // time the work. It leaves the bound framebuffer bound.
+    Status prepare(const Frame& frame);
+
+    // Clears and draws the frame into the bound framebuffer, viewport (0, 0, width, height). What
+    // prepare could not build is left out: a program that does not build is not drawn, and a glossy
+    // sphere without its prefiltered map is drawn as the exact mirror.
     void draw(const Frame& frame);
 
+    // The glossy cube map: kGlossyLevels mip levels, level k holding roughness k / (kGlossyLevels - 1),
+    // kGlossyBaseSize texels a side at level 0 (halved at each level). Half floats (RGBA16F,
+    // clamped to 65504) where the context renders to them, else RGBA8.
+    static constexpr int kGlossyLevels = 7;
+    static constexpr int kGlossyBaseSize = 256;
+    struct GlossyState {
+        bool built = false;       // for the current cube map
+        bool half_float = false;  // RGBA16F (else RGBA8)
+        int builds = 0;           // how many times it was made (tests: once per cube map)
+    };
+    const GlossyState& glossy_state() const { return glossy_state_; }
+
+    // How many programs are built now (the modes, their glossy variants, the prefilter): what the
+    // first frame costs in compiles.
+    int built_programs() const;
+
 private:
-    // One program per MODE of shaders/envmap.frag (the sphere of each part, and the background),
-    // with its uniform locations.
+    // The MODE values of shaders/envmap.frag.
+    enum Mode : int { kModeNormal = 0, kModeBackground = 1, kModeMirror = 2, kModeBumpMirror = 3, kModeGlass = 4, kModeCount };
+    // One program per MODE, and a second, GLOSSY, one for the reflecting spheres (parts 3-5).
+    static constexpr int kProgramCount = 2 * kModeCount;
+    static constexpr int program_index(Mode mode, bool glossy) { return mode + (glossy ? kModeCount : 0); }
+    static bool has_glossy_variant(Mode mode) {
+        return mode == kModeMirror || mode == kModeBumpMirror || mode == kModeGlass;
+    }
+
     struct ModeProgram {
         Program program;
         GLint model = -1, view = -1, projection = -1, texture_matrix = -1, eye = -1;
+        GLint glossy_lod = -1, ior = -1, fresnel = -1;
     };
-    // The MODE values of shaders/envmap.frag.
-    enum Mode : int { kModeNormal = 0, kModeBackground = 1, kModeMirror = 2, kModeBumpMirror = 3, kModeCount };
-    using Programs = std::array<ModeProgram, kModeCount>;
-    static Result<Programs> build_programs(const ShaderSources& shaders, GlslDialect dialect);
+    struct PrefilterProgram {
+        Program program;
+        GLint model = -1, view = -1, projection = -1, texture_matrix = -1;
+        GLint roughness = -1, source_size = -1, min_lod = -1, samples = -1;
+    };
+    // The programs as built so far, from one set of sources and one compiled vertex stage.
+    struct Programs {
+        ShaderSources sources;
+        Shader vertex;
+        std::array<ModeProgram, kProgramCount> modes;
+        std::array<std::string, kProgramCount> failures;  // why a program did not build ("" if not tried)
+        PrefilterProgram prefilter;
+        std::string prefilter_failure;
+    };
+    static Status build_mode(Programs& programs, GlslDialect dialect, Mode mode, bool glossy);
+    static Status build_prefilter(Programs& programs, GlslDialect dialect);
+    // The programs that `frame` draws with (and the prefilter, if it is glossy).
+    Status build_for(Programs& programs, const Frame& frame) const;
+    Mode sphere_mode(const Frame& frame) const;
 
     Renderer() = default;
     void build_sphere(int level);
+    void cube_map_changed(int face_size);
+    Status build_glossy();
+    void set_environment_filter(bool mipmaps);
 
     GlslDialect dialect_ = GlslDialect::Es300;
     Programs programs_;
@@ -65,7 +123,15 @@ private:
     Buffer quad_positions_;
 
     Texture cube_map_, normal_map_;
-    bool has_normal_map_ = false;
+    bool has_cube_map_ = false, has_normal_map_ = false;
+    int cube_face_size_ = 0;
+    bool cube_mipmaps_ = false;    // the environment's mipmaps are made (for this cube map)
+    bool cube_trilinear_ = false;  // its minification filter is LINEAR_MIPMAP_LINEAR (else LINEAR)
+
+    Texture glossy_;  // texture unit 2
+    Framebuffer glossy_framebuffer_;
+    GlossyState glossy_state_;
+    std::string glossy_failure_;  // why the glossy map could not be made for this cube map
 };
 
 // Reads the bound framebuffer's colour into an image, top row first.

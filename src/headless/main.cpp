@@ -68,10 +68,12 @@ int main(int argc, char** argv) {
     Result<RenderTarget> target = RenderTarget::create(frame.width, frame.height);
     if (!target) return fail(kExitRenderFailed, target.error());
     target->bind();
-    Result<Renderer> renderer = Renderer::create(*shaders);
+    Result<Renderer> renderer = Renderer::create(*shaders, frame);
     if (!renderer) return fail(kExitRenderFailed, renderer.error());
     renderer->set_cube_map(textures->cube_map);
     renderer->set_normal_map(textures->normal_map);
+    // The textures are in: what the frame needs beyond its programs (mipmaps, the glossy map).
+    if (Status prepared = renderer->prepare(frame); !prepared) return fail(kExitRenderFailed, prepared.error());
     renderer->draw(frame);
 
     if (Status written = write_png(output, read_pixels(frame.width, frame.height)); !written)

@@ -39,8 +39,9 @@ std::string debug_cubemap_dir() { return data_dir() + "/textures/debug"; }
 std::string default_normalmap() { return data_dir() + "/textures/normalmap.png"; }
 
 Result<ShaderSources> load_shaders() {
-    ShaderSources sources{{shader_dir() + "/envmap.vert", {}}, {shader_dir() + "/envmap.frag", {}}};
-    for (ShaderSource* source : {&sources.vertex, &sources.fragment}) {
+    ShaderSources sources{{shader_dir() + "/envmap.vert", {}}, {shader_dir() + "/envmap.frag", {}},
+                          {shader_dir() + "/prefilter.frag", {}}};
+    for (ShaderSource* source : {&sources.vertex, &sources.fragment, &sources.prefilter}) {
         Result<std::string> text = read_file(source->path);
         if (!text) return Error{text.error()};
         source->text = std::move(text).value();

@@ -20,6 +20,7 @@ std::string default_cubemap_dir();  // textures/sky
 std::string debug_cubemap_dir();    // textures/debug
 std::string default_normalmap();    // textures/normalmap.png
 
+// envmap.vert, envmap.frag and prefilter.frag from shader_dir().
 Result<ShaderSources> load_shaders();
 
 struct SceneTextures {

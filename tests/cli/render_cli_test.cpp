@@ -115,7 +115,7 @@ TEST(RenderCli, EveryPartRenders) {
     const Scene scene;
     // Part 1 has no background quad: the corner is the clear colour (0.09, 0.10, 0.12).
     std::vector<Image> images;
-    for (const char* part : {"1", "2", "3", "4"}) {
+    for (const char* part : {"1", "2", "3", "4", "5"}) {
         const test::Completed run = run_render(scene.args({"--part", part}));
         ASSERT_EQ(run.status, 0) << "part " << part << ": " << describe(run);
         EXPECT_EQ(run.err, "") << "part " << part;
@@ -128,6 +128,32 @@ TEST(RenderCli, EveryPartRenders) {
     EXPECT_EQ(pixel(images[1], 0, 0), pixel(images[2], 0, 0)) << "parts 2 and 3 share the background";
     EXPECT_NE(images[1].rgba, images[2].rgba) << "part 3's sphere is a mirror";
     EXPECT_NE(images[2].rgba, images[3].rgba) << "part 4's random normal map bends the reflection";
+    EXPECT_EQ(pixel(images[1], 0, 0), pixel(images[4], 0, 0)) << "part 5 has part 2's background";
+    EXPECT_NE(images[2].rgba, images[4].rgba) << "part 5's glass is no mirror";
+}
+
+TEST(RenderCli, GlassAndSurfaceOptionsChangeThePicture) {
+    const Scene scene(16);
+    auto render = [&](std::vector<std::string> more) {
+        const test::Completed run = run_render(scene.args(more));
+        EXPECT_EQ(run.status, 0) << describe(run);
+        EXPECT_EQ(run.err, "");
+        return load_output(scene.output).rgba;
+    };
+    const auto glass = render({"--part", "5"});
+    EXPECT_EQ(render({"--part", "5", "--ior", "1.5", "--dispersion", "0", "--fresnel", "on"}), glass) << "the defaults";
+    for (const std::vector<std::string>& changed :
+         {std::vector<std::string>{"--ior", "2.2"}, {"--dispersion", "0.1"}, {"--fresnel", "off"}, {"--roughness", "0.5"}}) {
+        std::vector<std::string> args{"--part", "5"};
+        args.insert(args.end(), changed.begin(), changed.end());
+        EXPECT_NE(render(args), glass) << changed[0] << " " << changed[1] << " changes part 5";
+    }
+    const auto mirror = render({"--part", "3"});
+    EXPECT_EQ(render({"--part", "3", "--roughness", "0", "--mipmaps", "off"}), mirror) << "the defaults";
+    EXPECT_NE(render({"--part", "3", "--roughness", "0.4"}), mirror) << "a rough mirror";
+    EXPECT_EQ(render({"--part", "3", "--ior", "2", "--fresnel", "off"}), mirror) << "the glass options are part 5's";
+    const test::Completed run = run_render(scene.args({"--part", "3", "--mipmaps", "on", "--size", "8x8"}));
+    EXPECT_EQ(run.status, 0) << describe(run);
 }
 
 TEST(RenderCli, EglBackendMakesTheSamePictureAsOsmesa) {
@@ -154,6 +180,8 @@ TEST(RenderCli, HelpGoesToStdout) {
     EXPECT_CONTAINS(run.out, "--part");
     EXPECT_CONTAINS(run.out, "--backend");
     EXPECT_CONTAINS(run.out, "--output");
+    for (const char* option : {"--ior", "--dispersion", "--fresnel on|off", "--roughness", "--mipmaps on|off", "5 glass"})
+        EXPECT_CONTAINS(run.out, option);
 }
 
 // --- Bad input: status 1..127, no file, one line on stderr that names the culprit ---
@@ -254,7 +282,8 @@ TEST(RenderCliErrors, BadNormalMap) {
 
 TEST(RenderCliErrors, UnknownPart) {
     const Scene scene;
-    expect_failure(scene.args({"--part", "5"}), scene.output, {"--part", "unknown part", "\"5\""});
+    expect_failure(scene.args({"--part", "6"}), scene.output, {"--part", "unknown part", "\"6\"", "5"});
+    expect_failure(scene.args({"--part", "0"}), scene.output, {"--part", "unknown part", "\"0\""});
     expect_failure(scene.args({"--part", "three"}), scene.output, {"--part", "\"three\""});
 }
 
@@ -276,6 +305,39 @@ TEST(RenderCliErrors, OtherBadValues) {
     expect_failure(scene.args({"--eye", "0,0,0"}), scene.output, {"--eye", "--target"});
     expect_failure(scene.args({"--up", "0,0,1"}), scene.output, {"--up"});
     expect_failure(scene.args({"--up", "0,0,0"}), scene.output, {"--up", "zero"});
+}
+
+// The glass and surface options: a bad value names the option and what it takes, with status 2.
+TEST(RenderCliErrors, GlassAndSurfaceOptionsNameTheirRange) {
+    const Scene scene;
+    const struct {
+        std::vector<std::string> args;
+        std::vector<std::string> needles;
+    } cases[] = {
+        {{"--ior", "0.5"}, {"--ior", "from 1 to 3", "\"0.5\""}},
+        {{"--ior", "3.5"}, {"--ior", "from 1 to 3", "\"3.5\""}},
+        {{"--ior", "glass"}, {"--ior", "from 1 to 3", "\"glass\""}},
+        {{"--dispersion", "0.3"}, {"--dispersion", "from 0 to 0.2", "\"0.3\""}},
+        {{"--dispersion=-0.01"}, {"--dispersion", "from 0 to 0.2", "\"-0.01\""}},
+        {{"--roughness", "1.5"}, {"--roughness", "from 0 to 1", "\"1.5\""}},
+        {{"--roughness", "nan"}, {"--roughness", "from 0 to 1", "\"nan\""}},
+        {{"--fresnel", "maybe"}, {"--fresnel", "on or off", "\"maybe\""}},
+        {{"--mipmaps", "2"}, {"--mipmaps", "on or off", "\"2\""}},
+        // The pair: eta - S below 1 would reflect totally on entry; both options are named.
+        {{"--part", "5", "--ior", "1.1", "--dispersion", "0.2"}, {"--ior and --dispersion", "at least 1", "1.1 - 0.2"}},
+        {{"--ior", "1", "--dispersion", "0.01"}, {"--ior and --dispersion", "at least 1"}},
+    };
+    for (const auto& c : cases) {
+        const test::Completed run = run_render(scene.args(c.args));
+        EXPECT_EQ(run.status, 2) << c.args[0] << ": a bad option exits with 2; " << describe(run);
+        const std::string line = run.err;
+        for (const std::string& needle : c.needles) EXPECT_CONTAINS(line, needle) << c.args[0];
+        EXPECT_EQ(line.find('\n'), line.size() - 1) << "one line:\n" << line;
+        EXPECT_FALSE(fs::exists(scene.output));
+    }
+    // At the edge: eta - S exactly 1 is allowed.
+    const test::Completed edge = run_render(scene.args({"--part", "5", "--ior", "1.05", "--dispersion", "0.05"}));
+    EXPECT_EQ(edge.status, 0) << describe(edge);
 }
 
 TEST(RenderCliErrors, UnknownOption) {
@@ -343,7 +405,7 @@ TEST(RenderCliErrors, MissingShadersNameTheFile) {
 TEST(RenderCliErrors, AnOldOutputIsLeftAsItWas) {
     const Scene scene;
     test::write_file(scene.output, "previous picture");
-    const test::Completed run = run_render(scene.args({"--part", "5"}));
+    const test::Completed run = run_render(scene.args({"--part", "6"}));
     EXPECT_NE(run.status, 0);
     EXPECT_EQ(test::read_file_or_die(scene.output), "previous picture");
 }

@@ -1,6 +1,8 @@
 // Parsing of command-line and URL values, splitting argv, and applying scene options.
 #include <algorithm>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -121,19 +123,39 @@ TEST(ParseSize, RefusesBadSizes) {
     EXPECT_CONTAINS(too_big.error(), "8192");
 }
 
-TEST(ParsePart, AcceptsOneToFour) {
+TEST(ParsePart, AcceptsOneToFive) {
     EXPECT_EQ(parse_part("1").value(), Part::Sphere);
     EXPECT_EQ(parse_part("2").value(), Part::Background);
     EXPECT_EQ(parse_part("3").value(), Part::Mirror);
     EXPECT_EQ(parse_part("4").value(), Part::BumpMirror);
-    for (const char* text : {"0", "5", "-1", "", "three", "3.0", "P3"}) {
+    EXPECT_EQ(parse_part("5").value(), Part::Glass);
+    for (const char* text : {"0", "6", "-1", "", "three", "3.0", "P3"}) {
         Result<Part> part = parse_part(text);
         EXPECT_FALSE(part) << text;
         if (!part) {
             EXPECT_CONTAINS(part.error(), std::string("unknown part \"") + text + "\"");
             EXPECT_CONTAINS(part.error(), "1, 2, 3 or 4");
+            EXPECT_CONTAINS(part.error(), "5 (the glass sphere)");
         }
     }
+}
+
+TEST(ParseFloatInRange, TakesTheRangeWithItsEndsAndNamesItOtherwise) {
+    EXPECT_EQ(parse_float("1", 1.0f, 3.0f).value(), 1.0f);
+    EXPECT_EQ(parse_float("3", 1.0f, 3.0f).value(), 3.0f);
+    EXPECT_EQ(parse_float("2.25", 1.0f, 3.0f).value(), 2.25f);
+    EXPECT_EQ(parse_float("0.2", 0.0f, 0.2f).value(), 0.2f);
+    for (const char* text : {"0.999", "3.001", "-2", "", "abc", "nan", "inf", "1e39"}) {
+        Result<float> value = parse_float(text, 1.0f, 3.0f);
+        EXPECT_FALSE(value) << text;
+        if (!value) {
+            EXPECT_CONTAINS(value.error(), "from 1 to 3");
+            EXPECT_CONTAINS(value.error(), std::string("\"") + text + "\"");
+        }
+    }
+    Result<float> small = parse_float("0.3", 0.0f, 0.2f);
+    ASSERT_FALSE(small);
+    EXPECT_CONTAINS(small.error(), "from 0 to 0.2");
 }
 
 TEST(ParseBool, AcceptsTheUsualSpellings) {
@@ -142,12 +164,15 @@ TEST(ParseBool, AcceptsTheUsualSpellings) {
     Result<bool> bad = parse_bool("maybe");
     ASSERT_FALSE(bad);
     EXPECT_CONTAINS(bad.error(), "\"maybe\"");
+    EXPECT_CONTAINS(bad.error(), "on or off");
 }
 
 TEST(PartNames, AreTheWeekSevenExercises) {
     EXPECT_STREQ(part_code(Part::Sphere), "W07P1");
     EXPECT_STREQ(part_code(Part::BumpMirror), "W07P4");
     EXPECT_STREQ(part_title(Part::Mirror), "mirror sphere");
+    EXPECT_STREQ(part_code(Part::Glass), "Glass");
+    EXPECT_STREQ(part_title(Part::Glass), "glass sphere");
 }
 
 // --- split_arguments ---
@@ -262,6 +287,68 @@ TEST(ApplySceneOption, SetsTheFrame) {
     EXPECT_EQ(options.normalmap, "bumps.jpg");
 }
 
+TEST(ApplySceneOption, SetsTheGlassAndTheSurface) {
+    SceneOptions options;
+    EXPECT_TRUE(apply(options, "--part", "5").value());
+    EXPECT_TRUE(apply(options, "--ior", "2.4").value());
+    EXPECT_TRUE(apply(options, "--dispersion", "0.15").value());
+    EXPECT_TRUE(apply(options, "--fresnel", "off").value());
+    EXPECT_TRUE(apply(options, "--roughness", "0.35").value());
+    EXPECT_TRUE(apply(options, "--mipmaps", "on").value());
+    const Frame& frame = options.frame;
+    EXPECT_EQ(frame.part, Part::Glass);
+    EXPECT_EQ(frame.ior, 2.4f);
+    EXPECT_EQ(frame.dispersion, 0.15f);
+    EXPECT_FALSE(frame.fresnel);
+    EXPECT_EQ(frame.roughness, 0.35f);
+    EXPECT_TRUE(frame.mipmaps);
+    EXPECT_TRUE(validate_scene(options));
+    // As the page hands them over: fresnel=1, mipmaps=0.
+    EXPECT_TRUE(apply(options, "--fresnel", "1").value());
+    EXPECT_TRUE(apply(options, "--mipmaps", "0").value());
+    EXPECT_TRUE(options.frame.fresnel);
+    EXPECT_FALSE(options.frame.mipmaps);
+}
+
+TEST(ApplySceneOption, GlassAndSurfaceValuesNameTheirRange) {
+    const std::tuple<const char*, const char*, const char*> cases[] = {
+        {"--ior", "0.9", "from 1 to 3"},          {"--ior", "3.1", "from 1 to 3"},
+        {"--ior", "x", "from 1 to 3"},            {"--dispersion", "-0.1", "from 0 to 0.2"},
+        {"--dispersion", "0.21", "from 0 to 0.2"}, {"--roughness", "1.01", "from 0 to 1"},
+        {"--roughness", "-0", "from 0 to 1"},     {"--fresnel", "sometimes", "on or off"},
+        {"--mipmaps", "yes please", "on or off"},
+    };
+    for (const auto& [name, value, range] : cases) {
+        SceneOptions options;
+        Result<bool> applied = apply(options, name, value);
+        if (std::string(value) == "-0") {  // -0 is 0, inside the range
+            EXPECT_TRUE(applied) << applied.error();
+            continue;
+        }
+        ASSERT_FALSE(applied) << name << " " << value;
+        EXPECT_EQ(applied.error().rfind(std::string(name) + ": ", 0), 0u) << applied.error();
+        EXPECT_CONTAINS(applied.error(), range);
+        EXPECT_CONTAINS(applied.error(), value);
+    }
+}
+
+TEST(ValidateScene, IorMinusDispersionMustBeAtLeastOne) {
+    SceneOptions options;
+    options.frame.ior = 1.1f, options.frame.dispersion = 0.2f;
+    Status status = validate_scene(options);
+    ASSERT_FALSE(status);
+    EXPECT_EQ(status.error().rfind("--ior and --dispersion: ", 0), 0u) << status.error();
+    EXPECT_CONTAINS(status.error(), "at least 1");
+    EXPECT_CONTAINS(status.error(), "1.1 - 0.2 = 0.9");
+    for (const auto& [ior, dispersion] : {std::pair{1.05f, 0.05f}, std::pair{1.2f, 0.2f}, std::pair{1.0f, 0.0f},
+                                          std::pair{3.0f, 0.2f}}) {
+        options.frame.ior = ior, options.frame.dispersion = dispersion;
+        EXPECT_TRUE(validate_scene(options)) << ior << " - " << dispersion << " is 1 or more";
+    }
+    options.frame.ior = 1.0f, options.frame.dispersion = 0.001f;
+    EXPECT_FALSE(validate_scene(options));
+}
+
 TEST(ApplySceneOption, DefaultsAreTheIssues) {
     const SceneOptions options;
     EXPECT_EQ(options.frame.width, 512);
@@ -283,7 +370,7 @@ TEST(ApplySceneOption, LeavesOtherOptionsToTheShell) {
 
 TEST(ApplySceneOption, BadValuesNameTheOptionAndTheValue) {
     const std::pair<const char*, const char*> cases[] = {
-        {"--part", "5"},       {"--size", "64"},        {"--eye", "1,2"},         {"--target", "a,b,c"},
+        {"--part", "6"},       {"--size", "64"},        {"--eye", "1,2"},         {"--target", "a,b,c"},
         {"--up", "1,,2"},      {"--fovy", "0"},         {"--fovy", "180"},        {"--fovy", "-10"},
         {"--near", "0"},       {"--near", "-1"},        {"--far", "x"},           {"--subdivisions", "9"},
         {"--subdivisions", "-1"}, {"--subdivisions", "2.5"}, {"--eye", "nan,0,0"},

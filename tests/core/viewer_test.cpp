@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
+#include "core/options.hpp"
 #include "core/viewer.hpp"
 
 namespace envmap {
@@ -188,19 +189,133 @@ TEST(Viewer, ANumberThatIsNoKeyChangesNothing) {
     EXPECT_FALSE(viewer.needs_redraw());
 }
 
-TEST(Viewer, PartsOneToFourAndNothingElse) {
+TEST(Viewer, PartsOneToFiveAndNothingElse) {
     Viewer viewer(test_frame(), false);
-    const Part parts[] = {Part::Sphere, Part::Background, Part::Mirror, Part::BumpMirror};
+    const Part parts[] = {Part::Sphere, Part::Background, Part::Mirror, Part::BumpMirror, Part::Glass};
     for (int number = 1; number <= kPartCount; ++number) {
         viewer.drawn();
         EXPECT_TRUE(viewer.set_part(number));
         EXPECT_EQ(viewer.frame().part, parts[number - 1]);
         EXPECT_TRUE(viewer.needs_redraw());
     }
+    EXPECT_EQ(kPartCount, 5);
     viewer.drawn();
-    for (int number : {0, 5, -3}) EXPECT_FALSE(viewer.set_part(number)) << number;
-    EXPECT_EQ(viewer.frame().part, Part::BumpMirror);
+    for (int number : {0, 6, -3}) EXPECT_FALSE(viewer.set_part(number)) << number;
+    EXPECT_EQ(viewer.frame().part, Part::Glass);
     EXPECT_FALSE(viewer.needs_redraw());
+}
+
+// --- The glass and the surface: sliders (set_*), switches (toggle_*) and keys (step_*) ---
+
+TEST(Viewer, SettersTakeTheirRangeAndRedraw) {
+    Viewer viewer(test_frame(), false);
+    EXPECT_EQ(viewer.frame().ior, 1.5f);
+    EXPECT_EQ(viewer.frame().dispersion, 0.0f);
+    EXPECT_TRUE(viewer.frame().fresnel);
+    EXPECT_EQ(viewer.frame().roughness, 0.0f);
+    EXPECT_FALSE(viewer.frame().mipmaps);
+
+    viewer.drawn();
+    EXPECT_TRUE(viewer.set_ior(2.4f));
+    EXPECT_EQ(viewer.frame().ior, 2.4f);
+    EXPECT_TRUE(viewer.needs_redraw());
+    viewer.drawn();
+    EXPECT_TRUE(viewer.set_dispersion(0.2f));
+    EXPECT_EQ(viewer.frame().dispersion, 0.2f);
+    EXPECT_TRUE(viewer.needs_redraw());
+    viewer.drawn();
+    EXPECT_TRUE(viewer.set_roughness(1.0f));
+    EXPECT_EQ(viewer.frame().roughness, 1.0f);
+    EXPECT_TRUE(viewer.needs_redraw());
+    viewer.drawn();
+    viewer.set_fresnel(false);
+    EXPECT_FALSE(viewer.frame().fresnel);
+    EXPECT_TRUE(viewer.needs_redraw());
+    viewer.drawn();
+    viewer.set_mipmaps(true);
+    EXPECT_TRUE(viewer.frame().mipmaps);
+    EXPECT_TRUE(viewer.needs_redraw());
+
+    viewer.drawn();
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    for (float ior : {0.99f, 3.01f, -1.0f, nan}) EXPECT_FALSE(viewer.set_ior(ior)) << ior;
+    for (float dispersion : {-0.01f, 0.21f, nan}) EXPECT_FALSE(viewer.set_dispersion(dispersion)) << dispersion;
+    for (float roughness : {-0.1f, 1.1f, nan}) EXPECT_FALSE(viewer.set_roughness(roughness)) << roughness;
+    EXPECT_EQ(viewer.frame().ior, 2.4f);
+    EXPECT_EQ(viewer.frame().dispersion, 0.2f);
+    EXPECT_EQ(viewer.frame().roughness, 1.0f);
+    EXPECT_FALSE(viewer.needs_redraw());
+}
+
+TEST(Viewer, TheValueSetKeepsIorMinusDispersionAtLeastOne) {
+    Viewer viewer(test_frame(), false);
+    ASSERT_TRUE(viewer.set_dispersion(0.15f));
+    ASSERT_TRUE(viewer.set_ior(1.1f));  // the ior wins: the dispersion comes down to 0.1
+    EXPECT_EQ(viewer.frame().ior, 1.1f);
+    EXPECT_NEAR(viewer.frame().dispersion, 0.1f, 1e-6f);
+    EXPECT_TRUE(ior_and_dispersion_fit(viewer.frame().ior, viewer.frame().dispersion));
+    ASSERT_TRUE(viewer.set_dispersion(0.2f));  // the dispersion wins: the ior goes up to 1.2
+    EXPECT_EQ(viewer.frame().dispersion, 0.2f);
+    EXPECT_NEAR(viewer.frame().ior, 1.2f, 1e-6f);
+    EXPECT_TRUE(ior_and_dispersion_fit(viewer.frame().ior, viewer.frame().dispersion));
+    ASSERT_TRUE(viewer.set_ior(1.0f));
+    EXPECT_EQ(viewer.frame().dispersion, 0.0f);
+}
+
+TEST(Viewer, TogglesReturnTheNewState) {
+    Viewer viewer(test_frame(), false);
+    viewer.drawn();
+    EXPECT_FALSE(viewer.toggle_fresnel());
+    EXPECT_FALSE(viewer.frame().fresnel);
+    EXPECT_TRUE(viewer.needs_redraw());
+    EXPECT_TRUE(viewer.toggle_fresnel());
+    EXPECT_TRUE(viewer.toggle_mipmaps());
+    EXPECT_TRUE(viewer.frame().mipmaps);
+    EXPECT_FALSE(viewer.toggle_mipmaps());
+}
+
+TEST(Viewer, StepsGoOnTheirGridAndStopAtTheEnds) {
+    Viewer viewer(test_frame(), false);
+    viewer.drawn();
+    viewer.step_ior(1);
+    EXPECT_NEAR(viewer.frame().ior, 1.55f, 1e-6f);
+    EXPECT_TRUE(viewer.needs_redraw());
+    viewer.step_ior(-2);
+    EXPECT_NEAR(viewer.frame().ior, 1.45f, 1e-6f);
+    ASSERT_TRUE(viewer.set_ior(1.52f));  // off the grid: onto it
+    viewer.step_ior(1);
+    EXPECT_NEAR(viewer.frame().ior, 1.55f, 1e-6f);
+    ASSERT_TRUE(viewer.set_ior(1.52f));
+    viewer.step_ior(-1);
+    EXPECT_NEAR(viewer.frame().ior, 1.50f, 1e-6f);
+    for (int i = 0; i < 100; ++i) viewer.step_ior(1);
+    EXPECT_EQ(viewer.frame().ior, kMaxIor);
+    for (int i = 0; i < 100; ++i) viewer.step_ior(-1);
+    EXPECT_EQ(viewer.frame().ior, kMinIor);
+
+    // 20 steps of 0.01 make exactly the largest dispersion, and none goes past it.
+    ASSERT_TRUE(viewer.set_ior(2.0f));
+    for (int i = 0; i < 20; ++i) viewer.step_dispersion(1);
+    EXPECT_NEAR(viewer.frame().dispersion, kMaxDispersion, 1e-6f);
+    viewer.step_dispersion(1);
+    EXPECT_LE(viewer.frame().dispersion, kMaxDispersion);
+    for (int i = 0; i < 30; ++i) viewer.step_dispersion(-1);
+    EXPECT_EQ(viewer.frame().dispersion, 0.0f);
+
+    viewer.step_roughness(1);
+    EXPECT_NEAR(viewer.frame().roughness, kRoughnessStep, 1e-6f);
+    for (int i = 0; i < 30; ++i) viewer.step_roughness(1);
+    EXPECT_EQ(viewer.frame().roughness, kMaxRoughness);
+    viewer.step_roughness(-1);
+    EXPECT_NEAR(viewer.frame().roughness, 0.95f, 1e-6f);
+    for (int i = 0; i < 30; ++i) viewer.step_roughness(-1);
+    EXPECT_EQ(viewer.frame().roughness, 0.0f);
+
+    // At ior 1 a dispersion step raises the ior with it.
+    ASSERT_TRUE(viewer.set_ior(1.0f));
+    viewer.step_dispersion(1);
+    EXPECT_NEAR(viewer.frame().dispersion, 0.01f, 1e-6f);
+    EXPECT_NEAR(viewer.frame().ior, 1.01f, 1e-6f);
 }
 
 TEST(Viewer, SubdivisionsWithinTheRendererRange) {

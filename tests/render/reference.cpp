@@ -60,6 +60,29 @@ glm::dvec3 rotate_to_normal(const glm::dvec3& n, const glm::dvec3& v) {
            glm::dvec3(sgn_nz * b, sgn_nz * (1.0 + n.y * n.y * a), -n.y) * v.y + n * v.z;
 }
 
+}  // namespace
+
+glm::dvec3 refract(const glm::dvec3& i, const glm::dvec3& n, double eta) {
+    const double cos_i = glm::dot(n, i);
+    const double k = 1.0 - eta * eta * (1.0 - cos_i * cos_i);
+    if (k < 0.0) return glm::dvec3(0.0);
+    return eta * i - (eta * cos_i + std::sqrt(k)) * n;
+}
+
+glm::dvec3 through_ball(const glm::dvec3& i, const glm::dvec3& n, double eta) {
+    const glm::dvec3 t1 = refract(i, n, 1.0 / eta);
+    const glm::dvec3 p2 = n - 2.0 * glm::dot(n, t1) * t1;
+    const glm::dvec3 t2 = refract(t1, -p2, eta);
+    return glm::dot(t2, t2) > 0.0 ? t2 : reflect(t1, -p2);
+}
+
+double schlick(double eta, double cos_theta) {
+    const double f0 = ((eta - 1.0) / (eta + 1.0)) * ((eta - 1.0) / (eta + 1.0));
+    return f0 + (1.0 - f0) * std::pow(1.0 - cos_theta, 5.0);
+}
+
+namespace {
+
 std::uint8_t to_byte(double value) {
     return std::uint8_t(std::clamp(std::floor(value * 255.0 + 0.5), 0.0, 255.0));
 }
@@ -178,6 +201,26 @@ Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_
                     case Part::Sphere:
                     case Part::Background: look_up(n); break;
                     case Part::Mirror: look_up(reflect(d, n)); break;
+                    case Part::Glass: {
+                        const double ior = frame.ior, spread = frame.dispersion;
+                        const double etas[3] = {std::max(1.0, ior - spread), ior, ior + spread};
+                        const double cos_theta = std::clamp(-glm::dot(d, n), 0.0, 1.0);
+                        // A lookup that counts must keep its footprint off the face edges; with
+                        // Fresnel off the reflection does not count.
+                        auto glass_lookup = [&](const glm::dvec3& direction, bool counts) {
+                            const CubeSample sample = sample_cube(cube_map, direction);
+                            if (counts && sample.edge_texels < margins.face_edge_texels) comparable = false;
+                            return sample.colour;
+                        };
+                        const glm::dvec3 reflected = glass_lookup(reflect(d, n), frame.fresnel);
+                        for (int c = 0; c < 3; ++c) {
+                            const double transmitted = glass_lookup(through_ball(d, n, etas[c]), true)[c];
+                            const double f = frame.fresnel ? schlick(etas[c], cos_theta) : 0.0;
+                            colour[c] = f * reflected[c] + (1.0 - f) * transmitted;
+                        }
+                        low = high = colour;
+                        break;
+                    }
                     case Part::BumpMirror: {
                         const double u = 1.0 - std::atan2(n.z, n.x) / (2.0 * kPi);
                         const double v = std::acos(std::clamp(n.y, -1.0, 1.0)) / kPi;
@@ -210,6 +253,72 @@ Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_
             picture.mask[p] = comparable ? 1 : 0;
         }
     }
+    return picture;
+}
+
+GgxIntegral::GgxIntegral(const CubeMap& cube_map, int points_per_side) {
+    const int n = points_per_side;
+    const std::size_t count = std::size_t(kFaceCount) * n * n;
+    directions_.reserve(count), colours_.reserve(count), solid_angles_.reserve(count);
+    for (int face = 0; face < kFaceCount; ++face) {
+        for (int j = 0; j < n; ++j) {
+            for (int i = 0; i < n; ++i) {
+                const double sc = 2.0 * (i + 0.5) / n - 1.0, tc = 2.0 * (j + 0.5) / n - 1.0;
+                // The GL spec's table run backwards: the direction with this face, sc and tc.
+                const glm::dvec3 directions[kFaceCount] = {{1, -tc, -sc}, {-1, -tc, sc}, {sc, 1, tc},
+                                                           {sc, -1, -tc}, {sc, -tc, 1},  {-sc, -tc, -1}};
+                const glm::dvec3 direction = glm::normalize(directions[face]);
+                // A cell of the face (side 2/n at distance 1 along the axis) subtends
+                // (2/n)^2 / (1 + sc^2 + tc^2)^(3/2) steradians.
+                const double q = 1.0 + sc * sc + tc * tc;
+                solid_angles_.push_back((4.0 / (double(n) * n)) / (q * std::sqrt(q)));
+                directions_.push_back(direction);
+                colours_.push_back(sample_cube(cube_map, direction).colour);
+            }
+        }
+    }
+}
+
+glm::dvec3 GgxIntegral::at(const glm::dvec3& r, double roughness) const {
+    const double alpha = roughness * roughness, alpha2 = alpha * alpha;
+    glm::dvec3 sum(0.0);
+    double weight = 0.0;
+    for (std::size_t k = 0; k < directions_.size(); ++k) {
+        const double r_dot_l = glm::dot(r, directions_[k]);
+        if (r_dot_l <= 0.0) continue;
+        // h = normalize(r + l): (r.h)^2 = (1 + r.l) / 2 for unit r and l.
+        const double rh2 = 0.5 * (1.0 + r_dot_l);
+        const double denominator = rh2 * (alpha2 - 1.0) + 1.0;
+        const double d = alpha2 / (kPi * denominator * denominator);
+        const double w = d * r_dot_l * solid_angles_[k];
+        sum += w * colours_[k];
+        weight += w;
+    }
+    return weight > 0.0 ? sum / weight : glm::dvec3(0.0);
+}
+
+Picture render_glossy_mirror(const Frame& frame, const GgxIntegral& integral, int stride) {
+    const Rays rays(frame);
+    const int width = frame.width, height = frame.height;
+    Picture picture;
+    picture.image = Image{width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 4, 0)};
+    picture.mask.assign(std::size_t(width) * height, 0);
+    for (int y = stride / 2; y < height; y += stride) {
+        for (int x = stride / 2; x < width; x += stride) {
+            bool inside = true;
+            for (int corner = 0; corner < 4 && inside; ++corner)
+                inside = hit_sphere(rays.eye, rays.direction(x + (corner & 1), y + (corner >> 1))) > 0.0;
+            if (!inside) continue;
+            const glm::dvec3 d = rays.direction(x + 0.5, y + 0.5);
+            const glm::dvec3 n = rays.eye + hit_sphere(rays.eye, d) * d;
+            const glm::dvec3 colour = integral.at(glm::normalize(reflect(d, n)), frame.roughness);
+            const std::size_t p = std::size_t(y) * width + x;
+            for (int c = 0; c < 3; ++c) picture.image.rgba[p * 4 + c] = to_byte(colour[c]);
+            picture.image.rgba[p * 4 + 3] = 255;
+            picture.mask[p] = 1;
+        }
+    }
+    picture.low = picture.high = picture.image;
     return picture;
 }
 

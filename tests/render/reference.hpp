@@ -1,4 +1,5 @@
-// An independent CPU reference of the four week-7 pictures, for the render tests.
+// An independent CPU reference of the four week-7 pictures and the glass sphere of part 5, and the
+// brute-force integral that glossy reflections approximate, for the render tests.
 //
 // It shares nothing with the renderer but the plain inputs (Frame, CubeMap, Image): no shaders, no
 // glm::lookAt, no envmap::texture_matrix, no mesh. It shoots a ray through the centre of every
@@ -14,6 +15,17 @@
 //     difference between the mesh's normal and the true one picks the other side.
 // Nothing else: the normal map's u seam and poles need no exclusion (REPEAT in u and CLAMP in v
 // are modelled, and measured to match), nor do grazing angles on the mirror.
+//
+// Part 5 follows the formulas in double precision: i = the unit eye ray, n = the hit
+// point's normal (= the point); r = reflect(i, n); t1 = refract(i, n, 1/eta); the chord to
+// p2 = n - 2 (n.t1) t1; t2 = refract(t1, -p2, eta) (reflect(t1, -p2) should that be 0); Schlick's
+// F = F0 + (1 - F0)(1 - cos)^5 with cos = -i.n and F0 = ((eta - 1)/(eta + 1))^2; the colour
+// F C(r) + (1 - F) C(t2), or C(t2) with Fresnel off; with dispersion S, red, green and blue each
+// use their own eta (eta - S, eta, eta + S) for F and t2. Each lookup that counts is subject to the
+// face-edge margin above. The roughness is not modelled here (see GgxIntegral).
+//
+// The reference draws what the frame asks for with mipmaps off; mipmaps are tested otherwise (on a
+// magnified view they change nothing, on a minified one they smooth).
 //
 // For part 4 it also returns the range of colours that an 8-bit filtered normal map allows
 // (Margins::normal_map_precision); compare with Picture::nearest_allowed.
@@ -62,6 +74,33 @@ struct Picture {
 // only used for part 4; it is given as decoded (top row first) and sampled as the renderer uploads
 // it (row-flipped: GL's t = 0 is the image's bottom row).
 Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_map, const Margins& margins = {});
+
+// The direction GLSL's refract(i, n, eta) gives (unit i and n): zero for total internal reflection.
+glm::dvec3 refract(const glm::dvec3& i, const glm::dvec3& n, double eta);
+// The way out of the unit ball at the origin for the unit ray i entering at n, glass of index eta.
+glm::dvec3 through_ball(const glm::dvec3& i, const glm::dvec3& n, double eta);
+// Schlick's reflected fraction for cos theta = -i.n.
+double schlick(double eta, double cos_theta);
+
+// Glossy reflections, exactly: the GGX lobe of the split-sum approximation (n = v = the reflected
+// direction r) integrated by brute force over the whole sphere of directions,
+//     P(r) = sum of L(l) D(h) (r.l) dw / sum of D(h) (r.l) dw over the l with r.l > 0,
+//     h = normalize(r + l), D(h) = alpha^2 / (pi ((r.h)^2 (alpha^2 - 1) + 1)^2), alpha = roughness^2,
+// with L the cube map's bilinear lookup (as sample_cube) at `points_per_side`^2 points of each face
+// (each of solid angle dw). No importance sampling, no mipmaps: what the renderer estimates.
+class GgxIntegral {
+public:
+    GgxIntegral(const CubeMap& cube_map, int points_per_side);
+    glm::dvec3 at(const glm::dvec3& r, double roughness) const;
+
+private:
+    std::vector<glm::dvec3> directions_, colours_;
+    std::vector<double> solid_angles_;
+};
+
+// Part 3 with a roughness above 0: the integral at the reflected direction of every `stride`-th
+// pixel (x and y) of the sphere whose corners all hit it, with the mask set there alone.
+Picture render_glossy_mirror(const Frame& frame, const GgxIntegral& integral, int stride);
 
 // One cube-map lookup as the GL spec describes it, with clamp-to-edge inside the chosen face.
 struct CubeSample {

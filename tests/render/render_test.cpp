@@ -3,6 +3,7 @@
 //
 // One context, one renderer for the whole run (a gtest Environment); frames are drawn in-process.
 // ENVMAP_RENDER_TEST_DUMP=DIR writes every compared render, its reference and mask there, to look at.
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
@@ -26,6 +27,7 @@
 #include "native/assets.hpp"
 #include "render/reference.hpp"
 #include "support/test_support.hpp"
+#include "core/text_matchers.hpp"
 
 namespace envmap {
 namespace {
@@ -398,6 +400,375 @@ TEST(FlatNormalMap, BumpMirrorEqualsMirror) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Part 5, the glass ball, with its settings: the render matches the reference on three views.
+
+struct GlassSetting {
+    const char* name;
+    float ior, dispersion;
+    bool fresnel;
+};
+const GlassSetting kGlassSettings[] = {
+    {"default", 1.5f, 0.0f, true},        // eta 1.5, no dispersion, Fresnel on
+    {"fresnel-off", 1.5f, 0.0f, false},   // the light through the ball alone
+    {"dispersion", 1.5f, 0.05f, true},    // red, green, blue at 1.45, 1.5, 1.55
+    {"air", 1.0f, 0.0f, true},            // eta 1: straight through, F0 = 0, only the grazing rim reflects
+    {"diamond", 2.4f, 0.2f, false},       // a strong lens and the widest dispersion
+    {"densest", 3.0f, 0.0f, true},
+};
+// A third view for the glass: close and from above, with a wide lens, where the ball fills the view.
+const View kGlassViews[] = {
+    kViews[0],
+    kViews[1],
+    {"close-above", {0.35f, 1.55f, 1.25f}, {0.0f, 1.0f, 0.0f}, 70.0f, 6},
+};
+
+TEST(Glass, EverySettingMatchesTheReferenceOnThreeViews) {
+    REQUIRE_GL();
+    const CubeMap cube = test::random_cube_map(16, 501);
+    const Image normal_map = test::random_normal_map(32, 16, 502);
+    gl->renderer()->set_cube_map(cube);
+    gl->renderer()->set_normal_map(normal_map);
+    for (const GlassSetting& setting : kGlassSettings) {
+        for (const View& view : kGlassViews) {
+            Frame frame = make_frame(Part::Glass, view.eye, view.up, view.fovy, view.subdivisions);
+            frame.ior = setting.ior, frame.dispersion = setting.dispersion, frame.fresnel = setting.fresnel;
+            const Image actual = gl->draw(frame);
+            const reference::Picture expected = reference::render(frame, cube, normal_map);
+            const double db = psnr(actual, expected.image, expected.mask);
+            const std::string name = std::string("glass-") + setting.name + "-" + view.name;
+            std::printf("[ psnr     ] %-28s %6.2f dB over %5.1f%% of the pixels (max diff %d)\n", name.c_str(), db,
+                        100.0 * expected.compared_fraction(), max_channel_difference(actual, expected.image, expected.mask));
+            dump(name, actual, expected);
+            EXPECT_GT(expected.compared_fraction(), 0.5) << name << ": the mask leaves too little to compare";
+            EXPECT_GE(db, kMinPsnr) << name << ": render kept at " << keep(name + "-actual", actual)
+                                    << ", reference at " << keep(name + "-expected", expected.image);
+        }
+    }
+}
+
+// The settings do what they say, seen in the pictures themselves: Fresnel off takes the reflection
+// out (darker at the rim against a bright sky seen in reflection), dispersion splits the channels.
+TEST(Glass, FresnelAndDispersionChangeThePicture) {
+    REQUIRE_GL();
+    gl->renderer()->set_cube_map(test::random_cube_map(16, 503));
+    Frame frame = make_frame(Part::Glass, kViews[0].eye, kViews[0].up, kViews[0].fovy, 6);
+    const Image plain = gl->draw(frame);
+    frame.fresnel = false;
+    const Image without_fresnel = gl->draw(frame);
+    frame.fresnel = true, frame.dispersion = 0.1f;
+    const Image dispersed = gl->draw(frame);
+    EXPECT_LT(psnr(plain, without_fresnel), 40.0) << "Fresnel off changes the picture";
+    EXPECT_LT(psnr(plain, dispersed), 40.0) << "dispersion changes the picture";
+    // Green uses eta itself: dispersion leaves the green channel as it was.
+    int green_difference = 0;
+    for (std::size_t p = 0; p < plain.rgba.size(); p += 4)
+        green_difference = std::max(green_difference, std::abs(int(plain.rgba[p + 1]) - int(dispersed.rgba[p + 1])));
+    EXPECT_LE(green_difference, 1) << "green sees eta, not eta +- S";
+}
+
+// ---------------------------------------------------------------------------------------------
+// Glossy reflections: the prefiltered cube map against the brute-force integral of the GGX lobe
+// (reference::GgxIntegral), at sampled directions: the reflected directions of a grid of pixels of
+// the mirror (part 3) with that roughness.
+
+// Two environments: white noise (every texel its own random colour: the hardest to filter) and a
+// smooth one with detail at every scale (the colour of a direction and a few harmonics of it).
+CubeMap harmonic_cube_map(int size) {
+    CubeMap cube;
+    for (int f = 0; f < kFaceCount; ++f) {
+        cube.faces[f] = solid_image(size, size, 0, 0, 0);
+        for (int j = 0; j < size; ++j) {
+            for (int i = 0; i < size; ++i) {
+                const double sc = 2.0 * (i + 0.5) / size - 1.0, tc = 2.0 * (j + 0.5) / size - 1.0;
+                const glm::dvec3 directions[kFaceCount] = {{1, -tc, -sc}, {-1, -tc, sc}, {sc, 1, tc},
+                                                           {sc, -1, -tc}, {sc, -tc, 1},  {-sc, -tc, -1}};
+                const glm::dvec3 d = glm::normalize(directions[f]);
+                const glm::dvec3 colour(0.5 + 0.5 * std::sin(3.0 * d.x + 1.0) * std::cos(2.0 * d.y),
+                                        0.5 + 0.45 * std::sin(7.0 * d.y + 2.0 * d.z),
+                                        0.5 + 0.5 * std::cos(13.0 * d.z - 5.0 * d.x));
+                for (int c = 0; c < 3; ++c)
+                    cube.faces[f].rgba[(std::size_t(j) * size + i) * 4 + c] =
+                        std::uint8_t(std::lround(255.0 * std::clamp(colour[c], 0.0, 1.0)));
+            }
+        }
+    }
+    return cube;
+}
+
+// The bar of the issue: 35 dB against the exact integral. The map's levels are 1/6 apart in r
+// (Renderer::kGlossyLevels = 7): of the roughnesses tested only 0.5 and 1 lie on a level, the others
+// are blends of two levels, which is where the approximation is weakest (measured, Mesa 22.3.6
+// llvmpipe: 38.4-49 dB from r = 0.25 up). Below the first level (0 < r < 1/6) the blend is of the
+// mirror and the first blur, and an 0.1 lobe is narrower than a texel of these environments: there
+// 30-34 dB was measured, and 28 dB is asked.
+constexpr double kMinGlossyPsnr = 35.0;
+constexpr double kMinGlossyPsnrBelowFirstLevel = 28.0;
+
+class GlossyMatch : public ::testing::TestWithParam<std::tuple<int, double>> {};
+
+TEST_P(GlossyMatch, PrefilteredMapMatchesTheBruteForceIntegral) {
+    REQUIRE_GL();
+    const int environment = std::get<0>(GetParam());
+    const double roughness = std::get<1>(GetParam());
+    const CubeMap cube = environment == 0 ? test::random_cube_map(64, 601) : harmonic_cube_map(128);
+    const char* label = environment == 0 ? "noise64" : "harmonic128";
+    gl->renderer()->set_cube_map(cube);
+    // Two points per texel a side: the lobe at r = 0.25 (about 9 degrees wide) spans many of them.
+    const reference::GgxIntegral integral(cube, 2 * cube.size());
+    for (const View& view : kViews) {
+        Frame frame = make_frame(Part::Mirror, view.eye, view.up, view.fovy, view.subdivisions, 160);
+        frame.roughness = float(roughness);
+        const Image actual = gl->draw(frame);
+        ASSERT_TRUE(gl->renderer()->glossy_state().built) << "the glossy map was not made";
+        const reference::Picture expected = reference::render_glossy_mirror(frame, integral, 4);
+        const double db = psnr(actual, expected.image, expected.mask);
+        char name[96];
+        std::snprintf(name, sizeof name, "glossy-%s-r%.3f-%s", label, roughness, view.name);
+        std::printf("[ psnr     ] %-36s %6.2f dB at %zu directions (max diff %d)\n", name, db,
+                    std::size_t(std::count(expected.mask.begin(), expected.mask.end(), 1)),
+                    max_channel_difference(actual, expected.image, expected.mask));
+        dump(name, actual, expected);
+        const double bar = roughness < 1.0 / (Renderer::kGlossyLevels - 1) ? kMinGlossyPsnrBelowFirstLevel : kMinGlossyPsnr;
+        EXPECT_GE(db, bar) << name << ": render kept at " << keep(std::string(name) + "-actual", actual)
+                                      << ", reference at " << keep(std::string(name) + "-expected", expected.image);
+    }
+}
+
+// The issue's 0.25, 0.5 and 1, and roughnesses between them and below the first level.
+INSTANTIATE_TEST_SUITE_P(Roughnesses, GlossyMatch,
+                         ::testing::Combine(::testing::Values(0, 1), ::testing::Values(0.1, 0.25, 0.375, 0.5, 0.6, 0.75, 0.9, 1.0)),
+                         [](const ::testing::TestParamInfo<std::tuple<int, double>>& info) {
+                             return std::string(std::get<0>(info.param) == 0 ? "Noise" : "Harmonic") + "_r" +
+                                    std::to_string(int(std::lround(std::get<1>(info.param) * 100)));
+                         });
+
+// The glossy map is made on the first frame that needs it, once per cube map, and a roughness of 0
+// draws today's exact mirror: the same pixels before and after.
+TEST(Glossy, MadeOnFirstUseOncePerCubeMapAndRoughnessZeroIsTheMirror) {
+    REQUIRE_GL();
+    Renderer* renderer = gl->renderer();
+    renderer->set_cube_map(test::random_cube_map(16, 611));
+    const int builds = renderer->glossy_state().builds;
+    Frame frame = make_frame(Part::Mirror, kViews[0].eye, kViews[0].up, kViews[0].fovy, 6);
+    const Image mirror = gl->draw(frame);
+    for (Part part : {Part::Sphere, Part::Background}) {  // no lobe on parts 1 and 2
+        Frame flat = frame;
+        flat.part = part, flat.roughness = 0.5f;
+        gl->draw(flat);
+    }
+    EXPECT_EQ(renderer->glossy_state().builds, builds) << "made without a glossy frame";
+    EXPECT_FALSE(renderer->glossy_state().built);
+
+    frame.roughness = 0.5f;
+    const Image glossy = gl->draw(frame);
+    EXPECT_EQ(renderer->glossy_state().builds, builds + 1);
+    EXPECT_LT(psnr(glossy, mirror), 30.0) << "a roughness of 0.5 blurs the mirror";
+    for (float roughness : {0.5f, 0.2f, 1.0f}) {
+        frame.roughness = roughness;
+        for (Part part : {Part::Mirror, Part::BumpMirror, Part::Glass}) {
+            frame.part = part;
+            gl->draw(frame);
+        }
+    }
+    EXPECT_EQ(renderer->glossy_state().builds, builds + 1) << "made again for the same cube map";
+
+    frame.part = Part::Mirror, frame.roughness = 0.0f;
+    EXPECT_EQ(max_channel_difference(gl->draw(frame), mirror), 0) << "roughness 0 after a glossy frame";
+
+    renderer->set_cube_map(test::random_cube_map(16, 612));
+    EXPECT_FALSE(renderer->glossy_state().built) << "a new cube map needs a new glossy map";
+    gl->draw(frame);
+    EXPECT_EQ(renderer->glossy_state().builds, builds + 1) << "roughness 0 makes none";
+    frame.roughness = 0.3f;
+    gl->draw(frame);
+    EXPECT_EQ(renderer->glossy_state().builds, builds + 2);
+    std::printf("[ glossy   ] %s render targets\n", renderer->glossy_state().half_float ? "RGBA16F" : "RGBA8");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Mipmaps: on a magnified view they change nothing; on a minified high-contrast checker they bring
+// the pixels towards the checker's mean, where without them the view sparkles.
+
+// Looking along +Z from the centre (the sphere culled): the background alone.
+Frame background_view(int size) {
+    Frame frame = make_frame(Part::Background, glm::vec3(0.0f), {0.0f, 1.0f, 0.0f}, 90.0f, 4, size);
+    frame.camera.target = {0.3f, 0.2f, 1.0f};
+    return frame;
+}
+
+CubeMap checker_cube_map(int size) {
+    CubeMap cube;
+    for (Image& face : cube.faces) {
+        face = solid_image(size, size, 0, 0, 0);
+        for (int j = 0; j < size; ++j)
+            for (int i = 0; i < size; ++i)
+                for (int c = 0; c < 3; ++c) face.rgba[(std::size_t(j) * size + i) * 4 + c] = ((i + j) & 1) ? 255 : 0;
+    }
+    return cube;
+}
+
+struct Spread {
+    double mean = 0, deviation = 0;
+};
+Spread spread(const Image& image) {
+    double sum = 0, squares = 0;
+    const std::size_t count = std::size_t(image.width) * image.height * 3;
+    for (std::size_t p = 0; p < std::size_t(image.width) * image.height; ++p)
+        for (int c = 0; c < 3; ++c) sum += image.rgba[p * 4 + c], squares += double(image.rgba[p * 4 + c]) * image.rgba[p * 4 + c];
+    const double mean = sum / count;
+    return {mean, std::sqrt(std::max(0.0, squares / count - mean * mean))};
+}
+
+TEST(Mipmaps, OnAMagnifiedViewOnEqualsOff) {
+    REQUIRE_GL();
+    gl->renderer()->set_cube_map(test::random_cube_map(16, 621));  // a texel covers ~8 pixels
+    // The background, and the middle of the sphere close up (its rim, seen edge on, is minified).
+    for (Part part : {Part::Background, Part::Sphere}) {
+        Frame frame = part == Part::Background ? background_view(128)
+                                               : make_frame(Part::Sphere, {0.0f, 0.0f, 1.6f}, {0, 1, 0}, 30.0f, 6, 128);
+        frame.mipmaps = false;
+        const Image off = gl->draw(frame);
+        frame.mipmaps = true;
+        const Image on = gl->draw(frame);
+        std::printf("[ mipmaps  ] magnified part %d: largest difference on/off %d\n", int(part),
+                    max_channel_difference(on, off));
+        EXPECT_LE(max_channel_difference(on, off), 1) << "part " << int(part);
+    }
+}
+
+TEST(Mipmaps, OnAMinifiedCheckerOnSmoothsTowardsTheMeanAndOffSparkles) {
+    REQUIRE_GL();
+    gl->renderer()->set_cube_map(checker_cube_map(256));  // about 8 texels a pixel below
+    for (Part part : {Part::Background, Part::Mirror}) {
+        Frame frame = part == Part::Background ? background_view(32)
+                                               : make_frame(Part::Mirror, {0.0f, 0.0f, 2.0f}, {0, 1, 0}, 40.0f, 6, 32);
+        frame.mipmaps = false;
+        const Spread off = spread(gl->draw(frame));
+        frame.mipmaps = true;
+        const Spread on = spread(gl->draw(frame));
+        std::printf("[ mipmaps  ] minified checker, part %d: off mean %.1f deviation %.1f; on mean %.1f deviation %.1f\n",
+                    int(part), off.mean, off.deviation, on.mean, on.deviation);
+        EXPECT_GT(off.deviation, 40.0) << "without mipmaps a minified checker sparkles";
+        EXPECT_LT(on.deviation, 0.25 * off.deviation) << "part " << int(part);
+        EXPECT_NEAR(on.mean, 127.5, 12.0) << "part " << int(part);
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Programs are built when a frame first needs one: the first frame compiles what it draws and no
+// more, a part whose block is broken fails when it is first drawn (and says which), and
+// reload_shaders checks every program at once.
+
+ShaderSources broken_in_glass_block() {
+    Result<ShaderSources> shaders = load_shaders();
+    EXPECT_TRUE(shaders) << shaders.error();
+    ShaderSources broken = *shaders;
+    const std::string line = "vec3 reflected = environment(reflect(i, n));";
+    const std::size_t at = broken.fragment.text.find(line);
+    EXPECT_NE(at, std::string::npos) << "the glass block changed: update this test";
+    if (at != std::string::npos)
+        broken.fragment.text.replace(at, line.size(), "vec3 reflected = environment(reflect(i, n)) + this_is_not_glsl;");
+    return broken;
+}
+
+TEST(LazyPrograms, TheFirstFrameCompilesWhatItDraws) {
+    REQUIRE_GL();
+    Result<ShaderSources> shaders = load_shaders();
+    ASSERT_TRUE(shaders) << shaders.error();
+    struct Case {
+        Part part;
+        float roughness;
+        int programs;
+    };
+    // Part 1: the sphere's; 2 and 3: the sphere's and the background's; glossy: and the glossy
+    // sphere's and the prefilter.
+    for (const Case& c : {Case{Part::Sphere, 0.0f, 1}, Case{Part::Background, 0.0f, 2}, Case{Part::Mirror, 0.0f, 2},
+                          Case{Part::Glass, 0.0f, 2}, Case{Part::Mirror, 0.5f, 4}}) {
+        Frame frame;
+        frame.part = c.part, frame.roughness = c.roughness;
+        Result<Renderer> renderer = Renderer::create(*shaders, frame);
+        ASSERT_TRUE(renderer) << renderer.error();
+        EXPECT_EQ(renderer->built_programs(), c.programs) << "part " << int(c.part) << ", roughness " << c.roughness;
+    }
+    Result<Renderer> renderer = Renderer::create(*shaders, Frame{});
+    ASSERT_TRUE(renderer) << renderer.error();
+    EXPECT_EQ(renderer->built_programs(), 2) << "the default frame is part 3";
+    Frame glass;
+    glass.part = Part::Glass;
+    ASSERT_TRUE(renderer->prepare(glass));
+    EXPECT_EQ(renderer->built_programs(), 3) << "part 5's program, on first use";
+    ASSERT_TRUE(renderer->reload_shaders(*shaders));
+    EXPECT_EQ(renderer->built_programs(), 9) << "reload builds all: 5 modes, 3 glossy variants, the prefilter";
+}
+
+TEST(LazyPrograms, ABrokenPartFailsWhenFirstNeededAndReloadSaysSoAtOnce) {
+    REQUIRE_GL();
+    const ShaderSources broken = broken_in_glass_block();
+    gl->renderer()->set_cube_map(test::random_cube_map(16, 631));
+    Frame mirror = make_frame(Part::Mirror, kViews[0].eye, kViews[0].up, kViews[0].fovy, 5, 64);
+    const Image expected = gl->draw(mirror);
+
+    Result<Renderer> lazy = Renderer::create(broken, mirror);
+    ASSERT_TRUE(lazy) << "part 3 does not need the glass block: " << lazy.error();
+    lazy->set_cube_map(test::random_cube_map(16, 631));
+    Frame glass = mirror;
+    glass.part = Part::Glass;
+    Status prepared = lazy->prepare(glass);
+    ASSERT_FALSE(prepared) << "the glass block is broken";
+    EXPECT_CONTAINS(prepared.error(), "envmap.frag (MODE 4)");
+    EXPECT_CONTAINS(prepared.error(), "failed to compile");
+    EXPECT_CONTAINS(prepared.error(), "this_is_not_glsl");
+    EXPECT_FALSE(lazy->prepare(glass)) << "the failure is kept, not tried again and forgotten";
+    // The renderer draws on: part 3 as before.
+    Result<RenderTarget> target = RenderTarget::create(64, 64);
+    ASSERT_TRUE(target) << target.error();
+    target->bind();
+    lazy->draw(mirror);
+    EXPECT_EQ(max_channel_difference(read_pixels(64, 64), expected), 0);
+
+    EXPECT_FALSE(Renderer::create(broken, glass)) << "a first frame of part 5 needs the glass block";
+
+    // reload_shaders checks every program: the broken glass block fails at once, and what was in
+    // use stays in use.
+    Result<ShaderSources> good = load_shaders();
+    ASSERT_TRUE(good) << good.error();
+    Result<Renderer> renderer = Renderer::create(*good, mirror);
+    ASSERT_TRUE(renderer) << renderer.error();
+    renderer->set_cube_map(test::random_cube_map(16, 631));
+    Status reloaded = renderer->reload_shaders(broken);
+    ASSERT_FALSE(reloaded);
+    EXPECT_CONTAINS(reloaded.error(), "envmap.frag (MODE 4)");
+    EXPECT_CONTAINS(reloaded.error(), "this_is_not_glsl");
+    ASSERT_TRUE(renderer->prepare(glass)) << "the good sources stay: " << renderer->prepare(glass).error();
+    target->bind();
+    renderer->draw(mirror);
+    EXPECT_EQ(max_channel_difference(read_pixels(64, 64), expected), 0);
+}
+
+TEST(LazyPrograms, WithoutThePrefilterShaderARoughSurfaceIsTheMirror) {
+    REQUIRE_GL();
+    Result<ShaderSources> shaders = load_shaders();
+    ASSERT_TRUE(shaders) << shaders.error();
+    ShaderSources two{shaders->vertex, shaders->fragment};  // as a shell that has no prefilter.frag
+    Result<Renderer> renderer = Renderer::create(two);
+    ASSERT_TRUE(renderer) << renderer.error();
+    renderer->set_cube_map(test::random_cube_map(16, 641));
+    Frame frame = make_frame(Part::Mirror, kViews[0].eye, kViews[0].up, kViews[0].fovy, 5, 64);
+    Result<RenderTarget> target = RenderTarget::create(64, 64);
+    ASSERT_TRUE(target) << target.error();
+    target->bind();
+    renderer->draw(frame);
+    const Image mirror = read_pixels(64, 64);
+    frame.roughness = 0.6f;
+    Status prepared = renderer->prepare(frame);
+    ASSERT_FALSE(prepared);
+    EXPECT_CONTAINS(prepared.error(), "prefilter.frag");
+    renderer->draw(frame);
+    EXPECT_EQ(max_channel_difference(read_pixels(64, 64), mirror), 0);
+    EXPECT_TRUE(renderer->reload_shaders(two)) << "no prefilter source is no error for reload";
+}
+
+// ---------------------------------------------------------------------------------------------
 // Golden images: each part with the default textures (textures/sky, textures/normalmap.png),
 // 256x256, from an oblique view. ENVMAP_UPDATE_GOLDEN=1 rewrites them (after checking them against
 // the reference, so that a broken render is never blessed).
@@ -406,7 +777,7 @@ TEST(FlatNormalMap, BumpMirrorEqualsMirror) {
 // and other machines may run another Mesa, or a GPU through EGL, whose texture filtering has another
 // precision (llvmpipe's 8-bit AoS path against its float SoA path is a fair model of the spread:
 // GALLIVM_PERF=no_aos_sampling switches to the latter).
-//   Parts 1-3: that switch changes nothing here; a level or two of cube filtering, and sharp sky
+//   Parts 1-3 and 5: that switch changes nothing here; a level or two of cube filtering, and sharp sky
 //   details (cloud edges, flowers) moving by a fraction of a texel, stay far inside 45 dB and a
 //   largest difference of 32 levels.
 //   Part 4: the bumpy mirror turns the normal map's filter precision into visible shifts of the
