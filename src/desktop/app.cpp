@@ -58,7 +58,7 @@ public:
         if (!window_.open(viewer_.frame().width, viewer_.frame().height, title())) return kExitNoContext;
         if (Status fits = check_device_limits(*textures); !fits) return complain(fits.error()), kExitBadInput;
 
-        Result<Renderer> renderer = Renderer::create(*shaders);
+        Result<Renderer> renderer = Renderer::create(*shaders, viewer_.frame());
         if (!renderer) return complain(renderer.error()), kExitRenderFailed;
         renderer_.emplace(std::move(renderer).value());
         renderer_->set_cube_map(textures->cube_map);
@@ -125,6 +125,12 @@ private:
         window_.framebuffer_size(width, height);
         if (width <= 0 || height <= 0) return false;
         viewer_.resize(width, height);
+        // Programs are built when a frame first needs them (a part, glossy): one that does not build
+        // is reported once, and the frame is drawn without it.
+        Status prepared = renderer_->prepare(viewer_.frame());
+        const std::string error = prepared ? std::string() : prepared.error();
+        if (!error.empty() && error != draw_error_) complain(error);
+        draw_error_ = error;
         renderer_->draw(viewer_.frame());
         return true;
     }
@@ -152,9 +158,13 @@ private:
         }
     }
 
+    // "W07P3 mirror sphere", and "Glass sphere" for part 5 (its code is the word).
+    static std::string part_name(Part part) {
+        return part == Part::Glass ? "Glass sphere" : std::string(part_code(part)) + " " + part_title(part);
+    }
+
     std::string title() const {
-        const Part part = viewer_.frame().part;
-        std::string text = std::string(part_code(part)) + " " + part_title(part) + " \u2014 envmap";
+        std::string text = part_name(viewer_.frame().part) + " \u2014 envmap";
         if (frame_ms_ > 0.0) {
             char ms[32];
             std::snprintf(ms, sizeof ms, " \u2014 %.1f ms", frame_ms_);
@@ -165,13 +175,29 @@ private:
     void update_title() { window_.set_title(title()); }
 
     // The window's events. Keys are GLFW's codes: the physical keys of a US layout.
-    void key_pressed(int key) override {
+    void key_pressed(int key, bool shift) override {
+        const Frame& frame = viewer_.frame();
+        const int step = shift ? -1 : 1;  // Shift goes down
         switch (key) {
-            case GLFW_KEY_1: case GLFW_KEY_2: case GLFW_KEY_3: case GLFW_KEY_4:
+            case GLFW_KEY_1: case GLFW_KEY_2: case GLFW_KEY_3: case GLFW_KEY_4: case GLFW_KEY_5:
                 viewer_.set_part(key - GLFW_KEY_1 + 1);
                 update_title();  // at once: the title names the part
-                say("envmap: %s %s", part_code(viewer_.frame().part), part_title(viewer_.frame().part));
+                say("envmap: %s", part_name(frame.part).c_str());
                 break;
+            case GLFW_KEY_I:
+                viewer_.step_ior(step);
+                say("envmap: index of refraction %.2f (dispersion %.2f)", double(frame.ior), double(frame.dispersion));
+                break;
+            case GLFW_KEY_D:
+                viewer_.step_dispersion(step);
+                say("envmap: dispersion %.2f (index of refraction %.2f)", double(frame.dispersion), double(frame.ior));
+                break;
+            case GLFW_KEY_G:
+                viewer_.step_roughness(step);
+                say("envmap: roughness %.2f", double(frame.roughness));
+                break;
+            case GLFW_KEY_E: say("envmap: Fresnel %s", viewer_.toggle_fresnel() ? "on" : "off"); break;
+            case GLFW_KEY_M: say("envmap: mipmaps %s", viewer_.toggle_mipmaps() ? "on" : "off"); break;
             case GLFW_KEY_SPACE: say("envmap: orbit animation %s", viewer_.toggle_animate() ? "on" : "off"); break;
             case GLFW_KEY_C: cycle_cube_map(); break;
             case GLFW_KEY_R: reload(); break;
@@ -215,7 +241,9 @@ private:
         } else if (Status built = renderer_->reload_shaders(*shaders); !built) {
             complain("R: the shaders did not build; the last good program stays in use:\n" + built.error());
         } else {
-            say("envmap: reloaded shaders %s and %s", shaders->vertex.path.c_str(), shaders->fragment.path.c_str());
+            say("envmap: reloaded shaders %s, %s and %s", shaders->vertex.path.c_str(),
+                shaders->fragment.path.c_str(), shaders->prefilter.path.c_str());
+            draw_error_.clear();
         }
 
         const std::string& folder = cube_maps_[cube_map_index_].folder;
@@ -247,6 +275,7 @@ private:
     std::vector<CubeMapChoice> cube_maps_;
     std::size_t cube_map_index_ = 0;
     bool screenshot_wanted_ = false;
+    std::string draw_error_;  // what prepare() said last, reported once
     double frame_ms_ = 0.0;
 };
 

@@ -56,6 +56,7 @@ std::string desktop_help() {
            "\n"
            "Controls:\n"
            "  1 2 3 4              switch part (W07P1 .. W07P4)\n"
+           "  5                    the glass sphere (beyond week 7)\n"
            "  Space                orbit animation on/off\n"
            "  left-drag            orbit the camera about the target\n"
            "  wheel                zoom\n"
@@ -66,6 +67,11 @@ std::string desktop_help() {
            "                       compile prints its log; the last good program stays in use)\n"
            "  S                    save a screenshot PNG in the current folder and print its path\n"
            "  F or F11             toggle fullscreen\n"
+           "  I, Shift+I           index of refraction up, down (steps of 0.05, 1-3; part 5)\n"
+           "  D, Shift+D           dispersion up, down (steps of 0.01, 0-0.2; part 5)\n"
+           "  G, Shift+G           roughness up, down (steps of 0.05, 0-1; parts 3-5)\n"
+           "  E                    Fresnel reflection on/off (part 5)\n"
+           "  M                    mipmaps (trilinear filtering of the cube map) on/off\n"
            "  Esc                  quit\n"
            "\n"
            "Options:\n" +
@@ -76,7 +82,8 @@ std::string desktop_help() {
            "                       --screenshot, so that scripted runs are repeatable)\n"
            "  --help               this text\n"
            "\n"
-           "Environment: ENVMAP_SHADER_DIR=DIR reads envmap.vert and envmap.frag from DIR.\n"
+           "Environment: ENVMAP_SHADER_DIR=DIR reads the shaders (envmap.vert, envmap.frag and\n"
+           "prefilter.frag) from DIR.\n"
            "Exit status: 0 done, 2 bad option, 3 bad input file, 4 no window or GL 3.3 context,\n"
            "5 render failed.\n";
 }

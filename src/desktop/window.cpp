@@ -92,8 +92,8 @@ bool Window::open(int width, int height, const std::string& title) {
     glfwSwapInterval(1);  // vsync
 
     glfwSetWindowUserPointer(window_, this);
-    glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
-        if (action == GLFW_PRESS) self(w).listener_.key_pressed(key);
+    glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int mods) {
+        if (action == GLFW_PRESS) self(w).listener_.key_pressed(key, (mods & GLFW_MOD_SHIFT) != 0);
     });
     glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int) {
         self(w).on_mouse_button(button, action);
@@ -106,7 +106,7 @@ bool Window::open(int width, int height, const std::string& title) {
     int window_width = 0, window_height = 0, fb_width = 0, fb_height = 0;
     glfwGetWindowSize(window_, &window_width, &window_height);
     glfwGetFramebufferSize(window_, &fb_width, &fb_height);
-    say("envmap: OpenGL %s; window %dx%d, framebuffer %dx%d; keys 1-4 Space C R S F Esc (see --help)",
+    say("envmap: OpenGL %s; window %dx%d, framebuffer %dx%d; keys 1-5 Space C R S F Esc, I D G E M (see --help)",
         gl_description().c_str(), window_width, window_height, fb_width, fb_height);
     return true;
 }

@@ -28,7 +28,7 @@ public:
     // What the window's events become. Positions and sizes are in screen coordinates.
     class Listener {
     public:
-        virtual void key_pressed(int glfw_key) = 0;
+        virtual void key_pressed(int glfw_key, bool shift) = 0;  // shift: with a Shift key held
         // The pointer moved by (dx, dy) with the left button down, over a view view_height tall.
         virtual void dragged(float dx, float dy, float view_height) = 0;
         virtual void scrolled(float steps) = 0;  // wheel notches, > 0 away from the user

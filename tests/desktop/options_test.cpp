@@ -59,6 +59,16 @@ TEST(DesktopOptions, SceneOptionsAreEnvmapRendersOptions) {
     EXPECT_EQ(options->scene.normalmap, "n.png");
     EXPECT_EQ(options->frames, 20);
     EXPECT_EQ(options->screenshot, "shot.png");
+
+    Result<DesktopOptions> glass = parse({"--part", "5", "--ior", "2", "--dispersion", "0.1", "--fresnel", "off",
+                                          "--roughness", "0.3", "--mipmaps", "on"});
+    ASSERT_TRUE(glass) << glass.error();
+    EXPECT_EQ(glass->scene.frame.part, Part::Glass);
+    EXPECT_EQ(glass->scene.frame.ior, 2.0f);
+    EXPECT_EQ(glass->scene.frame.dispersion, 0.1f);
+    EXPECT_FALSE(glass->scene.frame.fresnel);
+    EXPECT_EQ(glass->scene.frame.roughness, 0.3f);
+    EXPECT_TRUE(glass->scene.frame.mipmaps);
 }
 
 TEST(DesktopOptions, OwnOptionsRefuseBadValuesNamingTheOption) {
@@ -91,6 +101,12 @@ TEST(DesktopCommandLine, BadInputGetsEnvmapRendersErrors) {
         {"--eye=0,0,0", "--target=0,0,0"},
         {"--up", "0,0,1"},
         {"--near", "5", "--far", "1"},
+        {"--ior", "0.5"},
+        {"--dispersion", "1"},
+        {"--roughness", "2"},
+        {"--fresnel", "maybe"},
+        {"--mipmaps", "x"},
+        {"--part", "5", "--ior", "1.1", "--dispersion", "0.2"},
         {"--bogus", "1"},
         {"stray"},
         {"--eye"},
@@ -128,7 +144,9 @@ TEST(DesktopCommandLine, HelpListsEveryControlAndOption) {
                              "last good program", "--part", "--size WxH", "window size", "--eye", "--target",
                              "--up", "--fovy", "--near", "--far", "--cubemap", "--normalmap", "--subdivisions",
                              "--frames N", "--screenshot FILE", "--animate", "--help", "ENVMAP_SHADER_DIR",
-                             "Exit status"})
+                             "Exit status", "  5  ", "I, Shift+I", "D, Shift+D", "G, Shift+G", "  E  ",
+                             "  M  ", "--ior", "--dispersion", "--fresnel", "--roughness", "--mipmaps",
+                             "prefilter.frag"})
         EXPECT_NE(help.out.find(word), std::string::npos) << "--help does not mention \"" << word << "\"";
     EXPECT_EQ(help.out.find("default 512x512"), std::string::npos) << "--size is the window here";
 }

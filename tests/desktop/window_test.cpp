@@ -219,19 +219,65 @@ TEST_F(DesktopWindow, ScriptedScreenshotMatchesHeadlessAndReference) {
     expect_view(image, view(Part::Mirror, 256, 256, {1.2f, 0.8f, 2.5f}), "part3");
 }
 
-// (2) Keys 1-4 switch the part, as the title says at once; Esc quits.
-TEST_F(DesktopWindow, KeysOneToFourSwitchThePartInTheTitle) {
+// (2) Keys 1-5 switch the part, as the title says at once; Esc quits.
+TEST_F(DesktopWindow, KeysOneToFiveSwitchThePartInTheTitle) {
     start({"--size", "160x120"});
     EXPECT_TRUE(title_starts_with("W07P3 mirror sphere")) << title();
     const std::pair<const char*, const char*> parts[] = {{"2", "W07P2 environment background"},
                                                          {"4", "W07P4 bump-mapped mirror"},
                                                          {"1", "W07P1 cube-mapped sphere"},
+                                                         {"5", "Glass sphere"},
                                                          {"3", "W07P3 mirror sphere"}};
     for (const auto& [key_name, expected] : parts) {
         key(key_name);
         EXPECT_TRUE(title_starts_with(expected)) << "after key " << key_name << " the title is " << title();
     }
     EXPECT_NE(title().find(" \u2014 envmap"), std::string::npos) << title();
+    quit();
+}
+
+// (2) Key 5 shows the glass ball; I, D and E (with Shift: down) change it as envmap-render's --ior,
+// --dispersion and --fresnel do, and G and M as --roughness and --mipmaps.
+TEST_F(DesktopWindow, GlassAndSurfaceKeysAreTheOptions) {
+    start({"--size", "128x128", "--eye=1.2,0.8,2.5"});
+    key("5");
+    EXPECT_TRUE(title_starts_with("Glass sphere")) << title();
+    for (const char* name : {"i", "i", "shift+i", "d", "d", "e"}) key(name);
+    const auto said = [&](const std::string& line) {
+        return test::wait_until([&] { return window_->out().find(line) != std::string::npos; }, kPatience);
+    };
+    for (const char* line : {"index of refraction 1.60", "index of refraction 1.55 (dispersion 0.00)",
+                             "dispersion 0.02 (index of refraction 1.55)", "Fresnel off"})
+        EXPECT_TRUE(said(line)) << "no \"" << line << "\" in\n" << window_->out();
+    const Image glass = screenshot("glass");
+
+    // The same frame from envmap-render and from the CPU reference.
+    Frame frame = view(Part::Glass, 128, 128, {1.2f, 0.8f, 2.5f});
+    frame.ior = 1.55f, frame.dispersion = 0.02f, frame.fresnel = false;
+    const auto render = [&](std::vector<std::string> options, const std::string& name) {
+        const std::string output = scratch_.file(name + ".png");
+        std::vector<std::string> argv{ENVMAP_RENDER_EXE, "--size", "128x128", "--eye=1.2,0.8,2.5", "--cubemap",
+                                      cube_dir(), "--normalmap", normal_map_path(), "--output", output};
+        argv.insert(argv.end(), options.begin(), options.end());
+        const test::Completed run = test::run(argv, scratch_.path(), Seconds(60));
+        EXPECT_EQ(run.status, 0) << run.err;
+        return load_or_fail(output);
+    };
+    const reference::Picture expected = reference::render(frame, cube_, normal_map_);
+    const Image headless_glass =
+        render({"--part", "5", "--ior", "1.55", "--dispersion", "0.02", "--fresnel", "off"}, "glass");
+    EXPECT_GE(test::psnr(glass, headless_glass, expected.mask), 40.0) << "the window differs from envmap-render";
+    EXPECT_GE(test::psnr(glass, expected.image, expected.mask), 40.0) << "the window differs from the reference";
+
+    for (const char* name : {"g", "g", "m"}) key(name);
+    for (const char* line : {"roughness 0.10", "mipmaps on"})
+        EXPECT_TRUE(said(line)) << "no \"" << line << "\" in\n" << window_->out();
+    const Image rough = screenshot("rough");
+    const Image headless_rough = render({"--part", "5", "--ior", "1.55", "--dispersion", "0.02", "--fresnel", "off",
+                                         "--roughness", "0.1", "--mipmaps", "on"},
+                                        "rough");
+    EXPECT_GE(test::psnr(rough, headless_rough, expected.mask), 40.0) << "the window differs from envmap-render";
+    EXPECT_LT(test::psnr(rough, glass), 40.0) << "G made the glass rough";
     quit();
 }
 
