@@ -1,7 +1,8 @@
 // Fuzz target 2: every textual input, as the command line and the page's URL query deliver it.
 //
 // The first input byte picks what the rest is fed to:
-//   0  every value parser (parse_float, parse_int, parse_vec3, parse_size, parse_part, parse_bool),
+//   0  every value parser (parse_float, with and without a range, parse_int, parse_vec3,
+//      parse_size, parse_part, parse_bool),
 //      each checked against its promise and, where one exists, against std::from_chars (so the
 //      short fuzz run checks the one float parser against the C++ library's over its whole corpus)
 //   1  a command line: the rest split at NUL bytes into argv, then split_arguments,
@@ -89,6 +90,20 @@ void value_parsers(std::string_view text) {
         }
     }
 
+    // The glass and surface options' ranges: a number taken is inside them, and is the plain parse.
+    static const float kFloatRanges[][2] = {{kMinIor, kMaxIor}, {0.0f, kMaxDispersion}, {0.0f, kMaxRoughness}};
+    for (const auto& range : kFloatRanges) {
+        Result<float> ranged = parse_float(text, range[0], range[1]);
+        if (ranged) {
+            check(*ranged >= range[0] && *ranged <= range[1], "parse_float(min, max) out of range", shown);
+            check(number && *number == *ranged, "parse_float(min, max) differs from parse_float", shown);
+        } else {
+            check_message(ranged.error());
+            check(!number || *number < range[0] || *number > range[1], "parse_float(min, max) refused a number in range",
+                  shown);
+        }
+    }
+
     Result<glm::vec3> vector = parse_vec3(text);
     if (vector) {
         for (int i = 0; i < 3; ++i) check(std::isfinite((*vector)[i]), "parse_vec3 non-finite", shown);
@@ -125,6 +140,10 @@ void check_scene(const SceneOptions& scene) {
     const Camera& camera = frame.camera;
     check(camera.fovy_degrees > 0.0f && camera.fovy_degrees < 180.0f, "fovy");
     check(camera.near_plane > 0.0f && camera.near_plane < camera.far_plane, "near and far");
+    check(frame.ior >= kMinIor && frame.ior <= kMaxIor, "ior");
+    check(frame.dispersion >= 0.0f && frame.dispersion <= kMaxDispersion, "dispersion");
+    check(ior_and_dispersion_fit(frame.ior, frame.dispersion), "validated scene has ior - dispersion below 1");
+    check(frame.roughness >= 0.0f && frame.roughness <= kMaxRoughness, "roughness");
     const glm::mat4 view = camera.view();
     const glm::mat4 projection = camera.projection(float(frame.width) / float(frame.height));
     check(finite(view), "validated scene gives a non-finite view matrix");

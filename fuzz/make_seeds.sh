@@ -87,6 +87,10 @@ value exponent 2.5e-1
 value vector 0,0,3
 value size 512x512
 value part 4
+value part5 5
+value ior 2.4
+value dispersion 0.05
+value switch off
 value bool true
 value big 99999999999
 argv() {
@@ -102,8 +106,13 @@ argv() {
 argv render --part 3 --size 256x256 --eye=1,2,3 --target 0,0,0 --up 0,1,0 --output out.png
 argv camera --fovy 60 --near 0.5 --far 20 --subdivisions 4 --cubemap textures/sky --normalmap n.png
 argv help --help
+argv glass --part 5 --ior 1.5 --dispersion 0.05 --fresnel on --roughness 0.5 --mipmaps on --output out.png
+argv glass-edge --part 5 --ior 1.05 --dispersion 0.05 --fresnel off
+argv glass-refused --part 5 --ior 1.1 --dispersion 0.2
 query() { { byte 2; printf '%s' "$2"; } >"$text/query-$1"; }
 query page 'part=4&size=640x480&animate=1'
 query camera 'eye=0,1,3&target=0,0,0&up=0,1,0&fovy=50&near=0.1&far=100'
 query textures 'cubemap=textures/debug&normalmap=textures/normalmap.png&subdivisions=5'
+query glass 'part=5&ior=2.4&dispersion=0.2&fresnel=0&roughness=0.25&mipmaps=1'
+query surface 'part=3&roughness=1&mipmaps=on'
 echo "fuzz seeds: $(ls "$images" | wc -l) in $images, $(ls "$text" | wc -l) in $text"
