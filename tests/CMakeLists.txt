@@ -42,8 +42,8 @@ target_link_libraries(envmap_render_tests PRIVATE envmap_test_support envmap_ref
 add_dependencies(envmap_render_tests envmap_data)
 gtest_discover_tests(envmap_render_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(envmap_cli_tests cli/render_cli_test.cpp)
-target_link_libraries(envmap_cli_tests PRIVATE envmap_test_support GTest::gtest_main envmap_warnings)
+add_executable(envmap_cli_tests cli/render_cli_test.cpp cli/compare_cli_test.cpp)
+target_link_libraries(envmap_cli_tests PRIVATE envmap_test_support envmap_reference GTest::gtest_main envmap_warnings)
 add_dependencies(envmap_cli_tests envmap-render)
 gtest_discover_tests(envmap_cli_tests)
 

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "context.hpp"
+#include "core/compare.hpp"
 #include "core/exit.hpp"
 #include "core/options.hpp"
 #include "gl/renderer.hpp"
@@ -19,13 +20,26 @@ int fail(int status, const std::string& message) {
 
 void print_usage() {
     std::printf("Usage: envmap-render --part N [options] --output FILE.png\n"
+                "       envmap-render --part N [options] --compare IMAGE.png [--diff DIFF.png] [--min-psnr DB]\n"
                 "Renders one exercise of week 7 (environment and normal mapping) without a display.\n\n"
                 "%s"
                 "  --backend NAME       osmesa (default) or egl (EGL surfaceless)\n"
-                "  --output FILE.png    where to write the picture (required)\n"
+                "  --output FILE.png    where to write the picture (required unless --compare is given)\n"
+                "  --compare IMAGE.png  check a picture of the same view (PNG or JPEG, the size of --size)\n"
+                "                       against this render, and print one line: the PSNR over R, G, B,\n"
+                "                       the share of pixels more than %d levels off in a channel, and\n"
+                "                       \"matches\" or \"differs\". Pixels within %g px of the sphere's\n"
+                "                       silhouette are left out (meshes differ there); alpha is ignored\n"
+                "  --diff DIFF.png      with --compare: write a heat map of the differences, black where\n"
+                "                       the pictures agree, red, yellow, white from %d levels off; the\n"
+                "                       band left out is dim grey\n"
+                "  --min-psnr DB        with --compare: the PSNR a match needs, %g to %g (default %g;\n"
+                "                       %g for part 4, whose bumps make the normal map's filtering show)\n"
                 "  --help               this text\n\n"
-                "Exit status: 0 done, 2 bad option, 3 bad input file, 4 no GL context, 5 render failed.\n",
-                scene_options_help());
+                "Exit status: 0 done (with --compare: matches), 1 differs (--compare), 2 bad option,\n"
+                "3 bad input file (or a picture to compare of another size), 4 no GL context, 5 render failed.\n",
+                scene_options_help(), kOffLevels, kSilhouetteBand, kDifferenceMapWhite, kMinPsnrLowest,
+                kMinPsnrHighest, kDefaultMinPsnr, kBumpMirrorMinPsnr);
 }
 
 }  // namespace
@@ -36,6 +50,9 @@ int main(int argc, char** argv) {
 
     SceneOptions scene;
     std::string output;
+    std::string compare, diff;  // --compare, --diff
+    double min_psnr = 0.0;  // --min-psnr, or the part's default
+    bool min_psnr_given = false;
     Backend backend = Backend::OSMesa;
     for (const Argument& argument : *arguments) {
         if (argument.name == "--help") return print_usage(), kExitOk;
@@ -43,7 +60,18 @@ int main(int argc, char** argv) {
         if (!applied) return fail(kExitBadOption, applied.error());
         if (*applied) continue;
         if (argument.name == "--output") {
+            if (!argument.has_value) return fail(kExitBadOption, "--output: missing value (the PNG file to write)");
             output = argument.value;
+        } else if (argument.name == "--compare" || argument.name == "--diff") {
+            if (!argument.has_value) return fail(kExitBadOption, argument.name + ": missing value");
+            if (argument.value.empty()) return fail(kExitBadOption, argument.name + ": empty path");
+            (argument.name == "--compare" ? compare : diff) = argument.value;
+        } else if (argument.name == "--min-psnr") {
+            if (!argument.has_value) return fail(kExitBadOption, "--min-psnr: missing value");
+            Result<double> parsed = parse_min_psnr(argument.value);
+            if (!parsed) return fail(kExitBadOption, "--min-psnr: " + parsed.error());
+            min_psnr = *parsed;
+            min_psnr_given = true;
         } else if (argument.name == "--backend") {
             if (argument.value != "osmesa" && argument.value != "egl")
                 return fail(kExitBadOption, "--backend: expected osmesa or egl, got \"" + argument.value + "\"");
@@ -52,8 +80,25 @@ int main(int argc, char** argv) {
             return fail(kExitBadOption, argument.name + ": unknown option (see --help)");
         }
     }
-    if (output.empty()) return fail(kExitBadOption, "--output: required (the PNG file to write)");
+    if (output.empty() && compare.empty())
+        return fail(kExitBadOption, "--output: required (the PNG file to write), unless --compare is given");
+    if (compare.empty() && !diff.empty()) return fail(kExitBadOption, "--diff: needs --compare IMAGE.png");
+    if (compare.empty() && min_psnr_given) return fail(kExitBadOption, "--min-psnr: needs --compare IMAGE.png");
+    if (!compare.empty() && (output == compare || diff == compare))
+        return fail(kExitBadOption, (output == compare ? "--output" : "--diff") + std::string(": must not overwrite ") +
+                                        "the picture to compare, " + compare);
     if (Status valid = validate_scene(scene); !valid) return fail(kExitBadOption, valid.error());
+
+    // The picture to compare is read first: not an image, or not the size of the view, is said
+    // before anything is rendered.
+    Image picture;
+    if (!compare.empty()) {
+        Result<Image> loaded = load_image(compare);
+        if (!loaded) return fail(kExitBadInput, loaded.error());
+        picture = std::move(loaded).value();
+        if (Status same = check_picture_size(picture, scene.frame.width, scene.frame.height, compare); !same)
+            return fail(kExitBadInput, same.error());
+    }
 
     // Every input is checked before a context is made: bad files fail fast, with no GL involved.
     Result<SceneTextures> textures = load_scene_textures(scene);
@@ -76,7 +121,22 @@ int main(int argc, char** argv) {
     if (Status prepared = renderer->prepare(frame); !prepared) return fail(kExitRenderFailed, prepared.error());
     renderer->draw(frame);
 
-    if (Status written = write_png(output, read_pixels(frame.width, frame.height)); !written)
-        return fail(kExitBadInput, written.error());
-    return kExitOk;
+    const Image render = read_pixels(frame.width, frame.height);
+    if (compare.empty()) {
+        if (Status written = write_png(output, render); !written) return fail(kExitBadInput, written.error());
+        return kExitOk;
+    }
+
+    // Compared before anything is written, so that a failure leaves no file behind.
+    const std::vector<std::uint8_t> mask = comparison_mask(frame);
+    Result<Comparison> comparison =
+        compare_pictures(render, picture, mask, compare, min_psnr_given ? min_psnr : default_min_psnr(frame.part));
+    if (!comparison) return fail(kExitBadOption, comparison.error());
+    if (!output.empty())
+        if (Status written = write_png(output, render); !written) return fail(kExitBadInput, written.error());
+    if (!diff.empty())
+        if (Status written = write_png(diff, difference_map(render, picture, mask)); !written)
+            return fail(kExitBadInput, written.error());
+    std::printf("%s\n", comparison_line(*comparison).c_str());
+    return comparison->matches ? kExitOk : kExitDiffers;
 }
