@@ -6,7 +6,8 @@
   const $ = (id) => document.getElementById(id);
   const body = document.body;
   const canvas = $('view');
-  const SHADERS = ['shaders/envmap.vert', 'shaders/envmap.frag'];
+  // The vertex and fragment stages of every part, and the roughness prefilter (compiled only when used).
+  const SHADERS = ['shaders/envmap.vert', 'shaders/envmap.frag', 'shaders/prefilter.frag'];
   const DEFAULT_CUBEMAP = 'textures/sky';
   const DEFAULT_NORMALMAP = 'textures/normalmap.png';
   // The core's first cube-map layout and its file extensions (cubemap.cpp), known before the wasm
@@ -16,7 +17,8 @@
   const EXTENSIONS = ['.png', '.jpg', '.jpeg'];
   const early = new Map();  // url -> its fetch, started at once
   let probe = null;  // {folder, extension: a promise} of the early look at a cubemap= folder
-  const TITLES = ['', 'Cube-mapped sphere', 'Environment background', 'Mirror sphere', 'Bump-mapped mirror'];
+  const TITLES = ['', 'Cube-mapped sphere', 'Environment background', 'Mirror sphere', 'Bump-mapped mirror', 'Glass ball'];
+  const PARTS = TITLES.length - 1;
 
   let M = null;  // the wasm module
   let generation = 0;  // of cube-map loads: a newer choice makes older faces stale
@@ -236,9 +238,11 @@
   const MARKS = {
     1: ['MODE_NORMAL', /MODE_NORMAL|v_normal|texture\(u_cube_map/],
     2: ['MODE_BACKGROUND', /MODE_BACKGROUND|v_direction|u_texture_matrix|texture\(u_cube_map/],
-    3: ['MODE_MIRROR', /MODE_MIRROR|u_eye|v_position|v_normal|texture\(u_cube_map/],
-    4: ['MODE_BUMP_MIRROR', /MODE_BUMP_MIRROR|u_normal_map|u_eye|v_position|v_normal|texture\(u_cube_map/,
+    3: ['MODE_MIRROR', /MODE_MIRROR|u_eye|v_position|v_normal|environment\(|texture\(u_cube_map/],
+    4: ['MODE_BUMP_MIRROR', /MODE_BUMP_MIRROR|u_normal_map|u_eye|v_position|v_normal|environment\(|texture\(u_cube_map/,
         /^vec[23] (rotate_to_normal|spherical_uv)\(/],
+    5: ['MODE_GLASS', /MODE_GLASS|u_eye|u_ior|u_fresnel|v_position|v_normal|environment\(/,
+        /^(vec3 through_ball|float schlick)\(/],
   };
   function showSources(sources) {
     for (const details of document.querySelectorAll('details[data-source]')) {
@@ -260,19 +264,97 @@
           if (inBlock && line === '}') inBlock = false;
           pre.append(span);
         }
-        details.append(title, pre);
+        if (path.endsWith('.frag')) details.append(title, editButtons(Number(details.dataset.source), path, text, pre), pre);
+        else details.append(title, pre);
       });
     }
+  }
+
+  // "Edit" turns a part's fragment shader into an editor (web/editor.js, loaded only then) whose
+  // program draws that part. Edits are kept in this browser only, and never built on load: a loop
+  // that never ends would freeze the tab before the reader could undo it; "Restore my edits" asks.
+  const editKey = (part) => `envmap-edit-part-${part}`;
+  const stored = (part) => {
+    try {
+      return localStorage.getItem(editKey(part));
+    } catch {
+      return null;
+    }
+  };
+  function editButtons(part, path, original, listing) {
+    const row = document.createElement('div');
+    row.className = 'actions';
+    const open = async (text) => {
+      row.remove();
+      setPart(part);
+      const {openEditor} = await import('./editor.js');
+      window.envmap.editor = openEditor({listing, path, original, text, page: {
+        build: (source) => call('envmap_edit_shader', part, source),
+        reset: () => M._envmap_reset_shader(part),
+        // The live check: this view by the edited program against the file's, as a heat map.
+        compare: () => {
+          const error = call('envmap_check_edit');
+          if (error) return {error};
+          const width = M._envmap_value(1), height = M._envmap_value(2), pointer = M._envmap_check_heat_map();
+          const heat = new ImageData(new Uint8ClampedArray(M.HEAPU8.slice(pointer, pointer + width * height * 4)), width, height);
+          const [psnr, off, , , matches] = call('envmap_check_line').split(' ');
+          return {heat, line: `${psnr === 'inf' ? 'identical' : `${Number(psnr).toFixed(1)} dB`} against the reference, ` +
+                  `${Number(off).toFixed(2)}% of pixels more than 8 levels off: ${matches === '1' ? 'matches' : 'differs'}`};
+        },
+        alert: (text) => Object.assign($('alert'), {textContent: text, hidden: !text}),
+        store: (text) => {
+          try {
+            if (text === null) localStorage.removeItem(editKey(part));
+            else localStorage.setItem(editKey(part), text);
+          } catch {}
+        },
+      }});
+    };
+    const add = (label, text) => {
+      const button = document.createElement('button');
+      button.type = 'button';
+      button.textContent = label;
+      button.addEventListener('click', () => open(text).catch((error) => fail(`The editor did not load: ${error.message}`)));
+      row.append(button);
+    };
+    add('Edit', original);
+    const edits = stored(part);
+    if (edits !== null && edits !== original) add('Restore my edits', edits);
+    return row;
   }
 
   // Controls.
   function setPart(part) {
     M._envmap_set_part(part);
     document.querySelector(`input[name=part][value="${part}"]`).checked = true;
-    $('caption-code').textContent = `W07P${part}`;
+    $('caption-code').textContent = part <= 4 ? `W07P${part}` : `Part ${part}`;
     $('caption-title').textContent = TITLES[part];
     for (const section of document.querySelectorAll('section[data-part]'))
       section.classList.toggle('current', section.dataset.part === String(part));
+    // The surface controls that this part uses (data-parts), the others hidden.
+    for (const control of document.querySelectorAll('#material [data-parts]'))
+      control.hidden = !control.dataset.parts.split(' ').includes(String(part));
+    $('material').hidden = !document.querySelector('#material [data-parts]:not([hidden])');
+  }
+
+  // A surface setting (roughness, mipmaps, ior, dispersion, fresnel), by its URL name: the core
+  // checks it with the rest of the view; a refused one leaves the view as it was and says why.
+  function change(name, value) {
+    const error = call('envmap_change', name, String(value));
+    $('surface-note').textContent = error;
+    $('surface-note').hidden = !error;
+    return !error;
+  }
+  // The surface controls show the view's settings (the address's, or the core's defaults).
+  const SURFACE = {roughness: (v) => v.toFixed(2), ior: (v) => v.toFixed(2), dispersion: (v) => v.toFixed(3)};
+  function showSurface() {
+    for (const [name, format] of Object.entries(SURFACE)) {
+      const value = Number(call('envmap_get', name));
+      $(name).value = value;
+      $(`${name}-out`).textContent = format(value);
+    }
+    $('fresnel').checked = call('envmap_get', 'fresnel') === '1';
+    $('mipmaps').checked = call('envmap_get', 'mipmaps') === '1';
   }
   function setSubdivisions(level) {
     M._envmap_set_subdivisions(level);
@@ -280,11 +362,67 @@
     $('subdivisions-out').textContent = `${level} · ${(4 * 4 ** level).toLocaleString('en')} triangles`;
   }
 
+  // The reference view (the current one) for a student's own code, as options and as an address.
+  function showReferenceView() {
+    const options = call('envmap_view_options');
+    $('reference-cli').textContent = `envmap-render ${options} --output reference.png`;
+    const query = options.split(' ').map((word) => word.slice(2)).join('&');
+    $('reference-url').textContent = `${new URL('.', location.href).href}?${query}&animate=0`;
+  }
+
+  // "Check my picture": a dropped or chosen screenshot against the page's render (web/check.js).
+  function wireCheck() {
+    const zone = $('check-drop');
+    const check = (file) => {
+      if (!file) return;
+      showReferenceView();
+      $('check-verdict').hidden = true;
+      import('./check.js').then(({checkPicture}) => checkPicture(file, {M, call, $})).catch((error) => {
+        const verdict = $('check-verdict');
+        verdict.textContent = error.message;
+        verdict.className = 'verdict differs';
+        verdict.hidden = false;
+        $('check-pictures').hidden = true;
+      });
+    };
+    $('check-file').addEventListener('change', (e) => check(e.target.files[0]));
+    zone.addEventListener('dragover', (e) => (e.preventDefault(), zone.classList.add('over')));
+    zone.addEventListener('dragleave', () => zone.classList.remove('over'));
+    zone.addEventListener('drop', (e) => {
+      e.preventDefault();
+      zone.classList.remove('over');
+      check(e.dataTransfer.files[0]);
+    });
+    // The view changes as the reader orbits: the lines follow whenever the section comes into sight
+    // or the pointer enters it.
+    new IntersectionObserver((entries) => entries.some((e) => e.isIntersecting) && showReferenceView()).observe($('check'));
+    $('check').addEventListener('pointerenter', showReferenceView);
+  }
+
   function wireControls() {
     for (const radio of document.querySelectorAll('input[name=part]'))
       radio.addEventListener('change', () => setPart(Number(radio.value)));
     $('subdivisions').addEventListener('input', (e) => setSubdivisions(Number(e.target.value)));
     $('animate').addEventListener('change', (e) => M._envmap_set_animate(e.target.checked ? 1 : 0));
+    for (const name of Object.keys(SURFACE)) {
+      $(name).addEventListener('input', (e) => {
+        if (change(name, e.target.value)) $(`${name}-out`).textContent = SURFACE[name](Number(e.target.value));
+        else showSurface();
+      });
+    }
+    for (const name of ['fresnel', 'mipmaps'])
+      $(name).addEventListener('change', (e) => change(name, e.target.checked ? 'on' : 'off') || showSurface());
+    // The mipmap lesson: the mirror from far away, turning, without mipmaps, where the sky sparkles.
+    $('show-sparkle').addEventListener('click', () => {
+      setPart(3);
+      change('eye', '0,0.6,7.5');
+      change('mipmaps', 'off');
+      change('roughness', 0);
+      showSurface();
+      M._envmap_set_animate(1);
+      $('animate').checked = true;
+      $('viewer').scrollIntoView({behavior: 'smooth', block: 'nearest'});
+    });
     $('cubemap').addEventListener('change', (e) => switchCubeMap(e.target.value).catch((error) => fail(error.message)));
     for (const button of document.querySelectorAll('button[data-show]')) {
       button.addEventListener('click', () => {
@@ -295,7 +433,7 @@
     }
     document.addEventListener('keydown', (e) => {
       if (e.altKey || e.ctrlKey || e.metaKey || e.target.matches('select, textarea, input[type=text]')) return;
-      if (e.key >= '1' && e.key <= '4') setPart(Number(e.key));
+      if (e.key >= '1' && e.key <= String(PARTS)) setPart(Number(e.key));
     });
     // The keys that move the camera: core/viewer.hpp's ViewerKey numbers, as in the desktop window.
     const KEYS = {ArrowLeft: 0, ArrowRight: 1, ArrowUp: 2, ArrowDown: 3, '+': 4, '=': 4, '-': 5};
@@ -451,14 +589,17 @@
     select.value = cubemap;
     setPart(M._envmap_value(0));
     setSubdivisions(M._envmap_value(5));
+    showSurface();
     $('animate').checked = !!M._envmap_value(4);
     wireControls();
+    wireCheck();
+    showReferenceView();
     window.envmap = {snapshot};
 
     // The source listings are built once the first frame is out (or the shaders have failed).
     const sources = await shaderTexts;
-    afterFirstFrame = () => showSources(sources);
-    const error = call('envmap_set_shaders', sources[0].path, sources[0].text, sources[1].path, sources[1].text);
+    afterFirstFrame = () => showSources(sources.slice(0, 2));
+    const error = call('envmap_set_shaders', ...sources.flatMap(({path, text}) => [path, text]));
     if (error) {
       afterFirstFrame();  // the listings beside the driver's log
       throw new Error(error);

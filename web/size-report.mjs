@@ -1,5 +1,6 @@
 // Prints the size of the course page's code, raw and gzipped (each file on its own, as a server
-// sends it): html, css, js, wasm and shaders, textures excluded. The target is 40 KB gzipped.
+// sends it): html, css, js, wasm and shaders, textures excluded. What the page loads only when asked
+// for (the shader editor, the picture check) is counted apart. The target is 40 KB gzipped.
 //   node web/size-report.mjs [SITE]      (default build/web/site)
 import {readdirSync, readFileSync, statSync} from 'node:fs';
 import path from 'node:path';
@@ -27,9 +28,19 @@ if (!rows.length) {
   console.error(`size-report: no page in ${site} (cmake --preset web && cmake --build --preset web)`);
   process.exit(1);
 }
+const ON_DEMAND = new Set(['editor.js', 'check.js']);
 const kb = (n) => (n / 1024).toFixed(1).padStart(6);
+const sum = (list) => list.reduce((total, row) => ({raw: total.raw + row.raw, gzip: total.gzip + row.gzip}), {raw: 0, gzip: 0});
+const later = rows.filter((row) => ON_DEMAND.has(row.name));
+const first = rows.filter((row) => !ON_DEMAND.has(row.name));
 console.log('file                      raw KB  gzip KB');
-for (const row of rows) console.log(`${row.name.padEnd(24)} ${kb(row.raw)}   ${kb(row.gzip)}`);
-const total = rows.reduce((sum, row) => ({raw: sum.raw + row.raw, gzip: sum.gzip + row.gzip}), {raw: 0, gzip: 0});
+for (const row of first) console.log(`${row.name.padEnd(24)} ${kb(row.raw)}   ${kb(row.gzip)}`);
+if (later.length) {
+  console.log('loaded only when asked for:');
+  for (const row of later) console.log(`${row.name.padEnd(24)} ${kb(row.raw)}   ${kb(row.gzip)}`);
+  const extra = sum(later);
+  console.log(`${'on demand, together'.padEnd(24)} ${kb(extra.raw)}   ${kb(extra.gzip)}`);
+}
+const total = sum(first);
 console.log(`${'total (textures excluded)'.padEnd(24)} ${kb(total.raw)}   ${kb(total.gzip)}   ` +
             `(target: at most ${TARGET_KB} KB gzip: ${total.gzip <= TARGET_KB * 1024 ? 'met' : 'MISSED'})`);

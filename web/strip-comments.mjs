@@ -13,10 +13,12 @@ if (input.endsWith('.js')) {
   const require = createRequire(import.meta.url);
   const acorn = require(process.env.ENVMAP_ACORN || '/usr/share/nodejs/acorn');
   const comments = [];
-  acorn.parse(text, {ecmaVersion: 2022, sourceType: 'script', onComment: (block, body, start, end) => comments.push([start, end])});
+  // An ES module (a line that starts with import or export) or a classic script.
+  const sourceType = /^(import|export) /m.test(text) ? 'module' : 'script';
+  acorn.parse(text, {ecmaVersion: 2022, sourceType, onComment: (block, body, start, end) => comments.push([start, end])});
   for (const [start, end] of comments.reverse()) text = text.slice(0, start) + text.slice(end);
   const templates = [];
-  for (const token of acorn.tokenizer(text, {ecmaVersion: 2022})) {
+  for (const token of acorn.tokenizer(text, {ecmaVersion: 2022, sourceType})) {
     if (token.type.label === 'template' && token.value.includes('\n')) templates.push([token.start, token.end]);
   }
   keep = (offset) => templates.some(([start, end]) => offset > start && offset <= end);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include <glm/geometric.hpp>
 
@@ -124,11 +123,10 @@ Status validate_scene(const SceneOptions& options) {
         return Error{"--up: must not be zero or along the line of sight from --eye to --target"};
     if (camera.near_plane >= camera.far_plane) return Error{"--near and --far: near must be less than far"};
     if (!ior_and_dispersion_fit(options.frame.ior, options.frame.dispersion)) {
-        char numbers[96];
-        std::snprintf(numbers, sizeof numbers, "got %g - %g = %g", double(options.frame.ior),
-                      double(options.frame.dispersion), double(options.frame.ior) - double(options.frame.dispersion));
+        const double ior = options.frame.ior, dispersion = options.frame.dispersion;
         return Error{"--ior and --dispersion: ior - dispersion must be at least 1 (below 1, light "
-                     "entering the glass would reflect totally); " + std::string(numbers)};
+                     "entering the glass would reflect totally); got " + format_number(ior) + " - " +
+                     format_number(dispersion) + " = " + format_number(ior - dispersion)};
     }
     // Numbers that are finite one by one can still overflow together (a target at 3e38, a far plane
     // of 3e38 with a near plane of 1e10, a field of view of 1e-38 degrees): the renderer needs

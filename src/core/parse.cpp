@@ -2,7 +2,6 @@
 
 #include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -30,13 +29,23 @@ Result<float> parse_float(std::string_view text) {
     return value;
 }
 
+std::string format_number(double value) {
+    const long long thousandths = std::llround(std::fmax(-1e12, std::fmin(1e12, value)) * 1000.0);
+    const unsigned long long magnitude = thousandths < 0 ? 0ull - (unsigned long long)thousandths : thousandths;
+    std::string text = std::to_string(magnitude / 1000);
+    if (const unsigned long long rest = magnitude % 1000; rest) {
+        std::string digits = std::to_string(1000 + rest).substr(1);
+        while (digits.back() == '0') digits.pop_back();
+        text += "." + digits;
+    }
+    return (thousandths < 0 ? "-" : "") + text;
+}
+
 Result<float> parse_float(std::string_view text, float min, float max) {
     Result<float> value = parse_float(text);
-    if (!value || *value < min || *value > max) {
-        char range[64];
-        std::snprintf(range, sizeof range, "from %g to %g", double(min), double(max));
-        return Error{"expected a number " + std::string(range) + ", got " + quoted(text)};
-    }
+    if (!value || *value < min || *value > max)
+        return Error{"expected a number from " + format_number(min) + " to " + format_number(max) + ", got " +
+                     quoted(text)};
     return value;
 }
 

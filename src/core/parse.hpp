@@ -2,6 +2,7 @@
 // returns the value or a message that says what was expected; the caller prefixes the option.
 #pragma once
 
+#include <string>
 #include <string_view>
 
 #include <glm/vec3.hpp>
@@ -16,6 +17,11 @@ struct Size {
     int width = 0;
     int height = 0;
 };
+
+// A number as a person writes it, for messages and the page: at most 3 decimals, no trailing
+// zeros ("1.6", "-0.25", "45"); for values within +-1e9 (beyond, the nearest of those). No printf:
+// its float formatting would double the web page's code.
+std::string format_number(double value);
 
 Result<float> parse_float(std::string_view text);            // finite decimal number
 Result<float> parse_float(std::string_view text, float min, float max);  // ... from min to max

@@ -22,7 +22,7 @@ target_link_options(envmap_web PRIVATE
   -sALLOW_MEMORY_GROWTH=1 -sMALLOC=emmalloc -sJS_MATH=1
   -sTEXTDECODER=2 -sDYNAMIC_EXECUTION=0 -sSUPPORT_ERRNO=0 "-sINCOMING_MODULE_JS_API=[]"
   -sHTML5_SUPPORT_DEFERRING_USER_SENSITIVE_REQUESTS=0
-  "-sEXPORTED_RUNTIME_METHODS=['ccall','UTF8ToString']")
+  "-sEXPORTED_RUNTIME_METHODS=['ccall','UTF8ToString','HEAPU8']")
 
 # The page's own files, the shaders (fetched by the page and shown in it) and the textures.
 set(site_files)
@@ -36,7 +36,7 @@ endfunction()
 # The page's JS and CSS go in without their comments (web/strip-comments.mjs; web/ keeps them).
 find_program(ENVMAP_NODE_EXECUTABLE node)
 envmap_copy_to_site("${PROJECT_SOURCE_DIR}/web/index.html" "index.html")
-foreach(file style.css main.js)
+foreach(file style.css main.js check.js)
   set(source "${PROJECT_SOURCE_DIR}/web/${file}")
   if(ENVMAP_NODE_EXECUTABLE)
     add_custom_command(OUTPUT "${ENVMAP_SITE_DIR}/${file}"
@@ -47,7 +47,17 @@ foreach(file style.css main.js)
     envmap_copy_to_site("${source}" "${file}")
   endif()
 endforeach()
-foreach(file envmap.vert envmap.frag)
+# The shader editor, with CodeMirror from node_modules (npm ci), bundled into one module that the
+# page loads only when asked for.
+if(ENVMAP_NODE_EXECUTABLE)
+  add_custom_command(OUTPUT "${ENVMAP_SITE_DIR}/editor.js"
+    COMMAND ${ENVMAP_NODE_EXECUTABLE} "${PROJECT_SOURCE_DIR}/web/bundle-editor.mjs" "${ENVMAP_SITE_DIR}/editor.js"
+    DEPENDS "${PROJECT_SOURCE_DIR}/web/editor.js" "${PROJECT_SOURCE_DIR}/web/bundle-editor.mjs"
+            "${PROJECT_SOURCE_DIR}/package-lock.json"
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" VERBATIM)
+  list(APPEND site_files "${ENVMAP_SITE_DIR}/editor.js")
+endif()
+foreach(file envmap.vert envmap.frag prefilter.frag)
   envmap_copy_to_site("${PROJECT_SOURCE_DIR}/shaders/${file}" "shaders/${file}")
 endforeach()
 file(GLOB_RECURSE textures CONFIGURE_DEPENDS RELATIVE "${PROJECT_SOURCE_DIR}"

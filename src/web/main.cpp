@@ -9,9 +9,12 @@
 #include <emscripten/html5.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <optional>
 #include <string>
 
+#include "core/compare.hpp"
 #include "core/cubemap.hpp"
 #include "core/options.hpp"
 #include "core/parse.hpp"
@@ -47,10 +50,22 @@ struct Page {
     std::optional<ShaderSources> shaders;
     bool have_cube_map = false, have_normal_map = false;
 
+    // The shader editor: a part whose fragment shader the reader edited is drawn by a renderer of
+    // its own, built from the edited text (kept, to build it again after a context loss); the
+    // others, and the live check's reference, by the page's renderer from the files.
+    std::array<std::optional<std::string>, kPartCount + 1> edited_text;
+    std::array<std::optional<Renderer>, kPartCount + 1> edited;
+
     // Faces arrive one by one; they become the cube map only when all six are there and valid.
     std::array<ImageInfo, kFaceCount> pending_sizes;
     std::array<std::string, kFaceCount> pending_names;
     int pending_count = 0;
+
+    // "Check my picture": the page's own render of the reader's view and the heat map of the
+    // differences, kept for web/main.js to show (envmap_check_picture).
+    std::vector<std::uint8_t> picture;  // the reader's picture, written here by web/main.js
+    Image check_reference, check_heat;
+    Comparison check;
 
     std::string message;  // the last message returned to JavaScript
 };
@@ -82,17 +97,52 @@ std::string without_dashes(std::string text) {
 
 bool ready() { return page.renderer && page.have_cube_map && page.have_normal_map && !page.context_lost; }
 
-// Creates the renderer from what is kept: at start and after the context comes back.
+// A renderer from these shaders with the textures web/main.js keeps, compiling what `frame` needs.
+Result<Renderer> make_renderer(const ShaderSources& shaders, const Frame& frame) {
+    Result<Renderer> renderer = Renderer::create(shaders, frame);
+    if (!renderer) return renderer;
+    if (page.have_cube_map) renderer->set_cube_map(upload_kept_image, page.pending_sizes[0].width);
+    if (page.have_normal_map) renderer->set_normal_map(upload_normal_map);
+    return renderer;
+}
+
+// The edited shader of `part`, as a renderer, from the kept text.
+Status build_edited(int part) {
+    ShaderSources sources = *page.shaders;
+    sources.fragment.text = *page.edited_text[part];
+    Frame frame = page.viewer.frame();
+    frame.part = Part(part);
+    Result<Renderer> renderer = make_renderer(sources, frame);
+    if (!renderer) return Error{renderer.error()};
+    page.edited[part].emplace(std::move(renderer).value());
+    return Ok{};
+}
+
+// Creates the renderers from what is kept: at start and after the context comes back.
 std::string build_renderer() {
     if (!page.shaders || page.context_lost) return {};
     emscripten_webgl_make_context_current(page.context);
-    Result<Renderer> renderer = Renderer::create(*page.shaders);
+    Result<Renderer> renderer = make_renderer(*page.shaders, page.viewer.frame());
     if (!renderer) return renderer.error();
     page.renderer.emplace(std::move(renderer).value());
-    if (page.have_cube_map) page.renderer->set_cube_map(upload_kept_image);
-    if (page.have_normal_map) page.renderer->set_normal_map(upload_normal_map);
+    for (int part = 1; part <= kPartCount; ++part)
+        if (page.edited_text[part] && !build_edited(part)) page.edited_text[part].reset();
     page.viewer.invalidate();
     return {};
+}
+
+// Every renderer that holds the textures, for a new cube map or normal map.
+template <class Use>
+void each_renderer(Use use) {
+    if (page.renderer) use(*page.renderer);
+    for (std::optional<Renderer>& edited : page.edited)
+        if (edited) use(*edited);
+}
+
+// The renderer that draws `frame`: the edited one of its part, if there is one.
+Renderer& renderer_for(const Frame& frame) {
+    std::optional<Renderer>& edited = page.edited[int(frame.part)];
+    return edited ? *edited : *page.renderer;
 }
 
 // Whether a cube-map face (kind 0) or a normal map (1) of this size may be decoded and kept: the
@@ -113,8 +163,35 @@ std::string check_image(int kind, int width, int height, const std::string& name
 }
 
 void draw() {
-    page.renderer->draw(page.viewer.frame());
+    renderer_for(page.viewer.frame()).draw(page.viewer.frame());
     page.viewer.drawn();
+}
+
+// Compares `picture` with `reference`, both of `frame`'s view, for the page to show.
+std::string compare_with_reference(Image reference, const Image& picture, const Frame& frame, const std::string& name) {
+    const std::vector<std::uint8_t> mask = comparison_mask(frame);
+    Result<Comparison> compared = compare_pictures(reference, picture, mask, name, default_min_psnr(frame.part));
+    if (!compared) return compared.error();
+    page.check = *compared;
+    page.check_heat = difference_map(reference, picture, mask);
+    page.check_reference = std::move(reference);
+    return {};
+}
+
+// Draws `frame` with `renderer` into an offscreen target of its size and reads it back.
+Result<Image> render_offscreen(Renderer& renderer, const Frame& frame) {
+    Result<RenderTarget> target = RenderTarget::create(frame.width, frame.height);
+    if (!target) return Error{target.error()};
+    target->bind();
+    renderer.draw(frame);
+    Image image = read_pixels(frame.width, frame.height);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    page.viewer.invalidate();  // the canvas is drawn again
+    return image;
+}
+
+std::string short_vector(const glm::vec3& v) {
+    return format_number(v.x) + "," + format_number(v.y) + "," + format_number(v.z);
 }
 
 }  // namespace
@@ -143,6 +220,117 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_check_settings() {
     page.viewer.set_frame(page.scene.frame);
     return ok();
 }
+
+// A setting changed on the live page (a slider, a switch), by its URL name and with the URL's
+// syntax: checked with the rest of the scene as the address is; on an error the view stays as it
+// was and the message says why.
+EMSCRIPTEN_KEEPALIVE const char* envmap_change(const char* name, const char* value) {
+    SceneOptions changed = page.scene;
+    changed.frame = page.viewer.frame();
+    Result<bool> applied = apply_scene_option(Argument{std::string("--") + name, value, true}, changed);
+    if (!applied) return reply(without_dashes(applied.error()));
+    if (!*applied) return reply(std::string(name) + ": not a setting of the view");
+    if (Status valid = validate_scene(changed); !valid) return reply(without_dashes(valid.error()));
+    page.scene.frame = changed.frame;
+    page.viewer.set_frame(changed.frame);
+    return ok();
+}
+
+// A surface setting of the view as text, for the page's controls: roughness, ior, dispersion (a
+// number), fresnel and mipmaps ("1" or "0"); "" for any other name.
+EMSCRIPTEN_KEEPALIVE const char* envmap_get(const char* name) {
+    const Frame& frame = page.viewer.frame();
+    const std::string key = name;
+    if (key == "fresnel" || key == "mipmaps") return reply((key == "fresnel" ? frame.fresnel : frame.mipmaps) ? "1" : "0");
+    const float* value = key == "roughness" ? &frame.roughness : key == "ior" ? &frame.ior
+                       : key == "dispersion" ? &frame.dispersion : nullptr;
+    return reply(value ? format_number(*value) : std::string());
+}
+
+// The current view as the command line's options ("--part 3 --size 512x512 --eye=... "), for the
+// page's reference view: the same names as the address, which the page writes without the dashes.
+EMSCRIPTEN_KEEPALIVE const char* envmap_view_options() {
+    const Frame& f = page.viewer.frame();
+    const Camera& c = f.camera;
+    std::string text = "--part=" + std::to_string(int(f.part)) + " --size=" + size_text(f.width, f.height) +
+                       " --eye=" + short_vector(c.eye) + " --target=" + short_vector(c.target) + " --up=" +
+                       short_vector(c.up) + " --fovy=" + format_number(c.fovy_degrees) + " --near=" +
+                       format_number(c.near_plane) + " --far=" + format_number(c.far_plane) +
+                       " --subdivisions=" + std::to_string(f.subdivisions);
+    if (f.part == Part::Glass)
+        text += " --ior=" + format_number(f.ior) + " --dispersion=" + format_number(f.dispersion) +
+                " --fresnel=" + (f.fresnel ? "on" : "off");
+    if (glossy(f)) text += " --roughness=" + format_number(f.roughness);
+    if (f.mipmaps) text += " --mipmaps=on";
+    return reply(text);
+}
+
+// "Check my picture": where web/main.js puts the reader's picture (RGBA, top row first), or null
+// when it is larger than any picture the page renders.
+EMSCRIPTEN_KEEPALIVE std::uint8_t* envmap_picture_buffer(int width, int height) {
+    if (width <= 0 || height <= 0 || width > kMaxFramebufferSide || height > kMaxFramebufferSide) return nullptr;
+    page.picture.assign(std::size_t(width) * height * 4, 0);
+    return page.picture.data();
+}
+// The picture in that buffer (named `name` in messages) against the page's own render of the
+// current view at its size, compared as envmap-render --compare does (the band at the silhouette
+// left out). "" when compared: then envmap_check_line has the figures, and envmap_check_reference
+// and envmap_check_heat_map the two pictures (RGBA, top row first, the same size).
+EMSCRIPTEN_KEEPALIVE const char* envmap_check_picture(int width, int height, const char* name) {
+    if (!ready()) return reply("The page is still loading; check your picture once the view is drawn.");
+    if (page.picture.size() != std::size_t(width) * height * 4) return reply(std::string(name) + ": no pixels");
+    const Image picture{width, height, page.picture};
+    Frame frame = page.viewer.frame();
+    frame.width = width, frame.height = height;
+    // The reference is the files' program, whatever the editor holds.
+    Result<Image> reference = render_offscreen(*page.renderer, frame);
+    if (!reference) return reply(reference.error());
+    return reply(compare_with_reference(std::move(reference).value(), picture, frame, name));
+}
+
+// The live check of the editor: the current view drawn by the edited program of its part against
+// the files' program. "" when compared (envmap_check_line and the pictures, as above).
+EMSCRIPTEN_KEEPALIVE const char* envmap_check_edit() {
+    if (!ready()) return reply("The page is still loading.");
+    const Frame& frame = page.viewer.frame();
+    if (!page.edited[int(frame.part)]) return reply("This part draws with the file's own shader: nothing to compare.");
+    Result<Image> reference = render_offscreen(*page.renderer, frame);
+    if (!reference) return reply(reference.error());
+    Result<Image> edited = render_offscreen(*page.edited[int(frame.part)], frame);
+    if (!edited) return reply(edited.error());
+    return reply(compare_with_reference(std::move(reference).value(), *edited, frame, "your shader"));
+}
+
+// The shader editor: `text` as part `part`'s fragment shader. "" when it built (the part now draws
+// with it), else the driver's log, and the last program that built keeps drawing.
+EMSCRIPTEN_KEEPALIVE const char* envmap_edit_shader(int part, const char* text) {
+    if (part < 1 || part > kPartCount || !page.shaders) return reply("no such part");
+    std::optional<std::string> last = page.edited_text[part];
+    page.edited_text[part] = text;
+    if (page.context_lost) return ok();  // built when the context comes back
+    if (Status built = build_edited(part); !built) {
+        page.edited_text[part] = std::move(last);
+        return reply(built.error());
+    }
+    page.viewer.invalidate();
+    return ok();
+}
+// Back to the file's own shader for `part`.
+EMSCRIPTEN_KEEPALIVE void envmap_reset_shader(int part) {
+    if (part < 1 || part > kPartCount) return;
+    page.edited_text[part].reset();
+    page.edited[part].reset();
+    page.viewer.invalidate();
+}
+// The last check's figures: "PSNR OFF_PERCENT COMPARED PIXELS MATCHES THRESHOLD" (PSNR "inf" when equal).
+EMSCRIPTEN_KEEPALIVE const char* envmap_check_line() {
+    const Comparison& c = page.check;
+    return reply((std::isinf(c.psnr) ? std::string("inf") : format_number(float(c.psnr))) + " " +
+                 format_number(float(100.0 * c.off_share)) + " " + std::to_string(c.compared) + " " +
+                 std::to_string(c.pixels) + (c.matches ? " 1 " : " 0 ") + format_number(float(c.min_psnr)));
+}
+EMSCRIPTEN_KEEPALIVE const std::uint8_t* envmap_check_reference() { return page.check_reference.rgba.data(); }
+EMSCRIPTEN_KEEPALIVE const std::uint8_t* envmap_check_heat_map() { return page.check_heat.rgba.data(); }
 
 // Settings the page reads back: 0 part, 1 width, 2 height, 3 fixed size, 4 animate, 5 subdivisions,
 // 6 ready (textures and shaders in place).
@@ -211,6 +399,7 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_check_image(int kind, int width, int hei
 EMSCRIPTEN_KEEPALIVE void envmap_context_lost() {
     page.context_lost = true;
     page.renderer.reset();
+    for (std::optional<Renderer>& edited : page.edited) edited.reset();
 }
 
 // The context is back (webglcontextrestored): every GL object is made again from the shaders and
@@ -220,10 +409,11 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_context_restored() {
     return reply(build_renderer());
 }
 
-// The shader files as fetched: compiles and links them (the message carries the driver's log).
+// The shader files as fetched (the stages of every part, and the roughness prefilter): compiles and links what the first frame needs (the message carries the driver's log).
 EMSCRIPTEN_KEEPALIVE const char* envmap_set_shaders(const char* vertex_path, const char* vertex,
-                                                     const char* fragment_path, const char* fragment) {
-    page.shaders = ShaderSources{{vertex_path, vertex}, {fragment_path, fragment}};
+                                                     const char* fragment_path, const char* fragment,
+                                                     const char* prefilter_path, const char* prefilter) {
+    page.shaders = ShaderSources{{vertex_path, vertex}, {fragment_path, fragment}, {prefilter_path, prefilter}};
     if (page.renderer) {
         Status reloaded = page.renderer->reload_shaders(*page.shaders);
         page.viewer.invalidate();
@@ -258,12 +448,12 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_check_faces() {
 // envmap_check_image): they become the renderer's textures.
 EMSCRIPTEN_KEEPALIVE void envmap_use_faces() {
     page.have_cube_map = true;
-    if (page.renderer) page.renderer->set_cube_map(upload_kept_image);
+    each_renderer([](Renderer& renderer) { renderer.set_cube_map(upload_kept_image, page.pending_sizes[0].width); });
     page.viewer.invalidate();
 }
 EMSCRIPTEN_KEEPALIVE void envmap_use_normal_map() {
     page.have_normal_map = true;
-    if (page.renderer) page.renderer->set_normal_map(upload_normal_map);
+    each_renderer([](Renderer& renderer) { renderer.set_normal_map(upload_normal_map); });
     page.viewer.invalidate();
 }
 

@@ -153,10 +153,21 @@ describe('renders match the native renderer and the CPU reference', {timeout: 10
     {part: 3, layout: 2, eye: '1.6,0.9,2.2'},
     {part: 4, layout: 3, eye: '1.6,0.9,2.2'},
     {part: 4, layout: 3, eye: '-1.2,-2.1,-1.9', fovy: '50'},
+    // Part 5, the glass ball, with and without Fresnel and dispersion, from two sides.
+    {part: 5, layout: 0, eye: '1.6,0.9,2.2'},
+    {part: 5, layout: 1, eye: '-1.2,-2.1,-1.9', fovy: '50', ior: '1.33', fresnel: 'off'},
+    {part: 5, layout: 3, eye: '0.4,1.1,2.6', ior: '1.7', dispersion: '0.05'},
+    // Settings the CPU reference leaves to the native renderer (its prefiltered map and mipmaps):
+    // the page against envmap-render alone.
+    {part: 3, layout: 0, eye: '1.6,0.9,2.2', roughness: '0.5', nativeOnly: true},
+    {part: 5, layout: 2, eye: '1.6,0.9,2.2', roughness: '0.25', nativeOnly: true},
+    {part: 3, layout: 0, eye: '0,0.6,7.5', mipmaps: 'on', nativeOnly: true},
   ];
   for (const view of views) {
-    test(`part ${view.part} through layout ${view.layout} from ${view.eye}`, async () => {
-      const scene = {part: view.part, eye: view.eye, fovy: view.fovy ?? '45', size: '256x256', subdivisions: 6};
+    const extra = Object.fromEntries(['ior', 'dispersion', 'fresnel', 'roughness', 'mipmaps']
+      .filter((name) => view[name] !== undefined).map((name) => [name, view[name]]));
+    test(`part ${view.part} through layout ${view.layout} from ${view.eye} ${new URLSearchParams(extra)}`, async () => {
+      const scene = {part: view.part, eye: view.eye, fovy: view.fovy ?? '45', size: '256x256', subdivisions: 6, ...extra};
       const query = `?${new URLSearchParams({...scene, animate: 0, cubemap: `test-data/random-${view.layout}`,
                                              normalmap: 'test-data/normal.png'})}`;
       const page = await open(query);
@@ -167,7 +178,7 @@ describe('renders match the native renderer and the CPU reference', {timeout: 10
       });
       assert.deepEqual(canvas, [256, 256, 256, 256], 'size=256x256 sets the drawing buffer and the CSS size');
 
-      const name = `part${view.part}-layout${view.layout}-${view.eye}`;
+      const name = `part${view.part}-layout${view.layout}-${view.eye}${Object.values(extra).map((v) => `-${v}`).join('')}`;
       const browserPng = path.join(out, `${name}-browser.png`);
       const nativePng = path.join(out, `${name}-native.png`);
       writeFileSync(browserPng, await snapshot(page));
@@ -182,6 +193,10 @@ describe('renders match the native renderer and the CPU reference', {timeout: 10
                                      '--normalmap', normalmap, '--dump', path.join(out, name), ...sceneArgs));
       console.log(`# ${name}: ${JSON.stringify(result)}`);
       assert.ok(result.compared > 0.5, `the mask leaves too little to compare: ${result.compared}`);
+      if (view.nativeOnly) {
+        assert.ok(result.browser_vs_native_plain >= MIN_PSNR, `browser vs native: ${result.browser_vs_native_plain} dB`);
+        return;
+      }
       assert.ok(result.browser_vs_reference >= MIN_PSNR, `browser vs reference: ${result.browser_vs_reference} dB`);
       assert.ok(result.browser_vs_native >= MIN_PSNR, `browser vs native: ${result.browser_vs_native} dB`);
     });
@@ -298,13 +313,13 @@ describe('errors', {timeout: 10 * TIMEOUT}, () => {
 });
 
 describe('the page and its controls', {timeout: 6 * TIMEOUT}, () => {
-  test('the course layout: four exercises, each with text, a formula and the shader source', async () => {
+  test('the course layout: four exercises and the glass ball, each with text, a formula and the shader source', async () => {
     const page = await open('?animate=0');
     assert.equal(await state(page), 'ready', await alertText(page));
     assert.match(await page.locator('h1').textContent(), /Environment mapping and normal mapping/);
-    for (let part = 1; part <= 4; ++part) {
+    for (let part = 1; part <= 5; ++part) {
       const section = page.locator(`section[data-part="${part}"]`);
-      assert.match(await section.locator('h2').textContent(), new RegExp(`W07P${part}`));
+      assert.match(await section.locator('h2').textContent(), part <= 4 ? new RegExp(`W07P${part}`) : /a glass ball/);
       assert.ok((await section.locator('p').count()) >= 2);
       assert.ok((await section.locator('math').count()) >= 1, `part ${part} has a formula`);
       await section.locator('summary').click();
@@ -616,7 +631,8 @@ describe('hostile addresses', {timeout: 10 * TIMEOUT}, () => {
 describe('shaders the driver cannot compile', {timeout: 4 * TIMEOUT}, () => {
   // The page from a server whose shaders/ folder holds a broken copy of one stage.
   const stages = [
-    ['fragment', 'envmap.frag', (text) => text.replace('texture(u_cube_map, direction)', 'texture(u_cube_mapp, direction)'),
+    // The background's lookup: a program the first frame (part 3) builds.
+    ['fragment', 'envmap.frag', (text) => text.replace('texture(u_cube_map, v_direction)', 'texture(u_cube_mapp, v_direction)'),
      'u_cube_mapp'],
     ['vertex', 'envmap.vert', (text) => text.replace('u_model * p', 'u_modell * p'), 'u_modell'],
   ];
@@ -624,7 +640,7 @@ describe('shaders the driver cannot compile', {timeout: 4 * TIMEOUT}, () => {
     test(`a broken ${stage} shader shows the driver's log on the page and in the console`, async () => {
       const shaders = path.join(data, `broken-${stage}`);
       mkdirSync(shaders);
-      for (const name of ['envmap.vert', 'envmap.frag']) copyFileSync(path.join(SITE, 'shaders', name), path.join(shaders, name));
+      for (const name of ['envmap.vert', 'envmap.frag', 'prefilter.frag']) copyFileSync(path.join(SITE, 'shaders', name), path.join(shaders, name));
       const text = readFileSync(path.join(shaders, file), 'utf8');
       assert.ok(breakIt(text) !== text, `the ${file} the test breaks still has the line it changes`);
       writeFileSync(path.join(shaders, file), breakIt(text));
@@ -636,7 +652,7 @@ describe('shaders the driver cannot compile', {timeout: 4 * TIMEOUT}, () => {
         await page.goto(`${broken.url}?animate=0`);
         assert.equal(await settled(page), 'error');
         const shown = await alertText(page);
-        assert.match(shown, new RegExp(`^shaders/${file.replace('.', '\\.')}: ${stage} shader failed to compile:\n`));
+        assert.match(shown, new RegExp(`^shaders/${file.replace('.', '\\.')}( \\(MODE \\d\\))?: ${stage} shader failed to compile:\n`));
         assert.ok(shown.includes(word), `the driver's log names ${word}: "${shown}"`);
         assert.match(shown, /ERROR|error/, 'the log is the driver\'s');
         assert.ok(logged.some((line) => line.includes(shown)), `the log is in the console: ${logged}`);
@@ -654,4 +670,181 @@ describe('shaders the driver cannot compile', {timeout: 4 * TIMEOUT}, () => {
       }
     });
   }
+});
+
+// PSNR of two PNG snapshots (bytes), over RGB, decoded by the page itself.
+async function psnrOf(page, a, b) {
+  return page.evaluate(async ([a, b]) => {
+    const pixels = async (base64) => {
+      const bitmap = await createImageBitmap(await (await fetch(`data:image/png;base64,${base64}`)).blob());
+      const context = new OffscreenCanvas(bitmap.width, bitmap.height).getContext('2d');
+      context.drawImage(bitmap, 0, 0);
+      return context.getImageData(0, 0, bitmap.width, bitmap.height).data;
+    };
+    const [p, q] = await Promise.all([pixels(a), pixels(b)]);
+    let sum = 0;
+    for (let i = 0; i < p.length; ++i) if (i % 4 !== 3) sum += (p[i] - q[i]) ** 2;
+    return sum === 0 ? Infinity : 10 * Math.log10(255 ** 2 / (sum / (p.length * 0.75)));
+  }, [a.toString('base64'), b.toString('base64')]);
+}
+
+describe('the surface settings: glass, roughness and mipmaps', {timeout: 4 * TIMEOUT}, () => {
+  test('the sliders and switches change the picture; eta - S below 1 is refused and the view stays', async () => {
+    const page = await open('?part=5&animate=0&size=128x128&cubemap=test-data/random-0');
+    assert.equal(await state(page), 'ready', await alertText(page));
+    const fetched = page.requested.length;
+    assert.ok(await page.locator('#ior').isVisible(), 'part 5 shows the glass controls');
+    let picture = await snapshot(page);
+    const expectChange = async (what) => {
+      const now = await snapshot(page);
+      assert.ok(!now.equals(picture), `${what} changes the picture`);
+      picture = now;
+    };
+    await page.locator('#ior').fill('1.2');
+    assert.equal(await page.locator('#ior-out').textContent(), '1.20');
+    await expectChange('ior 1.2');
+    await page.locator('#fresnel').uncheck();
+    await expectChange('Fresnel off');
+    await page.locator('#dispersion').fill('0.05');
+    await expectChange('dispersion 0.05');
+    // eta 1.02 with S = 0.05 would send red in below 1: the core refuses the pair by both names.
+    await page.locator('#ior').fill('1.02');
+    assert.match(await page.locator('#surface-note').textContent(), /ior.*dispersion|dispersion.*ior/);
+    assert.ok((await snapshot(page)).equals(picture), 'a refused setting leaves the view as it was');
+    assert.equal(await page.locator('#ior').inputValue(), '1.2', 'the slider goes back to the view\'s value');
+    await page.locator('#roughness').fill('0.5');
+    await expectChange('roughness 0.5 (the prefiltered map, built now)');
+    await page.locator('.parts label', {hasText: '1 Sphere'}).click();
+    assert.ok(await page.locator('#material').isHidden(), 'part 1 has no surface controls');
+    await page.locator('.parts label', {hasText: '3 Mirror'}).click();
+    assert.ok(await page.locator('#roughness').isVisible() && await page.locator('#ior').isHidden(),
+              'the mirror shows roughness only');
+    assert.deepEqual(page.requested.slice(fetched).filter((url) => !url.endsWith('.js')), [], 'nothing fetched again');
+    await page.close();
+  });
+});
+
+describe('the workbench: editing a part\'s shader, and checking a picture', {timeout: 6 * TIMEOUT}, () => {
+  const view = '?part=3&animate=0&size=128x128&eye=1.6,0.9,2.2&cubemap=test-data/random-0';
+  const editorText = (page) => page.evaluate(() => window.envmap.editor.text());
+  const setEditorText = (page, text) => page.evaluate((text) => window.envmap.editor.setText(text), text);
+  const built = (page) => page.waitForFunction(() => /^(Built|Not built)/.test(document.querySelector('.editor-status')?.textContent ?? ''),
+                                               null, {timeout: TIMEOUT});
+
+  test('an error is shown at its line, the last good program keeps drawing, a correct rewrite draws the same, Reset restores', async () => {
+    const page = await open(view);
+    assert.equal(await state(page), 'ready', await alertText(page));
+    const before = await snapshot(page);
+    await page.locator('#part3 summary').click();
+    await page.locator('#part3 button', {hasText: 'Edit'}).click();
+    await page.locator('#part3 .cm-editor').waitFor({timeout: TIMEOUT});
+    const original = await editorText(page);
+    const lines = original.split('\n');
+    const at = lines.findIndex((line) => line.includes('#elif MODE == MODE_MIRROR')) + 2;  // the line after it, 1-based
+    const broken = [...lines.slice(0, at - 1), '    vec3 oops = ;', ...lines.slice(at - 1)].join('\n');
+    await setEditorText(page, broken);
+    await built(page);
+    assert.match(await page.locator('.editor-status').textContent(), new RegExp(`^Not built \\(line ${at}\\)`));
+    assert.equal(await page.locator('.cm-error-line').count(), 1, 'one line is marked');
+    const marked = await page.locator('.cm-error-line').evaluate((line) => line.textContent);
+    assert.equal(marked.trim(), 'vec3 oops = ;', 'the marked line is the broken one');
+    assert.match(await alertText(page), /ERROR|error/, 'the driver\'s log is in the page\'s alert');
+    assert.ok((await snapshot(page)).equals(before), 'the last good program keeps drawing');
+
+    // reflect() written out by hand: the same picture.
+    const byHand = original.replace('environment(reflect(v_position - u_eye, normalize(v_normal)))',
+      'environment((v_position - u_eye) - 2.0*dot(normalize(v_normal), v_position - u_eye)*normalize(v_normal))');
+    assert.notEqual(byHand, original, 'the test still finds the mirror\'s lookup');
+    await page.waitForTimeout(50);
+    await setEditorText(page, byHand);
+    await page.waitForFunction(() => document.querySelector('.editor-status').textContent.startsWith('Built'), null, {timeout: TIMEOUT});
+    const db = await psnrOf(page, await snapshot(page), before);
+    console.log(`# reflect by hand against reflect(): ${db.toFixed(1)} dB`);
+    assert.ok(db >= 40, `a correct rewrite draws the same picture: ${db} dB`);
+
+    // The eye ray reversed: a wrong picture.
+    await setEditorText(page, original.replace('reflect(v_position - u_eye,', 'reflect(u_eye - v_position,'));
+    await page.waitForFunction(() => document.querySelector('.editor-status').textContent.startsWith('Built'), null, {timeout: TIMEOUT});
+    const wrong = await psnrOf(page, await snapshot(page), before);
+    assert.ok(wrong < 30, `the eye ray reversed is a different picture: ${wrong} dB`);
+    const liveCheck = async () => {
+      await page.locator('#part3 .editor-bar button', {hasText: 'Compare with the reference'}).click();
+      return page.locator('#part3 .editor-compare p').textContent();
+    };
+    assert.match(await liveCheck(), /: differs$/, 'the live check catches the reversed eye ray');
+    // +X and -X swapped (and mirrored): caught.
+    await setEditorText(page, original.replace('vec3 environment(vec3 direction) {', 'vec3 environment(vec3 direction) {\n    direction.x = -direction.x;'));
+    await page.waitForFunction(() => document.querySelector('.editor-status').textContent.startsWith('Built'), null, {timeout: TIMEOUT});
+    assert.match(await liveCheck(), /: differs$/, 'the live check catches two faces swapped');
+    // M_tex left out of the background: the quad's own NDC position as the direction.
+    await setEditorText(page, original.replace('texture(u_cube_map, v_direction)', 'texture(u_cube_map, v_position)'));
+    await page.waitForFunction(() => document.querySelector('.editor-status').textContent.startsWith('Built'), null, {timeout: TIMEOUT});
+    assert.match(await liveCheck(), /: differs$/, 'the live check catches M_tex left out');
+    await setEditorText(page, byHand);
+    await page.waitForFunction(() => document.querySelector('.editor-status').textContent.startsWith('Built'), null, {timeout: TIMEOUT});
+    assert.match(await liveCheck(), /: matches$/, 'the live check passes the hand-written reflect');
+
+    // Kept in this browser, but not built when the page opens again: it offers to restore them.
+    await page.reload();
+    await settled(page);
+    assert.ok((await snapshot(page)).equals(before), 'stored edits are not built on load');
+    await page.locator('#part3 summary').click();
+    await page.locator('#part3 button', {hasText: 'Restore my edits'}).click();
+    await page.locator('#part3 .cm-editor').waitFor({timeout: TIMEOUT});
+    await page.waitForFunction(() => document.querySelector('.editor-status')?.textContent.startsWith('Built'), null, {timeout: TIMEOUT});
+    assert.equal(await editorText(page), byHand, 'the last edits come back');
+    await page.locator('#part3 .editor-bar button', {hasText: 'Reset'}).click();
+    assert.ok((await snapshot(page)).equals(before), 'Reset draws the original program again');
+    assert.equal(await editorText(page), original);
+    assert.equal(await page.evaluate(() => localStorage.getItem('envmap-edit-part-3')), null, 'Reset forgets the edits');
+    await page.close();
+  });
+
+  test('the editor warns of a loop without a constant bound', async () => {
+    const page = await open(view);
+    await page.locator('#part3 summary').click();
+    await page.locator('#part3 button', {hasText: 'Edit'}).click();
+    await page.locator('#part3 .cm-editor').waitFor({timeout: TIMEOUT});
+    const original = await editorText(page);
+    await setEditorText(page, original.replace('void main() {', 'void main() {\n    for (int k = 0; k < int(u_eye.x); ++k) {}'));
+    await built(page);
+    assert.match(await page.locator('.editor-warning').textContent(), /loop without a constant bound/);
+    await page.close();
+  });
+
+  // A dropped picture: a DataTransfer with the file, as a drop from the desktop delivers it.
+  async function dropPicture(page, file, name) {
+    const bytes = readFileSync(file).toString('base64');
+    await page.evaluate(([bytes, name]) => {
+      const data = new DataTransfer();
+      data.items.add(new File([Uint8Array.from(atob(bytes), (c) => c.charCodeAt(0))], name, {type: 'image/png'}));
+      document.getElementById('check-drop').dispatchEvent(new DragEvent('drop', {dataTransfer: data, bubbles: true, cancelable: true}));
+    }, [bytes, name]);
+    await page.waitForFunction(() => !document.getElementById('check-verdict').hidden, null, {timeout: TIMEOUT});
+    return page.locator('#check-verdict').textContent();
+  }
+
+  test('"Check my picture": the native renderer\'s picture of the view matches, a mirrored one differs, a non-image is named', async () => {
+    const native = path.join(out, 'check-native.png');
+    execFileSync(RENDER, ['--part=3', '--size=128x128', '--eye=1.6,0.9,2.2', `--cubemap=${path.join(data, 'random-0')}`,
+                          `--output=${native}`]);
+    const mirrored = path.join(out, 'check-mirrored.png');
+    execFileSync('convert', [native, '-flop', mirrored]);
+    const page = await open(view);
+    assert.equal(await state(page), 'ready', await alertText(page));
+    const verdict = await dropPicture(page, native, 'mine.png');
+    console.log(`# check, native picture: ${verdict}`);
+    assert.match(verdict, /^mine\.png: \d+\.\d dB PSNR, .*: matches$/);
+    assert.ok(Number(/(\d+\.\d) dB/.exec(verdict)[1]) >= 35);
+    assert.ok(await page.locator('#check-pictures').isVisible());
+    assert.match(await dropPicture(page, mirrored, 'mirrored.png'), /^mirrored\.png: .*: differs$/);
+    assert.match(await page.locator('#check-verdict').getAttribute('class'), /differs/);
+    writeFileSync(path.join(out, 'not-an-image.png'), 'this is text');
+    assert.match(await dropPicture(page, path.join(out, 'not-an-image.png'), 'notes.png'), /^notes\.png: not a picture/);
+    const cli = await page.locator('#reference-cli').textContent();
+    assert.match(cli, /^envmap-render --part=3 --size=128x128 --eye=1\.6,0\.9,2\.2 --target=0,0,0 --up=0,1,0 --fovy=45 /);
+    await page.locator('#check').scrollIntoViewIfNeeded();
+    await page.screenshot({path: path.join(out, 'check-my-picture.png'), fullPage: false});
+    await page.close();
+  });
 });

@@ -1,0 +1,219 @@
+// The shader editor of the course page: CodeMirror 6 (npm, bundled into the site's editor.js at
+// build time by web/bundle-editor.mjs), loaded only when a reader presses "Edit". It knows nothing
+// of WebGL or the wasm: main.js gives it the text and a function that builds it, and it shows
+// where the build failed.
+import {EditorView, minimalSetup} from 'codemirror';
+import {cpp} from '@codemirror/lang-cpp';
+import {bracketMatching, indentOnInput} from '@codemirror/language';
+import {EditorState, StateEffect, StateField} from '@codemirror/state';
+import {Decoration, GutterMarker, gutter, highlightActiveLine, highlightActiveLineGutter, lineNumbers} from '@codemirror/view';
+
+// The lines the driver's log blames: "ERROR: 0:23: 'x' : undeclared identifier" (ANGLE, Mesa)
+// and "0(23) : error" (other drivers). Line numbers are those of the file as shown: the renderer
+// adds its #define after #version together with a #line directive.
+export function errorLines(log) {
+  const lines = new Map();
+  for (const row of log.split('\n')) {
+    const found = /(?:ERROR|WARNING):\s*\d+:(\d+):\s*(.*)/.exec(row) || /\d+\((\d+)\)\s*:\s*(?:error|warning)\s*\w*:?\s*(.*)/i.exec(row);
+    if (found && !lines.has(Number(found[1]))) lines.set(Number(found[1]), found[2].trim());
+  }
+  return lines;
+}
+
+// Loops a shader may not leave: a `while`, a `do`, or a `for` whose condition does not compare
+// the loop variable with a number. A loop that never ends can hang the browser's GPU process.
+export function unboundedLoops(text) {
+  const found = [];
+  text.split('\n').forEach((line, i) => {
+    const code = line.replace(/\/\/.*$/, '');
+    if (/\b(while|do)\b/.test(code)) found.push(i + 1);
+    const loop = /\bfor\s*\(([^;]*);([^;]*);/.exec(code);
+    if (loop && !/^\s*\w+\s*(<|<=|>|>=|!=)\s*[-+]?\d+(\.\d*)?\s*$/.test(loop[2])) found.push(i + 1);
+  });
+  return found;
+}
+
+const setErrors = StateEffect.define();
+class ErrorMarker extends GutterMarker {
+  constructor(message) {
+    super();
+    this.message = message;
+  }
+  toDOM() {
+    const mark = document.createElement('span');
+    mark.className = 'cm-error-marker';
+    mark.textContent = '●';
+    mark.title = this.message;
+    return mark;
+  }
+}
+// The failing lines: a marker in the gutter (the message as its tooltip) and the line tinted.
+const errorsField = StateField.define({
+  create: () => new Map(),
+  update(value, transaction) {
+    for (const effect of transaction.effects) if (effect.is(setErrors)) value = effect.value;
+    return transaction.docChanged && !transaction.effects.length ? new Map() : value;
+  },
+  provide: (field) => EditorView.decorations.from(field, (errors) => {
+    return (view) => {
+      const ranges = [];
+      for (const line of [...errors.keys()].sort((a, b) => a - b))
+        if (line >= 1 && line <= view.state.doc.lines)
+          ranges.push(Decoration.line({class: 'cm-error-line'}).range(view.state.doc.line(line).from));
+      return Decoration.set(ranges);
+    };
+  }),
+});
+const errorGutter = gutter({
+  class: 'cm-error-gutter',
+  lineMarker(view, line) {
+    const errors = view.state.field(errorsField);
+    const number = view.state.doc.lineAt(line.from).number;
+    return errors.has(number) ? new ErrorMarker(errors.get(number)) : null;
+  },
+  lineMarkerChange: (update) => update.transactions.some((t) => t.effects.some((e) => e.is(setErrors))),
+});
+
+// An editor in `parent` with `text`; onEdit(text) after each change, debounced by `delay` ms, and
+// onPending() at once.
+export function createEditor(parent, text, onEdit, onPending, delay = 400) {
+  let timer = 0;
+  const view = new EditorView({
+    parent,
+    state: EditorState.create({
+      doc: text,
+      extensions: [
+        // What an editor for a student needs: line numbers, undo, colouring, brackets; no completion.
+        minimalSetup, lineNumbers(), highlightActiveLine(), highlightActiveLineGutter(), bracketMatching(),
+        indentOnInput(), cpp(), errorsField, errorGutter,
+        EditorView.updateListener.of((update) => {
+          if (!update.docChanged) return;
+          onPending();
+          clearTimeout(timer);
+          timer = setTimeout(() => onEdit(view.state.doc.toString()), delay);
+        }),
+      ],
+    }),
+  });
+  return {
+    view,
+    text: () => view.state.doc.toString(),
+    setText(next) {
+      view.dispatch({changes: {from: 0, to: view.state.doc.length, insert: next}});
+    },
+    // Marks the lines of a driver's log (a Map from errorLines) and returns how many it marked.
+    showErrors(errors) {
+      view.dispatch({effects: setErrors.of(errors)});
+      return errors.size;
+    },
+    destroy: () => view.destroy(),
+  };
+}
+
+// The editor's own look, added to the page with the editor (style.css stays what the first frame needs).
+const STYLE = `
+.editor { margin: 6px 0 0; border: 1px solid var(--line); border-radius: 8px; overflow: hidden; background: var(--card); }
+.editor-bar { display: flex; flex-wrap: wrap; gap: 6px; padding: 6px; border-bottom: 1px solid var(--line); }
+.editor-status, .editor-warning { margin: 0; padding: 4px 10px; font-size: 0.88rem; color: var(--muted); }
+.editor-status.error, .editor-warning { color: #b3261e; }
+.editor-host .cm-editor { max-height: 70vh; font-size: 0.85rem; }
+.editor-host .cm-scroller { font-family: ui-monospace, SFMono-Regular, Menlo, Consolas, monospace; }
+.editor-compare { display: flex; gap: 10px; align-items: center; padding: 6px 10px; border-bottom: 1px solid var(--line); }
+.editor-compare[hidden] { display: none; }
+.editor-compare canvas { width: 128px; height: auto; border-radius: 4px; }
+.editor-compare p { margin: 0; font-size: 0.88rem; }
+.cm-error-line { background: rgba(220, 40, 30, 0.14); }
+.cm-error-gutter .cm-gutterElement { padding: 0 2px; color: #d93025; cursor: help; }
+`;
+let styled = false;
+function addStyle() {
+  if (styled) return;
+  styled = true;
+  document.head.append(Object.assign(document.createElement('style'), {textContent: STYLE}));
+}
+
+// Turns one part's fragment-shader listing into an editor with a toolbar. `page` is main.js's side:
+//   page.build(text) -> '' or the driver's log (the last good program keeps drawing on an error)
+//   page.reset()     -> back to the file's own program
+//   page.alert(text) -> the page's alert over the picture ('' hides it)
+//   page.store(text) -> keeps the edits in this browser (null forgets them)
+//   page.compare()   -> {line, heat: ImageData} of this view against the reference, or {error}
+// `text` is what the editor starts with (the file, or the stored edits the reader asked back).
+export function openEditor({listing, path, original, text, page}) {
+  addStyle();
+  const box = document.createElement('div');
+  box.className = 'editor';
+  const bar = document.createElement('div');
+  bar.className = 'editor-bar';
+  const button = (label, onClick) => {
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.textContent = label;
+    b.addEventListener('click', onClick);
+    bar.append(b);
+    return b;
+  };
+  const status = document.createElement('p');
+  status.className = 'editor-status';
+  status.setAttribute('role', 'status');
+  const warning = document.createElement('p');
+  warning.className = 'editor-warning';
+  warning.hidden = true;
+  const host = document.createElement('div');
+  host.className = 'editor-host';
+
+  const build = (source) => {
+    page.store(source === original ? null : source);
+    const loops = unboundedLoops(source);
+    warning.hidden = !loops.length;
+    warning.textContent = loops.length ? `Line ${loops.join(', ')}: a loop without a constant bound. A loop that ` +
+      'never ends can freeze this tab; give it a fixed number of steps (for (int k = 0; k < 64; ++k)).' : '';
+    const log = page.build(source);
+    const marked = editor.showErrors(errorLines(log));
+    status.textContent = log ? `Not built${marked ? ` (line ${[...errorLines(log).keys()].join(', ')})` : ''}: ` +
+      'the last program that built keeps drawing.' : 'Built: the picture shows your program.';
+    status.className = log ? 'editor-status error' : 'editor-status';
+    page.alert(log);
+    return !log;
+  };
+  const editor = createEditor(host, text, build, () => {
+    status.textContent = 'Editing…';
+    status.className = 'editor-status';
+  });
+  button('Reset', () => {
+    editor.setText(original);
+    page.store(null);
+    editor.showErrors(new Map());
+    page.reset();
+    page.alert('');
+    status.textContent = 'Back to the original file.';
+    status.className = 'editor-status';
+  });
+  button('Download', () => {
+    const link = document.createElement('a');
+    link.href = URL.createObjectURL(new Blob([editor.text()], {type: 'text/plain'}));
+    link.download = path.split('/').pop();
+    link.click();
+    setTimeout(() => URL.revokeObjectURL(link.href), 1000);
+  });
+  const result = document.createElement('div');
+  result.className = 'editor-compare';
+  result.hidden = true;
+  const heat = document.createElement('canvas');
+  const line = document.createElement('p');
+  result.append(heat, line);
+  button('Compare with the reference', () => {
+    const {error, heat: picture, line: text} = page.compare();
+    result.hidden = false;
+    line.textContent = error || text;
+    heat.hidden = !!error;
+    if (error) return;
+    heat.width = picture.width;
+    heat.height = picture.height;
+    heat.getContext('2d').putImageData(picture, 0, 0);
+  });
+  box.append(bar, warning, status, result, host);
+  listing.replaceWith(box);
+  if (text !== original) build(text);
+  return editor;
+}
