@@ -2,7 +2,7 @@
 
 #if defined(__EMSCRIPTEN__)
 #include <emscripten/em_js.h>
-#include <emscripten/html5.h>
+#include <emscripten/emscripten.h>
 #endif
 
 #if defined(__EMSCRIPTEN__)
@@ -12,6 +12,10 @@ EM_JS(GLuint, envmap_bound_framebuffer, (), {
     var framebuffer = GLctx.getParameter(0x8CA6 /* FRAMEBUFFER_BINDING */);
     return framebuffer ? framebuffer.name : 0;
 });
+// Enables a WebGL extension on the current context (WebGL enables one by getExtension): what
+// emscripten_webgl_enable_extension does, without the helpers for other extensions that it brings
+// into the page (1 KB gzip) when automatic enabling is off.
+EM_JS(int, envmap_enable_extension, (const char* name), { return GLctx.getExtension(UTF8ToString(name)) ? 1 : 0; });
 #endif
 
 namespace envmap {
@@ -45,7 +49,7 @@ std::string gl_description() {
 
 bool enable_float_render_targets() {
 #if defined(__EMSCRIPTEN__)
-    return emscripten_webgl_enable_extension(emscripten_webgl_get_current_context(), "EXT_color_buffer_float");
+    return envmap_enable_extension("EXT_color_buffer_float") != 0;
 #else
     return true;
 #endif
@@ -58,6 +62,17 @@ GLuint bound_framebuffer() {
     GLint framebuffer = 0;
     glGetIntegerv(GL_FRAMEBUFFER_BINDING, &framebuffer);
     return GLuint(framebuffer);
+#endif
+}
+
+void allocate_cube_map_levels(bool half_float, int size, int levels) {
+#if defined(__EMSCRIPTEN__)
+    glTexStorage2D(GL_TEXTURE_CUBE_MAP, levels, half_float ? GL_RGBA16F : GL_RGBA8, size, size);
+#else
+    for (int level = 0; level < levels; ++level)
+        for (int face = 0; face < 6; ++face)
+            glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, level, half_float ? GL_RGBA16F : GL_RGBA8, size >> level,
+                         size >> level, 0, GL_RGBA, half_float ? GL_HALF_FLOAT : GL_UNSIGNED_BYTE, nullptr);
 #endif
 }
 

@@ -103,4 +103,9 @@ bool enable_float_render_targets();
 // The framebuffer bound for drawing, to bind again after drawing elsewhere.
 GLuint bound_framebuffer();
 
+// Gives the bound cube-map texture `levels` mipmap levels without pixels, size x size at level 0,
+// in RGBA16F (half_float) or RGBA8. WebGL2 with glTexStorage2D (emscripten's glTexImage2D brings
+// its pixel-format tables into the page); desktop GL 3.3, which may lack it, level by level.
+void allocate_cube_map_levels(bool half_float, int size, int levels);
+
 }  // namespace envmap

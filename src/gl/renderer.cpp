@@ -271,32 +271,26 @@ Status Renderer::build_glossy() {
     if (!has_cube_map_) return Ok{};  // nothing to filter yet: made when the cube map comes
 
     // The texture: every level of every face, in half floats if the context renders into them.
-    const bool first_time = !glossy_;
-    if (first_time) {
-        glossy_ = Texture::create();
-        glossy_framebuffer_ = Framebuffer::create();
-    }
     const GLuint previous_framebuffer = bound_framebuffer();
+    if (!glossy_framebuffer_) glossy_framebuffer_ = Framebuffer::create();
     glBindFramebuffer(GL_FRAMEBUFFER, glossy_framebuffer_.id());
-    glActiveTexture(GL_TEXTURE2);
-    glBindTexture(GL_TEXTURE_CUBE_MAP, glossy_.id());
-    auto allocate = [&](bool half_float) {
-        for (int level = 0; level < kGlossyLevels; ++level)
-            for (int face = 0; face < kFaceCount; ++face)
-                glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, level, half_float ? GL_RGBA16F : GL_RGBA8,
-                             kGlossyBaseSize >> level, kGlossyBaseSize >> level, 0, GL_RGBA,
-                             half_float ? GL_HALF_FLOAT : GL_UNSIGNED_BYTE, nullptr);
-        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_CUBE_MAP_POSITIVE_X, glossy_.id(), 0);
-        return glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
-    };
-    if (first_time) {
+    auto allocate = [&](bool half_float) {  // a new texture each time: WebGL's storage is immutable
+        glossy_ = Texture::create();
+        glActiveTexture(GL_TEXTURE2);
+        glBindTexture(GL_TEXTURE_CUBE_MAP, glossy_.id());
         glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
         glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
         glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
         glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
         glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, kGlossyLevels - 1);
+        allocate_cube_map_levels(half_float, kGlossyBaseSize, kGlossyLevels);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_CUBE_MAP_POSITIVE_X, glossy_.id(), 0);
+        return glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    };
+    if (!glossy_) {
         glossy_state_.half_float = enable_float_render_targets() && allocate(true);
         if (!glossy_state_.half_float && !allocate(false)) {  // RGBA8: where half floats do not render
+            glossy_.reset();
             glBindFramebuffer(GL_FRAMEBUFFER, previous_framebuffer);
             glossy_failure_ = "glossy reflections: the context cannot render into a cube-map texture";
             return Error{glossy_failure_};
