@@ -98,10 +98,7 @@ Status Renderer::build_mode(Programs& programs, GlslDialect dialect, Mode mode, 
     ModeProgram& p = programs.modes[index];
     p.program = std::move(program).value();
     const GLuint id = p.program.id();
-    p.model = glGetUniformLocation(id, "u_model");
-    p.view = glGetUniformLocation(id, "u_view");
-    p.projection = glGetUniformLocation(id, "u_projection");
-    p.texture_matrix = glGetUniformLocation(id, "u_texture_matrix");
+    p.matrices.locate(id);
     p.eye = glGetUniformLocation(id, "u_eye");
     p.glossy_lod = glGetUniformLocation(id, "u_glossy_lod");
     p.ior = glGetUniformLocation(id, "u_ior");
@@ -111,6 +108,21 @@ Status Renderer::build_mode(Programs& programs, GlslDialect dialect, Mode mode, 
     glUniform1i(glGetUniformLocation(id, "u_normal_map"), 1);
     glUniform1i(glGetUniformLocation(id, "u_glossy"), 2);
     return Ok{};
+}
+
+void Renderer::VertexUniforms::locate(GLuint program) {
+    model = glGetUniformLocation(program, "u_model");
+    view = glGetUniformLocation(program, "u_view");
+    projection = glGetUniformLocation(program, "u_projection");
+    texture_matrix = glGetUniformLocation(program, "u_texture_matrix");
+}
+
+void Renderer::VertexUniforms::set(const glm::mat4& model_matrix, const glm::mat4& view_matrix,
+                                   const glm::mat4& projection_matrix, const glm::mat4& tex_matrix) const {
+    glUniformMatrix4fv(model, 1, GL_FALSE, glm::value_ptr(model_matrix));
+    glUniformMatrix4fv(view, 1, GL_FALSE, glm::value_ptr(view_matrix));
+    glUniformMatrix4fv(projection, 1, GL_FALSE, glm::value_ptr(projection_matrix));
+    glUniformMatrix4fv(texture_matrix, 1, GL_FALSE, glm::value_ptr(tex_matrix));
 }
 
 Status Renderer::build_prefilter(Programs& programs, GlslDialect dialect) {
@@ -131,10 +143,7 @@ Status Renderer::build_prefilter(Programs& programs, GlslDialect dialect) {
     PrefilterProgram& p = programs.prefilter;
     p.program = std::move(program).value();
     const GLuint id = p.program.id();
-    p.model = glGetUniformLocation(id, "u_model");
-    p.view = glGetUniformLocation(id, "u_view");
-    p.projection = glGetUniformLocation(id, "u_projection");
-    p.texture_matrix = glGetUniformLocation(id, "u_texture_matrix");
+    p.matrices.locate(id);
     p.roughness = glGetUniformLocation(id, "u_roughness");
     p.source_size = glGetUniformLocation(id, "u_source_size");
     p.min_lod = glGetUniformLocation(id, "u_min_lod");
@@ -304,9 +313,6 @@ Status Renderer::build_glossy() {
     const PrefilterProgram& p = programs_.prefilter;
     glUseProgram(p.program.id());
     const glm::mat4 identity(1.0f);
-    glUniformMatrix4fv(p.model, 1, GL_FALSE, glm::value_ptr(identity));
-    glUniformMatrix4fv(p.view, 1, GL_FALSE, glm::value_ptr(identity));
-    glUniformMatrix4fv(p.projection, 1, GL_FALSE, glm::value_ptr(identity));
     glUniform1f(p.source_size, float(cube_face_size_));
     glBindVertexArray(quad_vao_.id());
     for (int level = 0; level < kGlossyLevels; ++level) {
@@ -318,7 +324,7 @@ Status Renderer::build_glossy() {
         for (int face = 0; face < kFaceCount; ++face) {
             glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_CUBE_MAP_POSITIVE_X + face,
                                    glossy_.id(), level);
-            glUniformMatrix4fv(p.texture_matrix, 1, GL_FALSE, glm::value_ptr(face_matrix(face)));
+            p.matrices.set(identity, identity, identity, face_matrix(face));
             glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
         }
     }
@@ -382,10 +388,7 @@ void Renderer::draw(const Frame& frame) {
     const glm::mat4 projection = frame.camera.projection(float(frame.width) / float(frame.height));
     auto use = [&](const ModeProgram& program, const glm::mat4& v, const glm::mat4& p, const glm::mat4& tex) {
         glUseProgram(program.program.id());
-        glUniformMatrix4fv(program.model, 1, GL_FALSE, glm::value_ptr(identity));
-        glUniformMatrix4fv(program.view, 1, GL_FALSE, glm::value_ptr(v));
-        glUniformMatrix4fv(program.projection, 1, GL_FALSE, glm::value_ptr(p));
-        glUniformMatrix4fv(program.texture_matrix, 1, GL_FALSE, glm::value_ptr(tex));
+        program.matrices.set(identity, v, p, tex);
         glUniform3fv(program.eye, 1, glm::value_ptr(frame.camera.eye));
     };
 

@@ -6,6 +6,8 @@
 #include <array>
 #include <string>
 
+#include <glm/mat4x4.hpp>
+
 #include "core/cubemap.hpp"
 #include "core/frame.hpp"
 #include "core/image.hpp"
@@ -80,14 +82,21 @@ private:
         return mode == kModeMirror || mode == kModeBumpMirror || mode == kModeGlass;
     }
 
+    // The matrices of shaders/envmap.vert, which every program shares.
+    struct VertexUniforms {
+        GLint model = -1, view = -1, projection = -1, texture_matrix = -1;
+        void locate(GLuint program);
+        void set(const glm::mat4& model, const glm::mat4& view, const glm::mat4& projection,
+                 const glm::mat4& texture_matrix) const;
+    };
     struct ModeProgram {
         Program program;
-        GLint model = -1, view = -1, projection = -1, texture_matrix = -1, eye = -1;
-        GLint glossy_lod = -1, ior = -1, fresnel = -1;
+        VertexUniforms matrices;
+        GLint eye = -1, glossy_lod = -1, ior = -1, fresnel = -1;
     };
     struct PrefilterProgram {
         Program program;
-        GLint model = -1, view = -1, projection = -1, texture_matrix = -1;
+        VertexUniforms matrices;
         GLint roughness = -1, source_size = -1, min_lod = -1, samples = -1;
     };
     // The programs as built so far, from one set of sources and one compiled vertex stage.

@@ -34,19 +34,8 @@ namespace fs = std::filesystem;
 using test::TempDir;
 using Options = std::vector<std::string>;
 
-test::Completed run_render(const Options& args, const test::Environment& env = {}) {
-    TempDir capture;
-    std::vector<std::string> argv{ENVMAP_RENDER_EXE};
-    argv.insert(argv.end(), args.begin(), args.end());
-    const test::Completed run = test::run(argv, capture.path(), test::Seconds(60), env);
-    if (run.status == -1) ADD_FAILURE() << "envmap-render hung; killed after 60 s";
-    return run;
-}
-
-std::string describe(const test::Completed& run) {
-    return "exit " + std::to_string(run.status) + (run.signal ? ", signal " + std::to_string(run.signal) : "") +
-           "\nstderr: " + run.err + "\nstdout: " + run.out.substr(0, 400);
-}
+using test::describe;
+using test::run_render;
 
 Options operator+(Options a, const Options& b) {
     a.insert(a.end(), b.begin(), b.end());

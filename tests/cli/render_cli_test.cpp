@@ -19,21 +19,8 @@ namespace {
 namespace fs = std::filesystem;
 using test::TempDir;
 
-// Runs envmap-render with `args` (and `env` changed in this process's environment), stdout and
-// stderr captured in files. Killed if it takes longer than a minute: a hang is a failure too.
-test::Completed run_render(const std::vector<std::string>& args, const test::Environment& env = {}) {
-    TempDir capture;
-    std::vector<std::string> argv{ENVMAP_RENDER_EXE};
-    argv.insert(argv.end(), args.begin(), args.end());
-    const test::Completed run = test::run(argv, capture.path(), test::Seconds(60), env);
-    if (run.status == -1) ADD_FAILURE() << "envmap-render hung; killed after 60 s";
-    return run;
-}
-
-std::string describe(const test::Completed& run) {
-    return "exit " + std::to_string(run.status) + (run.signal ? ", signal " + std::to_string(run.signal) : "") +
-           "\nstderr: " + run.err + "\nstdout: " + run.out.substr(0, 400);
-}
+using test::describe;
+using test::run_render;
 
 // A folder with a random cube map in the posx..negz layout, and a random normal map beside it.
 struct Scene {

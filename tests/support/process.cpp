@@ -1,5 +1,9 @@
 #include "support/process.hpp"
 
+#include <gtest/gtest.h>
+
+#include "support/test_support.hpp"
+
 #include <algorithm>
 #include <csignal>
 #include <cstdio>
@@ -152,6 +156,20 @@ bool wait_until(const std::function<bool()>& done, Seconds timeout) {
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
     return true;
+}
+
+Completed run_render(const std::vector<std::string>& args, const Environment& env) {
+    TempDir capture;
+    std::vector<std::string> argv{ENVMAP_RENDER_EXE};
+    argv.insert(argv.end(), args.begin(), args.end());
+    const Completed completed = run(argv, capture.path(), Seconds(60), env);
+    if (completed.status == -1) ADD_FAILURE() << "envmap-render hung; killed after 60 s";
+    return completed;
+}
+
+std::string describe(const Completed& run) {
+    return "exit " + std::to_string(run.status) + (run.signal ? ", signal " + std::to_string(run.signal) : "") +
+           "\nstderr: " + run.err + "\nstdout: " + run.out.substr(0, 400);
 }
 
 }  // namespace envmap::test

@@ -73,6 +73,13 @@ private:
 Completed run(const std::vector<std::string>& argv, const std::string& scratch, Seconds timeout = Seconds(30),
               const Environment& env = {});
 
+// Runs envmap-render (ENVMAP_RENDER_EXE) with `args`, its output captured under a scratch folder;
+// a run past 60 s is killed and fails the test: a hang is a failure too.
+Completed run_render(const std::vector<std::string>& args, const Environment& env = {});
+
+// "exit 3\nstderr: ...\nstdout: ...", for a failed expectation's message.
+std::string describe(const Completed& run);
+
 // Polls `done` every 50 ms until it holds or the deadline passes.
 bool wait_until(const std::function<bool()>& done, Seconds timeout);
 
