@@ -364,8 +364,10 @@ TEST(CourseLayout, SameFacesGiveTheIdenticalPicture) {
 // in the bump path for a flat map (a missing 2c - 1, an sRGB decode of the map, a frame whose third
 // column is not n), which tilt the normal by tenths of a radian: tens of levels.
 
-// A cube map whose texel centres hold the colour (1 + d) / 2 of their own direction d (unit).
-CubeMap direction_cube_map(int size) {
+// A cube map whose texel centres hold a colour made from their own unit direction d: `levels(d)`,
+// each channel in 0..255.
+template <class Levels>
+CubeMap cube_map_of_directions(int size, Levels levels) {
     CubeMap cube;
     for (int f = 0; f < kFaceCount; ++f) {
         cube.faces[f] = solid_image(size, size, 0, 0, 0);
@@ -375,13 +377,18 @@ CubeMap direction_cube_map(int size) {
                 // The GL spec's table run backwards: the direction with this face, sc and tc.
                 const glm::dvec3 directions[kFaceCount] = {{1, -tc, -sc}, {-1, -tc, sc}, {sc, 1, tc},
                                                            {sc, -1, -tc}, {sc, -tc, 1},  {-sc, -tc, -1}};
-                const glm::dvec3 colour = (1.0 + glm::normalize(directions[f])) * 127.5;
+                const glm::dvec3 colour = levels(glm::normalize(directions[f]));
                 for (int c = 0; c < 3; ++c)
                     cube.faces[f].rgba[(std::size_t(j) * size + i) * 4 + c] = std::uint8_t(std::lround(colour[c]));
             }
         }
     }
     return cube;
+}
+
+// The colour (1 + d) / 2 of each texel's own direction d.
+CubeMap direction_cube_map(int size) {
+    return cube_map_of_directions(size, [](const glm::dvec3& d) { return (1.0 + d) * 127.5; });
 }
 
 TEST(FlatNormalMap, BumpMirrorEqualsMirror) {
@@ -474,25 +481,12 @@ TEST(Glass, FresnelAndDispersionChangeThePicture) {
 // Two environments: white noise (every texel its own random colour: the hardest to filter) and a
 // smooth one with detail at every scale (the colour of a direction and a few harmonics of it).
 CubeMap harmonic_cube_map(int size) {
-    CubeMap cube;
-    for (int f = 0; f < kFaceCount; ++f) {
-        cube.faces[f] = solid_image(size, size, 0, 0, 0);
-        for (int j = 0; j < size; ++j) {
-            for (int i = 0; i < size; ++i) {
-                const double sc = 2.0 * (i + 0.5) / size - 1.0, tc = 2.0 * (j + 0.5) / size - 1.0;
-                const glm::dvec3 directions[kFaceCount] = {{1, -tc, -sc}, {-1, -tc, sc}, {sc, 1, tc},
-                                                           {sc, -1, -tc}, {sc, -tc, 1},  {-sc, -tc, -1}};
-                const glm::dvec3 d = glm::normalize(directions[f]);
-                const glm::dvec3 colour(0.5 + 0.5 * std::sin(3.0 * d.x + 1.0) * std::cos(2.0 * d.y),
-                                        0.5 + 0.45 * std::sin(7.0 * d.y + 2.0 * d.z),
-                                        0.5 + 0.5 * std::cos(13.0 * d.z - 5.0 * d.x));
-                for (int c = 0; c < 3; ++c)
-                    cube.faces[f].rgba[(std::size_t(j) * size + i) * 4 + c] =
-                        std::uint8_t(std::lround(255.0 * std::clamp(colour[c], 0.0, 1.0)));
-            }
-        }
-    }
-    return cube;
+    return cube_map_of_directions(size, [](const glm::dvec3& d) {
+        const glm::dvec3 colour(0.5 + 0.5 * std::sin(3.0 * d.x + 1.0) * std::cos(2.0 * d.y),
+                                0.5 + 0.45 * std::sin(7.0 * d.y + 2.0 * d.z),
+                                0.5 + 0.5 * std::cos(13.0 * d.z - 5.0 * d.x));
+        return 255.0 * glm::clamp(colour, 0.0, 1.0);
+    });
 }
 
 // The bar of the issue: 35 dB against the exact integral. The map's levels are 1/6 apart in r
