@@ -78,15 +78,6 @@ std::string mode_label(int mode, bool glossy) {
     return std::string(" (MODE ") + char('0' + mode) + (glossy ? ", GLOSSY 1)" : ")");
 }
 
-// Compiles a fragment stage (`defines` after its #version) and links it with the compiled vertex
-// stage; `named` are the files the link log names.
-Result<Program> compile_and_link(const Shader& vertex, const ShaderSource& fragment, const ShaderSources& named,
-                                 GlslDialect dialect, const std::string& defines = {}) {
-    Result<Shader> compiled = compile_shader(GL_FRAGMENT_SHADER, fragment, dialect, defines);
-    if (!compiled) return Error{compiled.error()};
-    return link_program(vertex, *compiled, named);
-}
-
 }  // namespace
 
 Status Renderer::build_mode(Programs& programs, GlslDialect dialect, Mode mode, bool glossy) {
@@ -97,7 +88,9 @@ Status Renderer::build_mode(Programs& programs, GlslDialect dialect, Mode mode, 
     if (glossy) defines += "#define GLOSSY 1\n";
     // The file's path in messages says which program it was: "shaders/envmap.frag (MODE 4): ...".
     const ShaderSource source{programs.sources.fragment.path + mode_label(mode, glossy), programs.sources.fragment.text};
-    Result<Program> program = compile_and_link(programs.vertex, source, programs.sources, dialect, defines);
+    Result<Shader> fragment = compile_shader(GL_FRAGMENT_SHADER, source, dialect, defines);
+    Result<Program> program = fragment ? link_program(programs.vertex, *fragment, programs.sources)
+                                       : Result<Program>(Error{fragment.error()});
     if (!program) {
         programs.failures[index] = program.error();
         return Error{program.error()};
@@ -138,8 +131,11 @@ Status Renderer::build_prefilter(Programs& programs, GlslDialect dialect) {
     const ShaderSource& source = programs.sources.prefilter;
     Result<Program> program = Error{"the prefilter shader (shaders/prefilter.frag) was not given: glossy "
                                     "reflections need it, and a roughness above 0 draws the exact mirror"};
-    if (!source.text.empty())
-        program = compile_and_link(programs.vertex, source, ShaderSources{programs.sources.vertex, source}, dialect);
+    if (!source.text.empty()) {
+        Result<Shader> fragment = compile_shader(GL_FRAGMENT_SHADER, source, dialect);
+        const ShaderSources pair{programs.sources.vertex, source};
+        program = fragment ? link_program(programs.vertex, *fragment, pair) : Result<Program>(Error{fragment.error()});
+    }
     if (!program) {
         programs.prefilter_failure = program.error();
         return Error{program.error()};
