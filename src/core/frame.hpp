@@ -33,6 +33,25 @@ constexpr float kMaxRoughness = 1.0f;   // GGX roughness r, alpha = r^2; 0 is th
 constexpr int kMinSubdivisions = 0;
 constexpr int kMaxSubdivisions = 8;
 
+// How the environment's values become the screen's (--tonemap, tonemap=). HDR sources are linear
+// radiance L, shown as srgb_encode(tonemap(2^exposure * L)) per channel. 8-bit sources are shown as
+// stored unless an exposure other than 0 or a tone map is given; then their values are decoded from
+// sRGB to linear first and shown the same way. Auto: aces for HDR sources, nothing for 8-bit ones.
+enum class Tonemap : int {
+    Auto = 0,
+    Aces = 1,      // Narkowicz 2015: x(2.51x + 0.03) / (x(2.43x + 0.59) + 0.14), clamped to [0, 1]
+    Reinhard = 2,  // x / (1 + x)
+    Clamp = 3,     // min(1, x)
+};
+constexpr float kMinExposure = -16.0f;  // EV, stops
+constexpr float kMaxExposure = 16.0f;
+
+// What the picture shows (--view, view=): the shaded picture, or a debug view of every lookup of
+// the environment: its direction d as colour 0.5 + 0.5 d, or which face it lands on (face_colour in
+// cubemap.hpp); in part 4, uv shows the normal map's (u, v) as (u, v, 0). In part 5 the direction
+// and face views show the refracted exit ray t2 (of the green channel).
+enum class View : int { Shaded = 0, Direction = 1, Face = 2, Uv = 3 };
+
 struct Frame {
     Part part = Part::Mirror;
     Camera camera;
@@ -55,7 +74,20 @@ struct Frame {
     // Trilinear filtering (mipmaps) of the environment; off as in the course, where a minified
     // environment sparkles.
     bool mipmaps = false;
+
+    // Exposure (EV) and tone map of the environment's values; the debug view.
+    float exposure = 0.0f;
+    Tonemap tonemap = Tonemap::Auto;
+    View view = View::Shaded;
 };
+
+// Whether the environment's values are tone mapped (see Tonemap), and with which curve.
+inline bool tone_mapped(const Frame& frame, bool hdr_source) {
+    return hdr_source || frame.tonemap != Tonemap::Auto || frame.exposure != 0.0f;
+}
+inline Tonemap effective_tonemap(const Frame& frame) {
+    return frame.tonemap == Tonemap::Auto ? Tonemap::Aces : frame.tonemap;
+}
 
 // Whether the frame's sphere is drawn glossy (roughness above 0 on a part that reflects).
 inline bool glossy(const Frame& frame) {

@@ -1,4 +1,5 @@
-// Images as the renderer takes them: 8-bit RGBA, top row first, whatever the file held.
+// Images as the renderer takes them: 8-bit RGBA (PNG, JPEG) or half-float RGBA (Radiance .hdr, linear
+// radiance), top row first, whatever the file held.
 #pragma once
 
 #include <cstdint>
@@ -14,7 +15,12 @@ namespace envmap {
 struct Image {
     int width = 0;
     int height = 0;
-    std::vector<std::uint8_t> rgba;  // width * height * 4 bytes, top row first
+    std::vector<std::uint8_t> rgba;  // width * height * 4 bytes, top row first (8-bit sources)
+    // HDR sources instead: width * height * 4 half floats (IEEE binary16 bits, linear radiance,
+    // alpha 1), top row first; then `rgba` is empty. GL takes them as RGBA16F / HALF_FLOAT.
+    std::vector<std::uint16_t> half;
+    bool hdr() const { return !half.empty(); }
+    int bytes_per_texel() const { return hdr() ? 8 : 4; }
 };
 
 // What an image file's header says. Reading it allocates nothing for pixels.
