@@ -24,4 +24,31 @@ const char* part_title(Part part) {
     return "unknown part";
 }
 
+const char* tonemap_name(Tonemap tonemap) {
+    switch (tonemap) {
+        case Tonemap::Auto: return "auto";
+        case Tonemap::Aces: return "aces";
+        case Tonemap::Reinhard: return "reinhard";
+        case Tonemap::Clamp: return "clamp";
+    }
+    return "?";
+}
+
+const char* view_name(View view) {
+    switch (view) {
+        case View::Shaded: return "shaded";
+        case View::Direction: return "direction";
+        case View::Face: return "face";
+        case View::Uv: return "uv";
+    }
+    return "?";
+}
+
+glm::vec3 face_view_colour(int face) {
+    // Opposite faces in opposite hues: +X red, -X cyan, +Y green, -Y magenta, +Z blue, -Z yellow.
+    static const glm::vec3 kColours[6] = {{1.0f, 0.2f, 0.2f}, {0.0f, 0.8f, 0.8f}, {0.2f, 0.8f, 0.2f},
+                                          {0.8f, 0.2f, 0.8f}, {0.2f, 0.4f, 1.0f}, {1.0f, 0.8f, 0.0f}};
+    return face >= 0 && face < 6 ? kColours[face] : glm::vec3(0.0f);
+}
+
 }  // namespace envmap

@@ -52,6 +52,17 @@ constexpr float kMaxExposure = 16.0f;
 // and face views show the refracted exit ray t2 (of the green channel).
 enum class View : int { Shaded = 0, Direction = 1, Face = 2, Uv = 3 };
 
+// The option values, for the options and messages: "aces", "reinhard", "clamp" ("auto" for Auto);
+// "shaded", "direction", "face", "uv".
+const char* tonemap_name(Tonemap tonemap);
+const char* view_name(View view);
+
+// The colour of cube face `face` (GL order: +X, -X, +Y, -Y, +Z, -Z) in the face view: six flat,
+// distinct colours whose channels are multiples of 0.2, so that 8 bits hold them exactly (k * 51).
+// shaders/envmap.frag has the same numbers (FACE_COLOURS). The face is the GL major-axis rule's,
+// ties going to x before y before z, and 0 to the positive face.
+glm::vec3 face_view_colour(int face);
+
 struct Frame {
     Part part = Part::Mirror;
     Camera camera;

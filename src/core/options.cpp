@@ -58,6 +58,25 @@ Result<bool> store(const Argument& argument, T& target, Parse parse) {
     return true;
 }
 
+// One of a few words: the value whose name (`name_of`) it is, among `values`.
+template <class T, std::size_t N>
+Result<T> parse_word(std::string_view text, const T (&values)[N], const char* (*name_of)(T), const char* expected) {
+    for (const T value : values)
+        if (text == name_of(value)) return value;
+    return Error{std::string("expected ") + expected + ", got \"" + printable(text.substr(0, 64)) + "\""};
+}
+
+// Auto is the default, not a value to give: leaving --tonemap out is how to ask for it.
+Result<Tonemap> parse_tonemap(std::string_view text) {
+    static const Tonemap kValues[] = {Tonemap::Aces, Tonemap::Reinhard, Tonemap::Clamp};
+    return parse_word(text, kValues, tonemap_name, "aces, reinhard or clamp");
+}
+
+Result<View> parse_view(std::string_view text) {
+    static const View kValues[] = {View::Shaded, View::Direction, View::Face, View::Uv};
+    return parse_word(text, kValues, view_name, "shaded, direction, face or uv");
+}
+
 Result<float> parse_positive(std::string_view text) {
     Result<float> value = parse_float(text);
     if (value && *value <= 0.0f) return Error{"expected a number above 0, got " + std::string(text)};
@@ -74,7 +93,8 @@ Result<bool> apply_scene_option(const Argument& argument, SceneOptions& options)
                              name == "--up" || name == "--fovy" || name == "--near" || name == "--far" ||
                              name == "--cubemap" || name == "--normalmap" || name == "--subdivisions" ||
                              name == "--ior" || name == "--dispersion" || name == "--fresnel" ||
-                             name == "--roughness" || name == "--mipmaps";
+                             name == "--roughness" || name == "--mipmaps" || name == "--exposure" ||
+                             name == "--tonemap" || name == "--view";
     if (!takes_value) return false;
     if (!argument.has_value) return Error{name + ": missing value"};
 
@@ -86,6 +106,9 @@ Result<bool> apply_scene_option(const Argument& argument, SceneOptions& options)
     if (name == "--roughness") return store(argument, frame.roughness, number_from(0.0f, kMaxRoughness));
     if (name == "--fresnel") return store(argument, frame.fresnel, parse_bool);
     if (name == "--mipmaps") return store(argument, frame.mipmaps, parse_bool);
+    if (name == "--exposure") return store(argument, frame.exposure, number_from(kMinExposure, kMaxExposure));
+    if (name == "--tonemap") return store(argument, frame.tonemap, parse_tonemap);
+    if (name == "--view") return store(argument, frame.view, parse_view);
 
     if (name == "--part") return store(argument, frame.part, parse_part);
     if (name == "--eye") return store(argument, camera.eye, parse_vec3);
@@ -128,6 +151,8 @@ Status validate_scene(const SceneOptions& options) {
                      "entering the glass would reflect totally); got " + format_number(ior) + " - " +
                      format_number(dispersion) + " = " + format_number(ior - dispersion)};
     }
+    if (options.frame.view == View::Uv && options.frame.part != Part::BumpMirror)
+        return Error{"--view: uv shows the normal map's coordinates, which only part 4 has"};
     // Numbers that are finite one by one can still overflow together (a target at 3e38, a far plane
     // of 3e38 with a near plane of 1e10, a field of view of 1e-38 degrees): the renderer needs
     // finite matrices, or it draws nothing and says nothing.
@@ -167,7 +192,15 @@ const char* scene_options_help() {
            "                       off shows the light through the ball alone)\n"
            "  --roughness R        parts 3-5: GGX roughness 0-1; 0 is the exact mirror (default 0)\n"
            "  --mipmaps on|off     trilinear filtering (mipmaps) of the cube map (default off,\n"
-           "                       as in the course)\n";
+           "                       as in the course)\n"
+           "  --exposure EV        exposure in stops, -16 to 16: the environment's linear values\n"
+           "                       times 2^EV before the tone map (default 0)\n"
+           "  --tonemap T          aces, reinhard or clamp: how linear values become the screen's\n"
+           "                       (sRGB-encoded); default aces for HDR environments; 8-bit ones are\n"
+           "                       shown as stored unless --exposure or --tonemap is given\n"
+           "  --view V             shaded, or a debug view of every lookup: direction (0.5 + 0.5 d),\n"
+           "                       face (one colour per cube face), uv (part 4: the normal map's\n"
+           "                       u, v) (default shaded)\n";
 }
 
 }  // namespace envmap

@@ -33,7 +33,8 @@ Result<std::vector<Argument>> split_arguments(int argc, const char* const* argv,
                                               std::initializer_list<std::string_view> flags);
 
 // Applies one scene option (--part, --size, --eye, --target, --up, --fovy, --near, --far,
-// --cubemap, --normalmap, --subdivisions, --ior, --dispersion, --fresnel, --roughness, --mipmaps).
+// --cubemap, --normalmap, --subdivisions, --ior, --dispersion, --fresnel, --roughness, --mipmaps,
+// --exposure, --tonemap, --view).
 // Returns false for an option that is not a scene option, and an error naming the option and what
 // it takes for a bad value.
 Result<bool> apply_scene_option(const Argument& argument, SceneOptions& options);
@@ -44,7 +45,7 @@ inline bool ior_and_dispersion_fit(float ior, float dispersion) {
 }
 
 // Checks what single options cannot: eye != target, up not along the line of sight, near < far,
-// ior - dispersion at least 1.
+// ior - dispersion at least 1, --view uv only in part 4.
 Status validate_scene(const SceneOptions& options);
 
 // Help lines for the scene options, for --help.
