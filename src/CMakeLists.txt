@@ -5,7 +5,9 @@ add_library(envmap_core STATIC
   core/compare.cpp
   core/cubemap.cpp
   core/decimal.cpp
+  core/environment.cpp
   core/frame.cpp
+  core/hdr.cpp
   core/image.cpp
   core/image_codec.cpp
   core/limits.cpp

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "hdr.hpp"
+
 namespace envmap {
 
 const std::array<CubeMapLayout, 4> kCubeMapLayouts = {{
@@ -12,7 +14,7 @@ const std::array<CubeMapLayout, 4> kCubeMapLayouts = {{
     {"course cm_*", {"cm_left", "cm_right", "cm_top", "cm_bottom", "cm_back", "cm_front"}, true},
 }};
 
-const std::array<const char*, 3> kImageExtensions = {".png", ".jpg", ".jpeg"};
+const std::array<const char*, 4> kImageExtensions = {".png", ".jpg", ".jpeg", ".hdr"};
 
 const char* face_label(Face face) {
     static const char* const labels[kFaceCount] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
@@ -46,9 +48,15 @@ Result<CubeMap> decode_cube_map(const std::array<std::string_view, kFaceCount>& 
         sizes[i] = *info;
     }
     if (Status shapes = validate_faces(sizes, names); !shapes) return Error{shapes.error()};
+    // One texture holds all six, so they share one format: half floats or 8 bits.
+    const bool hdr = is_radiance(bytes[0]);
+    for (int i = 1; i < kFaceCount; ++i)
+        if (is_radiance(bytes[i]) != hdr)
+            return Error{names[i] + ": " + (hdr ? "an 8-bit image, but " : "a Radiance HDR image, but ") + names[0] +
+                         " is " + (hdr ? "HDR" : "8-bit") + "; all six faces must be HDR or all 8-bit"};
     const int size = sizes[0].width;
-    if (Status fits = check_texture_budget(names[0], "six faces of " + size_text(size, size) + " need", cube_map_bytes(size), 0,
-                                           limits);
+    if (Status fits = check_texture_budget(names[0], "six faces of " + size_text(size, size) + " need",
+                                           cube_map_bytes(size, hdr ? 8 : 4), 0, limits);
         !fits)
         return Error{fits.error()};
 

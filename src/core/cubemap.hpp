@@ -29,8 +29,8 @@ struct CubeMapLayout {
 
 // The four layouts we recognise, in the order they are looked for.
 extern const std::array<CubeMapLayout, 4> kCubeMapLayouts;
-// The file extensions tried for every stem, in order.
-extern const std::array<const char*, 3> kImageExtensions;
+// The file extensions tried for every stem, in order (.hdr: Radiance, decoded to half floats).
+extern const std::array<const char*, 4> kImageExtensions;
 
 struct CubeMap {
     std::array<Image, kFaceCount> faces;  // GL order, rows already in GL orientation (t = 0 first)
@@ -44,7 +44,8 @@ Status validate_faces(const std::array<ImageInfo, kFaceCount>& sizes,
                       const std::array<std::string, kFaceCount>& names);
 
 // Decodes six face files (bytes in GL order) into a cube map. Every header is read and checked
-// first (sizes, square, all alike, the memory budget), so nothing is decoded for a bad set.
+// first (sizes, square, all alike, all HDR or all 8-bit, the memory budget at 8 bytes a texel for
+// HDR faces), so nothing is decoded for a bad set.
 Result<CubeMap> decode_cube_map(const std::array<std::string_view, kFaceCount>& bytes,
                                 const std::array<std::string, kFaceCount>& names, bool flip_rows,
                                 const TextureLimits& limits = {});

@@ -9,6 +9,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "image.hpp"
 #include "result.hpp"
@@ -26,5 +27,11 @@ Result<ImageInfo> read_hdr_info(std::string_view bytes, const std::string& name)
 // Decodes into half-float RGBA (Image::half), linear radiance, alpha 1. Every scanline is walked and
 // bounded: a file cut short or corrupt is refused with a message naming the file and the scanline.
 Result<Image> decode_hdr(std::string_view bytes, const std::string& name);
+
+// Encodes width * height linear RGB floats (top row first, 3 a pixel) as a Radiance file: the
+// header, "-Y H +X W", and flat scanlines or, with `run_length` (and 8 <= width <= 32767, where
+// the format allows it), new-style run-length ones. Negative and NaN values are written as 0. The
+// bytes, in memory; tools and tests make their inputs with it.
+std::string encode_hdr(int width, int height, const std::vector<float>& rgb, bool run_length);
 
 }  // namespace envmap

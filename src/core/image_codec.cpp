@@ -1,10 +1,13 @@
-// Decoding PNG and JPEG bytes. Dimensions and file structure are checked before any pixel memory
-// is allocated, so a hostile header cannot make us allocate gigabytes.
+// Decoding PNG and JPEG bytes (and dispatching Radiance .hdr bytes to hdr.cpp). Dimensions and file
+// structure are checked before any pixel memory is allocated, so a hostile header cannot make us
+// allocate gigabytes.
 #include "image.hpp"
 
 #include <cstdint>
 
 #include <stb/stb_image.h>  // its implementation: stb_image.cpp
+
+#include "hdr.hpp"
 
 namespace envmap {
 namespace {
@@ -160,6 +163,7 @@ std::string stb_reason() {
 }  // namespace
 
 Result<ImageInfo> read_image_info(std::string_view bytes, const std::string& name) {
+    if (is_radiance(bytes)) return read_hdr_info(bytes, name);
     const bool png = starts_with(bytes, kPngMagic), jpeg = starts_with(bytes, kJpegMagic);
     if (bytes.empty()) return Error{name + ": empty file, expected a PNG or JPEG image"};
     if (!png && !jpeg) return Error{name + ": not a PNG or JPEG image"};
@@ -201,6 +205,7 @@ Result<ImageInfo> read_image_info(std::string_view bytes, const std::string& nam
 }
 
 Result<Image> decode_image(std::string_view bytes, const std::string& name) {
+    if (is_radiance(bytes)) return decode_hdr(bytes, name);  // checks as it goes: one walk, not two
     Result<ImageInfo> info = read_image_info(bytes, name);
     if (!info) return Error{info.error()};
 

@@ -26,8 +26,10 @@ Status check_normal_map_size(const std::string& name, int width, int height, con
     return check_side(name, width, height, limits.max_normal_map, limits.device_max_texture, "a normal map");
 }
 
-std::uint64_t cube_map_bytes(int side) { return 6 * texture_bytes(side, side); }
-std::uint64_t texture_bytes(int width, int height) { return std::uint64_t(width) * std::uint64_t(height) * 4; }
+std::uint64_t cube_map_bytes(int side, int bytes_per_texel) { return 6 * texture_bytes(side, side, bytes_per_texel); }
+std::uint64_t texture_bytes(int width, int height, int bytes_per_texel) {
+    return std::uint64_t(width) * std::uint64_t(height) * std::uint64_t(bytes_per_texel);
+}
 
 Status check_texture_budget(const std::string& name, const std::string& what, std::uint64_t bytes,
                             std::uint64_t taken, const TextureLimits& limits) {

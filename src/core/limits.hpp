@@ -30,9 +30,10 @@ struct TextureLimits {
 Status check_cube_face_size(const std::string& name, int width, int height, const TextureLimits& limits);
 Status check_normal_map_size(const std::string& name, int width, int height, const TextureLimits& limits);
 
-// Bytes of RGBA8 texture memory: a cube map with faces of `side` pixels, and a 2-D texture.
-std::uint64_t cube_map_bytes(int side);
-std::uint64_t texture_bytes(int width, int height);
+// Bytes of texture memory: a cube map with faces of `side` pixels, and a 2-D texture; 4 bytes a
+// texel for RGBA8, 8 for the half floats of HDR images (Image::bytes_per_texel).
+std::uint64_t cube_map_bytes(int side, int bytes_per_texel = 4);
+std::uint64_t texture_bytes(int width, int height, int bytes_per_texel = 4);
 
 // Whether a texture of `bytes` fits in the budget beside the `taken` bytes of the scene's other
 // textures. `what` says what needs the memory, with its verb ("six faces of 256x256 need", "1024x512

@@ -1,5 +1,7 @@
 #include "files.hpp"
 
+#include "core/hdr.hpp"
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -70,17 +72,38 @@ Result<std::vector<std::string>> list_files(const std::string& folder) {
 }
 
 Result<CubeMapFiles> find_cube_map_files(const std::string& folder) {
+    std::error_code error;
+    if (fs::is_regular_file(folder, error)) {
+        CubeMapFiles files;
+        files.paths.fill(folder);
+        return files;
+    }
     Result<std::vector<std::string>> names = list_files(folder);
     if (!names) {
-        std::error_code error;
         if (fs::exists(folder, error) && !fs::is_directory(folder, error))
-            return Error{folder + ": not a folder (a cube map is a folder of six faces)"};
+            return Error{folder + ": not a folder or an image file (a cube map is a folder of six faces, or one "
+                                  "panorama, cross or strip)"};
         return Error{names.error()};
     }
     return match_cube_map_files(folder, *names);
 }
 
+Result<CubeMap> load_environment(const std::string& path, const TextureLimits& limits) {
+    Result<std::string> bytes = read_texture_file(path, limits);
+    if (!bytes) return Error{bytes.error()};
+    Result<ImageInfo> info = read_image_info(*bytes, path);
+    if (!info) return Error{info.error()};
+    const int bytes_per_texel = is_radiance(*bytes) ? 8 : 4;
+    Result<EnvironmentKind> kind = check_environment(*info, bytes_per_texel, path, limits);
+    if (!kind) return Error{kind.error()};
+    Result<Image> image = decode_image(*bytes, path);
+    if (!image) return Error{image.error()};
+    return unwrap_environment(*image, *kind, path, limits);
+}
+
 Result<CubeMap> load_cube_map(const std::string& folder, const TextureLimits& limits) {
+    std::error_code error;
+    if (fs::is_regular_file(folder, error)) return load_environment(folder, limits);
     Result<CubeMapFiles> files = find_cube_map_files(folder);
     if (!files) return Error{files.error()};
     std::array<std::string, kFaceCount> bytes;

@@ -197,7 +197,7 @@ TEST(SilhouetteBand, NoSilhouetteNothingLeftOut) {
 // --- PSNR, share, verdict ---
 
 Image grey(int width, int height, std::uint8_t value) {
-    Image image{width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 4, value)};
+    Image image{width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 4, value), {}};
     for (std::size_t p = 3; p < image.rgba.size(); p += 4) image.rgba[p] = 255;
     return image;
 }

@@ -161,12 +161,17 @@ TEST(CubeMapErrors, MissingFolder) {
 }
 
 TEST(CubeMapErrors, FileInsteadOfFolder) {
+    // A file is taken as a one-file environment (environment.hpp); a square image is none.
     TempDir dir;
     test::write_file(dir.file("sky.png"), test::png_of(test::random_image(4, 4, 1)));
     Result<CubeMap> loaded = load_cube_map(dir.file("sky.png"));
     ASSERT_FALSE(loaded);
     EXPECT_CONTAINS(loaded.error(), dir.file("sky.png"));
-    EXPECT_CONTAINS(loaded.error(), "not a folder");
+    EXPECT_CONTAINS(loaded.error(), "4x4 is not the shape of an environment");
+    test::write_file(dir.file("sky.txt"), "no image");
+    loaded = load_cube_map(dir.file("sky.txt"));
+    ASSERT_FALSE(loaded);
+    EXPECT_CONTAINS(loaded.error(), dir.file("sky.txt") + ": not a PNG or JPEG image");
 }
 
 TEST(CubeMapErrors, MissingFaceNamesTheFaceAndTheLayoutsLookedFor) {

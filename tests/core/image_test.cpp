@@ -117,7 +117,7 @@ TEST(DecodeImage, PngWrittenByWritePngRoundTrips) {
 
 TEST(DecodeImage, Jpeg) {
     // Four flat 8x8 blocks (JPEG's own block size), so that compression keeps each colour.
-    Image original{16, 16, std::vector<std::uint8_t>(16 * 16 * 4)};
+    Image original{16, 16, std::vector<std::uint8_t>(16 * 16 * 4), {}};
     const Rgba colours[4] = {{200, 30, 40, 255}, {20, 180, 60, 255}, {50, 60, 220, 255}, {128, 128, 128, 255}};
     for (int y = 0; y < 16; ++y)
         for (int x = 0; x < 16; ++x)
