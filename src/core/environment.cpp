@@ -186,8 +186,9 @@ Result<CubeMap> unwrap_environment(const Image& image, EnvironmentKind kind, con
     Result<EnvironmentKind> checked = check_environment(size, image.bytes_per_texel(), name, limits);
     if (!checked) return Error{checked.error()};
     if (*checked != kind)
-        return Error{name + ": " + size_text(image.width, image.height) + " is a " + environment_kind_name(*checked) +
-                     ", not a " + environment_kind_name(kind)};
+        return Error{name + ": " + size_text(image.width, image.height) + " is the shape of " +
+                     (*checked == EnvironmentKind::Panorama ? "an " : "a ") + environment_kind_name(*checked) +
+                     ", not of the " + environment_kind_name(kind) + " asked for"};
     const std::size_t values = std::size_t(image.width) * std::size_t(image.height) * 4;
     if ((image.hdr() ? image.half.size() : image.rgba.size()) != values)
         return Error{name + ": the pixels do not match the size " + size_text(image.width, image.height)};
