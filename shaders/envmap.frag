@@ -32,6 +32,19 @@ uniform float u_glossy_lod;    // roughness * (levels - 1): the level, between t
 uniform vec3 u_ior;            // eta for red, green, blue: eta - S, eta, eta + S (dispersion S)
 uniform float u_fresnel;       // 1: Schlick's reflection mixed in; 0: the light through the ball alone
 #endif
+// How the environment's values reach the screen (--exposure, --tonemap) and the debug views (--view):
+uniform int u_tonemap;         // TONEMAP_*: NONE shows the values as stored (8-bit, no exposure given)
+uniform float u_exposure;      // 2^EV, times the linear value before the tone map
+uniform bool u_decode_srgb;    // 8-bit environment tone mapped: each lookup decoded to linear first
+uniform int u_debug_view;      // VIEW_*
+#define TONEMAP_NONE 0
+#define TONEMAP_ACES 1
+#define TONEMAP_REINHARD 2
+#define TONEMAP_CLAMP 3
+#define VIEW_SHADED 0
+#define VIEW_DIRECTION 1       // the lookup direction d as 0.5 + 0.5 d
+#define VIEW_FACE 2            // the cube face the lookup lands on, as FACE_COLOURS
+#define VIEW_UV 3              // part 4: the normal map's (u, v)
 
 in vec3 v_position;
 in vec3 v_normal;
@@ -56,13 +69,44 @@ vec2 spherical_uv(vec3 n) {
     return vec2(1.0 - atan(n.z, n.x)/(2.0*PI), acos(clamp(n.y, -1.0, 1.0))/PI);
 }
 
+// The face view's colours, in GL face order +X, -X, +Y, -Y, +Z, -Z (core's face_view_colour).
+const vec3 FACE_COLOURS[6] = vec3[6](vec3(1.0, 0.2, 0.2), vec3(0.0, 0.8, 0.8), vec3(0.2, 0.8, 0.2),
+                                     vec3(0.8, 0.2, 0.8), vec3(0.2, 0.4, 1.0), vec3(1.0, 0.8, 0.0));
+
+// The face a lookup lands on: the GL major-axis rule, ties to x before y before z.
+int cube_face(vec3 d) {
+    vec3 a = abs(d);
+    if (a.x >= a.y && a.x >= a.z) return d.x >= 0.0 ? 0 : 1;
+    if (a.y >= a.z) return d.y >= 0.0 ? 2 : 3;
+    return d.z >= 0.0 ? 4 : 5;
+}
+
+// What one lookup in `direction` gives: its value (decoded from sRGB to linear when an 8-bit
+// environment is tone mapped), or in a debug view the direction itself.
+vec3 seen(vec3 value, vec3 direction) {
+    if (u_debug_view == VIEW_DIRECTION) return 0.5 + 0.5*normalize(direction);
+    if (u_debug_view == VIEW_FACE) return FACE_COLOURS[cube_face(direction)];
+    if (!u_decode_srgb) return value;
+    return mix(value/12.92, pow((value + 0.055)/1.055, vec3(2.4)), step(0.04045, value));
+}
+
 // The colour the sphere sees in a direction: the environment, or with roughness its GGX-blurred copy.
 vec3 environment(vec3 direction) {
 #if GLOSSY
-    return textureLod(u_glossy, direction, u_glossy_lod).rgb;
+    return seen(textureLod(u_glossy, direction, u_glossy_lod).rgb, direction);
 #else
-    return texture(u_cube_map, direction).rgb;
+    return seen(texture(u_cube_map, direction).rgb, direction);
 #endif
+}
+
+// Linear radiance to the screen: exposure, the tone map, then the sRGB encoding.
+vec3 tone_map(vec3 radiance) {
+    if (u_tonemap == TONEMAP_NONE) return radiance;
+    vec3 x = u_exposure*radiance;
+    if (u_tonemap == TONEMAP_ACES) x = clamp(x*(2.51*x + 0.03)/(x*(2.43*x + 0.59) + 0.14), 0.0, 1.0);  // Narkowicz 2015
+    else if (u_tonemap == TONEMAP_REINHARD) x = x/(1.0 + x);
+    else x = min(x, 1.0);
+    return mix(12.92*x, 1.055*pow(x, vec3(1.0/2.4)) - 0.055, step(0.0031308, x));
 }
 
 #if MODE == MODE_GLASS
@@ -87,16 +131,18 @@ float schlick(float eta, float cos_theta) {
 
 void main() {
 #if MODE == MODE_NORMAL
-    vec3 colour = texture(u_cube_map, normalize(v_normal)).rgb;  // interpolation shortens the normal
+    vec3 colour = seen(texture(u_cube_map, normalize(v_normal)).rgb, v_normal);  // interpolation shortens the normal
 #elif MODE == MODE_BACKGROUND
-    vec3 colour = texture(u_cube_map, v_direction).rgb;
+    vec3 colour = seen(texture(u_cube_map, v_direction).rgb, v_direction);
 #elif MODE == MODE_MIRROR
     vec3 colour = environment(reflect(v_position - u_eye, normalize(v_normal)));
 #elif MODE == MODE_BUMP_MIRROR
     vec3 n = normalize(v_normal);
-    vec3 n_tangent = 2.0*texture(u_normal_map, spherical_uv(n)).rgb - 1.0;
+    vec2 uv = spherical_uv(n);
+    vec3 n_tangent = 2.0*texture(u_normal_map, uv).rgb - 1.0;
     // 8-bit texels are not quite unit length; reflect() needs a unit normal.
     vec3 colour = environment(reflect(v_position - u_eye, normalize(rotate_to_normal(n, n_tangent))));
+    if (u_debug_view == VIEW_UV) colour = vec3(fract(uv), 0.0);  // u repeats, as the normal map does
 #elif MODE == MODE_GLASS
     vec3 n = normalize(v_normal);
     vec3 i = normalize(v_position - u_eye);
@@ -109,6 +155,8 @@ void main() {
     vec3 fresnel = u_fresnel*vec3(schlick(u_ior.r, cos_theta), schlick(u_ior.g, cos_theta),
                                   schlick(u_ior.b, cos_theta));
     vec3 colour = mix(transmitted, reflected, fresnel);  // F C(r) + (1 - F) C(t2)
+    if (u_debug_view != VIEW_SHADED) colour = seen(colour, through_ball(i, n, u_ior.g));  // the way out, green's
 #endif
-    frag_colour = vec4(colour, 1.0);
+    // The debug views show their colours as they are; the picture is tone mapped.
+    frag_colour = vec4(u_debug_view == VIEW_SHADED ? tone_map(colour) : colour, 1.0);
 }

@@ -42,6 +42,13 @@ target_link_libraries(envmap_render_tests PRIVATE envmap_test_support envmap_ref
 add_dependencies(envmap_render_tests envmap_data)
 gtest_discover_tests(envmap_render_tests DISCOVERY_TIMEOUT 60)
 
+# Exposure, tone maps, HDR environments and the debug views, rendered the same way.
+add_executable(envmap_tone_view_tests render/tone_view_test.cpp)
+target_link_libraries(envmap_tone_view_tests PRIVATE envmap_test_support envmap_reference envmap_headless envmap_native
+                      GTest::gtest_main envmap_warnings)
+add_dependencies(envmap_tone_view_tests envmap_data)
+gtest_discover_tests(envmap_tone_view_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(envmap_cli_tests cli/render_cli_test.cpp cli/compare_cli_test.cpp)
 target_link_libraries(envmap_cli_tests PRIVATE envmap_test_support envmap_reference GTest::gtest_main envmap_warnings)
 add_dependencies(envmap_cli_tests envmap-render)

@@ -24,6 +24,10 @@ void set_sampling(GLenum target, GLint wrap_s, GLint wrap_t) {
 
 void upload_rgba(GLenum target, const Image& image) {
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    if (image.hdr()) {  // linear radiance, kept in half floats: filterable, and renderable for mipmaps
+        glTexImage2D(target, 0, GL_RGBA16F, image.width, image.height, 0, GL_RGBA, GL_HALF_FLOAT, image.half.data());
+        return;
+    }
     glTexImage2D(target, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                  image.rgba.data());
 }
@@ -103,6 +107,10 @@ Status Renderer::build_mode(Programs& programs, GlslDialect dialect, Mode mode, 
     p.glossy_lod = glGetUniformLocation(id, "u_glossy_lod");
     p.ior = glGetUniformLocation(id, "u_ior");
     p.fresnel = glGetUniformLocation(id, "u_fresnel");
+    p.tonemap = glGetUniformLocation(id, "u_tonemap");
+    p.exposure = glGetUniformLocation(id, "u_exposure");
+    p.decode_srgb = glGetUniformLocation(id, "u_decode_srgb");
+    p.view = glGetUniformLocation(id, "u_debug_view");
     glUseProgram(id);
     glUniform1i(glGetUniformLocation(id, "u_cube_map"), 0);
     glUniform1i(glGetUniformLocation(id, "u_normal_map"), 1);
@@ -229,9 +237,10 @@ int Renderer::built_programs() const {
     return count;
 }
 
-void Renderer::cube_map_changed(int face_size) {
+void Renderer::cube_map_changed(int face_size, bool hdr) {
     has_cube_map_ = true;
     cube_face_size_ = face_size;
+    cube_hdr_ = hdr;
     cube_mipmaps_ = false;  // the new images have no mipmaps yet; set_sampling made the filter LINEAR
     cube_trilinear_ = false;
     glossy_state_.built = false;
@@ -240,11 +249,11 @@ void Renderer::cube_map_changed(int face_size) {
 
 void Renderer::set_cube_map(const CubeMap& cube_map) {
     fill_cube_map(cube_map_, [&](GLenum target, int i) { upload_rgba(target, cube_map.faces[i]); });
-    cube_map_changed(cube_map.size());
+    cube_map_changed(cube_map.size(), cube_map.faces[0].hdr());
 }
-void Renderer::set_cube_map(ImageUpload upload, int face_size) {
+void Renderer::set_cube_map(ImageUpload upload, int face_size, bool hdr) {
     fill_cube_map(cube_map_, upload);
-    cube_map_changed(face_size > 0 ? face_size : kAssumedFaceSize);
+    cube_map_changed(face_size > 0 ? face_size : kAssumedFaceSize, hdr);
 }
 
 void Renderer::set_normal_map(const Image& normal_map) {
@@ -263,6 +272,8 @@ void Renderer::set_environment_filter(bool mipmaps) {
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_CUBE_MAP, cube_map_.id());
     if (mipmaps && has_cube_map_ && !cube_mipmaps_) {
+        // WebGL2 makes the mipmaps of RGBA16F only where it renders into half floats.
+        if (cube_hdr_) enable_float_render_targets();
         glGenerateMipmap(GL_TEXTURE_CUBE_MAP);
         cube_mipmaps_ = true;
     }
@@ -386,10 +397,23 @@ void Renderer::draw(const Frame& frame) {
     const glm::mat4 identity(1.0f);
     const glm::mat4 view = frame.camera.view();
     const glm::mat4 projection = frame.camera.projection(float(frame.width) / float(frame.height));
+    // The tone map (TONEMAP_NONE, 0, where the values are shown as stored) and the debug view
+    // (uv only where the normal map is drawn: else the shaded picture).
+    const bool mapped = tone_mapped(frame, cube_hdr_);
+    const GLint tonemap = mapped ? GLint(effective_tonemap(frame)) : 0;
+    const GLint decode_srgb = mapped && !cube_hdr_ ? 1 : 0;
+    const GLfloat exposure = std::exp2(frame.exposure);
     auto use = [&](const ModeProgram& program, const glm::mat4& v, const glm::mat4& p, const glm::mat4& tex) {
         glUseProgram(program.program.id());
         program.matrices.set(identity, v, p, tex);
         glUniform3fv(program.eye, 1, glm::value_ptr(frame.camera.eye));
+        glUniform1i(program.tonemap, tonemap);
+        glUniform1f(program.exposure, exposure);
+        glUniform1i(program.decode_srgb, decode_srgb);
+    };
+    auto set_view = [&](const ModeProgram& program, Mode mode) {
+        const View shown = frame.view == View::Uv && mode != kModeBumpMirror ? View::Shaded : frame.view;
+        glUniform1i(program.view, GLint(shown));
     };
 
     // The sphere first, so that depth testing spares the background's hidden pixels. Glossy where
@@ -400,6 +424,7 @@ void Renderer::draw(const Frame& frame) {
     const ModeProgram& sphere = glossy_sphere ? glossy_program : programs_.modes[program_index(mode, false)];
     if (sphere.program) {
         use(sphere, view, projection, identity);
+        set_view(sphere, mode);
         if (glossy_sphere) glUniform1f(sphere.glossy_lod, frame.roughness * float(kGlossyLevels - 1));
         if (mode == kModeGlass) {
             // eta - S, eta, eta + S; the options keep eta - S >= 1 (up to rounding, cut off here).
@@ -414,6 +439,7 @@ void Renderer::draw(const Frame& frame) {
     const ModeProgram& background = programs_.modes[program_index(kModeBackground, false)];
     if (frame.part != Part::Sphere && background.program) {
         use(background, identity, identity, texture_matrix(view, projection));
+        set_view(background, kModeBackground);
         glBindVertexArray(quad_vao_.id());
         glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     }

@@ -28,7 +28,8 @@ public:
     // part it breaks. On failure the last good programs (and sources) stay in use and the error says why.
     Status reload_shaders(const ShaderSources& shaders);
 
-    // Uploads the six faces (GL order, already oriented) to texture unit 0.
+    // Uploads the six faces (GL order, already oriented) to texture unit 0: RGBA8, or RGBA16F
+    // (half floats, linear radiance) for HDR faces (Image::hdr). An HDR environment is tone mapped.
     void set_cube_map(const CubeMap& cube_map);
     // Uploads a normal map (rows top first, as decoded) to texture unit 1.
     void set_normal_map(const Image& normal_map);
@@ -38,9 +39,12 @@ public:
     // calls upload(target, i) for face i (GL order, rows bottom first, as GL reads them) or for the
     // normal map (i = 0, rows already bottom first, as set_normal_map turns them). `face_size` is
     // the faces' width in texels: the glossy prefilter picks its mipmap levels by it (0: unknown,
-    // taken as 512, the default sky's).
+    // taken as 512, the default sky's). `hdr`: the faces are linear radiance (the shell uploads
+    // them as RGBA16F / HALF_FLOAT), tone mapped like set_cube_map's HDR faces.
     using ImageUpload = void (*)(GLenum target, int index);
-    void set_cube_map(ImageUpload upload, int face_size = 0);
+    void set_cube_map(ImageUpload upload, int face_size = 0, bool hdr = false);
+    // Whether the environment now in use is HDR (linear radiance).
+    bool hdr_environment() const { return cube_hdr_; }
     void set_normal_map(ImageUpload upload);
 
     // Makes what `frame` needs and is not there yet: the programs of its parts (a program that
@@ -93,6 +97,7 @@ private:
         Program program;
         VertexUniforms matrices;
         GLint eye = -1, glossy_lod = -1, ior = -1, fresnel = -1;
+        GLint tonemap = -1, exposure = -1, decode_srgb = -1, view = -1;
     };
     struct PrefilterProgram {
         Program program;
@@ -116,7 +121,7 @@ private:
 
     Renderer() = default;
     void build_sphere(int level);
-    void cube_map_changed(int face_size);
+    void cube_map_changed(int face_size, bool hdr);
     Status build_glossy();
     void set_environment_filter(bool mipmaps);
 
@@ -134,6 +139,7 @@ private:
     Texture cube_map_, normal_map_;
     bool has_cube_map_ = false, has_normal_map_ = false;
     int cube_face_size_ = 0;
+    bool cube_hdr_ = false;        // RGBA16F faces of linear radiance (else 8-bit sRGB-encoded ones)
     bool cube_mipmaps_ = false;    // the environment's mipmaps are made (for this cube map)
     bool cube_trilinear_ = false;  // its minification filter is LINEAR_MIPMAP_LINEAR (else LINEAR)
 

@@ -88,11 +88,78 @@ std::uint8_t to_byte(double value) {
 }
 
 glm::dvec3 texel(const Image& image, int i, int j) {
-    const std::uint8_t* p = &image.rgba[(std::size_t(j) * image.width + i) * 4];
+    const std::size_t at = (std::size_t(j) * image.width + i) * 4;
+    if (!image.half.empty())
+        return glm::dvec3(half_to_double(image.half[at]), half_to_double(image.half[at + 1]),
+                          half_to_double(image.half[at + 2]));
+    const std::uint8_t* p = &image.rgba[at];
     return glm::dvec3(p[0], p[1], p[2]) / 255.0;
 }
 
+// How a frame's values reach the screen: tone mapped (HDR, or exposure or a tone map given), and
+// for 8-bit faces decoded from sRGB per lookup first.
+struct Display {
+    bool mapped = false;
+    bool decode = false;
+    double exposure = 0.0;
+    Tonemap tonemap = Tonemap::Aces;
+
+    Display(const Frame& frame, bool hdr)
+        : mapped(hdr || frame.exposure != 0.0f || frame.tonemap != Tonemap::Auto),
+          decode(mapped && !hdr),
+          exposure(frame.exposure),
+          tonemap(frame.tonemap) {}
+    glm::dvec3 lookup(const glm::dvec3& value) const {  // one lookup's filtered value, made linear
+        if (!decode) return value;
+        return glm::dvec3(srgb_decode(value.x), srgb_decode(value.y), srgb_decode(value.z));
+    }
+    glm::dvec3 screen(const glm::dvec3& value) const {  // the final linear colour, to the screen
+        if (!mapped) return value;
+        return glm::dvec3(displayed(value.x, exposure, tonemap), displayed(value.y, exposure, tonemap),
+                          displayed(value.z, exposure, tonemap));
+    }
+};
+
 }  // namespace
+
+double srgb_encode(double x) { return x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1.0 / 2.4) - 0.055; }
+double srgb_decode(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
+
+double tone_curve(Tonemap tonemap, double x) {
+    switch (tonemap) {
+        case Tonemap::Auto:
+        case Tonemap::Aces: return std::clamp(x * (2.51 * x + 0.03) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
+        case Tonemap::Reinhard: return x / (1.0 + x);
+        case Tonemap::Clamp: return std::min(1.0, x);
+    }
+    return x;
+}
+
+double displayed(double x, double exposure, Tonemap tonemap) {
+    return srgb_encode(tone_curve(tonemap, std::exp2(exposure) * x));
+}
+
+double half_to_double(std::uint16_t bits) {
+    const int exponent = (bits >> 10) & 0x1f, mantissa = bits & 0x3ff;
+    const double sign = (bits & 0x8000) ? -1.0 : 1.0;
+    if (exponent == 0) return sign * std::ldexp(double(mantissa), -24);  // subnormal
+    if (exponent == 31) return mantissa ? std::nan("") : sign * HUGE_VAL;
+    return sign * std::ldexp(double(1024 + mantissa), exponent - 25);
+}
+
+std::uint16_t double_to_half(double value) {
+    const std::uint16_t sign = value < 0.0 ? 0x8000 : 0;
+    const double magnitude = std::abs(value);
+    if (magnitude < std::ldexp(1.0, -14))  // subnormal: steps of 2^-24 (nearbyint: ties to even)
+        return std::uint16_t(sign | std::uint16_t(std::nearbyint(magnitude * std::ldexp(1.0, 24))));
+    int exponent = 0;
+    const double fraction = std::frexp(magnitude, &exponent);  // magnitude = fraction 2^exponent, fraction in [0.5, 1)
+    int biased = exponent + 14;
+    long mantissa = long(std::nearbyint((2.0 * fraction - 1.0) * 1024.0));
+    if (mantissa == 1024) mantissa = 0, ++biased;
+    if (biased >= 31) return std::uint16_t(sign | 0x7c00);  // beyond 65504 (rounded): infinity
+    return std::uint16_t(sign | (biased << 10) | mantissa);
+}
 
 Image Picture::nearest_allowed(const Image& actual) const {
     if (actual.width != image.width || actual.height != image.height) return image;
@@ -171,6 +238,17 @@ Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_
 
     const bool sphere_only = frame.part == Part::Sphere;
     const glm::dvec3 clear(frame.clear_colour);
+    const Display display(frame, cube_map.faces[0].hdr());
+    const bool debug_view = frame.view != View::Shaded;
+    // A debug view's colour for a lookup direction, and whether it can be vouched for.
+    auto view_colour = [&](const glm::dvec3& direction, bool& comparable) {
+        if (frame.view == View::Direction) return 0.5 + 0.5 * glm::normalize(direction);
+        int face = 0;
+        double s = 0, t = 0;
+        cube_face_coordinates(direction, face, s, t);
+        if (std::min(std::min(s, 1.0 - s), std::min(t, 1.0 - t)) < margins.face_view_edge) comparable = false;
+        return glm::dvec3(face_view_colour(face));
+    };
 
     for (int y = 0; y < height; ++y) {
         for (int x = 0; x < width; ++x) {
@@ -186,20 +264,35 @@ Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_
                     comparable = false;
 
             glm::dvec3 colour(0.0), low(0.0), high(0.0);
+            // The debug views: what they show is decided from the silhouette alone, and their
+            // own margins (the face edges, the uv seam), not the texture's.
+            const bool outline_ok = comparable;
+            bool view_ok = outline_ok;
+            glm::dvec3 view_low(0.0), view_high(0.0);
+            bool shows_view = false;  // a debug view's colour is this pixel's (uv: part 4's sphere alone)
+            auto show_direction = [&](const glm::dvec3& direction) {
+                if (!debug_view || frame.view == View::Uv) return;
+                view_low = view_high = view_colour(direction, view_ok);
+                shows_view = true;
+            };
             auto look_up = [&](const glm::dvec3& direction) {
                 const CubeSample sample = sample_cube(cube_map, direction);
                 if (sample.edge_texels < margins.face_edge_texels) comparable = false;
-                colour = low = high = sample.colour;
+                colour = low = high = display.lookup(sample.colour);
+                show_direction(direction);
             };
 
+            bool shows_environment = true;
             if (!hit) {
-                if (sphere_only) colour = low = high = clear;
+                if (sphere_only) colour = low = high = clear, shows_environment = false;
                 else look_up(d);
             } else {
                 const glm::dvec3 n = rays.eye + t_hit * d;  // on the unit sphere: its own normal
                 switch (frame.part) {
                     case Part::Sphere:
-                    case Part::Background: look_up(n); break;
+                    case Part::Background:
+                        look_up(n);
+                        break;
                     case Part::Mirror: look_up(reflect(d, n)); break;
                     case Part::Glass: {
                         const double ior = frame.ior, spread = frame.dispersion;
@@ -210,7 +303,7 @@ Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_
                         auto glass_lookup = [&](const glm::dvec3& direction, bool counts) {
                             const CubeSample sample = sample_cube(cube_map, direction);
                             if (counts && sample.edge_texels < margins.face_edge_texels) comparable = false;
-                            return sample.colour;
+                            return display.lookup(sample.colour);
                         };
                         const glm::dvec3 reflected = glass_lookup(reflect(d, n), frame.fresnel);
                         for (int c = 0; c < 3; ++c) {
@@ -219,31 +312,51 @@ Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_
                             colour[c] = f * reflected[c] + (1.0 - f) * transmitted;
                         }
                         low = high = colour;
+                        show_direction(through_ball(d, n, etas[1]));  // the way out, green's
                         break;
                     }
                     case Part::BumpMirror: {
                         const double u = 1.0 - std::atan2(n.z, n.x) / (2.0 * kPi);
                         const double v = std::acos(std::clamp(n.y, -1.0, 1.0)) / kPi;
                         const glm::dvec3 c = sample_bilinear(normal_texture, u, v, true);
-                        auto bumped_lookup = [&](const glm::dvec3& c_used) {
-                            const glm::dvec3 bumped = glm::normalize(rotate_to_normal(n, 2.0 * c_used - 1.0));
-                            return sample_cube(cube_map, reflect(d, bumped)).colour;
+                        auto bumped_direction = [&](const glm::dvec3& c_used) {
+                            return reflect(d, glm::normalize(rotate_to_normal(n, 2.0 * c_used - 1.0)));
                         };
-                        if (std::abs(n.z) < margins.frame_flip_z) comparable = false;
-                        look_up(reflect(d, glm::normalize(rotate_to_normal(n, 2.0 * c - 1.0))));
+                        if (std::abs(n.z) < margins.frame_flip_z) comparable = view_ok = false;
+                        look_up(bumped_direction(c));
                         const double e = margins.normal_map_precision;
                         for (int corner = 0; corner < 8 && e > 0.0; ++corner) {
                             const glm::dvec3 offset((corner & 1) ? e : -e, (corner & 2) ? e : -e,
                                                     (corner & 4) ? e : -e);
-                            const glm::dvec3 other = bumped_lookup(c + offset);
+                            const glm::dvec3 other_direction = bumped_direction(c + offset);
+                            const glm::dvec3 other = display.lookup(sample_cube(cube_map, other_direction).colour);
                             low = glm::min(low, other);
                             high = glm::max(high, other);
+                            if (debug_view && frame.view != View::Uv) {
+                                bool ignored = true;  // the corners widen the range; the centre decides
+                                const glm::dvec3 seen = view_colour(other_direction, ignored);
+                                view_low = glm::min(view_low, seen);
+                                view_high = glm::max(view_high, seen);
+                            }
+                        }
+                        if (frame.view == View::Uv) {
+                            const double wrapped = u - std::floor(u);  // u repeats, as the texture does
+                            if (std::min(wrapped, 1.0 - wrapped) < margins.uv_seam) view_ok = false;
+                            view_low = view_high = glm::dvec3(wrapped, v, 0.0);
+                            shows_view = true;
                         }
                         break;
                     }
                 }
             }
 
+            if (shows_environment && shows_view) {
+                colour = 0.5 * (view_low + view_high);
+                low = view_low, high = view_high;
+                comparable = view_ok;
+            } else if (shows_environment) {  // the screen curve is monotonic: the range maps with it
+                colour = display.screen(colour), low = display.screen(low), high = display.screen(high);
+            }
             for (int channel = 0; channel < 3; ++channel) {
                 picture.image.rgba[p * 4 + channel] = to_byte(colour[channel]);
                 picture.low.rgba[p * 4 + channel] = to_byte(low[channel]);
@@ -256,7 +369,7 @@ Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_
     return picture;
 }
 
-GgxIntegral::GgxIntegral(const CubeMap& cube_map, int points_per_side) {
+GgxIntegral::GgxIntegral(const CubeMap& cube_map, int points_per_side) : hdr_(cube_map.faces[0].hdr()) {
     const int n = points_per_side;
     const std::size_t count = std::size_t(kFaceCount) * n * n;
     directions_.reserve(count), colours_.reserve(count), solid_angles_.reserve(count);
@@ -299,6 +412,7 @@ glm::dvec3 GgxIntegral::at(const glm::dvec3& r, double roughness) const {
 
 Picture render_glossy_mirror(const Frame& frame, const GgxIntegral& integral, int stride) {
     const Rays rays(frame);
+    const Display display(frame, integral.hdr());
     const int width = frame.width, height = frame.height;
     Picture picture;
     picture.image = Image{width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 4, 0)};
@@ -311,7 +425,8 @@ Picture render_glossy_mirror(const Frame& frame, const GgxIntegral& integral, in
             if (!inside) continue;
             const glm::dvec3 d = rays.direction(x + 0.5, y + 0.5);
             const glm::dvec3 n = rays.eye + hit_sphere(rays.eye, d) * d;
-            const glm::dvec3 colour = integral.at(glm::normalize(reflect(d, n)), frame.roughness);
+            const glm::dvec3 colour =
+                display.screen(display.lookup(integral.at(glm::normalize(reflect(d, n)), frame.roughness)));
             const std::size_t p = std::size_t(y) * width + x;
             for (int c = 0; c < 3; ++c) picture.image.rgba[p * 4 + c] = to_byte(colour[c]);
             picture.image.rgba[p * 4 + 3] = 255;

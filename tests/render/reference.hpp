@@ -29,6 +29,16 @@
 //
 // For part 4 it also returns the range of colours that an 8-bit filtered normal map allows
 // (Margins::normal_map_precision); compare with Picture::nearest_allowed.
+//
+// Exposure and tone maps, as the issue words them: HDR faces (half floats) are linear radiance L,
+// shown as srgb_encode(curve(2^EV L)) per channel; 8-bit faces are shown as stored unless an
+// exposure other than 0 or a tone map is given, and then every lookup's filtered value is decoded
+// from sRGB first (before Fresnel's mix). The clear colour of part 1 is never tone mapped. The debug
+// views (Frame::view) replace the colour of every pixel that shows the environment: direction
+// 0.5 + 0.5 d of the lookup direction d, face the core's face_view_colour of the major-axis face, uv
+// (part 4) the normal map's (fract(u), v, 0); part 5 shows the green channel's exit ray t2. They
+// are not tone mapped. Pixels too close to a face edge (face view) or to the normal map's u seam
+// (uv view) to tell are left out (Margins).
 #pragma once
 
 #include <cstdint>
@@ -56,7 +66,25 @@ struct Margins {
     // shift of the cube lookup. The reference evaluates c at the corners of this box around the
     // exact value and allows any colour in between (see Picture::low/high).
     double normal_map_precision = 1.0 / 255.0;
+    // The face view: (s, t) within this of a face edge (0..1 across the face) could be either face.
+    double face_view_edge = 2e-3;
+    // The uv view: fract(u) within this of 0 or 1 (the normal map's seam) could be either side.
+    double uv_seam = 5e-3;
 };
+
+// sRGB's piecewise curve (IEC 61966-2-1), both ways.
+double srgb_encode(double linear);
+double srgb_decode(double encoded);
+// The tone curves of Tonemap (Aces: Narkowicz 2015, clamped to [0, 1]; Reinhard; Clamp).
+double tone_curve(Tonemap tonemap, double x);
+// What the screen shows for the linear value x at this exposure (EV) and tone map (Auto: aces):
+// srgb_encode(curve(2^EV x)), 0..1.
+double displayed(double x, double exposure, Tonemap tonemap);
+
+// IEEE binary16 bits to their value, and a value to the nearest bits (round to nearest even; the
+// test's environments are built with it).
+double half_to_double(std::uint16_t bits);
+std::uint16_t double_to_half(double value);
 
 struct Picture {
     Image image;                     // the exact picture, top row first like read_pixels
@@ -92,19 +120,23 @@ class GgxIntegral {
 public:
     GgxIntegral(const CubeMap& cube_map, int points_per_side);
     glm::dvec3 at(const glm::dvec3& r, double roughness) const;
+    bool hdr() const { return hdr_; }  // of linear radiance (half-float faces)
 
 private:
+    bool hdr_ = false;
     std::vector<glm::dvec3> directions_, colours_;
     std::vector<double> solid_angles_;
 };
 
 // Part 3 with a roughness above 0: the integral at the reflected direction of every `stride`-th
-// pixel (x and y) of the sphere whose corners all hit it, with the mask set there alone.
+// pixel (x and y) of the sphere whose corners all hit it, with the mask set there alone. Tone
+// mapped as the frame asks (an 8-bit environment's integral decoded from sRGB, as the renderer
+// decodes its prefiltered lookup).
 Picture render_glossy_mirror(const Frame& frame, const GgxIntegral& integral, int stride);
 
 // One cube-map lookup as the GL spec describes it, with clamp-to-edge inside the chosen face.
 struct CubeSample {
-    glm::dvec3 colour;       // 0..1
+    glm::dvec3 colour;       // 0..1 (8-bit faces, as stored), or linear radiance (HDR faces)
     int face = 0;            // GL order, +X first
     double s = 0, t = 0;     // face coordinates, 0..1
     double edge_texels = 0;  // distance of (s, t) to the nearest face edge, in texels
