@@ -1,7 +1,9 @@
 // Fuzz target 1: everything that turns bytes into a validated cube map or normal map.
 //
-// The first input byte picks what the rest is fed to:
-//   0  read_image_info + decode_image: one PNG or JPEG file
+// The first input byte picks what the rest is fed to (its low two bits, and bit 2 in mode 0):
+//   0  read_image_info + decode_image: one PNG, JPEG or Radiance .hdr file
+//   4  one file as the whole environment: read_image_info, check_environment and, within limits
+//      chosen by the next byte, decode_image + unwrap_environment (panorama, cross or strip)
 //   1  decode_normal_map, within limits chosen by the next byte
 //   2  decode_cube_map: five 16-bit lengths cut the rest into six face files (the last takes what
 //      is left); the next byte picks the row flip and a device limit
@@ -16,6 +18,8 @@
 
 #include "native/files.hpp"
 #include "core/cubemap.hpp"
+#include "core/environment.hpp"
+#include "core/hdr.hpp"
 #include "core/image.hpp"
 #include "fuzz_common.hpp"
 
@@ -43,7 +47,10 @@ TextureLimits small_limits(std::uint8_t choice) {
 void check_image(const Image& image) {
     check(image.width > 0 && image.height > 0 && image.width <= kMaxImageSide && image.height <= kMaxImageSide,
           "decoded size out of range");
-    check(image.rgba.size() == std::size_t(image.width) * std::size_t(image.height) * 4, "pixel buffer size");
+    const std::size_t values = std::size_t(image.width) * std::size_t(image.height) * 4;
+    check(image.hdr() ? image.rgba.empty() && image.half.size() == values : image.rgba.size() == values,
+          "pixel buffer size");
+    for (std::size_t i = 3; i < image.half.size(); i += 4) check(image.half[i] == 0x3c00, "HDR alpha is not 1");
 }
 
 void check_cube(const CubeMap& cube, const TextureLimits& limits) {
@@ -54,7 +61,8 @@ void check_cube(const CubeMap& cube, const TextureLimits& limits) {
     }
     check(size <= limits.max_cube_face, "face above the fixed cap");
     check(limits.device_max_cube_face == 0 || size <= limits.device_max_cube_face, "face above the device limit");
-    check(cube_map_bytes(size) <= limits.max_bytes, "cube map above the memory limit");
+    for (const Image& face : cube.faces) check(face.hdr() == cube.faces[0].hdr(), "HDR and 8-bit faces mixed");
+    check(cube_map_bytes(size, cube.faces[0].bytes_per_texel()) <= limits.max_bytes, "cube map above the memory limit");
 }
 
 void one_image(std::string_view bytes) {
@@ -74,6 +82,29 @@ void one_image(std::string_view bytes) {
     if (!image) return check_message(image.error(), name + ": ");
     check_image(*image);
     check(image->width == info->width && image->height == info->height, "header and decoded size differ");
+    check(image->hdr() == is_radiance(bytes), "HDR images are the Radiance files");
+}
+
+// One file as the environment, the way load_environment takes it: nothing decoded before the
+// header has passed check_environment.
+void environment(Reader& input) {
+    const TextureLimits limits = small_limits(input.byte());
+    const std::string_view bytes = input.rest();
+    const std::string name = "sky.hdr";
+    Result<ImageInfo> info = read_image_info(bytes, name);
+    if (!info) return check_message(info.error(), name + ": ");
+    const int bytes_per_texel = is_radiance(bytes) ? 8 : 4;
+    Result<EnvironmentKind> kind = check_environment(*info, bytes_per_texel, name, limits);
+    if (!kind) return check_message(kind.error(), name + ": ");
+    check(std::uint64_t(info->width) * std::uint64_t(info->height) * std::uint64_t(bytes_per_texel) <= limits.max_bytes,
+          "the source passed above the memory limit");
+    Result<Image> image = decode_image(bytes, name);
+    if (!image) return check_message(image.error(), name + ": ");
+    Result<CubeMap> cube = unwrap_environment(*image, *kind, name, limits);
+    check(bool(cube), "unwrap_environment refuses what check_environment took", cube ? "" : cube.error());
+    check_cube(*cube, limits);
+    check(cube->size() == environment_face_size(*kind, *info, limits), "face size is not the one announced");
+    check(cube->faces[0].hdr() == image->hdr(), "faces not in the source's format");
 }
 
 void normal_map(Reader& input) {
@@ -124,7 +155,7 @@ const std::filesystem::path& scratch_folder() {
     return *folder;
 }
 
-// A face file name of one of the layouts, with one of the extensions: 72 of them.
+// A face file name of one of the layouts, with one of the extensions: 96 of them.
 std::string known_name(unsigned index) {
     const CubeMapLayout& layout = kCubeMapLayouts[index % kCubeMapLayouts.size()];
     return std::string(layout.stems[(index / kCubeMapLayouts.size()) % kFaceCount]) +
@@ -177,8 +208,12 @@ void folder(Reader& input) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     Reader input(data, size);
-    switch (input.byte() & 3) {
-        case 0: one_image(input.rest()); break;
+    const std::uint8_t mode = input.byte();
+    switch (mode & 3) {
+        case 0:
+            if (mode & 4) environment(input);
+            else one_image(input.rest());
+            break;
         case 1: normal_map(input); break;
         case 2: cube_map(input); break;
         case 3: folder(input); break;

@@ -2,7 +2,8 @@
 # Writes the seed inputs of the fuzz targets into OUT/fuzz_images and OUT/fuzz_text:
 #   fuzz/make_seeds.sh OUT
 # Small images of every kind the decoder takes (PNG gray/gray+alpha/RGB/RGBA/palette, 8 and 16
-# bits, 1-bit, interlaced; JPEG baseline/progressive, gray, 4:2:0 and 4:4:4), framed the way
+# bits, 1-bit, interlaced; JPEG baseline/progressive, gray, 4:2:0 and 4:4:4; Radiance .hdr flat
+# and run-length), one-file environments (panorama, crosses, strips, .hdr), framed the way
 # fuzz_images.cpp reads them, and command lines and URL queries for fuzz_text.cpp. Made with
 # ImageMagick (scripts/setup installs it), deterministic for a given ImageMagick.
 set -euo pipefail
@@ -32,9 +33,27 @@ noise 8 24x16 -quality 70 -sampling-factor 4:2:0 "$work/rgb420.jpg"
 noise 9 16x16 -colorspace Gray -quality 80 "$work/gray.jpg"
 noise 10 16x24 -interlace JPEG -quality 75 "$work/progressive.jpg"
 noise 11 9x13 -quality 50 -sampling-factor 2x1 "$work/odd.jpg"
-for file in "$work"/*.png "$work"/*.jpg; do
+# Radiance .hdr: ImageMagick writes new-style run-length scanlines where the width allows (8 to
+# 32767), flat ones otherwise; the values go above 1.
+noise 13 16x8 -evaluate multiply 4 HDR:"$work/rle.hdr"
+noise 14 5x3 HDR:"$work/flat.hdr"
+convert -size 40x20 gradient:white-black -evaluate multiply 20 HDR:"$work/gradient.hdr"
+for file in "$work"/*.png "$work"/*.jpg "$work"/*.hdr; do
   { byte 0; cat "$file"; } >"$images/image-$(basename "$file")"
 done
+
+# One file as the environment (mode 0 with bit 2): the limits byte, then a panorama, cross or strip.
+noise 15 32x16 -depth 8 PNG24:"$work/panorama.png"
+noise 16 16x12 -quality 90 "$work/cross.jpg"
+noise 17 12x16 -depth 8 PNG24:"$work/vertical-cross.png"
+noise 18 24x4 -depth 8 PNG24:"$work/strip.png"
+noise 19 4x24 -quality 90 "$work/vertical-strip.jpg"
+noise 20 32x16 -evaluate multiply 3 HDR:"$work/panorama.hdr"
+for file in "$work"/panorama.png "$work"/cross.jpg "$work"/vertical-cross.png "$work"/strip.png \
+            "$work"/vertical-strip.jpg "$work"/panorama.hdr "$work/gradient.hdr"; do
+  { byte 4; byte 0; cat "$file"; } >"$images/environment-$(basename "$file")"
+done
+{ byte 4; byte 0x12; cat "$work/panorama.hdr"; } >"$images/environment-small-limits.hdr"
 
 # Normal maps (mode 1): limits byte 0 (no device limit) and 0x05 (16-pixel device limit).
 { byte 1; byte 0; cat "$work/rgb.png"; } >"$images/normal-rgb.png"
