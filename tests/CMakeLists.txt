@@ -49,6 +49,13 @@ target_link_libraries(envmap_tone_view_tests PRIVATE envmap_test_support envmap_
 add_dependencies(envmap_tone_view_tests envmap_data)
 gtest_discover_tests(envmap_tone_view_tests DISCOVERY_TIMEOUT 60)
 
+# One-file environments (panoramas, crosses, strips; PNG, JPEG, .hdr), rendered the same way.
+add_executable(envmap_environment_render_tests render/environment_render_test.cpp)
+target_link_libraries(envmap_environment_render_tests PRIVATE envmap_test_support envmap_reference envmap_headless
+                      envmap_native GTest::gtest_main envmap_warnings)
+add_dependencies(envmap_environment_render_tests envmap_data)
+gtest_discover_tests(envmap_environment_render_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(envmap_cli_tests cli/render_cli_test.cpp cli/compare_cli_test.cpp)
 target_link_libraries(envmap_cli_tests PRIVATE envmap_test_support envmap_reference GTest::gtest_main envmap_warnings)
 add_dependencies(envmap_cli_tests envmap-render)
