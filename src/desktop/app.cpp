@@ -6,9 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "core/parse.hpp"
 #include "core/viewer.hpp"
 #include "gl/renderer.hpp"
 #include "native/assets.hpp"
+#include "desktop_options.hpp"
 #include "window.hpp"
 
 #define GLFW_INCLUDE_NONE
@@ -164,7 +166,7 @@ private:
     }
 
     std::string title() const {
-        std::string text = part_name(viewer_.frame().part) + " \u2014 envmap";
+        std::string text = part_name(viewer_.frame().part) + tone_and_view_label(viewer_.frame()) + " \u2014 envmap";
         if (frame_ms_ > 0.0) {
             char ms[32];
             std::snprintf(ms, sizeof ms, " \u2014 %.1f ms", frame_ms_);
@@ -181,6 +183,7 @@ private:
         switch (key) {
             case GLFW_KEY_1: case GLFW_KEY_2: case GLFW_KEY_3: case GLFW_KEY_4: case GLFW_KEY_5:
                 viewer_.set_part(key - GLFW_KEY_1 + 1);
+                if (frame.view == View::Uv && frame.part != Part::BumpMirror) change([](Frame& f) { f.view = View::Shaded; });
                 update_title();  // at once: the title names the part
                 say("envmap: %s", part_name(frame.part).c_str());
                 break;
@@ -198,6 +201,24 @@ private:
                 break;
             case GLFW_KEY_E: say("envmap: Fresnel %s", viewer_.toggle_fresnel() ? "on" : "off"); break;
             case GLFW_KEY_M: say("envmap: mipmaps %s", viewer_.toggle_mipmaps() ? "on" : "off"); break;
+            case GLFW_KEY_LEFT_BRACKET: case GLFW_KEY_RIGHT_BRACKET: {
+                const int steps = key == GLFW_KEY_RIGHT_BRACKET ? 1 : -1;
+                change([&](Frame& f) { f.exposure = stepped_exposure(f.exposure, steps); });
+                say("envmap: exposure %s EV (%s)", format_number(frame.exposure).c_str(), tonemap_name(frame.tonemap));
+                update_title();
+                break;
+            }
+            case GLFW_KEY_T:
+                change([](Frame& f) { f.tonemap = next_tonemap(f.tonemap); });
+                say("envmap: tone map %s (exposure %s EV)", tonemap_name(frame.tonemap),
+                    format_number(frame.exposure).c_str());
+                update_title();
+                break;
+            case GLFW_KEY_V:
+                change([](Frame& f) { f.view = next_view(f); });
+                say("envmap: %s view", view_name(frame.view));
+                update_title();
+                break;
             case GLFW_KEY_SPACE: say("envmap: orbit animation %s", viewer_.toggle_animate() ? "on" : "off"); break;
             case GLFW_KEY_C: cycle_cube_map(); break;
             case GLFW_KEY_R: reload(); break;
@@ -213,6 +234,29 @@ private:
     void dragged(float dx, float dy, float view_height) override { viewer_.drag(dx, dy, view_height); }
     void scrolled(float steps) override { viewer_.wheel(steps); }
     void exposed() override { viewer_.invalidate(); }
+
+    // Files dropped on the window: the environment, from a file, a folder or six faces. One that
+    // does not load is reported in one line and the environment in use stays.
+    void dropped(const std::vector<std::string>& paths) override {
+        Result<std::string> source = dropped_environment(paths);
+        if (!source) return complain(source.error());
+        Result<SceneTextures> textures = load_textures(*source);
+        if (!textures) return complain("drop: " + textures.error());
+        renderer_->set_cube_map(textures->cube_map);
+        if (cube_maps_.back().label != "dropped") cube_maps_.push_back({"dropped", *source});
+        cube_maps_.back().folder = *source;  // C cycles through the last one dropped
+        cube_map_index_ = cube_maps_.size() - 1;
+        say("envmap: cube map %s (dropped)", source->c_str());
+        viewer_.invalidate();
+    }
+
+    // A change of the frame that the viewer has no call for (exposure, tone map, view).
+    template <class Change>
+    void change(Change&& apply) {
+        Frame frame = viewer_.frame();
+        apply(frame);
+        viewer_.set_frame(frame);
+    }
 
     // C: the next cube map that loads; one that does not is reported and passed over.
     void cycle_cube_map() {

@@ -1,7 +1,10 @@
 #include "desktop_options.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
+#include "core/cubemap.hpp"
 #include "core/parse.hpp"
 
 namespace envmap::desktop {
@@ -72,6 +75,11 @@ std::string desktop_help() {
            "  G, Shift+G           roughness up, down (steps of 0.05, 0-1; parts 3-5)\n"
            "  E                    Fresnel reflection on/off (part 5)\n"
            "  M                    mipmaps (trilinear filtering of the cube map) on/off\n"
+           "  [ and ]              exposure down, up (steps of 0.5 EV, -16 to 16)\n"
+           "  T                    cycle tone maps: auto (aces for HDR), aces, reinhard, clamp\n"
+           "  V                    cycle views: shaded, direction, face, uv (part 4)\n"
+           "  drop files           a file (panorama, cross, strip), a folder, or six face files\n"
+           "                       dropped on the window become the environment\n"
            "  Esc                  quit\n"
            "\n"
            "Options:\n" +
@@ -86,6 +94,63 @@ std::string desktop_help() {
            "prefilter.frag) from DIR.\n"
            "Exit status: 0 done, 2 bad option, 3 bad input file, 4 no window or GL 3.3 context,\n"
            "5 render failed.\n";
+}
+
+View next_view(const Frame& frame) {
+    switch (frame.view) {
+        case View::Shaded: return View::Direction;
+        case View::Direction: return View::Face;
+        case View::Face: return frame.part == Part::BumpMirror ? View::Uv : View::Shaded;
+        case View::Uv: return View::Shaded;
+    }
+    return View::Shaded;
+}
+
+Tonemap next_tonemap(Tonemap tonemap) {
+    switch (tonemap) {
+        case Tonemap::Auto: return Tonemap::Aces;
+        case Tonemap::Aces: return Tonemap::Reinhard;
+        case Tonemap::Reinhard: return Tonemap::Clamp;
+        case Tonemap::Clamp: return Tonemap::Auto;
+    }
+    return Tonemap::Auto;
+}
+
+float stepped_exposure(float exposure, int steps) {
+    const float on_grid = std::round(exposure / kExposureStep) * kExposureStep;
+    return std::clamp(on_grid + float(steps) * kExposureStep, kMinExposure, kMaxExposure);
+}
+
+std::string tone_and_view_label(const Frame& frame) {
+    std::string label;
+    if (frame.view != View::Shaded) label += std::string(" \u2014 ") + view_name(frame.view) + " view";
+    if (frame.exposure != 0.0f || frame.tonemap != Tonemap::Auto) {
+        label += " \u2014 EV " + std::string(frame.exposure > 0.0f ? "+" : "") + format_number(frame.exposure);
+        label += std::string(" ") + tonemap_name(frame.tonemap);
+    }
+    return label;
+}
+
+Result<std::string> dropped_environment(const std::vector<std::string>& paths) {
+    if (paths.size() == 1) return paths[0];
+    if (paths.size() != std::size_t(kFaceCount))
+        return Error{"drop: " + std::to_string(paths.size()) +
+                     " files; drop one (a panorama, cross or strip), a folder, or the six faces of a cube map"};
+    // The six faces: one folder, and names that make a cube map there.
+    auto folder_of = [](const std::string& path) {
+        const std::size_t slash = path.find_last_of('/');
+        return slash == std::string::npos ? std::string(".") : path.substr(0, slash == 0 ? 1 : slash);
+    };
+    const std::string folder = folder_of(paths[0]);
+    std::vector<std::string> names;
+    for (const std::string& path : paths) {
+        if (folder_of(path) != folder)
+            return Error{"drop: the six faces must come from one folder (" + folder + " and " + folder_of(path) + ")"};
+        names.push_back(path.substr(path.find_last_of('/') + 1));
+    }
+    Result<CubeMapFiles> faces = match_cube_map_files(folder, names);
+    if (!faces) return Error{"drop: " + faces.error()};
+    return folder;
 }
 
 }  // namespace envmap::desktop

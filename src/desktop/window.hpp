@@ -6,6 +6,7 @@
 #include <cstdarg>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 struct GLFWwindow;
 
@@ -33,6 +34,7 @@ public:
         virtual void dragged(float dx, float dy, float view_height) = 0;
         virtual void scrolled(float steps) = 0;  // wheel notches, > 0 away from the user
         virtual void exposed() = 0;              // resized or uncovered: draw again
+        virtual void dropped(const std::vector<std::string>& paths) = 0;  // files or folders dropped on it
 
     protected:
         ~Listener() = default;

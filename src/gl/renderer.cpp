@@ -447,7 +447,7 @@ void Renderer::draw(const Frame& frame) {
 }
 
 Image read_pixels(int width, int height) {
-    Image image{width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 4)};
+    Image image{width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 4), {}};
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
     flip_rows(image);  // GL's rows start at the bottom

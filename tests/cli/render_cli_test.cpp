@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/exit.hpp"
 #include "native/files.hpp"
 #include "core/image_bytes.hpp"
 #include "core/text_matchers.hpp"
@@ -169,6 +170,41 @@ TEST(RenderCli, HelpGoesToStdout) {
     EXPECT_CONTAINS(run.out, "--output");
     for (const char* option : {"--ior", "--dispersion", "--fresnel on|off", "--roughness", "--mipmaps on|off", "5 glass"})
         EXPECT_CONTAINS(run.out, option);
+}
+
+// --- Exposure, tone map, debug views ---
+
+TEST(RenderCli, HelpNamesExposureToneMapAndView) {
+    const test::Completed run = run_render({"--help"});
+    EXPECT_EQ(run.status, 0) << describe(run);
+    for (const char* option : {"--exposure EV", "--tonemap", "aces, reinhard or clamp", "--view", "direction", "face"})
+        EXPECT_CONTAINS(run.out, option);
+}
+
+TEST(RenderCli, UvViewOnlyInPartFour) {
+    const Scene scene;
+    for (const char* part : {"1", "2", "3", "5"}) {
+        const test::Completed run = run_render(scene.args({"--part", part, "--view", "uv", "--size", "16x16"}));
+        EXPECT_EQ(run.status, kExitBadOption) << "part " << part << ": " << describe(run);
+        EXPECT_EQ(run.err, "envmap-render: --view: uv shows the normal map's coordinates, which only part 4 has\n");
+        EXPECT_FALSE(fs::exists(scene.output)) << "part " << part;
+    }
+    const test::Completed run = run_render(scene.args({"--part", "4", "--view", "uv", "--size", "16x16"}));
+    EXPECT_EQ(run.status, 0) << describe(run);
+    const Image image = load_output(scene.output);
+    EXPECT_EQ(image.width, 16);
+}
+
+TEST(RenderCli, ExposureAndToneMapChangeAnEightBitPicture) {
+    const Scene scene;
+    const std::vector<std::string> base = scene.args({"--part", "2", "--size", "24x24"});
+    ASSERT_EQ(run_render(base).status, 0);
+    const Image stored = load_output(scene.output);
+    std::vector<std::string> brighter = base;
+    brighter.insert(brighter.end(), {"--exposure", "2", "--tonemap", "reinhard"});
+    const test::Completed run = run_render(brighter);
+    ASSERT_EQ(run.status, 0) << describe(run);
+    EXPECT_LT(test::psnr(stored, load_output(scene.output)), 30.0) << "exposure 2 shows another picture";
 }
 
 // --- Bad input: status 1..127, no file, one line on stderr that names the culprit ---
@@ -395,6 +431,13 @@ TEST(RenderCliErrors, AnOldOutputIsLeftAsItWas) {
     const test::Completed run = run_render(scene.args({"--part", "6"}));
     EXPECT_NE(run.status, 0);
     EXPECT_EQ(test::read_file_or_die(scene.output), "previous picture");
+}
+
+TEST(RenderCliErrors, BadToneMapAndViewValues) {
+    const Scene scene;
+    expect_failure(scene.args({"--tonemap", "filmic"}), scene.output, {"--tonemap: ", "aces, reinhard or clamp", "filmic"});
+    expect_failure(scene.args({"--view", "normals"}), scene.output, {"--view: ", "shaded, direction, face or uv"});
+    expect_failure(scene.args({"--exposure", "20"}), scene.output, {"--exposure: ", "from -16 to 16"});
 }
 
 }  // namespace

@@ -223,5 +223,83 @@ TEST(CameraSteps, AnimationTurnsAtItsSpeed) {
     EXPECT_EQ(animate_orbit(camera, 0.0f).eye, camera.eye);
 }
 
+// --- The keys of exposure, tone map and view, and files dropped on the window ---
+
+TEST(DesktopKeys, VCyclesTheViewsWithUvInPartFourOnly) {
+    Frame frame;
+    frame.part = Part::Mirror;
+    const View part3[] = {View::Direction, View::Face, View::Shaded, View::Direction};
+    for (const View expected : part3) {
+        frame.view = desktop::next_view(frame);
+        EXPECT_EQ(frame.view, expected);
+    }
+    frame.part = Part::BumpMirror;
+    frame.view = View::Shaded;
+    for (const View expected : {View::Direction, View::Face, View::Uv, View::Shaded}) {
+        frame.view = desktop::next_view(frame);
+        EXPECT_EQ(frame.view, expected);
+    }
+}
+
+TEST(DesktopKeys, TCyclesTheToneMapsAndBracketsStepTheExposure) {
+    EXPECT_EQ(desktop::next_tonemap(Tonemap::Auto), Tonemap::Aces);
+    EXPECT_EQ(desktop::next_tonemap(Tonemap::Aces), Tonemap::Reinhard);
+    EXPECT_EQ(desktop::next_tonemap(Tonemap::Reinhard), Tonemap::Clamp);
+    EXPECT_EQ(desktop::next_tonemap(Tonemap::Clamp), Tonemap::Auto);
+    EXPECT_EQ(desktop::stepped_exposure(0.0f, 1), 0.5f);
+    EXPECT_EQ(desktop::stepped_exposure(0.0f, -3), -1.5f);
+    EXPECT_EQ(desktop::stepped_exposure(0.3f, 1), 1.0f) << "onto the grid of half stops";
+    EXPECT_EQ(desktop::stepped_exposure(kMaxExposure, 1), kMaxExposure);
+    EXPECT_EQ(desktop::stepped_exposure(kMinExposure, -1), kMinExposure);
+}
+
+TEST(DesktopKeys, TitleLabelNamesWhatIsNotTheDefault) {
+    Frame frame;
+    EXPECT_EQ(desktop::tone_and_view_label(frame), "");
+    frame.view = View::Face;
+    EXPECT_EQ(desktop::tone_and_view_label(frame), " \u2014 face view");
+    frame.view = View::Shaded;
+    frame.exposure = 1.5f;
+    EXPECT_EQ(desktop::tone_and_view_label(frame), " \u2014 EV +1.5 auto");
+    frame.exposure = -2.0f, frame.tonemap = Tonemap::Reinhard;
+    EXPECT_EQ(desktop::tone_and_view_label(frame), " \u2014 EV -2 reinhard");
+}
+
+TEST(DesktopDrop, OnePathIsItselfSixFacesOfAFolderAreTheFolder) {
+    EXPECT_EQ(desktop::dropped_environment({"/data/sky.hdr"}).value(), "/data/sky.hdr");
+    EXPECT_EQ(desktop::dropped_environment({"/data/sky"}).value(), "/data/sky");
+    const std::vector<std::string> faces{"/data/sky/negz.png", "/data/sky/posx.png", "/data/sky/negx.png",
+                                         "/data/sky/posy.png", "/data/sky/negy.png", "/data/sky/posz.png"};
+    EXPECT_EQ(desktop::dropped_environment(faces).value(), "/data/sky");
+    const std::vector<std::string> course{"cm_left.png", "cm_right.png", "cm_top.png",
+                                          "cm_bottom.png", "cm_back.png", "cm_front.png"};
+    EXPECT_EQ(desktop::dropped_environment(course).value(), ".");
+}
+
+TEST(DesktopDrop, AnythingElseIsOneLineThatSaysWhy) {
+    Result<std::string> two = desktop::dropped_environment({"/a/posx.png", "/a/negx.png"});
+    ASSERT_FALSE(two);
+    EXPECT_EQ(two.error(), "drop: 2 files; drop one (a panorama, cross or strip), a folder, or the six faces of a cube map");
+    Result<std::string> none = desktop::dropped_environment({});
+    ASSERT_FALSE(none);
+    EXPECT_EQ(none.error().rfind("drop: 0 files", 0), 0u) << none.error();
+    Result<std::string> apart = desktop::dropped_environment(
+        {"/a/posx.png", "/a/negx.png", "/a/posy.png", "/a/negy.png", "/a/posz.png", "/b/negz.png"});
+    ASSERT_FALSE(apart);
+    EXPECT_EQ(apart.error(), "drop: the six faces must come from one folder (/a and /b)");
+    Result<std::string> odd = desktop::dropped_environment(
+        {"/a/posx.png", "/a/negx.png", "/a/posy.png", "/a/negy.png", "/a/posz.png", "/a/holiday.png"});
+    ASSERT_FALSE(odd);
+    EXPECT_EQ(odd.error().rfind("drop: ", 0), 0u) << odd.error();
+    EXPECT_NE(odd.error().find("negz"), std::string::npos) << "names the face that is missing: " << odd.error();
+    EXPECT_EQ(odd.error().find('\n'), std::string::npos) << odd.error();
+}
+
+TEST(DesktopOptions, HelpNamesTheNewKeysAndOptions) {
+    const std::string help = desktop::desktop_help();
+    for (const char* text : {"[ and ]", "  T  ", "  V  ", "drop files", "--exposure EV", "--tonemap", "--view"})
+        EXPECT_NE(help.find(text), std::string::npos) << text;
+}
+
 }  // namespace
 }  // namespace envmap

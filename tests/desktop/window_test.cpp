@@ -281,6 +281,41 @@ TEST_F(DesktopWindow, GlassAndSurfaceKeysAreTheOptions) {
     quit();
 }
 
+// V cycles the debug views, ] and [ step the exposure, T the tone map: the title says so, and the
+// picture is the CPU reference's of the same settings. Leaving part 4 leaves its uv view.
+TEST_F(DesktopWindow, ViewExposureAndToneMapKeys) {
+    start({"--size", "128x128", "--eye=1.2,0.8,2.5"});
+    const auto title_has = [&](const std::string& text) {
+        return test::wait_until([&] { return title().find(text) != std::string::npos; }, kPatience);
+    };
+    const auto matches_reference = [&](const Image& shot, const Frame& frame, const char* name) {
+        const reference::Picture expected = reference::render(frame, cube_, normal_map_);
+        const double db = test::psnr(shot, expected.nearest_allowed(shot), expected.mask);
+        std::printf("  %s: %.1f dB vs the CPU reference\n", name, db);
+        EXPECT_GE(db, 40.0) << name << ": the window differs from the CPU reference";
+    };
+    Frame frame = view(Part::Mirror, 128, 128, {1.2f, 0.8f, 2.5f});
+    key("v");
+    key("v");
+    EXPECT_TRUE(title_has("face view")) << title();
+    frame.view = View::Face;
+    matches_reference(screenshot("face"), frame, "face view");
+    key("v");  // part 3 has no uv: shaded again
+    EXPECT_TRUE(test::wait_until([&] { return title().find(" view") == std::string::npos; }, kPatience)) << title();
+
+    for (const char* name : {"bracketright", "bracketright", "bracketright", "bracketleft", "t", "t"}) key(name);
+    EXPECT_TRUE(title_has("EV +1 reinhard")) << title();
+    frame.view = View::Shaded, frame.exposure = 1.0f, frame.tonemap = Tonemap::Reinhard;
+    matches_reference(screenshot("exposure"), frame, "EV +1 reinhard");
+
+    key("4");
+    for (const char* name : {"v", "v", "v"}) key(name);
+    EXPECT_TRUE(title_has("uv view")) << title();
+    key("3");
+    EXPECT_TRUE(test::wait_until([&] { return title().find("uv view") == std::string::npos; }, kPatience)) << title();
+    quit();
+}
+
 // (2) A drag orbits and the wheel zooms, exactly as the core's orbit_by_drag and zoom_by_steps say.
 TEST_F(DesktopWindow, DragOrbitsAndWheelZoomsLikeTheCore) {
     start({"--size", "256x256"});

@@ -228,7 +228,7 @@ Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_
     const Rays rays(frame);
     const int width = frame.width, height = frame.height;
     Picture picture;
-    picture.image = Image{width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 4)};
+    picture.image = Image{width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 4), {}};
     picture.mask.assign(std::size_t(width) * height, 0);
     picture.low = picture.high = picture.image;
 
@@ -415,7 +415,7 @@ Picture render_glossy_mirror(const Frame& frame, const GgxIntegral& integral, in
     const Display display(frame, integral.hdr());
     const int width = frame.width, height = frame.height;
     Picture picture;
-    picture.image = Image{width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 4, 0)};
+    picture.image = Image{width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 4, 0), {}};
     picture.mask.assign(std::size_t(width) * height, 0);
     for (int y = stride / 2; y < height; y += stride) {
         for (int x = stride / 2; x < width; x += stride) {
