@@ -79,40 +79,55 @@ std::array<std::vector<T>, kFaceCount> copy_cells(const std::vector<T>& source, 
 }
 
 // A panorama resampled into the six faces: each face texel's centre turned into its direction, the
-// direction into the panorama's (u, v) and the four texels around it blended in float. `texel(i)`
-// gives value i of the source as a float; `store(value)` turns a blended value into the face's type.
-template <class T, class Texel, class Store>
+// direction into the panorama's (u, v) and the four texels around it blended in float, the first
+// `Channels` of each (an HDR source's alpha is 1 anyway). `texel(i)` gives value i of the source as
+// a float; `store(value)` turns a blended value into the face's type.
+template <class T, int Channels, class Texel, class Store>
 std::array<std::vector<T>, kFaceCount> resample_panorama(int width, int height, int side, Texel texel, Store store) {
     std::array<std::vector<T>, kFaceCount> faces;
-    // Each face row shares t and each column s; the work is the atan2 and asin of every texel.
-    std::vector<double> centres(static_cast<std::size_t>(side));
-    for (int i = 0; i < side; ++i) centres[i] = (i + 0.5) / side;
-    for (int f = 0; f < kFaceCount; ++f) {
-        std::vector<T>& face = faces[f];
-        face.resize(std::size_t(side) * side * 4);
-        T* out = face.data();
-        for (int y = 0; y < side; ++y) {
-            for (int x = 0; x < side; ++x, out += 4) {
-                const std::array<double, 3> d = face_direction(f, centres[x], centres[y]);
-                const double length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-                const double u = std::atan2(d[2], d[0]) / (2.0 * kPi) + 0.5;
-                const double v = std::asin(std::clamp(d[1] / length, -1.0, 1.0)) / kPi + 0.5;
-                // Texel centres at (i + 0.5) / size; the top row is v = 1.
-                const double px = u * width - 0.5, py = (1.0 - v) * height - 0.5;
-                const double fx0 = std::floor(px), fy0 = std::floor(py);
-                const float ax = float(px - fx0), ay = float(py - fy0);
-                int x0 = int(fx0) % width;
-                if (x0 < 0) x0 += width;
-                const int x1 = x0 + 1 == width ? 0 : x0 + 1;  // u wraps
-                const int y0 = std::clamp(int(fy0), 0, height - 1), y1 = std::clamp(int(fy0) + 1, 0, height - 1);
-                const std::size_t i00 = (std::size_t(y0) * width + x0) * 4, i10 = (std::size_t(y0) * width + x1) * 4;
-                const std::size_t i01 = (std::size_t(y1) * width + x0) * 4, i11 = (std::size_t(y1) * width + x1) * 4;
-                for (int c = 0; c < 4; ++c) {
-                    const float top = texel(i00 + c) + (texel(i10 + c) - texel(i00 + c)) * ax;
-                    const float bottom = texel(i01 + c) + (texel(i11 + c) - texel(i01 + c)) * ax;
-                    out[c] = store(top + (bottom - top) * ay);
-                }
-            }
+    for (std::vector<T>& face : faces) face.resize(std::size_t(side) * side * 4);
+    // The blend of the four texels around (u, v) into out[0..3]. Texel centres at (i + 0.5) / size;
+    // the top row is v = 1.
+    auto sample = [&](double u, double v, T* out) {
+        const double px = u * width - 0.5, py = (1.0 - v) * height - 0.5;
+        const double fx0 = std::floor(px), fy0 = std::floor(py);
+        const float ax = float(px - fx0), ay = float(py - fy0);
+        int x0 = int(fx0) % width;
+        if (x0 < 0) x0 += width;
+        const int x1 = x0 + 1 == width ? 0 : x0 + 1;  // u wraps
+        const int y0 = std::clamp(int(fy0), 0, height - 1), y1 = std::clamp(int(fy0) + 1, 0, height - 1);
+        const std::size_t i00 = (std::size_t(y0) * width + x0) * 4, i10 = (std::size_t(y0) * width + x1) * 4;
+        const std::size_t i01 = (std::size_t(y1) * width + x0) * 4, i11 = (std::size_t(y1) * width + x1) * 4;
+        for (int c = 0; c < Channels; ++c) {
+            const float top = texel(i00 + c) + (texel(i10 + c) - texel(i00 + c)) * ax;
+            const float bottom = texel(i01 + c) + (texel(i11 + c) - texel(i01 + c)) * ax;
+            out[c] = store(top + (bottom - top) * ay);
+        }
+    };
+    // The panorama coordinates of a direction (not necessarily of unit length).
+    auto panorama_uv = [](const std::array<double, 3>& d, double& u, double& v) {
+        const double length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        u = std::atan2(d[2], d[0]) / (2.0 * kPi) + 0.5;
+        v = std::asin(std::clamp(d[1] / length, -1.0, 1.0)) / kPi + 0.5;
+    };
+    // The work is an atan2 and an asin a texel, and the faces share them: at the same (s, t) the
+    // four side faces are +Z turned about the y axis (+X: (x, z) = (1, -sc), +Z's (sc, 1) turned by
+    // -90 degrees; -X by +90; -Z by 180), so they have +Z's v and its u shifted by a quarter turn;
+    // -Y is +Y mirrored in y and z, so its u is 1 - u and its v 1 - v (the GL table, face_direction).
+    for (int y = 0; y < side; ++y) {
+        const double t = (y + 0.5) / side;
+        for (int x = 0; x < side; ++x) {
+            const double s = (x + 0.5) / side;
+            double u_side, v_side, u_top, v_top;
+            panorama_uv(face_direction(int(Face::PositiveZ), s, t), u_side, v_side);
+            panorama_uv(face_direction(int(Face::PositiveY), s, t), u_top, v_top);
+            const std::size_t at = (std::size_t(y) * side + x) * 4;
+            sample(u_side - 0.25, v_side, faces[int(Face::PositiveX)].data() + at);
+            sample(u_side + 0.25, v_side, faces[int(Face::NegativeX)].data() + at);
+            sample(u_top, v_top, faces[int(Face::PositiveY)].data() + at);
+            sample(1.0 - u_top, 1.0 - v_top, faces[int(Face::NegativeY)].data() + at);
+            sample(u_side, v_side, faces[int(Face::PositiveZ)].data() + at);
+            sample(u_side + 0.5, v_side, faces[int(Face::NegativeZ)].data() + at);
         }
     }
     return faces;
@@ -211,16 +226,16 @@ Result<CubeMap> unwrap_environment(const Image& image, EnvironmentKind kind, con
         std::vector<float> table(65536);
         for (std::size_t i = 0; i < table.size(); ++i) table[i] = glm::unpackHalf1x16(std::uint16_t(i));
         const std::uint16_t* half = image.half.data();
-        std::array<std::vector<std::uint16_t>, kFaceCount> faces = resample_panorama<std::uint16_t>(
+        std::array<std::vector<std::uint16_t>, kFaceCount> faces = resample_panorama<std::uint16_t, 3>(
             image.width, image.height, side, [&](std::size_t i) { return table[half[i]]; },
             [](float v) { return glm::packHalf1x16(std::min(v, 65504.0f)); });
         for (int f = 0; f < kFaceCount; ++f) {
-            for (std::size_t i = 3; i < faces[f].size(); i += 4) faces[f][i] = kHalfOne;  // alpha stays exactly 1
+            for (std::size_t i = 3; i < faces[f].size(); i += 4) faces[f][i] = kHalfOne;  // alpha, not resampled
             cube.faces[f] = Image{side, side, {}, std::move(faces[f])};
         }
     } else {
         const std::uint8_t* rgba = image.rgba.data();
-        std::array<std::vector<std::uint8_t>, kFaceCount> faces = resample_panorama<std::uint8_t>(
+        std::array<std::vector<std::uint8_t>, kFaceCount> faces = resample_panorama<std::uint8_t, 4>(
             image.width, image.height, side, [&](std::size_t i) { return float(rgba[i]); },
             [](float v) { return std::uint8_t(std::clamp(v + 0.5f, 0.0f, 255.0f)); });  // to nearest
         for (int f = 0; f < kFaceCount; ++f) cube.faces[f] = Image{side, side, std::move(faces[f]), {}};
