@@ -101,9 +101,14 @@ export function createEditor(parent, text, onEdit, onPending, delay = 400) {
     setText(next) {
       view.dispatch({changes: {from: 0, to: view.state.doc.length, insert: next}});
     },
-    // Marks the lines of a driver's log (a Map from errorLines) and returns how many it marked.
+    // Marks the lines of a driver's log (a Map from errorLines), scrolls the first of them into
+    // sight (the editor shows 70% of the window's height; the error may be further down), and
+    // returns how many it marked.
     showErrors(errors) {
-      view.dispatch({effects: setErrors.of(errors)});
+      const lines = [...errors.keys()].filter((line) => line >= 1 && line <= view.state.doc.lines);
+      const first = lines.length ? view.state.doc.line(Math.min(...lines)).from : null;
+      view.dispatch({effects: first === null ? setErrors.of(errors)
+                                             : [setErrors.of(errors), EditorView.scrollIntoView(first, {y: 'center'})]});
       return errors.size;
     },
     destroy: () => view.destroy(),

@@ -14,7 +14,9 @@
   // is, so that faces download while it compiles: the default sky's (tools/make_textures.cpp), and
   // a cubemap= folder's if it has that layout. findLayout checks these against the core's.
   const FIRST_LAYOUT = 'posx negx posy negy posz negz'.split(' ');
-  const EXTENSIONS = ['.png', '.jpg', '.jpeg'];
+  const EXTENSIONS = ['.png', '.jpg', '.jpeg', '.hdr'];
+  // One file as the whole environment (a panorama, a cross, a strip), by its extension.
+  const ONE_FILE = /\.(png|jpe?g|hdr)$/i;
   const early = new Map();  // url -> its fetch, started at once
   let probe = null;  // {folder, extension: a promise} of the early look at a cubemap= folder
   const TITLES = ['', 'Cube-mapped sphere', 'Environment background', 'Mirror sphere', 'Bump-mapped mirror', 'Glass ball'];
@@ -37,6 +39,17 @@
     if (body.dataset.state !== 'error') $('progress').textContent = `Loading ${progress.faces} / 6 faces` +
       (progress.normalMap ? ', normal map ✓' : ', normal map …');
   }
+
+  // From the first moment, files dropped anywhere on the page are the page's: the browser would
+  // otherwise leave the page to show them. Once the page is up they become the environment.
+  let dropped = null;
+  document.addEventListener('dragover', (e) => e.preventDefault());
+  document.addEventListener('drop', (e) => {
+    e.preventDefault();
+    dropped?.(e.dataTransfer);
+  });
+  // The module for environments other than six PNG or JPEG faces (web/environment.js), on first use.
+  const environment = () => import('./environment.js');
 
   if (location.protocol === 'file:') {
     fail('This page has to be served over http: browsers do not let a page opened from a file fetch ' +
@@ -77,7 +90,12 @@
       throw new Error(`${url}: could not be fetched (${error.message})`);
     }
     if (!response.ok) throw new Error(`${url}: HTTP ${response.status} ${response.statusText}`.trim());
-    const bytes = new Uint8Array(await response.arrayBuffer());
+    return decodeBytes(url, new Uint8Array(await response.arrayBuffer()), kind, flip);
+  }
+  async function decodeBytes(url, bytes, kind, flip) {
+    // A Radiance .hdr face: the browser cannot decode it, the environment module can.
+    if (kind === 0 && bytes[0] === 0x23 && bytes[1] === 0x3f)
+      return (await environment()).decodeRadiance(url, bytes, flip, call('envmap_environment_limits'));
     const size = imageSize(bytes);
     const bad = new Error(`${url}: ${size === 0 ? 'not a PNG or JPEG image' : 'cannot be decoded (not a complete PNG or JPEG image)'}`);
     if (!size) throw bad;
@@ -86,7 +104,7 @@
     try {
       const bitmap = await createImageBitmap(new Blob([bytes]), {colorSpaceConversion: 'none', premultiplyAlpha: 'none',
                                                                  imageOrientation: flip ? 'flipY' : 'from-image'});
-      return {url, bitmap};
+      return {url, width: bitmap.width, height: bitmap.height, hdr: false, image: bitmap};
     } catch {
       throw bad;
     }
@@ -157,12 +175,48 @@
   // to build the textures again after a lost context.
   function useCubeMap(faces) {
     M._envmap_begin_cube_map();
-    faces.forEach(({url, bitmap}, i) => check(call('envmap_face', i, bitmap.width, bitmap.height, url)));
+    faces.forEach(({url, width, height, hdr}, i) => check(call('envmap_face', i, width, height, hdr ? 1 : 0, url)));
     check(call('envmap_check_faces'));
-    M.faces?.forEach((bitmap) => bitmap.close());
-    M.faces = faces.map((face) => face.bitmap);
+    M.faces?.forEach((face) => face.close?.());
+    // What upload_kept_image (main.cpp) takes: the ImageBitmap, or the face with its pixels.
+    M.faces = faces.map((face) => face.image ?? face);
     M._envmap_use_faces();
+    showEnvironment(faces);
     mark('cube-map');
+  }
+
+  // One file as the whole environment (cubemap=FILE), converted by the environment module.
+  async function fetchOneFile(url) {
+    progress.faces = 0;
+    const {loadFileUrl} = await environment();
+    return loadFileUrl(url, {limits: () => call('envmap_environment_limits'), progress: showStatus});
+  }
+  const showStatus = (text) => body.dataset.state !== 'error' && ($('progress').textContent = text);
+
+  // Files the reader dropped or chose: six faces (matched by the layouts' names), a folder of them,
+  // or one file as the whole environment. The old environment stays until the new one is in.
+  async function useFiles(files) {
+    const mine = ++generation;
+    body.dataset.state = 'loading';
+    $('alert').hidden = true;
+    const {loadFiles} = await environment();
+    const faces = await loadFiles(files, {
+      progress: showStatus,
+      limits: () => call('envmap_environment_limits'),
+      match: (names, what) => {
+        const [flip, ...six] = call('envmap_match_faces', names.join('\n'), what).split('\n');
+        if (flip.startsWith('!')) throw new Error(flip.slice(1));
+        return {flip: flip === '1', names: six};
+      },
+      decodeFace: (name, bytes, flip) => decodeBytes(name, bytes, 0, flip),
+    });
+    if (mine !== generation) return;
+    useCubeMap(faces);
+    const select = $('cubemap'), label = faces.kind ? files.length === 1 ? files[0].name : faces[0].url : 'your files';
+    let mineOption = [...select.options].find((o) => o.value === '');
+    if (!mineOption) select.add(mineOption = new Option('', ''));
+    mineOption.textContent = `Yours: ${label}`;
+    select.value = '';
   }
 
   // The cube-map menu: the old map stays on screen until the new one is complete.
@@ -170,14 +224,13 @@
     const mine = ++generation;
     body.dataset.state = 'loading';
     $('alert').hidden = true;
-    const found = await findLayout(folder);
-    const faces = await fetchFaces(folder, found);
+    const faces = ONE_FILE.test(folder) ? await fetchOneFile(folder) : await fetchFaces(folder, await findLayout(folder));
     if (mine === generation) useCubeMap(faces);
   }
 
-  function useNormalMap({url, bitmap}) {
-    check(call('envmap_check_image', 1, bitmap.width, bitmap.height, url));
-    M.normalMap = bitmap;
+  function useNormalMap({url, image}) {
+    check(call('envmap_check_image', 1, image.width, image.height, url));
+    M.normalMap = image;
     M._envmap_use_normal_map();
   }
 
@@ -335,6 +388,60 @@
     for (const control of document.querySelectorAll('#material [data-parts]'))
       control.hidden = !control.dataset.parts.split(' ').includes(String(part));
     $('material').hidden = !document.querySelector('#material [data-parts]:not([hidden])');
+    // The normal map's (u, v) exists in part 4 only: elsewhere the view goes back to the shaded one.
+    const uv = $('debug-view').querySelector('option[value=uv]');
+    uv.hidden = uv.disabled = part !== 4;
+    if (part !== 4 && $('debug-view').value === 'uv') change('view', 'shaded'), showView();
+    else showView();
+  }
+
+  // The environment's controls: exposure and tone map for an HDR one, and the face view's legend
+  // (each face's colour, and the file it came from).
+  let faceFiles = [];
+  function showEnvironment(faces) {
+    faceFiles = faces.map((face) => face.url);
+    const hdr = call('envmap_get', 'hdr') === '1';
+    body.dataset.hdr = hdr ? '1' : '0';
+    $('tone').hidden = !hdr && call('envmap_get', 'exposure') === '0' && call('envmap_get', 'tonemap') === 'auto';
+    showView();
+  }
+  const LABELS = ['+X', '−X', '+Y', '−Y', '+Z', '−Z'];
+  const EXPLAIN = {
+    direction: 'Each lookup direction d as the colour 0.5 + 0.5 d: red grows towards +x, green towards +y (up), ' +
+      'blue towards +z. It changes smoothly everywhere, whatever the files hold, so a seam in the shaded ' +
+      'picture where this view is smooth is in the pictures, not in the lookup.',
+    face: 'Which face each lookup lands on, one flat colour a face, with the file it came from. Switch back and ' +
+      'forth with Shaded: a seam in the shaded picture that runs along a border here means that the face ' +
+      'on one side is the wrong file, or mirrored, or turned; the legend names the file.',
+    uv: 'The normal map\'s coordinates (u, v) as red and green: u runs once around the sphere, v from the top down.',
+  };
+  function showView() {
+    const view = call('envmap_get', 'view');
+    $('debug-view').value = view;
+    $('view-help').hidden = view === 'shaded';
+    const glass = view !== 'uv' && M._envmap_value(0) === 5;
+    $('view-explain').textContent = (EXPLAIN[view] || '') +
+      (glass ? ' In part 5 it shows the refracted exit ray t₂, the direction the glass looks the cube map up with.' : '');
+    const legend = $('face-legend');
+    legend.hidden = view !== 'face';
+    if (view !== 'face') return;
+    const colours = call('envmap_face_colours').split(' ');
+    legend.replaceChildren(...colours.map((colour, i) => {
+      const item = document.createElement('li'), swatch = document.createElement('i'), label = document.createElement('span');
+      swatch.style.background = colour;
+      const file = faceFiles[i] || '';
+      label.textContent = `${LABELS[i]} ${file.slice(file.lastIndexOf('/') + 1)}`;
+      label.title = file;
+      item.append(swatch, label);
+      return item;
+    }));
+  }
+  function showTone() {
+    const exposure = Number(call('envmap_get', 'exposure'));
+    $('exposure').value = exposure;
+    $('exposure-out').textContent = `${exposure > 0 ? '+' : ''}${exposure} EV`;
+    const tonemap = call('envmap_get', 'tonemap');
+    $('tonemap').value = tonemap === 'auto' ? 'aces' : tonemap;
   }
 
   // A surface setting (roughness, mipmaps, ior, dispersion, fresnel), by its URL name: the core
@@ -390,6 +497,7 @@
     zone.addEventListener('dragleave', () => zone.classList.remove('over'));
     zone.addEventListener('drop', (e) => {
       e.preventDefault();
+      e.stopPropagation();  // a screenshot to check, not an environment
       zone.classList.remove('over');
       check(e.dataTransfer.files[0]);
     });
@@ -423,7 +531,17 @@
       $('animate').checked = true;
       $('viewer').scrollIntoView({behavior: 'smooth', block: 'nearest'});
     });
-    $('cubemap').addEventListener('change', (e) => switchCubeMap(e.target.value).catch((error) => fail(error.message)));
+    $('cubemap').addEventListener('change', (e) => e.target.value && switchCubeMap(e.target.value).catch((error) => fail(error.message)));
+    // Bring your own: the pickers, and files dropped anywhere on the page (a folder only by a person:
+    // a page cannot make a folder drop).
+    const useChosen = (files) => files.length && useFiles(files).catch((error) => fail(error.message));
+    for (const id of ['environment-files', 'environment-folder'])
+      $(id).addEventListener('change', (e) => (useChosen([...e.target.files]), e.target.value = ''));
+    dropped = (transfer) => environment().then(({droppedFiles}) => droppedFiles(transfer)).then(useChosen)
+      .catch((error) => fail(error.message));
+    $('exposure').addEventListener('input', (e) => change('exposure', e.target.value) && showTone());
+    $('tonemap').addEventListener('change', (e) => change('tonemap', e.target.value) && showTone());
+    $('debug-view').addEventListener('change', (e) => (change('view', e.target.value), showView()));
     for (const button of document.querySelectorAll('button[data-show]')) {
       button.addEventListener('click', () => {
         setPart(Number(button.dataset.show));
@@ -533,7 +651,7 @@
       try {
         folder = localPath(given.get('cubemap'), 'cubemap');  // checked again, and reported, below
       } catch {}
-      if (folder) probe = {folder, extension: probeFirstLayout(folder)};
+      if (folder && !ONE_FILE.test(folder)) probe = {folder, extension: probeFirstLayout(folder)};
     }
     if (!given.has('normalmap')) fetchEarly(DEFAULT_NORMALMAP);
     const shaderTexts = Promise.all(SHADERS.map(async (path) => {
@@ -565,10 +683,12 @@
     // Every request goes out before the context is made (which can take a while): the faces and
     // the normal map download and decode meanwhile, and the shaders compile as soon as both the
     // context and their text are there.
-    const found = await findLayout(cubemap);
+    // One file as the whole environment is converted once the device's limits are known (below).
+    const oneFile = ONE_FILE.test(cubemap);
+    const found = oneFile ? null : await findLayout(cubemap);
     mark('layout');
     const textures = Promise.all([
-      fetchFaces(cubemap, found),
+      oneFile ? null : fetchFaces(cubemap, found),
       decode(normalmap, 1, true).then((image) => (progress.normalMap = true, showProgress(), image)),
     ]);
     textures.catch(() => {});  // handled below, after the context and the shaders
@@ -590,6 +710,7 @@
     setPart(M._envmap_value(0));
     setSubdivisions(M._envmap_value(5));
     showSurface();
+    showTone();
     $('animate').checked = !!M._envmap_value(4);
     wireControls();
     wireCheck();
@@ -607,7 +728,7 @@
     mark('shaders');
 
     const [faces, normalMap] = await textures;
-    useCubeMap(faces);
+    useCubeMap(faces ?? await fetchOneFile(cubemap));
     useNormalMap(normalMap);
     requestAnimationFrame(loop);
   }

@@ -17,7 +17,7 @@ const TYPES = {
   '.wasm': 'application/wasm', '.json': 'application/json',
   '.vert': 'text/plain; charset=utf-8', '.frag': 'text/plain; charset=utf-8',
   '.txt': 'text/plain; charset=utf-8', '.md': 'text/plain; charset=utf-8',
-  '.png': 'image/png', '.jpg': 'image/jpeg', '.jpeg': 'image/jpeg', '.svg': 'image/svg+xml',
+  '.png': 'image/png', '.hdr': 'image/vnd.radiance', '.jpg': 'image/jpeg', '.jpeg': 'image/jpeg', '.svg': 'image/svg+xml',
 };
 
 // Starts serving `mounts`, {'/': site, '/test-data/': folder, ...}: URL prefixes (each beginning and

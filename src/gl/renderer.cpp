@@ -402,7 +402,9 @@ void Renderer::draw(const Frame& frame) {
     const bool mapped = tone_mapped(frame, cube_hdr_);
     const GLint tonemap = mapped ? GLint(effective_tonemap(frame)) : 0;
     const GLint decode_srgb = mapped && !cube_hdr_ ? 1 : 0;
-    const GLfloat exposure = std::exp2(frame.exposure);
+    // pow, not exp2: the page's build takes pow from the browser's Math (exp2f would pull libm's
+    // bitcode into the link after LTO, which Emscripten 3.1.6 refuses).
+    const GLfloat exposure = std::pow(2.0f, frame.exposure);
     auto use = [&](const ModeProgram& program, const glm::mat4& v, const glm::mat4& p, const glm::mat4& tex) {
         glUseProgram(program.program.id());
         program.matrices.set(identity, v, p, tex);

@@ -24,6 +24,24 @@ target_link_options(envmap_web PRIVATE
   -sHTML5_SUPPORT_DEFERRING_USER_SENSITIVE_REQUESTS=0
   "-sEXPORTED_RUNTIME_METHODS=['ccall','UTF8ToString','HEAPU8']")
 
+# The second module, fetched only when an environment needs it (web/environment.js): one file as
+# the whole environment (panoramas, crosses, strips) and Radiance .hdr faces, decoded and converted
+# by the core, as natively. An ES module (web/environment.js imports it); -O3, as its work is a loop
+# over every texel of the faces, and its size is not the first frame's.
+add_executable(envmap_environment environment.cpp libc_overrides.cpp)
+target_link_libraries(envmap_environment PRIVATE envmap_core envmap_warnings)
+set_target_properties(envmap_environment PROPERTIES
+  OUTPUT_NAME envmap-environment
+  SUFFIX ".js"
+  RUNTIME_OUTPUT_DIRECTORY "${ENVMAP_SITE_DIR}")
+target_link_options(envmap_environment PRIVATE
+  -O3 --no-entry
+  -sENVIRONMENT=web -sFILESYSTEM=0 -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createEnvironment
+  -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=2GB -sMALLOC=emmalloc -sJS_MATH=1
+  -sTEXTDECODER=2 -sDYNAMIC_EXECUTION=0 -sSUPPORT_ERRNO=0 "-sINCOMING_MODULE_JS_API=[]"
+  "-sEXPORTED_RUNTIME_METHODS=['ccall','HEAPU8']")
+add_dependencies(envmap_web envmap_environment)
+
 # The page's own files, the shaders (fetched by the page and shown in it) and the textures.
 set(site_files)
 function(envmap_copy_to_site source destination)
@@ -36,7 +54,7 @@ endfunction()
 # The page's JS and CSS go in without their comments (web/strip-comments.mjs; web/ keeps them).
 find_program(ENVMAP_NODE_EXECUTABLE node)
 envmap_copy_to_site("${PROJECT_SOURCE_DIR}/web/index.html" "index.html")
-foreach(file style.css main.js check.js)
+foreach(file style.css main.js check.js environment.js)
   set(source "${PROJECT_SOURCE_DIR}/web/${file}")
   if(ENVMAP_NODE_EXECUTABLE)
     add_custom_command(OUTPUT "${ENVMAP_SITE_DIR}/${file}"

@@ -13,6 +13,8 @@
 #include <cstdlib>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "core/compare.hpp"
 #include "core/cubemap.hpp"
@@ -49,6 +51,7 @@ struct Page {
     // whether web/main.js holds a checked cube map and normal map (upload_kept_image).
     std::optional<ShaderSources> shaders;
     bool have_cube_map = false, have_normal_map = false;
+    bool hdr = false;  // the cube map holds half floats (linear radiance)
 
     // The shader editor: a part whose fragment shader the reader edited is drawn by a renderer of
     // its own, built from the edited text (kept, to build it again after a context loss); the
@@ -60,6 +63,7 @@ struct Page {
     std::array<ImageInfo, kFaceCount> pending_sizes;
     std::array<std::string, kFaceCount> pending_names;
     int pending_count = 0;
+    bool pending_hdr = false;
 
     // "Check my picture": the page's own render of the reader's view and the heat map of the
     // differences, kept for web/main.js to show (envmap_check_picture).
@@ -75,11 +79,16 @@ Page page;
 // One integer of the context (glGetIntegerv would bring in emscripten's whole glGet, 0.5 KB gzip).
 EM_JS(int, gl_parameter, (int name), { return GLctx.getParameter(name); });
 
-// Uploads one of the images web/main.js keeps into the bound texture as RGBA8: a face (Module.faces,
-// GL order, already oriented by createImageBitmap) or the normal map (index -1, Module.normalMap,
-// already flipped). WebGL reads an ImageBitmap as it was made and ignores the UNPACK_* settings.
+// Uploads one of the images web/main.js keeps into the bound texture: a face (Module.faces, GL
+// order) or the normal map (index -1, Module.normalMap, already flipped). An ImageBitmap (what the
+// browser decoded, already oriented: WebGL reads it as it was made and ignores the UNPACK_*
+// settings) goes in as RGBA8; a face the environment module made (web/environment.js: {width,
+// height, pixels, hdr}, rows in GL's order) as RGBA8 or, from half floats, as RGBA16F.
 EM_JS(void, upload_kept_image, (GLenum target, int index), {
-    GLctx.texImage2D(target, 0, 0x8058, 0x1908, 0x1401, index < 0 ? Module.normalMap : Module.faces[index]);
+    const image = index < 0 ? Module.normalMap : Module.faces[index];
+    if (!image.pixels) return GLctx.texImage2D(target, 0, 0x8058, 0x1908, 0x1401, image);
+    GLctx.texImage2D(target, 0, image.hdr ? 0x881A : 0x8058, image.width, image.height, 0, 0x1908,
+                     image.hdr ? 0x140B : 0x1401, image.pixels);
 });
 void upload_normal_map(GLenum target, int) { upload_kept_image(target, -1); }
 
@@ -101,7 +110,7 @@ bool ready() { return page.renderer && page.have_cube_map && page.have_normal_ma
 Result<Renderer> make_renderer(const ShaderSources& shaders, const Frame& frame) {
     Result<Renderer> renderer = Renderer::create(shaders, frame);
     if (!renderer) return renderer;
-    if (page.have_cube_map) renderer->set_cube_map(upload_kept_image, page.pending_sizes[0].width);
+    if (page.have_cube_map) renderer->set_cube_map(upload_kept_image, page.pending_sizes[0].width, page.hdr);
     if (page.have_normal_map) renderer->set_normal_map(upload_normal_map);
     return renderer;
 }
@@ -147,14 +156,15 @@ Renderer& renderer_for(const Frame& frame) {
 
 // Whether a cube-map face (kind 0) or a normal map (1) of this size may be decoded and kept: the
 // core's caps, the device's limits, and the texture memory budget for one cube map and one normal
-// map together. "" or the message; what passes is counted against the budget.
-std::string check_image(int kind, int width, int height, const std::string& name) {
+// map together (half-float faces take 8 bytes a texel). "" or the message; what passes is counted
+// against the budget.
+std::string check_image(int kind, int width, int height, const std::string& name, int bytes_per_texel = 4) {
     if (width <= 0 || height <= 0) return name + ": no pixels";
     Status fits = kind ? check_normal_map_size(name, width, height, page.limits)
                        : check_cube_face_size(name, width, height, page.limits);
     if (!fits) return fits.error();
     const int side = std::max(width, height);
-    const std::uint64_t bytes = kind ? texture_bytes(width, height) : cube_map_bytes(side);
+    const std::uint64_t bytes = kind ? texture_bytes(width, height) : cube_map_bytes(side, bytes_per_texel);
     const std::string what = kind ? size_text(width, height) + " needs" : "six faces of " + size_text(side, side) + " need";
     if (Status budget = check_texture_budget(name, what, bytes, page.claimed[!kind], page.limits); !budget)
         return budget.error();
@@ -236,11 +246,16 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_change(const char* name, const char* val
     return ok();
 }
 
-// A surface setting of the view as text, for the page's controls: roughness, ior, dispersion (a
-// number), fresnel and mipmaps ("1" or "0"); "" for any other name.
+// A setting of the view as text, for the page's controls: roughness, ior, dispersion, exposure (a
+// number), fresnel and mipmaps ("1" or "0"), tonemap and view (their URL values, tonemap "auto"
+// when not given), hdr ("1" when the environment holds half floats); "" for any other name.
 EMSCRIPTEN_KEEPALIVE const char* envmap_get(const char* name) {
     const Frame& frame = page.viewer.frame();
     const std::string key = name;
+    if (key == "hdr") return reply(page.hdr ? "1" : "0");
+    if (key == "tonemap") return reply(frame.tonemap == Tonemap::Auto ? "auto" : tonemap_name(frame.tonemap));
+    if (key == "view") return reply(view_name(frame.view));
+    if (key == "exposure") return reply(format_number(frame.exposure));
     if (key == "fresnel" || key == "mipmaps") return reply((key == "fresnel" ? frame.fresnel : frame.mipmaps) ? "1" : "0");
     const float* value = key == "roughness" ? &frame.roughness : key == "ior" ? &frame.ior
                        : key == "dispersion" ? &frame.dispersion : nullptr;
@@ -262,6 +277,9 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_view_options() {
                 " --fresnel=" + (f.fresnel ? "on" : "off");
     if (glossy(f)) text += " --roughness=" + format_number(f.roughness);
     if (f.mipmaps) text += " --mipmaps=on";
+    if (f.exposure != 0.0f) text += " --exposure=" + format_number(f.exposure);
+    if (f.tonemap != Tonemap::Auto) text += std::string(" --tonemap=") + tonemap_name(f.tonemap);
+    if (f.view != View::Shaded) text += std::string(" --view=") + view_name(f.view);
     return reply(text);
 }
 
@@ -367,6 +385,46 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_layouts() {
     return reply(text);
 }
 
+// Files the reader dropped or chose (their names, one a line) as a cube map: the six of them that
+// make the faces, found by the same names as in a folder (match_cube_map_files). "FLIP NAME0 ...
+// NAME5" (GL order; FLIP 1 for the course's upside-down files), or "!" and why not.
+EMSCRIPTEN_KEEPALIVE const char* envmap_match_faces(const char* names, const char* what) {
+    std::vector<std::string> list;
+    for (std::string_view rest = names; !rest.empty();) {
+        const std::size_t end = std::min(rest.find('\n'), rest.size());
+        list.emplace_back(rest.substr(0, end));
+        rest.remove_prefix(std::min(end + 1, rest.size()));
+    }
+    Result<CubeMapFiles> files = match_cube_map_files(what, list);
+    if (!files) return reply("!" + files.error());
+    std::string text = files->layout->flip_rows ? "1" : "0";
+    for (const std::string& path : files->paths) text += "\n" + path.substr(std::string(what).size() + 1);
+    return reply(text);
+}
+
+// What the environment module may make (web/environment.js): "MAX_CUBE_FACE MAX_TEXTURE BYTES",
+// the device's sides and the texture bytes left beside the normal map.
+EMSCRIPTEN_KEEPALIVE const char* envmap_environment_limits() {
+    const std::uint64_t left = page.limits.max_bytes - std::min(page.claimed[1], page.limits.max_bytes);
+    return reply(std::to_string(page.limits.device_max_cube_face) + " " + std::to_string(page.limits.device_max_texture) +
+                 " " + std::to_string(left));
+}
+
+// The face view's six colours (face_view_colour, GL order), for the page's legend: "#rrggbb" each.
+EMSCRIPTEN_KEEPALIVE const char* envmap_face_colours() {
+    std::string text;
+    for (int face = 0; face < kFaceCount; ++face) {
+        const glm::vec3 colour = face_view_colour(face);
+        text += face ? " #" : "#";
+        for (int c = 0; c < 3; ++c) {
+            const int value = int(std::lround(std::clamp(colour[c], 0.0f, 1.0f) * 255.0f));
+            text += "0123456789abcdef"[value >> 4];
+            text += "0123456789abcdef"[value & 15];
+        }
+    }
+    return reply(text);
+}
+
 // Makes the WebGL2 context on the canvas (selector such as "#view"). web/main.js asks for it early
 // with the same attributes (the first context of a session is slow to make); keep the two alike.
 EMSCRIPTEN_KEEPALIVE const char* envmap_start(const char* canvas) {
@@ -427,10 +485,11 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_set_shaders(const char* vertex_path, con
 // Starts a new cube map: the faces that arrive next replace the current map when all six are in.
 EMSCRIPTEN_KEEPALIVE void envmap_begin_cube_map() { page.pending_count = 0; }
 
-// The size of one decoded face: "" when it may be a face, else why not.
-EMSCRIPTEN_KEEPALIVE const char* envmap_face(int face, int width, int height, const char* name) {
+// The size of one decoded face, and whether it holds half floats: "" when it may be a face, else why not.
+EMSCRIPTEN_KEEPALIVE const char* envmap_face(int face, int width, int height, int hdr, const char* name) {
     if (face < 0 || face >= kFaceCount) return reply("no such face");
-    if (std::string error = check_image(0, width, height, name); !error.empty()) return reply(error);
+    if (std::string error = check_image(0, width, height, name, hdr ? 8 : 4); !error.empty()) return reply(error);
+    page.pending_hdr = hdr;
     page.pending_sizes[face] = {width, height};
     page.pending_names[face] = name;
     ++page.pending_count;
@@ -448,7 +507,10 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_check_faces() {
 // envmap_check_image): they become the renderer's textures.
 EMSCRIPTEN_KEEPALIVE void envmap_use_faces() {
     page.have_cube_map = true;
-    each_renderer([](Renderer& renderer) { renderer.set_cube_map(upload_kept_image, page.pending_sizes[0].width); });
+    page.hdr = page.pending_hdr;
+    each_renderer([](Renderer& renderer) {
+        renderer.set_cube_map(upload_kept_image, page.pending_sizes[0].width, page.hdr);
+    });
     page.viewer.invalidate();
 }
 EMSCRIPTEN_KEEPALIVE void envmap_use_normal_map() {

@@ -5,6 +5,14 @@
 //       writes the random cube map test::random_cube_map(S, K) as PNGs named by layout N of the
 //       core (0 posx.., 1 px.., 2 right.., 3 the course's cm_*, upside down as the course keeps
 //       them). --face I:WxH writes face I as a random image of another size instead (bad input).
+//   envmap-web-tool environment --out FILE --kind KIND --face-size S --seed K [--hdr on]
+//       one file as the whole environment (core/environment.hpp's conventions, laid out here on
+//       their own): KIND hcross, vcross, hstrip or vstrip holds the faces of random_cube_map(S, K)
+//       texel for texel, so `compare` with the same seed has its reference; KIND panorama is a
+//       4S x 2S equirectangular picture of a smooth function of the direction (for the browser
+//       against envmap-render only). PNG, or with --hdr on a run-length Radiance file of the same
+//       values (linear, 0..1), times 4 for the panorama. --value L makes every texel L instead
+//       (a constant environment, for tone maps at known values).
 //   envmap-web-tool normalmap --out FILE --seed K
 //       a random 32x16 normal map, near (0, 0, 1) like a real one.
 //   envmap-web-tool compare --browser B.png --native N.png --face-size S --seed K
@@ -23,15 +31,20 @@
 //       which browser_vs_native_plain always is.
 //
 // Exit status: 0 done, 2 bad usage, 3 bad input file.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <random>
 #include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
 
 #include "native/files.hpp"
 #include "core/cubemap.hpp"
+#include "core/hdr.hpp"
 #include "core/image.hpp"
 #include "core/options.hpp"
 #include "core/parse.hpp"
@@ -90,6 +103,90 @@ int write_cube(const Options& options) {
         if (Status written = write_png(out + "/" + chosen.stems[i] + ".png", face); !written)
             return fail(3, written.error());
     }
+    return 0;
+}
+
+// Where face i of a cube map sits in a cross or strip of `kind`, in cells, and whether it is turned
+// by 180 degrees (the vertical cross's -Z).
+struct Cell {
+    int column, row;
+    bool turned;
+};
+Cell cell_of(const std::string& kind, int face) {
+    // GL order: +X, -X, +Y, -Y, +Z, -Z.
+    static const Cell hcross[] = {{2, 1, false}, {0, 1, false}, {1, 0, false}, {1, 2, false}, {1, 1, false}, {3, 1, false}};
+    static const Cell vcross[] = {{2, 1, false}, {0, 1, false}, {1, 0, false}, {1, 2, false}, {1, 1, false}, {1, 3, true}};
+    if (kind == "hcross") return hcross[face];
+    if (kind == "vcross") return vcross[face];
+    if (kind == "hstrip") return {face, 0, false};
+    return {0, face, false};
+}
+
+// A smooth, asymmetric function of the direction for the panorama: every direction a different
+// colour, no two faces alike.
+glm::vec3 panorama_colour(double x, double y, double z) {
+    return {float(0.5 + 0.45 * x * (0.6 + 0.4 * y)), float(0.5 + 0.45 * y), float(0.5 + 0.3 * z + 0.15 * std::sin(5.0 * x))};
+}
+
+int write_environment(const Options& options) {
+    const std::string out = options.get("--out"), kind = options.get("--kind");
+    Result<int> size = integer(options, "--face-size", 1, 4096);
+    Result<int> seed = integer(options, "--seed", 0, 1 << 30);
+    const bool hdr = options.get("--hdr") == "on";
+    if (out.empty()) return fail(2, "--out: required");
+    for (const Result<int>* value : {&size, &seed})
+        if (!*value) return fail(2, value->error());
+    const int s = *size;
+    int width = 0, height = 0;
+    if (kind == "panorama") width = 4 * s, height = 2 * s;
+    else if (kind == "hcross") width = 4 * s, height = 3 * s;
+    else if (kind == "vcross") width = 3 * s, height = 4 * s;
+    else if (kind == "hstrip") width = 6 * s, height = s;
+    else if (kind == "vstrip") width = s, height = 6 * s;
+    else return fail(2, "--kind: expected panorama, hcross, vcross, hstrip or vstrip");
+
+    std::vector<float> rgb(std::size_t(width) * height * 3, 0.0f);
+    if (const std::string constant = options.get("--value"); !constant.empty()) {
+        Result<float> value = parse_float(constant);
+        if (!value) return fail(2, "--value: " + value.error());
+        std::fill(rgb.begin(), rgb.end(), *value);
+    } else if (kind == "panorama") {
+        const double pi = 3.14159265358979323846;
+        for (int y = 0; y < height; ++y)
+            for (int x = 0; x < width; ++x) {
+                // u = atan2(z, x) / 2pi + 0.5, v = asin(y) / pi + 0.5, the top row v = 1.
+                const double u = (x + 0.5) / width, v = 1.0 - (y + 0.5) / height;
+                const double longitude = (u - 0.5) * 2.0 * pi, latitude = (v - 0.5) * pi;
+                const glm::vec3 c = panorama_colour(std::cos(latitude) * std::cos(longitude), std::sin(latitude),
+                                                    std::cos(latitude) * std::sin(longitude));
+                for (int k = 0; k < 3; ++k) rgb[(std::size_t(y) * width + x) * 3 + k] = c[k] * (hdr ? 4.0f : 1.0f);
+            }
+    } else {
+        const CubeMap cube = test::random_cube_map(s, std::uint32_t(*seed));
+        for (int face = 0; face < kFaceCount; ++face) {
+            const Cell cell = cell_of(kind, face);
+            for (int t = 0; t < s; ++t)
+                for (int u = 0; u < s; ++u) {
+                    const int from_t = cell.turned ? s - 1 - t : t, from_u = cell.turned ? s - 1 - u : u;
+                    const std::uint8_t* texel = &cube.faces[face].rgba[(std::size_t(from_t) * s + from_u) * 4];
+                    const std::size_t at = (std::size_t(cell.row * s + t) * width + cell.column * s + u) * 3;
+                    for (int k = 0; k < 3; ++k) rgb[at + k] = texel[k] / 255.0f;
+                }
+        }
+    }
+    std::string bytes;
+    if (hdr) {
+        bytes = encode_hdr(width, height, rgb, true);
+    } else {
+        Image image{width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 4, 255)};
+        for (std::size_t i = 0; i < std::size_t(width) * height; ++i)
+            for (int k = 0; k < 3; ++k)
+                image.rgba[i * 4 + k] = std::uint8_t(std::lround(std::clamp(rgb[i * 3 + k], 0.0f, 1.0f) * 255.0f));
+        Result<std::string> png = encode_png(image, 3);
+        if (!png) return fail(3, png.error());
+        bytes = std::move(png).value();
+    }
+    if (Status written = write_file(out, bytes); !written) return fail(3, written.error());
     return 0;
 }
 
@@ -189,6 +286,7 @@ int main(int argc, char** argv) {
     const Options options{std::move(arguments).value()};
     if (command == "cubemap") return write_cube(options);
     if (command == "normalmap") return write_normal_map(options);
+    if (command == "environment") return write_environment(options);
     if (command == "compare") return compare(options);
     return fail(2, "unknown command \"" + command + "\" (cubemap, normalmap or compare)");
 }

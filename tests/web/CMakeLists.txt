@@ -15,6 +15,6 @@ add_test(NAME web_browser_tests
 set_tests_properties(web_browser_tests PROPERTIES
   ENVIRONMENT "ENVMAP_WEB_SITE=${ENVMAP_WEB_SITE};ENVMAP_RENDER_EXE=$<TARGET_FILE:envmap-render>;ENVMAP_WEB_TOOL=$<TARGET_FILE:envmap-web-tool>"
   SKIP_RETURN_CODE 77
-  TIMEOUT 600
+  TIMEOUT 900
   RESOURCE_LOCK envmap_cpu_heavy)
 add_dependencies(envmap-web-tool envmap-render)

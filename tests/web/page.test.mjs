@@ -93,6 +93,20 @@ before(async () => {
   writeFaces('over-budget', '.png', pngHeader(6000, 6000));
   writeFaces('budget', '.png', pngHeader(4728, 4728));
   writeFileSync(path.join(data, 'huge-normal.png'), pngHeader(9000, 9000));
+  // One file as the whole environment: crosses and strips of the random cube maps (seed 100 + i),
+  // panoramas of a smooth function, a constant HDR world (L = 1), and bad ones.
+  const environment = (name, ...args) => tool('environment', '--out', path.join(data, name), ...args);
+  ['hcross', 'vcross', 'hstrip', 'vstrip'].forEach((kind, i) =>
+    environment(`${kind}.png`, '--kind', kind, '--face-size', `${FACE_SIZE}`, '--seed', `${100 + i}`));
+  environment('hcross.hdr', '--kind', 'hcross', '--face-size', `${FACE_SIZE}`, '--seed', '100', '--hdr', 'on');
+  environment('panorama.png', '--kind', 'panorama', '--face-size', '32', '--seed', '1');
+  environment('panorama.hdr', '--kind', 'panorama', '--face-size', '32', '--seed', '1', '--hdr', 'on');
+  environment('constant.hdr', '--kind', 'hstrip', '--face-size', '8', '--seed', '1', '--hdr', 'on', '--value', '1');
+  environment('large.hdr', '--kind', 'panorama', '--face-size', '512', '--seed', '1', '--hdr', 'on');  // 1.8 MB
+  const rle = readFileSync(path.join(data, 'panorama.hdr'));
+  writeFileSync(path.join(data, 'truncated.hdr'), rle.subarray(0, Math.floor(rle.length * 0.9)));
+  execFileSync('convert', ['-size', '50x20', 'xc:#336699', path.join(data, 'oblong.png')]);
+  writeFileSync(path.join(data, 'notes.txt'), 'not a picture');
   server = await serve({'/': SITE, '/test-data/': data}, {lifetimeMs: SERVER_LIFETIME});
   base = server.url;
   browser = await launch();
@@ -845,6 +859,226 @@ describe('the workbench: editing a part\'s shader, and checking a picture', {tim
     assert.match(cli, /^envmap-render --part=3 --size=128x128 --eye=1\.6,0\.9,2\.2 --target=0,0,0 --up=0,1,0 --fovy=45 /);
     await page.locator('#check').scrollIntoViewIfNeeded();
     await page.screenshot({path: path.join(out, 'check-my-picture.png'), fullPage: false});
+    await page.close();
+  });
+});
+
+describe('bring your own environment', {timeout: 30 * TIMEOUT}, () => {
+  const scene = {size: '128x128', eye: '1.6,0.9,2.2', fovy: '45', subdivisions: 6};
+  const query = (extra) => `?${new URLSearchParams({...scene, animate: 0, ...extra})}`;
+
+  // The page's render against envmap-render's of the same file and view, and (for crosses and
+  // strips, which hold random_cube_map(16, seed) texel for texel) against the CPU reference.
+  async function matches(cubemap, extra, {seed} = {}) {
+    const page = await open(query({cubemap: `test-data/${cubemap}`, ...extra}));
+    assert.equal(await state(page), 'ready', await alertText(page));
+    const name = `environment-${cubemap}-${Object.values(extra).join('-')}`;
+    const browserPng = path.join(out, `${name}-browser.png`), nativePng = path.join(out, `${name}-native.png`);
+    writeFileSync(browserPng, await snapshot(page));
+    const hdr = await page.evaluate(() => document.body.dataset.hdr);
+    const toneShown = await page.locator('#tone').isVisible();
+    await page.close();
+    const sceneArgs = Object.entries({...scene, ...extra}).map(([k, v]) => `--${k}=${v}`);
+    execFileSync(RENDER, [...sceneArgs, `--cubemap=${path.join(data, cubemap)}`, `--output=${nativePng}`]);
+    const result = JSON.parse(tool('compare', '--browser', browserPng, '--native', nativePng, '--face-size', `${FACE_SIZE}`,
+                                   '--seed', `${seed ?? 1}`, '--dump', path.join(out, name), ...sceneArgs));
+    console.log(`# ${name}: ${JSON.stringify(result)}`);
+    assert.ok(result.browser_vs_native_plain >= MIN_PSNR, `browser vs native: ${result.browser_vs_native_plain} dB`);
+    if (seed !== undefined) {
+      assert.ok(result.browser_vs_reference >= MIN_PSNR, `browser vs reference: ${result.browser_vs_reference} dB`);
+      assert.ok(result.native_vs_reference >= MIN_PSNR, `native vs reference: ${result.native_vs_reference} dB`);
+    }
+    return {hdr, toneShown};
+  }
+
+  test('crosses and strips: the same pictures as the six faces they hold, on the page and natively', async () => {
+    await matches('hcross.png', {part: 2}, {seed: 100});
+    await matches('vcross.png', {part: 3}, {seed: 101});
+    await matches('hstrip.png', {part: 1}, {seed: 102});
+    const {hdr, toneShown} = await matches('vstrip.png', {part: 5}, {seed: 103});
+    assert.equal(hdr, '0');
+    assert.equal(toneShown, false, 'no exposure slider for an 8-bit environment');
+  });
+
+  test('panoramas (PNG and .hdr) and an .hdr cross: the page draws what envmap-render draws', async () => {
+    await matches('panorama.png', {part: 2});
+    const {hdr, toneShown} = await matches('panorama.hdr', {part: 3});
+    assert.equal(hdr, '1');
+    assert.equal(toneShown, true, 'an HDR environment gets the exposure slider and the tone map');
+    await matches('hcross.hdr', {part: 2, exposure: '-1', tonemap: 'reinhard'});
+  });
+
+  // RGBA of some pixels of the page's current frame.
+  const pixels = (page, points) => page.evaluate(async (points) => {
+    const image = await createImageBitmap(await (await fetch(window.envmap.snapshot())).blob());
+    const canvas = new OffscreenCanvas(image.width, image.height), context = canvas.getContext('2d');
+    context.drawImage(image, 0, 0);
+    return points.map(([x, y]) => [...context.getImageData(x, y, 1, 1).data.slice(0, 3)]);
+  }, points);
+  const srgb = (x) => (x <= 0.0031308 ? 12.92 * x : 1.055 * x ** (1 / 2.4) - 0.055);
+  const TONEMAPS = {
+    aces: (x) => Math.min(1, Math.max(0, (x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14))),
+    reinhard: (x) => x / (1 + x),
+    clamp: (x) => Math.min(1, x),
+  };
+
+  test('exposure and tone maps at known values, from the address and from the slider', async () => {
+    // A world of radiance 1 everywhere: every pixel of part 2 is srgb(tonemap(2^EV)).
+    const cases = [['aces', 0, 232], ['reinhard', 0, 188], ['clamp', -1, 188], ['reinhard', 2, 231], ['aces', -3, 115]];
+    for (const [tonemap, exposure, expected] of cases) {
+      const value = Math.round(255 * srgb(TONEMAPS[tonemap](2 ** exposure)));
+      assert.equal(value, expected, `the test's own figure for ${tonemap} at ${exposure} EV`);
+      const page = await open(query({part: 2, cubemap: 'test-data/constant.hdr', tonemap, exposure}));
+      assert.equal(await state(page), 'ready', await alertText(page));
+      for (const pixel of await pixels(page, [[5, 5], [64, 64], [120, 30]]))
+        for (const channel of pixel) assert.ok(Math.abs(channel - expected) <= 1, `${tonemap} ${exposure} EV: ${pixel} vs ${expected}`);
+      await page.close();
+    }
+    // The slider and the menu: reinhard at -2 EV is srgb(0.25 / 1.25).
+    const page = await open(query({part: 2, cubemap: 'test-data/constant.hdr'}));
+    assert.equal(await state(page), 'ready', await alertText(page));
+    await page.locator('#tonemap').selectOption('reinhard');
+    await page.locator('#exposure').evaluate((slider) => {
+      slider.value = '-2';
+      slider.dispatchEvent(new Event('input', {bubbles: true}));
+    });
+    assert.equal(await page.locator('#exposure-out').textContent(), '-2 EV');
+    const expected = Math.round(255 * srgb(0.2));
+    for (const channel of (await pixels(page, [[64, 64]]))[0]) assert.ok(Math.abs(channel - expected) <= 1, `${channel} vs ${expected}`);
+    await page.close();
+  });
+
+  test('the debug views match envmap-render; the face view names each face\'s file; uv is part 4\'s only', async () => {
+    for (const [part, view] of [[3, 'face'], [2, 'direction'], [5, 'direction'], [4, 'uv'], [5, 'face']]) {
+      const page = await open(query({part, view, cubemap: 'test-data/random-0', normalmap: 'test-data/normal.png'}));
+      assert.equal(await state(page), 'ready', await alertText(page));
+      const name = `view-${view}-part${part}`;
+      const browserPng = path.join(out, `${name}-browser.png`), nativePng = path.join(out, `${name}-native.png`);
+      writeFileSync(browserPng, await snapshot(page));
+      assert.ok(await page.locator('#view-help').isVisible());
+      if (part === 5) assert.match(await page.locator('#view-explain').textContent(), /exit ray t₂/);
+      if (view === 'face') {
+        const legend = await page.locator('#face-legend li').allTextContents();
+        assert.deepEqual(legend, ['+X posx.png', '−X negx.png', '+Y posy.png', '−Y negy.png', '+Z posz.png', '−Z negz.png']);
+      }
+      await page.close();
+      const args = Object.entries({...scene, part, view}).map(([k, v]) => `--${k}=${v}`);
+      execFileSync(RENDER, [...args, `--cubemap=${path.join(data, 'random-0')}`, `--normalmap=${path.join(data, 'normal.png')}`,
+                            `--output=${nativePng}`]);
+      const result = JSON.parse(tool('compare', '--browser', browserPng, '--native', nativePng, '--face-size', `${FACE_SIZE}`,
+                                     '--seed', '100', '--normalmap', path.join(data, 'normal.png'), ...args));
+      console.log(`# ${name}: ${JSON.stringify(result)}`);
+      assert.ok(result.browser_vs_native_plain >= MIN_PSNR, `${name}: browser vs native ${result.browser_vs_native_plain} dB`);
+      assert.ok(result.browser_vs_reference >= MIN_PSNR, `${name}: browser vs reference ${result.browser_vs_reference} dB`);
+    }
+    const refused = await open(query({part: 3, view: 'uv'}));
+    assert.equal(await state(refused), 'error');
+    assert.match(await alertText(refused), /^In the address: view: uv .*part 4/);
+    await refused.close();
+    // Leaving part 4 in the uv view goes back to the shaded picture.
+    const page = await open(query({part: 4, view: 'uv'}));
+    assert.equal(await state(page), 'ready', await alertText(page));
+    await page.keyboard.press('3');
+    assert.equal(await page.locator('#debug-view').inputValue(), 'shaded');
+    assert.ok(await page.locator('#view-help').isHidden());
+    await page.close();
+  });
+
+  // Drops files (read here, by name) on the page's body, as a person's drop of files would.
+  async function drop(page, files) {
+    const list = files.map(([file, name]) => [readFileSync(file).toString('base64'), name ?? path.basename(file)]);
+    // The load is over once the state has been "loading" and is something else again.
+    await page.evaluate((list) => {
+      window.dropLoading = false;
+      new MutationObserver((records, observer) => {
+        if (records.some((r) => r.oldValue === 'loading' || r.target.dataset.state === 'loading'))
+          window.dropLoading = true, observer.disconnect();
+      }).observe(document.body, {attributes: true, attributeOldValue: true, attributeFilter: ['data-state']});
+      const data = new DataTransfer();
+      for (const [bytes, name] of list) data.items.add(new File([Uint8Array.from(atob(bytes), (c) => c.charCodeAt(0))], name));
+      document.body.dispatchEvent(new DragEvent('drop', {dataTransfer: data, bubbles: true, cancelable: true}));
+    }, list);
+    await page.waitForFunction(() => window.dropLoading && document.body.dataset.state !== 'loading', null, {timeout: TIMEOUT});
+    return state(page);
+  }
+  const pictureOf = async (cubemap, extra = {}) => {
+    const page = await open(query({part: 3, cubemap, ...extra}));
+    assert.equal(await state(page), 'ready', await alertText(page));
+    const picture = await snapshot(page);
+    await page.close();
+    return picture;
+  };
+
+  test('dropped files: six faces, one file, a chosen folder; nothing is fetched, and a lost context keeps them', async () => {
+    const six = await pictureOf('test-data/random-0'), cross = await pictureOf('test-data/hcross.hdr');
+    const course = await pictureOf('test-data/random-3');
+    const page = await open(query({part: 3}));
+    assert.equal(await state(page), 'ready', await alertText(page));
+    const fetched = page.requested.length;
+    assert.equal(await drop(page, FACES.map((face) => [path.join(data, 'random-0', `${face}.png`)])), 'ready', await alertText(page));
+    assert.ok((await snapshot(page)).equals(six), 'six dropped faces draw as the same folder over http');
+    assert.equal(await drop(page, [[path.join(data, 'hcross.hdr')]]), 'ready', await alertText(page));
+    assert.ok((await snapshot(page)).equals(cross), 'a dropped .hdr cross draws as cubemap= of it');
+    assert.equal(await page.evaluate(() => document.body.dataset.hdr), '1');
+    assert.match(await page.locator('#cubemap option:checked').textContent(), /^Yours: hcross\.hdr$/);
+    // The folder input (a folder cannot be dropped by a test: webkitGetAsEntry is null then).
+    await page.locator('#environment-folder').setInputFiles(path.join(data, 'random-3'));
+    assert.equal(await settled(page), 'ready', await alertText(page));
+    await page.waitForFunction(() => document.body.dataset.hdr === '0', null, {timeout: TIMEOUT});
+    assert.ok((await snapshot(page)).equals(course), 'the course\'s upside-down cm_* files, from a chosen folder');
+    assert.deepEqual(page.requested.slice(fetched).filter((url) => url.startsWith('/test-data/')), [],
+                     'the files are read in the page, not fetched');
+    // A lost context comes back with the dropped environment, without asking for it again.
+    await page.evaluate(() => {
+      const lose = document.getElementById('view').getContext('webgl2').getExtension('WEBGL_lose_context');
+      lose.loseContext();
+      setTimeout(() => lose.restoreContext(), 200);
+    });
+    await page.waitForFunction(() => document.body.dataset.state === 'ready', null, {timeout: TIMEOUT});
+    assert.ok((await snapshot(page)).equals(course), 'the same picture after the context came back');
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
+  test('bad files are named with what is wrong, and the last good environment stays', async () => {
+    const page = await open(query({part: 3, cubemap: 'test-data/random-0'}));
+    assert.equal(await state(page), 'ready', await alertText(page));
+    const before = await snapshot(page);
+    const cases = [
+      [[[path.join(data, 'oblong.png')]], /^oblong\.png: 50x20 is not the shape of an environment/],
+      [[[path.join(data, 'truncated.hdr')]], /^truncated\.hdr: .*cut short/],
+      [[[path.join(data, 'notes.txt')]], /no PNG, JPEG or \.hdr image/],
+      [FACES.slice(0, 5).map((face) => [path.join(data, 'random-0', `${face}.png`)]), /negz \(-Z\) is missing/],
+      [FACES.map((face) => [path.join(data, 'mixed', `${face}.png`)]), /negy\.png: 8x8, but posx\.png is 16x16/],
+    ];
+    for (const [files, message] of cases) {
+      assert.equal(await drop(page, files), 'error');
+      assert.match(await alertText(page), message);
+      assert.ok((await snapshot(page)).equals(before), 'the last good picture is still drawn');
+    }
+    assert.equal(page.url(), base + query({part: 3, cubemap: 'test-data/random-0'}), 'the browser did not leave the page');
+    await page.close();
+  });
+
+  test('a large file shows its progress in bytes', async () => {
+    const page = await open(query({part: 3}));
+    assert.equal(await state(page), 'ready', await alertText(page));
+    await page.evaluate(() => {
+      window.progressSeen = [];
+      new MutationObserver(() => window.progressSeen.push(document.getElementById('progress').textContent))
+        .observe(document.getElementById('progress'), {childList: true, characterData: true, subtree: true});
+    });
+    const cdp = await page.context().newCDPSession(page);
+    await cdp.send('Network.emulateNetworkConditions', {offline: false, latency: 0, downloadThroughput: 2 << 20, uploadThroughput: -1});
+    await page.locator('#cubemap').evaluate((select) => {
+      select.add(new Option('large', 'test-data/large.hdr'));
+      select.value = 'test-data/large.hdr';
+      select.dispatchEvent(new Event('change'));
+    });
+    assert.equal(await settled(page), 'ready', await alertText(page));
+    const seen = await page.evaluate(() => window.progressSeen);
+    assert.ok(seen.some((text) => /^Loading test-data\/large\.hdr: \d+(\.\d)? \/ \d+(\.\d)? MB$/.test(text)), seen.join(' | '));
+    assert.ok(seen.some((text) => /^Converting test-data\/large\.hdr/.test(text)), seen.join(' | '));
     await page.close();
   });
 });

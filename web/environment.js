@@ -1,0 +1,152 @@
+// Environments that are not six PNG or JPEG faces over http, loaded by main.js only when one is
+// chosen: files the reader drops on the page or chooses (six faces, a folder, or one file), one file
+// as the whole environment (cubemap=pictures/sky.hdr: a panorama, a cross or a strip), and Radiance
+// .hdr faces. The work is the core's, in a second wasm module (src/web/environment.cpp, fetched on
+// first use): the same decoders, checks and messages as natively. Nothing leaves the machine: dropped
+// files are read here, in the page.
+//
+// Every function resolves to six faces for main.js's useCubeMap, in GL order:
+//   {url, width, height, hdr, pixels}  pixels: RGBA8 (Uint8Array) or half floats (Uint16Array)
+//   {url, width, height, hdr: false, image}  an ImageBitmap the browser decoded (PNG or JPEG faces)
+let environment = null;  // the module, once asked for
+const module = () => (environment ??= import('./envmap-environment.js').then(({default: create}) => create()));
+
+const IMAGE = /\.(png|jpe?g|hdr)$/i;
+const isRadiance = (bytes) => /^#\?(RADIANCE|RGBE)\b/.test(String.fromCharCode(...bytes.subarray(0, 12)));
+const megabytes = (n) => (n / 1048576).toFixed(n < 10485760 ? 1 : 0);
+
+// All the bytes of a stream, telling `progress(text)` how far it is when it is large.
+async function readAll(stream, total, name, progress) {
+  const reader = stream.getReader(), chunks = [];
+  let done = 0, shown = 0;
+  for (;;) {
+    const {value, done: end} = await reader.read();
+    if (end) break;
+    chunks.push(value);
+    done += value.length;
+    if (total > 1 << 20 && performance.now() - shown > 100) {
+      shown = performance.now();
+      progress(`Loading ${name}: ${megabytes(done)} / ${megabytes(total)} MB`);
+    }
+  }
+  const bytes = new Uint8Array(done);
+  let at = 0;
+  for (const chunk of chunks) bytes.set(chunk, at), at += chunk.length;
+  return bytes;
+}
+
+async function fetchBytes(url, progress) {
+  let response;
+  try {
+    response = await fetch(url);
+  } catch (error) {
+    throw new Error(`${url}: could not be fetched (${error.message})`);
+  }
+  if (!response.ok) throw new Error(`${url}: HTTP ${response.status} ${response.statusText}`.trim());
+  return readAll(response.body, Number(response.headers.get('content-length')) || 0, url, progress);
+}
+const fileBytes = (file, progress) => readAll(file.stream(), file.size, file.name, progress);
+
+// The module's faces, copied out (they outlive the module's memory and a lost context).
+function takeFaces(E, url, count) {
+  const side = E._environment_width(), height = E._environment_height(), hdr = !!E._environment_hdr();
+  const faces = [];
+  for (let i = 0; i < count; ++i) {
+    const start = E._environment_face(i), length = side * height * 4;
+    const pixels = hdr ? new Uint16Array(E.HEAPU8.buffer.slice(start, start + 2 * length))
+                       : E.HEAPU8.slice(start, start + length);
+    faces.push({url, width: side, height, hdr, pixels});
+  }
+  E._environment_release();
+  return faces;
+}
+
+function put(E, bytes) {
+  const at = E._environment_buffer(bytes.length);
+  if (!at) throw new Error('not enough memory for the file');
+  E.HEAPU8.set(bytes, at);
+}
+
+// One file as the whole environment: checked from its header (the kind by its aspect, the sizes
+// and the budget in `limits`, "MAX_CUBE_FACE MAX_TEXTURE BYTES"), decoded and converted into six
+// faces. `progress` hears of the download and of the conversion, whose time it is told.
+export async function convertFile(url, bytes, limits, progress) {
+  const E = await module();
+  put(E, bytes);
+  progress(`Converting ${url}…`);
+  await new Promise((resolve) => setTimeout(resolve, 0));  // the message is shown first
+  const start = performance.now();
+  const [maxFace, maxTexture, bytesLeft] = limits.split(' ').map(Number);
+  const kind = E.ccall('environment_convert', 'string', ['number', 'string', 'number', 'number', 'number'],
+                       [bytes.length, url, maxFace, maxTexture, bytesLeft]);
+  if (!/^(equirectangular|horizontal|vertical)/.test(kind)) throw new Error(kind);
+  const faces = takeFaces(E, url, 6);
+  const milliseconds = Math.round(performance.now() - start);
+  console.info(`envmap: ${url} (${kind}) converted into six ${faces[0].width}x${faces[0].width} faces in ${milliseconds} ms`);
+  return Object.assign(faces, {kind, milliseconds});
+}
+
+// A Radiance .hdr face of a six-face cube map, checked from its header against `limits` and decoded
+// by the module (upside down if `flip`).
+export async function decodeRadiance(url, bytes, flip, limits) {
+  const E = await module();
+  put(E, bytes);
+  const error = E.ccall('environment_decode', 'string', ['number', 'string', 'number', 'number', 'number'],
+                        [bytes.length, url, ...limits.split(' ').map(Number)]);
+  if (error) throw new Error(error);
+  const [face] = takeFaces(E, url, 1);
+  if (flip) {
+    const row = face.width * 4, rows = face.pixels, copy = rows.slice();
+    for (let y = 0; y < face.height; ++y) rows.set(copy.subarray((face.height - 1 - y) * row, (face.height - y) * row), y * row);
+  }
+  return face;
+}
+
+export {isRadiance};
+
+// cubemap=FILE: one file on this site as the whole environment.
+export async function loadFileUrl(url, {limits, progress}) {
+  const bytes = await fetchBytes(url, progress);
+  return convertFile(url, bytes, limits(), progress);
+}
+
+// The files of a drop or of the "Choose…" inputs: one image file is the whole environment; more
+// are six faces (and anything else), matched by the layouts' names as a folder's are.
+// `page` is main.js's: match(names) -> {flip, names} or throws; decodeFace(name, bytes, flip);
+// limits(); progress(text).
+export async function loadFiles(fileList, page) {
+  const files = [...fileList].filter((file) => IMAGE.test(file.name));
+  const what = describe(fileList);
+  if (!files.length) throw new Error(`${what}: no PNG, JPEG or .hdr image there`);
+  if (files.length === 1) return convertFile(files[0].name, await fileBytes(files[0], page.progress), page.limits(), page.progress);
+  const {flip, names} = page.match(files.map((file) => file.name), what);
+  let loaded = 0;
+  page.progress(`Loading 0 / 6 faces from ${what}`);
+  return Promise.all(names.map(async (name) => {
+    const file = files.find((f) => f.name === name);
+    const face = await page.decodeFace(name, await fileBytes(file, () => {}), flip);
+    page.progress(`Loading ${++loaded} / 6 faces from ${what}`);
+    return face;
+  }));
+}
+
+// "the folder sky" (a folder input or a dropped folder: the files' common folder), else "the dropped
+// files" or the one file's name.
+function describe(fileList) {
+  const folders = new Set([...fileList].map((file) => (file.webkitRelativePath || '').split('/')[0]).filter(Boolean));
+  if (folders.size === 1) return `the folder ${[...folders][0]}`;
+  return fileList.length === 1 ? fileList[0].name : 'the chosen files';
+}
+
+// The files of a drop: a dropped folder (a person's drop: webkitGetAsEntry) is read one level deep,
+// with the folder's name kept for messages, as the folder input gives it.
+export async function droppedFiles(transfer) {
+  const entries = [...(transfer.items || [])].map((item) => item.webkitGetAsEntry?.()).filter(Boolean);
+  const folder = entries.length === 1 && entries[0].isDirectory ? entries[0] : null;
+  if (!folder) return [...transfer.files];
+  const reader = folder.createReader(), list = [];
+  for (let batch; (batch = await new Promise((resolve, reject) => reader.readEntries(resolve, reject))).length;)
+    list.push(...batch.filter((entry) => entry.isFile));
+  const files = await Promise.all(list.map((entry) => new Promise((resolve, reject) => entry.file(resolve, reject))));
+  return files.map((file) => Object.defineProperty(file, 'webkitRelativePath', {value: `${folder.name}/${file.name}`}));
+}
