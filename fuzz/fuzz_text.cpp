@@ -144,6 +144,10 @@ void check_scene(const SceneOptions& scene) {
     check(frame.dispersion >= 0.0f && frame.dispersion <= kMaxDispersion, "dispersion");
     check(ior_and_dispersion_fit(frame.ior, frame.dispersion), "validated scene has ior - dispersion below 1");
     check(frame.roughness >= 0.0f && frame.roughness <= kMaxRoughness, "roughness");
+    check(frame.exposure >= kMinExposure && frame.exposure <= kMaxExposure, "exposure");
+    check(int(frame.tonemap) >= 0 && int(frame.tonemap) <= int(Tonemap::Clamp), "tonemap");
+    check(int(frame.view) >= 0 && int(frame.view) <= int(View::Uv), "view");
+    check(frame.view != View::Uv || frame.part == Part::BumpMirror, "validated scene has the uv view outside part 4");
     const glm::mat4 view = camera.view();
     const glm::mat4 projection = camera.projection(float(frame.width) / float(frame.height));
     check(finite(view), "validated scene gives a non-finite view matrix");

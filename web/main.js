@@ -97,7 +97,7 @@
     if (kind === 0 && bytes[0] === 0x23 && bytes[1] === 0x3f)
       return (await environment()).decodeRadiance(url, bytes, flip, call('envmap_environment_limits'));
     const size = imageSize(bytes);
-    const bad = new Error(`${url}: ${size === 0 ? 'not a PNG or JPEG image' : 'cannot be decoded (not a complete PNG or JPEG image)'}`);
+    const bad = new Error(`${url}: ${size === 0 ? 'not a PNG, JPEG or Radiance .hdr image' : 'cannot be decoded (not a complete PNG or JPEG image)'}`);
     if (!size) throw bad;
     // A face (kind 0) or normal map (1) that large: the core's caps, the device's limits, the budget.
     check(call('envmap_check_image', kind, ...size, url));

@@ -74,6 +74,8 @@ Result<CubeMap> decode_cube_map(const std::array<std::string_view, kFaceCount>& 
 
 Result<Image> decode_normal_map(std::string_view bytes, const std::string& name, const TextureLimits& limits,
                                 std::uint64_t taken) {
+    // A normal map holds unit vectors in 8 bits per channel; an HDR file is no normal map.
+    if (is_radiance(bytes)) return Error{name + ": a Radiance .hdr image, but a normal map must be a PNG or JPEG"};
     Result<ImageInfo> info = read_image_info(bytes, name);
     if (!info) return Error{info.error()};
     if (Status fits = check_normal_map_size(name, info->width, info->height, limits); !fits) return Error{fits.error()};
@@ -121,8 +123,8 @@ Result<CubeMapFiles> match_cube_map_files(const std::string& folder, const std::
     if (best)
         return Error{folder + ": face " + best_missing + " is missing (found " + std::to_string(best_found) +
                      " of 6 faces of the " + best->name + " layout; layouts looked for: " + looked_for +
-                     "; .png, .jpg or .jpeg)"};
-    return Error{folder + ": no cube map faces found (layouts looked for: " + looked_for + "; .png, .jpg or .jpeg)"};
+                     "; .png, .jpg, .jpeg or .hdr)"};
+    return Error{folder + ": no cube map faces found (layouts looked for: " + looked_for + "; .png, .jpg, .jpeg or .hdr)"};
 }
 
 }  // namespace envmap

@@ -166,7 +166,7 @@ Result<ImageInfo> read_image_info(std::string_view bytes, const std::string& nam
     if (is_radiance(bytes)) return read_hdr_info(bytes, name);
     const bool png = starts_with(bytes, kPngMagic), jpeg = starts_with(bytes, kJpegMagic);
     if (bytes.empty()) return Error{name + ": empty file, expected a PNG or JPEG image"};
-    if (!png && !jpeg) return Error{name + ": not a PNG or JPEG image"};
+    if (!png && !jpeg) return Error{name + ": not a PNG, JPEG or Radiance .hdr image"};
     if (bytes.size() > std::size_t(1) << 31) return Error{name + ": file too large"};
     const PngChunks chunks = png ? walk_png(bytes) : PngChunks{};
     if (png ? !chunks.complete : !jpeg_complete(bytes))

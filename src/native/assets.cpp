@@ -57,7 +57,7 @@ Result<SceneTextures> load_scene_textures(const SceneOptions& options, const Tex
     if (!cube_map) return Error{cube_map.error()};
     // The normal map gets what the cube map left of the texture memory.
     const std::string normalmap_path = options.normalmap.empty() ? default_normalmap() : options.normalmap;
-    Result<Image> normal_map = load_normal_map(normalmap_path, limits, cube_map_bytes(cube_map->size()));
+    Result<Image> normal_map = load_normal_map(normalmap_path, limits, cube_map_bytes(cube_map->size(), cube_map->faces[0].bytes_per_texel()));
     if (!normal_map) return Error{normal_map.error()};
     return SceneTextures{std::move(cube_map).value(), std::move(normal_map).value(), files->paths[0], normalmap_path};
 }

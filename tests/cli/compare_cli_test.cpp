@@ -431,7 +431,7 @@ TEST(CompareCliErrors, NotAnImageIsRefusedBeforeRendering) {
     test::write_file(text, "<html>404</html>\n");
     const std::string output = dir.file("out.png");
     // With no shaders to be found: the picture is refused before the renderer would need them.
-    expect_failure(part(3) + Options{"--compare", text, "--output", output}, kExitBadInput, {text, "not a PNG or JPEG"},
+    expect_failure(part(3) + Options{"--compare", text, "--output", output}, kExitBadInput, {text, "not a PNG, JPEG or Radiance .hdr"},
                    {output}, {{"ENVMAP_SHADER_DIR", dir.file("no-shaders")}});
     test::write_file(text, "");
     expect_failure(part(3) + Options{"--compare", text}, kExitBadInput, {text, "empty file"});

@@ -1,5 +1,6 @@
 // envmap-render as a user runs it: the real binary, its exit status, its one line on stderr, and
 // the PNG it writes (or does not write).
+#include <algorithm>
 #include <array>
 #include <filesystem>
 #include <string>
@@ -8,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "core/exit.hpp"
+#include "core/hdr.hpp"
 #include "native/files.hpp"
 #include "core/image_bytes.hpp"
 #include "core/text_matchers.hpp"
@@ -207,6 +209,33 @@ TEST(RenderCli, ExposureAndToneMapChangeAnEightBitPicture) {
     EXPECT_LT(test::psnr(stored, load_output(scene.output)), 30.0) << "exposure 2 shows another picture";
 }
 
+// One file as the environment: a 6:1 strip of the scene's faces (GL order, side by side) draws
+// exactly the picture of the folder it was laid out from.
+std::string strip_of(const CubeMap& cube) {
+    const int side = cube.size();
+    Image strip{6 * side, side, std::vector<std::uint8_t>(std::size_t(6) * side * side * 4)};
+    for (int face = 0; face < kFaceCount; ++face)
+        for (int row = 0; row < side; ++row)
+            std::copy_n(&cube.faces[face].rgba[std::size_t(row) * side * 4], side * 4,
+                        &strip.rgba[(std::size_t(row) * 6 * side + face * side) * 4]);
+    return test::png_of(strip);
+}
+
+TEST(RenderCli, OneFileCubeMapDrawsAsTheFolderItWasMadeFrom) {
+    const Scene scene;
+    const std::string strip = scene.dir.file("strip.png"), from_strip = scene.dir.file("from-strip.png");
+    test::write_file(strip, strip_of(test::random_cube_map(8, 11)));
+    for (const char* part : {"2", "3"}) {
+        const test::Completed folder = run_render(scene.args({"--part", part}));
+        ASSERT_EQ(folder.status, 0) << describe(folder);
+        std::vector<std::string> args = scene.args({"--part", part, "--output", from_strip});
+        args[1] = strip;  // --cubemap
+        const test::Completed file = run_render(args);
+        ASSERT_EQ(file.status, 0) << describe(file);
+        EXPECT_EQ(load_output(from_strip).rgba, load_output(scene.output).rgba) << "part " << part;
+    }
+}
+
 // --- Bad input: status 1..127, no file, one line on stderr that names the culprit ---
 
 // Runs, and checks everything a failure must be. `needles` must all be on the line.
@@ -285,7 +314,7 @@ TEST(RenderCliErrors, AbsurdHeader) {
 TEST(RenderCliErrors, NonImageAndEmptyFaces) {
     const Scene scene;
     test::write_file(scene.face("posx"), "<html>not found</html>\n");
-    expect_failure(scene.args({}), scene.output, {scene.face("posx"), "not a PNG or JPEG"});
+    expect_failure(scene.args({}), scene.output, {scene.face("posx"), "not a PNG, JPEG or Radiance .hdr"});
     test::write_file(scene.face("posx"), "");
     expect_failure(scene.args({}), scene.output, {scene.face("posx"), "empty file"});
 }
@@ -301,6 +330,24 @@ TEST(RenderCliErrors, BadNormalMap) {
     const std::string png = test::png_of(test::random_image(16, 16, 3));
     test::write_file(scene.normalmap, png.substr(0, png.size() / 2));
     expect_failure(scene.args({"--part", "4"}), scene.output, {scene.normalmap, "truncated PNG"});
+}
+
+TEST(RenderCliErrors, OneFileOfNoEnvironmentShapeOrCutShort) {
+    const Scene scene;
+    std::vector<std::string> args = scene.args({});
+    args[1] = scene.dir.file("wide.png");  // --cubemap
+    test::write_file(args[1], test::png_of(test::random_image(30, 20, 5)));
+    expect_failure(args, scene.output, {args[1], "30x20", "not the shape of an environment"});
+    args[1] = scene.dir.file("cut.hdr");
+    const std::string hdr = encode_hdr(64, 32, std::vector<float>(64 * 32 * 3, 0.5f), true);
+    test::write_file(args[1], hdr.substr(0, hdr.size() * 9 / 10));
+    expect_failure(args, scene.output, {args[1], "cut short"});
+}
+
+TEST(RenderCliErrors, HdrNormalMap) {
+    const Scene scene;
+    test::write_file(scene.normalmap, encode_hdr(16, 8, std::vector<float>(16 * 8 * 3, 0.5f), false));
+    expect_failure(scene.args({"--part", "4"}), scene.output, {scene.normalmap, "Radiance .hdr", "normal map must be a PNG or JPEG"});
 }
 
 TEST(RenderCliErrors, UnknownPart) {

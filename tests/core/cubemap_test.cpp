@@ -171,7 +171,7 @@ TEST(CubeMapErrors, FileInsteadOfFolder) {
     test::write_file(dir.file("sky.txt"), "no image");
     loaded = load_cube_map(dir.file("sky.txt"));
     ASSERT_FALSE(loaded);
-    EXPECT_CONTAINS(loaded.error(), dir.file("sky.txt") + ": not a PNG or JPEG image");
+    EXPECT_CONTAINS(loaded.error(), dir.file("sky.txt") + ": not a PNG, JPEG or Radiance .hdr image");
 }
 
 TEST(CubeMapErrors, MissingFaceNamesTheFaceAndTheLayoutsLookedFor) {
@@ -261,7 +261,7 @@ TEST(CubeMapErrors, AbsurdHeader) {
 }
 
 TEST(CubeMapErrors, NonImageFace) {
-    expect_face_error(2, "P3\n2 2\n255\n0 0 0 255 255 255 0 0 0 255 255 255\n", {"not a PNG or JPEG"});
+    expect_face_error(2, "P3\n2 2\n255\n0 0 0 255 255 255 0 0 0 255 255 255\n", {"not a PNG, JPEG or Radiance .hdr"});
 }
 
 TEST(CubeMapErrors, EmptyFace) { expect_face_error(4, "", {"empty file"}); }

@@ -166,7 +166,7 @@ TEST(DecodeHdr, HeaderLinesAndTheRgbeMagic) {
 }
 
 TEST(DecodeHdrErrors, HeaderRefusals) {
-    expect_refused("P6\n1 1\n255\nabc", {"not a PNG or JPEG image"});  // not Radiance either
+    expect_refused("P6\n1 1\n255\nabc", {"not a PNG, JPEG or Radiance .hdr image"});  // not Radiance either
     expect_refused(hdr_file("-Y 1 +X 1", bytes({1, 2, 3, 4}), "FORMAT=32-bit_rle_xyze\n"),
                    {"XYZE", "32-bit_rle_xyze", "not supported"});
     expect_refused(hdr_file("-Y 1 +X 1", bytes({1, 2, 3, 4}), "FORMAT=weird\n"), {"unsupported format 'FORMAT=weird'"});

@@ -149,10 +149,10 @@ void expect_refused(const std::string& file_bytes, std::initializer_list<std::st
 TEST(DecodeImageErrors, EmptyFile) { expect_refused("", {"empty file"}); }
 
 TEST(DecodeImageErrors, NotAnImage) {
-    expect_refused("hello, world: this is a text file\n", {"not a PNG or JPEG"});
-    expect_refused("GIF89a\x01\x00\x01\x00", {"not a PNG or JPEG"});
-    expect_refused("BM", {"not a PNG or JPEG"});
-    expect_refused(test::kPngSignature.substr(0, 5), {"not a PNG or JPEG"});
+    expect_refused("hello, world: this is a text file\n", {"not a PNG, JPEG or Radiance .hdr"});
+    expect_refused("GIF89a\x01\x00\x01\x00", {"not a PNG, JPEG or Radiance .hdr"});
+    expect_refused("BM", {"not a PNG, JPEG or Radiance .hdr"});
+    expect_refused(test::kPngSignature.substr(0, 5), {"not a PNG, JPEG or Radiance .hdr"});
 }
 
 TEST(DecodeImageErrors, TruncatedPng) {

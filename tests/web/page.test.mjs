@@ -275,7 +275,7 @@ describe('errors', {timeout: 10 * TIMEOUT}, () => {
     ['the eye at the target', '?eye=0,0,0', ['eye', 'target']],
     ['a cube map from another site', '?cubemap=//example.invalid/sky', ['only paths on this site']],
     ['a half-downloaded face', '?cubemap=test-data/half', ['test-data/half/posy.png', 'cannot be decoded']],
-    ['a face that is a GIF', '?cubemap=test-data/gif', ['test-data/gif/posz.png', 'not a PNG or JPEG image']],
+    ['a face that is a GIF', '?cubemap=test-data/gif', ['test-data/gif/posz.png', 'not a PNG, JPEG or Radiance .hdr image']],
   ];
   for (const [what, query, words] of cases) {
     test(what, async () => {
