@@ -23,6 +23,7 @@
 #include <tuple>
 #include <utility>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
@@ -384,6 +385,90 @@ TEST(OneFileEnvironmentFaces, CrossesAndStripsAreTheSixFacesExactly) {
         ASSERT_TRUE(loaded) << loaded.error();
         for (int f = 0; f < kFaceCount; ++f)
             EXPECT_EQ(loaded->faces[f].rgba, six->faces[f].rgba) << source_name(source) << " face " << face_label(Face(f));
+    }
+}
+
+// The labelled debug cube map (textures/debug: each face's name written on it) laid out as every
+// kind of one file: crosses and strips draw exactly the pictures of the six files, and a panorama
+// sampled from them (bilinear, through the GL major-axis table, at twice the faces' density) draws
+// the same labels in the same places: the orientation of every kind, seen on labelled faces.
+Image debug_layout(const CubeMap& cube, Source source) {
+    const int side = cube.size();
+    std::array<Cell, kFaceCount> cells;
+    int columns = 1, rows = 6;
+    if (source == Source::HorizontalCross) cells = {{{2, 1}, {0, 1}, {1, 0}, {1, 2}, {1, 1}, {3, 1}}}, columns = 4, rows = 3;
+    else if (source == Source::VerticalCross) cells = {{{2, 1}, {0, 1}, {1, 0}, {1, 2}, {1, 1}, {1, 3, true}}}, columns = 3, rows = 4;
+    else if (source == Source::HorizontalStrip) cells = {{{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}, {5, 0}}}, columns = 6, rows = 1;
+    else cells = {{{0, 0}, {0, 1}, {0, 2}, {0, 3}, {0, 4}, {0, 5}}};
+    Image image = solid_image(columns * side, rows * side, 0, 0, 0);
+    for (int f = 0; f < kFaceCount; ++f)
+        for (int y = 0; y < side; ++y)
+            for (int x = 0; x < side; ++x) {
+                const int fx = cells[f].rotated ? side - 1 - x : x, fy = cells[f].rotated ? side - 1 - y : y;
+                const std::size_t to = (std::size_t(cells[f].row * side + y) * image.width + cells[f].column * side + x) * 4;
+                std::copy_n(&cube.faces[f].rgba[(std::size_t(fy) * side + fx) * 4], 4, &image.rgba[to]);
+            }
+    return image;
+}
+
+// The cube map's bilinear value in direction d (GL major-axis table, clamped inside the face).
+glm::dvec3 cube_lookup(const CubeMap& cube, const glm::dvec3& d) {
+    const glm::dvec3 a = glm::abs(d);
+    int face;
+    double sc, tc, ma;
+    if (a.x >= a.y && a.x >= a.z) face = d.x > 0 ? 0 : 1, ma = a.x, sc = d.x > 0 ? -d.z : d.z, tc = -d.y;
+    else if (a.y >= a.z) face = d.y > 0 ? 2 : 3, ma = a.y, sc = d.x, tc = d.y > 0 ? d.z : -d.z;
+    else face = d.z > 0 ? 4 : 5, ma = a.z, sc = d.z > 0 ? d.x : -d.x, tc = -d.y;
+    const int side = cube.size();
+    const double s = std::clamp((sc / ma + 1.0) / 2.0 * side - 0.5, 0.0, side - 1.0);
+    const double t = std::clamp((tc / ma + 1.0) / 2.0 * side - 0.5, 0.0, side - 1.0);
+    const int s0 = std::min(int(s), side - 2), t0 = std::min(int(t), side - 2);
+    const double fs = s - s0, ft = t - t0;
+    glm::dvec3 sum(0.0);
+    for (int k = 0; k < 4; ++k) {
+        const int ds = k & 1, dt = k >> 1;
+        const double w = (ds ? fs : 1 - fs) * (dt ? ft : 1 - ft);
+        const std::uint8_t* texel = &cube.faces[face].rgba[(std::size_t(t0 + dt) * side + s0 + ds) * 4];
+        sum += w * glm::dvec3(texel[0], texel[1], texel[2]);
+    }
+    return sum;
+}
+
+TEST(OneFileEnvironmentDebug, EveryKindOfTheLabelledFacesDrawsAsTheLabelledFolder) {
+    REQUIRE_GL();
+    Result<CubeMap> labelled = load_cube_map(debug_cubemap_dir());
+    ASSERT_TRUE(labelled) << labelled.error();
+    test::TempDir dir;
+    const int side = labelled->size();
+    Image panorama = solid_image(8 * side, 4 * side, 0, 0, 0);
+    for (int y = 0; y < panorama.height; ++y)
+        for (int x = 0; x < panorama.width; ++x) {
+            const glm::dvec3 c = cube_lookup(*labelled, panorama_direction((x + 0.5) / panorama.width,
+                                                                          1.0 - (y + 0.5) / panorama.height));
+            for (int k = 0; k < 3; ++k) panorama.rgba[(std::size_t(y) * panorama.width + x) * 4 + k] = std::uint8_t(std::lround(c[k]));
+        }
+    std::vector<std::pair<Source, Image>> files{{Source::PanoramaPng, panorama}};
+    for (Source source : {Source::HorizontalCross, Source::VerticalCross, Source::HorizontalStrip, Source::VerticalStrip})
+        files.emplace_back(source, debug_layout(*labelled, source));
+    for (const auto& [source, image] : files) {
+        const std::string path = dir.file(std::string("debug-") + source_name(source) + ".png");
+        test::write_file(path, test::png_of(image));
+        Result<CubeMap> loaded = load_cube_map(path);
+        ASSERT_TRUE(loaded) << loaded.error();
+        for (Part part : {Part::Background, Part::Mirror}) {
+            const Frame frame = make_frame(part, kViews[0], false);
+            gl->renderer()->set_cube_map(*labelled);
+            const Image six = gl->draw(frame);
+            gl->renderer()->set_cube_map(*loaded);
+            const Image one = gl->draw(frame);
+            const std::string name = std::string("debug-") + source_name(source) + "-part" + std::to_string(int(part));
+            if (source == Source::PanoramaPng) {  // resampled twice: the labels' edges soften, nothing moves
+                std::printf("[ psnr     ] %s against the labelled folder: %.1f dB\n", name.c_str(), psnr(one, six));
+                EXPECT_GE(psnr(one, six), 30.0) << name << ": kept at " << keep(name, one) << " and " << keep(name + "-six", six);
+            } else {
+                EXPECT_EQ(one.rgba, six.rgba) << name << ": kept at " << keep(name, one) << " and " << keep(name + "-six", six);
+            }
+        }
     }
 }
 
