@@ -1,10 +1,12 @@
 // envmap-web-tool: the image work of the browser tests (tests/web/), so that they need no image
 // library of their own.
 //
-//   envmap-web-tool cubemap --out DIR --layout N --face-size S --seed K [--face I:WxH]
+//   envmap-web-tool cubemap --out DIR --layout N --face-size S --seed K [--face I:WxH] [--hdr on]
 //       writes the random cube map test::random_cube_map(S, K) as PNGs named by layout N of the
 //       core (0 posx.., 1 px.., 2 right.., 3 the course's cm_*, upside down as the course keeps
 //       them). --face I:WxH writes face I as a random image of another size instead (bad input).
+//       --hdr on writes Radiance .hdr faces (flat and run-length by turns) of the linear values
+//       whose sRGB encoding the PNG would hold: drawn with tonemap=clamp, the same picture.
 //   envmap-web-tool environment --out FILE --kind KIND --face-size S --seed K [--hdr on]
 //       one file as the whole environment (core/environment.hpp's conventions, laid out here on
 //       their own): KIND hcross, vcross, hstrip or vstrip holds the faces of random_cube_map(S, K)
@@ -24,6 +26,9 @@
 //       silhouettes and face edges). Prints one line of JSON:
 //       {"browser_vs_reference": dB, "browser_vs_native": dB, "native_vs_reference": dB,
 //        "browser_vs_native_plain": dB, "compared": fraction}   (identical images give 999)
+//       --panorama on|hdr takes as the cube map the function that `environment --kind panorama`
+//       draws (--hdr on: hdr), not the random one; --hdr on, the random one as `cubemap --hdr on`
+//       writes it (linear half floats, which the GPU filters as such).
 //       Part 4's picture depends on the GPU's filter precision for the normal map (llvmpipe
 //       weighs texels with 8 bits, SwiftShader with more); the reference gives, per pixel, the
 //       range that precision allows (low..high). browser_vs_native counts only the part of each
@@ -40,6 +45,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/gtc/packing.hpp>
 #include <glm/vec3.hpp>
 
 #include "native/files.hpp"
@@ -76,6 +82,12 @@ Result<int> integer(const Options& options, const std::string& name, int min, in
     return value;
 }
 
+// The linear value whose sRGB encoding is the 8-bit level c.
+float linear(std::uint8_t level) {
+    const double c = level / 255.0;
+    return float(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+}
+
 int write_cube(const Options& options) {
     const std::string out = options.get("--out");
     Result<int> layout = integer(options, "--layout", 0, int(kCubeMapLayouts.size()) - 1);
@@ -95,13 +107,24 @@ int write_cube(const Options& options) {
         cube.faces[*face] = test::random_image(other->width, other->height, std::uint32_t(*seed) + 99);
     }
     const CubeMapLayout& chosen = kCubeMapLayouts[*layout];
+    const bool hdr = options.get("--hdr") == "on";
     std::error_code error;
     std::filesystem::create_directories(out, error);
     for (int i = 0; i < kFaceCount; ++i) {
         Image face = cube.faces[i];
         if (chosen.flip_rows) flip_rows(face);
-        if (Status written = write_png(out + "/" + chosen.stems[i] + ".png", face); !written)
+        const std::string stem = out + "/" + chosen.stems[i];
+        if (hdr) {
+            // Radiance whose sRGB encoding is the 8-bit face: with the clamp tone map the screen shows
+            // the same values as the PNG faces (within RGBE's precision).
+            std::vector<float> rgb(std::size_t(face.width) * face.height * 3);
+            for (std::size_t p = 0; p < rgb.size() / 3; ++p)
+                for (int k = 0; k < 3; ++k) rgb[p * 3 + k] = linear(face.rgba[p * 4 + k]);
+            if (Status written = write_file(stem + ".hdr", encode_hdr(face.width, face.height, rgb, i % 2 == 0)); !written)
+                return fail(3, written.error());
+        } else if (Status written = write_png(stem + ".png", face); !written) {
             return fail(3, written.error());
+        }
     }
     return 0;
 }
@@ -190,6 +213,35 @@ int write_environment(const Options& options) {
     return 0;
 }
 
+// The function `environment --kind panorama` draws, as a cube map whose texel centres hold it (128
+// texels a side: the reference's bilinear lookups follow the smooth function closely): 8-bit, or
+// with `hdr` the panorama's radiance (times 4) as half floats.
+CubeMap panorama_cube_map(bool hdr) {
+    constexpr int side = 128;
+    CubeMap cube;
+    for (int face = 0; face < kFaceCount; ++face) {
+        Image& image = cube.faces[face];
+        image.width = image.height = side;
+        if (hdr) image.half.assign(std::size_t(side) * side * 4, glm::packHalf1x16(1.0f));
+        else image.rgba.assign(std::size_t(side) * side * 4, 255);
+        for (int t = 0; t < side; ++t)
+            for (int u = 0; u < side; ++u) {
+                // The GL major-axis table backwards: face, s, t to a direction.
+                const double a = 2.0 * (u + 0.5) / side - 1.0, b = 2.0 * (t + 0.5) / side - 1.0;
+                const double directions[kFaceCount][3] = {{1, -b, -a}, {-1, -b, a}, {a, 1, b}, {a, -1, -b}, {a, -b, 1}, {-a, -b, -1}};
+                const double* d = directions[face];
+                const double length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+                const glm::vec3 c = panorama_colour(d[0] / length, d[1] / length, d[2] / length);
+                for (int k = 0; k < 3; ++k) {
+                    const std::size_t at = (std::size_t(t) * side + u) * 4 + k;
+                    if (hdr) image.half[at] = glm::packHalf1x16(4.0f * c[k]);
+                    else image.rgba[at] = std::uint8_t(std::lround(std::clamp(c[k], 0.0f, 1.0f) * 255.0f));
+                }
+            }
+    }
+    return cube;
+}
+
 int write_normal_map(const Options& options) {
     const std::string out = options.get("--out");
     Result<int> seed = integer(options, "--seed", 0, 1 << 30);
@@ -255,7 +307,15 @@ int compare(const Options& options) {
             return fail(3, "a render is " + std::to_string(image->width) + "x" + std::to_string(image->height) +
                                ", but --size is " + std::to_string(frame.width) + "x" + std::to_string(frame.height));
 
-    const CubeMap cube = test::random_cube_map(*size, std::uint32_t(*seed));
+    const std::string panorama = options.get("--panorama");
+    CubeMap cube = panorama.empty() ? test::random_cube_map(*size, std::uint32_t(*seed)) : panorama_cube_map(panorama == "hdr");
+    if (options.get("--hdr") == "on")  // the faces `cubemap --hdr on` writes: filtered as linear values
+        for (Image& face : cube.faces) {
+            face.half.resize(face.rgba.size());
+            for (std::size_t i = 0; i < face.rgba.size(); ++i)
+                face.half[i] = glm::packHalf1x16(i % 4 == 3 ? 1.0f : linear(face.rgba[i]));
+            face.rgba.clear();
+        }
     const reference::Picture expected = reference::render(frame, cube, normal_map);
     auto db = [](double value) { return std::isinf(value) ? 999.0 : value; };
     const double browser_reference = db(test::psnr(*browser, expected.nearest_allowed(*browser), expected.mask));

@@ -98,6 +98,8 @@ before(async () => {
   const environment = (name, ...args) => tool('environment', '--out', path.join(data, name), ...args);
   ['hcross', 'vcross', 'hstrip', 'vstrip'].forEach((kind, i) =>
     environment(`${kind}.png`, '--kind', kind, '--face-size', `${FACE_SIZE}`, '--seed', `${100 + i}`));
+  tool('cubemap', '--out', path.join(data, 'random-hdr'), '--layout', '3', '--face-size', `${FACE_SIZE}`,
+       '--seed', '103', '--hdr', 'on');
   environment('hcross.hdr', '--kind', 'hcross', '--face-size', `${FACE_SIZE}`, '--seed', '100', '--hdr', 'on');
   environment('panorama.png', '--kind', 'panorama', '--face-size', '32', '--seed', '1');
   environment('panorama.hdr', '--kind', 'panorama', '--face-size', '32', '--seed', '1', '--hdr', 'on');
@@ -869,7 +871,7 @@ describe('bring your own environment', {timeout: 30 * TIMEOUT}, () => {
 
   // The page's render against envmap-render's of the same file and view, and (for crosses and
   // strips, which hold random_cube_map(16, seed) texel for texel) against the CPU reference.
-  async function matches(cubemap, extra, {seed} = {}) {
+  async function matches(cubemap, extra, {seed, panorama, hdrFaces} = {}) {
     const page = await open(query({cubemap: `test-data/${cubemap}`, ...extra}));
     assert.equal(await state(page), 'ready', await alertText(page));
     const name = `environment-${cubemap}-${Object.values(extra).join('-')}`;
@@ -881,10 +883,12 @@ describe('bring your own environment', {timeout: 30 * TIMEOUT}, () => {
     const sceneArgs = Object.entries({...scene, ...extra}).map(([k, v]) => `--${k}=${v}`);
     execFileSync(RENDER, [...sceneArgs, `--cubemap=${path.join(data, cubemap)}`, `--output=${nativePng}`]);
     const result = JSON.parse(tool('compare', '--browser', browserPng, '--native', nativePng, '--face-size', `${FACE_SIZE}`,
-                                   '--seed', `${seed ?? 1}`, '--dump', path.join(out, name), ...sceneArgs));
+                                   '--seed', `${seed ?? 1}`, ...(panorama ? ['--panorama', panorama] : []),
+                                   ...(hdrFaces ? ['--hdr', 'on'] : []),
+                                   '--dump', path.join(out, name), ...sceneArgs));
     console.log(`# ${name}: ${JSON.stringify(result)}`);
     assert.ok(result.browser_vs_native_plain >= MIN_PSNR, `browser vs native: ${result.browser_vs_native_plain} dB`);
-    if (seed !== undefined) {
+    if (seed !== undefined || panorama) {
       assert.ok(result.browser_vs_reference >= MIN_PSNR, `browser vs reference: ${result.browser_vs_reference} dB`);
       assert.ok(result.native_vs_reference >= MIN_PSNR, `native vs reference: ${result.native_vs_reference} dB`);
     }
@@ -900,12 +904,14 @@ describe('bring your own environment', {timeout: 30 * TIMEOUT}, () => {
     assert.equal(toneShown, false, 'no exposure slider for an 8-bit environment');
   });
 
-  test('panoramas (PNG and .hdr) and an .hdr cross: the page draws what envmap-render draws', async () => {
-    await matches('panorama.png', {part: 2});
-    const {hdr, toneShown} = await matches('panorama.hdr', {part: 3});
+  test('panoramas (PNG and .hdr) and an .hdr cross: the page draws what envmap-render draws, and what the CPU reference draws of the function the panoramas were made from', async () => {
+    await matches('panorama.png', {part: 2}, {panorama: 'on'});
+    const {hdr, toneShown} = await matches('panorama.hdr', {part: 3}, {panorama: 'hdr'});
     assert.equal(hdr, '1');
     assert.equal(toneShown, true, 'an HDR environment gets the exposure slider and the tone map');
     await matches('hcross.hdr', {part: 2, exposure: '-1', tonemap: 'reinhard'});
+    // A folder of .hdr faces in the course's upside-down layout, decoded by the environment module.
+    await matches('random-hdr', {part: 3, tonemap: 'clamp'}, {seed: 103, hdrFaces: true});
   });
 
   // RGBA of some pixels of the page's current frame.
