@@ -56,6 +56,13 @@ target_link_libraries(envmap_environment_render_tests PRIVATE envmap_test_suppor
 add_dependencies(envmap_environment_render_tests envmap_data)
 gtest_discover_tests(envmap_environment_render_tests DISCOVERY_TIMEOUT 60)
 
+# The HDR showcase (textures/sunsky.hdr) from the data folder: the sun in the mirror at EV 0 and -8.
+add_executable(envmap_showcase_tests render/showcase_test.cpp)
+target_link_libraries(envmap_showcase_tests PRIVATE envmap_test_support envmap_headless envmap_native
+                      GTest::gtest_main envmap_warnings)
+add_dependencies(envmap_showcase_tests envmap_data)
+gtest_discover_tests(envmap_showcase_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(envmap_cli_tests cli/render_cli_test.cpp cli/compare_cli_test.cpp)
 target_link_libraries(envmap_cli_tests PRIVATE envmap_test_support envmap_reference GTest::gtest_main envmap_warnings)
 add_dependencies(envmap_cli_tests envmap-render)

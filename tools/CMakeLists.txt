@@ -1,7 +1,8 @@
 # Tools that make the project's default textures (textures/) and check that they are reproducible.
 #
-#   envmap-make-textures OUTDIR        writes sky/*.jpg, debug/*.png and normalmap.png under OUTDIR
-#   envmap-compare-textures GEN REF    compares two such trees (PNG byte for byte, JPEG within 2 per channel)
+#   envmap-make-textures OUTDIR        writes sky/*.jpg, debug/*.png, normalmap.png and sunsky.hdr under OUTDIR
+#   envmap-compare-textures GEN REF    compares two such trees (PNG byte for byte, JPEG within 2 per channel,
+#                                      .hdr decoded, within 2/128 of each pixel's brightest channel)
 #
 # Regenerate the committed textures with:
 #   cmake --build <build> --target envmap-make-textures && <build>/tools/envmap-make-textures textures
@@ -14,12 +15,15 @@ add_executable(envmap-make-textures
   textures/debug_faces.cpp
   textures/noise.cpp
   textures/normal_map.cpp
-  textures/sky.cpp)
+  textures/sky.cpp
+  textures/sun_sky.cpp)
 target_link_libraries(envmap-make-textures PRIVATE envmap_files glm::glm Threads::Threads envmap_warnings)
 # The output must not depend on the build type or the machine: always optimise (a Debug build
 # would otherwise take ~30 s to regenerate), and never fuse a*b+c into one rounding (FMA), which
 # compilers may otherwise do on targets that have it. The encoders are the core's, built like the
-# rest of it: PNG encoding is integer arithmetic, and JPEGs are compared within 2 per channel.
+# rest of it: PNG encoding is integer arithmetic, JPEGs are compared within 2 per channel, and
+# .hdr files by their decoded values, within 2/128 of each pixel's brightest channel (two steps of
+# its shared RGBE mantissa).
 target_compile_options(envmap-make-textures PRIVATE -O2 -ffp-contract=off)
 
 add_executable(envmap-compare-textures compare_textures.cpp)

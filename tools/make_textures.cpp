@@ -6,11 +6,15 @@
 //   OUTDIR/sky/{posx,negx,posy,negy,posz,negz}.jpg    512x512 JPEG: a sunny lake-and-mountains panorama
 //   OUTDIR/debug/{posx,negx,posy,negy,posz,negz}.png  256x256 PNG: coloured, gridded, labelled faces
 //   OUTDIR/normalmap.png                               512x256 PNG: tangent-space normals, hammered metal
+//   OUTDIR/sunsky.hdr                                  1024x512 run-length Radiance .hdr: the HDR showcase,
+//                                                      an equirectangular panorama of a sunny sky whose sun
+//                                                      (radiance ~3000) saturates at EV 0 and is a disc at -8
 //
 // Every texel of a cube face is computed from its 3-D direction (textures/cube_face.hpp), so the
-// faces meet without seams. Nothing is random: all noise is value/gradient noise from an integer
-// hash (textures/noise.hpp), and the output is the same on every run. The files are RGB, without
-// alpha. The test `textures_reproducible` (tools/CMakeLists.txt) regenerates everything and
+// faces meet without seams; so is every pixel of the panorama, which wraps without one. Nothing is
+// random: all noise is value/gradient noise from an integer hash (textures/noise.hpp), and the
+// output is the same on every run. The files are RGB, without alpha; the .hdr holds linear
+// radiance (RGBE). The test `textures_reproducible` (tools/CMakeLists.txt) regenerates everything and
 // compares it with the committed files in textures/.
 
 #include <array>
@@ -18,7 +22,9 @@
 #include <filesystem>
 #include <string>
 #include <system_error>
+#include <vector>
 
+#include "core/hdr.hpp"
 #include "core/image.hpp"
 #include "native/files.hpp"
 #include "textures/cube_face.hpp"
@@ -33,6 +39,7 @@ using envmap::Result;
 constexpr int kSkyFaceSize = 512;
 constexpr int kJpegQuality = 90;
 constexpr int kChannels = 3;  // RGB
+constexpr int kSunSkyWidth = 1024, kSunSkyHeight = 512;
 
 bool ensure_dir(const fs::path& p) {
     std::error_code ec;
@@ -45,19 +52,23 @@ bool ensure_dir(const fs::path& p) {
     return true;
 }
 
+// Writes the bytes of a width x height image to p and says so.
+bool write_bytes(const fs::path& p, int width, int height, const std::string& bytes) {
+    if (const envmap::Status written = envmap::write_file(p.string(), bytes); !written) {
+        std::fprintf(stderr, "envmap-make-textures: %s\n", written.error().c_str());
+        return false;
+    }
+    std::printf("wrote %s (%dx%d, %zu bytes)\n", p.string().c_str(), width, height, bytes.size());
+    return true;
+}
+
 // Writes encoded image bytes to p and says so.
 bool write(const fs::path& p, const Image& image, const Result<std::string>& encoded) {
     if (!encoded) {
         std::fprintf(stderr, "envmap-make-textures: %s: %s\n", p.string().c_str(), encoded.error().c_str());
         return false;
     }
-    const std::string& bytes = encoded.value();
-    if (const envmap::Status written = envmap::write_file(p.string(), bytes); !written) {
-        std::fprintf(stderr, "envmap-make-textures: %s\n", written.error().c_str());
-        return false;
-    }
-    std::printf("wrote %s (%dx%d, %zu bytes)\n", p.string().c_str(), image.width, image.height, bytes.size());
-    return true;
+    return write_bytes(p, image.width, image.height, encoded.value());
 }
 
 bool write_png(const fs::path& p, const Image& image) {
@@ -79,7 +90,7 @@ int main(int argc, char** argv) {
     if (argc != 2) {
         std::fprintf(stderr,
                      "usage: envmap-make-textures OUTDIR\n"
-                     "  writes OUTDIR/sky/*.jpg, OUTDIR/debug/*.png and OUTDIR/normalmap.png\n");
+                     "  writes OUTDIR/sky/*.jpg, OUTDIR/debug/*.png, OUTDIR/normalmap.png and OUTDIR/sunsky.hdr\n");
         return 2;
     }
     const fs::path out = argv[1];
@@ -90,5 +101,9 @@ int main(int argc, char** argv) {
     const std::array<Image, 6> sky = textures::sky_faces(kSkyFaceSize);
     for (int face = 0; face < 6; ++face)
         if (!write_jpeg(out / "sky" / face_file(face, ".jpg"), sky[face])) return 1;
+    const std::vector<float> sunSky = textures::sun_sky_panorama(kSunSkyWidth, kSunSkyHeight);
+    if (!write_bytes(out / "sunsky.hdr", kSunSkyWidth, kSunSkyHeight,
+                     envmap::encode_hdr(kSunSkyWidth, kSunSkyHeight, sunSky, true)))
+        return 1;
     return 0;
 }

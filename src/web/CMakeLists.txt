@@ -80,6 +80,7 @@ foreach(file envmap.vert envmap.frag prefilter.frag)
 endforeach()
 file(GLOB_RECURSE textures CONFIGURE_DEPENDS RELATIVE "${PROJECT_SOURCE_DIR}"
   "${PROJECT_SOURCE_DIR}/textures/*.png" "${PROJECT_SOURCE_DIR}/textures/*.jpg" "${PROJECT_SOURCE_DIR}/textures/*.jpeg"
+  "${PROJECT_SOURCE_DIR}/textures/*.hdr"
   "${PROJECT_SOURCE_DIR}/textures/*.txt" "${PROJECT_SOURCE_DIR}/textures/*.md")
 foreach(file ${textures})
   envmap_copy_to_site("${PROJECT_SOURCE_DIR}/${file}" "${file}")

@@ -1,5 +1,5 @@
-// The three generators of envmap-make-textures. Each computes its pixels in memory, opaque RGBA;
-// make_textures.cpp encodes and writes them.
+// The generators of envmap-make-textures. Each computes its pixels in memory (opaque RGBA, or linear
+// RGB floats for the HDR panorama); make_textures.cpp encodes and writes them.
 #pragma once
 
 #include <array>
@@ -22,6 +22,14 @@ Image debug_face(int face);
 
 // The hammered-metal normal map (normal_map.cpp), 512x256, for the sphere's (u, v).
 Image hammered_metal_normals();
+
+// The HDR showcase (sun_sky.cpp): a sunny sky as a width x height equirectangular panorama (three.js's
+// convention, core/environment.hpp) of linear radiance, 3 floats a pixel, top row first: a sun disc
+// of radiance ~3000 with its aureole, a blue sky (~0.4 to 2), cumulus with bright edges near the sun,
+// dark land below the horizon (~0.05 to 0.3). Rendered in parallel, deterministically.
+std::vector<float> sun_sky_panorama(int width, int height);
+// The unit direction towards the centre of its sun.
+dvec3 sun_sky_sun_direction();
 
 // An opaque black image.
 inline Image opaque_image(int width, int height) {
