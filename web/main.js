@@ -531,6 +531,14 @@
       $('animate').checked = true;
       $('viewer').scrollIntoView({behavior: 'smooth', block: 'nearest'});
     });
+    // The HDR lesson: the sun in the mirror, saturated at 0 EV; the slider brings its disc out.
+    $('show-sun').addEventListener('click', () => {
+      setPart(3);
+      $('cubemap').value = 'textures/sunsky.hdr';
+      switchCubeMap('textures/sunsky.hdr').then(() => $('exposure').focus({preventScroll: true}))
+        .catch((error) => fail(error.message));
+      $('viewer').scrollIntoView({behavior: 'smooth', block: 'nearest'});
+    });
     $('cubemap').addEventListener('change', (e) => e.target.value && switchCubeMap(e.target.value).catch((error) => fail(error.message)));
     // Bring your own: the pickers, and files dropped anywhere on the page (a folder only by a person:
     // a page cannot make a folder drop).

@@ -44,9 +44,10 @@ public:
         : options_(options), viewer_(options.scene.frame, options.animate_at_start()), window_(*this) {
         cube_maps_.push_back({"sky (default)", default_cubemap_dir()});
         cube_maps_.push_back({"debug", debug_cubemap_dir()});
+        cube_maps_.push_back({"sunny sky (HDR)", sunsky_file()});
         if (!options.scene.cubemap.empty()) {
             cube_maps_.push_back({"--cubemap", options.scene.cubemap});
-            cube_map_index_ = 2;
+            cube_map_index_ = 3;
         }
     }
 

@@ -36,6 +36,7 @@ std::string shader_dir() {
 }
 std::string default_cubemap_dir() { return data_dir() + "/textures/sky"; }
 std::string debug_cubemap_dir() { return data_dir() + "/textures/debug"; }
+std::string sunsky_file() { return data_dir() + "/textures/sunsky.hdr"; }
 std::string default_normalmap() { return data_dir() + "/textures/normalmap.png"; }
 
 Result<ShaderSources> load_shaders() {

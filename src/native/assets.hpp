@@ -18,6 +18,7 @@ std::string data_dir();
 std::string shader_dir();
 std::string default_cubemap_dir();  // textures/sky
 std::string debug_cubemap_dir();    // textures/debug
+std::string sunsky_file();           // textures/sunsky.hdr: the HDR panorama (a bright sun)
 std::string default_normalmap();    // textures/normalmap.png
 
 // envmap.vert, envmap.frag and prefilter.frag from shader_dir().

@@ -458,12 +458,13 @@ TEST_F(DesktopWindow, SpaceTogglesTheOrbitAnimation) {
 TEST_F(DesktopWindow, CCyclesTheCubeMaps) {
     const std::string sky = std::string(ENVMAP_SOURCE_DIR) + "/textures/sky";
     const std::string debug = std::string(ENVMAP_SOURCE_DIR) + "/textures/debug";
+    const std::string sunsky = std::string(ENVMAP_SOURCE_DIR) + "/textures/sunsky.hdr";
     start({"--size", "128x128"});
     const Frame frame = view(Part::Mirror, 128, 128, Camera{}.eye);
     const Image given = screenshot("given");
 
     int presses = 1;
-    for (const std::string& folder : {sky, debug}) {
+    for (const std::string& folder : {sky, debug, sunsky}) {
         if (!load_cube_map(folder)) continue;
         key("c");
         ++presses;
@@ -476,7 +477,7 @@ TEST_F(DesktopWindow, CCyclesTheCubeMaps) {
     EXPECT_EQ(test::psnr(screenshot("given-again"), given), test::psnr(given, given))
         << "after " << presses << " presses C is not back at --cubemap\nstdout: " << window_->out()
         << "\nstderr: " << window_->err();
-    for (const std::string& folder : {sky, debug}) {
+    for (const std::string& folder : {sky, debug, sunsky}) {
         if (!load_cube_map(folder)) {
             EXPECT_NE(window_->err().find(folder), std::string::npos) << "C did not say why " << folder
                                                                        << " was passed over: " << window_->err();
