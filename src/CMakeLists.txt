@@ -5,6 +5,7 @@ add_library(envmap_core STATIC
   core/compare.cpp
   core/cubemap.cpp
   core/decimal.cpp
+  core/draw.cpp
   core/environment.cpp
   core/frame.cpp
   core/hdr.cpp

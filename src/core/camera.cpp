@@ -12,8 +12,10 @@ namespace envmap {
 
 glm::mat4 Camera::view() const { return glm::lookAt(eye, target, up); }
 
-glm::mat4 Camera::projection(float aspect) const {
-    return glm::perspective(glm::radians(fovy_degrees), aspect, near_plane, far_plane);
+glm::mat4 Camera::projection(float aspect, ClipDepth depth) const {
+    const float fovy = glm::radians(fovy_degrees);
+    return depth == ClipDepth::ZeroToOne ? glm::perspectiveRH_ZO(fovy, aspect, near_plane, far_plane)
+                                         : glm::perspectiveRH_NO(fovy, aspect, near_plane, far_plane);
 }
 
 glm::mat4 texture_matrix(const glm::mat4& view, const glm::mat4& projection) {

@@ -1,12 +1,16 @@
 // The camera of the slides: view = lookAt(eye, target, up), projection = perspective(fovy, aspect,
-// near, far), right-handed with GL clip space. Orbit and zoom live here so that every shell
-// (mouse, touch, animation) moves the camera the same way.
+// near, far), right-handed with GL clip space (or WebGPU's, ClipDepth::ZeroToOne). Orbit and zoom
+// live here so that every shell (mouse, touch, animation) moves the camera the same way.
 #pragma once
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 namespace envmap {
+
+// Clip space's depth: GL's runs from -1 to 1, WebGPU's from 0 to 1 (the projection, and M_tex from
+// its inverse, are built for the one that draws).
+enum class ClipDepth : int { MinusOneToOne, ZeroToOne };
 
 struct Camera {
     glm::vec3 eye{0.0f, 0.0f, 3.0f};
@@ -17,11 +21,13 @@ struct Camera {
     float far_plane = 10.0f;
 
     glm::mat4 view() const;
-    glm::mat4 projection(float aspect) const;
+    // perspective(fovy, aspect, near, far) with near at clip depth -1 (GL) or 0 (WebGPU), far at 1.
+    glm::mat4 projection(float aspect, ClipDepth depth = ClipDepth::MinusOneToOne) const;
 };
 
 // M_tex = [(V^-1)^3x3 0; 0 0] * P^-1: maps an NDC position on the far-plane quad to the world-space
-// direction of the ray through that pixel (W07P2).
+// direction of the ray through that pixel (W07P2). P^-1 is the inverse of the projection given, so
+// that M_tex is right for either ClipDepth.
 glm::mat4 texture_matrix(const glm::mat4& view, const glm::mat4& projection);
 
 // Turns the eye about the target: yaw about the up vector, pitch towards it. The elevation stays

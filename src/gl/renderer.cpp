@@ -161,18 +161,8 @@ Status Renderer::build_prefilter(Programs& programs, GlslDialect dialect) {
     return Ok{};
 }
 
-Renderer::Mode Renderer::sphere_mode(const Frame& frame) const {
-    switch (frame.part) {
-        case Part::Sphere: case Part::Background: return kModeNormal;
-        case Part::Mirror: return kModeMirror;
-        case Part::BumpMirror: return has_normal_map_ ? kModeBumpMirror : kModeMirror;
-        case Part::Glass: return kModeGlass;
-    }
-    return kModeNormal;
-}
-
 Status Renderer::build_for(Programs& programs, const Frame& frame) const {
-    const Mode mode = sphere_mode(frame);
+    const Mode mode = static_cast<Mode>(sphere_mode(frame, has_normal_map_));
     Status sphere = build_mode(programs, dialect_, mode, false);
     Status glossy_sphere = glossy(frame) ? build_mode(programs, dialect_, mode, true) : Status(Ok{});
     Status prefilter = glossy(frame) ? build_prefilter(programs, dialect_) : Status(Ok{});
@@ -376,11 +366,14 @@ void Renderer::build_sphere(int level) {
 
 void Renderer::draw(const Frame& frame) {
     static_cast<void>(prepare(frame));  // what failed is left out (see draw's comment); prepare() tells
-    if (frame.subdivisions != sphere_level_) build_sphere(frame.subdivisions);
-    set_environment_filter(frame.mipmaps);
+    // What to draw and the uniforms' values: the core's, as the page's WebGPU renderer gets them.
+    const DrawDescription description = describe_draw(frame, cube_hdr_, has_normal_map_, ClipDepth::MinusOneToOne);
+    const DrawUniforms& u = description.uniforms;
+    if (description.subdivisions != sphere_level_) build_sphere(description.subdivisions);
+    set_environment_filter(description.mipmaps != 0);
 
-    glViewport(0, 0, frame.width, frame.height);
-    glClearColor(frame.clear_colour.r, frame.clear_colour.g, frame.clear_colour.b, 1.0f);
+    glViewport(0, 0, description.width, description.height);
+    glClearColor(u.clear_colour.r, u.clear_colour.g, u.clear_colour.b, u.clear_colour.a);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
@@ -395,53 +388,37 @@ void Renderer::draw(const Frame& frame) {
     glBindTexture(GL_TEXTURE_CUBE_MAP, glossy_.id());
 
     const glm::mat4 identity(1.0f);
-    const glm::mat4 view = frame.camera.view();
-    const glm::mat4 projection = frame.camera.projection(float(frame.width) / float(frame.height));
-    // The tone map (TONEMAP_NONE, 0, where the values are shown as stored) and the debug view
-    // (uv only where the normal map is drawn: else the shaded picture).
-    const bool mapped = tone_mapped(frame, cube_hdr_);
-    const GLint tonemap = mapped ? GLint(effective_tonemap(frame)) : 0;
-    const GLint decode_srgb = mapped && !cube_hdr_ ? 1 : 0;
-    // pow, not exp2: the page's build takes pow from the browser's Math (exp2f would pull libm's
-    // bitcode into the link after LTO, which Emscripten 3.1.6 refuses).
-    const GLfloat exposure = std::pow(2.0f, frame.exposure);
-    auto use = [&](const ModeProgram& program, const glm::mat4& v, const glm::mat4& p, const glm::mat4& tex) {
+    auto use = [&](const ModeProgram& program, const glm::mat4& v, const glm::mat4& p, const glm::mat4& tex,
+                   std::int32_t view) {
         glUseProgram(program.program.id());
         program.matrices.set(identity, v, p, tex);
-        glUniform3fv(program.eye, 1, glm::value_ptr(frame.camera.eye));
-        glUniform1i(program.tonemap, tonemap);
-        glUniform1f(program.exposure, exposure);
-        glUniform1i(program.decode_srgb, decode_srgb);
-    };
-    auto set_view = [&](const ModeProgram& program, Mode mode) {
-        const View shown = frame.view == View::Uv && mode != kModeBumpMirror ? View::Shaded : frame.view;
-        glUniform1i(program.view, GLint(shown));
+        glUniform3fv(program.eye, 1, glm::value_ptr(u.eye));  // xyz
+        glUniform1i(program.tonemap, u.tonemap);
+        glUniform1f(program.exposure, u.exposure);
+        glUniform1i(program.decode_srgb, u.decode_srgb);
+        glUniform1i(program.view, view);
     };
 
     // The sphere first, so that depth testing spares the background's hidden pixels. Glossy where
     // the prefiltered map is there; else the exact lookups.
-    const Mode mode = sphere_mode(frame);
+    const Mode mode = static_cast<Mode>(description.sphere_mode);
     const ModeProgram& glossy_program = programs_.modes[program_index(mode, true)];
     const bool glossy_sphere = glossy(frame) && glossy_state_.built && glossy_program.program;
     const ModeProgram& sphere = glossy_sphere ? glossy_program : programs_.modes[program_index(mode, false)];
     if (sphere.program) {
-        use(sphere, view, projection, identity);
-        set_view(sphere, mode);
+        use(sphere, u.view, u.projection, identity, u.sphere_view);
         if (glossy_sphere) glUniform1f(sphere.glossy_lod, frame.roughness * float(kGlossyLevels - 1));
         if (mode == kModeGlass) {
-            // eta - S, eta, eta + S; the options keep eta - S >= 1 (up to rounding, cut off here).
-            const glm::vec3 ior(std::max(1.0f, frame.ior - frame.dispersion), frame.ior, frame.ior + frame.dispersion);
-            glUniform3fv(sphere.ior, 1, glm::value_ptr(ior));
-            glUniform1f(sphere.fresnel, frame.fresnel ? 1.0f : 0.0f);
+            glUniform3fv(sphere.ior, 1, glm::value_ptr(u.ior));  // eta - S, eta, eta + S
+            glUniform1f(sphere.fresnel, u.ior.w);
         }
         glBindVertexArray(sphere_vao_.id());
         glDrawElements(GL_TRIANGLES, sphere_index_count_, GL_UNSIGNED_INT, nullptr);
     }
 
     const ModeProgram& background = programs_.modes[program_index(kModeBackground, false)];
-    if (frame.part != Part::Sphere && background.program) {
-        use(background, identity, identity, texture_matrix(view, projection));
-        set_view(background, kModeBackground);
+    if (description.background && background.program) {
+        use(background, identity, identity, u.texture_matrix, u.background_view);
         glBindVertexArray(quad_vao_.id());
         glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     }

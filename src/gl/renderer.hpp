@@ -9,6 +9,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "core/cubemap.hpp"
+#include "core/draw.hpp"
 #include "core/frame.hpp"
 #include "core/image.hpp"
 #include "objects.hpp"
@@ -77,8 +78,15 @@ public:
     int built_programs() const;
 
 private:
-    // The MODE values of shaders/envmap.frag.
-    enum Mode : int { kModeNormal = 0, kModeBackground = 1, kModeMirror = 2, kModeBumpMirror = 3, kModeGlass = 4, kModeCount };
+    // The MODE values of shaders/envmap.frag: the core's LookupMode (draw.hpp), counted.
+    enum Mode : int {
+        kModeNormal = int(LookupMode::Normal),
+        kModeBackground = int(LookupMode::Background),
+        kModeMirror = int(LookupMode::Mirror),
+        kModeBumpMirror = int(LookupMode::BumpMirror),
+        kModeGlass = int(LookupMode::Glass),
+        kModeCount
+    };
     // One program per MODE, and a second, GLOSSY, one for the reflecting spheres (parts 3-5).
     static constexpr int kProgramCount = 2 * kModeCount;
     static constexpr int program_index(Mode mode, bool glossy) { return mode + (glossy ? kModeCount : 0); }
@@ -117,7 +125,6 @@ private:
     static Status build_prefilter(Programs& programs, GlslDialect dialect);
     // The programs that `frame` draws with (and the prefilter, if it is glossy).
     Status build_for(Programs& programs, const Frame& frame) const;
-    Mode sphere_mode(const Frame& frame) const;
 
     Renderer() = default;
     void build_sphere(int level);

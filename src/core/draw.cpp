@@ -1,0 +1,53 @@
+#include "draw.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace envmap {
+
+LookupMode sphere_mode(const Frame& frame, bool has_normal_map) {
+    switch (frame.part) {
+        case Part::Sphere: case Part::Background: return LookupMode::Normal;
+        case Part::Mirror: return LookupMode::Mirror;
+        case Part::BumpMirror: return has_normal_map ? LookupMode::BumpMirror : LookupMode::Mirror;
+        case Part::Glass: return LookupMode::Glass;
+    }
+    return LookupMode::Normal;
+}
+
+DrawDescription describe_draw(const Frame& frame, bool hdr_environment, bool has_normal_map, ClipDepth depth) {
+    DrawDescription draw;
+    draw.sphere_mode = sphere_mode(frame, has_normal_map);
+    draw.background = frame.part != Part::Sphere ? 1 : 0;
+    draw.width = frame.width;
+    draw.height = frame.height;
+    draw.subdivisions = frame.subdivisions;
+    draw.mipmaps = frame.mipmaps ? 1 : 0;
+
+    DrawUniforms& u = draw.uniforms;
+    u.view = frame.camera.view();
+    u.projection = frame.camera.projection(float(frame.width) / float(frame.height), depth);
+    u.texture_matrix = texture_matrix(u.view, u.projection);  // from the inverse of this projection
+    u.eye = glm::vec4(frame.camera.eye, 1.0f);
+    // eta - S, eta, eta + S; the options keep eta - S >= 1 (up to rounding, cut off here).
+    u.ior = glm::vec4(std::max(1.0f, frame.ior - frame.dispersion), frame.ior, frame.ior + frame.dispersion,
+                      frame.fresnel ? 1.0f : 0.0f);
+    u.clear_colour = glm::vec4(frame.clear_colour, 1.0f);
+    // pow, not exp2: the page's build takes pow from the browser's Math (exp2f would pull libm's
+    // bitcode into the link after LTO, which Emscripten 3.1.6 refuses).
+    u.exposure = std::pow(2.0f, frame.exposure);
+    // The tone map (TONEMAP_NONE, 0, where the values are shown as stored); an 8-bit environment
+    // that is tone mapped is decoded from sRGB at each lookup first.
+    const bool mapped = tone_mapped(frame, hdr_environment);
+    u.tonemap = mapped ? std::int32_t(effective_tonemap(frame)) : 0;
+    u.decode_srgb = mapped && !hdr_environment ? 1 : 0;
+    // The debug view: uv only where the normal map is drawn, else the shaded picture.
+    const auto shown = [&](LookupMode mode) {
+        return std::int32_t(frame.view == View::Uv && mode != LookupMode::BumpMirror ? View::Shaded : frame.view);
+    };
+    u.sphere_view = shown(draw.sphere_mode);
+    u.background_view = shown(LookupMode::Background);
+    return draw;
+}
+
+}  // namespace envmap

@@ -1,0 +1,60 @@
+// What a frame draws, worked out once for every renderer: the GL renderer (src/gl) and the
+// page's WebGPU renderer (web/webgpu.js, which gets these bytes from the wasm as they are). Which
+// lookup the sphere uses, whether the background quad is drawn, the matrices, and the values of
+// the shaders' uniforms (shaders/envmap.frag and shaders/envmap.wgsl). Platform-free.
+#pragma once
+
+#include <cstdint>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
+
+#include "camera.hpp"  // ClipDepth
+#include "frame.hpp"
+
+namespace envmap {
+
+// ClipDepth (camera.hpp, through frame.hpp): GL's clip depth runs from -1 to 1, WebGPU's from 0 to
+// 1; the projection, and M_tex from its inverse, are built for the one that draws.
+
+// The MODE values of shaders/envmap.frag and envmap.wgsl: what the cube map is looked up with.
+enum class LookupMode : std::int32_t { Normal = 0, Background = 1, Mirror = 2, BumpMirror = 3, Glass = 4 };
+
+// The uniforms of one draw, laid out as envmap.wgsl's `struct Uniforms` (WGSL's alignment: every
+// mat4x4<f32> and vec4<f32> on 16 bytes; 272 bytes in all), so that the page copies them into a
+// uniform buffer as they are. The GL renderer sets the same values one by one.
+struct DrawUniforms {
+    glm::mat4 view{1.0f};            // the sphere's; the background quad is drawn with identity
+    glm::mat4 projection{1.0f};      // for the ClipDepth asked for
+    glm::mat4 texture_matrix{1.0f};  // the background's M_tex = [(V^-1)3x3 0; 0 0] * P^-1 (the sphere's is I)
+    glm::vec4 eye{0.0f};             // xyz: the eye e
+    glm::vec4 ior{1.0f};             // xyz: eta - S, eta, eta + S (part 5); w: Fresnel 1 or 0
+    glm::vec4 clear_colour{0.0f};    // rgb, a = 1: what part 1 shows behind the sphere
+    float exposure = 1.0f;           // 2^EV
+    std::int32_t tonemap = 0;        // 0: shown as stored; else Tonemap (aces 1, reinhard 2, clamp 3)
+    std::int32_t decode_srgb = 0;    // 1: an 8-bit environment tone mapped, each lookup decoded first
+    std::int32_t sphere_view = 0;    // View of the sphere's draw (uv only where the normal map is used)
+    std::int32_t background_view = 0;  // View of the background's draw (never uv)
+    std::int32_t unused[3] = {0, 0, 0};
+};
+static_assert(sizeof(DrawUniforms) == 272, "the layout of envmap.wgsl's struct Uniforms");
+
+// One frame's draws: the sphere with `sphere_mode`, then, unless part 1, the background quad.
+struct DrawDescription {
+    LookupMode sphere_mode = LookupMode::Normal;
+    std::int32_t background = 0;  // 1: the background quad is drawn
+    std::int32_t width = 0, height = 0, subdivisions = 0;
+    std::int32_t mipmaps = 0;     // 1: trilinear filtering of the environment
+    std::int32_t unused[2] = {0, 0};
+    DrawUniforms uniforms;
+};
+static_assert(sizeof(DrawDescription) == 32 + 272, "the layout web/webgpu.js reads");
+
+// The sphere's lookup for `frame`: part 4 without its normal map is drawn as part 3 (Mirror).
+LookupMode sphere_mode(const Frame& frame, bool has_normal_map);
+
+// `hdr_environment`: the cube map holds half floats (linear radiance); `has_normal_map`: part 4
+// can bump (else it is drawn as part 3, as the renderer does until the normal map is there).
+DrawDescription describe_draw(const Frame& frame, bool hdr_environment, bool has_normal_map, ClipDepth depth);
+
+}  // namespace envmap

@@ -1,0 +1,255 @@
+// describe_draw: one frame's draws for every renderer (the GL renderer and the page's WebGPU one).
+// The modes per part, the projection for both clip depths, M_tex against eye rays worked out here
+// from the camera's basis alone, the tone-map and view rules, and the byte layout the page reads.
+#include <cmath>
+#include <cstddef>
+#include <cstring>
+#include <utility>
+
+#include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+#include <glm/vec4.hpp>
+
+#include "core/draw.hpp"
+
+namespace envmap {
+namespace {
+
+Frame frame_of(Part part) {
+    Frame frame;
+    frame.part = part;
+    return frame;
+}
+
+TEST(DescribeDraw, SphereModePerPart) {
+    const struct {
+        Part part;
+        LookupMode with_normal_map, without_normal_map;
+    } cases[] = {
+        {Part::Sphere, LookupMode::Normal, LookupMode::Normal},
+        {Part::Background, LookupMode::Normal, LookupMode::Normal},
+        {Part::Mirror, LookupMode::Mirror, LookupMode::Mirror},
+        {Part::BumpMirror, LookupMode::BumpMirror, LookupMode::Mirror},  // a flat normal map until it is there
+        {Part::Glass, LookupMode::Glass, LookupMode::Glass},
+    };
+    for (const auto& c : cases) {
+        SCOPED_TRACE(int(c.part));
+        const Frame frame = frame_of(c.part);
+        EXPECT_EQ(describe_draw(frame, false, true, ClipDepth::MinusOneToOne).sphere_mode, c.with_normal_map);
+        EXPECT_EQ(describe_draw(frame, false, false, ClipDepth::MinusOneToOne).sphere_mode, c.without_normal_map);
+        EXPECT_EQ(describe_draw(frame, true, false, ClipDepth::ZeroToOne).sphere_mode, c.without_normal_map);
+        EXPECT_EQ(sphere_mode(frame, true), c.with_normal_map);
+        EXPECT_EQ(describe_draw(frame, false, true, ClipDepth::ZeroToOne).background, c.part == Part::Sphere ? 0 : 1);
+    }
+}
+
+TEST(DescribeDraw, ModeValuesAreTheShadersMode) {
+    EXPECT_EQ(int(LookupMode::Normal), 0);
+    EXPECT_EQ(int(LookupMode::Background), 1);
+    EXPECT_EQ(int(LookupMode::Mirror), 2);
+    EXPECT_EQ(int(LookupMode::BumpMirror), 3);
+    EXPECT_EQ(int(LookupMode::Glass), 4);
+}
+
+TEST(DescribeDraw, CopiesTheFramesSizesAndSwitches) {
+    Frame frame = frame_of(Part::Glass);
+    frame.width = 640, frame.height = 360, frame.subdivisions = 3, frame.mipmaps = true;
+    frame.clear_colour = {0.25f, 0.5f, 0.75f};
+    frame.camera.eye = {1.5f, -0.5f, 2.0f};
+    const DrawDescription d = describe_draw(frame, false, true, ClipDepth::MinusOneToOne);
+    EXPECT_EQ(d.width, 640);
+    EXPECT_EQ(d.height, 360);
+    EXPECT_EQ(d.subdivisions, 3);
+    EXPECT_EQ(d.mipmaps, 1);
+    frame.mipmaps = false;
+    EXPECT_EQ(describe_draw(frame, false, true, ClipDepth::MinusOneToOne).mipmaps, 0);
+    EXPECT_EQ(d.uniforms.clear_colour, glm::vec4(0.25f, 0.5f, 0.75f, 1.0f));
+    EXPECT_EQ(glm::vec3(d.uniforms.eye), frame.camera.eye);
+    EXPECT_EQ(d.uniforms.view, frame.camera.view());
+    EXPECT_EQ(d.uniforms.projection, frame.camera.projection(640.0f / 360.0f));
+    EXPECT_EQ(d.uniforms.texture_matrix, texture_matrix(frame.camera.view(), frame.camera.projection(640.0f / 360.0f)));
+}
+
+TEST(DescribeDraw, IorAndFresnel) {
+    Frame frame = frame_of(Part::Glass);
+    frame.ior = 1.5f, frame.dispersion = 0.1f, frame.fresnel = true;
+    glm::vec4 ior = describe_draw(frame, false, true, ClipDepth::ZeroToOne).uniforms.ior;
+    EXPECT_FLOAT_EQ(ior.x, 1.4f);
+    EXPECT_FLOAT_EQ(ior.y, 1.5f);
+    EXPECT_FLOAT_EQ(ior.z, 1.6f);
+    EXPECT_EQ(ior.w, 1.0f);
+    frame.ior = 1.05f, frame.dispersion = 0.1f, frame.fresnel = false;  // eta - S below 1: cut off at 1
+    ior = describe_draw(frame, false, true, ClipDepth::ZeroToOne).uniforms.ior;
+    EXPECT_EQ(ior.x, 1.0f);
+    EXPECT_FLOAT_EQ(ior.y, 1.05f);
+    EXPECT_FLOAT_EQ(ior.z, 1.15f);
+    EXPECT_EQ(ior.w, 0.0f);
+}
+
+// Clip-space depth of a point on the line of sight at eye distance `distance`.
+float clip_depth(const glm::mat4& projection, float distance) {
+    const glm::vec4 clip = projection * glm::vec4(0.0f, 0.0f, -distance, 1.0f);
+    return clip.z / clip.w;
+}
+
+TEST(DescribeDraw, ProjectionForEitherDepthRange) {
+    Camera camera;
+    camera.near_plane = 0.25f, camera.far_plane = 20.0f;
+    const glm::mat4 no = camera.projection(1.5f, ClipDepth::MinusOneToOne);
+    const glm::mat4 zo = camera.projection(1.5f, ClipDepth::ZeroToOne);
+    EXPECT_EQ(no, camera.projection(1.5f));  // GL's is the default
+    EXPECT_NEAR(clip_depth(no, 0.25f), -1.0f, 1e-5f);
+    EXPECT_NEAR(clip_depth(no, 20.0f), 1.0f, 1e-5f);
+    EXPECT_NEAR(clip_depth(zo, 0.25f), 0.0f, 1e-5f);
+    EXPECT_NEAR(clip_depth(zo, 20.0f), 1.0f, 1e-5f);
+    // x and y do not depend on the depth range.
+    const glm::vec4 p(0.3f, -0.2f, -2.0f, 1.0f);
+    const glm::vec4 a = no * p, b = zo * p;
+    EXPECT_FLOAT_EQ(a.x, b.x);
+    EXPECT_FLOAT_EQ(a.y, b.y);
+    EXPECT_FLOAT_EQ(a.w, b.w);
+
+    Frame frame;
+    frame.camera = camera;
+    frame.width = 600, frame.height = 400;
+    EXPECT_EQ(describe_draw(frame, false, true, ClipDepth::ZeroToOne).uniforms.projection, zo);
+    EXPECT_EQ(describe_draw(frame, false, true, ClipDepth::MinusOneToOne).uniforms.projection, no);
+}
+
+// The world direction of the eye ray through NDC (x, y), from the camera's basis alone.
+glm::dvec3 expected_ray(const Camera& camera, double aspect, double x, double y) {
+    const glm::dvec3 eye(camera.eye), target(camera.target), up(camera.up);
+    const glm::dvec3 forward = glm::normalize(target - eye);
+    const glm::dvec3 right = glm::normalize(glm::cross(forward, up));
+    const glm::dvec3 true_up = glm::cross(right, forward);
+    const double half = std::tan(double(camera.fovy_degrees) * 3.14159265358979323846 / 360.0);
+    return glm::normalize(forward + x * half * aspect * right + y * half * true_up);
+}
+
+TEST(DescribeDraw, TextureMatrixGivesTheSameRaysForBothDepthRanges) {
+    Frame frame = frame_of(Part::Background);
+    frame.camera.eye = {-1.2f, 0.8f, 2.5f};
+    frame.camera.target = {0.1f, -0.2f, 0.3f};
+    frame.camera.up = {0.1f, 1.0f, 0.05f};
+    frame.camera.fovy_degrees = 60.0f;
+    frame.width = 800, frame.height = 500;
+    const double aspect = 800.0 / 500.0;
+    const glm::mat4 m_no = describe_draw(frame, false, true, ClipDepth::MinusOneToOne).uniforms.texture_matrix;
+    const glm::mat4 m_zo = describe_draw(frame, false, true, ClipDepth::ZeroToOne).uniforms.texture_matrix;
+    for (float x : {-1.0f, 1.0f}) {
+        for (float y : {-1.0f, 1.0f}) {
+            SCOPED_TRACE(testing::Message() << "corner " << x << ", " << y);
+            const glm::dvec3 expected = expected_ray(frame.camera, aspect, x, y);
+            // The near plane (-1 in GL's range, 0 in WebGPU's), the background quad's depth (0.999,
+            // in front of the far plane) and the far plane itself (1 in both): one ray through the pixel.
+            for (const auto& [m, near] : {std::pair{&m_no, -1.0f}, std::pair{&m_zo, 0.0f}}) {
+                for (float z : {near, 0.999f, 1.0f}) {
+                    SCOPED_TRACE(testing::Message() << "z " << z);
+                    const glm::vec4 d = *m * glm::vec4(x, y, z, 1.0f);
+                    EXPECT_EQ(d.w, 0.0f);
+                    const glm::dvec3 ray = glm::normalize(glm::dvec3(d));
+                    EXPECT_NEAR(ray.x, expected.x, 2e-5);
+                    EXPECT_NEAR(ray.y, expected.y, 2e-5);
+                    EXPECT_NEAR(ray.z, expected.z, 2e-5);
+                }
+            }
+        }
+    }
+}
+
+TEST(DescribeDraw, ToneMapAndDecodeRules) {
+    Frame frame = frame_of(Part::Mirror);
+    // 8-bit, EV 0, auto: shown as stored.
+    DrawUniforms u = describe_draw(frame, false, true, ClipDepth::MinusOneToOne).uniforms;
+    EXPECT_EQ(u.tonemap, 0);
+    EXPECT_EQ(u.decode_srgb, 0);
+    // HDR, auto: ACES, no decoding (half floats are linear already).
+    u = describe_draw(frame, true, true, ClipDepth::MinusOneToOne).uniforms;
+    EXPECT_EQ(u.tonemap, int(Tonemap::Aces));
+    EXPECT_EQ(u.decode_srgb, 0);
+    // 8-bit with a tone map asked for: decoded first.
+    frame.tonemap = Tonemap::Reinhard;
+    u = describe_draw(frame, false, true, ClipDepth::MinusOneToOne).uniforms;
+    EXPECT_EQ(u.tonemap, int(Tonemap::Reinhard));
+    EXPECT_EQ(u.decode_srgb, 1);
+    u = describe_draw(frame, true, true, ClipDepth::ZeroToOne).uniforms;
+    EXPECT_EQ(u.tonemap, int(Tonemap::Reinhard));
+    EXPECT_EQ(u.decode_srgb, 0);
+    // 8-bit with an exposure and auto: ACES, decoded.
+    frame.tonemap = Tonemap::Auto;
+    frame.exposure = 1.0f;
+    u = describe_draw(frame, false, true, ClipDepth::MinusOneToOne).uniforms;
+    EXPECT_EQ(u.tonemap, int(Tonemap::Aces));
+    EXPECT_EQ(u.decode_srgb, 1);
+    frame.tonemap = Tonemap::Clamp;
+    EXPECT_EQ(describe_draw(frame, false, true, ClipDepth::MinusOneToOne).uniforms.tonemap, int(Tonemap::Clamp));
+}
+
+TEST(DescribeDraw, Exposure) {
+    Frame frame = frame_of(Part::Mirror);
+    for (const auto& [ev, factor] : {std::pair{0.0f, 1.0f}, {1.0f, 2.0f}, {-2.0f, 0.25f}}) {
+        frame.exposure = ev;
+        EXPECT_FLOAT_EQ(describe_draw(frame, true, true, ClipDepth::ZeroToOne).uniforms.exposure, factor) << ev;
+    }
+}
+
+TEST(DescribeDraw, ViewRules) {
+    for (View view : {View::Shaded, View::Direction, View::Face}) {
+        for (Part part : {Part::Sphere, Part::Background, Part::Mirror, Part::BumpMirror, Part::Glass}) {
+            Frame frame = frame_of(part);
+            frame.view = view;
+            const DrawUniforms u = describe_draw(frame, false, true, ClipDepth::MinusOneToOne).uniforms;
+            EXPECT_EQ(u.sphere_view, int(view));
+            EXPECT_EQ(u.background_view, int(view));
+        }
+    }
+    // uv: shown only by the bumpy mirror's sphere; the background and every other sphere are shaded.
+    Frame frame = frame_of(Part::BumpMirror);
+    frame.view = View::Uv;
+    DrawUniforms u = describe_draw(frame, false, true, ClipDepth::MinusOneToOne).uniforms;
+    EXPECT_EQ(u.sphere_view, int(View::Uv));
+    EXPECT_EQ(u.background_view, int(View::Shaded));
+    u = describe_draw(frame, false, false, ClipDepth::MinusOneToOne).uniforms;  // drawn as part 3
+    EXPECT_EQ(u.sphere_view, int(View::Shaded));
+    for (Part part : {Part::Sphere, Part::Background, Part::Mirror, Part::Glass}) {
+        frame.part = part;
+        u = describe_draw(frame, false, true, ClipDepth::ZeroToOne).uniforms;
+        EXPECT_EQ(u.sphere_view, int(View::Shaded)) << int(part);
+        EXPECT_EQ(u.background_view, int(View::Shaded)) << int(part);
+    }
+}
+
+TEST(DescribeDraw, ByteLayoutOfTheUniforms) {
+    EXPECT_EQ(sizeof(DrawUniforms), 272u);
+    EXPECT_EQ(offsetof(DrawUniforms, view), 0u);
+    EXPECT_EQ(offsetof(DrawUniforms, projection), 64u);
+    EXPECT_EQ(offsetof(DrawUniforms, texture_matrix), 128u);
+    EXPECT_EQ(offsetof(DrawUniforms, eye), 192u);
+    EXPECT_EQ(offsetof(DrawUniforms, ior), 208u);
+    EXPECT_EQ(offsetof(DrawUniforms, clear_colour), 224u);
+    EXPECT_EQ(offsetof(DrawUniforms, exposure), 240u);
+    EXPECT_EQ(offsetof(DrawUniforms, tonemap), 244u);
+    EXPECT_EQ(offsetof(DrawUniforms, decode_srgb), 248u);
+    EXPECT_EQ(offsetof(DrawUniforms, sphere_view), 252u);
+    EXPECT_EQ(offsetof(DrawUniforms, background_view), 256u);
+}
+
+TEST(DescribeDraw, ByteLayoutOfTheDescription) {
+    EXPECT_EQ(sizeof(DrawDescription), 304u);
+    EXPECT_EQ(offsetof(DrawDescription, sphere_mode), 0u);
+    EXPECT_EQ(offsetof(DrawDescription, background), 4u);
+    EXPECT_EQ(offsetof(DrawDescription, width), 8u);
+    EXPECT_EQ(offsetof(DrawDescription, height), 12u);
+    EXPECT_EQ(offsetof(DrawDescription, subdivisions), 16u);
+    EXPECT_EQ(offsetof(DrawDescription, mipmaps), 20u);
+    EXPECT_EQ(offsetof(DrawDescription, uniforms), 32u);
+    // Column-major matrices, as WGSL's mat4x4<f32>: element [c][r] at 4 * (4c + r) bytes.
+    DrawDescription d;
+    d.uniforms.projection[3][2] = 42.0f;
+    float copied = 0.0f;
+    std::memcpy(&copied, reinterpret_cast<const unsigned char*>(&d) + 32 + 64 + 4 * (4 * 3 + 2), sizeof copied);
+    EXPECT_EQ(copied, 42.0f);
+}
+
+}  // namespace
+}  // namespace envmap
