@@ -20,6 +20,7 @@
 #include "core/cubemap.hpp"
 #include "core/options.hpp"
 #include "core/parse.hpp"
+#include "core/sphere.hpp"
 #include "core/viewer.hpp"
 #include "gl/renderer.hpp"
 
@@ -72,6 +73,14 @@ struct Page {
     Comparison check;
 
     std::string message;  // the last message returned to JavaScript
+
+    // The WebGPU twin (backend=webgpu, web/webgpu.js): no GL context is made; the page draws what
+    // envmap_gpu_frame describes. gpu_ready: its pipelines and textures are in; gpu_lost: the device
+    // was lost (time stands still, as for a lost GL context).
+    std::string backend = "webgl2";
+    bool gpu_ready = false, gpu_lost = false;
+    DrawDescription gpu_description;  // what envmap_gpu_frame / envmap_gpu_snapshot point to
+    SphereMesh gpu_mesh;              // envmap_gpu_mesh's
 };
 
 Page page;
@@ -105,6 +114,9 @@ std::string without_dashes(std::string text) {
 }
 
 bool ready() { return page.renderer && page.have_cube_map && page.have_normal_map && !page.context_lost; }
+// The same for the WebGPU twin: the textures are checked and kept, and web/webgpu.js has them in.
+bool gpu_ready() { return page.have_cube_map && page.have_normal_map && page.gpu_ready && !page.gpu_lost; }
+bool webgpu() { return page.backend == "webgpu"; }
 
 // A renderer from these shaders with the textures web/main.js keeps, compiling what `frame` needs.
 Result<Renderer> make_renderer(const ShaderSources& shaders, const Frame& frame) {
@@ -129,7 +141,7 @@ Status build_edited(int part) {
 
 // Creates the renderers from what is kept: at start and after the context comes back.
 std::string build_renderer() {
-    if (!page.shaders || page.context_lost) return {};
+    if (!page.shaders || page.context_lost || webgpu()) return {};  // webgpu: no GL context to build in
     emscripten_webgl_make_context_current(page.context);
     Result<Renderer> renderer = make_renderer(*page.shaders, page.viewer.frame());
     if (!renderer) return renderer.error();
@@ -211,6 +223,13 @@ extern "C" {
 // One URL query parameter. Unknown names are ignored (links may carry other parameters).
 EMSCRIPTEN_KEEPALIVE const char* envmap_setting(const char* name, const char* value) {
     const std::string key = name;
+    if (key == "backend") {  // which renderer the page draws with
+        const std::string backend = value;
+        if (backend != "webgl2" && backend != "webgpu")
+            return reply("backend: expected webgl2 or webgpu on the page (osmesa or egl are the native renderer's)");
+        page.backend = backend;
+        return ok();
+    }
     if (key == "animate") {
         Result<bool> animate = parse_bool(value);
         if (!animate) return reply("animate: " + animate.error());
@@ -248,10 +267,12 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_change(const char* name, const char* val
 
 // A setting of the view as text, for the page's controls: roughness, ior, dispersion, exposure (a
 // number), fresnel and mipmaps ("1" or "0"), tonemap and view (their URL values, tonemap "auto"
-// when not given), hdr ("1" when the environment holds half floats); "" for any other name.
+// when not given), hdr ("1" when the environment holds half floats), backend ("webgl2" or
+// "webgpu"); "" for any other name.
 EMSCRIPTEN_KEEPALIVE const char* envmap_get(const char* name) {
     const Frame& frame = page.viewer.frame();
     const std::string key = name;
+    if (key == "backend") return reply(page.backend);
     if (key == "hdr") return reply(page.hdr ? "1" : "0");
     if (key == "tonemap") return reply(frame.tonemap == Tonemap::Auto ? "auto" : tonemap_name(frame.tonemap));
     if (key == "view") return reply(view_name(frame.view));
@@ -325,7 +346,7 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_edit_shader(int part, const char* text) 
     if (part < 1 || part > kPartCount || !page.shaders) return reply("no such part");
     std::optional<std::string> last = page.edited_text[part];
     page.edited_text[part] = text;
-    if (page.context_lost) return ok();  // built when the context comes back
+    if (page.context_lost || webgpu()) return ok();  // built when the context comes back (never without GL)
     if (Status built = build_edited(part); !built) {
         page.edited_text[part] = std::move(last);
         return reply(built.error());
@@ -553,5 +574,53 @@ EMSCRIPTEN_KEEPALIVE int envmap_snapshot() {
     draw();
     return 1;
 }
+
+// The WebGPU twin (backend=webgpu, web/webgpu.js): the same core draws, described rather than
+// drawn (core/draw.hpp: DrawDescription, 304 bytes; its uniforms at byte 32 as envmap.wgsl's
+// struct Uniforms), for WebGPU's clip depth (0 to 1).
+
+// Called once per animation frame, as envmap_frame: moves the orbit, and when something changed
+// and the page is ready for WebGPU, returns the frame to draw (marked drawn); else null. While the
+// device is lost, time stands still.
+EMSCRIPTEN_KEEPALIVE const DrawDescription* envmap_gpu_frame(double time_ms) {
+    if (page.gpu_lost) return page.viewer.reset_clock(), nullptr;
+    page.viewer.advance_to(time_ms / 1000.0);
+    if (!gpu_ready() || !page.viewer.needs_redraw()) return nullptr;
+    page.gpu_description = describe_draw(page.viewer.frame(), page.hdr, page.have_normal_map, ClipDepth::ZeroToOne);
+    page.viewer.drawn();
+    return &page.gpu_description;
+}
+
+// The current frame's description whether or not it changed (web/webgpu.js's snapshot, for tests
+// and bug reports); null until the page is ready for WebGPU. It leaves needs_redraw as it was.
+EMSCRIPTEN_KEEPALIVE const DrawDescription* envmap_gpu_snapshot() {
+    if (!gpu_ready()) return nullptr;
+    page.gpu_description = describe_draw(page.viewer.frame(), page.hdr, page.have_normal_map, ClipDepth::ZeroToOne);
+    return &page.gpu_description;
+}
+
+// web/webgpu.js's pipelines and textures are in (1), or its device was lost (0: time stands still
+// until it says 1 again, and then the frame is drawn again).
+EMSCRIPTEN_KEEPALIVE void envmap_gpu_ready(int ready) {
+    page.gpu_ready = ready != 0;
+    page.gpu_lost = ready == 0;
+    if (ready) page.viewer.invalidate();
+}
+
+// The sphere of `level` subdivisions (make_sphere, as the GL renderer draws it), kept for the three
+// functions below: its index count (3 per triangle, counter-clockwise from outside), or 0 for a
+// level outside kMinSubdivisions..kMaxSubdivisions (the mesh kept is then unchanged).
+EMSCRIPTEN_KEEPALIVE int envmap_gpu_mesh(int level) {
+    if (level < kMinSubdivisions || level > kMaxSubdivisions) return 0;
+    page.gpu_mesh = make_sphere(level);
+    return int(page.gpu_mesh.indices.size());
+}
+// Its vertices: x, y, z each (3 floats, 12 bytes a vertex; the normal is the position).
+static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "positions as packed floats");
+EMSCRIPTEN_KEEPALIVE const float* envmap_gpu_positions() {
+    return reinterpret_cast<const float*>(page.gpu_mesh.positions.data());
+}
+EMSCRIPTEN_KEEPALIVE int envmap_gpu_vertex_count() { return int(page.gpu_mesh.positions.size()); }
+EMSCRIPTEN_KEEPALIVE const std::uint32_t* envmap_gpu_indices() { return page.gpu_mesh.indices.data(); }
 
 }  // extern "C"
