@@ -8,6 +8,7 @@
   const canvas = $('view');
   // The vertex and fragment stages of every part, and the roughness prefilter (compiled only when used).
   const SHADERS = ['shaders/envmap.vert', 'shaders/envmap.frag', 'shaders/prefilter.frag'];
+  const WGSL = 'shaders/envmap.wgsl';  // the WebGPU twin of both stages
   const DEFAULT_CUBEMAP = 'textures/sky';
   const DEFAULT_NORMALMAP = 'textures/normalmap.png';
   // The core's first cube-map layout and its file extensions (cubemap.cpp), known before the wasm
@@ -22,6 +23,11 @@
   const TITLES = ['', 'Cube-mapped sphere', 'Environment background', 'Mirror sphere', 'Bump-mapped mirror', 'Glass ball'];
   const PARTS = TITLES.length - 1;
 
+  // Which backend draws (backend=, checked again by C++ with the other settings): WebGL2, or WebGPU
+  // (web/webgpu.js, loaded only then). The two cannot share a canvas, so this is decided first.
+  const BACKEND = new URLSearchParams(location.search).get('backend') === 'webgpu' ? 'webgpu' : 'webgl2';
+  body.dataset.backend = BACKEND;
+  let gpu = null;  // the WebGPU renderer
   let M = null;  // the wasm module
   let generation = 0;  // of cube-map loads: a newer choice makes older faces stale
   const progress = {faces: 0, normalMap: false};
@@ -32,7 +38,17 @@
     $('progress').textContent = '';
     const alert = $('alert');
     alert.textContent = message;
+    if (BACKEND === 'webgpu') alert.append(' ', offerWebGL2());
     alert.hidden = false;
+  }
+  // A link to this view drawn by WebGL2.
+  function offerWebGL2(text = 'Open this view with WebGL2') {
+    const link = document.createElement('a'), query = new URLSearchParams(location.search);
+    query.set('backend', 'webgl2');
+    link.href = `?${query}`;
+    link.textContent = text;
+    link.className = 'offer';
+    return link;
   }
 
   function showProgress() {
@@ -173,6 +189,7 @@
   // Six decoded faces become the cube map once C++ has checked them as the native build does
   // (square, all the same size): a ready counter of six gates the drawing. The bitmaps are kept,
   // to build the textures again after a lost context.
+  let keptFaces = null;  // for a WebGPU device made again
   function useCubeMap(faces) {
     M._envmap_begin_cube_map();
     faces.forEach(({url, width, height, hdr}, i) => check(call('envmap_face', i, width, height, hdr ? 1 : 0, url)));
@@ -181,6 +198,8 @@
     // What upload_kept_image (main.cpp) takes: the ImageBitmap, or the face with its pixels.
     M.faces = faces.map((face) => face.image ?? face);
     M._envmap_use_faces();
+    keptFaces = faces;
+    gpu?.setCubeMap(faces);
     showEnvironment(faces);
     mark('cube-map');
   }
@@ -231,6 +250,7 @@
   function useNormalMap({url, image}) {
     check(call('envmap_check_image', 1, image.width, image.height, url));
     M.normalMap = image;
+    gpu?.setNormalMap(image);
     M._envmap_use_normal_map();
   }
 
@@ -281,6 +301,7 @@
     const size = /^(\d{1,4})x(\d{1,4})$/.exec(new URLSearchParams(location.search).get('size') || '');
     if (size) setCanvasSize(Number(size[1]), Number(size[2]), true);
     else setCanvasSize(...cssSize(), false);
+    if (BACKEND === 'webgpu') return;
     canvas.getContext('webgl2', {alpha: false, antialias: false, depth: true, stencil: false, premultipliedAlpha: false});
     watchContext();
   }
@@ -288,14 +309,16 @@
   // The shader sources, shown in each part's "Read the shader source", with the lines that matter
   // for that part marked: in main(), the part's own `#if MODE ==` block; elsewhere the lines that
   // match, and for part 4 its two functions.
+  // The same for the WGSL twin: its `if (MODE == ...)` chain in fragment_main, and the same names
+  // (u.eye, in.normal, textureSample(cube_map ...).
   const MARKS = {
-    1: ['MODE_NORMAL', /MODE_NORMAL|v_normal|texture\(u_cube_map/],
-    2: ['MODE_BACKGROUND', /MODE_BACKGROUND|v_direction|u_texture_matrix|texture\(u_cube_map/],
-    3: ['MODE_MIRROR', /MODE_MIRROR|u_eye|v_position|v_normal|environment\(|texture\(u_cube_map/],
-    4: ['MODE_BUMP_MIRROR', /MODE_BUMP_MIRROR|u_normal_map|u_eye|v_position|v_normal|environment\(|texture\(u_cube_map/,
-        /^vec[23] (rotate_to_normal|spherical_uv)\(/],
-    5: ['MODE_GLASS', /MODE_GLASS|u_eye|u_ior|u_fresnel|v_position|v_normal|environment\(/,
-        /^(vec3 through_ball|float schlick)\(/],
+    1: ['MODE_NORMAL', /MODE_NORMAL|v_normal|in\.normal|texture(Sample)?\((u_)?cube_map/],
+    2: ['MODE_BACKGROUND', /MODE_BACKGROUND|v_direction|in\.direction|u_texture_matrix|u\.texture_matrix|texture(Sample)?\((u_)?cube_map/],
+    3: ['MODE_MIRROR', /MODE_MIRROR|u_eye|u\.eye|v_position|in\.position|v_normal|in\.normal|environment\(|texture(Sample)?\((u_)?cube_map/],
+    4: ['MODE_BUMP_MIRROR', /MODE_BUMP_MIRROR|u_normal_map|normal_map|u_eye|u\.eye|v_position|in\.position|v_normal|in\.normal|environment\(|texture(Sample)?\((u_)?cube_map/,
+        /^(vec[23]|fn) (rotate_to_normal|spherical_uv)\(/],
+    5: ['MODE_GLASS', /MODE_GLASS|u_eye|u\.eye|u_ior|u\.ior|u_fresnel|v_position|in\.position|v_normal|in\.normal|environment\(/,
+        /^(vec3 through_ball|float schlick|fn through_ball|fn schlick)\(/],
   };
   function showSources(sources) {
     for (const details of document.querySelectorAll('details[data-source]')) {
@@ -307,13 +330,14 @@
         const pre = document.createElement('pre');
         let inBlock = false, chain = null;  // chain: in main()'s #if MODE blocks, whether in this part's
         for (const line of text.replace(/\n$/, '').split('\n')) {
-          const branch = /^#(el)?if MODE == (\w+)/.exec(line);
-          if (branch) chain = branch[2] === mode;
+          const branch = /^#(el)?if MODE == (\w+)/.exec(line) ||
+                         /^ {4}(\} else )?if \(MODE == (\w+)\) \{$|^ {4}\} else \{ {2}\/\/ ()(MODE_\w+)$/.exec(line);
+          if (branch) chain = (branch[2] ?? branch[4]) === mode;
           if (blockMark && blockMark.test(line)) inBlock = true;
           const span = document.createElement('span');
           span.textContent = line + '\n';
           if (chain ?? (inBlock || lineMark.test(line))) span.className = 'mark';
-          if (line === '#endif' && chain !== null) chain = null;
+          if ((line === '#endif' || line === '    }') && chain !== null) chain = null;
           if (inBlock && line === '}') inBlock = false;
           pre.append(span);
         }
@@ -337,6 +361,13 @@
   function editButtons(part, path, original, listing) {
     const row = document.createElement('div');
     row.className = 'actions';
+    if (BACKEND === 'webgpu') {  // the editor builds GLSL programs: WebGL2's
+      const note = document.createElement('p');
+      note.className = 'note';
+      note.append('Editing the shader is not on WebGPU yet. ', offerWebGL2('Edit it with WebGL2'));
+      row.append(note);
+      return row;
+    }
     const open = async (text) => {
       row.remove();
       setPart(part);
@@ -448,8 +479,13 @@
   // checks it with the rest of the view; a refused one leaves the view as it was and says why.
   function change(name, value) {
     const error = call('envmap_change', name, String(value));
-    $('surface-note').textContent = error;
-    $('surface-note').hidden = !error;
+    const note = $('surface-note');
+    note.textContent = error;
+    // Roughness needs the GGX prefilter, which WebGPU does not have yet: the mirror stays exact.
+    if (!error && BACKEND === 'webgpu' && Number(call('envmap_get', 'roughness')) > 0)
+      note.append('Roughness above 0 is not on WebGPU yet (it needs its own prefilter pass): the mirror stays exact here. ',
+                  offerWebGL2('See it with WebGL2'));
+    note.hidden = !note.textContent;
     return !error;
   }
   // The surface controls show the view's settings (the address's, or the core's defaults).
@@ -624,7 +660,7 @@
   // Draws on every animation frame that has something new; "ready" after the first complete one.
   let afterFirstFrame = null;
   function loop(time) {
-    if (M._envmap_frame(time) && /^(loading|restoring)$/.test(body.dataset.state)) {
+    if ((gpu ? drawGpu(time) : M._envmap_frame(time)) && /^(loading|restoring)$/.test(body.dataset.state)) {
       body.dataset.state = 'ready';
       $('progress').textContent = '';
       performance.mark('envmap-first-frame');
@@ -633,19 +669,73 @@
     requestAnimationFrame(loop);
   }
 
-  // For tests and bug reports: the current frame, read back from GL, as a PNG data URL.
-  function snapshot() {
+  // WebGPU: the frame the core describes, when it has changed (core/draw.hpp), with the sphere of
+  // its subdivision level.
+  let meshLevel = -1, readDescription = null;
+  function describe(at) {
+    const description = readDescription(M.HEAPU8, at);
+    if (description.subdivisions !== meshLevel) {
+      const count = M._envmap_gpu_mesh(description.subdivisions);
+      const positions = new Float32Array(M.HEAPU8.buffer, M._envmap_gpu_positions(), 3 * M._envmap_gpu_vertex_count());
+      gpu.setMesh(positions.slice(), new Uint32Array(M.HEAPU8.buffer, M._envmap_gpu_indices(), count).slice());
+      meshLevel = description.subdivisions;
+    }
+    return description;
+  }
+  function drawGpu(time) {
+    const at = M._envmap_gpu_frame(time);
+    if (!at) return 0;
+    gpu.draw(describe(at));
+    return 1;
+  }
+
+  // The WebGPU device, made (again after a loss) from what the page keeps: the shader's text, the
+  // decoded images. Nothing is downloaded again.
+  async function startGpu(shader) {
+    const webgpu = await import('./webgpu.js');
+    readDescription = webgpu.readDescription;
+    gpu = await webgpu.startWebGPU(canvas, gpuLost);
+    meshLevel = -1;
+    const errors = await gpu.setShader(shader.path, shader.text);
+    if (errors.length) throw new Error(errors.join('\n'));
+    if (keptFaces) gpu.setCubeMap(keptFaces);
+    if (M.normalMap) gpu.setNormalMap(M.normalMap);
+  }
+  let gpuShader = null;
+  function gpuLost(reason, message) {
+    M._envmap_gpu_ready(0);
+    if (body.dataset.state === 'error') return;
+    body.dataset.state = 'restoring';
+    $('progress').textContent = `The WebGPU device was lost (${reason || 'unknown'}${message ? `: ${message}` : ''}); restoring it…`;
+    startGpu(gpuShader).then(() => M._envmap_gpu_ready(1), (error) => fail(error.message));
+  }
+
+  // For tests and bug reports: the current frame, read back from GL or WebGPU, as a PNG data URL.
+  async function snapshot() {
+    if (gpu) {
+      const at = M._envmap_gpu_snapshot();
+      return at ? pictureUrl(await gpu.snapshot(describe(at))) : null;
+    }
     if (!M._envmap_snapshot()) return null;
     const width = M._envmap_value(1), height = M._envmap_value(2), row = width * 4;
     const gl = canvas.getContext('webgl2'), read = new Uint8Array(row * height);
     gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, read);
     const pixels = new ImageData(width, height);  // top row first; GL's rows start at the bottom
     for (let y = 0; y < height; ++y) pixels.data.set(read.subarray((height - 1 - y) * row, (height - y) * row), y * row);
-    const copy = document.createElement('canvas');
+    return pictureUrl(pixels);
+  }
+  function pictureUrl(pixels) {
+    const copy = document.createElement('canvas'), {width, height} = pixels;
     copy.width = width;
     copy.height = height;
     copy.getContext('2d').putImageData(pixels, 0, 0);
     return copy.toDataURL('image/png');
+  }
+
+  async function fetchText(path) {
+    const response = await fetch(path);
+    if (!response.ok) throw new Error(`${path}: HTTP ${response.status} ${response.statusText}`.trim());
+    return {path, text: await response.text()};
   }
 
   // Where the time goes before the first frame (see the performance panel, or bench/).
@@ -662,11 +752,7 @@
       if (folder && !ONE_FILE.test(folder)) probe = {folder, extension: probeFirstLayout(folder)};
     }
     if (!given.has('normalmap')) fetchEarly(DEFAULT_NORMALMAP);
-    const shaderTexts = Promise.all(SHADERS.map(async (path) => {
-      const response = await fetch(path);
-      if (!response.ok) throw new Error(`${path}: HTTP ${response.status} ${response.statusText}`.trim());
-      return {path, text: await response.text()};
-    }));
+    const shaderTexts = Promise.all((BACKEND === 'webgpu' ? [WGSL, ...SHADERS] : SHADERS).map(fetchText));
     showProgress();
     if (typeof createEnvmap !== 'function') throw new Error('envmap.js did not load');
     const module = createEnvmap();
@@ -702,14 +788,16 @@
     textures.catch(() => {});  // handled below, after the context and the shaders
 
     sizeCanvas();
-    const gl = canvas.getContext('webgl2');
-    if (gl?.isContextLost()) M._envmap_context_lost();  // lost before the wasm was in
-    check(call('envmap_start', '#view'));
-    // size=WxH asks for that drawing buffer exactly; a browser gives a smaller one where it cannot
-    // (its size and memory limits), and the pictures would not be the size asked for.
-    const buffer = `${gl.drawingBufferWidth}x${gl.drawingBufferHeight}`;
-    if (M._envmap_value(3) && !gl.isContextLost() && buffer !== `${canvas.width}x${canvas.height}`)
-      throw new Error(`size=${canvas.width}x${canvas.height}: this browser gives the canvas only ${buffer} pixels`);
+    if (BACKEND === 'webgl2') {
+      const gl = canvas.getContext('webgl2');
+      if (gl?.isContextLost()) M._envmap_context_lost();  // lost before the wasm was in
+      check(call('envmap_start', '#view'));
+      // size=WxH asks for that drawing buffer exactly; a browser gives a smaller one where it cannot
+      // (its size and memory limits), and the pictures would not be the size asked for.
+      const buffer = `${gl.drawingBufferWidth}x${gl.drawingBufferHeight}`;
+      if (M._envmap_value(3) && !gl.isContextLost() && buffer !== `${canvas.width}x${canvas.height}`)
+        throw new Error(`size=${canvas.width}x${canvas.height}: this browser gives the canvas only ${buffer} pixels`);
+    }
     mark('context');
 
     const select = $('cubemap');
@@ -718,27 +806,60 @@
     setPart(M._envmap_value(0));
     setSubdivisions(M._envmap_value(5));
     showSurface();
+    if (BACKEND === 'webgpu') change('roughness', call('envmap_get', 'roughness'));  // says so if above 0
     showTone();
     $('animate').checked = !!M._envmap_value(4);
     wireControls();
     wireCheck();
     showReferenceView();
-    window.envmap = {snapshot};
+    // device(): the WebGPU device, for tests that lose it (device.destroy()).
+    window.envmap = {snapshot, device: () => gpu?.device};
 
-    // The source listings are built once the first frame is out (or the shaders have failed).
+    // The source listings are built once the first frame is out (or the shaders have failed): the
+    // GLSL and, beside it, the WGSL of the WebGPU twin (fetched then, unless it drew).
     const sources = await shaderTexts;
-    afterFirstFrame = () => showSources(sources.slice(0, 2));
-    const error = call('envmap_set_shaders', ...sources.flatMap(({path, text}) => [path, text]));
-    if (error) {
-      afterFirstFrame();  // the listings beside the driver's log
-      throw new Error(error);
+    const glsl = BACKEND === 'webgpu' ? sources.slice(1, 3) : sources.slice(0, 2);
+    const listings = async () => [...glsl, gpuShader ?? await fetchText(WGSL).catch(() => null)].filter(Boolean);
+    afterFirstFrame = () => listings().then(showSources);
+    if (BACKEND === 'webgpu') {
+      gpuShader = sources[0];
+      try {
+        await startGpu(gpuShader);
+      } catch (error) {
+        afterFirstFrame();  // the listings beside the compiler's messages
+        throw error;
+      }
+    } else {
+      const error = call('envmap_set_shaders', ...sources.flatMap(({path, text}) => [path, text]));
+      if (error) {
+        afterFirstFrame();  // the listings beside the driver's log
+        throw new Error(error);
+      }
     }
     mark('shaders');
 
     const [faces, normalMap] = await textures;
     useCubeMap(faces ?? await fetchOneFile(cubemap));
     useNormalMap(normalMap);
+    if (gpu) M._envmap_gpu_ready(1);
     requestAnimationFrame(loop);
+    showBackendSwitch();
+  }
+
+  // The WebGL2 / WebGPU switch, shown only once an adapter has been found (navigator.gpu exists in
+  // browsers where requestAdapter then fails). It opens this address with the other backend.
+  function showBackendSwitch() {
+    const offer = async () => gpu || (navigator.gpu && await navigator.gpu.requestAdapter().catch(() => null));
+    setTimeout(() => offer().then((found) => {
+      if (!found) return;
+      for (const link of document.querySelectorAll('#backend a')) {
+        const query = new URLSearchParams(location.search);
+        query.set('backend', link.dataset.backend);
+        link.href = `?${query}`;
+        link.toggleAttribute('aria-current', link.dataset.backend === BACKEND);
+      }
+      $('backend').hidden = false;
+    }), 0);
   }
 
   start().catch((error) => fail(error.message));

@@ -15,7 +15,7 @@ const TYPES = {
   '.html': 'text/html; charset=utf-8', '.css': 'text/css; charset=utf-8',
   '.js': 'text/javascript; charset=utf-8', '.mjs': 'text/javascript; charset=utf-8',
   '.wasm': 'application/wasm', '.json': 'application/json',
-  '.vert': 'text/plain; charset=utf-8', '.frag': 'text/plain; charset=utf-8',
+  '.vert': 'text/plain; charset=utf-8', '.frag': 'text/plain; charset=utf-8', '.wgsl': 'text/plain; charset=utf-8',
   '.txt': 'text/plain; charset=utf-8', '.md': 'text/plain; charset=utf-8',
   '.png': 'image/png', '.hdr': 'image/vnd.radiance', '.jpg': 'image/jpeg', '.jpeg': 'image/jpeg', '.svg': 'image/svg+xml',
 };

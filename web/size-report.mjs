@@ -9,7 +9,7 @@ import {gzipSync} from 'node:zlib';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const site = process.argv[2] || path.join(here, '..', 'build', 'web', 'site');
-const CODE = /\.(html|css|js|mjs|wasm|vert|frag)$/;
+const CODE = /\.(html|css|js|mjs|wasm|vert|frag|wgsl)$/;
 const TARGET_KB = 40;
 
 function files(dir) {
@@ -28,7 +28,8 @@ if (!rows.length) {
   console.error(`size-report: no page in ${site} (cmake --preset web && cmake --build --preset web)`);
   process.exit(1);
 }
-const ON_DEMAND = new Set(['editor.js', 'check.js', 'environment.js', 'envmap-environment.js', 'envmap-environment.wasm']);
+const ON_DEMAND = new Set(['editor.js', 'check.js', 'environment.js', 'envmap-environment.js', 'envmap-environment.wasm', 'webgpu.js',
+                           'shaders/envmap.wgsl']);
 const kb = (n) => (n / 1024).toFixed(1).padStart(6);
 const sum = (list) => list.reduce((total, row) => ({raw: total.raw + row.raw, gzip: total.gzip + row.gzip}), {raw: 0, gzip: 0});
 const later = rows.filter((row) => ON_DEMAND.has(row.name));

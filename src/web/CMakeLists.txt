@@ -54,7 +54,7 @@ endfunction()
 # The page's JS and CSS go in without their comments (web/strip-comments.mjs; web/ keeps them).
 find_program(ENVMAP_NODE_EXECUTABLE node)
 envmap_copy_to_site("${PROJECT_SOURCE_DIR}/web/index.html" "index.html")
-foreach(file style.css main.js check.js environment.js)
+foreach(file style.css main.js check.js environment.js webgpu.js)
   set(source "${PROJECT_SOURCE_DIR}/web/${file}")
   if(ENVMAP_NODE_EXECUTABLE)
     add_custom_command(OUTPUT "${ENVMAP_SITE_DIR}/${file}"
@@ -75,7 +75,7 @@ if(ENVMAP_NODE_EXECUTABLE)
     WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" VERBATIM)
   list(APPEND site_files "${ENVMAP_SITE_DIR}/editor.js")
 endif()
-foreach(file envmap.vert envmap.frag prefilter.frag)
+foreach(file envmap.vert envmap.frag prefilter.frag envmap.wgsl)
   envmap_copy_to_site("${PROJECT_SOURCE_DIR}/shaders/${file}" "shaders/${file}")
 endforeach()
 file(GLOB_RECURSE textures CONFIGURE_DEPENDS RELATIVE "${PROJECT_SOURCE_DIR}"

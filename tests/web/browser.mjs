@@ -10,7 +10,12 @@ export const FLAGS = [
   '--no-first-run',
 ];
 
+// WebGPU on SwiftShader's Vulkan (checked in headless Chromium 156): without the two swiftshader
+// flags there is no adapter. The default launch has no WebGPU adapter, which the tests use too.
+export const WEBGPU_FLAGS = ['--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-vulkan=swiftshader',
+                             '--use-webgpu-adapter=swiftshader'];
+
 // playwright gives every launch a fresh, temporary profile (user data dir).
-export function launch() {
-  return chromium.launch({executablePath: CHROMIUM, headless: true, args: FLAGS});
+export function launch({webgpu = false} = {}) {
+  return chromium.launch({executablePath: CHROMIUM, headless: true, args: webgpu ? [...FLAGS, ...WEBGPU_FLAGS] : FLAGS});
 }

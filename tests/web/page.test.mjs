@@ -122,8 +122,8 @@ after(async () => {
 
 // Opens the page with a query and waits until it is ready or failed. `setup(page)` runs first
 // (routes, init scripts). Collects the URLs it requested.
-async function open(query = '', {viewport = {width: 1280, height: 800}, setup, wait = true} = {}) {
-  const page = await browser.newPage({viewport, deviceScaleFactor: 1});
+async function open(query = '', {viewport = {width: 1280, height: 800}, setup, wait = true, in: chosen} = {}) {
+  const page = await (chosen ?? browser).newPage({viewport, deviceScaleFactor: 1});
   page.requested = [];
   page.foreign = [];  // requests to any other origin: there must be none
   page.on('request', (request) => {
@@ -1086,5 +1086,125 @@ describe('bring your own environment', {timeout: 30 * TIMEOUT}, () => {
     assert.ok(seen.some((text) => /^Loading test-data\/large\.hdr: \d+(\.\d)? \/ \d+(\.\d)? MB$/.test(text)), seen.join(' | '));
     assert.ok(seen.some((text) => /^Converting test-data\/large\.hdr/.test(text)), seen.join(' | '));
     await page.close();
+  });
+});
+
+describe('the WebGPU twin (backend=webgpu)', {timeout: 30 * TIMEOUT}, () => {
+  let gpuBrowser;
+  before(async () => (gpuBrowser = await launch({webgpu: true})));
+  after(async () => gpuBrowser?.close());
+  const scene = {size: '128x128', fovy: '45', subdivisions: 6, animate: 0, normalmap: 'test-data/normal.png'};
+  const picture = async (query) => {
+    const page = await open(query, {in: gpuBrowser});
+    assert.equal(await state(page), 'ready', await alertText(page));
+    const backend = await page.evaluate(() => document.body.dataset.backend);
+    const png = await snapshot(page);
+    await page.close();
+    return {backend, png};
+  };
+
+  // Each part through another layout (part 4 through the course's cm_* files), an HDR one-file
+  // environment, mipmaps on a minified mirror and the debug views: WebGPU against the CPU reference
+  // (where it models the view) and against WebGL2 in the same browser.
+  const views = [
+    {part: 1, layout: 0, eye: '1.6,0.9,2.2'},
+    {part: 2, layout: 1, eye: '1.6,0.9,2.2'},
+    {part: 3, layout: 2, eye: '1.6,0.9,2.2'},
+    {part: 4, layout: 3, eye: '1.6,0.9,2.2'},
+    {part: 4, layout: 3, eye: '-1.2,-2.1,-1.9', fovy: '50'},
+    {part: 5, layout: 0, eye: '1.6,0.9,2.2'},
+    {part: 5, layout: 3, eye: '0.4,1.1,2.6', ior: '1.7', dispersion: '0.05'},
+    {part: 5, layout: 1, eye: '-1.2,-2.1,-1.9', ior: '1.33', fresnel: 'off'},
+    {part: 3, layout: 0, eye: '1.6,0.9,2.2', view: 'face'},
+    {part: 5, layout: 0, eye: '1.6,0.9,2.2', view: 'direction'},
+    {part: 4, layout: 3, eye: '1.6,0.9,2.2', view: 'uv'},
+    {part: 3, layout: 0, eye: '0,0.6,7.5', mipmaps: 'on', glOnly: true},
+    {part: 2, cubemap: 'hcross.hdr', eye: '1.6,0.9,2.2', exposure: '-1', tonemap: 'reinhard', glOnly: true},
+    {part: 3, cubemap: 'panorama.hdr', eye: '1.6,0.9,2.2', glOnly: true},
+  ];
+  for (const view of views) {
+    const extra = Object.fromEntries(['fovy', 'ior', 'dispersion', 'fresnel', 'view', 'mipmaps', 'exposure', 'tonemap']
+      .filter((name) => view[name] !== undefined).map((name) => [name, view[name]]));
+    const cubemap = view.cubemap ?? `random-${view.layout}`;
+    test(`part ${view.part}, ${cubemap}, ${view.eye} ${new URLSearchParams(extra)}`, async () => {
+      const settings = {...scene, part: view.part, eye: view.eye, ...extra};
+      const query = (backend) => `?${new URLSearchParams({...settings, cubemap: `test-data/${cubemap}`, backend})}`;
+      const gpu = await picture(query('webgpu')), gl = await picture(query('webgl2'));
+      assert.equal(gpu.backend, 'webgpu');
+      assert.equal(gl.backend, 'webgl2');
+      const name = `webgpu-part${view.part}-${cubemap}-${view.eye}${Object.values(extra).map((v) => `-${v}`).join('')}`;
+      const gpuPng = path.join(out, `${name}-webgpu.png`), glPng = path.join(out, `${name}-webgl2.png`);
+      writeFileSync(gpuPng, gpu.png);
+      writeFileSync(glPng, gl.png);
+      const args = Object.entries(settings).filter(([k]) => k !== 'animate' && k !== 'normalmap').map(([k, v]) => `--${k}=${v}`);
+      const result = JSON.parse(tool('compare', '--browser', gpuPng, '--native', glPng, '--face-size', `${FACE_SIZE}`,
+                                     '--seed', `${100 + (view.layout ?? 0)}`, '--normalmap', path.join(data, 'normal.png'),
+                                     '--dump', path.join(out, name), ...args));
+      console.log(`# ${name}: ${JSON.stringify(result)} (browser: WebGPU, native: WebGL2)`);
+      assert.ok(result.browser_vs_native_plain >= MIN_PSNR, `WebGPU vs WebGL2: ${result.browser_vs_native_plain} dB`);
+      if (!view.glOnly) assert.ok(result.browser_vs_reference >= MIN_PSNR, `WebGPU vs reference: ${result.browser_vs_reference} dB`);
+    });
+  }
+
+  test('a lost device (device.destroy()) comes back with the same picture, without downloading anything', async () => {
+    const page = await open(`?${new URLSearchParams({...scene, part: 4, cubemap: 'test-data/random-0', backend: 'webgpu'})}`,
+                            {in: gpuBrowser});
+    assert.equal(await state(page), 'ready', await alertText(page));
+    const before = await snapshot(page), fetched = page.requested.length;
+    for (let round = 1; round <= 2; ++round) {
+      await page.evaluate(() => window.envmap.device().destroy());
+      await page.waitForFunction(() => document.body.dataset.state === 'restoring', null, {timeout: TIMEOUT});
+      assert.match(await page.locator('#progress').textContent(), /WebGPU device was lost \(destroyed/);
+      await page.waitForFunction(() => document.body.dataset.state !== 'restoring', null, {timeout: TIMEOUT});
+      assert.equal(await state(page), 'ready', await alertText(page));
+      assert.ok((await snapshot(page)).equals(before), `round ${round}: the same picture`);
+    }
+    assert.deepEqual(page.requested.slice(fetched).filter((url) => !url.endsWith('.js')), [], 'nothing downloaded again');
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
+  test('without an adapter the page names the cause and offers WebGL2; the switch shows only where an adapter is found', async () => {
+    const page = await open('?backend=webgpu&animate=0&size=64x64');  // the default browser: no WebGPU adapter
+    assert.equal(await state(page), 'error');
+    assert.match(await alertText(page), /WebGPU .*(no adapter|navigator\.gpu)/);
+    const offer = await page.locator('#alert a.offer').getAttribute('href');
+    assert.match(offer, /backend=webgl2/);
+    await page.close();
+    const plain = await open('?animate=0&size=64x64');
+    assert.equal(await state(plain), 'ready');
+    await plain.waitForTimeout(1000);
+    assert.ok(await plain.locator('#backend').isHidden(), 'no switch without an adapter');
+    await plain.close();
+    const withAdapter = await open('?animate=0&size=64x64', {in: gpuBrowser});
+    assert.equal(await state(withAdapter), 'ready');
+    await withAdapter.waitForFunction(() => !document.getElementById('backend').hidden, null, {timeout: TIMEOUT});
+    assert.match(await withAdapter.locator('#backend a[data-backend=webgpu]').getAttribute('href'), /backend=webgpu/);
+    await withAdapter.close();
+  });
+
+  test('a WGSL error is shown at its line; roughness and the editor say they are WebGL2\'s, and offer it', async () => {
+    const wgsl = readFileSync(path.join(SITE, 'shaders', 'envmap.wgsl'), 'utf8');
+    const lines = wgsl.split('\n'), line = lines.findIndex((text) => text.includes('let a = -1.0 / (1.0 + abs(n.z));')) + 1;
+    assert.ok(line > 0);
+    const broken = wgsl.replace('let a = -1.0 / (1.0 + abs(n.z));', 'let a: i32 = -1.0 / (1.0 + abs(n.z));');
+    const page = await open('?backend=webgpu&animate=0&size=64x64', {
+      in: gpuBrowser,
+      setup: (p) => p.route('**/shaders/envmap.wgsl', (route) => route.fulfill({body: broken, contentType: 'text/plain'})),
+    });
+    assert.equal(await state(page), 'error');
+    assert.match(await alertText(page), new RegExp(`^shaders/envmap\\.wgsl:${line}:\\d+: `));
+    await page.close();
+
+    const rough = await open(`?${new URLSearchParams({...scene, part: 3, roughness: '0.5', backend: 'webgpu'})}`, {in: gpuBrowser});
+    assert.equal(await state(rough), 'ready', await alertText(rough));
+    assert.match(await rough.locator('#surface-note').textContent(), /Roughness above 0 is not on WebGPU yet/);
+    assert.match(await rough.locator('#surface-note a.offer').getAttribute('href'), /backend=webgl2/);
+    await rough.locator('details[data-source="3"] summary').click();
+    await rough.waitForFunction(() => document.querySelector('details[data-source="3"] .note'), null, {timeout: TIMEOUT});
+    assert.match(await rough.locator('details[data-source="3"] .note').textContent(), /Editing the shader is not on WebGPU yet/);
+    const files = await rough.locator('details[data-source="3"] p.file').allTextContents();
+    assert.deepEqual(files, ['shaders/envmap.vert', 'shaders/envmap.frag', 'shaders/envmap.wgsl'], 'the WGSL beside the GLSL');
+    await rough.close();
   });
 });

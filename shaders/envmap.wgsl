@@ -1,0 +1,181 @@
+// The WebGPU twin of envmap.vert + envmap.frag: the same lookups, line for line, in WGSL. The page's
+// WebGPU renderer (web/webgpu.js) builds one pipeline per MODE from this file, setting the override
+// constant MODE, so that each pipeline holds only its own branch, as the GL renderer's programs do.
+// The uniforms are core/draw.hpp's DrawUniforms, copied as bytes; clip space's depth runs from 0
+// to 1 here, and the projection and M_tex are built for it (describe_draw, ClipDepth::ZeroToOne).
+
+const MODE_NORMAL: i32 = 0;       // W07P1/P2 sphere: the world-space normal
+const MODE_BACKGROUND: i32 = 1;   // W07P2 background: the direction M_tex * p_ndc
+const MODE_MIRROR: i32 = 2;       // W07P3: reflect(p_w - e, n_w)
+const MODE_BUMP_MIRROR: i32 = 3;  // W07P4: reflect(p_w - e, n_bump), n_bump from the normal map
+const MODE_GLASS: i32 = 4;        // beyond week 7: a solid glass ball, refracted in and out, with Fresnel
+override MODE: i32 = MODE_NORMAL;
+
+const TONEMAP_NONE: i32 = 0;
+const TONEMAP_ACES: i32 = 1;
+const TONEMAP_REINHARD: i32 = 2;
+const VIEW_SHADED: i32 = 0;
+const VIEW_DIRECTION: i32 = 1;    // the lookup direction d as 0.5 + 0.5 d
+const VIEW_FACE: i32 = 2;         // the cube face the lookup lands on, as FACE_COLOURS
+const VIEW_UV: i32 = 3;           // part 4: the normal map's (u, v)
+
+struct Uniforms {
+    view: mat4x4<f32>,            // the sphere's view; the background quad needs none
+    projection: mat4x4<f32>,
+    texture_matrix: mat4x4<f32>,  // M_tex = [(V^-1)3x3 0; 0 0] * P^-1, for the background
+    eye: vec4<f32>,               // xyz: the eye e
+    ior: vec4<f32>,               // xyz: eta for red, green, blue (eta - S, eta, eta + S); w: Fresnel on (1) or off (0)
+    clear_colour: vec4<f32>,
+    exposure: f32,                // 2^EV, times the linear value before the tone map
+    tonemap: i32,                 // TONEMAP_*: NONE shows the values as stored
+    decode_srgb: i32,             // 1: an 8-bit environment tone mapped, each lookup decoded to linear first
+    sphere_view: i32,             // VIEW_* of the sphere
+    background_view: i32,         // VIEW_* of the background
+}
+
+@group(0) @binding(0) var<uniform> u: Uniforms;
+@group(0) @binding(1) var cube_sampler: sampler;
+@group(0) @binding(2) var cube_map: texture_cube<f32>;
+@group(0) @binding(3) var normal_sampler: sampler;  // u repeats, v is clamped
+@group(0) @binding(4) var normal_map: texture_2d<f32>;  // linear data (never sRGB-decoded)
+
+struct Varyings {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) position: vec3<f32>,   // world-space position p_w
+    @location(1) normal: vec3<f32>,     // world-space normal n_w
+    @location(2) direction: vec3<f32>,  // M_tex * p: the background's lookup direction
+}
+
+// The sphere: a_position is the vertex of the unit sphere (its own normal; the model matrix is I).
+// The background: a_position is an NDC corner (x, y, 0.999), and M_tex turns it into a direction.
+@vertex
+fn vertex_main(@location(0) a_position: vec3<f32>) -> Varyings {
+    var out: Varyings;
+    let p = vec4<f32>(a_position, 1.0);
+    out.position = a_position;
+    out.normal = a_position;
+    out.direction = (u.texture_matrix * p).xyz;
+    out.clip = u.projection * u.view * p;
+    if (MODE == MODE_BACKGROUND) { out.clip = p; }  // the corner is in clip space already
+    return out;
+}
+
+const PI: f32 = 3.14159265358979;
+
+// The slides' tangent-to-world rotation: the columns t, b, n of a frame built from n alone.
+fn rotate_to_normal(n: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
+    let sgn_nz = sign(n.z + 1.0e-12);
+    let a = -1.0 / (1.0 + abs(n.z));
+    let b = n.x * n.y * a;
+    return vec3<f32>(1.0 + n.x * n.x * a, b, -sgn_nz * n.x) * v.x
+         + vec3<f32>(sgn_nz * b, sgn_nz * (1.0 + n.y * n.y * a), -n.y) * v.y
+         + n * v.z;
+}
+
+// Spherical inverse mapping of a unit normal to the normal map's (u, v).
+fn spherical_uv(n: vec3<f32>) -> vec2<f32> {
+    return vec2<f32>(1.0 - atan2(n.z, n.x) / (2.0 * PI), acos(clamp(n.y, -1.0, 1.0)) / PI);
+}
+
+// The face view's colours, in GL face order +X, -X, +Y, -Y, +Z, -Z (core's face_view_colour).
+fn face_colour(face: i32) -> vec3<f32> {
+    var colours = array<vec3<f32>, 6>(vec3<f32>(1.0, 0.2, 0.2), vec3<f32>(0.0, 0.8, 0.8), vec3<f32>(0.2, 0.8, 0.2),
+                                      vec3<f32>(0.8, 0.2, 0.8), vec3<f32>(0.2, 0.4, 1.0), vec3<f32>(1.0, 0.8, 0.0));
+    return colours[face];
+}
+
+// The face a lookup lands on: the GL major-axis rule, ties to x before y before z.
+fn cube_face(d: vec3<f32>) -> i32 {
+    let a = abs(d);
+    if (a.x >= a.y && a.x >= a.z) { return select(1, 0, d.x >= 0.0); }
+    if (a.y >= a.z) { return select(3, 2, d.y >= 0.0); }
+    return select(5, 4, d.z >= 0.0);
+}
+
+fn debug_view() -> i32 {
+    if (MODE == MODE_BACKGROUND) { return u.background_view; }
+    return u.sphere_view;
+}
+
+// What one lookup in `direction` gives: its value (decoded from sRGB to linear when an 8-bit
+// environment is tone mapped), or in a debug view the direction itself.
+fn seen(value: vec3<f32>, direction: vec3<f32>) -> vec3<f32> {
+    let view = debug_view();
+    if (view == VIEW_DIRECTION) { return 0.5 + 0.5 * normalize(direction); }
+    if (view == VIEW_FACE) { return face_colour(cube_face(direction)); }
+    if (u.decode_srgb == 0) { return value; }
+    return select(value / 12.92, pow((value + 0.055) / 1.055, vec3<f32>(2.4)), value >= vec3<f32>(0.04045));
+}
+
+// The colour the sphere sees in a direction. Sampled at level 0 or, with mipmaps, at the level
+// the footprint asks for: the sampler decides (web/webgpu.js).
+fn environment(direction: vec3<f32>) -> vec3<f32> {
+    return seen(textureSample(cube_map, cube_sampler, direction).rgb, direction);
+}
+
+// Linear radiance to the screen: exposure, the tone map, then the sRGB encoding.
+fn tone_map(radiance: vec3<f32>) -> vec3<f32> {
+    if (u.tonemap == TONEMAP_NONE) { return radiance; }
+    var x = u.exposure * radiance;
+    if (u.tonemap == TONEMAP_ACES) {
+        x = clamp(x * (2.51 * x + 0.03) / (x * (2.43 * x + 0.59) + 0.14), vec3<f32>(0.0), vec3<f32>(1.0));  // Narkowicz 2015
+    } else if (u.tonemap == TONEMAP_REINHARD) {
+        x = x / (1.0 + x);
+    } else {
+        x = min(x, vec3<f32>(1.0));
+    }
+    return select(12.92 * x, 1.055 * pow(x, vec3<f32>(1.0 / 2.4)) - 0.055, x >= vec3<f32>(0.0031308));
+}
+
+// The way out of the unit ball for the unit ray i that enters at n into glass of index eta:
+// refract in, cross the chord to p2 = n - 2 (n.t1) t1, refract out through the inner normal -p2.
+// Should refract() give 0 through rounding, reflect: a select, not a branch, so that the lookup
+// after it stays in uniform control flow (WGSL requires it of textureSample).
+fn through_ball(i: vec3<f32>, n: vec3<f32>, eta: f32) -> vec3<f32> {
+    let t1 = refract(i, n, 1.0 / eta);
+    let p2 = n - 2.0 * dot(n, t1) * t1;
+    let t2 = refract(t1, -p2, eta);
+    return select(reflect(t1, -p2), t2, dot(t2, t2) > 0.0);
+}
+
+// Schlick's approximation of the reflected fraction: F0 + (1 - F0)(1 - cos theta)^5.
+fn schlick(eta: f32, cos_theta: f32) -> f32 {
+    var f0 = (eta - 1.0) / (eta + 1.0);
+    f0 *= f0;
+    return f0 + (1.0 - f0) * pow(1.0 - cos_theta, 5.0);
+}
+
+@fragment
+fn fragment_main(in: Varyings) -> @location(0) vec4<f32> {
+    var colour: vec3<f32>;
+    if (MODE == MODE_NORMAL) {
+        colour = seen(textureSample(cube_map, cube_sampler, normalize(in.normal)).rgb, in.normal);  // interpolation shortens the normal
+    } else if (MODE == MODE_BACKGROUND) {
+        colour = seen(textureSample(cube_map, cube_sampler, in.direction).rgb, in.direction);
+    } else if (MODE == MODE_MIRROR) {
+        colour = environment(reflect(in.position - u.eye.xyz, normalize(in.normal)));
+    } else if (MODE == MODE_BUMP_MIRROR) {
+        let n = normalize(in.normal);
+        let uv = spherical_uv(n);
+        let n_tangent = 2.0 * textureSample(normal_map, normal_sampler, uv).rgb - 1.0;
+        // 8-bit texels are not quite unit length; reflect() needs a unit normal.
+        colour = environment(reflect(in.position - u.eye.xyz, normalize(rotate_to_normal(n, n_tangent))));
+        if (debug_view() == VIEW_UV) { colour = vec3<f32>(fract(uv), 0.0); }  // u repeats, as the normal map does
+    } else {  // MODE_GLASS
+        let n = normalize(in.normal);
+        let i = normalize(in.position - u.eye.xyz);
+        let reflected = environment(reflect(i, n));
+        // Each channel goes its own way through the ball (dispersion): red with eta - S, blue with eta + S.
+        let transmitted = vec3<f32>(environment(through_ball(i, n, u.ior.x)).r,
+                                    environment(through_ball(i, n, u.ior.y)).g,
+                                    environment(through_ball(i, n, u.ior.z)).b);
+        let cos_theta = clamp(-dot(i, n), 0.0, 1.0);
+        let fresnel = u.ior.w * vec3<f32>(schlick(u.ior.x, cos_theta), schlick(u.ior.y, cos_theta),
+                                          schlick(u.ior.z, cos_theta));
+        colour = mix(transmitted, reflected, fresnel);  // F C(r) + (1 - F) C(t2)
+        if (debug_view() != VIEW_SHADED) { colour = seen(colour, through_ball(i, n, u.ior.y)); }  // the way out, green's
+    }
+    // The debug views show their colours as they are; the picture is tone mapped.
+    if (debug_view() != VIEW_SHADED) { return vec4<f32>(colour, 1.0); }
+    return vec4<f32>(tone_map(colour), 1.0);
+}

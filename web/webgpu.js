@@ -1,0 +1,249 @@
+// The page's WebGPU renderer: the WebGPU twin of src/gl/renderer.cpp, loaded by main.js only when
+// backend=webgpu. It draws what the wasm describes (core/draw.hpp's DrawDescription, read as bytes
+// from its memory: the same camera, M_tex, sphere mesh and uniforms as the GL renderer's, with
+// clip-space depth from 0 to 1) with shaders/envmap.wgsl. It owns every GPU object it makes; the
+// page keeps the decoded images, so that a lost device is rebuilt without a download.
+//
+// Not here yet (the page says so and offers WebGL2): roughness above 0 and shader editing, which
+// need their own prefilter passes (WebGPU has no generateMipmap).
+
+// Why WebGPU cannot draw here, in a sentence a student can act on; null when it can.
+export async function startWebGPU(canvas, onLost) {
+  if (!navigator.gpu) throw new Error('This browser has no WebGPU (navigator.gpu is missing). Use a current Chrome or Edge, or WebGL2.');
+  let adapter = null;
+  try {
+    adapter = await navigator.gpu.requestAdapter();
+  } catch (error) {
+    throw new Error(`WebGPU found no adapter: ${error.message}.`);
+  }
+  if (!adapter) throw new Error('WebGPU is there, but it found no adapter (no GPU it may use, or WebGPU is switched off).');
+  let device;
+  try {
+    device = await adapter.requestDevice();
+  } catch (error) {
+    throw new Error(`WebGPU could not make a device: ${error.message}.`);
+  }
+  // Every loss is reported, "destroyed" included (device.destroy() is how the tests cause one);
+  // a validation error would otherwise go unseen.
+  device.lost.then((info) => onLost(info.reason, info.message));
+  device.addEventListener('uncapturederror', (event) => console.error(`envmap: WebGPU: ${event.error.message}`));
+  return new GpuRenderer(canvas, device);
+}
+
+const DESCRIPTION_BYTES = 32 + 272;  // core/draw.hpp: 8 int32, then DrawUniforms
+const FORMAT_8 = 'rgba8unorm', FORMAT_HDR = 'rgba16float';
+const MODES = 5;  // envmap.wgsl's MODE_NORMAL .. MODE_GLASS
+const BACKGROUND = 1;
+
+// A description read from the wasm's memory at `at`: the header's numbers and the uniforms' bytes.
+export function readDescription(heap, at) {
+  const header = new Int32Array(heap.buffer, at, 8);
+  return {
+    mode: header[0], background: header[1], width: header[2], height: header[3], subdivisions: header[4],
+    mipmaps: header[5], uniforms: heap.slice(at + 32, at + DESCRIPTION_BYTES),
+    clear: new Float32Array(heap.buffer.slice(at + 32 + 224, at + 32 + 240)),
+  };
+}
+
+class GpuRenderer {
+  constructor(canvas, device) {
+    this.device = device;
+    this.context = canvas.getContext('webgpu');
+    this.format = navigator.gpu.getPreferredCanvasFormat();
+    this.context.configure({device, format: this.format, alphaMode: 'opaque'});
+    this.uniforms = device.createBuffer({size: 272, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST});
+    const corners = new Float32Array([-1, -1, 0.999, 1, -1, 0.999, -1, 1, 0.999, 1, 1, 0.999]);
+    this.quad = this.buffer(corners, GPUBufferUsage.VERTEX);
+    const visible = GPUShaderStage.VERTEX | GPUShaderStage.FRAGMENT;
+    this.layout = device.createBindGroupLayout({entries: [
+      {binding: 0, visibility: visible, buffer: {type: 'uniform'}},
+      {binding: 1, visibility: GPUShaderStage.FRAGMENT, sampler: {}},
+      {binding: 2, visibility: GPUShaderStage.FRAGMENT, texture: {viewDimension: 'cube'}},
+      {binding: 3, visibility: GPUShaderStage.FRAGMENT, sampler: {}},
+      {binding: 4, visibility: GPUShaderStage.FRAGMENT, texture: {}},
+    ]});
+    // Linear filtering as the GL renderer's: level 0 only (the course), or trilinear with mipmaps.
+    this.samplers = [
+      device.createSampler({magFilter: 'linear', minFilter: 'linear', mipmapFilter: 'nearest', lodMaxClamp: 0}),
+      device.createSampler({magFilter: 'linear', minFilter: 'linear', mipmapFilter: 'linear'}),
+    ];
+    this.normalSampler = device.createSampler({magFilter: 'linear', minFilter: 'linear', addressModeU: 'repeat'});
+    this.pipelines = [];
+    this.groups = [null, null];
+  }
+
+  buffer(data, usage) {
+    const buffer = this.device.createBuffer({size: Math.max(4, data.byteLength), usage: usage | GPUBufferUsage.COPY_DST});
+    this.device.queue.writeBuffer(buffer, 0, data);
+    return buffer;
+  }
+
+  // Builds one pipeline per MODE from the WGSL source. Resolves to [] or the compiler's errors as
+  // "PATH:LINE:COLUMN: message" lines (getCompilationInfo), the pipelines staying as they were.
+  async setShader(path, code) {
+    const module = this.device.createShaderModule({code, label: path});
+    const info = await module.getCompilationInfo();
+    const errors = info.messages.filter((m) => m.type === 'error').map((m) => `${path}:${m.lineNum}:${m.linePos}: ${m.message}`);
+    if (errors.length) return errors;
+    const layout = this.device.createPipelineLayout({bindGroupLayouts: [this.layout]});
+    try {
+      this.pipelines = await Promise.all(Array.from({length: MODES}, (_, mode) => this.device.createRenderPipelineAsync({
+        layout,
+        vertex: {module, entryPoint: 'vertex_main', constants: {MODE: mode},
+                 buffers: [{arrayStride: 12, attributes: [{shaderLocation: 0, offset: 0, format: 'float32x3'}]}]},
+        fragment: {module, entryPoint: 'fragment_main', constants: {MODE: mode}, targets: [{format: this.format}]},
+        primitive: {topology: mode === BACKGROUND ? 'triangle-strip' : 'triangle-list', cullMode: 'back', frontFace: 'ccw'},
+        depthStencil: {format: 'depth24plus', depthWriteEnabled: true, depthCompare: 'less'},
+      })));
+    } catch (error) {
+      return [`${path}: ${error.message}`];
+    }
+    return [];
+  }
+
+  // The six faces (GL order, oriented as for WebGL2): ImageBitmaps ({image}) or the environment
+  // module's pixels ({pixels, hdr}), into a 6-layer texture viewed as a cube, layer i at z = i.
+  setCubeMap(faces) {
+    const size = faces[0].width, hdr = !!faces[0].hdr;
+    this.cube?.destroy();
+    this.cube = this.device.createTexture({
+      size: [size, size, 6], format: hdr ? FORMAT_HDR : FORMAT_8, mipLevelCount: Math.floor(Math.log2(size)) + 1,
+      usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST | GPUTextureUsage.RENDER_ATTACHMENT,
+    });
+    faces.forEach((face, layer) => {
+      if (face.pixels) {
+        this.device.queue.writeTexture({texture: this.cube, origin: [0, 0, layer]}, face.pixels,
+                                       {bytesPerRow: size * (hdr ? 8 : 4), rowsPerImage: size}, [size, size, 1]);
+      } else {
+        this.device.queue.copyExternalImageToTexture({source: face.image}, {texture: this.cube, origin: [0, 0, layer]}, [size, size]);
+      }
+    });
+    this.mipmapped = false;
+    this.groups = [null, null];
+  }
+
+  setNormalMap(bitmap) {
+    this.normal?.destroy();
+    this.normal = this.device.createTexture({
+      size: [bitmap.width, bitmap.height], format: FORMAT_8,
+      usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST | GPUTextureUsage.RENDER_ATTACHMENT,
+    });
+    this.device.queue.copyExternalImageToTexture({source: bitmap}, {texture: this.normal}, [bitmap.width, bitmap.height]);
+    this.groups = [null, null];
+  }
+
+  setMesh(positions, indices) {
+    this.positions?.destroy();
+    this.indices?.destroy();
+    this.positions = this.buffer(positions, GPUBufferUsage.VERTEX);
+    this.indices = this.buffer(indices, GPUBufferUsage.INDEX);
+    this.indexCount = indices.length;
+  }
+
+  // The cube map's mip levels, each the 2x2 box average of the one above (what generateMipmap does
+  // on WebGL2), made the first time a frame asks for mipmaps.
+  makeMipmaps() {
+    const format = this.cube.format, device = this.device;
+    this.blit ??= new Map();
+    if (!this.blit.has(format)) {
+      const module = device.createShaderModule({code: `
+        @group(0) @binding(0) var source: texture_2d<f32>;
+        @group(0) @binding(1) var box: sampler;
+        struct Out { @builtin(position) clip: vec4<f32>, @location(0) uv: vec2<f32> }
+        @vertex fn vertex_main(@builtin(vertex_index) i: u32) -> Out {
+          let corner = vec2<f32>(f32((i << 1u) & 2u), f32(i & 2u));
+          return Out(vec4<f32>(corner * 2.0 - 1.0, 0.0, 1.0), vec2<f32>(corner.x, 1.0 - corner.y));
+        }
+        @fragment fn fragment_main(in: Out) -> @location(0) vec4<f32> { return textureSampleLevel(source, box, in.uv, 0.0); }`});
+      this.blit.set(format, device.createRenderPipeline({layout: 'auto', vertex: {module, entryPoint: 'vertex_main'},
+                                                          fragment: {module, entryPoint: 'fragment_main', targets: [{format}]}}));
+    }
+    const pipeline = this.blit.get(format), sampler = this.samplers[0];
+    const encoder = device.createCommandEncoder();
+    for (let level = 1; level < this.cube.mipLevelCount; ++level) {
+      for (let layer = 0; layer < 6; ++layer) {
+        const view = (baseMipLevel) => this.cube.createView({dimension: '2d', baseMipLevel, mipLevelCount: 1, baseArrayLayer: layer, arrayLayerCount: 1});
+        const pass = encoder.beginRenderPass({colorAttachments: [{view: view(level), loadOp: 'clear', storeOp: 'store'}]});
+        pass.setPipeline(pipeline);
+        pass.setBindGroup(0, device.createBindGroup({layout: pipeline.getBindGroupLayout(0),
+                                                     entries: [{binding: 0, resource: view(level - 1)}, {binding: 1, resource: sampler}]}));
+        pass.draw(3);
+        pass.end();
+      }
+    }
+    device.queue.submit([encoder.finish()]);
+    this.mipmapped = true;
+  }
+
+  group(mipmaps) {
+    return this.groups[mipmaps] ??= this.device.createBindGroup({layout: this.layout, entries: [
+      {binding: 0, resource: {buffer: this.uniforms}},
+      {binding: 1, resource: this.samplers[mipmaps]},
+      {binding: 2, resource: this.cube.createView({dimension: 'cube'})},
+      {binding: 3, resource: this.normalSampler},
+      {binding: 4, resource: this.normal.createView()},
+    ]});
+  }
+
+  // Draws a description into `target` (a texture view of the canvas's format and the frame's size).
+  encode(description, target) {
+    const {width, height} = description, device = this.device;
+    if (this.depth?.width !== width || this.depth?.height !== height) {
+      this.depth?.destroy();
+      this.depth = device.createTexture({size: [width, height], format: 'depth24plus', usage: GPUTextureUsage.RENDER_ATTACHMENT});
+    }
+    const mipmaps = description.mipmaps ? 1 : 0;
+    if (mipmaps && !this.mipmapped) this.makeMipmaps();
+    device.queue.writeBuffer(this.uniforms, 0, description.uniforms);
+    const [r, g, b] = description.clear;
+    const encoder = device.createCommandEncoder();
+    const pass = encoder.beginRenderPass({
+      colorAttachments: [{view: target, clearValue: {r, g, b, a: 1}, loadOp: 'clear', storeOp: 'store'}],
+      depthStencilAttachment: {view: this.depth.createView(), depthClearValue: 1, depthLoadOp: 'clear', depthStoreOp: 'store'},
+    });
+    pass.setViewport(0, 0, width, height, 0, 1);
+    pass.setBindGroup(0, this.group(mipmaps));
+    // The sphere first, so that depth testing spares the background's hidden pixels.
+    pass.setPipeline(this.pipelines[description.mode]);
+    pass.setVertexBuffer(0, this.positions);
+    pass.setIndexBuffer(this.indices, 'uint32');
+    pass.drawIndexed(this.indexCount);
+    if (description.background) {
+      pass.setPipeline(this.pipelines[BACKGROUND]);
+      pass.setVertexBuffer(0, this.quad);
+      pass.draw(4);
+    }
+    pass.end();
+    return encoder;
+  }
+
+  draw(description) {
+    this.device.queue.submit([this.encode(description, this.context.getCurrentTexture().createView()).finish()]);
+  }
+
+  // The picture of a description, read back: RGBA rows top first (WebGPU's order), as ImageData.
+  async snapshot(description) {
+    const {width, height} = description, device = this.device;
+    const texture = device.createTexture({size: [width, height], format: this.format,
+                                          usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC});
+    const row = Math.ceil(width * 4 / 256) * 256;  // copies go in rows of a multiple of 256 bytes
+    const read = device.createBuffer({size: row * height, usage: GPUBufferUsage.COPY_DST | GPUBufferUsage.MAP_READ});
+    const encoder = this.encode(description, texture.createView());
+    encoder.copyTextureToBuffer({texture}, {buffer: read, bytesPerRow: row}, [width, height]);
+    device.queue.submit([encoder.finish()]);
+    await read.mapAsync(GPUMapMode.READ);
+    const bytes = new Uint8Array(read.getMappedRange()), pixels = new ImageData(width, height);
+    const bgra = this.format.startsWith('bgra');
+    for (let y = 0; y < height; ++y)
+      for (let x = 0; x < width; ++x) {
+        const from = y * row + x * 4, to = (y * width + x) * 4;
+        pixels.data[to] = bytes[from + (bgra ? 2 : 0)];
+        pixels.data[to + 1] = bytes[from + 1];
+        pixels.data[to + 2] = bytes[from + (bgra ? 0 : 2)];
+        pixels.data[to + 3] = 255;
+      }
+    read.destroy();
+    texture.destroy();
+    return pixels;
+  }
+}
