@@ -22,6 +22,7 @@ import {median, summary} from './lib/stats.mjs';
 import {writeReport} from './lib/report.mjs';
 import {summarizeCalls, wrapApis} from './lib/apis.mjs';
 import {drawCharts} from './charts.mjs';
+import {webgpuBench} from './webgpu.mjs';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const BUILD = path.join(ROOT, 'build', 'bench');
@@ -400,6 +401,9 @@ async function main() {
   const {requests, failed, bytes} = server.served;
   log(`the server answered ${requests} requests (${failed} not with a file), ${(bytes / 2 ** 20).toFixed(1)} MiB of files`);
   const nativeResults = nativeBench(options, config);
+  // The WebGPU twin beside WebGL2 and the hand-written page (bench/webgpu.mjs, its own report).
+  log('WebGPU beside WebGL2 (bench/webgpu.mjs)');
+  const webgpuResults = await webgpuBench({runs: options.runs, frames: options.frames, site: path.join(BUILD, 'web', 'site')});
   clearInterval(sampler);
   loadSamples.push(os.loadavg()[0]);
 
@@ -413,6 +417,7 @@ async function main() {
     sets: sets.map(({name, label}) => ({name, label})),
     ...browserResults,
     native: nativeResults,
+    webgpu: webgpuResults,
   };
   writeFileSync(path.join(outDir, 'results.json'), JSON.stringify(results, null, 1) + '\n');
   const charts = await drawCharts(results, path.join(outDir, 'charts'));

@@ -710,6 +710,13 @@
     startGpu(gpuShader).then(() => M._envmap_gpu_ready(1), (error) => fail(error.message));
   }
 
+  async function drawNow() {
+    if (!gpu) return M._envmap_snapshot() && canvas.getContext('webgl2').readPixels(0, 0, 1, 1, 0x1908, 0x1401, new Uint8Array(4));
+    const at = M._envmap_gpu_snapshot();
+    if (at) gpu.draw(describe(at));
+    await gpu.device.queue.onSubmittedWorkDone();
+  }
+
   // For tests and bug reports: the current frame, read back from GL or WebGPU, as a PNG data URL.
   async function snapshot() {
     if (gpu) {
@@ -812,8 +819,9 @@
     wireControls();
     wireCheck();
     showReferenceView();
-    // device(): the WebGPU device, for tests that lose it (device.destroy()).
-    window.envmap = {snapshot, device: () => gpu?.device};
+    // device(): the WebGPU device, for tests that lose it (device.destroy()); drawNow(): draws the
+    // current frame and resolves once the GPU has finished it (bench/webgpu.mjs times it).
+    window.envmap = {snapshot, device: () => gpu?.device, drawNow};
 
     // The source listings are built once the first frame is out (or the shaders have failed): the
     // GLSL and, beside it, the WGSL of the WebGPU twin (fetched then, unless it drew).

@@ -916,7 +916,7 @@ describe('bring your own environment', {timeout: 30 * TIMEOUT}, () => {
 
   // RGBA of some pixels of the page's current frame.
   const pixels = (page, points) => page.evaluate(async (points) => {
-    const image = await createImageBitmap(await (await fetch(window.envmap.snapshot())).blob());
+    const image = await createImageBitmap(await (await fetch(await window.envmap.snapshot())).blob());
     const canvas = new OffscreenCanvas(image.width, image.height), context = canvas.getContext('2d');
     context.drawImage(image, 0, 0);
     return points.map(([x, y]) => [...context.getImageData(x, y, 1, 1).data.slice(0, 3)]);

@@ -1,0 +1,119 @@
+#!/usr/bin/env node
+// The WebGPU twin beside WebGL2: first complete frame and frame time of the course page drawn by
+// WebGPU (backend=webgpu), by WebGL2 (the default), and of the hand-written WebGL2 page, in one
+// headless Chromium with SwiftShader's WebGPU adapter (the flags of tests/web/browser.mjs).
+//
+//   node bench/webgpu.mjs [--runs N] [--frames N]      (bench/run.mjs runs it too)
+//
+// Needs the built page (build/web/site). Prints a table and writes bench/WEBGPU.md. The pages are
+// visited in turn (A B C, B C A, ...); figures are medians with min and max. Not a test.
+// - first frame: navigation start to data-state "ready", then the GPU's work finished (WebGL2:
+//   a 1x1 readPixels; WebGPU: queue.onSubmittedWorkDone()).
+// - frame time: W07P3 drawn on demand, waited for the same way (window.envmap.drawNow() on our
+//   page, window.bench.draw() + readPixels on the hand-written one).
+import {writeFileSync} from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import {fileURLToPath} from 'node:url';
+import {chromium} from 'playwright-core';
+
+import {CHROMIUM, FLAGS} from './lib/browser.mjs';
+import {WEBGPU_FLAGS} from '../tests/web/browser.mjs';
+import {serve} from '../web/serve.mjs';
+import {median} from './lib/stats.mjs';
+
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
+const PAGES = {
+  webgpu: {label: 'envmap, WebGPU', query: '?part=3&animate=0&size=512x512&eye=0,0,3&backend=webgpu'},
+  webgl2: {label: 'envmap, WebGL2', query: '?part=3&animate=0&size=512x512&eye=0,0,3'},
+  hand: {label: 'hand-written WebGL2', query: 'peers/handwritten/?part=3&subdivisions=6&cubemap=%2Ftextures%2Fsky&ext=jpg'},
+};
+const ORDER = Object.keys(PAGES);
+
+// In every page before its scripts: the time the first complete frame is done on the GPU.
+function instrument() {
+  const B = (window.__bench = {});
+  const observer = new MutationObserver(async () => {
+    const state = document.body?.dataset.state;
+    if (state === 'error') B.error = document.getElementById('alert')?.textContent || 'error';
+    if (state !== 'ready' || B.ready !== undefined) return;
+    B.ready = performance.now();
+    observer.disconnect();
+    const device = window.envmap?.device?.();
+    if (device) await device.queue.onSubmittedWorkDone();
+    else document.querySelector('canvas').getContext('webgl2').readPixels(0, 0, 1, 1, 0x1908, 0x1401, new Uint8Array(4));
+    B.firstFrame = performance.now();
+  });
+  observer.observe(document, {subtree: true, attributes: true, attributeFilter: ['data-state']});
+}
+
+async function load(browser, url, frames) {
+  const context = await browser.newContext({viewport: {width: 1280, height: 900}});
+  await context.addInitScript(instrument);
+  const page = await context.newPage();
+  await page.goto(url, {waitUntil: 'commit'});
+  await page.waitForFunction(() => window.__bench?.firstFrame !== undefined || window.__bench?.error, null, {timeout: 90000});
+  const result = await page.evaluate(async (frames) => {
+    if (window.__bench.error) return {error: window.__bench.error};
+    const draw = window.envmap?.drawNow ?? (async () => {
+      window.bench.draw();
+      window.bench.gl.readPixels(0, 0, 1, 1, 0x1908, 0x1401, new Uint8Array(4));
+    });
+    for (let i = 0; i < 3; ++i) await draw();
+    const times = [];
+    for (let i = 0; i < frames; ++i) {
+      const t0 = performance.now();
+      await draw();
+      times.push(performance.now() - t0);
+    }
+    return {firstFrame: window.__bench.firstFrame, times};
+  }, frames);
+  await context.close();
+  if (result.error) throw new Error(`${url}: ${result.error}`);
+  return result;
+}
+
+export async function webgpuBench({runs = 7, frames = 20, site = path.join(ROOT, 'build', 'web', 'site')} = {}) {
+  const server = await serve({'/': site, '/peers/handwritten/': path.join(ROOT, 'bench', 'peers', 'handwritten')},
+                             {cacheControl: 'no-store', lifetimeMs: 60 * 60_000});
+  const browser = await chromium.launch({executablePath: CHROMIUM, headless: true, args: [...FLAGS, ...WEBGPU_FLAGS]});
+  const first = Object.fromEntries(ORDER.map((p) => [p, []])), frame = Object.fromEntries(ORDER.map((p) => [p, []]));
+  const loads = [];
+  try {
+    for (const page of ORDER) await load(browser, server.url + PAGES[page].query, 2);  // warm-up
+    for (let r = 0; r < runs; ++r) {
+      for (const page of ORDER.map((_, i) => ORDER[(i + r) % ORDER.length])) {
+        const {firstFrame, times} = await load(browser, server.url + PAGES[page].query, frames);
+        first[page].push(firstFrame);
+        frame[page].push(median(times));
+      }
+      loads.push(os.loadavg()[0]);
+      console.log(`webgpu bench run ${r + 1}/${runs}:`, ORDER.map((p) => `${p} ${first[p][r].toFixed(0)} ms / ${frame[p][r].toFixed(1)} ms`).join(', '));
+    }
+  } finally {
+    await browser.close();
+    await server.close();
+  }
+  const row = (list) => `${median(list).toFixed(1)} (${Math.min(...list).toFixed(1)}–${Math.max(...list).toFixed(1)})`;
+  const lines = [
+    '# WebGPU beside WebGL2 (bench/webgpu.mjs)', '',
+    `Headless Chromium, SwiftShader (WebGL2 through ANGLE, WebGPU through Vulkan), 512x512, W07P3, the default sky;`,
+    `medians of ${runs} alternating runs (min–max); median 1-minute load during the run ${median(loads).toFixed(2)} on ${os.cpus().length} cores.`, '',
+    '| page | first complete frame, ms | frame time (draw, GPU done), ms | first frame vs hand-written | frame time vs hand-written |',
+    '| --- | --- | --- | --- | --- |',
+    ...ORDER.map((p) => `| ${PAGES[p].label} | ${row(first[p])} | ${row(frame[p])} | ${(median(first[p]) / median(first.hand)).toFixed(2)}× | ` +
+                        `${(median(frame[p]) / median(frame.hand)).toFixed(2)}× |`),
+    '',
+  ];
+  writeFileSync(path.join(ROOT, 'bench', 'WEBGPU.md'), lines.join('\n'));
+  console.log(lines.join('\n'));
+  return {first, frame, load: median(loads)};
+}
+
+if (process.argv[1] === fileURLToPath(import.meta.url)) {
+  const arg = (name, fallback) => {
+    const at = process.argv.indexOf(name);
+    return at < 0 ? fallback : Number(process.argv[at + 1]);
+  };
+  await webgpuBench({runs: arg('--runs', 7), frames: arg('--frames', 20)});
+}
