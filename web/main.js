@@ -520,6 +520,13 @@
       if (!file) return;
       showReferenceView();
       $('check-verdict').hidden = true;
+      if (BACKEND === 'webgpu') {  // the reference is drawn offscreen by the GL renderer
+        const verdict = $('check-verdict');
+        verdict.replaceChildren('The check draws its reference with WebGL2. ', offerWebGL2('Check it with WebGL2'));
+        verdict.className = 'verdict';
+        verdict.hidden = false;
+        return;
+      }
       import('./check.js').then(({checkPicture}) => checkPicture(file, {M, call, $})).catch((error) => {
         const verdict = $('check-verdict');
         verdict.textContent = error.message;

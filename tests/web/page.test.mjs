@@ -1205,6 +1205,28 @@ describe('the WebGPU twin (backend=webgpu)', {timeout: 30 * TIMEOUT}, () => {
     assert.match(await rough.locator('details[data-source="3"] .note').textContent(), /Editing the shader is not on WebGPU yet/);
     const files = await rough.locator('details[data-source="3"] p.file').allTextContents();
     assert.deepEqual(files, ['shaders/envmap.vert', 'shaders/envmap.frag', 'shaders/envmap.wgsl'], 'the WGSL beside the GLSL');
+    // Part 3's lines are marked in the WGSL too: its branch of fragment_main, and not part 4's.
+    const marked = await rough.locator('details[data-source="3"] pre').nth(2).locator('span.mark').allTextContents();
+    assert.ok(marked.some((line) => line.includes('colour = environment(reflect(in.position - u.eye.xyz, normalize(in.normal)));')), marked.join(''));
+    assert.ok(!marked.some((line) => line.includes('textureSample(normal_map')), 'part 4\'s lookup is not part 3\'s');
     await rough.close();
+  });
+
+  test('no navigator.gpu, or a device that cannot be made: the cause is named and WebGL2 offered', async () => {
+    const cases = [
+      [() => Object.defineProperty(Navigator.prototype, 'gpu', {get: () => undefined}), /no WebGPU \(navigator\.gpu is missing\)/],
+      [() => {
+        const request = GPUAdapter.prototype.requestDevice;
+        GPUAdapter.prototype.requestDevice = () => Promise.reject(new Error('out of devices'));
+        void request;
+      }, /WebGPU could not make a device: out of devices/],
+    ];
+    for (const [script, message] of cases) {
+      const page = await open('?backend=webgpu&animate=0&size=64x64', {in: gpuBrowser, setup: (p) => p.addInitScript(script)});
+      assert.equal(await state(page), 'error');
+      assert.match(await alertText(page), message);
+      assert.match(await page.locator('#alert a.offer').getAttribute('href'), /backend=webgl2/);
+      await page.close();
+    }
   });
 });
