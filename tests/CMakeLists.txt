@@ -34,34 +34,25 @@ add_library(envmap_reference STATIC render/reference.cpp)
 target_include_directories(envmap_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(envmap_reference PUBLIC envmap_core envmap_test_support PRIVATE envmap_warnings)
 
-# The render tests read the shaders and default textures as the programs do: from share/envmap
+# The GL side of the render suites (render/gl_fixture.hpp): one OSMesa context and renderer for the
+# run, a target per frame size, frames drawn and read back.
+add_library(envmap_gl_fixture STATIC render/gl_fixture.cpp)
+target_include_directories(envmap_gl_fixture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(envmap_gl_fixture PUBLIC envmap_headless envmap_native GTest::gtest PRIVATE envmap_warnings)
+
+# The render suites, each drawn on OSMesa with the fixture above: the parts against the CPU reference
+# and golden images (render), exposure, tone maps, HDR environments and the debug views (tone_view),
+# one-file environments: panoramas, crosses, strips; PNG, JPEG, .hdr (environment_render), and the
+# HDR showcase, textures/sunsky.hdr from the data folder: the sun in the mirror at EV 0 and -8
+# (showcase). They read the shaders and default textures as the programs do: from share/envmap
 # beside their own folder (build/native/tests -> build/native/share/envmap).
-add_executable(envmap_render_tests render/render_test.cpp)
-target_link_libraries(envmap_render_tests PRIVATE envmap_test_support envmap_reference envmap_headless envmap_native
-                      GTest::gtest_main envmap_warnings)
-add_dependencies(envmap_render_tests envmap_data)
-gtest_discover_tests(envmap_render_tests DISCOVERY_TIMEOUT 60)
-
-# Exposure, tone maps, HDR environments and the debug views, rendered the same way.
-add_executable(envmap_tone_view_tests render/tone_view_test.cpp)
-target_link_libraries(envmap_tone_view_tests PRIVATE envmap_test_support envmap_reference envmap_headless envmap_native
-                      GTest::gtest_main envmap_warnings)
-add_dependencies(envmap_tone_view_tests envmap_data)
-gtest_discover_tests(envmap_tone_view_tests DISCOVERY_TIMEOUT 60)
-
-# One-file environments (panoramas, crosses, strips; PNG, JPEG, .hdr), rendered the same way.
-add_executable(envmap_environment_render_tests render/environment_render_test.cpp)
-target_link_libraries(envmap_environment_render_tests PRIVATE envmap_test_support envmap_reference envmap_headless
-                      envmap_native GTest::gtest_main envmap_warnings)
-add_dependencies(envmap_environment_render_tests envmap_data)
-gtest_discover_tests(envmap_environment_render_tests DISCOVERY_TIMEOUT 60)
-
-# The HDR showcase (textures/sunsky.hdr) from the data folder: the sun in the mirror at EV 0 and -8.
-add_executable(envmap_showcase_tests render/showcase_test.cpp)
-target_link_libraries(envmap_showcase_tests PRIVATE envmap_test_support envmap_headless envmap_native
-                      GTest::gtest_main envmap_warnings)
-add_dependencies(envmap_showcase_tests envmap_data)
-gtest_discover_tests(envmap_showcase_tests DISCOVERY_TIMEOUT 60)
+foreach(suite render tone_view environment_render showcase)
+  add_executable(envmap_${suite}_tests render/${suite}_test.cpp)
+  target_link_libraries(envmap_${suite}_tests PRIVATE envmap_test_support envmap_reference envmap_gl_fixture
+                        GTest::gtest_main envmap_warnings)
+  add_dependencies(envmap_${suite}_tests envmap_data)
+  gtest_discover_tests(envmap_${suite}_tests DISCOVERY_TIMEOUT 60)
+endforeach()
 
 add_executable(envmap_cli_tests cli/render_cli_test.cpp cli/compare_cli_test.cpp)
 target_link_libraries(envmap_cli_tests PRIVATE envmap_test_support envmap_reference GTest::gtest_main envmap_warnings)

@@ -18,7 +18,6 @@
 #include <filesystem>
 #include <functional>
 #include <map>
-#include <memory>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -34,64 +33,18 @@
 #include "core/image.hpp"
 #include "core/image_bytes.hpp"
 #include "gl/renderer.hpp"
-#include "headless/context.hpp"
 #include "native/assets.hpp"
 #include "native/files.hpp"
+#include "render/gl_fixture.hpp"
 #include "render/reference.hpp"
 #include "support/test_support.hpp"
 
 namespace envmap {
 namespace {
 
+using test::gl;
+using test::keep;
 using test::psnr;
-
-// ---------------------------------------------------------------------------------------------
-// One OSMesa context and renderer for the run, as render_test.cpp has it.
-
-class GlEnvironment : public ::testing::Environment {
-public:
-    void SetUp() override {
-        Result<std::unique_ptr<HeadlessContext>> context = HeadlessContext::create(Backend::OSMesa);
-        ASSERT_TRUE(context) << context.error();
-        context_ = std::move(context).value();
-        Result<ShaderSources> shaders = load_shaders();
-        ASSERT_TRUE(shaders) << shaders.error();
-        Result<Renderer> renderer = Renderer::create(*shaders);
-        ASSERT_TRUE(renderer) << renderer.error();
-        renderer_ = std::make_unique<Renderer>(std::move(renderer).value());
-    }
-    void TearDown() override {
-        targets_.clear();
-        renderer_.reset();
-        context_.reset();
-    }
-    Renderer* renderer() { return renderer_.get(); }
-
-    Image draw(const Frame& frame) {
-        auto key = std::make_pair(frame.width, frame.height);
-        auto found = targets_.find(key);
-        if (found == targets_.end()) {
-            Result<RenderTarget> target = RenderTarget::create(frame.width, frame.height);
-            if (!target) {
-                ADD_FAILURE() << target.error();
-                return {};
-            }
-            found = targets_.emplace(key, std::move(target).value()).first;
-        }
-        found->second.bind();
-        renderer_->draw(frame);
-        return read_pixels(frame.width, frame.height);
-    }
-
-private:
-    std::unique_ptr<HeadlessContext> context_;
-    std::unique_ptr<Renderer> renderer_;
-    std::map<std::pair<int, int>, RenderTarget> targets_;
-};
-
-GlEnvironment* const gl = static_cast<GlEnvironment*>(::testing::AddGlobalTestEnvironment(new GlEnvironment));
-
-#define REQUIRE_GL() ASSERT_NE(gl->renderer(), nullptr) << "no OSMesa context or renderer (see the first failure)"
 
 // ---------------------------------------------------------------------------------------------
 // The environment: a function of the direction, and the files made from it.
@@ -161,12 +114,13 @@ const char* source_name(Source source) {
 bool is_hdr(Source source) { return source == Source::PanoramaHdr; }
 
 // The cells of the header's layouts (environment.hpp), in GL face order, and the -Z of the vertical
-// cross turned by 180 degrees.
+// cross turned by 180 degrees; assemble lays a cube map's 8-bit faces (of any side) out in them.
 struct Cell {
     int column, row;
     bool rotated = false;
 };
-Image assemble(const CubeMap& faces, Source source) {
+Image assemble(const CubeMap& cube, Source source) {
+    const int side = cube.size();
     std::array<Cell, kFaceCount> cells;
     int columns = 1, rows = 6;
     switch (source) {
@@ -183,13 +137,13 @@ Image assemble(const CubeMap& faces, Source source) {
             cells = {{{0, 0}, {0, 1}, {0, 2}, {0, 3}, {0, 4}, {0, 5}}};
             break;
     }
-    Image image = solid_image(columns * kFace, rows * kFace, 0, 0, 0);
+    Image image = solid_image(columns * side, rows * side, 0, 0, 0);
     for (int f = 0; f < kFaceCount; ++f)
-        for (int y = 0; y < kFace; ++y)
-            for (int x = 0; x < kFace; ++x) {
-                const int fx = cells[f].rotated ? kFace - 1 - x : x, fy = cells[f].rotated ? kFace - 1 - y : y;
-                const std::size_t to = (std::size_t(cells[f].row * kFace + y) * image.width + cells[f].column * kFace + x) * 4;
-                for (int c = 0; c < 4; ++c) image.rgba[to + c] = faces.faces[f].rgba[(std::size_t(fy) * kFace + fx) * 4 + c];
+        for (int y = 0; y < side; ++y)
+            for (int x = 0; x < side; ++x) {
+                const int fx = cells[f].rotated ? side - 1 - x : x, fy = cells[f].rotated ? side - 1 - y : y;
+                const std::size_t to = (std::size_t(cells[f].row * side + y) * image.width + cells[f].column * side + x) * 4;
+                std::copy_n(&cube.faces[f].rgba[(std::size_t(fy) * side + fx) * 4], 4, &image.rgba[to]);
             }
     return image;
 }
@@ -310,13 +264,6 @@ const reference::Picture& reference_of(bool hdr, Part part, int view) {
     return found->second;
 }
 
-std::string keep(const std::string& name, const Image& image) {
-    std::filesystem::create_directories("render-test-output");
-    const std::string path = std::filesystem::absolute("render-test-output/" + name + ".png").string();
-    if (Status written = write_png(path, image); !written) ADD_FAILURE() << written.error();
-    return path;
-}
-
 // ---------------------------------------------------------------------------------------------
 // The tests.
 
@@ -388,29 +335,6 @@ TEST(OneFileEnvironmentFaces, CrossesAndStripsAreTheSixFacesExactly) {
     }
 }
 
-// The labelled debug cube map (textures/debug: each face's name written on it) laid out as every
-// kind of one file: crosses and strips draw exactly the pictures of the six files, and a panorama
-// sampled from them (bilinear, through the GL major-axis table, at twice the faces' density) draws
-// the same labels in the same places: the orientation of every kind, seen on labelled faces.
-Image debug_layout(const CubeMap& cube, Source source) {
-    const int side = cube.size();
-    std::array<Cell, kFaceCount> cells;
-    int columns = 1, rows = 6;
-    if (source == Source::HorizontalCross) cells = {{{2, 1}, {0, 1}, {1, 0}, {1, 2}, {1, 1}, {3, 1}}}, columns = 4, rows = 3;
-    else if (source == Source::VerticalCross) cells = {{{2, 1}, {0, 1}, {1, 0}, {1, 2}, {1, 1}, {1, 3, true}}}, columns = 3, rows = 4;
-    else if (source == Source::HorizontalStrip) cells = {{{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}, {5, 0}}}, columns = 6, rows = 1;
-    else cells = {{{0, 0}, {0, 1}, {0, 2}, {0, 3}, {0, 4}, {0, 5}}};
-    Image image = solid_image(columns * side, rows * side, 0, 0, 0);
-    for (int f = 0; f < kFaceCount; ++f)
-        for (int y = 0; y < side; ++y)
-            for (int x = 0; x < side; ++x) {
-                const int fx = cells[f].rotated ? side - 1 - x : x, fy = cells[f].rotated ? side - 1 - y : y;
-                const std::size_t to = (std::size_t(cells[f].row * side + y) * image.width + cells[f].column * side + x) * 4;
-                std::copy_n(&cube.faces[f].rgba[(std::size_t(fy) * side + fx) * 4], 4, &image.rgba[to]);
-            }
-    return image;
-}
-
 // The cube map's bilinear value in direction d (GL major-axis table, clamped inside the face).
 glm::dvec3 cube_lookup(const CubeMap& cube, const glm::dvec3& d) {
     const glm::dvec3 a = glm::abs(d);
@@ -434,6 +358,10 @@ glm::dvec3 cube_lookup(const CubeMap& cube, const glm::dvec3& d) {
     return sum;
 }
 
+// The labelled debug cube map (textures/debug: each face's name written on it) laid out as every
+// kind of one file: crosses and strips draw exactly the pictures of the six files, and a panorama
+// sampled from them (bilinear, through the GL major-axis table, at twice the faces' density) draws
+// the same labels in the same places: the orientation of every kind, seen on labelled faces.
 TEST(OneFileEnvironmentDebug, EveryKindOfTheLabelledFacesDrawsAsTheLabelledFolder) {
     REQUIRE_GL();
     Result<CubeMap> labelled = load_cube_map(debug_cubemap_dir());
@@ -449,7 +377,7 @@ TEST(OneFileEnvironmentDebug, EveryKindOfTheLabelledFacesDrawsAsTheLabelledFolde
         }
     std::vector<std::pair<Source, Image>> files{{Source::PanoramaPng, panorama}};
     for (Source source : {Source::HorizontalCross, Source::VerticalCross, Source::HorizontalStrip, Source::VerticalStrip})
-        files.emplace_back(source, debug_layout(*labelled, source));
+        files.emplace_back(source, assemble(*labelled, source));
     for (const auto& [source, image] : files) {
         const std::string path = dir.file(std::string("debug-") + source_name(source) + ".png");
         test::write_file(path, test::png_of(image));

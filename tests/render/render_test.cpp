@@ -1,7 +1,7 @@
 // Renders on OSMesa (llvmpipe) compared with the independent CPU reference (reference.hpp), the
 // orientation of the cube map, the course layout, the flat normal map, and golden images.
 //
-// One context, one renderer for the whole run (a gtest Environment); frames are drawn in-process.
+// One context, one renderer for the whole run (gl_fixture.hpp); frames are drawn in-process.
 // ENVMAP_RENDER_TEST_DUMP=DIR writes every compared render, its reference and mask there, to look at.
 #include <algorithm>
 #include <array>
@@ -10,8 +10,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <map>
-#include <memory>
 #include <random>
 #include <string>
 #include <tuple>
@@ -23,8 +21,8 @@
 #include "core/frame.hpp"
 #include "core/image.hpp"
 #include "gl/renderer.hpp"
-#include "headless/context.hpp"
 #include "native/assets.hpp"
+#include "render/gl_fixture.hpp"
 #include "render/reference.hpp"
 #include "support/test_support.hpp"
 #include "core/text_matchers.hpp"
@@ -33,85 +31,15 @@ namespace envmap {
 namespace {
 
 namespace fs = std::filesystem;
+using test::gl;
+using test::keep;
+using test::kViews;
+using test::make_frame;
 using test::psnr;
-
-// ---------------------------------------------------------------------------------------------
-// The GL side: one OSMesa context, a render target per size, one renderer.
-
-class GlEnvironment : public ::testing::Environment {
-public:
-    void SetUp() override {
-        Result<std::unique_ptr<HeadlessContext>> context = HeadlessContext::create(Backend::OSMesa);
-        ASSERT_TRUE(context) << context.error();
-        context_ = std::move(context).value();
-        Result<ShaderSources> shaders = load_shaders();
-        ASSERT_TRUE(shaders) << shaders.error();
-        Result<Renderer> renderer = Renderer::create(*shaders);
-        ASSERT_TRUE(renderer) << renderer.error();
-        renderer_ = std::make_unique<Renderer>(std::move(renderer).value());
-    }
-    void TearDown() override {
-        targets_.clear();
-        renderer_.reset();
-        context_.reset();
-    }
-
-    Renderer* renderer() { return renderer_.get(); }
-
-    // Draws the frame into an offscreen target of its size and reads it back, top row first.
-    Image draw(const Frame& frame) {
-        auto key = std::make_pair(frame.width, frame.height);
-        auto found = targets_.find(key);
-        if (found == targets_.end()) {
-            Result<RenderTarget> target = RenderTarget::create(frame.width, frame.height);
-            if (!target) {
-                ADD_FAILURE() << target.error();
-                return {};
-            }
-            found = targets_.emplace(key, std::move(target).value()).first;
-        }
-        found->second.bind();
-        renderer_->draw(frame);
-        return read_pixels(frame.width, frame.height);
-    }
-
-private:
-    std::unique_ptr<HeadlessContext> context_;
-    std::unique_ptr<Renderer> renderer_;
-    std::map<std::pair<int, int>, RenderTarget> targets_;
-};
-
-GlEnvironment* const gl = static_cast<GlEnvironment*>(::testing::AddGlobalTestEnvironment(new GlEnvironment));
-
-#define REQUIRE_GL() ASSERT_NE(gl->renderer(), nullptr) << "no OSMesa context or renderer (see the first failure)"
+using test::Viewpoint;
 
 // ---------------------------------------------------------------------------------------------
 // Helpers.
-
-Frame make_frame(Part part, glm::vec3 eye, glm::vec3 up, float fovy, int subdivisions, int size = 256) {
-    Frame frame;
-    frame.part = part;
-    frame.camera.eye = eye;
-    frame.camera.target = glm::vec3(0.0f);
-    frame.camera.up = up;
-    frame.camera.fovy_degrees = fovy;
-    frame.width = frame.height = size;
-    frame.subdivisions = subdivisions;
-    return frame;
-}
-
-// The views every part is compared from: the brief's oblique one, and one from below and behind
-// with a rolled up vector, a wider lens and a finer mesh.
-struct View {
-    const char* name;
-    glm::vec3 eye, up;
-    float fovy;
-    int subdivisions;
-};
-const View kViews[] = {
-    {"front-oblique", {1.2f, 0.8f, 2.5f}, {0.0f, 1.0f, 0.0f}, 45.0f, 6},
-    {"below-behind", {-2.1f, -1.3f, -1.6f}, {0.25f, 1.0f, -0.15f}, 55.0f, 7},
-};
 
 int max_channel_difference(const Image& a, const Image& b, const std::vector<std::uint8_t>& mask = {}) {
     if (a.width != b.width || a.height != b.height) return 256;
@@ -121,20 +49,6 @@ int max_channel_difference(const Image& a, const Image& b, const std::vector<std
         for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(a.rgba[p * 4 + c]) - int(b.rgba[p * 4 + c])));
     }
     return worst;
-}
-
-// Where failing renders are kept: the build folder the tests run in.
-std::string keep_dir() {
-    const fs::path dir = fs::absolute("render-test-output");
-    fs::create_directories(dir);
-    return dir.string();
-}
-
-std::string keep(const std::string& name, const Image& image) {
-    const std::string path = keep_dir() + "/" + name + ".png";
-    const Status written = write_png(path, image);
-    if (!written) ADD_FAILURE() << written.error();
-    return path;
 }
 
 // The mask as a picture: compared pixels white.
@@ -188,7 +102,7 @@ TEST_P(ReferenceMatch, RandomCubeMapThroughEveryLayout) {
     gl->renderer()->set_cube_map(*loaded);
     gl->renderer()->set_normal_map(normal_map);
 
-    for (const View& view : kViews) {
+    for (const Viewpoint& view : kViews) {
         const Frame frame = make_frame(part, view.eye, view.up, view.fovy, view.subdivisions);
         const Image actual = gl->draw(frame);
         // The reference gets the cube map as written, not as loaded: a wrong flip or face order
@@ -395,7 +309,7 @@ TEST(FlatNormalMap, BumpMirrorEqualsMirror) {
     REQUIRE_GL();
     gl->renderer()->set_cube_map(direction_cube_map(64));
     gl->renderer()->set_normal_map(solid_image(64, 32, 128, 128, 255));
-    for (const View& view : kViews) {
+    for (const Viewpoint& view : kViews) {
         const Image mirror = gl->draw(make_frame(Part::Mirror, view.eye, view.up, view.fovy, view.subdivisions));
         const Image bumped = gl->draw(make_frame(Part::BumpMirror, view.eye, view.up, view.fovy, view.subdivisions));
         const double db = psnr(bumped, mirror);
@@ -423,7 +337,7 @@ const GlassSetting kGlassSettings[] = {
     {"densest", 3.0f, 0.0f, true},
 };
 // A third view for the glass: close and from above, with a wide lens, where the ball fills the view.
-const View kGlassViews[] = {
+const Viewpoint kGlassViews[] = {
     kViews[0],
     kViews[1],
     {"close-above", {0.35f, 1.55f, 1.25f}, {0.0f, 1.0f, 0.0f}, 70.0f, 6},
@@ -436,7 +350,7 @@ TEST(Glass, EverySettingMatchesTheReferenceOnThreeViews) {
     gl->renderer()->set_cube_map(cube);
     gl->renderer()->set_normal_map(normal_map);
     for (const GlassSetting& setting : kGlassSettings) {
-        for (const View& view : kGlassViews) {
+        for (const Viewpoint& view : kGlassViews) {
             Frame frame = make_frame(Part::Glass, view.eye, view.up, view.fovy, view.subdivisions);
             frame.ior = setting.ior, frame.dispersion = setting.dispersion, frame.fresnel = setting.fresnel;
             const Image actual = gl->draw(frame);
@@ -509,7 +423,7 @@ TEST_P(GlossyMatch, PrefilteredMapMatchesTheBruteForceIntegral) {
     gl->renderer()->set_cube_map(cube);
     // Two points per texel a side: the lobe at r = 0.25 (about 9 degrees wide) spans many of them.
     const reference::GgxIntegral integral(cube, 2 * cube.size());
-    for (const View& view : kViews) {
+    for (const Viewpoint& view : kViews) {
         Frame frame = make_frame(Part::Mirror, view.eye, view.up, view.fovy, view.subdivisions, 160);
         frame.roughness = float(roughness);
         const Image actual = gl->draw(frame);

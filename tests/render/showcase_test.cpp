@@ -16,7 +16,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,54 +26,17 @@
 #include "core/frame.hpp"
 #include "core/image.hpp"
 #include "gl/renderer.hpp"
-#include "headless/context.hpp"
 #include "native/assets.hpp"
 #include "native/files.hpp"
+#include "render/gl_fixture.hpp"
 
 namespace envmap {
 namespace {
 
 namespace fs = std::filesystem;
+using test::gl;
 
 constexpr int kSize = 512;
-
-// One OSMesa context and renderer for the run, as render_test.cpp has it.
-class GlEnvironment : public ::testing::Environment {
-public:
-    void SetUp() override {
-        Result<std::unique_ptr<HeadlessContext>> context = HeadlessContext::create(Backend::OSMesa);
-        ASSERT_TRUE(context) << context.error();
-        context_ = std::move(context).value();
-        Result<ShaderSources> shaders = load_shaders();
-        ASSERT_TRUE(shaders) << shaders.error();
-        Result<Renderer> renderer = Renderer::create(*shaders);
-        ASSERT_TRUE(renderer) << renderer.error();
-        renderer_ = std::make_unique<Renderer>(std::move(renderer).value());
-        Result<RenderTarget> target = RenderTarget::create(kSize, kSize);
-        ASSERT_TRUE(target) << target.error();
-        target_ = std::make_unique<RenderTarget>(std::move(target).value());
-    }
-    void TearDown() override {
-        target_.reset();
-        renderer_.reset();
-        context_.reset();
-    }
-    Renderer* renderer() { return target_ ? renderer_.get() : nullptr; }
-    Image draw(const Frame& frame) {
-        target_->bind();
-        renderer_->draw(frame);
-        return read_pixels(frame.width, frame.height);
-    }
-
-private:
-    std::unique_ptr<HeadlessContext> context_;
-    std::unique_ptr<Renderer> renderer_;
-    std::unique_ptr<RenderTarget> target_;
-};
-
-GlEnvironment* const gl = static_cast<GlEnvironment*>(::testing::AddGlobalTestEnvironment(new GlEnvironment));
-
-#define REQUIRE_GL() ASSERT_NE(gl->renderer(), nullptr) << "no OSMesa context or renderer (see the first failure)"
 
 Frame showcase_frame(float exposure) {
     Frame frame;

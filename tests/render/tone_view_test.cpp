@@ -10,11 +10,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <map>
-#include <memory>
 #include <random>
 #include <string>
-#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -22,8 +19,8 @@
 #include "core/frame.hpp"
 #include "core/image.hpp"
 #include "gl/renderer.hpp"
-#include "headless/context.hpp"
-#include "native/assets.hpp"
+#include "native/files.hpp"
+#include "render/gl_fixture.hpp"
 #include "render/reference.hpp"
 #include "support/test_support.hpp"
 
@@ -31,78 +28,15 @@ namespace envmap {
 namespace {
 
 namespace fs = std::filesystem;
+using test::gl;
+using test::keep;
+using test::kViews;
+using test::make_frame;
 using test::psnr;
-
-// One OSMesa context and one renderer for the whole run, as render_test.cpp has.
-class GlEnvironment : public ::testing::Environment {
-public:
-    void SetUp() override {
-        Result<std::unique_ptr<HeadlessContext>> context = HeadlessContext::create(Backend::OSMesa);
-        ASSERT_TRUE(context) << context.error();
-        context_ = std::move(context).value();
-        Result<ShaderSources> shaders = load_shaders();
-        ASSERT_TRUE(shaders) << shaders.error();
-        Result<Renderer> renderer = Renderer::create(*shaders);
-        ASSERT_TRUE(renderer) << renderer.error();
-        renderer_ = std::make_unique<Renderer>(std::move(renderer).value());
-    }
-    void TearDown() override {
-        targets_.clear();
-        renderer_.reset();
-        context_.reset();
-    }
-    Renderer* renderer() { return renderer_.get(); }
-    Image draw(const Frame& frame) {
-        auto key = std::make_pair(frame.width, frame.height);
-        auto found = targets_.find(key);
-        if (found == targets_.end()) {
-            Result<RenderTarget> target = RenderTarget::create(frame.width, frame.height);
-            if (!target) {
-                ADD_FAILURE() << target.error();
-                return {};
-            }
-            found = targets_.emplace(key, std::move(target).value()).first;
-        }
-        found->second.bind();
-        renderer_->draw(frame);
-        return read_pixels(frame.width, frame.height);
-    }
-
-private:
-    std::unique_ptr<HeadlessContext> context_;
-    std::unique_ptr<Renderer> renderer_;
-    std::map<std::pair<int, int>, RenderTarget> targets_;
-};
-
-GlEnvironment* const gl = static_cast<GlEnvironment*>(::testing::AddGlobalTestEnvironment(new GlEnvironment));
-
-#define REQUIRE_GL() ASSERT_NE(gl->renderer(), nullptr) << "no OSMesa context or renderer (see the first failure)"
+using test::Viewpoint;
 
 // The bar of the reference tests (render_test.cpp's kMinPsnr).
 constexpr double kMinPsnr = 40.0;
-
-Frame make_frame(Part part, glm::vec3 eye, glm::vec3 up, float fovy, int subdivisions, int size = 256) {
-    Frame frame;
-    frame.part = part;
-    frame.camera.eye = eye;
-    frame.camera.target = glm::vec3(0.0f);
-    frame.camera.up = up;
-    frame.camera.fovy_degrees = fovy;
-    frame.width = frame.height = size;
-    frame.subdivisions = subdivisions;
-    return frame;
-}
-
-struct Eye {
-    const char* name;
-    glm::vec3 eye, up;
-    float fovy;
-    int subdivisions;
-};
-const Eye kCameras[] = {
-    {"front-oblique", {1.2f, 0.8f, 2.5f}, {0.0f, 1.0f, 0.0f}, 45.0f, 6},
-    {"below-behind", {-2.1f, -1.3f, -1.6f}, {0.25f, 1.0f, -0.15f}, 55.0f, 7},
-};
 
 void dump(const std::string& name, const Image& render, const Image& expected) {
     const char* dir = std::getenv("ENVMAP_RENDER_TEST_DUMP");
@@ -111,14 +45,6 @@ void dump(const std::string& name, const Image& render, const Image& expected) {
     const std::string prefix = std::string(dir) + "/" + name;
     for (const Status& written : {write_png(prefix + "-render.png", render), write_png(prefix + "-reference.png", expected)})
         if (!written) ADD_FAILURE() << written.error();
-}
-
-std::string keep(const std::string& name, const Image& image) {
-    const fs::path dir = fs::absolute("render-test-output");
-    fs::create_directories(dir);
-    const std::string path = (dir / (name + ".png")).string();
-    if (Status written = write_png(path, image); !written) ADD_FAILURE() << written.error();
-    return path;
 }
 
 // A cube map of half-float faces, every texel (r, g, b) of the bits given.
@@ -314,7 +240,7 @@ TEST(ToneMaps, EightBitToneMappedMatchesTheReferenceInEveryPart) {
     gl->renderer()->set_cube_map(cube);
     gl->renderer()->set_normal_map(normal_map);
     for (int part = 1; part <= kPartCount; ++part) {
-        const Eye& camera = kCameras[part % 2];
+        const Viewpoint& camera = kViews[part % 2];
         Frame frame = make_frame(Part(part), camera.eye, camera.up, camera.fovy, camera.subdivisions);
         frame.exposure = part == 5 ? 0.0f : 1.5f;
         frame.tonemap = part % 2 ? Tonemap::Reinhard : Tonemap::Aces;
@@ -343,7 +269,7 @@ TEST(Hdr, RandomRadianceMatchesTheReferenceInEveryPartWithAndWithoutMipmaps) {
     for (const bool mipmaps : {false, true}) {
         for (int part = 1; part <= kPartCount; ++part) {
             if (mipmaps && part == 4) continue;
-            const Eye& camera = kCameras[part % 2];
+            const Viewpoint& camera = kViews[part % 2];
             Frame frame = make_frame(Part(part), camera.eye, camera.up, camera.fovy, camera.subdivisions);
             frame.mipmaps = mipmaps;
             frame.exposure = -1.0f;
@@ -370,7 +296,7 @@ TEST(Hdr, GlossyFromHalfFloatsRoughlyMatchesTheIntegral) {
     gl->renderer()->set_cube_map(cube);
     const reference::GgxIntegral integral(cube, 96);
     for (const double roughness : {0.5, 1.0}) {
-        Frame frame = make_frame(Part::Mirror, kCameras[0].eye, kCameras[0].up, kCameras[0].fovy, 6, 160);
+        Frame frame = make_frame(Part::Mirror, kViews[0].eye, kViews[0].up, kViews[0].fovy, 6, 160);
         frame.roughness = float(roughness);
         frame.mipmaps = true;
         const Image actual = gl->draw(frame);
@@ -397,7 +323,7 @@ TEST(DebugViews, EveryViewOfEveryPartMatchesTheReference) {
     for (int part = 1; part <= kPartCount; ++part) {
         for (const View view : {View::Direction, View::Face, View::Uv}) {
             if (view == View::Uv && part != 4) continue;
-            for (const Eye& camera : kCameras) {
+            for (const Viewpoint& camera : kViews) {
                 Frame frame = make_frame(Part(part), camera.eye, camera.up, camera.fovy, camera.subdivisions);
                 frame.view = view;
                 frame.exposure = 2.0f;  // debug views are not tone mapped
@@ -445,7 +371,7 @@ TEST(DebugViews, FaceViewShowsEachFacesColourAtItsCentre) {
 TEST(DebugViews, UvWhereThereIsNoNormalMapDrawsTheShadedPicture) {
     REQUIRE_GL();
     gl->renderer()->set_cube_map(test::random_cube_map(16, 8181));
-    Frame frame = make_frame(Part::Mirror, kCameras[0].eye, kCameras[0].up, kCameras[0].fovy, 5, 64);
+    Frame frame = make_frame(Part::Mirror, kViews[0].eye, kViews[0].up, kViews[0].fovy, 5, 64);
     const Image shaded = gl->draw(frame);
     frame.view = View::Uv;
     EXPECT_EQ(gl->draw(frame).rgba, shaded.rgba);
