@@ -25,11 +25,15 @@ std::uint32_t big_endian32(std::string_view bytes, std::size_t at) {
 }
 
 // What a walk over a PNG's chunks finds: whether every chunk up to IEND is there, how many bytes
-// of compressed pixel data (IDAT) it holds, and where the IHDR's data starts.
+// of compressed pixel data (IDAT) it holds, where the IHDR's data starts, and whether the first
+// IDAT chunk is empty (stb_image 2.27 then copies its 0 bytes to a null buffer: undefined
+// behaviour that UBSan reports; found by fuzz_images).
 struct PngChunks {
     bool complete = false;
     std::uint64_t idat_bytes = 0;
     std::size_t ihdr = 0;
+    int idat_chunks = 0;
+    bool empty_first_idat = false;
 };
 
 PngChunks walk_png(std::string_view bytes) {
@@ -40,7 +44,10 @@ PngChunks walk_png(std::string_view bytes) {
         if (type == "IEND") return chunks.complete = true, chunks;
         if (length > bytes.size() - at - 8 || bytes.size() - at - 8 - length < 4) break;  // runs past the end
         if (type == "IHDR" && length >= 13 && !chunks.ihdr) chunks.ihdr = at + 8;
-        if (type == "IDAT") chunks.idat_bytes += length;
+        if (type == "IDAT") {
+            if (chunks.idat_chunks++ == 0 && length == 0) chunks.empty_first_idat = true;
+            chunks.idat_bytes += length;
+        }
         at += 12 + std::size_t(length);
     }
     return chunks;
@@ -171,6 +178,7 @@ Result<ImageInfo> read_image_info(std::string_view bytes, const std::string& nam
     const PngChunks chunks = png ? walk_png(bytes) : PngChunks{};
     if (png ? !chunks.complete : !jpeg_complete(bytes))
         return Error{name + ": truncated " + (png ? "PNG" : "JPEG") + " (the file ends early)"};
+    if (chunks.empty_first_idat) return Error{name + ": cannot decode (corrupt PNG: its first IDAT chunk is empty)"};
 
     auto too_large = [&](std::uint64_t width, std::uint64_t height) {
         return Error{name + ": " + std::to_string(width) + "x" + std::to_string(height) +

@@ -155,6 +155,21 @@ TEST(DecodeImageErrors, NotAnImage) {
     expect_refused(test::kPngSignature.substr(0, 5), {"not a PNG, JPEG or Radiance .hdr"});
 }
 
+// An empty first IDAT chunk (then the real one): stb_image 2.27 would copy its 0 bytes to a null
+// buffer, which UBSan reports (fuzz_images found it); refused before stb_image sees the file. An
+// empty IDAT after a real one is harmless and decodes.
+TEST(DecodeImageErrors, PngWhoseFirstIdatChunkIsEmpty) {
+    const std::string samples(2 * 2 * 4, '\x7f');
+    std::string filtered;
+    for (int y = 0; y < 2; ++y) filtered += '\0' + samples.substr(y * 8, 8);
+    const std::string head = test::kPngSignature + test::png_ihdr(2, 2, 8, 6);
+    const std::string data = test::png_chunk("IDAT", test::zlib_stored(filtered)), empty = test::png_chunk("IDAT", "");
+    expect_refused(head + empty + data + test::png_chunk("IEND", ""), {"corrupt PNG", "first IDAT chunk is empty"});
+    Result<Image> later = decode_image(head + data + empty + test::png_chunk("IEND", ""), "later.png");
+    ASSERT_TRUE(later) << later.error();
+    EXPECT_EQ(later->rgba, std::vector<std::uint8_t>(samples.begin(), samples.end()));
+}
+
 TEST(DecodeImageErrors, TruncatedPng) {
     const std::string png = test::png_of(test::random_image(32, 32, 1));
     expect_refused(png.substr(0, png.size() / 2), {"truncated PNG"});
