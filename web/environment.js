@@ -91,15 +91,10 @@ export async function convertFile(url, bytes, limits, progress) {
 export async function decodeRadiance(url, bytes, flip, limits) {
   const E = await module();
   put(E, bytes);
-  const error = E.ccall('environment_decode', 'string', ['number', 'string', 'number', 'number', 'number'],
-                        [bytes.length, url, ...limits.split(' ').map(Number)]);
+  const error = E.ccall('environment_decode', 'string', ['number', 'string', 'number', 'number', 'number', 'number'],
+                        [bytes.length, url, flip ? 1 : 0, ...limits.split(' ').map(Number)]);
   if (error) throw new Error(error);
-  const [face] = takeFaces(E, url, 1);
-  if (flip) {
-    const row = face.width * 4, rows = face.pixels, copy = rows.slice();
-    for (let y = 0; y < face.height; ++y) rows.set(copy.subarray((face.height - 1 - y) * row, (face.height - y) * row), y * row);
-  }
-  return face;
+  return takeFaces(E, url, 1)[0];
 }
 
 export {isRadiance};

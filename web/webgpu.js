@@ -7,7 +7,8 @@
 // Not here yet (the page says so and offers WebGL2): roughness above 0 and shader editing, which
 // need their own prefilter passes (WebGPU has no generateMipmap).
 
-// Why WebGPU cannot draw here, in a sentence a student can act on; null when it can.
+// The renderer on a new device, or an Error that says why WebGPU cannot draw here, in a sentence a
+// student can act on. onLost(reason, message) hears of every loss of the device.
 export async function startWebGPU(canvas, onLost) {
   if (!navigator.gpu) throw new Error('This browser has no WebGPU (navigator.gpu is missing). Use a current Chrome or Edge, or WebGL2.');
   let adapter = null;

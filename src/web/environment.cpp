@@ -78,11 +78,11 @@ EMSCRIPTEN_KEEPALIVE const char* environment_convert(int length, const char* nam
 }
 
 // One face file in the buffer (a Radiance .hdr face of a folder), its header checked against the
-// limits (as a face of six, half floats) before it is decoded as the native build does; the page's
-// module checks it again with the other five. "" when decoded: environment_face(0) has it, rows
-// top first, and environment_width/height its size.
-EMSCRIPTEN_KEEPALIVE const char* environment_decode(int length, const char* name, int max_cube_face, int max_texture,
-                                                    double max_bytes) {
+// limits (as a face of six, half floats) before it is decoded as the native build does, and turned
+// upside down if `flip` (the course's layout); the page's module checks it again with the other
+// five. "" when decoded: environment_face(0) has it, and environment_width/height its size.
+EMSCRIPTEN_KEEPALIVE const char* environment_decode(int length, const char* name, int flip, int max_cube_face,
+                                                    int max_texture, double max_bytes) {
     cube_map = {};
     const TextureLimits limits = device_limits(max_cube_face, max_texture, max_bytes);
     Result<ImageInfo> info = read_image_info(bytes(length), name);
@@ -97,6 +97,7 @@ EMSCRIPTEN_KEEPALIVE const char* environment_decode(int length, const char* name
     file = {};
     if (!image) return reply(image.error());
     cube_map.faces[0] = std::move(image).value();
+    if (flip) flip_rows(cube_map.faces[0]);
     return reply({});
 }
 
