@@ -16,7 +16,7 @@ import os from 'node:os';
 import path from 'node:path';
 import {fileURLToPath} from 'node:url';
 
-import {codeBytes, describeBrowser, frameTimes, launchBrowser, loadPage} from './lib/browser.mjs';
+import {codeBytes, describeBrowser, firstFrameCode, frameTimes, launchBrowser, loadPage} from './lib/browser.mjs';
 import {serve} from '../web/serve.mjs';
 import {median, summary} from './lib/stats.mjs';
 import {writeReport} from './lib/report.mjs';
@@ -169,6 +169,10 @@ async function browserBench(options, config, base) {
 
     for (const page of PAGE_ORDER) results.code[page] = await codeBytes(browser, pageUrl(base, page, {cubemap: '/textures/sky'}));
     log('code bytes (gzip):', PAGE_ORDER.map((p) => `${p} ${results.code[p].gzip}`).join(', '));
+    const first = (results.firstFrameCode = await firstFrameCode(browser, pageUrl(base, 'ours', {cubemap: '/textures/sky'}),
+                                                                  path.join(BUILD, 'web', 'site')));
+    log(`ours before the first frame (gzip): code ${first.code} (target ${first.targets.code}), ` +
+        `index.html ${first.html} (target ${first.targets.html})`);
 
     // First frame and frame time per part, for each texture set.
     for (const set of config.sets) {

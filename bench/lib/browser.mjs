@@ -6,8 +6,12 @@
 // - frame time: draw + 1x1 readPixels, on demand, repeated; the peers expose window.bench, and our
 //   page's wasm module is caught as createEnvmap() resolves (nothing in web/ is changed for this).
 // - code bytes: every response body the page receives, textures aside, raw and gzip -9.
+// - code before the first frame: what had finished loading when data-state became "ready", textures
+//   and the HTML document aside, gzip -9 (tests/web/first-frame-bytes.mjs, as budget.test.mjs counts it).
 import {gzipSync} from 'node:zlib';
 import {chromium} from 'playwright-core';
+
+import {CODE_TARGET, HTML_TARGET, bytesBefore} from '../../tests/web/first-frame-bytes.mjs';
 
 export const CHROMIUM = process.env.ENVMAP_CHROMIUM || '/usr/bin/chromium';
 export const FLAGS = [
@@ -20,6 +24,7 @@ export const FLAGS = [
 
 // Runs in every page before its own scripts.
 function instrument() {
+  performance.setResourceTimingBufferSize(100000);  // every resource, for the code before the first frame
   const B = (window.__bench = {});
   let factory;
   Object.defineProperty(window, 'createEnvmap', {
@@ -162,4 +167,12 @@ export async function codeBytes(browser, url) {
   files.sort((a, b) => b.gzip - a.gzip);
   const total = files.reduce((t, f) => ({raw: t.raw + f.raw, gzip: t.gzip + f.gzip}), {raw: 0, gzip: 0});
   return {files, ...total};
+}
+
+// The code before the first frame of one load of url, from the site folder's files: {files: [{path,
+// raw, gzip}], code (gzip total), html (index.html's gzip), targets: {code, html}}.
+export async function firstFrameCode(browser, url, site) {
+  const loaded = await loadPage(browser, url);
+  await loaded.close();
+  return {...bytesBefore(loaded.resources, loaded.ready, site), targets: {code: CODE_TARGET, html: HTML_TARGET}};
 }

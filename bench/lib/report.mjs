@@ -9,7 +9,8 @@ const kb = (bytes) => `${(bytes / 1024).toFixed(1)} KB`;
 const table = (head, rows) =>
   [`| ${head.join(' | ')} |`, `| ${head.map(() => '---').join(' | ')} |`, ...rows.map((r) => `| ${r.join(' | ')} |`)].join('\n');
 const ratioText = (s) => `${fmt(s.median, 2)}× [${fmt(s.min, 2)}–${fmt(s.max, 2)}]`;
-const verdict = (s, target) => (s.median <= target ? '**met**' : `**missed** (${fmt(s.median / target, 2)}× the target)`);
+const within = (value, target) => (value <= target ? '**met**' : `**missed** (${fmt(value / target, 2)}× the target)`);
+const verdict = (s, target) => within(s.median, target);
 
 function targetRows(results) {
   const rows = [];
@@ -34,7 +35,12 @@ function targetRows(results) {
   const bundle = c.three.files.find((f) => f.path.endsWith('.js')) || c.three;
   const code = c.ours.gzip / bundle.gzip;
   rows.push(['page code, gzip', `≤ 1/4 of ${P.three.label}'s bundle`, kb(c.ours.gzip), kb(bundle.gzip), `${fmt(code, 2)}×`,
-             code <= TARGETS.codeThree ? '**met**' : `**missed** (${fmt(code / TARGETS.codeThree, 2)}× the target)`]);
+             within(code, TARGETS.codeThree)]);
+  const f = results.firstFrameCode;  // absent from runs before it was measured
+  if (f) {
+    rows.push(['code before the first frame, gzip', `≤ ${kb(f.targets.code)}`, kb(f.code), '', '', within(f.code, f.targets.code)]);
+    rows.push(['HTML document, gzip', `≤ ${kb(f.targets.html)}`, kb(f.html), '', '', within(f.html, f.targets.html)]);
+  }
   return rows;
 }
 
@@ -101,6 +107,22 @@ function codeTable(results) {
     return [results.pages[p].label, kb(c.raw), kb(c.gzip), files];
   });
   return table(['page', 'raw', 'gzip -9', 'files (gzip)'], rows);
+}
+
+// Ours, before the first frame: what had finished loading when the page set data-state="ready".
+function firstFrameCodeTable(results) {
+  const f = results.firstFrameCode;
+  if (!f) return '';
+  const files = f.files.map((file) => `${file.path.slice(1)} ${kb(file.gzip)}`).join(', ');
+  const raw = f.files.reduce((total, file) => total + file.raw, 0);
+  return `\n\nBefore the first frame: what ${results.pages.ours.label} had finished loading when it set
+\`data-state="ready"\` (its benchmark view; textures and the HTML document aside, each file of the
+built site as \`gzip -9\`; \`tests/web/budget.test.mjs\` holds it to a ceiling), and the HTML document:
+
+${table(['', 'raw', 'gzip -9', 'target', 'files (gzip)'], [
+    ['code before the first frame', kb(raw), kb(f.code), `≤ ${kb(f.targets.code)}: ${within(f.code, f.targets.code)}`, files],
+    ['HTML document (index.html)', '', kb(f.html), `≤ ${kb(f.targets.html)}: ${within(f.html, f.targets.html)}`, ''],
+  ])}`;
 }
 
 function nativeTables(results) {
@@ -221,7 +243,7 @@ ${chart('frame-time')}
 
 Everything the page receives except the textures, raw and as \`gzip -9\` would send it.
 
-${codeTable(results)}
+${codeTable(results)}${firstFrameCodeTable(results)}
 
 ## Native (headless renderer)
 

@@ -1,4 +1,4 @@
-// Runs the browser tests (page.test.mjs) with node's test runner, after checking what they need:
+// Runs the browser tests (page.test.mjs, budget.test.mjs) with node's test runner, after checking what they need:
 // the built page, playwright-core and Chromium. Without them it says what is missing and exits 77,
 // which ctest reports as skipped; with ENVMAP_REQUIRE_WEB=1 (scripts/test) that is a failure.
 import {spawnSync} from 'node:child_process';
@@ -27,6 +27,7 @@ if (missing.length) {
   console.log(`web browser tests: missing ${missing.join('; ')}`);
   process.exit(process.env.ENVMAP_REQUIRE_WEB === '1' ? 1 : 77);
 }
-const result = spawnSync(process.execPath, ['--test', '--test-concurrency=1', path.join(here, 'page.test.mjs')],
+const tests = ['page.test.mjs', 'budget.test.mjs'].map((name) => path.join(here, name));
+const result = spawnSync(process.execPath, ['--test', '--test-concurrency=1', ...tests],
                          {stdio: 'inherit', env: {...process.env, ENVMAP_WEB_SITE: site}});
 process.exit(result.status ?? 1);

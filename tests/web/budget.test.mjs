@@ -1,0 +1,68 @@
+// The byte budget of the course page's first frame (run through run.mjs, like page.test.mjs):
+// gzip -9 of the code that had finished loading when the page first set data-state="ready" (JS,
+// wasm, CSS, shaders; textures and the HTML document aside), and of the HTML document on its own.
+// See first-frame-bytes.mjs. Measured for the default page and for the benchmark's view.
+import assert from 'node:assert/strict';
+import {after, before, describe, test} from 'node:test';
+
+import {launch} from './browser.mjs';
+import {CODE_TARGET, HTML_TARGET, firstFrameBytes} from './first-frame-bytes.mjs';
+import {serve} from '../../web/serve.mjs';
+
+// A ratchet: the issue's target is 25 KB (CODE_TARGET); each lowering towards it is a commit.
+const CODE_CEILING_KB = 70;
+const CODE_CEILING = CODE_CEILING_KB * 1024;
+
+const SITE = process.env.ENVMAP_WEB_SITE;
+const TIMEOUT = 90_000;  // SwiftShader on a busy 2-core machine
+const VIEWS = {
+  'the default page': '',
+  // bench/run.mjs's pageUrl() for our page with its own sky (the first-frame and code figures).
+  "the benchmark's view": '?part=3&animate=0&size=512x512&eye=0,0,3&subdivisions=6',
+};
+
+let server, browser;
+before(async () => {
+  server = await serve({'/': SITE}, {lifetimeMs: 10 * 60_000});  // closes itself should after() never run
+  browser = await launch();
+});
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+const kb = (bytes) => `${(bytes / 1024).toFixed(1)} KB`;
+const against = (bytes, limit, name) =>
+  `${name} ${kb(limit)}: ${bytes <= limit ? 'met' : `over by ${kb(bytes - limit)}`}`;
+
+for (const [view, query] of Object.entries(VIEWS)) {
+  describe(`first frame of ${view} (/${query})`, {timeout: 3 * TIMEOUT}, () => {
+    let measured;
+    before(async () => {
+      measured = await firstFrameBytes(browser, server.url + query, {site: SITE, timeoutMs: TIMEOUT});
+    });
+
+    test('something was measured: a .wasm and a .js, nothing from textures/ nor an image', () => {
+      const paths = measured.files.map((f) => f.path);
+      assert.ok(paths.some((p) => p.endsWith('.wasm')), `no .wasm among ${paths.join(', ')}`);
+      assert.ok(paths.some((p) => p.endsWith('.js')), `no .js among ${paths.join(', ')}`);
+      assert.deepEqual(paths.filter((p) => p.startsWith('/textures/') || /\.(png|jpe?g|hdr)$/i.test(p)), []);
+      assert.ok(!paths.some((p) => /\/(index\.html)?$/.test(p)), 'the HTML document is budgeted on its own');
+    });
+
+    test(`the code before the first frame is at most ${CODE_CEILING_KB} KB gzip (target ${kb(CODE_TARGET)})`, (t) => {
+      t.diagnostic(`code before the first frame of ${view}, gzip -9:`);
+      for (const f of measured.files)
+        t.diagnostic(`  ${f.path.padEnd(28)} ${String(f.raw).padStart(8)} raw ${String(f.gzip).padStart(7)} gzip`);
+      t.diagnostic(`  ${'total'.padEnd(28)} ${String(measured.code).padStart(20)} gzip = ${kb(measured.code)}; ` +
+                   `${against(measured.code, CODE_CEILING, 'ceiling')}; ${against(measured.code, CODE_TARGET, 'target')}`);
+      assert.ok(measured.code <= CODE_CEILING, `${kb(measured.code)} of code before the first frame, over the ` +
+                `${CODE_CEILING_KB} KB ceiling: ${measured.files.map((f) => `${f.path} ${f.gzip}`).join(', ')}`);
+    });
+
+    test(`the HTML document is at most ${kb(HTML_TARGET)} gzip`, (t) => {
+      t.diagnostic(`index.html ${measured.html} gzip = ${kb(measured.html)}; ${against(measured.html, HTML_TARGET, 'target')}`);
+      assert.ok(measured.html <= HTML_TARGET, `index.html is ${kb(measured.html)} gzip, over ${kb(HTML_TARGET)}`);
+    });
+  });
+}
