@@ -142,7 +142,7 @@ function addStyle() {
 //   page.reset()     -> back to the file's own program
 //   page.alert(text) -> the page's alert over the picture ('' hides it)
 //   page.store(text) -> keeps the edits in this browser (null forgets them)
-//   page.compare()   -> {line, heat: ImageData} of this view against the reference, or {error}
+//   page.compare()   -> a promise of {line, heat: ImageData} of this view against the reference, or {error}
 // `text` is what the editor starts with (the file, or the stored edits the reader asked back).
 export function openEditor({listing, path, original, text, page}) {
   addStyle();
@@ -207,9 +207,10 @@ export function openEditor({listing, path, original, text, page}) {
   const heat = document.createElement('canvas');
   const line = document.createElement('p');
   result.append(heat, line);
-  button('Compare with the reference', () => {
-    const {error, heat: picture, line: text} = page.compare();
+  button('Compare with the reference', async () => {
     result.hidden = false;
+    line.textContent = 'Comparing…';
+    const {error, heat: picture, line: text} = await page.compare().catch((failure) => ({error: failure.message}));
     line.textContent = error || text;
     heat.hidden = !!error;
     if (error) return;

@@ -1,5 +1,6 @@
-// Environments that are not six PNG or JPEG faces over http, loaded by main.js only when one is
-// chosen: files the reader drops on the page or chooses (six faces, a folder, or one file), one file
+// What the first frame does not need of the core, loaded by the page only when asked for: the
+// picture checks (comparePictures), and environments that are not six PNG or JPEG faces over http,
+// loaded when one is chosen: files the reader drops on the page or chooses (six faces, a folder, or one file), one file
 // as the whole environment (cubemap=pictures/sky.hdr: a panorama, a cross or a strip), and Radiance
 // .hdr faces. The work is the core's, in a second wasm module (src/web/environment.cpp, fetched on
 // first use): the same decoders, checks and messages as natively. Nothing leaves the machine: dropped
@@ -14,6 +15,24 @@ const module = () => (environment ??= import('./envmap-environment.js').then(({d
 const IMAGE = /\.(png|jpe?g|hdr)$/i;
 const isRadiance = (bytes) => /^#\?(RADIANCE|RGBE)\b/.test(String.fromCharCode(...bytes.subarray(0, 12)));
 const megabytes = (n) => (n / 1048576).toFixed(n < 10485760 ? 1 : 0);
+
+// Two pictures of the page's current view (`view`: its envmap_view_options), both `width` x
+// `height` RGBA with the top row first, compared as envmap-render --compare does. Resolves to
+// {psnr, off, compared, pixels, matches, threshold, heat: ImageData}, or throws the reason.
+export async function comparePictures(reference, picture, width, height, view, name) {
+  const E = await module();
+  const at = E._environment_pictures(width, height);
+  if (!at) throw new Error(`${name}: ${width}x${height} is larger than any picture this page draws`);
+  E.HEAPU8.set(reference, at);
+  E.HEAPU8.set(picture, at + reference.length);
+  const error = E.ccall('environment_compare', 'string', ['string', 'number', 'number', 'string'], [view, width, height, name]);
+  if (error) throw new Error(error);
+  const [psnr, off, compared, pixels, matches, threshold] = E.ccall('environment_compare_line', 'string', [], []).split(' ');
+  const heat = E._environment_heat_map();
+  return {psnr: psnr === 'inf' ? Infinity : Number(psnr), off: Number(off), compared: Number(compared), pixels: Number(pixels),
+          matches: matches === '1', threshold: Number(threshold),
+          heat: new ImageData(new Uint8ClampedArray(E.HEAPU8.slice(heat, heat + width * height * 4)), width, height)};
+}
 
 // All the bytes of a stream, telling `progress(text)` how far it is when it is large.
 async function readAll(stream, total, name, progress) {
@@ -107,19 +126,22 @@ export async function loadFileUrl(url, {limits, progress}) {
 
 // The files of a drop or of the "Choose…" inputs: one image file is the whole environment; more
 // are six faces (and anything else), matched by the layouts' names as a folder's are.
-// `page` is main.js's: match(names) -> {flip, names} or throws; decodeFace(name, bytes, flip);
+// `page` is the page's: decodeFace(name, bytes, flip);
 // limits(); progress(text).
 export async function loadFiles(fileList, page) {
   const files = [...fileList].filter((file) => IMAGE.test(file.name));
   const what = describe(fileList);
   if (!files.length) throw new Error(`${what}: no PNG, JPEG or .hdr image there`);
   if (files.length === 1) return convertFile(files[0].name, await fileBytes(files[0], page.progress), page.limits(), page.progress);
-  const {flip, names} = page.match(files.map((file) => file.name), what);
+  const E = await module();
+  const [flip, ...names] = E.ccall('environment_match_faces', 'string', ['string', 'string'],
+                                   [files.map((file) => file.name).join('\n'), what]).split('\n');
+  if (flip.startsWith('!')) throw new Error(flip.slice(1));
   let loaded = 0;
   page.progress(`Loading 0 / 6 faces from ${what}`);
   return Promise.all(names.map(async (name) => {
     const file = files.find((f) => f.name === name);
-    const face = await page.decodeFace(name, await fileBytes(file, () => {}), flip);
+    const face = await page.decodeFace(name, await fileBytes(file, () => {}), flip === '1');
     page.progress(`Loading ${++loaded} / 6 faces from ${what}`);
     return face;
   }));

@@ -1,36 +1,29 @@
-// The course page: DOM, fetches, image decoding and input. The scene itself (URL values, camera,
-// textures, drawing) lives in C++ (src/web/main.cpp), compiled to envmap.wasm; this file calls its
-// exported functions. Every message reaches the page as text (textContent), never as HTML.
+// The course page, up to its first frame: the wasm (envmap.wasm, the core and the renderer in C++,
+// src/web/main.cpp) with its own small glue, the fetches and the image decoding, the canvas and its
+// context, and the drawing loop. Everything the first frame does not need (the controls, the
+// source listings, the editor, the checks, other environments) is web/controls.js, loaded once the
+// first frame is out. Every message reaches the page as text (textContent), never as HTML.
 'use strict';
 (() => {
   const $ = (id) => document.getElementById(id);
   const body = document.body;
   const canvas = $('view');
-  // The vertex and fragment stages of every part, and the roughness prefilter (compiled only when used).
-  const SHADERS = ['shaders/envmap.vert', 'shaders/envmap.frag', 'shaders/prefilter.frag'];
-  const WGSL = 'shaders/envmap.wgsl';  // the WebGPU twin of both stages
-  const DEFAULT_CUBEMAP = 'textures/sky';
-  const DEFAULT_NORMALMAP = 'textures/normalmap.png';
-  // The core's first cube-map layout and its file extensions (cubemap.cpp), known before the wasm
-  // is, so that faces download while it compiles: the default sky's (tools/make_textures.cpp), and
-  // a cubemap= folder's if it has that layout. findLayout checks these against the core's.
-  const FIRST_LAYOUT = 'posx negx posy negy posz negz'.split(' ');
-  const EXTENSIONS = ['.png', '.jpg', '.jpeg', '.hdr'];
-  // One file as the whole environment (a panorama, a cross, a strip), by its extension.
-  const ONE_FILE = /\.(png|jpe?g|hdr)$/i;
-  const early = new Map();  // url -> its fetch, started at once
+  // From index.html's head: the core's first cube-map layout and its extensions (written in at
+  // build time from the C++), the default textures and the shader files; and the downloads it
+  // started (url -> its fetch).
+  const SITE = window.envmapSite, early = window.envmapEarly;
+  SITE.oneFile = new RegExp(`(${SITE.extensions.map((extension) => extension.replace('.', '\\.')).join('|')})$`, 'i');
   let probe = null;  // {folder, extension: a promise} of the early look at a cubemap= folder
-  const TITLES = ['', 'Cube-mapped sphere', 'Environment background', 'Mirror sphere', 'Bump-mapped mirror', 'Glass ball'];
-  const PARTS = TITLES.length - 1;
 
   // Which backend draws (backend=, checked again by C++ with the other settings): WebGL2, or WebGPU
   // (web/webgpu.js, loaded only then). The two cannot share a canvas, so this is decided first.
   const BACKEND = new URLSearchParams(location.search).get('backend') === 'webgpu' ? 'webgpu' : 'webgl2';
   body.dataset.backend = BACKEND;
   let gpu = null;  // the WebGPU renderer
-  let M = null;  // the wasm module
+  let W = null;  // the wasm's exports
   let generation = 0;  // of cube-map loads: a newer choice makes older faces stale
   const progress = {faces: 0, normalMap: false};
+  const hooks = {};  // what web/controls.js adds once it is in: environment(faces), dropped(transfer)
 
   function fail(message) {
     console.error(`envmap: ${message}`);
@@ -50,19 +43,16 @@
     link.className = 'offer';
     return link;
   }
-
-  function showProgress() {
-    if (body.dataset.state !== 'error') $('progress').textContent = `Loading ${progress.faces} / 6 faces` +
-      (progress.normalMap ? ', normal map ✓' : ', normal map …');
-  }
+  const showStatus = (text) => body.dataset.state !== 'error' && ($('progress').textContent = text);
+  const showProgress = () => showStatus(`Loading ${progress.faces} / 6 faces` +
+                                        (progress.normalMap ? ', normal map ✓' : ', normal map …'));
 
   // From the first moment, files dropped anywhere on the page are the page's: the browser would
-  // otherwise leave the page to show them. Once the page is up they become the environment.
-  let dropped = null;
+  // otherwise leave the page to show them. Once the controls are in they become the environment.
   document.addEventListener('dragover', (e) => e.preventDefault());
   document.addEventListener('drop', (e) => {
     e.preventDefault();
-    dropped?.(e.dataTransfer);
+    hooks.dropped?.(e.dataTransfer);
   });
   // The module for environments other than six PNG or JPEG faces (web/environment.js), on first use.
   const environment = () => import('./environment.js');
@@ -74,12 +64,136 @@
     return;
   }
 
-  // Calls into C++: strings in, "" or a message out.
-  const call = (name, ...args) =>
-    M.ccall(name, 'string', args.map((a) => (typeof a === 'string' ? 'string' : 'number')), args);
+  // The wasm's glue. envmap.wasm is a standalone module: its imports are the WebGL calls of the
+  // renderer (forwarded to `gl`, with GL's integer names for WebGL's objects), the browser's Math
+  // functions (src/web/js_math.cpp) and three calls of the page's own. Strings cross as UTF-8 in
+  // the wasm's memory, which can grow: the views are made afresh for each use.
+  let gl = null;
+  const images = [null];  // the decoded images C++ knows by handle (envmap_cube_map, envmap_normal_map)
+  const heap = () => new Uint8Array(W.memory.buffer);
+  const i32 = () => new Int32Array(W.memory.buffer);
+  const f32 = () => new Float32Array(W.memory.buffer);
+  const decoder = new TextDecoder(), encoder = new TextEncoder();
+  const text = (at, length) => {
+    const bytes = heap();
+    return decoder.decode(bytes.subarray(at, length === undefined ? bytes.indexOf(0, at) : at + length));
+  };
+  // Calls an export with numbers and strings; a string comes back as text where `string`.
+  function run(name, args, string) {
+    const held = [];
+    const values = args.map((arg) => {
+      if (typeof arg !== 'string') return arg;
+      const bytes = encoder.encode(arg), at = W.malloc(bytes.length + 1);
+      heap().set(bytes, at);
+      heap()[at + bytes.length] = 0;
+      held.push(at);
+      return at;
+    });
+    try {
+      const result = W[name](...values);
+      return string ? text(result) : result;
+    } finally {
+      held.forEach(W.free);
+    }
+  }
+  const call = (name, ...args) => run(name, args, true);  // "" or a message
+  const invoke = (name, ...args) => run(name, args, false);  // a number, or nothing
   const check = (message) => {
     if (message) throw new Error(message);
   };
+  function imports() {
+    const objects = [null];  // GL names -> WebGL objects (0 is none)
+    const put = (object) => (object ? objects.push(object) - 1 : 0);
+    const get = (name) => objects[name] ?? null;
+    const names = (count, at) => i32().subarray(at >> 2, (at >> 2) + count);
+    const make = (create) => (count, at) => names(count, at).forEach((_, i, list) => (list[i] = put(gl[create]())));
+    const remove = (method) => (count, at) => names(count, at).forEach((name) => (gl[method](get(name)), objects[name] = null));
+    const bind = (method) => (target, name) => gl[method](target, get(name));
+    const log = (method) => (name, size, lengthAt, at) => {
+      const bytes = encoder.encode(gl[method](get(name)) || '').subarray(0, Math.max(0, size - 1));
+      heap().set(bytes, at);
+      heap()[at + bytes.length] = 0;
+      if (lengthAt) i32()[lengthAt >> 2] = bytes.length;
+    };
+    const parameter = (method, logMethod) => (name, what, at) => {
+      i32()[at >> 2] = what === 0x8B84 /* INFO_LOG_LENGTH */ ? (gl[logMethod](get(name)) || '').length + 1
+                                                           : Number(gl[method](get(name), what));
+    };
+    const same = (method) => (...args) => gl[method](...args);
+    const env = {
+      glActiveTexture: same('activeTexture'), glAttachShader: (p, s) => gl.attachShader(get(p), get(s)),
+      glBindBuffer: bind('bindBuffer'), glBindFramebuffer: bind('bindFramebuffer'),
+      glBindRenderbuffer: bind('bindRenderbuffer'), glBindTexture: bind('bindTexture'),
+      glBindVertexArray: (name) => gl.bindVertexArray(get(name)),
+      glBufferData: (target, size, at, usage) => gl.bufferData(target, heap().subarray(at, at + size), usage),
+      glCheckFramebufferStatus: same('checkFramebufferStatus'), glClear: same('clear'), glClearColor: same('clearColor'),
+      glCompileShader: (name) => gl.compileShader(get(name)), glCreateProgram: () => put(gl.createProgram()),
+      glCreateShader: (type) => put(gl.createShader(type)), glCullFace: same('cullFace'),
+      glDeleteBuffers: remove('deleteBuffer'), glDeleteFramebuffers: remove('deleteFramebuffer'),
+      glDeleteRenderbuffers: remove('deleteRenderbuffer'), glDeleteTextures: remove('deleteTexture'),
+      glDeleteVertexArrays: remove('deleteVertexArray'),
+      glDeleteProgram: (name) => (gl.deleteProgram(get(name)), objects[name] = null),
+      glDeleteShader: (name) => (gl.deleteShader(get(name)), objects[name] = null),
+      glDepthFunc: same('depthFunc'), glDisable: same('disable'), glEnable: same('enable'),
+      glDrawArrays: same('drawArrays'), glDrawElements: same('drawElements'),
+      glEnableVertexAttribArray: same('enableVertexAttribArray'),
+      glFramebufferRenderbuffer: (target, attachment, kind, name) => gl.framebufferRenderbuffer(target, attachment, kind, get(name)),
+      glFramebufferTexture2D: (target, attachment, kind, name, level) =>
+        gl.framebufferTexture2D(target, attachment, kind, get(name), level),
+      glGenBuffers: make('createBuffer'), glGenFramebuffers: make('createFramebuffer'),
+      glGenRenderbuffers: make('createRenderbuffer'), glGenTextures: make('createTexture'),
+      glGenVertexArrays: make('createVertexArray'), glGenerateMipmap: same('generateMipmap'),
+      glGetProgramInfoLog: log('getProgramInfoLog'), glGetShaderInfoLog: log('getShaderInfoLog'),
+      glGetProgramiv: parameter('getProgramParameter', 'getProgramInfoLog'),
+      glGetShaderiv: parameter('getShaderParameter', 'getShaderInfoLog'),
+      glGetUniformLocation: (program, at) => put(gl.getUniformLocation(get(program), text(at))) || -1,
+      glLinkProgram: (name) => gl.linkProgram(get(name)), glPixelStorei: same('pixelStorei'),
+      glReadPixels: (x, y, width, height, format, type, at) => gl.readPixels(x, y, width, height, format, type, heap(), at),
+      glRenderbufferStorage: same('renderbufferStorage'),
+      glShaderSource: (name, count, at, lengthsAt) => {
+        let source = '';
+        for (let i = 0; i < count; ++i) {
+          const length = lengthsAt ? i32()[(lengthsAt >> 2) + i] : -1;
+          source += text(i32()[(at >> 2) + i], length < 0 ? undefined : length);
+        }
+        gl.shaderSource(get(name), source);
+      },
+      glTexParameteri: same('texParameteri'), glTexStorage2D: same('texStorage2D'),
+      glUniform1f: (location, value) => gl.uniform1f(get(location), value),
+      glUniform1i: (location, value) => gl.uniform1i(get(location), value),
+      glUniform3fv: (location, count, at) => gl.uniform3fv(get(location), f32(), at >> 2, 3 * count),
+      glUniformMatrix4fv: (location, count, transpose, at) =>
+        gl.uniformMatrix4fv(get(location), !!transpose, f32(), at >> 2, 16 * count),
+      glUseProgram: (name) => gl.useProgram(get(name)), glVertexAttribPointer: same('vertexAttribPointer'),
+      glViewport: same('viewport'),
+      envmap_bound_framebuffer: () => Math.max(0, objects.indexOf(gl.getParameter(gl.FRAMEBUFFER_BINDING))),
+      envmap_enable_extension: (at) => (gl.getExtension(text(at)) ? 1 : 0),
+      // An ImageBitmap (what the browser decoded, already oriented: WebGL reads it as it was made and
+      // ignores the UNPACK_* settings) goes in as RGBA8; a face the environment module made
+      // (web/environment.js: {width, height, pixels, hdr}, rows in GL's order) as RGBA8 or, from
+      // half floats, as RGBA16F.
+      envmap_upload_image: (target, handle) => {
+        const image = images[handle];
+        if (!image.pixels) return gl.texImage2D(target, 0, gl.RGBA8, gl.RGBA, gl.UNSIGNED_BYTE, image);
+        gl.texImage2D(target, 0, image.hdr ? gl.RGBA16F : gl.RGBA8, image.width, image.height, 0, gl.RGBA,
+                      image.hdr ? gl.HALF_FLOAT : gl.UNSIGNED_BYTE, image.pixels);
+      },
+      emscripten_notify_memory_growth: () => {},
+    };
+    for (const name of ['sin', 'cos', 'tan', 'asin', 'atan2', 'pow']) env[`Math_${name}`] = Math[name];
+    return {env, wasi_snapshot_preview1: {proc_exit: (code) => {
+      throw new Error(`envmap.wasm stopped (exit code ${code})`);
+    }}};
+  }
+  async function loadWasm() {
+    const response = early.get('envmap.wasm') || fetch('envmap.wasm');
+    const {instance} = await WebAssembly.instantiateStreaming(response, imports());
+    W = instance.exports;
+    W._initialize();
+  }
+  // Images by handle: `keep` gives one, `release` lets the old ones go (closing bitmaps).
+  const keep = (image) => images.push(image) - 1;
+  const release = (handles) => handles.forEach((handle) => (images[handle]?.close?.(), images[handle] = null));
 
   // [width, height] from a PNG's or JPEG's header; 0 for neither, null when no size is found.
   function imageSize(b) {
@@ -126,18 +240,6 @@
     }
   }
 
-  // The cube-map layouts of the core (cubemap.hpp), read from the wasm so that the page looks for
-  // exactly the names the native build does: [{stems, flip}] in the core's order, and extensions.
-  function cubeMapLayouts() {
-    const lines = M.UTF8ToString(M._envmap_layouts()).split('\n');
-    const extensions = lines.pop().split(' ');
-    const layouts = lines.map((line) => {
-      const [flip, ...stems] = line.split(' ');
-      return {flip: Number(flip), stems};
-    });
-    return {layouts, extensions};
-  }
-
   function fetchEarly(url) {
     const response = fetch(url);
     response.catch(() => {});  // an error is reported where the response is used
@@ -149,21 +251,25 @@
   // once (GET, kept for decoding), and as soon as one is found the other five are asked for too.
   // Resolves to that extension, or undefined.
   async function probeFirstLayout(folder) {
-    const urls = EXTENSIONS.map((extension) => `${folder}/${FIRST_LAYOUT[0]}${extension}`);
+    const urls = SITE.extensions.map((extension) => `${folder}/${SITE.firstLayout[0]}${extension}`);
     const found = (await Promise.all(urls.map((url) => fetchEarly(url).then((r) => r.ok, () => false)))).indexOf(true);
     urls.forEach((url, i) => i !== found && early.delete(url));
-    if (found >= 0) for (const stem of FIRST_LAYOUT.slice(1)) fetchEarly(`${folder}/${stem}${EXTENSIONS[found]}`);
-    return EXTENSIONS[found];
+    if (found >= 0) for (const stem of SITE.firstLayout.slice(1)) fetchEarly(`${folder}/${stem}${SITE.extensions[found]}`);
+    return SITE.extensions[found];
   }
 
   // Which layout and extension a folder uses. The core's order decides: for each layout in turn,
   // its first face is asked for (HEAD) with every extension at once (the first layout may have
-  // been looked for already, by probeFirstLayout).
+  // been looked for already, by probeFirstLayout). The default sky's is known.
   async function findLayout(folder) {
-    const {layouts, extensions} = cubeMapLayouts();
-    const same = layouts[0].stems.join() === FIRST_LAYOUT.join() && extensions.join() === EXTENSIONS.join();
-    if (folder === DEFAULT_CUBEMAP && same) return {layout: layouts[0], extension: '.jpg'};
-    const probed = same && probe?.folder === folder && await probe.extension;
+    const lines = call('envmap_layouts').split('\n');
+    const extensions = lines.pop().split(' ');
+    const layouts = lines.map((line) => {
+      const [flip, ...stems] = line.split(' ');
+      return {flip: Number(flip), stems};
+    });
+    if (folder === SITE.cubemap) return {layout: layouts[0], extension: SITE.cubemapExtension};
+    const probed = probe?.folder === folder && await probe.extension;
     if (probed) return {layout: layouts[0], extension: probed};
     for (const layout of layouts) {
       const found = await Promise.all(extensions.map((extension) =>
@@ -185,73 +291,57 @@
       return face;
     }));
   }
-
-  // Six decoded faces become the cube map once C++ has checked them as the native build does
-  // (square, all the same size): a ready counter of six gates the drawing. The bitmaps are kept,
-  // to build the textures again after a lost context.
-  let keptFaces = null;  // for a WebGPU device made again
-  function useCubeMap(faces) {
-    M._envmap_begin_cube_map();
-    faces.forEach(({url, width, height, hdr}, i) => check(call('envmap_face', i, width, height, hdr ? 1 : 0, url)));
-    check(call('envmap_check_faces'));
-    M.faces?.forEach((face) => face.close?.());
-    // What upload_kept_image (main.cpp) takes: the ImageBitmap, or the face with its pixels.
-    M.faces = faces.map((face) => face.image ?? face);
-    M._envmap_use_faces();
-    keptFaces = faces;
-    gpu?.setCubeMap(faces);
-    showEnvironment(faces);
-    mark('cube-map');
-  }
-
   // One file as the whole environment (cubemap=FILE), converted by the environment module.
   async function fetchOneFile(url) {
     progress.faces = 0;
     const {loadFileUrl} = await environment();
     return loadFileUrl(url, {limits: () => call('envmap_environment_limits'), progress: showStatus});
   }
-  const showStatus = (text) => body.dataset.state !== 'error' && ($('progress').textContent = text);
 
-  // Files the reader dropped or chose: six faces (matched by the layouts' names), a folder of them,
-  // or one file as the whole environment. The old environment stays until the new one is in.
-  async function useFiles(files) {
-    const mine = ++generation;
-    body.dataset.state = 'loading';
-    $('alert').hidden = true;
-    const {loadFiles} = await environment();
-    const faces = await loadFiles(files, {
-      progress: showStatus,
-      limits: () => call('envmap_environment_limits'),
-      match: (names, what) => {
-        const [flip, ...six] = call('envmap_match_faces', names.join('\n'), what).split('\n');
-        if (flip.startsWith('!')) throw new Error(flip.slice(1));
-        return {flip: flip === '1', names: six};
-      },
-      decodeFace: (name, bytes, flip) => decodeBytes(name, bytes, 0, flip),
-    });
-    if (mine !== generation) return;
-    useCubeMap(faces);
-    const select = $('cubemap'), label = faces.kind ? files.length === 1 ? files[0].name : faces[0].url : 'your files';
-    let mineOption = [...select.options].find((o) => o.value === '');
-    if (!mineOption) select.add(mineOption = new Option('', ''));
-    mineOption.textContent = `Yours: ${label}`;
-    select.value = '';
+  // Six decoded faces become the cube map once C++ has checked them as the native build does
+  // (square, all the same size), in one call. The images are kept, to build the textures again
+  // after a lost context.
+  let keptFaces = null, faceHandles = [];
+  function useCubeMap(faces) {
+    const handles = faces.map((face) => keep(face.image ?? face));
+    const sizes = new Int32Array(faces.flatMap(({width, height}, i) => [width, height, handles[i]]));
+    const at = W.malloc(sizes.byteLength);
+    i32().set(sizes, at >> 2);
+    try {
+      const error = call('envmap_cube_map', at, faces.map((face) => face.url).join('\n'), faces[0].hdr ? 1 : 0);
+      if (error) throw release(handles), new Error(error);
+    } finally {
+      W.free(at);
+    }
+    release(faceHandles);
+    faceHandles = handles;
+    keptFaces = faces;
+    gpu?.setCubeMap(faces);
+    hooks.environment?.(faces);
+    mark('cube-map');
   }
-
-  // The cube-map menu: the old map stays on screen until the new one is complete.
-  async function switchCubeMap(folder) {
-    const mine = ++generation;
-    body.dataset.state = 'loading';
-    $('alert').hidden = true;
-    const faces = ONE_FILE.test(folder) ? await fetchOneFile(folder) : await fetchFaces(folder, await findLayout(folder));
-    if (mine === generation) useCubeMap(faces);
-  }
-
+  let normalMap = null, normalHandle = 0;
   function useNormalMap({url, image}) {
-    check(call('envmap_check_image', 1, image.width, image.height, url));
-    M.normalMap = image;
+    const handle = keep(image);
+    const error = call('envmap_normal_map', image.width, image.height, handle, url);
+    if (error) throw release([handle]), new Error(error);
+    release(normalHandle ? [normalHandle] : []);
+    normalHandle = handle;
+    normalMap = image;
     gpu?.setNormalMap(image);
-    M._envmap_use_normal_map();
+  }
+
+  // The cube-map menu, and files dropped or chosen: the old map stays on screen until the new one
+  // is complete (`faces` resolves to the new one).
+  async function switchCubeMap(folderOrFaces) {
+    const mine = ++generation;
+    body.dataset.state = 'loading';
+    $('alert').hidden = true;
+    const faces = typeof folderOrFaces !== 'string' ? await folderOrFaces(mine)
+                : SITE.oneFile.test(folderOrFaces) ? await fetchOneFile(folderOrFaces)
+                : await fetchFaces(folderOrFaces, await findLayout(folderOrFaces));
+    if (mine === generation && faces) useCubeMap(faces);
+    return mine === generation;
   }
 
   // Same-origin relative paths only: a folder or file under this page's own folder. No scheme, no
@@ -282,11 +372,11 @@
     return [Math.max(1, Math.round(canvas.clientWidth * ratio)), Math.max(1, Math.round(canvas.clientHeight * ratio))];
   };
   function sizeCanvas() {
-    if (M._envmap_value(3)) return setCanvasSize(M._envmap_value(1), M._envmap_value(2), true);
+    if (W.envmap_fixed_size()) return setCanvasSize(W.envmap_width(), W.envmap_height(), true);
     const resize = () => {
       const [width, height] = cssSize();
       setCanvasSize(width, height, false);
-      M._envmap_resize(width, height);
+      W.envmap_resize(width, height);
     };
     new ResizeObserver(resize).observe(canvas);
     resize();
@@ -295,356 +385,15 @@
   // The first WebGL context of a browser session is slow to set up (the GPU process starts), and the
   // first call that needs it (even resizing the canvas) waits for that. So the canvas gets its size
   // and its context before anything else, and the set-up overlaps the downloads. The size here is
-  // only a first guess from the address (C++ parses size= for real, in sizeCanvas); C++
-  // (envmap_start) then gets this same context, so these are main.cpp's attributes.
-  function warmUpContext() {
+  // only a first guess from the address (C++ parses size= for real, in sizeCanvas). The page's one
+  // context: no antialiasing, so that its pixels are the native renderer's.
+  function makeContext() {
     const size = /^(\d{1,4})x(\d{1,4})$/.exec(new URLSearchParams(location.search).get('size') || '');
     if (size) setCanvasSize(Number(size[1]), Number(size[2]), true);
     else setCanvasSize(...cssSize(), false);
     if (BACKEND === 'webgpu') return;
-    canvas.getContext('webgl2', {alpha: false, antialias: false, depth: true, stencil: false, premultipliedAlpha: false});
+    gl = canvas.getContext('webgl2', {alpha: false, antialias: false, depth: true, stencil: false, premultipliedAlpha: false});
     watchContext();
-  }
-
-  // The shader sources, shown in each part's "Read the shader source", with the lines that matter
-  // for that part marked: in main(), the part's own `#if MODE ==` block; elsewhere the lines that
-  // match, and for part 4 its two functions.
-  // The same for the WGSL twin: its `if (MODE == ...)` chain in fragment_main, and the same names
-  // (u.eye, in.normal, textureSample(cube_map ...).
-  const MARKS = {
-    1: ['MODE_NORMAL', /MODE_NORMAL|v_normal|in\.normal|texture(Sample)?\((u_)?cube_map/],
-    2: ['MODE_BACKGROUND', /MODE_BACKGROUND|v_direction|in\.direction|u_texture_matrix|u\.texture_matrix|texture(Sample)?\((u_)?cube_map/],
-    3: ['MODE_MIRROR', /MODE_MIRROR|u_eye|u\.eye|v_position|in\.position|v_normal|in\.normal|environment\(|texture(Sample)?\((u_)?cube_map/],
-    4: ['MODE_BUMP_MIRROR', /MODE_BUMP_MIRROR|u_normal_map|normal_map|u_eye|u\.eye|v_position|in\.position|v_normal|in\.normal|environment\(|texture(Sample)?\((u_)?cube_map/,
-        /^(vec[23]|fn) (rotate_to_normal|spherical_uv)\(/],
-    5: ['MODE_GLASS', /MODE_GLASS|u_eye|u\.eye|u_ior|u\.ior|u_fresnel|v_position|in\.position|v_normal|in\.normal|environment\(/,
-        /^(vec3 through_ball|float schlick|fn through_ball|fn schlick)\(/],
-  };
-  function showSources(sources) {
-    for (const details of document.querySelectorAll('details[data-source]')) {
-      const [mode, lineMark, blockMark] = MARKS[details.dataset.source];
-      sources.forEach(({path, text}) => {
-        const title = document.createElement('p');
-        title.className = 'file';
-        title.textContent = path;
-        const pre = document.createElement('pre');
-        let inBlock = false, chain = null;  // chain: in main()'s #if MODE blocks, whether in this part's
-        for (const line of text.replace(/\n$/, '').split('\n')) {
-          const branch = /^#(el)?if MODE == (\w+)/.exec(line) ||
-                         /^ {4}(\} else )?if \(MODE == (\w+)\) \{$|^ {4}\} else \{ {2}\/\/ ()(MODE_\w+)$/.exec(line);
-          if (branch) chain = (branch[2] ?? branch[4]) === mode;
-          if (blockMark && blockMark.test(line)) inBlock = true;
-          const span = document.createElement('span');
-          span.textContent = line + '\n';
-          if (chain ?? (inBlock || lineMark.test(line))) span.className = 'mark';
-          if ((line === '#endif' || line === '    }') && chain !== null) chain = null;
-          if (inBlock && line === '}') inBlock = false;
-          pre.append(span);
-        }
-        if (path.endsWith('.frag')) details.append(title, editButtons(Number(details.dataset.source), path, text, pre), pre);
-        else details.append(title, pre);
-      });
-    }
-  }
-
-  // "Edit" turns a part's fragment shader into an editor (web/editor.js, loaded only then) whose
-  // program draws that part. Edits are kept in this browser only, and never built on load: a loop
-  // that never ends would freeze the tab before the reader could undo it; "Restore my edits" asks.
-  const editKey = (part) => `envmap-edit-part-${part}`;
-  const stored = (part) => {
-    try {
-      return localStorage.getItem(editKey(part));
-    } catch {
-      return null;
-    }
-  };
-  function editButtons(part, path, original, listing) {
-    const row = document.createElement('div');
-    row.className = 'actions';
-    if (BACKEND === 'webgpu') {  // the editor builds GLSL programs: WebGL2's
-      const note = document.createElement('p');
-      note.className = 'note';
-      note.append('Editing the shader is not on WebGPU yet. ', offerWebGL2('Edit it with WebGL2'));
-      row.append(note);
-      return row;
-    }
-    const open = async (text) => {
-      row.remove();
-      setPart(part);
-      const {openEditor} = await import('./editor.js');
-      window.envmap.editor = openEditor({listing, path, original, text, page: {
-        build: (source) => call('envmap_edit_shader', part, source),
-        reset: () => M._envmap_reset_shader(part),
-        // The live check: this view by the edited program against the file's, as a heat map.
-        compare: () => {
-          const error = call('envmap_check_edit');
-          if (error) return {error};
-          const width = M._envmap_value(1), height = M._envmap_value(2), pointer = M._envmap_check_heat_map();
-          const heat = new ImageData(new Uint8ClampedArray(M.HEAPU8.slice(pointer, pointer + width * height * 4)), width, height);
-          const [psnr, off, , , matches] = call('envmap_check_line').split(' ');
-          return {heat, line: `${psnr === 'inf' ? 'identical' : `${Number(psnr).toFixed(1)} dB`} against the reference, ` +
-                  `${Number(off).toFixed(2)}% of pixels more than 8 levels off: ${matches === '1' ? 'matches' : 'differs'}`};
-        },
-        alert: (text) => Object.assign($('alert'), {textContent: text, hidden: !text}),
-        store: (text) => {
-          try {
-            if (text === null) localStorage.removeItem(editKey(part));
-            else localStorage.setItem(editKey(part), text);
-          } catch {}
-        },
-      }});
-    };
-    const add = (label, text) => {
-      const button = document.createElement('button');
-      button.type = 'button';
-      button.textContent = label;
-      button.addEventListener('click', () => open(text).catch((error) => fail(`The editor did not load: ${error.message}`)));
-      row.append(button);
-    };
-    add('Edit', original);
-    const edits = stored(part);
-    if (edits !== null && edits !== original) add('Restore my edits', edits);
-    return row;
-  }
-
-  // Controls.
-  function setPart(part) {
-    M._envmap_set_part(part);
-    document.querySelector(`input[name=part][value="${part}"]`).checked = true;
-    $('caption-code').textContent = part <= 4 ? `W07P${part}` : `Part ${part}`;
-    $('caption-title').textContent = TITLES[part];
-    for (const section of document.querySelectorAll('section[data-part]'))
-      section.classList.toggle('current', section.dataset.part === String(part));
-    // The surface controls that this part uses (data-parts), the others hidden.
-    for (const control of document.querySelectorAll('#material [data-parts]'))
-      control.hidden = !control.dataset.parts.split(' ').includes(String(part));
-    $('material').hidden = !document.querySelector('#material [data-parts]:not([hidden])');
-    // The normal map's (u, v) exists in part 4 only: elsewhere the view goes back to the shaded one.
-    const uv = $('debug-view').querySelector('option[value=uv]');
-    uv.hidden = uv.disabled = part !== 4;
-    if (part !== 4 && $('debug-view').value === 'uv') change('view', 'shaded'), showView();
-    else showView();
-  }
-
-  // The environment's controls: exposure and tone map for an HDR one, and the face view's legend
-  // (each face's colour, and the file it came from).
-  let faceFiles = [];
-  function showEnvironment(faces) {
-    faceFiles = faces.map((face) => face.url);
-    const hdr = call('envmap_get', 'hdr') === '1';
-    body.dataset.hdr = hdr ? '1' : '0';
-    $('tone').hidden = !hdr && call('envmap_get', 'exposure') === '0' && call('envmap_get', 'tonemap') === 'auto';
-    showView();
-  }
-  const LABELS = ['+X', '−X', '+Y', '−Y', '+Z', '−Z'];
-  const EXPLAIN = {
-    direction: 'Each lookup direction d as the colour 0.5 + 0.5 d: red grows towards +x, green towards +y (up), ' +
-      'blue towards +z. It changes smoothly everywhere, whatever the files hold, so a seam in the shaded ' +
-      'picture where this view is smooth is in the pictures, not in the lookup.',
-    face: 'Which face each lookup lands on, one flat colour a face, with the file it came from. Switch back and ' +
-      'forth with Shaded: a seam in the shaded picture that runs along a border here means that the face ' +
-      'on one side is the wrong file, or mirrored, or turned; the legend names the file.',
-    uv: 'The normal map\'s coordinates (u, v) as red and green: u runs once around the sphere, v from the top down.',
-  };
-  function showView() {
-    const view = call('envmap_get', 'view');
-    $('debug-view').value = view;
-    $('view-help').hidden = view === 'shaded';
-    const glass = view !== 'uv' && M._envmap_value(0) === 5;
-    $('view-explain').textContent = (EXPLAIN[view] || '') +
-      (glass ? ' In part 5 it shows the refracted exit ray t₂, the direction the glass looks the cube map up with.' : '');
-    const legend = $('face-legend');
-    legend.hidden = view !== 'face';
-    if (view !== 'face') return;
-    const colours = call('envmap_face_colours').split(' ');
-    legend.replaceChildren(...colours.map((colour, i) => {
-      const item = document.createElement('li'), swatch = document.createElement('i'), label = document.createElement('span');
-      swatch.style.background = colour;
-      const file = faceFiles[i] || '';
-      label.textContent = `${LABELS[i]} ${file.slice(file.lastIndexOf('/') + 1)}`;
-      label.title = file;
-      item.append(swatch, label);
-      return item;
-    }));
-  }
-  function showTone() {
-    const exposure = Number(call('envmap_get', 'exposure'));
-    $('exposure').value = exposure;
-    $('exposure-out').textContent = `${exposure > 0 ? '+' : ''}${exposure} EV`;
-    const tonemap = call('envmap_get', 'tonemap');
-    $('tonemap').value = tonemap === 'auto' ? 'aces' : tonemap;
-  }
-
-  // A surface setting (roughness, mipmaps, ior, dispersion, fresnel), by its URL name: the core
-  // checks it with the rest of the view; a refused one leaves the view as it was and says why.
-  function change(name, value) {
-    const error = call('envmap_change', name, String(value));
-    const note = $('surface-note');
-    note.textContent = error;
-    // Roughness needs the GGX prefilter, which WebGPU does not have yet: the mirror stays exact.
-    if (!error && BACKEND === 'webgpu' && Number(call('envmap_get', 'roughness')) > 0)
-      note.append('Roughness above 0 is not on WebGPU yet (it needs its own prefilter pass): the mirror stays exact here. ',
-                  offerWebGL2('See it with WebGL2'));
-    note.hidden = !note.textContent;
-    return !error;
-  }
-  // The surface controls show the view's settings (the address's, or the core's defaults).
-  const SURFACE = {roughness: (v) => v.toFixed(2), ior: (v) => v.toFixed(2), dispersion: (v) => v.toFixed(3)};
-  function showSurface() {
-    for (const [name, format] of Object.entries(SURFACE)) {
-      const value = Number(call('envmap_get', name));
-      $(name).value = value;
-      $(`${name}-out`).textContent = format(value);
-    }
-    $('fresnel').checked = call('envmap_get', 'fresnel') === '1';
-    $('mipmaps').checked = call('envmap_get', 'mipmaps') === '1';
-  }
-  function setSubdivisions(level) {
-    M._envmap_set_subdivisions(level);
-    $('subdivisions').value = level;
-    $('subdivisions-out').textContent = `${level} · ${(4 * 4 ** level).toLocaleString('en')} triangles`;
-  }
-
-  // The reference view (the current one) for a student's own code, as options and as an address.
-  function showReferenceView() {
-    const options = call('envmap_view_options');
-    $('reference-cli').textContent = `envmap-render ${options} --output reference.png`;
-    const query = options.split(' ').map((word) => word.slice(2)).join('&');
-    $('reference-url').textContent = `${new URL('.', location.href).href}?${query}&animate=0`;
-  }
-
-  // "Check my picture": a dropped or chosen screenshot against the page's render (web/check.js).
-  function wireCheck() {
-    const zone = $('check-drop');
-    const check = (file) => {
-      if (!file) return;
-      showReferenceView();
-      $('check-verdict').hidden = true;
-      if (BACKEND === 'webgpu') {  // the reference is drawn offscreen by the GL renderer
-        const verdict = $('check-verdict');
-        verdict.replaceChildren('The check draws its reference with WebGL2. ', offerWebGL2('Check it with WebGL2'));
-        verdict.className = 'verdict';
-        verdict.hidden = false;
-        return;
-      }
-      import('./check.js').then(({checkPicture}) => checkPicture(file, {M, call, $})).catch((error) => {
-        const verdict = $('check-verdict');
-        verdict.textContent = error.message;
-        verdict.className = 'verdict differs';
-        verdict.hidden = false;
-        $('check-pictures').hidden = true;
-      });
-    };
-    $('check-file').addEventListener('change', (e) => check(e.target.files[0]));
-    zone.addEventListener('dragover', (e) => (e.preventDefault(), zone.classList.add('over')));
-    zone.addEventListener('dragleave', () => zone.classList.remove('over'));
-    zone.addEventListener('drop', (e) => {
-      e.preventDefault();
-      e.stopPropagation();  // a screenshot to check, not an environment
-      zone.classList.remove('over');
-      check(e.dataTransfer.files[0]);
-    });
-    // The view changes as the reader orbits: the lines follow whenever the section comes into sight
-    // or the pointer enters it.
-    new IntersectionObserver((entries) => entries.some((e) => e.isIntersecting) && showReferenceView()).observe($('check'));
-    $('check').addEventListener('pointerenter', showReferenceView);
-  }
-
-  function wireControls() {
-    for (const radio of document.querySelectorAll('input[name=part]'))
-      radio.addEventListener('change', () => setPart(Number(radio.value)));
-    $('subdivisions').addEventListener('input', (e) => setSubdivisions(Number(e.target.value)));
-    $('animate').addEventListener('change', (e) => M._envmap_set_animate(e.target.checked ? 1 : 0));
-    for (const name of Object.keys(SURFACE)) {
-      $(name).addEventListener('input', (e) => {
-        if (change(name, e.target.value)) $(`${name}-out`).textContent = SURFACE[name](Number(e.target.value));
-        else showSurface();
-      });
-    }
-    for (const name of ['fresnel', 'mipmaps'])
-      $(name).addEventListener('change', (e) => change(name, e.target.checked ? 'on' : 'off') || showSurface());
-    // The mipmap lesson: the mirror from far away, turning, without mipmaps, where the sky sparkles.
-    $('show-sparkle').addEventListener('click', () => {
-      setPart(3);
-      change('eye', '0,0.6,7.5');
-      change('mipmaps', 'off');
-      change('roughness', 0);
-      showSurface();
-      M._envmap_set_animate(1);
-      $('animate').checked = true;
-      $('viewer').scrollIntoView({behavior: 'smooth', block: 'nearest'});
-    });
-    // The HDR lesson: the sun in the mirror, saturated at 0 EV; the slider brings its disc out.
-    $('show-sun').addEventListener('click', () => {
-      setPart(3);
-      $('cubemap').value = 'textures/sunsky.hdr';
-      switchCubeMap('textures/sunsky.hdr').then(() => $('exposure').focus({preventScroll: true}))
-        .catch((error) => fail(error.message));
-      $('viewer').scrollIntoView({behavior: 'smooth', block: 'nearest'});
-    });
-    $('cubemap').addEventListener('change', (e) => e.target.value && switchCubeMap(e.target.value).catch((error) => fail(error.message)));
-    // Bring your own: the pickers, and files dropped anywhere on the page (a folder only by a person:
-    // a page cannot make a folder drop).
-    const useChosen = (files) => files.length && useFiles(files).catch((error) => fail(error.message));
-    for (const id of ['environment-files', 'environment-folder'])
-      $(id).addEventListener('change', (e) => (useChosen([...e.target.files]), e.target.value = ''));
-    dropped = (transfer) => environment().then(({droppedFiles}) => droppedFiles(transfer)).then(useChosen)
-      .catch((error) => fail(error.message));
-    $('exposure').addEventListener('input', (e) => change('exposure', e.target.value) && showTone());
-    $('tonemap').addEventListener('change', (e) => change('tonemap', e.target.value) && showTone());
-    $('debug-view').addEventListener('change', (e) => (change('view', e.target.value), showView()));
-    for (const button of document.querySelectorAll('button[data-show]')) {
-      button.addEventListener('click', () => {
-        setPart(Number(button.dataset.show));
-        const box = $('viewer').getBoundingClientRect();
-        if (box.bottom < 0 || box.top > window.innerHeight) $('viewer').scrollIntoView({behavior: 'smooth'});
-      });
-    }
-    document.addEventListener('keydown', (e) => {
-      if (e.altKey || e.ctrlKey || e.metaKey || e.target.matches('select, textarea, input[type=text]')) return;
-      if (e.key >= '1' && e.key <= String(PARTS)) setPart(Number(e.key));
-    });
-    // The keys that move the camera: core/viewer.hpp's ViewerKey numbers, as in the desktop window.
-    const KEYS = {ArrowLeft: 0, ArrowRight: 1, ArrowUp: 2, ArrowDown: 3, '+': 4, '=': 4, '-': 5};
-    canvas.addEventListener('keydown', (e) => {
-      const key = KEYS[e.key];
-      if (typeof key !== 'number') return;
-      M._envmap_key(key);
-      e.preventDefault();
-    });
-
-    // One pointer drags the orbit; two pinch the zoom.
-    const pointers = new Map();
-    const spread = () => {
-      const [a, b] = [...pointers.values()];
-      return Math.hypot(a.x - b.x, a.y - b.y);
-    };
-    let lastSpread = 0;
-    canvas.addEventListener('pointerdown', (e) => {
-      try {
-        canvas.setPointerCapture(e.pointerId);  // keep the drag when the pointer leaves the canvas
-      } catch {}
-      pointers.set(e.pointerId, {x: e.clientX, y: e.clientY});
-      if (pointers.size === 2) lastSpread = spread();
-    });
-    canvas.addEventListener('pointermove', (e) => {
-      const last = pointers.get(e.pointerId);
-      if (!last) return;
-      if (pointers.size === 1) M._envmap_drag(e.clientX - last.x, e.clientY - last.y, canvas.clientHeight);
-      pointers.set(e.pointerId, {x: e.clientX, y: e.clientY});
-      if (pointers.size === 2) {
-        const now = spread();
-        if (lastSpread > 0 && now > 0) M._envmap_zoom(lastSpread / now);
-        lastSpread = now;
-      }
-    });
-    const release = (e) => pointers.delete(e.pointerId);
-    canvas.addEventListener('pointerup', release);
-    canvas.addEventListener('pointercancel', release);
-    canvas.addEventListener('wheel', (e) => {
-      e.preventDefault();
-      M._envmap_zoom_steps(-e.deltaY / (e.deltaMode === 1 ? 3 : 100));  // a notch: 3 lines or 100 pixels
-    }, {passive: false});
   }
 
   // Context loss, from the moment the context exists (it can go while the faces download): stop
@@ -653,21 +402,22 @@
   function watchContext() {
     canvas.addEventListener('webglcontextlost', (e) => {
       e.preventDefault();
-      M?._envmap_context_lost();
+      W?.envmap_context_lost();
       if (body.dataset.state === 'error') return;
       body.dataset.state = 'restoring';
       $('progress').textContent = 'The graphics context was lost; restoring it…';
     });
     canvas.addEventListener('webglcontextrestored', () => {
-      const error = M && call('envmap_context_restored');
+      const error = W && call('envmap_context_restored');
       if (error) fail(error);
     });
   }
 
-  // Draws on every animation frame that has something new; "ready" after the first complete one.
+  // Draws on every animation frame that has something new; "ready" after the first complete one,
+  // and then the rest of the page (web/controls.js) comes in.
   let afterFirstFrame = null;
   function loop(time) {
-    if ((gpu ? drawGpu(time) : M._envmap_frame(time)) && /^(loading|restoring)$/.test(body.dataset.state)) {
+    if ((gpu ? drawGpu(time) : W.envmap_frame(time)) && /^(loading|restoring)$/.test(body.dataset.state)) {
       body.dataset.state = 'ready';
       $('progress').textContent = '';
       performance.mark('envmap-first-frame');
@@ -680,17 +430,17 @@
   // its subdivision level.
   let meshLevel = -1, readDescription = null;
   function describe(at) {
-    const description = readDescription(M.HEAPU8, at);
+    const description = readDescription(heap(), at);
     if (description.subdivisions !== meshLevel) {
-      const count = M._envmap_gpu_mesh(description.subdivisions);
-      const positions = new Float32Array(M.HEAPU8.buffer, M._envmap_gpu_positions(), 3 * M._envmap_gpu_vertex_count());
-      gpu.setMesh(positions.slice(), new Uint32Array(M.HEAPU8.buffer, M._envmap_gpu_indices(), count).slice());
+      const count = W.envmap_gpu_mesh(description.subdivisions), memory = W.memory.buffer;
+      const positions = new Float32Array(memory, W.envmap_gpu_positions(), 3 * W.envmap_gpu_vertex_count());
+      gpu.setMesh(positions.slice(), new Uint32Array(memory, W.envmap_gpu_indices(), count).slice());
       meshLevel = description.subdivisions;
     }
     return description;
   }
   function drawGpu(time) {
-    const at = M._envmap_gpu_frame(time);
+    const at = W.envmap_gpu_frame(time);
     if (!at) return 0;
     gpu.draw(describe(at));
     return 1;
@@ -698,6 +448,7 @@
 
   // The WebGPU device, made (again after a loss) from what the page keeps: the shader's text, the
   // decoded images. Nothing is downloaded again.
+  let gpuShader = null;
   async function startGpu(shader) {
     const webgpu = await import('./webgpu.js');
     readDescription = webgpu.readDescription;
@@ -706,20 +457,19 @@
     const errors = await gpu.setShader(shader.path, shader.text);
     if (errors.length) throw new Error(errors.join('\n'));
     if (keptFaces) gpu.setCubeMap(keptFaces);
-    if (M.normalMap) gpu.setNormalMap(M.normalMap);
+    if (normalMap) gpu.setNormalMap(normalMap);
   }
-  let gpuShader = null;
   function gpuLost(reason, message) {
-    M._envmap_gpu_ready(0);
+    W.envmap_gpu_ready(0);
     if (body.dataset.state === 'error') return;
     body.dataset.state = 'restoring';
     $('progress').textContent = `The WebGPU device was lost (${reason || 'unknown'}${message ? `: ${message}` : ''}); restoring it…`;
-    startGpu(gpuShader).then(() => M._envmap_gpu_ready(1), (error) => fail(error.message));
+    startGpu(gpuShader).then(() => W.envmap_gpu_ready(1), (error) => fail(error.message));
   }
 
   async function drawNow() {
-    if (!gpu) return M._envmap_snapshot() && canvas.getContext('webgl2').readPixels(0, 0, 1, 1, 0x1908, 0x1401, new Uint8Array(4));
-    const at = M._envmap_gpu_snapshot();
+    if (!gpu) return W.envmap_snapshot() && gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+    const at = W.envmap_gpu_snapshot();
     if (at) gpu.draw(describe(at));
     await gpu.device.queue.onSubmittedWorkDone();
   }
@@ -727,12 +477,12 @@
   // For tests and bug reports: the current frame, read back from GL or WebGPU, as a PNG data URL.
   async function snapshot() {
     if (gpu) {
-      const at = M._envmap_gpu_snapshot();
+      const at = W.envmap_gpu_snapshot();
       return at ? pictureUrl(await gpu.snapshot(describe(at))) : null;
     }
-    if (!M._envmap_snapshot()) return null;
-    const width = M._envmap_value(1), height = M._envmap_value(2), row = width * 4;
-    const gl = canvas.getContext('webgl2'), read = new Uint8Array(row * height);
+    if (!W.envmap_snapshot()) return null;
+    const width = W.envmap_width(), height = W.envmap_height(), row = width * 4;
+    const read = new Uint8Array(row * height);
     gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, read);
     const pixels = new ImageData(width, height);  // top row first; GL's rows start at the bottom
     for (let y = 0; y < height; ++y) pixels.data.set(read.subarray((height - 1 - y) * row, (height - y) * row), y * row);
@@ -747,7 +497,7 @@
   }
 
   async function fetchText(path) {
-    const response = await fetch(path);
+    const response = await (early.get(path) || fetch(path));
     if (!response.ok) throw new Error(`${path}: HTTP ${response.status} ${response.statusText}`.trim());
     return {path, text: await response.text()};
   }
@@ -757,42 +507,37 @@
 
   async function start() {
     const given = new URLSearchParams(location.search);
-    if (!given.has('cubemap')) for (const stem of FIRST_LAYOUT) fetchEarly(`${DEFAULT_CUBEMAP}/${stem}.jpg`);
-    else if (given.getAll('cubemap').length === 1) {
+    if (given.getAll('cubemap').length === 1) {
       let folder = null;
       try {
         folder = localPath(given.get('cubemap'), 'cubemap');  // checked again, and reported, below
       } catch {}
-      if (folder && !ONE_FILE.test(folder)) probe = {folder, extension: probeFirstLayout(folder)};
+      if (folder && !SITE.oneFile.test(folder)) probe = {folder, extension: probeFirstLayout(folder)};
     }
-    if (!given.has('normalmap')) fetchEarly(DEFAULT_NORMALMAP);
-    const shaderTexts = Promise.all((BACKEND === 'webgpu' ? [WGSL, ...SHADERS] : SHADERS).map(fetchText));
+    // The first frame compiles the shaders' stripped copies (shaders/first/); the files themselves,
+    // comments and all, are what the listings show, fetched once the frame is out.
+    const shaderTexts = Promise.all((BACKEND === 'webgpu' ? [SITE.wgsl] : SITE.firstShaders).map(fetchText));
     showProgress();
-    if (typeof createEnvmap !== 'function') throw new Error('envmap.js did not load');
-    const module = createEnvmap();
+    const wasm = loadWasm();
     await new Promise((resolve) => setTimeout(resolve));  // lets the wasm compile start, off the main thread
-    warmUpContext();
-    M = await module;
+    makeContext();
+    await wasm;
     mark('wasm-ready');
 
-    const params = new URLSearchParams(location.search);
-    for (const [name, value] of params) {
-      const error = call('envmap_setting', name, value);
-      if (error) throw new Error(`In the address: ${error}`);
-    }
+    const lines = [...given].map(([name, value]) => `${name}=${value.replace(/\n/g, ' ')}`);
     // Motion only if the reader has not asked their system for less of it (animate= decides first).
-    if (!params.has('animate') && matchMedia('(prefers-reduced-motion: reduce)').matches) M._envmap_set_animate(0);
-    const invalid = call('envmap_check_settings');
+    if (!given.has('animate') && matchMedia('(prefers-reduced-motion: reduce)').matches) lines.push('animate=0');
+    const invalid = call('envmap_settings', lines.join('\n'));
     if (invalid) throw new Error(`In the address: ${invalid}`);
-    const cubemap = params.has('cubemap') ? localPath(M.UTF8ToString(M._envmap_path(0)), 'cubemap') : DEFAULT_CUBEMAP;
-    const normalmap = params.has('normalmap') ? localPath(M.UTF8ToString(M._envmap_path(1)), 'normalmap')
-                                              : DEFAULT_NORMALMAP;
+    const cubemap = given.has('cubemap') ? localPath(text(W.envmap_cubemap()), 'cubemap') : SITE.cubemap;
+    const normalmap = given.has('normalmap') ? localPath(text(W.envmap_normalmap()), 'normalmap') : SITE.normalmap;
+    const prefilter = W.envmap_glossy() ? fetchText(SITE.prefilter) : null;
 
     // Every request goes out before the context is made (which can take a while): the faces and
     // the normal map download and decode meanwhile, and the shaders compile as soon as both the
     // context and their text are there.
     // One file as the whole environment is converted once the device's limits are known (below).
-    const oneFile = ONE_FILE.test(cubemap);
+    const oneFile = SITE.oneFile.test(cubemap);
     const found = oneFile ? null : await findLayout(cubemap);
     mark('layout');
     const textures = Promise.all([
@@ -802,79 +547,58 @@
     textures.catch(() => {});  // handled below, after the context and the shaders
 
     sizeCanvas();
-    if (BACKEND === 'webgl2') {
-      const gl = canvas.getContext('webgl2');
-      if (gl?.isContextLost()) M._envmap_context_lost();  // lost before the wasm was in
-      check(call('envmap_start', '#view'));
+    if (gl) {
+      if (gl.isContextLost()) W.envmap_context_lost();  // lost before the wasm was in
+      W.envmap_start(gl.getParameter(gl.MAX_CUBE_MAP_TEXTURE_SIZE) || 0, gl.getParameter(gl.MAX_TEXTURE_SIZE) || 0);
       // size=WxH asks for that drawing buffer exactly; a browser gives a smaller one where it cannot
       // (its size and memory limits), and the pictures would not be the size asked for.
       const buffer = `${gl.drawingBufferWidth}x${gl.drawingBufferHeight}`;
-      if (M._envmap_value(3) && !gl.isContextLost() && buffer !== `${canvas.width}x${canvas.height}`)
+      if (W.envmap_fixed_size() && !gl.isContextLost() && buffer !== `${canvas.width}x${canvas.height}`)
         throw new Error(`size=${canvas.width}x${canvas.height}: this browser gives the canvas only ${buffer} pixels`);
+    } else if (BACKEND === 'webgl2') {
+      throw new Error('This browser could not give the page a WebGL2 context, which it needs to draw. ' +
+                      'Try a current Firefox, Chrome, Edge or Safari, with hardware acceleration on.');
     }
     mark('context');
 
-    const select = $('cubemap');
-    if (![...select.options].some((o) => o.value === cubemap)) select.add(new Option(cubemap, cubemap));
-    select.value = cubemap;
-    setPart(M._envmap_value(0));
-    setSubdivisions(M._envmap_value(5));
-    showSurface();
-    if (BACKEND === 'webgpu') change('roughness', call('envmap_get', 'roughness'));  // says so if above 0
-    showTone();
-    $('animate').checked = !!M._envmap_value(4);
-    wireControls();
-    wireCheck();
-    showReferenceView();
     // device(): the WebGPU device, for tests that lose it (device.destroy()); drawNow(): draws the
-    // current frame and resolves once the GPU has finished it (bench/webgpu.mjs times it).
-    window.envmap = {snapshot, device: () => gpu?.device, drawNow};
+    // current frame and resolves once the GPU has finished it (bench/webgpu.mjs times it);
+    // setPart/setSubdivisions/draw: bench/'s frame timing.
+    window.envmap = {snapshot, device: () => gpu?.device, drawNow, setPart: (part) => W.envmap_set_part(part),
+                     setSubdivisions: (level) => W.envmap_set_subdivisions(level),
+                     draw: () => W.envmap_snapshot()};
 
-    // The source listings are built once the first frame is out (or the shaders have failed): the
-    // GLSL and, beside it, the WGSL of the WebGPU twin (fetched then, unless it drew).
-    const sources = await shaderTexts;
-    const glsl = BACKEND === 'webgpu' ? sources.slice(1, 3) : sources.slice(0, 2);
-    const listings = async () => [...glsl, gpuShader ?? await fetchText(WGSL).catch(() => null)].filter(Boolean);
-    afterFirstFrame = () => listings().then(showSources);
+    // The rest of the page once the first frame is out (or the shaders have failed, to show the
+    // listings beside the compiler's messages).
+    const page = {W, call, invoke, heap, text, fail, faces: () => keptFaces, prefilterGiven: !!prefilter, offerWebGL2, showStatus, environment, switchCubeMap, useCubeMap,
+                  decodeBytes, hooks, SITE, BACKEND, canvas, cubemap, gpu: () => gpu, gpuShader: () => gpuShader};
+    const controls = () => import('./controls.js').then((module) => module.start(page)).catch((error) => fail(error.message));
+    afterFirstFrame = controls;
+    const [shader] = await shaderTexts;
     if (BACKEND === 'webgpu') {
-      gpuShader = sources[0];
+      gpuShader = shader;
       try {
         await startGpu(gpuShader);
       } catch (error) {
-        afterFirstFrame();  // the listings beside the compiler's messages
+        controls();
         throw error;
       }
     } else {
-      const error = call('envmap_set_shaders', ...sources.flatMap(({path, text}) => [path, text]));
+      const [, fragment] = await shaderTexts;
+      if (prefilter) invoke('envmap_prefilter', SITE.prefilter, (await prefilter).text);  // before: the first frame needs it
+      const error = call('envmap_set_shaders', SITE.shaders[0], shader.text, SITE.shaders[1], fragment.text);
       if (error) {
-        afterFirstFrame();  // the listings beside the driver's log
+        controls();
         throw new Error(error);
       }
     }
     mark('shaders');
 
-    const [faces, normalMap] = await textures;
+    const [faces, normal] = await textures;
     useCubeMap(faces ?? await fetchOneFile(cubemap));
-    useNormalMap(normalMap);
-    if (gpu) M._envmap_gpu_ready(1);
+    useNormalMap(normal);
+    if (gpu) W.envmap_gpu_ready(1);
     requestAnimationFrame(loop);
-    showBackendSwitch();
-  }
-
-  // The WebGL2 / WebGPU switch, shown only once an adapter has been found (navigator.gpu exists in
-  // browsers where requestAdapter then fails). It opens this address with the other backend.
-  function showBackendSwitch() {
-    const offer = async () => gpu || (navigator.gpu && await navigator.gpu.requestAdapter().catch(() => null));
-    setTimeout(() => offer().then((found) => {
-      if (!found) return;
-      for (const link of document.querySelectorAll('#backend a')) {
-        const query = new URLSearchParams(location.search);
-        query.set('backend', link.dataset.backend);
-        link.href = `?${query}`;
-        link.toggleAttribute('aria-current', link.dataset.backend === BACKEND);
-      }
-      $('backend').hidden = false;
-    }), 0);
   }
 
   start().catch((error) => fail(error.message));

@@ -1,6 +1,7 @@
 // Prints the size of the course page's code, raw and gzipped (each file on its own, as a server
 // sends it): html, css, js, wasm and shaders, textures excluded. What the page loads only when asked
-// for (the shader editor, the picture check) is counted apart. The target is 40 KB gzipped.
+// for or after the first frame (the controls, the listings' shader files, the shader editor, the
+// picture check) is counted apart. tests/web/budget.test.mjs counts what the first frame loads, in the browser.
 //   node web/size-report.mjs [SITE]      (default build/web/site)
 import {readdirSync, readFileSync, statSync} from 'node:fs';
 import path from 'node:path';
@@ -10,7 +11,7 @@ import {gzipSync} from 'node:zlib';
 const here = path.dirname(fileURLToPath(import.meta.url));
 const site = process.argv[2] || path.join(here, '..', 'build', 'web', 'site');
 const CODE = /\.(html|css|js|mjs|wasm|vert|frag|wgsl)$/;
-const TARGET_KB = 40;
+const TARGET_KB = 25, HTML_TARGET_KB = 8;  // issue 9's: the first frame's code, and the HTML on its own
 
 function files(dir) {
   return readdirSync(dir).flatMap((name) => {
@@ -28,7 +29,7 @@ if (!rows.length) {
   console.error(`size-report: no page in ${site} (cmake --preset web && cmake --build --preset web)`);
   process.exit(1);
 }
-const ON_DEMAND = new Set(['editor.js', 'check.js', 'environment.js', 'envmap-environment.js', 'envmap-environment.wasm', 'webgpu.js',
+const ON_DEMAND = new Set(['controls.js', 'shaders/envmap.vert', 'shaders/envmap.frag', 'shaders/prefilter.frag', 'editor.js', 'check.js', 'environment.js', 'envmap-environment.js', 'envmap-environment.wasm', 'webgpu.js',
                            'shaders/envmap.wgsl']);
 const kb = (n) => (n / 1024).toFixed(1).padStart(6);
 const sum = (list) => list.reduce((total, row) => ({raw: total.raw + row.raw, gzip: total.gzip + row.gzip}), {raw: 0, gzip: 0});
@@ -37,11 +38,12 @@ const first = rows.filter((row) => !ON_DEMAND.has(row.name));
 console.log('file                      raw KB  gzip KB');
 for (const row of first) console.log(`${row.name.padEnd(24)} ${kb(row.raw)}   ${kb(row.gzip)}`);
 if (later.length) {
-  console.log('loaded only when asked for:');
+  console.log('loaded after the first frame, or only when asked for:');
   for (const row of later) console.log(`${row.name.padEnd(24)} ${kb(row.raw)}   ${kb(row.gzip)}`);
   const extra = sum(later);
   console.log(`${'on demand, together'.padEnd(24)} ${kb(extra.raw)}   ${kb(extra.gzip)}`);
 }
-const total = sum(first);
-console.log(`${'total (textures excluded)'.padEnd(24)} ${kb(total.raw)}   ${kb(total.gzip)}   ` +
-            `(target: at most ${TARGET_KB} KB gzip: ${total.gzip <= TARGET_KB * 1024 ? 'met' : 'MISSED'})`);
+const html = first.filter((row) => row.name === 'index.html'), code = sum(first.filter((row) => row.name !== 'index.html'));
+const verdict = (bytes, target) => `target: at most ${target} KB gzip: ${bytes <= target * 1024 ? 'met' : 'MISSED'}`;
+console.log(`${'first frame, code'.padEnd(24)} ${kb(code.raw)}   ${kb(code.gzip)}   (${verdict(code.gzip, TARGET_KB)})`);
+if (html.length) console.log(`${'first frame, HTML'.padEnd(24)} ${kb(html[0].raw)}   ${kb(html[0].gzip)}   (${verdict(html[0].gzip, HTML_TARGET_KB)})`);

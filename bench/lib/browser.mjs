@@ -4,7 +4,7 @@
 //   installed before any page script runs then reads one pixel back (readPixels waits until the
 //   GPU has finished the frame) and notes the time.
 // - frame time: draw + 1x1 readPixels, on demand, repeated; the peers expose window.bench, and our
-//   page's wasm module is caught as createEnvmap() resolves (nothing in web/ is changed for this).
+//   page window.envmap (setPart, setSubdivisions, draw: a draw of the current frame).
 // - code bytes: every response body the page receives, textures aside, raw and gzip -9.
 // - code before the first frame: what had finished loading when data-state became "ready", textures
 //   and the HTML document aside, gzip -9 (tests/web/first-frame-bytes.mjs, as budget.test.mjs counts it).
@@ -26,14 +26,6 @@ export const FLAGS = [
 function instrument() {
   performance.setResourceTimingBufferSize(100000);  // every resource, for the code before the first frame
   const B = (window.__bench = {});
-  let factory;
-  Object.defineProperty(window, 'createEnvmap', {
-    configurable: true,
-    get: () => factory,
-    set: (make) => {
-      factory = (...args) => make(...args).then((module) => ((B.module = module), module));
-    },
-  });
   const observer = new MutationObserver(() => {
     const state = document.body && document.body.dataset.state;
     if (state === 'ready' && B.firstFrame === undefined) {
@@ -53,13 +45,12 @@ function instrument() {
 function adapterSource() {
   return `(() => {
     if (window.bench) return window.bench;
-    const M = window.__bench.module;
-    let part = M._envmap_value(0);
+    const E = window.envmap;
     return {
       gl: document.querySelector('canvas').getContext('webgl2'),
-      setPart: (p) => { part = p; M._envmap_set_part(p); },
-      setSubdivisions: (level) => M._envmap_set_subdivisions(level),
-      draw: () => { M._envmap_set_part(part); M._envmap_frame(performance.now()); },
+      setPart: (part) => E.setPart(part),
+      setSubdivisions: (level) => E.setSubdivisions(level),
+      draw: () => E.draw(),
     };
   })()`;
 }

@@ -1,21 +1,12 @@
 #include "gl.hpp"
 
 #if defined(__EMSCRIPTEN__)
-#include <emscripten/em_js.h>
-#include <emscripten/emscripten.h>
-#endif
-
-#if defined(__EMSCRIPTEN__)
-// The WebGL framebuffer object bound now, by the id Emscripten gave it (its `name`): emscripten's
-// glGetIntegerv would bring in its whole glGet (0.5 KB gzip) for this one number.
-EM_JS(GLuint, envmap_bound_framebuffer, (), {
-    var framebuffer = GLctx.getParameter(0x8CA6 /* FRAMEBUFFER_BINDING */);
-    return framebuffer ? framebuffer.name : 0;
-});
-// Enables a WebGL extension on the current context (WebGL enables one by getExtension): what
-// emscripten_webgl_enable_extension does, without the helpers for other extensions that it brings
-// into the page (1 KB gzip) when automatic enabling is off.
-EM_JS(int, envmap_enable_extension, (const char* name), { return GLctx.getExtension(UTF8ToString(name)) ? 1 : 0; });
+// Two calls of the course page's own WebGL glue (web/main.js), beside the GL functions it forwards:
+// the framebuffer bound now, by the id the glue gave it, and an extension enabled (WebGL enables
+// one by getExtension), 1 if the context has it.
+#define ENVMAP_PAGE_IMPORT(name) __attribute__((import_module("env"), import_name(#name)))
+extern "C" ENVMAP_PAGE_IMPORT(envmap_bound_framebuffer) GLuint envmap_bound_framebuffer();
+extern "C" ENVMAP_PAGE_IMPORT(envmap_enable_extension) int envmap_enable_extension(const char* name);
 #endif
 
 namespace envmap {

@@ -221,6 +221,14 @@ Status Renderer::reload_shaders(const ShaderSources& shaders) {
     return Ok{};
 }
 
+void Renderer::set_prefilter_source(const ShaderSource& prefilter) {
+    programs_.sources.prefilter = prefilter;
+    programs_.prefilter = {};
+    programs_.prefilter_failure.clear();
+    glossy_state_.built = false;
+    glossy_failure_.clear();
+}
+
 int Renderer::built_programs() const {
     int count = programs_.prefilter.program ? 1 : 0;
     for (const ModeProgram& program : programs_.modes) count += program.program ? 1 : 0;

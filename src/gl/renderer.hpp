@@ -28,6 +28,9 @@ public:
     // Builds every program from these sources at once, so that a broken shader shows now whichever
     // part it breaks. On failure the last good programs (and sources) stay in use and the error says why.
     Status reload_shaders(const ShaderSources& shaders);
+    // The prefilter's source alone, given later (the course page fetches it once the first frame
+    // is out): built the next time a glossy frame needs it; the other programs stay as they are.
+    void set_prefilter_source(const ShaderSource& prefilter);
 
     // Uploads the six faces (GL order, already oriented) to texture unit 0: RGBA8, or RGBA16F
     // (half floats, linear radiance) for HDR faces (Image::hdr). An HDR environment is tone mapped.

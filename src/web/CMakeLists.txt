@@ -1,28 +1,25 @@
 # The course page: the core and the renderer compiled to WebGL2, plus the page in web/, the shader
 # files and the textures, all in one folder that any static file server can serve as it is:
-#   build/web/site/index.html style.css main.js envmap.js envmap.wasm shaders/ textures/
+#   build/web/site/index.html style.css main.js envmap.wasm shaders/ textures/
 set(ENVMAP_SITE_DIR "${PROJECT_BINARY_DIR}/site" CACHE PATH "Where the page is assembled")
 
-add_executable(envmap_web main.cpp libc_overrides.cpp)
+add_executable(envmap_web main.cpp libc_overrides.cpp js_math.cpp)
 target_link_libraries(envmap_web PRIVATE envmap_gl envmap_warnings)
 set_target_properties(envmap_web PROPERTIES
   OUTPUT_NAME envmap
-  SUFFIX ".js"
+  SUFFIX ".wasm"
   RUNTIME_OUTPUT_DIRECTORY "${ENVMAP_SITE_DIR}")
-# Small output (see web/size-report): -Oz, no file system, no closure (Debian's is too old), WebGL2
-# only, no main() (web/main.js calls the EMSCRIPTEN_KEEPALIVE functions of main.cpp), the
-# browser's Math for sin/cos/tan (musl's float range reduction alone was 5 KB for a few calls a
-# frame) and a small strtof (libc_overrides.cpp).
+# A standalone module (envmap.wasm alone, no Emscripten JS runtime): web/main.js instantiates it
+# with its own glue, which forwards the renderer's GL calls to the canvas's WebGL2 context, the
+# Math functions (js_math.cpp) and the few calls of main.cpp and gl.cpp. Undefined symbols become
+# imports (ERROR_ON_UNDEFINED_SYMBOLS=0): one the glue lacks fails the instantiation, with the
+# import's name, and every browser test with it. Small output (see web/size-report.mjs): -Oz, no
+# file system, no main() (--no-entry: a reactor, whose _initialize the glue calls), emmalloc, and
+# a small strtof (libc_overrides.cpp).
 target_link_options(envmap_web PRIVATE
-  -Oz --no-entry
-  -sENVIRONMENT=web -sFILESYSTEM=0 -sMODULARIZE=1 -sEXPORT_NAME=createEnvmap
-  -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
-  -sGL_SUPPORT_AUTOMATIC_ENABLE_EXTENSIONS=0 -sGL_EXTENSIONS_IN_PREFIXED_FORMAT=0
-  -sGL_TRACK_ERRORS=0 -sGL_POOL_TEMP_BUFFERS=0
-  -sALLOW_MEMORY_GROWTH=1 -sMALLOC=emmalloc -sJS_MATH=1
-  -sTEXTDECODER=2 -sDYNAMIC_EXECUTION=0 -sSUPPORT_ERRNO=0 "-sINCOMING_MODULE_JS_API=[]"
-  -sHTML5_SUPPORT_DEFERRING_USER_SENSITIVE_REQUESTS=0
-  "-sEXPORTED_RUNTIME_METHODS=['ccall','UTF8ToString','HEAPU8']")
+  -Oz --no-entry -sSTANDALONE_WASM -sERROR_ON_UNDEFINED_SYMBOLS=0 -sWARN_ON_UNDEFINED_SYMBOLS=0
+  -sFILESYSTEM=0 -sALLOW_MEMORY_GROWTH=1 -sMALLOC=emmalloc -sSUPPORT_ERRNO=0
+  "-sEXPORTED_FUNCTIONS=['_malloc','_free']")
 
 # The second module, fetched only when an environment needs it (web/environment.js): one file as
 # the whole environment (panoramas, crosses, strips) and Radiance .hdr faces, decoded and converted
@@ -51,30 +48,44 @@ function(envmap_copy_to_site source destination)
   set(site_files ${site_files} "${ENVMAP_SITE_DIR}/${destination}" PARENT_SCOPE)
 endfunction()
 
-# The page's JS and CSS go in without their comments (web/strip-comments.mjs; web/ keeps them).
-find_program(ENVMAP_NODE_EXECUTABLE node)
-envmap_copy_to_site("${PROJECT_SOURCE_DIR}/web/index.html" "index.html")
-foreach(file style.css main.js check.js environment.js webgpu.js)
-  set(source "${PROJECT_SOURCE_DIR}/web/${file}")
-  if(ENVMAP_NODE_EXECUTABLE)
-    add_custom_command(OUTPUT "${ENVMAP_SITE_DIR}/${file}"
-      COMMAND ${ENVMAP_NODE_EXECUTABLE} "${PROJECT_SOURCE_DIR}/web/strip-comments.mjs" "${source}" "${ENVMAP_SITE_DIR}/${file}"
-      DEPENDS "${source}" "${PROJECT_SOURCE_DIR}/web/strip-comments.mjs" VERBATIM)
-    list(APPEND site_files "${ENVMAP_SITE_DIR}/${file}")
-  else()
-    envmap_copy_to_site("${source}" "${file}")
-  endif()
+# The core's data that the page needs before its wasm is in (site_constants.cpp, run with node at
+# build time), written into index.html's head.
+add_executable(envmap_site_constants site_constants.cpp)
+target_link_libraries(envmap_site_constants PRIVATE envmap_core envmap_warnings)
+# .cjs: the repository's package.json makes .js files ES modules, and this is a classic node script.
+set_target_properties(envmap_site_constants PROPERTIES SUFFIX ".cjs")
+target_link_options(envmap_site_constants PRIVATE -O1 -sENVIRONMENT=node -sFILESYSTEM=0 -sSINGLE_FILE=1)
+set(site_constants "${PROJECT_BINARY_DIR}/site_constants.json")
+find_program(ENVMAP_NODE_EXECUTABLE node REQUIRED)
+add_custom_command(OUTPUT "${site_constants}"
+  COMMAND ${ENVMAP_NODE_EXECUTABLE} $<TARGET_FILE:envmap_site_constants> > "${site_constants}"
+  DEPENDS envmap_site_constants VERBATIM)
+
+# The page's files go in minified (web/assemble.mjs; web/ keeps the sources as they are).
+set(assemble "${PROJECT_SOURCE_DIR}/web/assemble.mjs")
+function(envmap_assemble kind source destination)
+  add_custom_command(OUTPUT "${ENVMAP_SITE_DIR}/${destination}"
+    COMMAND ${CMAKE_COMMAND} -E make_directory "${ENVMAP_SITE_DIR}/shaders/first"
+    COMMAND ${ENVMAP_NODE_EXECUTABLE} "${assemble}" ${kind} "${source}" "${ENVMAP_SITE_DIR}/${destination}" ${ARGN}
+    DEPENDS "${source}" "${assemble}" ${ARGN} WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" VERBATIM)
+  set(site_files ${site_files} "${ENVMAP_SITE_DIR}/${destination}" PARENT_SCOPE)
+endfunction()
+envmap_assemble(html "${PROJECT_SOURCE_DIR}/web/index.html" "index.html" "${site_constants}")
+envmap_assemble(css "${PROJECT_SOURCE_DIR}/web/style.css" "style.css")
+foreach(file main.js controls.js check.js environment.js webgpu.js)
+  envmap_assemble(js "${PROJECT_SOURCE_DIR}/web/${file}" "${file}")
+endforeach()
+foreach(file envmap.vert envmap.frag)
+  envmap_assemble(glsl "${PROJECT_SOURCE_DIR}/shaders/${file}" "shaders/first/${file}")
 endforeach()
 # The shader editor, with CodeMirror from node_modules (npm ci), bundled into one module that the
 # page loads only when asked for.
-if(ENVMAP_NODE_EXECUTABLE)
-  add_custom_command(OUTPUT "${ENVMAP_SITE_DIR}/editor.js"
-    COMMAND ${ENVMAP_NODE_EXECUTABLE} "${PROJECT_SOURCE_DIR}/web/bundle-editor.mjs" "${ENVMAP_SITE_DIR}/editor.js"
+add_custom_command(OUTPUT "${ENVMAP_SITE_DIR}/editor.js"
+  COMMAND ${ENVMAP_NODE_EXECUTABLE} "${PROJECT_SOURCE_DIR}/web/bundle-editor.mjs" "${ENVMAP_SITE_DIR}/editor.js"
     DEPENDS "${PROJECT_SOURCE_DIR}/web/editor.js" "${PROJECT_SOURCE_DIR}/web/bundle-editor.mjs"
             "${PROJECT_SOURCE_DIR}/package-lock.json"
     WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" VERBATIM)
-  list(APPEND site_files "${ENVMAP_SITE_DIR}/editor.js")
-endif()
+list(APPEND site_files "${ENVMAP_SITE_DIR}/editor.js")
 foreach(file envmap.vert envmap.frag prefilter.frag envmap.wgsl)
   envmap_copy_to_site("${PROJECT_SOURCE_DIR}/shaders/${file}" "shaders/${file}")
 endforeach()

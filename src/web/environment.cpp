@@ -1,23 +1,31 @@
-// The course page's second, lazily loaded module (envmap-environment.wasm): environments the
-// browser cannot hand to WebGL as they are. web/environment.js loads it only when one is chosen:
+// The course page's second, lazily loaded module (envmap-environment.wasm): what the first frame
+// does not need. web/environment.js loads it on first use:
 //   - one file as the whole environment (a panorama, a cross or a strip: core/environment.hpp),
 //     decoded here with the native build's decoders and converted into six faces;
-//   - a Radiance .hdr face of a six-file cube map (browsers do not decode .hdr).
+//   - a Radiance .hdr face of a six-file cube map (browsers do not decode .hdr);
+//   - dropped or chosen files matched to the six faces by the layouts' names;
+//   - "Check my picture" and the editor's live check: two pictures compared as envmap-render
+//     --compare does (core/compare.hpp).
 // The same core code as natively: the same checks, in the same order (the header first, nothing
 // large allocated for a bad file), and the same messages. It holds no GL: the faces go back to
 // web/main.js as bytes (RGBA8 or half floats), which the page's module uploads.
 #include <emscripten/emscripten.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "core/compare.hpp"
 #include "core/cubemap.hpp"
 #include "core/environment.hpp"
 #include "core/hdr.hpp"
 #include "core/image.hpp"
+#include "core/limits.hpp"
+#include "core/options.hpp"
+#include "core/parse.hpp"
 
 using namespace envmap;
 
@@ -26,6 +34,9 @@ namespace {
 std::vector<std::uint8_t> file;  // the bytes of the file, written by web/environment.js
 CubeMap cube_map;                // what the last call made: six faces, or one decoded face in faces[0]
 std::string message;
+std::vector<std::uint8_t> pictures;  // the reference and the picture to compare, one after the other
+Comparison comparison;
+Image heat_map;
 
 const char* reply(std::string text) {
     message = std::move(text);
@@ -111,5 +122,66 @@ EMSCRIPTEN_KEEPALIVE int environment_height() { return cube_map.faces[0].height;
 EMSCRIPTEN_KEEPALIVE int environment_hdr() { return cube_map.faces[0].hdr(); }
 // Lets the faces go once web/main.js has its copies.
 EMSCRIPTEN_KEEPALIVE void environment_release() { cube_map = {}; }
+
+// Files the reader dropped or chose (their names, one a line) as a cube map: the six of them that
+// make the faces, found by the same names as in a folder (match_cube_map_files). "FLIP NAME0 ...
+// NAME5" (GL order; FLIP 1 for the course's upside-down files), or "!" and why not.
+EMSCRIPTEN_KEEPALIVE const char* environment_match_faces(const char* names, const char* what) {
+    std::vector<std::string> list;
+    for (std::string_view rest = names; !rest.empty();) {
+        const std::size_t end = std::min(rest.find('\n'), rest.size());
+        list.emplace_back(rest.substr(0, end));
+        rest.remove_prefix(std::min(end + 1, rest.size()));
+    }
+    Result<CubeMapFiles> files = match_cube_map_files(what, list);
+    if (!files) return reply("!" + files.error());
+    std::string text = files->layout->flip_rows ? "1" : "0";
+    for (const std::string& path : files->paths) text += "\n" + path.substr(std::string(what).size() + 1);
+    return reply(text);
+}
+
+// Where web/environment.js writes two pictures of `width` x `height` to compare (RGBA, top row
+// first): the reference, then the picture; null when no picture the page draws is that large.
+EMSCRIPTEN_KEEPALIVE std::uint8_t* environment_pictures(int width, int height) {
+    if (width <= 0 || height <= 0 || width > kMaxFramebufferSide || height > kMaxFramebufferSide) return nullptr;
+    pictures.assign(std::size_t(width) * height * 8, 0);
+    return pictures.data();
+}
+
+// The two pictures of the view `view` (the page's envmap_view_options: "--part=3 --size=... --eye=..."),
+// at the pictures' size, compared as envmap-render --compare does (the band at the silhouette left
+// out; `name` names the picture in messages). "" when compared: environment_compare_line has the
+// figures, "PSNR OFF_PERCENT COMPARED PIXELS MATCHES THRESHOLD" (PSNR "inf" when equal), and
+// environment_heat_map the differences (RGBA, top row first).
+EMSCRIPTEN_KEEPALIVE const char* environment_compare(const char* view, int width, int height, const char* name) {
+    if (pictures.size() != std::size_t(width) * height * 8) return reply(std::string(name) + ": no pixels");
+    SceneOptions scene;
+    for (std::string_view rest = view; !rest.empty();) {
+        const std::size_t end = std::min(rest.find(' '), rest.size());
+        const std::string_view word = rest.substr(0, end);
+        rest.remove_prefix(std::min(end + 1, rest.size()));
+        const std::size_t equals = std::min(word.find('='), word.size());
+        const Argument argument{std::string(word.substr(0, equals)), std::string(word.substr(std::min(equals + 1, word.size()))), true};
+        if (Result<bool> applied = apply_scene_option(argument, scene); !applied) return reply(applied.error());
+    }
+    Frame& frame = scene.frame;
+    frame.width = width, frame.height = height;
+    const std::size_t bytes = std::size_t(width) * height * 4;
+    const Image reference{width, height, std::vector<std::uint8_t>(pictures.begin(), pictures.begin() + bytes)};
+    const Image picture{width, height, std::vector<std::uint8_t>(pictures.begin() + bytes, pictures.end())};
+    const std::vector<std::uint8_t> mask = comparison_mask(frame);
+    Result<Comparison> compared = compare_pictures(reference, picture, mask, name, default_min_psnr(frame.part));
+    if (!compared) return reply(compared.error());
+    comparison = *compared;
+    heat_map = difference_map(reference, picture, mask);
+    return reply({});
+}
+EMSCRIPTEN_KEEPALIVE const char* environment_compare_line() {
+    const Comparison& c = comparison;
+    return reply((std::isinf(c.psnr) ? std::string("inf") : format_number(float(c.psnr))) + " " +
+                 format_number(float(100.0 * c.off_share)) + " " + std::to_string(c.compared) + " " +
+                 std::to_string(c.pixels) + (c.matches ? " 1 " : " 0 ") + format_number(float(c.min_psnr)));
+}
+EMSCRIPTEN_KEEPALIVE const std::uint8_t* environment_heat_map() { return heat_map.rgba.data(); }
 
 }  // extern "C"

@@ -1,12 +1,14 @@
 // The web shell: the course page's WebGL2 canvas, driven by web/main.js through the functions
-// below. C++ owns the scene: the Frame and camera (URL values go through the same parser as the
-// command line), the checks on every texture (the same limits and messages as natively) and the
-// Renderer. JavaScript does the DOM, the fetches and the image decoding, and keeps the decoded
-// images (ImageBitmaps, which WebGL takes as they are, and which outlive a lost context); every
-// "const char*" these functions return is "" for success or a message for the page to show as text.
-#include <emscripten/em_js.h>
+// below, which are the whole boundary: named calls that go one way, from the page into C++, and
+// the WebGL calls the renderer makes, which web/main.js's own small glue forwards to the canvas's
+// context (envmap.wasm is a standalone module: no Emscripten runtime). C++ owns the scene: the
+// Frame and camera (URL values go through the same parser as the command line), the checks on
+// every texture (the same limits and messages as natively) and the Renderer. JavaScript does the
+// DOM, the fetches and the image decoding, and keeps the decoded images (ImageBitmaps, which WebGL
+// takes as they are, and which outlive a lost context) by handle: C++ is given the handles, and
+// hands each back to envmap_upload_image when the renderer uploads. Every "const char*" these
+// functions return is "" for success or a message for the page to show as text.
 #include <emscripten/emscripten.h>
-#include <emscripten/html5.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,7 +18,6 @@
 #include <string_view>
 #include <vector>
 
-#include "core/compare.hpp"
 #include "core/cubemap.hpp"
 #include "core/options.hpp"
 #include "core/parse.hpp"
@@ -42,7 +43,6 @@ struct Page {
     bool fixed_size = false;  // size=WxH was given: the canvas keeps exactly that drawing buffer
     Viewer viewer{scene.frame, true};  // what is shown and how it moves
 
-    EMSCRIPTEN_WEBGL_CONTEXT_HANDLE context = 0;
     bool context_lost = false;
     TextureLimits limits;  // the core's caps and budget; the device's limits once the context is made
     std::uint64_t claimed[2] = {};  // texture bytes of the cube map (0) and normal map (1) let through
@@ -60,17 +60,12 @@ struct Page {
     std::array<std::optional<std::string>, kPartCount + 1> edited_text;
     std::array<std::optional<Renderer>, kPartCount + 1> edited;
 
-    // Faces arrive one by one; they become the cube map only when all six are there and valid.
-    std::array<ImageInfo, kFaceCount> pending_sizes;
-    std::array<std::string, kFaceCount> pending_names;
-    int pending_count = 0;
-    bool pending_hdr = false;
+    // The images web/main.js keeps, by the handles it gave: the six faces (GL order) and the normal map.
+    std::array<int, kFaceCount> face_images{};
+    int face_size = 0;
+    int normal_map_image = 0;
 
-    // "Check my picture": the page's own render of the reader's view and the heat map of the
-    // differences, kept for web/main.js to show (envmap_check_picture).
-    std::vector<std::uint8_t> picture;  // the reader's picture, written here by web/main.js
-    Image check_reference, check_heat;
-    Comparison check;
+    Image view;  // envmap_render_view's picture, for web/main.js to read (envmap_pixels)
 
     std::string message;  // the last message returned to JavaScript
 
@@ -85,21 +80,13 @@ struct Page {
 
 Page page;
 
-// One integer of the context (glGetIntegerv would bring in emscripten's whole glGet, 0.5 KB gzip).
-EM_JS(int, gl_parameter, (int name), { return GLctx.getParameter(name); });
+// Uploads the image web/main.js keeps as `image` (a handle it gave with envmap_cube_map or
+// envmap_normal_map) into the bound texture's `target`: the page's glue (web/main.js).
+extern "C" __attribute__((import_module("env"), import_name("envmap_upload_image"))) void
+envmap_upload_image(GLenum target, int image);
 
-// Uploads one of the images web/main.js keeps into the bound texture: a face (Module.faces, GL
-// order) or the normal map (index -1, Module.normalMap, already flipped). An ImageBitmap (what the
-// browser decoded, already oriented: WebGL reads it as it was made and ignores the UNPACK_*
-// settings) goes in as RGBA8; a face the environment module made (web/environment.js: {width,
-// height, pixels, hdr}, rows in GL's order) as RGBA8 or, from half floats, as RGBA16F.
-EM_JS(void, upload_kept_image, (GLenum target, int index), {
-    const image = index < 0 ? Module.normalMap : Module.faces[index];
-    if (!image.pixels) return GLctx.texImage2D(target, 0, 0x8058, 0x1908, 0x1401, image);
-    GLctx.texImage2D(target, 0, image.hdr ? 0x881A : 0x8058, image.width, image.height, 0, 0x1908,
-                     image.hdr ? 0x140B : 0x1401, image.pixels);
-});
-void upload_normal_map(GLenum target, int) { upload_kept_image(target, -1); }
+void upload_face(GLenum target, int face) { envmap_upload_image(target, page.face_images[face]); }
+void upload_normal_map(GLenum target, int) { envmap_upload_image(target, page.normal_map_image); }
 
 const char* reply(std::string message) {
     page.message = std::move(message);
@@ -122,7 +109,7 @@ bool webgpu() { return page.backend == "webgpu"; }
 Result<Renderer> make_renderer(const ShaderSources& shaders, const Frame& frame) {
     Result<Renderer> renderer = Renderer::create(shaders, frame);
     if (!renderer) return renderer;
-    if (page.have_cube_map) renderer->set_cube_map(upload_kept_image, page.pending_sizes[0].width, page.hdr);
+    if (page.have_cube_map) renderer->set_cube_map(upload_face, page.face_size, page.hdr);
     if (page.have_normal_map) renderer->set_normal_map(upload_normal_map);
     return renderer;
 }
@@ -142,7 +129,6 @@ Status build_edited(int part) {
 // Creates the renderers from what is kept: at start and after the context comes back.
 std::string build_renderer() {
     if (!page.shaders || page.context_lost || webgpu()) return {};  // webgpu: no GL context to build in
-    emscripten_webgl_make_context_current(page.context);
     Result<Renderer> renderer = make_renderer(*page.shaders, page.viewer.frame());
     if (!renderer) return renderer.error();
     page.renderer.emplace(std::move(renderer).value());
@@ -189,17 +175,6 @@ void draw() {
     page.viewer.drawn();
 }
 
-// Compares `picture` with `reference`, both of `frame`'s view, for the page to show.
-std::string compare_with_reference(Image reference, const Image& picture, const Frame& frame, const std::string& name) {
-    const std::vector<std::uint8_t> mask = comparison_mask(frame);
-    Result<Comparison> compared = compare_pictures(reference, picture, mask, name, default_min_psnr(frame.part));
-    if (!compared) return compared.error();
-    page.check = *compared;
-    page.check_heat = difference_map(reference, picture, mask);
-    page.check_reference = std::move(reference);
-    return {};
-}
-
 // Draws `frame` with `renderer` into an offscreen target of its size and reads it back.
 Result<Image> render_offscreen(Renderer& renderer, const Frame& frame) {
     Result<RenderTarget> target = RenderTarget::create(frame.width, frame.height);
@@ -216,39 +191,179 @@ std::string short_vector(const glm::vec3& v) {
     return format_number(v.x) + "," + format_number(v.y) + "," + format_number(v.z);
 }
 
+// One setting by its URL name, with the URL's syntax.
+std::string apply_setting(const std::string& key, const std::string& value) {
+    if (key == "backend") {  // which renderer the page draws with
+        if (value != "webgl2" && value != "webgpu")
+            return "backend: expected webgl2 or webgpu on the page (osmesa or egl are the native renderer's)";
+        page.backend = value;
+        return {};
+    }
+    if (key == "animate") {
+        Result<bool> animate = parse_bool(value);
+        if (!animate) return "animate: " + animate.error();
+        page.viewer.set_animate(*animate);
+        return {};
+    }
+    Result<bool> applied = apply_scene_option(Argument{"--" + key, value, true}, page.scene);
+    if (!applied) return without_dashes(applied.error());
+    if (*applied && key == "size") page.fixed_size = true;
+    return {};
+}
+
 }  // namespace
 
 extern "C" {
 
-// One URL query parameter. Unknown names are ignored (links may carry other parameters).
-EMSCRIPTEN_KEEPALIVE const char* envmap_setting(const char* name, const char* value) {
-    const std::string key = name;
-    if (key == "backend") {  // which renderer the page draws with
-        const std::string backend = value;
-        if (backend != "webgl2" && backend != "webgpu")
-            return reply("backend: expected webgl2 or webgpu on the page (osmesa or egl are the native renderer's)");
-        page.backend = backend;
-        return ok();
-    }
-    if (key == "animate") {
-        Result<bool> animate = parse_bool(value);
-        if (!animate) return reply("animate: " + animate.error());
-        page.viewer.set_animate(*animate);
-        return ok();
-    }
-    Result<bool> applied = apply_scene_option(Argument{"--" + key, value, true}, page.scene);
-    if (!applied) return reply(without_dashes(applied.error()));
-    if (*applied && key == "size") page.fixed_size = true;
-    return ok();
-}
+// Start-up, in this order.
 
-// After the settings: what no single one can check (the eye at the target, up along the sight).
-EMSCRIPTEN_KEEPALIVE const char* envmap_check_settings() {
+// The address's query, as "name=value" lines (decoded by the page): each through the same parser
+// as the command line, then what no single one can check (the eye at the target, up along the
+// sight). Unknown names are ignored (links may carry other parameters). "" or the first error.
+EMSCRIPTEN_KEEPALIVE const char* envmap_settings(const char* lines) {
+    for (std::string_view rest = lines; !rest.empty();) {
+        const std::size_t end = std::min(rest.find('\n'), rest.size());
+        const std::string_view line = rest.substr(0, end);
+        rest.remove_prefix(std::min(end + 1, rest.size()));
+        const std::size_t equals = std::min(line.find('='), line.size());
+        const std::string key(line.substr(0, equals));
+        const std::string value(line.substr(std::min(equals + 1, line.size())));
+        if (std::string error = apply_setting(key, value); !error.empty()) return reply(error);
+    }
     Status valid = validate_scene(page.scene);
     if (!valid) return reply(without_dashes(valid.error()));
     page.viewer.set_frame(page.scene.frame);
     return ok();
 }
+
+// What the address asked for, read back by the page once: the paths ("" when not given), whether
+// size=WxH fixed the drawing buffer, and whether the first frame needs the glossy prefilter.
+EMSCRIPTEN_KEEPALIVE const char* envmap_cubemap() { return page.scene.cubemap.c_str(); }
+EMSCRIPTEN_KEEPALIVE const char* envmap_normalmap() { return page.scene.normalmap.c_str(); }
+EMSCRIPTEN_KEEPALIVE int envmap_fixed_size() { return page.fixed_size; }
+EMSCRIPTEN_KEEPALIVE int envmap_glossy() { return glossy(page.viewer.frame()); }
+
+// The WebGL2 context the page made on its canvas (web/main.js owns it and its attributes): its
+// limits, for the checks on every texture.
+EMSCRIPTEN_KEEPALIVE void envmap_start(int max_cube_map_size, int max_texture_size) {
+    page.limits.device_max_cube_face = max_cube_map_size;
+    page.limits.device_max_texture = max_texture_size;
+}
+
+// The shader files as fetched: compiles and links what the first frame needs (the message carries
+// the driver's log). The page gives the stripped copies (comments out, lines kept, so that the
+// driver's line numbers are the files'); the roughness prefilter comes later (envmap_prefilter).
+EMSCRIPTEN_KEEPALIVE const char* envmap_set_shaders(const char* vertex_path, const char* vertex,
+                                                     const char* fragment_path, const char* fragment) {
+    ShaderSources sources{{vertex_path, vertex}, {fragment_path, fragment}};
+    if (page.shaders) sources.prefilter = page.shaders->prefilter;
+    page.shaders = sources;
+    if (page.renderer) {
+        Status reloaded = page.renderer->reload_shaders(*page.shaders);
+        page.viewer.invalidate();
+        return reloaded ? ok() : reply(reloaded.error());
+    }
+    const std::string error = build_renderer();
+    if (!error.empty()) page.shaders.reset();
+    return reply(error);
+}
+
+// The roughness prefilter's shader (fetched before the first frame only if it is glossy): built
+// when a glossy frame first needs it.
+EMSCRIPTEN_KEEPALIVE void envmap_prefilter(const char* path, const char* text) {
+    if (!page.shaders) page.shaders.emplace();
+    page.shaders->prefilter = {path, text};
+    each_renderer([](Renderer& renderer) { renderer.set_prefilter_source(page.shaders->prefilter); });
+    page.viewer.invalidate();
+}
+
+// The size in an image file's header, before the browser decodes it: "" when a cube-map face
+// (kind 0) or normal map (1) that large may be decoded, else why not (with both sizes).
+EMSCRIPTEN_KEEPALIVE const char* envmap_check_image(int kind, int width, int height, const char* name) {
+    return reply(check_image(kind, width, height, name));
+}
+
+// Six decoded faces (GL order), in one call: `faces` holds width, height and the page's image
+// handle of each (18 ints), `names` their names a line each; `hdr` whether they hold half floats.
+// Checked as the native build checks them (each within the limits, square, all the same size);
+// "" when they are now the cube map, else why not, and the last cube map stays.
+EMSCRIPTEN_KEEPALIVE const char* envmap_cube_map(const int* faces, const char* names, int hdr) {
+    std::array<ImageInfo, kFaceCount> sizes;
+    std::array<std::string, kFaceCount> face_names;
+    std::string_view rest = names;
+    for (int face = 0; face < kFaceCount; ++face) {
+        const std::size_t end = std::min(rest.find('\n'), rest.size());
+        face_names[face] = std::string(rest.substr(0, end));
+        rest.remove_prefix(std::min(end + 1, rest.size()));
+        sizes[face] = {faces[3 * face], faces[3 * face + 1]};
+        if (std::string error = check_image(0, sizes[face].width, sizes[face].height, face_names[face], hdr ? 8 : 4);
+            !error.empty())
+            return reply(error);
+    }
+    if (Status valid = validate_faces(sizes, face_names); !valid) return reply(valid.error());
+    for (int face = 0; face < kFaceCount; ++face) page.face_images[face] = faces[3 * face + 2];
+    page.face_size = sizes[0].width;
+    page.have_cube_map = true;
+    page.hdr = hdr;
+    each_renderer([](Renderer& renderer) { renderer.set_cube_map(upload_face, page.face_size, page.hdr); });
+    page.viewer.invalidate();
+    return ok();
+}
+
+// The decoded normal map (rows already bottom first), by its handle: checked as its header was.
+EMSCRIPTEN_KEEPALIVE const char* envmap_normal_map(int width, int height, int image, const char* name) {
+    if (std::string error = check_image(1, width, height, name); !error.empty()) return reply(error);
+    page.normal_map_image = image;
+    page.have_normal_map = true;
+    each_renderer([](Renderer& renderer) { renderer.set_normal_map(upload_normal_map); });
+    page.viewer.invalidate();
+    return ok();
+}
+
+// The browser took the context away (webglcontextlost): the renderer's GL objects are gone.
+EMSCRIPTEN_KEEPALIVE void envmap_context_lost() {
+    page.context_lost = true;
+    page.renderer.reset();
+    for (std::optional<Renderer>& edited : page.edited) edited.reset();
+}
+
+// The context is back (webglcontextrestored): every GL object is made again from the shaders and
+// textures kept in memory, with nothing downloaded again.
+EMSCRIPTEN_KEEPALIVE const char* envmap_context_restored() {
+    page.context_lost = false;
+    return reply(build_renderer());
+}
+
+// Called once per animation frame with its time stamp: moves the orbit and draws when something
+// changed. Returns 1 when it drew a complete frame. While the context is lost, time stands still.
+EMSCRIPTEN_KEEPALIVE int envmap_frame(double time_ms) {
+    if (page.context_lost) return page.viewer.reset_clock(), 0;
+    page.viewer.advance_to(time_ms / 1000.0);
+    if (!ready() || !page.viewer.needs_redraw()) return 0;
+    draw();
+    return 1;
+}
+
+// Draws the current frame, for web/main.js to read back at once (its snapshot(), for tests and
+// bug reports). 0 until the textures are in.
+EMSCRIPTEN_KEEPALIVE int envmap_snapshot() {
+    if (!ready()) return 0;
+    draw();
+    return 1;
+}
+
+// The view, for the page's controls.
+
+EMSCRIPTEN_KEEPALIVE int envmap_part() { return int(page.viewer.frame().part); }
+EMSCRIPTEN_KEEPALIVE const char* envmap_part_title(int part) {
+    return part >= 1 && part <= kPartCount ? part_title(Part(part)) : "";
+}
+EMSCRIPTEN_KEEPALIVE int envmap_part_count() { return kPartCount; }
+EMSCRIPTEN_KEEPALIVE int envmap_width() { return page.viewer.frame().width; }
+EMSCRIPTEN_KEEPALIVE int envmap_height() { return page.viewer.frame().height; }
+EMSCRIPTEN_KEEPALIVE int envmap_subdivisions() { return page.viewer.frame().subdivisions; }
+EMSCRIPTEN_KEEPALIVE int envmap_animating() { return page.viewer.animating(); }
+EMSCRIPTEN_KEEPALIVE int envmap_hdr() { return page.hdr; }
 
 // A setting changed on the live page (a slider, a switch), by its URL name and with the URL's
 // syntax: checked with the rest of the scene as the address is; on an error the view stays as it
@@ -265,15 +380,12 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_change(const char* name, const char* val
     return ok();
 }
 
-// A setting of the view as text, for the page's controls: roughness, ior, dispersion, exposure (a
-// number), fresnel and mipmaps ("1" or "0"), tonemap and view (their URL values, tonemap "auto"
-// when not given), hdr ("1" when the environment holds half floats), backend ("webgl2" or
-// "webgpu"); "" for any other name.
+// A setting of the view as text, by its URL name, for the page's controls: roughness, ior,
+// dispersion, exposure (a number), fresnel and mipmaps ("1" or "0"), tonemap and view (their URL
+// values, tonemap "auto" when not given); "" for any other name.
 EMSCRIPTEN_KEEPALIVE const char* envmap_get(const char* name) {
     const Frame& frame = page.viewer.frame();
     const std::string key = name;
-    if (key == "backend") return reply(page.backend);
-    if (key == "hdr") return reply(page.hdr ? "1" : "0");
     if (key == "tonemap") return reply(frame.tonemap == Tonemap::Auto ? "auto" : tonemap_name(frame.tonemap));
     if (key == "view") return reply(view_name(frame.view));
     if (key == "exposure") return reply(format_number(frame.exposure));
@@ -284,7 +396,8 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_get(const char* name) {
 }
 
 // The current view as the command line's options ("--part 3 --size 512x512 --eye=... "), for the
-// page's reference view: the same names as the address, which the page writes without the dashes.
+// page's reference view and the picture check: the same names as the address, which the page
+// writes without the dashes.
 EMSCRIPTEN_KEEPALIVE const char* envmap_view_options() {
     const Frame& f = page.viewer.frame();
     const Camera& c = f.camera;
@@ -304,41 +417,24 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_view_options() {
     return reply(text);
 }
 
-// "Check my picture": where web/main.js puts the reader's picture (RGBA, top row first), or null
-// when it is larger than any picture the page renders.
-EMSCRIPTEN_KEEPALIVE std::uint8_t* envmap_picture_buffer(int width, int height) {
-    if (width <= 0 || height <= 0 || width > kMaxFramebufferSide || height > kMaxFramebufferSide) return nullptr;
-    page.picture.assign(std::size_t(width) * height * 4, 0);
-    return page.picture.data();
-}
-// The picture in that buffer (named `name` in messages) against the page's own render of the
-// current view at its size, compared as envmap-render --compare does (the band at the silhouette
-// left out). "" when compared: then envmap_check_line has the figures, and envmap_check_reference
-// and envmap_check_heat_map the two pictures (RGBA, top row first, the same size).
-EMSCRIPTEN_KEEPALIVE const char* envmap_check_picture(int width, int height, const char* name) {
+// The current view at `width` x `height`, drawn offscreen by the files' program (`edited` 0) or by
+// the reader's edited one of its part (1), for the picture check and the editor's live check
+// (compared by the environment module): "" when drawn, and envmap_pixels() has it (RGBA, top row
+// first), else why not.
+EMSCRIPTEN_KEEPALIVE const char* envmap_render_view(int width, int height, int edited) {
     if (!ready()) return reply("The page is still loading; check your picture once the view is drawn.");
-    if (page.picture.size() != std::size_t(width) * height * 4) return reply(std::string(name) + ": no pixels");
-    const Image picture{width, height, page.picture};
+    if (width <= 0 || height <= 0 || width > kMaxFramebufferSide || height > kMaxFramebufferSide)
+        return reply(size_text(width, height) + " is larger than any picture this page draws");
     Frame frame = page.viewer.frame();
     frame.width = width, frame.height = height;
-    // The reference is the files' program, whatever the editor holds.
-    Result<Image> reference = render_offscreen(*page.renderer, frame);
-    if (!reference) return reply(reference.error());
-    return reply(compare_with_reference(std::move(reference).value(), picture, frame, name));
+    std::optional<Renderer>& mine = page.edited[int(frame.part)];
+    if (edited && !mine) return reply("This part draws with the file's own shader: nothing to compare.");
+    Result<Image> view = render_offscreen(edited ? *mine : *page.renderer, frame);
+    if (!view) return reply(view.error());
+    page.view = std::move(view).value();
+    return ok();
 }
-
-// The live check of the editor: the current view drawn by the edited program of its part against
-// the files' program. "" when compared (envmap_check_line and the pictures, as above).
-EMSCRIPTEN_KEEPALIVE const char* envmap_check_edit() {
-    if (!ready()) return reply("The page is still loading.");
-    const Frame& frame = page.viewer.frame();
-    if (!page.edited[int(frame.part)]) return reply("This part draws with the file's own shader: nothing to compare.");
-    Result<Image> reference = render_offscreen(*page.renderer, frame);
-    if (!reference) return reply(reference.error());
-    Result<Image> edited = render_offscreen(*page.edited[int(frame.part)], frame);
-    if (!edited) return reply(edited.error());
-    return reply(compare_with_reference(std::move(reference).value(), *edited, frame, "your shader"));
-}
+EMSCRIPTEN_KEEPALIVE const std::uint8_t* envmap_pixels() { return page.view.rgba.data(); }
 
 // The shader editor: `text` as part `part`'s fragment shader. "" when it built (the part now draws
 // with it), else the driver's log, and the last program that built keeps drawing.
@@ -361,36 +457,6 @@ EMSCRIPTEN_KEEPALIVE void envmap_reset_shader(int part) {
     page.edited[part].reset();
     page.viewer.invalidate();
 }
-// The last check's figures: "PSNR OFF_PERCENT COMPARED PIXELS MATCHES THRESHOLD" (PSNR "inf" when equal).
-EMSCRIPTEN_KEEPALIVE const char* envmap_check_line() {
-    const Comparison& c = page.check;
-    return reply((std::isinf(c.psnr) ? std::string("inf") : format_number(float(c.psnr))) + " " +
-                 format_number(float(100.0 * c.off_share)) + " " + std::to_string(c.compared) + " " +
-                 std::to_string(c.pixels) + (c.matches ? " 1 " : " 0 ") + format_number(float(c.min_psnr)));
-}
-EMSCRIPTEN_KEEPALIVE const std::uint8_t* envmap_check_reference() { return page.check_reference.rgba.data(); }
-EMSCRIPTEN_KEEPALIVE const std::uint8_t* envmap_check_heat_map() { return page.check_heat.rgba.data(); }
-
-// Settings the page reads back: 0 part, 1 width, 2 height, 3 fixed size, 4 animate, 5 subdivisions,
-// 6 ready (textures and shaders in place).
-EMSCRIPTEN_KEEPALIVE int envmap_value(int what) {
-    const Frame& frame = page.viewer.frame();
-    switch (what) {
-        case 0: return int(frame.part);
-        case 1: return frame.width;
-        case 2: return frame.height;
-        case 3: return page.fixed_size;
-        case 4: return page.viewer.animating();
-        case 5: return frame.subdivisions;
-        case 6: return ready();
-    }
-    return 0;
-}
-
-// 0 the cubemap= folder, 1 the normalmap= file: "" when not given.
-EMSCRIPTEN_KEEPALIVE const char* envmap_path(int what) {
-    return (what == 0 ? page.scene.cubemap : page.scene.normalmap).c_str();
-}
 
 // The cube-map folder layouts of the core, for the page to look for the same names as the native
 // build: a line "FLIP STEM0 ... STEM5" per layout in the core's order (FLIP 1 for the course's
@@ -406,23 +472,6 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_layouts() {
     return reply(text);
 }
 
-// Files the reader dropped or chose (their names, one a line) as a cube map: the six of them that
-// make the faces, found by the same names as in a folder (match_cube_map_files). "FLIP NAME0 ...
-// NAME5" (GL order; FLIP 1 for the course's upside-down files), or "!" and why not.
-EMSCRIPTEN_KEEPALIVE const char* envmap_match_faces(const char* names, const char* what) {
-    std::vector<std::string> list;
-    for (std::string_view rest = names; !rest.empty();) {
-        const std::size_t end = std::min(rest.find('\n'), rest.size());
-        list.emplace_back(rest.substr(0, end));
-        rest.remove_prefix(std::min(end + 1, rest.size()));
-    }
-    Result<CubeMapFiles> files = match_cube_map_files(what, list);
-    if (!files) return reply("!" + files.error());
-    std::string text = files->layout->flip_rows ? "1" : "0";
-    for (const std::string& path : files->paths) text += "\n" + path.substr(std::string(what).size() + 1);
-    return reply(text);
-}
-
 // What the environment module may make (web/environment.js): "MAX_CUBE_FACE MAX_TEXTURE BYTES",
 // the device's sides and the texture bytes left beside the normal map.
 EMSCRIPTEN_KEEPALIVE const char* envmap_environment_limits() {
@@ -431,113 +480,20 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_environment_limits() {
                  " " + std::to_string(left));
 }
 
-// The face view's six colours (face_view_colour, GL order), for the page's legend: "#rrggbb" each.
-EMSCRIPTEN_KEEPALIVE const char* envmap_face_colours() {
+// The face view's legend: a line "#rrggbb LABEL" a face (face_view_colour and face_label, GL order).
+EMSCRIPTEN_KEEPALIVE const char* envmap_face_legend() {
     std::string text;
     for (int face = 0; face < kFaceCount; ++face) {
         const glm::vec3 colour = face_view_colour(face);
-        text += face ? " #" : "#";
+        text += "#";
         for (int c = 0; c < 3; ++c) {
             const int value = int(std::lround(std::clamp(colour[c], 0.0f, 1.0f) * 255.0f));
             text += "0123456789abcdef"[value >> 4];
             text += "0123456789abcdef"[value & 15];
         }
+        text += std::string(" ") + face_label(Face(face)) + "\n";
     }
     return reply(text);
-}
-
-// Makes the WebGL2 context on the canvas (selector such as "#view"). web/main.js asks for it early
-// with the same attributes (the first context of a session is slow to make); keep the two alike.
-EMSCRIPTEN_KEEPALIVE const char* envmap_start(const char* canvas) {
-    EmscriptenWebGLContextAttributes attributes;
-    emscripten_webgl_init_context_attributes(&attributes);
-    attributes.majorVersion = 2;
-    attributes.minorVersion = 0;
-    attributes.alpha = EM_FALSE;
-    attributes.antialias = EM_FALSE;  // the same pixels as the native renderer
-    attributes.depth = EM_TRUE;
-    attributes.stencil = EM_FALSE;
-    attributes.premultipliedAlpha = EM_FALSE;
-    page.context = emscripten_webgl_create_context(canvas, &attributes);
-    if (page.context <= 0)
-        return reply("This browser could not give the page a WebGL2 context, which it needs to draw. "
-                     "Try a current Firefox, Chrome, Edge or Safari, with hardware acceleration on.");
-    emscripten_webgl_make_context_current(page.context);
-    page.limits.device_max_cube_face = gl_parameter(GL_MAX_CUBE_MAP_TEXTURE_SIZE);
-    page.limits.device_max_texture = gl_parameter(GL_MAX_TEXTURE_SIZE);
-    return ok();
-}
-
-// The size in an image file's header, before the browser decodes it: "" when a cube-map face
-// (kind 0) or normal map (1) that large may be decoded, else why not (with both sizes).
-EMSCRIPTEN_KEEPALIVE const char* envmap_check_image(int kind, int width, int height, const char* name) {
-    return reply(check_image(kind, width, height, name));
-}
-
-// The browser took the context away (webglcontextlost): the renderer's GL objects are gone.
-EMSCRIPTEN_KEEPALIVE void envmap_context_lost() {
-    page.context_lost = true;
-    page.renderer.reset();
-    for (std::optional<Renderer>& edited : page.edited) edited.reset();
-}
-
-// The context is back (webglcontextrestored): every GL object is made again from the shaders and
-// textures kept in memory, with nothing downloaded again.
-EMSCRIPTEN_KEEPALIVE const char* envmap_context_restored() {
-    page.context_lost = false;
-    return reply(build_renderer());
-}
-
-// The shader files as fetched (the stages of every part, and the roughness prefilter): compiles and links what the first frame needs (the message carries the driver's log).
-EMSCRIPTEN_KEEPALIVE const char* envmap_set_shaders(const char* vertex_path, const char* vertex,
-                                                     const char* fragment_path, const char* fragment,
-                                                     const char* prefilter_path, const char* prefilter) {
-    page.shaders = ShaderSources{{vertex_path, vertex}, {fragment_path, fragment}, {prefilter_path, prefilter}};
-    if (page.renderer) {
-        Status reloaded = page.renderer->reload_shaders(*page.shaders);
-        page.viewer.invalidate();
-        return reloaded ? ok() : reply(reloaded.error());
-    }
-    const std::string error = build_renderer();
-    if (!error.empty()) page.shaders.reset();
-    return reply(error);
-}
-
-// Starts a new cube map: the faces that arrive next replace the current map when all six are in.
-EMSCRIPTEN_KEEPALIVE void envmap_begin_cube_map() { page.pending_count = 0; }
-
-// The size of one decoded face, and whether it holds half floats: "" when it may be a face, else why not.
-EMSCRIPTEN_KEEPALIVE const char* envmap_face(int face, int width, int height, int hdr, const char* name) {
-    if (face < 0 || face >= kFaceCount) return reply("no such face");
-    if (std::string error = check_image(0, width, height, name, hdr ? 8 : 4); !error.empty()) return reply(error);
-    page.pending_hdr = hdr;
-    page.pending_sizes[face] = {width, height};
-    page.pending_names[face] = name;
-    ++page.pending_count;
-    return ok();
-}
-
-// All six faces are in: checks them as the native build does (square, all the same size).
-EMSCRIPTEN_KEEPALIVE const char* envmap_check_faces() {
-    if (page.pending_count != kFaceCount) return reply("the cube map needs all six faces");
-    Status valid = validate_faces(page.pending_sizes, page.pending_names);
-    return valid ? ok() : reply(valid.error());
-}
-
-// web/main.js now keeps the checked faces (Module.faces) or normal map (Module.normalMap, checked by
-// envmap_check_image): they become the renderer's textures.
-EMSCRIPTEN_KEEPALIVE void envmap_use_faces() {
-    page.have_cube_map = true;
-    page.hdr = page.pending_hdr;
-    each_renderer([](Renderer& renderer) {
-        renderer.set_cube_map(upload_kept_image, page.pending_sizes[0].width, page.hdr);
-    });
-    page.viewer.invalidate();
-}
-EMSCRIPTEN_KEEPALIVE void envmap_use_normal_map() {
-    page.have_normal_map = true;
-    each_renderer([](Renderer& renderer) { renderer.set_normal_map(upload_normal_map); });
-    page.viewer.invalidate();
 }
 
 // The controls: events for the viewer (core/viewer.hpp), the same as the desktop window's.
@@ -555,24 +511,6 @@ EMSCRIPTEN_KEEPALIVE void envmap_key(int key) { page.viewer.key(ViewerKey(key));
 // The canvas's drawing buffer size (ignored when size=WxH fixed it).
 EMSCRIPTEN_KEEPALIVE void envmap_resize(int width, int height) {
     if (!page.fixed_size) page.viewer.resize(width, height);
-}
-
-// Called once per animation frame with its time stamp: moves the orbit and draws when something
-// changed. Returns 1 when it drew a complete frame. While the context is lost, time stands still.
-EMSCRIPTEN_KEEPALIVE int envmap_frame(double time_ms) {
-    if (page.context_lost) return page.viewer.reset_clock(), 0;
-    page.viewer.advance_to(time_ms / 1000.0);
-    if (!ready() || !page.viewer.needs_redraw()) return 0;
-    draw();
-    return 1;
-}
-
-// Draws the current frame, for web/main.js to read back at once (its snapshot(), for tests and
-// bug reports). 0 until the textures are in.
-EMSCRIPTEN_KEEPALIVE int envmap_snapshot() {
-    if (!ready()) return 0;
-    draw();
-    return 1;
 }
 
 // The WebGPU twin (backend=webgpu, web/webgpu.js): the same core draws, described rather than

@@ -10,7 +10,7 @@ import {CODE_TARGET, HTML_TARGET, firstFrameBytes} from './first-frame-bytes.mjs
 import {serve} from '../../web/serve.mjs';
 
 // A ratchet: the issue's target is 25 KB (CODE_TARGET); each lowering towards it is a commit.
-const CODE_CEILING_KB = 70;
+const CODE_CEILING_KB = 40;
 const CODE_CEILING = CODE_CEILING_KB * 1024;
 
 const SITE = process.env.ENVMAP_WEB_SITE;

@@ -143,8 +143,11 @@ async function open(query = '', {viewport = {width: 1280, height: 800}, setup, w
   return page;
 }
 
+// Settled: failed, or drawn with the controls in (web/controls.js comes in after the first frame).
 async function settled(page) {
-  await page.waitForFunction(() => document.body.dataset.state !== 'loading', null, {timeout: TIMEOUT});
+  await page.waitForFunction(() => document.body.dataset.state !== 'loading' &&
+                                   (document.body.dataset.state !== 'ready' || document.body.dataset.controls === 'ready'),
+                             null, {timeout: TIMEOUT});
   return page.evaluate(() => document.body.dataset.state);
 }
 
@@ -635,7 +638,7 @@ describe('hostile addresses', {timeout: 10 * TIMEOUT}, () => {
         injected: document.querySelectorAll('#injected, img, svg, [role=alert] *, [onerror], [onload]').length,
         scripts: [...document.scripts].map((s) => s.getAttribute('src')),
       }));
-      assert.deepEqual(found, {pwned: null, injected: 0, scripts: ['envmap.js', 'main.js']}, name);
+      assert.deepEqual(found, {pwned: null, injected: 0, scripts: [null, 'main.js']}, name);  // index.html's head script, then main.js
       assert.ok(!page.requested.includes('/x'), `${name}: no <img src=x> was made`);
       assert.deepEqual(page.dialogs, [], name);
       assert.deepEqual(page.errors, [], name);
@@ -655,11 +658,15 @@ describe('shaders the driver cannot compile', {timeout: 4 * TIMEOUT}, () => {
   for (const [stage, file, breakIt, word] of stages) {
     test(`a broken ${stage} shader shows the driver's log on the page and in the console`, async () => {
       const shaders = path.join(data, `broken-${stage}`);
-      mkdirSync(shaders);
-      for (const name of ['envmap.vert', 'envmap.frag', 'prefilter.frag']) copyFileSync(path.join(SITE, 'shaders', name), path.join(shaders, name));
-      const text = readFileSync(path.join(shaders, file), 'utf8');
-      assert.ok(breakIt(text) !== text, `the ${file} the test breaks still has the line it changes`);
-      writeFileSync(path.join(shaders, file), breakIt(text));
+      // Both the file and its first-frame copy (shaders/first/, which the first frame compiles).
+      mkdirSync(path.join(shaders, 'first'), {recursive: true});
+      for (const name of ['envmap.vert', 'envmap.frag', 'prefilter.frag', 'first/envmap.vert', 'first/envmap.frag'])
+        copyFileSync(path.join(SITE, 'shaders', name), path.join(shaders, name));
+      for (const copy of [file, `first/${file}`]) {
+        const text = readFileSync(path.join(shaders, copy), 'utf8');
+        assert.ok(breakIt(text) !== text, `the ${copy} the test breaks still has the line it changes`);
+        writeFileSync(path.join(shaders, copy), breakIt(text));
+      }
       const broken = await serve({'/': SITE, '/shaders/': shaders}, {lifetimeMs: SERVER_LIFETIME});
       try {
         const page = await browser.newPage({viewport: {width: 1280, height: 800}});
@@ -785,6 +792,9 @@ describe('the workbench: editing a part\'s shader, and checking a picture', {tim
     assert.ok(wrong < 30, `the eye ray reversed is a different picture: ${wrong} dB`);
     const liveCheck = async () => {
       await page.locator('#part3 .editor-bar button', {hasText: 'Compare with the reference'}).click();
+      // The comparison runs in the environment module (loaded on first use): done when the line says so.
+      await page.waitForFunction(() => !/^(Comparing…)?$/.test(document.querySelector('#part3 .editor-compare p').textContent),
+                                 null, {timeout: TIMEOUT});
       return page.locator('#part3 .editor-compare p').textContent();
     };
     assert.match(await liveCheck(), /: differs$/, 'the live check catches the reversed eye ray');

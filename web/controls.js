@@ -1,0 +1,438 @@
+// The course page after its first frame (web/main.js loads this once the frame is out): the
+// controls and their events, each part's shader listing with its lines marked, the shader editor,
+// "Check my picture", bring-your-own environments, and the WebGL2 / WebGPU switch. The scene is
+// C++'s (src/web/main.cpp): every control calls its named functions, and shows what they say.
+let page, W, call, text, fail, offerWebGL2, environment, switchCubeMap, hooks, BACKEND, canvas;
+const $ = (id) => document.getElementById(id);
+const body = document.body;
+const sentence = (words) => words.charAt(0).toUpperCase() + words.slice(1);
+
+// The current view at `width` x `height` drawn offscreen, by the files' program (`edited` 0) or the
+// reader's edited one (1): RGBA, top row first, or the reason it cannot be drawn.
+function renderView(width, height, edited) {
+  const error = call('envmap_render_view', width, height, edited);
+  if (error) return error;
+  const at = W.envmap_pixels();
+  return page.heap().slice(at, at + width * height * 4);
+}
+
+// Files the reader dropped or chose: six faces (matched by the layouts' names), a folder of them,
+// or one file as the whole environment. The old environment stays until the new one is in.
+async function useFiles(files) {
+  let label = 'your files';
+  const loaded = await switchCubeMap(async () => {
+    const {loadFiles} = await environment();
+    const faces = await loadFiles(files, {
+      progress: page.showStatus,
+      limits: () => call('envmap_environment_limits'),
+      decodeFace: (name, bytes, flip) => page.decodeBytes(name, bytes, 0, flip),
+    });
+    if (faces.kind) label = files.length === 1 ? files[0].name : faces[0].url;
+    return faces;
+  });
+  if (!loaded) return;
+  const select = $('cubemap');
+  let mineOption = [...select.options].find((o) => o.value === '');
+  if (!mineOption) select.add(mineOption = new Option('', ''));
+  mineOption.textContent = `Yours: ${label}`;
+  select.value = '';
+}
+
+// The shader sources, shown in each part's "Read the shader source", with the lines that matter
+// for that part marked: in main(), the part's own `#if MODE ==` block; elsewhere the lines that
+// match, and for part 4 its two functions.
+// The same for the WGSL twin: its `if (MODE == ...)` chain in fragment_main, and the same names
+// (u.eye, in.normal, textureSample(cube_map ...).
+const MARKS = {
+  1: ['MODE_NORMAL', /MODE_NORMAL|v_normal|in\.normal|texture(Sample)?\((u_)?cube_map/],
+  2: ['MODE_BACKGROUND', /MODE_BACKGROUND|v_direction|in\.direction|u_texture_matrix|u\.texture_matrix|texture(Sample)?\((u_)?cube_map/],
+  3: ['MODE_MIRROR', /MODE_MIRROR|u_eye|u\.eye|v_position|in\.position|v_normal|in\.normal|environment\(|texture(Sample)?\((u_)?cube_map/],
+  4: ['MODE_BUMP_MIRROR', /MODE_BUMP_MIRROR|u_normal_map|normal_map|u_eye|u\.eye|v_position|in\.position|v_normal|in\.normal|environment\(|texture(Sample)?\((u_)?cube_map/,
+      /^(vec[23]|fn) (rotate_to_normal|spherical_uv)\(/],
+  5: ['MODE_GLASS', /MODE_GLASS|u_eye|u\.eye|u_ior|u\.ior|u_fresnel|v_position|in\.position|v_normal|in\.normal|environment\(/,
+      /^(vec3 through_ball|float schlick|fn through_ball|fn schlick)\(/],
+};
+function showSources(sources) {
+  for (const details of document.querySelectorAll('details[data-source]')) {
+    const [mode, lineMark, blockMark] = MARKS[details.dataset.source];
+    sources.forEach(({path, text}) => {
+      const title = document.createElement('p');
+      title.className = 'file';
+      title.textContent = path;
+      const pre = document.createElement('pre');
+      let inBlock = false, chain = null;  // chain: in main()'s #if MODE blocks, whether in this part's
+      for (const line of text.replace(/\n$/, '').split('\n')) {
+        const branch = /^#(el)?if MODE == (\w+)/.exec(line) ||
+                       /^ {4}(\} else )?if \(MODE == (\w+)\) \{$|^ {4}\} else \{ {2}\/\/ ()(MODE_\w+)$/.exec(line);
+        if (branch) chain = (branch[2] ?? branch[4]) === mode;
+        if (blockMark && blockMark.test(line)) inBlock = true;
+        const span = document.createElement('span');
+        span.textContent = line + '\n';
+        if (chain ?? (inBlock || lineMark.test(line))) span.className = 'mark';
+        if ((line === '#endif' || line === '    }') && chain !== null) chain = null;
+        if (inBlock && line === '}') inBlock = false;
+        pre.append(span);
+      }
+      if (path.endsWith('.frag')) details.append(title, editButtons(Number(details.dataset.source), path, text, pre), pre);
+      else details.append(title, pre);
+    });
+  }
+}
+
+// "Edit" turns a part's fragment shader into an editor (web/editor.js, loaded only then) whose
+// program draws that part. Edits are kept in this browser only, and never built on load: a loop
+// that never ends would freeze the tab before the reader could undo it; "Restore my edits" asks.
+const editKey = (part) => `envmap-edit-part-${part}`;
+const stored = (part) => {
+  try {
+    return localStorage.getItem(editKey(part));
+  } catch {
+    return null;
+  }
+};
+function editButtons(part, path, original, listing) {
+  const row = document.createElement('div');
+  row.className = 'actions';
+  if (BACKEND === 'webgpu') {  // the editor builds GLSL programs: WebGL2's
+    const note = document.createElement('p');
+    note.className = 'note';
+    note.append('Editing the shader is not on WebGPU yet. ', offerWebGL2('Edit it with WebGL2'));
+    row.append(note);
+    return row;
+  }
+  const open = async (text) => {
+    row.remove();
+    setPart(part);
+    const {openEditor} = await import('./editor.js');
+    window.envmap.editor = openEditor({listing, path, original, text, page: {
+      build: (source) => call('envmap_edit_shader', part, source),
+      reset: () => W.envmap_reset_shader(part),
+      // The live check: this view by the edited program against the file's, as a heat map.
+      compare: async () => {
+        const width = W.envmap_width(), height = W.envmap_height();
+        const views = [0, 1].map((edited) => renderView(width, height, edited));
+        const error = views.find((view) => typeof view === 'string');
+        if (error) return {error};
+        const {comparePictures} = await environment();
+        const {psnr, off, matches, heat} = await comparePictures(...views, width, height, call('envmap_view_options'), 'your shader');
+        return {heat, line: `${psnr === Infinity ? 'identical' : `${psnr.toFixed(1)} dB`} against the reference, ` +
+                `${off.toFixed(2)}% of pixels more than 8 levels off: ${matches ? 'matches' : 'differs'}`};
+      },
+      alert: (text) => Object.assign($('alert'), {textContent: text, hidden: !text}),
+      store: (text) => {
+        try {
+          if (text === null) localStorage.removeItem(editKey(part));
+          else localStorage.setItem(editKey(part), text);
+        } catch {}
+      },
+    }});
+  };
+  const add = (label, text) => {
+    const button = document.createElement('button');
+    button.type = 'button';
+    button.textContent = label;
+    button.addEventListener('click', () => open(text).catch((error) => fail(`The editor did not load: ${error.message}`)));
+    row.append(button);
+  };
+  add('Edit', original);
+  const edits = stored(part);
+  if (edits !== null && edits !== original) add('Restore my edits', edits);
+  return row;
+}
+
+// Controls.
+function setPart(part) {
+  W.envmap_set_part(part);
+  document.querySelector(`input[name=part][value="${part}"]`).checked = true;
+  $('caption-code').textContent = part <= 4 ? `W07P${part}` : `Part ${part}`;
+  $('caption-title').textContent = sentence(text(W.envmap_part_title(part)));
+  for (const section of document.querySelectorAll('section[data-part]'))
+    section.classList.toggle('current', section.dataset.part === String(part));
+  // The surface controls that this part uses (data-parts), the others hidden.
+  for (const control of document.querySelectorAll('#material [data-parts]'))
+    control.hidden = !control.dataset.parts.split(' ').includes(String(part));
+  $('material').hidden = !document.querySelector('#material [data-parts]:not([hidden])');
+  // The normal map's (u, v) exists in part 4 only: elsewhere the view goes back to the shaded one.
+  const uv = $('debug-view').querySelector('option[value=uv]');
+  uv.hidden = uv.disabled = part !== 4;
+  if (part !== 4 && $('debug-view').value === 'uv') change('view', 'shaded'), showView();
+  else showView();
+}
+
+// The environment's controls: exposure and tone map for an HDR one, and the face view's legend
+// (each face's colour, and the file it came from).
+let faceFiles = [];
+function showEnvironment(faces) {
+  faceFiles = faces.map((face) => face.url);
+  const hdr = W.envmap_hdr() === 1;
+  body.dataset.hdr = hdr ? '1' : '0';
+  $('tone').hidden = !hdr && call('envmap_get', 'exposure') === '0' && call('envmap_get', 'tonemap') === 'auto';
+  showView();
+}
+const EXPLAIN = {
+  direction: 'Each lookup direction d as the colour 0.5 + 0.5 d: red grows towards +x, green towards +y (up), ' +
+    'blue towards +z. It changes smoothly everywhere, whatever the files hold, so a seam in the shaded ' +
+    'picture where this view is smooth is in the pictures, not in the lookup.',
+  face: 'Which face each lookup lands on, one flat colour a face, with the file it came from. Switch back and ' +
+    'forth with Shaded: a seam in the shaded picture that runs along a border here means that the face ' +
+    'on one side is the wrong file, or mirrored, or turned; the legend names the file.',
+  uv: 'The normal map\'s coordinates (u, v) as red and green: u runs once around the sphere, v from the top down.',
+};
+function showView() {
+  const view = call('envmap_get', 'view');
+  $('debug-view').value = view;
+  $('view-help').hidden = view === 'shaded';
+  const glass = view !== 'uv' && W.envmap_part() === 5;
+  $('view-explain').textContent = (EXPLAIN[view] || '') +
+    (glass ? ' In part 5 it shows the refracted exit ray t₂, the direction the glass looks the cube map up with.' : '');
+  const legend = $('face-legend');
+  legend.hidden = view !== 'face';
+  if (view !== 'face') return;
+  const faces = call('envmap_face_legend').trim().split('\n');
+  legend.replaceChildren(...faces.map((line, i) => {
+    const [colour, name] = line.split(' ');
+    const item = document.createElement('li'), swatch = document.createElement('i'), label = document.createElement('span');
+    swatch.style.background = colour;
+    const file = faceFiles[i] || '';
+    label.textContent = `${name.replace('-', '−')} ${file.slice(file.lastIndexOf('/') + 1)}`;
+    label.title = file;
+    item.append(swatch, label);
+    return item;
+  }));
+}
+function showTone() {
+  const exposure = Number(call('envmap_get', 'exposure'));
+  $('exposure').value = exposure;
+  $('exposure-out').textContent = `${exposure > 0 ? '+' : ''}${exposure} EV`;
+  const tonemap = call('envmap_get', 'tonemap');
+  $('tonemap').value = tonemap === 'auto' ? 'aces' : tonemap;
+}
+
+// A surface setting (roughness, mipmaps, ior, dispersion, fresnel), by its URL name: the core
+// checks it with the rest of the view; a refused one leaves the view as it was and says why.
+function change(name, value) {
+  const error = call('envmap_change', name, String(value));
+  const note = $('surface-note');
+  note.textContent = error;
+  // Roughness needs the GGX prefilter, which WebGPU does not have yet: the mirror stays exact.
+  if (!error && BACKEND === 'webgpu' && Number(call('envmap_get', 'roughness')) > 0)
+    note.append('Roughness above 0 is not on WebGPU yet (it needs its own prefilter pass): the mirror stays exact here. ',
+                offerWebGL2('See it with WebGL2'));
+  note.hidden = !note.textContent;
+  return !error;
+}
+// The surface controls show the view's settings (the address's, or the core's defaults).
+const SURFACE = {roughness: (v) => v.toFixed(2), ior: (v) => v.toFixed(2), dispersion: (v) => v.toFixed(3)};
+function showSurface() {
+  for (const [name, format] of Object.entries(SURFACE)) {
+    const value = Number(call('envmap_get', name));
+    $(name).value = value;
+    $(`${name}-out`).textContent = format(value);
+  }
+  $('fresnel').checked = call('envmap_get', 'fresnel') === '1';
+  $('mipmaps').checked = call('envmap_get', 'mipmaps') === '1';
+}
+function setSubdivisions(level) {
+  W.envmap_set_subdivisions(level);
+  $('subdivisions').value = level;
+  $('subdivisions-out').textContent = `${level} · ${(4 * 4 ** level).toLocaleString('en')} triangles`;
+}
+
+// The reference view (the current one) for a student's own code, as options and as an address.
+function showReferenceView() {
+  const options = call('envmap_view_options');
+  $('reference-cli').textContent = `envmap-render ${options} --output reference.png`;
+  const query = options.split(' ').map((word) => word.slice(2)).join('&');
+  $('reference-url').textContent = `${new URL('.', location.href).href}?${query}&animate=0`;
+}
+
+// "Check my picture": a dropped or chosen screenshot against the page's render (web/check.js).
+function wireCheck() {
+  const zone = $('check-drop');
+  const check = (file) => {
+    if (!file) return;
+    showReferenceView();
+    $('check-verdict').hidden = true;
+    if (BACKEND === 'webgpu') {  // the reference is drawn offscreen by the GL renderer
+      const verdict = $('check-verdict');
+      verdict.replaceChildren('The check draws its reference with WebGL2. ', offerWebGL2('Check it with WebGL2'));
+      verdict.className = 'verdict';
+      verdict.hidden = false;
+      return;
+    }
+    import('./check.js').then(({checkPicture}) => checkPicture(file, {renderView, environment, call, $})).catch((error) => {
+      const verdict = $('check-verdict');
+      verdict.textContent = error.message;
+      verdict.className = 'verdict differs';
+      verdict.hidden = false;
+      $('check-pictures').hidden = true;
+    });
+  };
+  $('check-file').addEventListener('change', (e) => check(e.target.files[0]));
+  zone.addEventListener('dragover', (e) => (e.preventDefault(), zone.classList.add('over')));
+  zone.addEventListener('dragleave', () => zone.classList.remove('over'));
+  zone.addEventListener('drop', (e) => {
+    e.preventDefault();
+    e.stopPropagation();  // a screenshot to check, not an environment
+    zone.classList.remove('over');
+    check(e.dataTransfer.files[0]);
+  });
+  // The view changes as the reader orbits: the lines follow whenever the section comes into sight
+  // or the pointer enters it.
+  new IntersectionObserver((entries) => entries.some((e) => e.isIntersecting) && showReferenceView()).observe($('check'));
+  $('check').addEventListener('pointerenter', showReferenceView);
+}
+
+function wireControls() {
+  for (const radio of document.querySelectorAll('input[name=part]'))
+    radio.addEventListener('change', () => setPart(Number(radio.value)));
+  $('subdivisions').addEventListener('input', (e) => setSubdivisions(Number(e.target.value)));
+  $('animate').addEventListener('change', (e) => W.envmap_set_animate(e.target.checked ? 1 : 0));
+  for (const name of Object.keys(SURFACE)) {
+    $(name).addEventListener('input', (e) => {
+      if (change(name, e.target.value)) $(`${name}-out`).textContent = SURFACE[name](Number(e.target.value));
+      else showSurface();
+    });
+  }
+  for (const name of ['fresnel', 'mipmaps'])
+    $(name).addEventListener('change', (e) => change(name, e.target.checked ? 'on' : 'off') || showSurface());
+  // The mipmap lesson: the mirror from far away, turning, without mipmaps, where the sky sparkles.
+  $('show-sparkle').addEventListener('click', () => {
+    setPart(3);
+    change('eye', '0,0.6,7.5');
+    change('mipmaps', 'off');
+    change('roughness', 0);
+    showSurface();
+    W.envmap_set_animate(1);
+    $('animate').checked = true;
+    $('viewer').scrollIntoView({behavior: 'smooth', block: 'nearest'});
+  });
+  // The HDR lesson: the sun in the mirror, saturated at 0 EV; the slider brings its disc out.
+  $('show-sun').addEventListener('click', () => {
+    setPart(3);
+    $('cubemap').value = 'textures/sunsky.hdr';
+    switchCubeMap('textures/sunsky.hdr').then(() => $('exposure').focus({preventScroll: true}))
+      .catch((error) => fail(error.message));
+    $('viewer').scrollIntoView({behavior: 'smooth', block: 'nearest'});
+  });
+  $('cubemap').addEventListener('change', (e) => e.target.value && switchCubeMap(e.target.value).catch((error) => fail(error.message)));
+  // Bring your own: the pickers, and files dropped anywhere on the page (a folder only by a person:
+  // a page cannot make a folder drop).
+  const useChosen = (files) => files.length && useFiles(files).catch((error) => fail(error.message));
+  for (const id of ['environment-files', 'environment-folder'])
+    $(id).addEventListener('change', (e) => (useChosen([...e.target.files]), e.target.value = ''));
+  hooks.dropped = (transfer) => environment().then(({droppedFiles}) => droppedFiles(transfer)).then(useChosen)
+    .catch((error) => fail(error.message));
+  $('exposure').addEventListener('input', (e) => change('exposure', e.target.value) && showTone());
+  $('tonemap').addEventListener('change', (e) => change('tonemap', e.target.value) && showTone());
+  $('debug-view').addEventListener('change', (e) => (change('view', e.target.value), showView()));
+  for (const button of document.querySelectorAll('button[data-show]')) {
+    button.addEventListener('click', () => {
+      setPart(Number(button.dataset.show));
+      const box = $('viewer').getBoundingClientRect();
+      if (box.bottom < 0 || box.top > window.innerHeight) $('viewer').scrollIntoView({behavior: 'smooth'});
+    });
+  }
+  document.addEventListener('keydown', (e) => {
+    if (e.altKey || e.ctrlKey || e.metaKey || e.target.matches('select, textarea, input[type=text]')) return;
+    if (e.key >= '1' && e.key <= String(W.envmap_part_count())) setPart(Number(e.key));
+  });
+  // The keys that move the camera: core/viewer.hpp's ViewerKey numbers, as in the desktop window.
+  const KEYS = {ArrowLeft: 0, ArrowRight: 1, ArrowUp: 2, ArrowDown: 3, '+': 4, '=': 4, '-': 5};
+  canvas.addEventListener('keydown', (e) => {
+    const key = KEYS[e.key];
+    if (typeof key !== 'number') return;
+    W.envmap_key(key);
+    e.preventDefault();
+  });
+
+  // One pointer drags the orbit; two pinch the zoom.
+  const pointers = new Map();
+  const spread = () => {
+    const [a, b] = [...pointers.values()];
+    return Math.hypot(a.x - b.x, a.y - b.y);
+  };
+  let lastSpread = 0;
+  canvas.addEventListener('pointerdown', (e) => {
+    try {
+      canvas.setPointerCapture(e.pointerId);  // keep the drag when the pointer leaves the canvas
+    } catch {}
+    pointers.set(e.pointerId, {x: e.clientX, y: e.clientY});
+    if (pointers.size === 2) lastSpread = spread();
+  });
+  canvas.addEventListener('pointermove', (e) => {
+    const last = pointers.get(e.pointerId);
+    if (!last) return;
+    if (pointers.size === 1) W.envmap_drag(e.clientX - last.x, e.clientY - last.y, canvas.clientHeight);
+    pointers.set(e.pointerId, {x: e.clientX, y: e.clientY});
+    if (pointers.size === 2) {
+      const now = spread();
+      if (lastSpread > 0 && now > 0) W.envmap_zoom(lastSpread / now);
+      lastSpread = now;
+    }
+  });
+  const release = (e) => pointers.delete(e.pointerId);
+  canvas.addEventListener('pointerup', release);
+  canvas.addEventListener('pointercancel', release);
+  canvas.addEventListener('wheel', (e) => {
+    e.preventDefault();
+    W.envmap_zoom_steps(-e.deltaY / (e.deltaMode === 1 ? 3 : 100));  // a notch: 3 lines or 100 pixels
+  }, {passive: false});
+}
+
+// Context loss, from the moment the context exists (it can go while the faces download): stop
+// drawing and ask for the context back; when it comes back, C++ makes every GL object again from
+
+// The WebGL2 / WebGPU switch, shown only once an adapter has been found (navigator.gpu exists in
+// browsers where requestAdapter then fails). It opens this address with the other backend.
+function showBackendSwitch() {
+  const offer = async () => page.gpu() || (navigator.gpu && await navigator.gpu.requestAdapter().catch(() => null));
+  setTimeout(() => offer().then((found) => {
+    if (!found) return;
+    for (const link of document.querySelectorAll('#backend a')) {
+      const query = new URLSearchParams(location.search);
+      query.set('backend', link.dataset.backend);
+      link.href = `?${query}`;
+      link.toggleAttribute('aria-current', link.dataset.backend === BACKEND);
+    }
+    $('backend').hidden = false;
+  }), 0);
+}
+
+
+// The prefilter's shader, for roughness above 0 (the first frame fetched it only if it was glossy),
+// and the shader files as they are, comments and all, for the listings: the GLSL and, beside it,
+// the WGSL of the WebGPU twin.
+async function fetchText(path) {
+  const response = await fetch(path);
+  if (!response.ok) throw new Error(`${path}: HTTP ${response.status} ${response.statusText}`.trim());
+  return {path, text: await response.text()};
+}
+async function fetchSources() {
+  const {shaders, prefilter, wgsl} = page.SITE;
+  if (BACKEND === 'webgl2' && !page.prefilterGiven) fetchText(prefilter).then(({path, text}) => page.invoke('envmap_prefilter', path, text));
+  const listings = await Promise.all([...shaders, wgsl].map((path) => fetchText(path).catch(() => null)));
+  showSources(listings.filter(Boolean));
+}
+
+export function start(shell) {
+  page = shell;
+  ({W, call, text, fail, offerWebGL2, environment, switchCubeMap, hooks, BACKEND, canvas} = shell);
+  const cubemap = shell.cubemap, select = $('cubemap');
+  if (![...select.options].some((o) => o.value === cubemap)) select.add(new Option(cubemap, cubemap));
+  select.value = cubemap;
+  setPart(W.envmap_part());
+  setSubdivisions(W.envmap_subdivisions());
+  showSurface();
+  if (BACKEND === 'webgpu') change('roughness', call('envmap_get', 'roughness'));  // says so if above 0
+  showTone();
+  $('animate').checked = !!W.envmap_animating();
+  wireControls();
+  wireCheck();
+  showReferenceView();
+  hooks.environment = showEnvironment;
+  if (shell.faces()) showEnvironment(shell.faces());
+  showBackendSwitch();
+  fetchSources().catch((error) => console.error(`envmap: ${error.message}`));
+  body.dataset.controls = 'ready';
+}
