@@ -512,7 +512,9 @@
       try {
         folder = localPath(given.get('cubemap'), 'cubemap');  // checked again, and reported, below
       } catch {}
-      if (folder && !SITE.oneFile.test(folder)) probe = {folder, extension: probeFirstLayout(folder)};
+      // The default sky by name: its faces are known (findLayout does not look for them).
+      if (folder === SITE.cubemap) SITE.firstLayout.forEach((stem) => fetchEarly(`${folder}/${stem}${SITE.cubemapExtension}`));
+      else if (folder && !SITE.oneFile.test(folder)) probe = {folder, extension: probeFirstLayout(folder)};
     }
     // The first frame compiles the shaders' stripped copies (shaders/first/); the files themselves,
     // comments and all, are what the listings show, fetched once the frame is out.

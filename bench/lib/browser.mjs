@@ -78,6 +78,7 @@ export async function loadPage(browser, url, {timeoutMs = 90000, onResponse, ini
   if (onResponse) page.on('response', onResponse);
   const errors = [];
   page.on('pageerror', (error) => errors.push(error.message));
+  page.on('console', (message) => message.type() === 'error' && errors.push(`console: ${message.text()}`));
   await page.goto(url, {waitUntil: 'commit', timeout: timeoutMs});
   try {
     await page.waitForFunction(() => window.__bench && (window.__bench.firstFrame !== undefined || window.__bench.error),
