@@ -7,7 +7,7 @@
 //      short fuzz run checks the one float parser against the C++ library's over its whole corpus)
 //   1  a command line: the rest split at NUL bytes into argv, then split_arguments,
 //      apply_scene_option for each option and validate_scene
-//   2  a URL query: "name=value&name=value", applied as the web page does (Argument{"--" + name,
+//   2  a URL query: "name=value&name=value", applied as the web page does (Argument{name,
 //      value}) and validated
 // A scene that validate_scene accepts must give finite view, projection and texture matrices.
 #include <algorithm>
@@ -155,17 +155,18 @@ void check_scene(const SceneOptions& scene) {
     check(finite(texture_matrix(view, projection)), "validated scene gives a non-finite texture matrix");
 }
 
-void apply_all(const std::vector<Argument>& arguments) {
+// Every message names the option as `syntax` spells it.
+void apply_all(const std::vector<Argument>& arguments, OptionSyntax syntax) {
     SceneOptions scene;
     for (const Argument& argument : arguments) {
-        Result<bool> applied = apply_scene_option(argument, scene);
+        Result<bool> applied = apply_scene_option(argument, scene, syntax);
         if (!applied) {
-            check_message(applied.error(), argument.name + ": ");
+            check_message(applied.error(), option_name(argument.name, syntax) + ": ");
             return;
         }
     }
-    Status valid = validate_scene(scene);
-    if (!valid) return check_message(valid.error(), "--");
+    Status valid = validate_scene(scene, syntax);
+    if (!valid) return check_message(valid.error(), syntax == OptionSyntax::CommandLine ? "--" : "");
     check_scene(scene);
 }
 
@@ -181,9 +182,9 @@ void command_line(std::string_view text) {
     Result<std::vector<Argument>> arguments = split_arguments(int(argv.size()), argv.data(), {"--help"});
     if (!arguments) return check_message(arguments.error());
     for (const Argument& argument : *arguments) {
-        check(argument.name.rfind("--", 0) == 0, "split_arguments gave a name without --", argument.name);
+        check(!argument.name.empty(), "split_arguments gave an empty name", argument.name);
     }
-    apply_all(*arguments);
+    apply_all(*arguments, OptionSyntax::CommandLine);
 }
 
 void url_query(std::string_view text) {
@@ -192,12 +193,12 @@ void url_query(std::string_view text) {
         const std::size_t end = std::min(text.find('&', at), text.size());
         const std::string_view pair = text.substr(at, end - at);
         const std::size_t equals = pair.find('=');
-        arguments.push_back(Argument{"--" + std::string(pair.substr(0, equals)),
+        arguments.push_back(Argument{std::string(pair.substr(0, equals)),
                                      equals == std::string_view::npos ? std::string() : std::string(pair.substr(equals + 1)),
                                      true});
         at = end + 1;
     }
-    apply_all(arguments);
+    apply_all(arguments, OptionSyntax::Address);
 }
 
 }  // namespace

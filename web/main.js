@@ -5,6 +5,7 @@
 // first frame is out. Every message reaches the page as text (textContent), never as HTML.
 'use strict';
 (() => {
+  performance.mark('envmap-script');  // when this file starts running (bench/ reads the marks)
   const $ = (id) => document.getElementById(id);
   const body = document.body;
   const canvas = $('view');
@@ -120,6 +121,7 @@
                                                            : Number(gl[method](get(name), what));
     };
     const same = (method) => (...args) => gl[method](...args);
+    const floats = (at, count) => new Float32Array(W.memory.buffer, at, count);
     const env = {
       glActiveTexture: same('activeTexture'), glAttachShader: (p, s) => gl.attachShader(get(p), get(s)),
       glBindBuffer: bind('bindBuffer'), glBindFramebuffer: bind('bindFramebuffer'),
@@ -148,7 +150,8 @@
       glGetShaderiv: parameter('getShaderParameter', 'getShaderInfoLog'),
       glGetUniformLocation: (program, at) => put(gl.getUniformLocation(get(program), text(at))) || -1,
       glLinkProgram: (name) => gl.linkProgram(get(name)), glPixelStorei: same('pixelStorei'),
-      glReadPixels: (x, y, width, height, format, type, at) => gl.readPixels(x, y, width, height, format, type, heap(), at),
+      glReadPixels: (x, y, width, height, format, type, at) =>
+        gl.readPixels(x, y, width, height, format, type, heap().subarray(at, at + 4 * width * height)),
       glRenderbufferStorage: same('renderbufferStorage'),
       glShaderSource: (name, count, at, lengthsAt) => {
         let source = '';
@@ -161,9 +164,9 @@
       glTexParameteri: same('texParameteri'), glTexStorage2D: same('texStorage2D'),
       glUniform1f: (location, value) => gl.uniform1f(get(location), value),
       glUniform1i: (location, value) => gl.uniform1i(get(location), value),
-      glUniform3fv: (location, count, at) => gl.uniform3fv(get(location), f32(), at >> 2, 3 * count),
-      glUniformMatrix4fv: (location, count, transpose, at) =>
-        gl.uniformMatrix4fv(get(location), !!transpose, f32(), at >> 2, 16 * count),
+      // A view of just the values (the whole heap and an offset measured the same: 25.9 ms a frame).
+      glUniform3fv: (location, count, at) => gl.uniform3fv(get(location), floats(at, 3 * count)),
+      glUniformMatrix4fv: (location, count, transpose, at) => gl.uniformMatrix4fv(get(location), !!transpose, floats(at, 16 * count)),
       glUseProgram: (name) => gl.useProgram(get(name)), glVertexAttribPointer: same('vertexAttribPointer'),
       glViewport: same('viewport'),
       envmap_bound_framebuffer: () => Math.max(0, objects.indexOf(gl.getParameter(gl.FRAMEBUFFER_BINDING))),
@@ -333,14 +336,21 @@
 
   // The cube-map menu, and files dropped or chosen: the old map stays on screen until the new one
   // is complete (`faces` resolves to the new one).
+  // Until it is in, a frame drawn (of the old environment) does not make the page ready.
+  let switching = false;
   async function switchCubeMap(folderOrFaces) {
     const mine = ++generation;
+    switching = true;
     body.dataset.state = 'loading';
     $('alert').hidden = true;
-    const faces = typeof folderOrFaces !== 'string' ? await folderOrFaces(mine)
-                : SITE.oneFile.test(folderOrFaces) ? await fetchOneFile(folderOrFaces)
-                : await fetchFaces(folderOrFaces, await findLayout(folderOrFaces));
-    if (mine === generation && faces) useCubeMap(faces);
+    try {
+      const faces = typeof folderOrFaces !== 'string' ? await folderOrFaces(mine)
+                  : SITE.oneFile.test(folderOrFaces) ? await fetchOneFile(folderOrFaces)
+                  : await fetchFaces(folderOrFaces, await findLayout(folderOrFaces));
+      if (mine === generation && faces) useCubeMap(faces);
+    } finally {
+      if (mine === generation) switching = false;
+    }
     return mine === generation;
   }
 
@@ -417,7 +427,7 @@
   // and then the rest of the page (web/controls.js) comes in.
   let afterFirstFrame = null;
   function loop(time) {
-    if ((gpu ? drawGpu(time) : W.envmap_frame(time)) && /^(loading|restoring)$/.test(body.dataset.state)) {
+    if ((gpu ? drawGpu(time) : W.envmap_frame(time)) && !switching && /^(loading|restoring)$/.test(body.dataset.state)) {
       body.dataset.state = 'ready';
       $('progress').textContent = '';
       performance.mark('envmap-first-frame');

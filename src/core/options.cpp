@@ -30,7 +30,7 @@ Result<std::vector<Argument>> split_arguments(int argc, const char* const* argv,
             return Error{"unexpected argument \"" + printable(text) + "\" (options start with --; see --help)"};
         Argument argument;
         const std::size_t equals = text.find('=');
-        argument.name = std::string(text.substr(0, equals));
+        argument.name = std::string(text.substr(2, equals == std::string_view::npos ? std::string_view::npos : equals - 2));
         if (equals != std::string_view::npos) {
             argument.value = std::string(text.substr(equals + 1));
             argument.has_value = true;
@@ -47,13 +47,17 @@ Result<std::vector<Argument>> split_arguments(int argc, const char* const* argv,
     return arguments;
 }
 
+std::string option_name(std::string_view name, OptionSyntax syntax) {
+    return (syntax == OptionSyntax::CommandLine ? "--" : "") + std::string(name);
+}
+
 namespace {
 
-// Stores a parsed value, or turns the parser's message into "--option: message".
+// Stores a parsed value, or turns the parser's message into "--option: message" (in `syntax`).
 template <class T, class Parse>
-Result<bool> store(const Argument& argument, T& target, Parse parse) {
+Result<bool> store(const Argument& argument, OptionSyntax syntax, T& target, Parse parse) {
     auto parsed = parse(argument.value);
-    if (!parsed) return Error{argument.name + ": " + parsed.error()};
+    if (!parsed) return Error{option_name(argument.name, syntax) + ": " + parsed.error()};
     target = *parsed;
     return true;
 }
@@ -85,74 +89,75 @@ Result<float> parse_positive(std::string_view text) {
 
 }  // namespace
 
-Result<bool> apply_scene_option(const Argument& argument, SceneOptions& options) {
+Result<bool> apply_scene_option(const Argument& argument, SceneOptions& options, OptionSyntax syntax) {
     Frame& frame = options.frame;
     Camera& camera = frame.camera;
     const std::string& name = argument.name;
-    const bool takes_value = name == "--part" || name == "--size" || name == "--eye" || name == "--target" ||
-                             name == "--up" || name == "--fovy" || name == "--near" || name == "--far" ||
-                             name == "--cubemap" || name == "--normalmap" || name == "--subdivisions" ||
-                             name == "--ior" || name == "--dispersion" || name == "--fresnel" ||
-                             name == "--roughness" || name == "--mipmaps" || name == "--exposure" ||
-                             name == "--tonemap" || name == "--view";
+    const bool takes_value = name == "part" || name == "size" || name == "eye" || name == "target" ||
+                             name == "up" || name == "fovy" || name == "near" || name == "far" ||
+                             name == "cubemap" || name == "normalmap" || name == "subdivisions" ||
+                             name == "ior" || name == "dispersion" || name == "fresnel" ||
+                             name == "roughness" || name == "mipmaps" || name == "exposure" ||
+                             name == "tonemap" || name == "view";
     if (!takes_value) return false;
-    if (!argument.has_value) return Error{name + ": missing value"};
+    if (!argument.has_value) return Error{option_name(name, syntax) + ": missing value"};
 
     auto number_from = [](float min, float max) {
         return [min, max](std::string_view text) { return parse_float(text, min, max); };
     };
-    if (name == "--ior") return store(argument, frame.ior, number_from(kMinIor, kMaxIor));
-    if (name == "--dispersion") return store(argument, frame.dispersion, number_from(0.0f, kMaxDispersion));
-    if (name == "--roughness") return store(argument, frame.roughness, number_from(0.0f, kMaxRoughness));
-    if (name == "--fresnel") return store(argument, frame.fresnel, parse_bool);
-    if (name == "--mipmaps") return store(argument, frame.mipmaps, parse_bool);
-    if (name == "--exposure") return store(argument, frame.exposure, number_from(kMinExposure, kMaxExposure));
-    if (name == "--tonemap") return store(argument, frame.tonemap, parse_tonemap);
-    if (name == "--view") return store(argument, frame.view, parse_view);
+    if (name == "ior") return store(argument, syntax, frame.ior, number_from(kMinIor, kMaxIor));
+    if (name == "dispersion") return store(argument, syntax, frame.dispersion, number_from(0.0f, kMaxDispersion));
+    if (name == "roughness") return store(argument, syntax, frame.roughness, number_from(0.0f, kMaxRoughness));
+    if (name == "fresnel") return store(argument, syntax, frame.fresnel, parse_bool);
+    if (name == "mipmaps") return store(argument, syntax, frame.mipmaps, parse_bool);
+    if (name == "exposure") return store(argument, syntax, frame.exposure, number_from(kMinExposure, kMaxExposure));
+    if (name == "tonemap") return store(argument, syntax, frame.tonemap, parse_tonemap);
+    if (name == "view") return store(argument, syntax, frame.view, parse_view);
 
-    if (name == "--part") return store(argument, frame.part, parse_part);
-    if (name == "--eye") return store(argument, camera.eye, parse_vec3);
-    if (name == "--target") return store(argument, camera.target, parse_vec3);
-    if (name == "--up") return store(argument, camera.up, parse_vec3);
-    if (name == "--near") return store(argument, camera.near_plane, parse_positive);
-    if (name == "--far") return store(argument, camera.far_plane, parse_positive);
-    if (name == "--fovy")
-        return store(argument, camera.fovy_degrees, [](std::string_view text) -> Result<float> {
+    if (name == "part") return store(argument, syntax, frame.part, parse_part);
+    if (name == "eye") return store(argument, syntax, camera.eye, parse_vec3);
+    if (name == "target") return store(argument, syntax, camera.target, parse_vec3);
+    if (name == "up") return store(argument, syntax, camera.up, parse_vec3);
+    if (name == "near") return store(argument, syntax, camera.near_plane, parse_positive);
+    if (name == "far") return store(argument, syntax, camera.far_plane, parse_positive);
+    if (name == "fovy")
+        return store(argument, syntax, camera.fovy_degrees, [](std::string_view text) -> Result<float> {
             Result<float> value = parse_float(text);
             if (value && (*value <= 0.0f || *value >= 180.0f))
                 return Error{"expected degrees between 0 and 180, got " + std::string(text)};
             return value;
         });
-    if (name == "--subdivisions")
-        return store(argument, frame.subdivisions,
+    if (name == "subdivisions")
+        return store(argument, syntax, frame.subdivisions,
                      [](std::string_view text) { return parse_int(text, kMinSubdivisions, kMaxSubdivisions); });
-    if (name == "--size") {
+    if (name == "size") {
         Size size;
-        Result<bool> stored = store(argument, size, parse_size);
+        Result<bool> stored = store(argument, syntax, size, parse_size);
         frame.width = size.width, frame.height = size.height;
         return stored;
     }
-    if (argument.value.empty()) return Error{name + ": empty path"};
-    (name == "--cubemap" ? options.cubemap : options.normalmap) = argument.value;
+    if (argument.value.empty()) return Error{option_name(name, syntax) + ": empty path"};
+    (name == "cubemap" ? options.cubemap : options.normalmap) = argument.value;
     return true;
 }
 
-Status validate_scene(const SceneOptions& options) {
+Status validate_scene(const SceneOptions& options, OptionSyntax syntax) {
+    const auto o = [syntax](std::string_view name) { return option_name(name, syntax); };
     const Camera& camera = options.frame.camera;
     const glm::vec3 sight = camera.target - camera.eye;
-    if (glm::length(sight) < 1e-6f) return Error{"--eye and --target: the eye must not be at the target"};
+    if (glm::length(sight) < 1e-6f) return Error{o("eye") + " and " + o("target") + ": the eye must not be at the target"};
     // <=, not <: a zero up vector makes both sides 0 and must be refused too.
     if (glm::length(glm::cross(sight, camera.up)) <= 1e-6f * glm::length(sight) * glm::length(camera.up))
-        return Error{"--up: must not be zero or along the line of sight from --eye to --target"};
-    if (camera.near_plane >= camera.far_plane) return Error{"--near and --far: near must be less than far"};
+        return Error{o("up") + ": must not be zero or along the line of sight from " + o("eye") + " to " + o("target")};
+    if (camera.near_plane >= camera.far_plane) return Error{o("near") + " and " + o("far") + ": near must be less than far"};
     if (!ior_and_dispersion_fit(options.frame.ior, options.frame.dispersion)) {
         const double ior = options.frame.ior, dispersion = options.frame.dispersion;
-        return Error{"--ior and --dispersion: ior - dispersion must be at least 1 (below 1, light "
+        return Error{o("ior") + " and " + o("dispersion") + ": ior - dispersion must be at least 1 (below 1, light "
                      "entering the glass would reflect totally); got " + format_number(ior) + " - " +
                      format_number(dispersion) + " = " + format_number(ior - dispersion)};
     }
     if (options.frame.view == View::Uv && options.frame.part != Part::BumpMirror)
-        return Error{"--view: uv shows the normal map's coordinates, which only part 4 has"};
+        return Error{o("view") + ": uv shows the normal map's coordinates, which only part 4 has"};
     // Numbers that are finite one by one can still overflow together (a target at 3e38, a far plane
     // of 3e38 with a near plane of 1e10, a field of view of 1e-38 degrees): the renderer needs
     // finite matrices, or it draws nothing and says nothing.
@@ -164,11 +169,11 @@ Status validate_scene(const SceneOptions& options) {
     };
     const glm::mat4 view = camera.view();
     if (!finite(view))
-        return Error{"--eye, --target and --up: the numbers are too large to compute the camera with"};
+        return Error{o("eye") + ", " + o("target") + " and " + o("up") + ": the numbers are too large to compute the camera with"};
     const Frame& frame = options.frame;
     const glm::mat4 projection = camera.projection(float(frame.width) / float(frame.height));
     if (!finite(projection) || !finite(texture_matrix(view, projection)))
-        return Error{"--fovy, --near and --far: the numbers are too extreme to compute the projection with"};
+        return Error{o("fovy") + ", " + o("near") + " and " + o("far") + ": the numbers are too extreme to compute the projection with"};
     return Ok{};
 }
 

@@ -17,28 +17,28 @@ Result<DesktopOptions> parse_desktop_options(int argc, const char* const* argv) 
     options.scene.frame.width = kDefaultWindowWidth;
     options.scene.frame.height = kDefaultWindowHeight;
     for (const Argument& argument : *arguments) {
-        if (argument.name == "--help") {
+        if (argument.name == "help") {
             options.help = true;
             return options;
         }
         Result<bool> applied = apply_scene_option(argument, options.scene);
         if (!applied) return Error{applied.error()};
         if (*applied) continue;
-        const bool own = argument.name == "--frames" || argument.name == "--screenshot" || argument.name == "--animate";
-        if (own && !argument.has_value) return Error{argument.name + ": missing value"};
-        if (argument.name == "--frames") {
+        const bool own = argument.name == "frames" || argument.name == "screenshot" || argument.name == "animate";
+        if (own && !argument.has_value) return Error{option_name(argument.name, OptionSyntax::CommandLine) + ": missing value"};
+        if (argument.name == "frames") {
             Result<int> frames = parse_int(argument.value, 1, 1000000000);
             if (!frames) return Error{"--frames: " + frames.error()};
             options.frames = *frames;
-        } else if (argument.name == "--screenshot") {
+        } else if (argument.name == "screenshot") {
             if (argument.value.empty()) return Error{"--screenshot: empty path"};
             options.screenshot = argument.value;
-        } else if (argument.name == "--animate") {
+        } else if (argument.name == "animate") {
             Result<bool> animate = parse_bool(argument.value);
             if (!animate) return Error{"--animate: " + animate.error()};
             options.animate = *animate;
         } else {
-            return Error{argument.name + ": unknown option (see --help)"};
+            return Error{option_name(argument.name, OptionSyntax::CommandLine) + ": unknown option (see --help)"};
         }
     }
     if (Status valid = validate_scene(options.scene); !valid) return Error{valid.error()};

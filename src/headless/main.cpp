@@ -56,29 +56,29 @@ int main(int argc, char** argv) {
     bool min_psnr_given = false;
     Backend backend = Backend::OSMesa;
     for (const Argument& argument : *arguments) {
-        if (argument.name == "--help") return print_usage(), kExitOk;
+        if (argument.name == "help") return print_usage(), kExitOk;
         Result<bool> applied = apply_scene_option(argument, scene);
         if (!applied) return fail(kExitBadOption, applied.error());
         if (*applied) continue;
-        if (argument.name == "--output") {
+        if (argument.name == "output") {
             if (!argument.has_value) return fail(kExitBadOption, "--output: missing value (the PNG file to write)");
             output = argument.value;
-        } else if (argument.name == "--compare" || argument.name == "--diff") {
-            if (!argument.has_value) return fail(kExitBadOption, argument.name + ": missing value");
-            if (argument.value.empty()) return fail(kExitBadOption, argument.name + ": empty path");
-            (argument.name == "--compare" ? compare : diff) = argument.value;
-        } else if (argument.name == "--min-psnr") {
+        } else if (argument.name == "compare" || argument.name == "diff") {
+            if (!argument.has_value) return fail(kExitBadOption, option_name(argument.name, OptionSyntax::CommandLine) + ": missing value");
+            if (argument.value.empty()) return fail(kExitBadOption, option_name(argument.name, OptionSyntax::CommandLine) + ": empty path");
+            (argument.name == "compare" ? compare : diff) = argument.value;
+        } else if (argument.name == "min-psnr") {
             if (!argument.has_value) return fail(kExitBadOption, "--min-psnr: missing value");
             Result<double> parsed = parse_min_psnr(argument.value);
             if (!parsed) return fail(kExitBadOption, "--min-psnr: " + parsed.error());
             min_psnr = *parsed;
             min_psnr_given = true;
-        } else if (argument.name == "--backend") {
+        } else if (argument.name == "backend") {
             if (argument.value != "osmesa" && argument.value != "egl")
                 return fail(kExitBadOption, "--backend: expected osmesa or egl, got \"" + argument.value + "\"");
             backend = argument.value == "egl" ? Backend::Egl : Backend::OSMesa;
         } else {
-            return fail(kExitBadOption, argument.name + ": unknown option (see --help)");
+            return fail(kExitBadOption, option_name(argument.name, OptionSyntax::CommandLine) + ": unknown option (see --help)");
         }
     }
     if (output.empty() && compare.empty())

@@ -161,7 +161,8 @@ EMSCRIPTEN_KEEPALIVE const char* environment_compare(const char* view, int width
         const std::string_view word = rest.substr(0, end);
         rest.remove_prefix(std::min(end + 1, rest.size()));
         const std::size_t equals = std::min(word.find('='), word.size());
-        const Argument argument{std::string(word.substr(0, equals)), std::string(word.substr(std::min(equals + 1, word.size()))), true};
+        const std::string_view name = word.substr(std::min<std::size_t>(2, equals), equals - std::min<std::size_t>(2, equals));  // "--part=3"
+        const Argument argument{std::string(name), std::string(word.substr(std::min(equals + 1, word.size()))), true};
         if (Result<bool> applied = apply_scene_option(argument, scene); !applied) return reply(applied.error());
     }
     Frame& frame = scene.frame;

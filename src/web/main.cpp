@@ -94,12 +94,6 @@ const char* reply(std::string message) {
 }
 const char* ok() { return reply({}); }
 
-// "--eye: expected..." reads as "eye: expected..." on the page, where options are URL parameters.
-std::string without_dashes(std::string text) {
-    for (std::size_t at = text.find("--"); at != std::string::npos; at = text.find("--", at)) text.erase(at, 2);
-    return text;
-}
-
 bool ready() { return page.renderer && page.have_cube_map && page.have_normal_map && !page.context_lost; }
 // The same for the WebGPU twin: the textures are checked and kept, and web/webgpu.js has them in.
 bool gpu_ready() { return page.have_cube_map && page.have_normal_map && page.gpu_ready && !page.gpu_lost; }
@@ -205,8 +199,8 @@ std::string apply_setting(const std::string& key, const std::string& value) {
         page.viewer.set_animate(*animate);
         return {};
     }
-    Result<bool> applied = apply_scene_option(Argument{"--" + key, value, true}, page.scene);
-    if (!applied) return without_dashes(applied.error());
+    Result<bool> applied = apply_scene_option(Argument{key, value, true}, page.scene, OptionSyntax::Address);
+    if (!applied) return applied.error();
     if (*applied && key == "size") page.fixed_size = true;
     return {};
 }
@@ -230,8 +224,8 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_settings(const char* lines) {
         const std::string value(line.substr(std::min(equals + 1, line.size())));
         if (std::string error = apply_setting(key, value); !error.empty()) return reply(error);
     }
-    Status valid = validate_scene(page.scene);
-    if (!valid) return reply(without_dashes(valid.error()));
+    Status valid = validate_scene(page.scene, OptionSyntax::Address);
+    if (!valid) return reply(valid.error());
     page.viewer.set_frame(page.scene.frame);
     return ok();
 }
@@ -274,7 +268,7 @@ EMSCRIPTEN_KEEPALIVE void envmap_prefilter(const char* path, const char* text) {
     if (!page.shaders) page.shaders.emplace();
     page.shaders->prefilter = {path, text};
     each_renderer([](Renderer& renderer) { renderer.set_prefilter_source(page.shaders->prefilter); });
-    page.viewer.invalidate();
+    if (glossy(page.viewer.frame())) page.viewer.invalidate();
 }
 
 // The size in an image file's header, before the browser decodes it: "" when a cube-map face
@@ -371,10 +365,10 @@ EMSCRIPTEN_KEEPALIVE int envmap_hdr() { return page.hdr; }
 EMSCRIPTEN_KEEPALIVE const char* envmap_change(const char* name, const char* value) {
     SceneOptions changed = page.scene;
     changed.frame = page.viewer.frame();
-    Result<bool> applied = apply_scene_option(Argument{std::string("--") + name, value, true}, changed);
-    if (!applied) return reply(without_dashes(applied.error()));
+    Result<bool> applied = apply_scene_option(Argument{name, value, true}, changed, OptionSyntax::Address);
+    if (!applied) return reply(applied.error());
     if (!*applied) return reply(std::string(name) + ": not a setting of the view");
-    if (Status valid = validate_scene(changed); !valid) return reply(without_dashes(valid.error()));
+    if (Status valid = validate_scene(changed, OptionSyntax::Address); !valid) return reply(valid.error());
     page.scene.frame = changed.frame;
     page.viewer.set_frame(changed.frame);
     return ok();

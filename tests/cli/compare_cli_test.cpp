@@ -47,7 +47,7 @@ Options operator+(Options a, const Options& b) {
 Frame frame_of(const Options& scene) {
     SceneOptions options;
     for (std::size_t i = 0; i + 1 < scene.size(); i += 2) {
-        const Result<bool> applied = apply_scene_option({scene[i], scene[i + 1], true}, options);
+        const Result<bool> applied = apply_scene_option({scene[i].substr(2), scene[i + 1], true}, options);  // "--part" -> part
         EXPECT_TRUE(applied && *applied) << scene[i] << " " << scene[i + 1];
     }
     return options.frame;

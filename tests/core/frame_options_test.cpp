@@ -13,8 +13,9 @@
 namespace envmap {
 namespace {
 
+// `name` as the command line spells it ("--view"); the core takes it bare.
 Result<bool> apply(SceneOptions& options, const std::string& name, const std::string& value) {
-    return apply_scene_option(Argument{name, value, true}, options);
+    return apply_scene_option(Argument{name.substr(2), value, true}, options);
 }
 
 TEST(ToneAndViewOptions, DefaultsAreNoExposureAutoAndShaded) {
@@ -68,7 +69,7 @@ TEST(ToneAndViewOptions, BadValuesNameTheOptionAndWhatItTakes) {
         EXPECT_EQ(applied.error().find('\n'), std::string::npos) << applied.error();
     }
     SceneOptions options;
-    Result<bool> missing = apply_scene_option(Argument{"--view", "", false}, options);
+    Result<bool> missing = apply_scene_option(Argument{"view", "", false}, options);
     ASSERT_FALSE(missing);
     EXPECT_EQ(missing.error(), "--view: missing value");
     // A control character in the value stays out of the one-line message.

@@ -187,7 +187,7 @@ TEST(SplitArguments, SeparateAndJoinedValuesWithNegativeComponents) {
         Result<std::vector<Argument>> split_args = split(args);
         ASSERT_TRUE(split_args) << split_args.error();
         ASSERT_EQ(split_args->size(), 1u);
-        EXPECT_EQ((*split_args)[0].name, "--eye");
+        EXPECT_EQ((*split_args)[0].name, "eye");
         EXPECT_EQ((*split_args)[0].value, "-1,2,3");
         EXPECT_TRUE((*split_args)[0].has_value);
     }
@@ -198,14 +198,14 @@ TEST(SplitArguments, KeepsOrderFlagsAndEqualsInValues) {
         split({"--part", "4", "--help", "--output=a=b.png", "--size", "64x32", "--eye=", "--target", "-0.5,-1e-2,0"});
     ASSERT_TRUE(args) << args.error();
     ASSERT_EQ(args->size(), 6u);
-    EXPECT_EQ((*args)[0].name, "--part");
+    EXPECT_EQ((*args)[0].name, "part");
     EXPECT_EQ((*args)[0].value, "4");
-    EXPECT_EQ((*args)[1].name, "--help");
+    EXPECT_EQ((*args)[1].name, "help");
     EXPECT_FALSE((*args)[1].has_value);
-    EXPECT_EQ((*args)[2].name, "--output");
+    EXPECT_EQ((*args)[2].name, "output");
     EXPECT_EQ((*args)[2].value, "a=b.png") << "only the first = splits";
     EXPECT_EQ((*args)[3].value, "64x32");
-    EXPECT_EQ((*args)[4].name, "--eye");
+    EXPECT_EQ((*args)[4].name, "eye");
     EXPECT_TRUE((*args)[4].has_value);
     EXPECT_EQ((*args)[4].value, "");
     EXPECT_EQ((*args)[5].value, "-0.5,-1e-2,0");
@@ -217,7 +217,7 @@ TEST(SplitArguments, MissingValueNamesTheOption) {
                              std::vector<const char*>{"--eye", "--part", "3"}}) {
         Result<std::vector<Argument>> args = split(argv);
         ASSERT_TRUE(args) << args.error();
-        const auto eye = std::find_if(args->begin(), args->end(), [](const Argument& a) { return a.name == "--eye"; });
+        const auto eye = std::find_if(args->begin(), args->end(), [](const Argument& a) { return a.name == "eye"; });
         ASSERT_NE(eye, args->end());
         EXPECT_FALSE(eye->has_value);
         SceneOptions options;
@@ -233,9 +233,9 @@ TEST(SplitArguments, AnUnknownOptionDoesNotSwallowTheNextOption) {
     Result<std::vector<Argument>> args = split({"--verbose", "--part", "3"});
     ASSERT_TRUE(args) << args.error();
     ASSERT_EQ(args->size(), 2u);
-    EXPECT_EQ((*args)[0].name, "--verbose");
+    EXPECT_EQ((*args)[0].name, "verbose");
     EXPECT_FALSE((*args)[0].has_value);
-    EXPECT_EQ((*args)[1].name, "--part");
+    EXPECT_EQ((*args)[1].name, "part");
     EXPECT_EQ((*args)[1].value, "3");
 }
 
@@ -255,8 +255,9 @@ TEST(SplitArguments, NothingAtAll) {
 
 // --- apply_scene_option and validate_scene ---
 
+// `name` as the command line spells it ("--eye"); the core takes it bare.
 Result<bool> apply(SceneOptions& options, const std::string& name, const std::string& value) {
-    return apply_scene_option(Argument{name, value, true}, options);
+    return apply_scene_option(Argument{name.substr(2), value, true}, options);
 }
 
 TEST(ApplySceneOption, SetsTheFrame) {
@@ -386,7 +387,7 @@ TEST(ApplySceneOption, BadValuesNameTheOptionAndTheValue) {
     Result<bool> empty = apply(options, "--cubemap", "");
     ASSERT_FALSE(empty);
     EXPECT_EQ(empty.error(), "--cubemap: empty path");
-    Result<bool> no_value = apply_scene_option(Argument{"--eye", "", false}, options);
+    Result<bool> no_value = apply_scene_option(Argument{"eye", "", false}, options);
     ASSERT_FALSE(no_value);
     EXPECT_EQ(no_value.error(), "--eye: missing value");
 }
