@@ -32,11 +32,6 @@ uniform float u_glossy_lod;    // roughness * (levels - 1): the level, between t
 uniform vec3 u_ior;            // eta for red, green, blue: eta - S, eta, eta + S (dispersion S)
 uniform float u_fresnel;       // 1: Schlick's reflection mixed in; 0: the light through the ball alone
 #endif
-// How the environment's values reach the screen (--exposure, --tonemap) and the debug views (--view):
-uniform int u_tonemap;         // TONEMAP_*: NONE shows the values as stored (8-bit, no exposure given)
-uniform float u_exposure;      // 2^EV, times the linear value before the tone map
-uniform bool u_decode_srgb;    // 8-bit environment tone mapped: each lookup decoded to linear first
-uniform int u_debug_view;      // VIEW_*
 #define TONEMAP_NONE 0
 #define TONEMAP_ACES 1
 #define TONEMAP_REINHARD 2
@@ -45,6 +40,24 @@ uniform int u_debug_view;      // VIEW_*
 #define VIEW_DIRECTION 1       // the lookup direction d as 0.5 + 0.5 d
 #define VIEW_FACE 2            // the cube face the lookup lands on, as FACE_COLOURS
 #define VIEW_UV 3              // part 4: the normal map's (u, v)
+// How the environment's values reach the screen (--exposure, --tonemap) and the debug views (--view).
+// PLAIN 1 (the renderer's choice for the course's own view: shaded, shown as stored) makes them
+// constants, and the compiler folds their branches away: SwiftShader runs a uniform's branches, and
+// they cost the page's W07P3 frame a third of its time.
+#ifndef PLAIN
+#define PLAIN 0
+#endif
+#if PLAIN
+const int u_tonemap = TONEMAP_NONE;
+const float u_exposure = 1.0;
+const bool u_decode_srgb = false;
+const int u_debug_view = VIEW_SHADED;
+#else
+uniform int u_tonemap;         // TONEMAP_*: NONE shows the values as stored (8-bit, no exposure given)
+uniform float u_exposure;      // 2^EV, times the linear value before the tone map
+uniform bool u_decode_srgb;    // 8-bit environment tone mapped: each lookup decoded to linear first
+uniform int u_debug_view;      // VIEW_*
+#endif
 
 in vec3 v_position;
 in vec3 v_normal;

@@ -84,12 +84,13 @@ std::string mode_label(int mode, bool glossy) {
 
 }  // namespace
 
-Status Renderer::build_mode(Programs& programs, GlslDialect dialect, Mode mode, bool glossy) {
-    const int index = program_index(mode, glossy);
+Status Renderer::build_mode(Programs& programs, GlslDialect dialect, Mode mode, bool glossy, bool plain) {
+    const int index = program_index(mode, glossy, plain);
     if (programs.modes[index].program) return Ok{};
     if (!programs.failures[index].empty()) return Error{programs.failures[index]};
     std::string defines = std::string("#define MODE ") + char('0' + mode) + '\n';
     if (glossy) defines += "#define GLOSSY 1\n";
+    if (plain) defines += "#define PLAIN 1\n";
     // The file's path in messages says which program it was: "shaders/envmap.frag (MODE 4): ...".
     const ShaderSource source{programs.sources.fragment.path + mode_label(mode, glossy), programs.sources.fragment.text};
     Result<Shader> fragment = compile_shader(GL_FRAGMENT_SHADER, source, dialect, defines);
@@ -163,10 +164,13 @@ Status Renderer::build_prefilter(Programs& programs, GlslDialect dialect) {
 
 Status Renderer::build_for(Programs& programs, const Frame& frame) const {
     const Mode mode = static_cast<Mode>(sphere_mode(frame, has_normal_map_));
-    Status sphere = build_mode(programs, dialect_, mode, false);
-    Status glossy_sphere = glossy(frame) ? build_mode(programs, dialect_, mode, true) : Status(Ok{});
+    const DrawUniforms u = describe_draw(frame, cube_hdr_, has_normal_map_, ClipDepth::MinusOneToOne).uniforms;
+    const bool plain_sphere = plain(u, u.sphere_view), plain_background = plain(u, u.background_view);
+    Status sphere = build_mode(programs, dialect_, mode, false, plain_sphere);
+    Status glossy_sphere = glossy(frame) ? build_mode(programs, dialect_, mode, true, plain_sphere) : Status(Ok{});
     Status prefilter = glossy(frame) ? build_prefilter(programs, dialect_) : Status(Ok{});
-    Status background = frame.part != Part::Sphere ? build_mode(programs, dialect_, kModeBackground, false) : Status(Ok{});
+    Status background = frame.part != Part::Sphere ? build_mode(programs, dialect_, kModeBackground, false, plain_background)
+                                                   : Status(Ok{});
     for (const Status* status : {&sphere, &glossy_sphere, &prefilter, &background})
         if (!*status) return *status;
     return Ok{};
@@ -410,9 +414,10 @@ void Renderer::draw(const Frame& frame) {
     // The sphere first, so that depth testing spares the background's hidden pixels. Glossy where
     // the prefiltered map is there; else the exact lookups.
     const Mode mode = static_cast<Mode>(description.sphere_mode);
-    const ModeProgram& glossy_program = programs_.modes[program_index(mode, true)];
+    const bool plain_sphere = plain(u, u.sphere_view);
+    const ModeProgram& glossy_program = programs_.modes[program_index(mode, true, plain_sphere)];
     const bool glossy_sphere = glossy(frame) && glossy_state_.built && glossy_program.program;
-    const ModeProgram& sphere = glossy_sphere ? glossy_program : programs_.modes[program_index(mode, false)];
+    const ModeProgram& sphere = glossy_sphere ? glossy_program : programs_.modes[program_index(mode, false, plain_sphere)];
     if (sphere.program) {
         use(sphere, u.view, u.projection, identity, u.sphere_view);
         if (glossy_sphere) glUniform1f(sphere.glossy_lod, frame.roughness * float(kGlossyLevels - 1));
@@ -424,7 +429,7 @@ void Renderer::draw(const Frame& frame) {
         glDrawElements(GL_TRIANGLES, sphere_index_count_, GL_UNSIGNED_INT, nullptr);
     }
 
-    const ModeProgram& background = programs_.modes[program_index(kModeBackground, false)];
+    const ModeProgram& background = programs_.modes[program_index(kModeBackground, false, plain(u, u.background_view))];
     if (description.background && background.program) {
         use(background, identity, identity, u.texture_matrix, u.background_view);
         glBindVertexArray(quad_vao_.id());

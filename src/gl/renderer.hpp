@@ -90,9 +90,14 @@ private:
         kModeGlass = int(LookupMode::Glass),
         kModeCount
     };
-    // One program per MODE, and a second, GLOSSY, one for the reflecting spheres (parts 3-5).
-    static constexpr int kProgramCount = 2 * kModeCount;
-    static constexpr int program_index(Mode mode, bool glossy) { return mode + (glossy ? kModeCount : 0); }
+    // One program per MODE, a second, GLOSSY, one for the reflecting spheres (parts 3-5), and each
+    // of those again as PLAIN (shaded and shown as stored, the tone map and view folded away).
+    static constexpr int kProgramCount = 4 * kModeCount;
+    static constexpr int program_index(Mode mode, bool glossy, bool plain = false) {
+        return mode + (glossy ? kModeCount : 0) + (plain ? 2 * kModeCount : 0);
+    }
+    // Whether a draw with these uniforms and this view can use the PLAIN program.
+    static bool plain(const DrawUniforms& u, std::int32_t view) { return u.tonemap == 0 && !u.decode_srgb && view == 0; }
     static bool has_glossy_variant(Mode mode) {
         return mode == kModeMirror || mode == kModeBumpMirror || mode == kModeGlass;
     }
@@ -124,7 +129,7 @@ private:
         PrefilterProgram prefilter;
         std::string prefilter_failure;
     };
-    static Status build_mode(Programs& programs, GlslDialect dialect, Mode mode, bool glossy);
+    static Status build_mode(Programs& programs, GlslDialect dialect, Mode mode, bool glossy, bool plain = false);
     static Status build_prefilter(Programs& programs, GlslDialect dialect);
     // The programs that `frame` draws with (and the prefilter, if it is glossy).
     Status build_for(Programs& programs, const Frame& frame) const;
