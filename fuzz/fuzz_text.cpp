@@ -182,7 +182,8 @@ void command_line(std::string_view text) {
     Result<std::vector<Argument>> arguments = split_arguments(int(argv.size()), argv.data(), {"--help"});
     if (!arguments) return check_message(arguments.error());
     for (const Argument& argument : *arguments) {
-        check(!argument.name.empty(), "split_arguments gave an empty name", argument.name);
+        // The name is what stood between "--" and any "=" ("--=x" gives an empty one, an unknown option).
+        check(argument.name.find('=') == std::string::npos, "split_arguments gave a name with =", argument.name);
     }
     apply_all(*arguments, OptionSyntax::CommandLine);
 }
