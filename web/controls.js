@@ -399,19 +399,14 @@ function showBackendSwitch() {
   }), 0);
 }
 
-
 // The prefilter's shader, for roughness above 0 (the first frame fetched it only if it was glossy),
 // and the shader files as they are, comments and all, for the listings: the GLSL and, beside it,
-// the WGSL of the WebGPU twin.
-async function fetchText(path) {
-  const response = await fetch(path);
-  if (!response.ok) throw new Error(`${path}: HTTP ${response.status} ${response.statusText}`.trim());
-  return {path, text: await response.text()};
-}
+// the WGSL of the WebGPU twin (the one WebGPU compiled, if it did).
 async function fetchSources() {
-  const {shaders, prefilter, wgsl} = page.SITE;
+  const {SITE: {shaders, prefilter, wgsl}, fetchText} = page;
   if (BACKEND === 'webgl2' && !page.prefilterGiven) fetchText(prefilter).then(({path, text}) => page.invoke('envmap_prefilter', path, text));
-  const listings = await Promise.all([...shaders, wgsl].map((path) => fetchText(path).catch(() => null)));
+  const listings = await Promise.all([...shaders.map((path) => fetchText(path).catch(() => null)),
+                                      page.gpuShader() ?? fetchText(wgsl).catch(() => null)]);
   showSources(listings.filter(Boolean));
 }
 

@@ -13,6 +13,12 @@
   // build time from the C++), the default textures and the shader files; and the downloads it
   // started (url -> its fetch).
   const SITE = window.envmapSite, early = window.envmapEarly;
+  // A download the head (or fetchEarly) started, taken once; else a new one.
+  const take = (url) => {
+    const response = early.get(url) ?? fetch(url);
+    early.delete(url);
+    return response;
+  };
   SITE.oneFile = new RegExp(`(${SITE.extensions.map((extension) => extension.replace('.', '\\.')).join('|')})$`, 'i');
   let probe = null;  // {folder, extension: a promise} of the early look at a cubemap= folder
 
@@ -189,7 +195,7 @@
     }}};
   }
   async function loadWasm() {
-    const response = early.get('envmap.wasm') || fetch('envmap.wasm');
+    const response = take('envmap.wasm');
     const {instance} = await WebAssembly.instantiateStreaming(response, imports());
     W = instance.exports;
     W._initialize();
@@ -217,8 +223,7 @@
   async function decode(url, kind, flip) {
     let response;
     try {
-      response = await (early.get(url) || fetch(url));
-      early.delete(url);
+      response = await take(url);
     } catch (error) {
       throw new Error(`${url}: could not be fetched (${error.message})`);
     }
@@ -507,7 +512,7 @@
   }
 
   async function fetchText(path) {
-    const response = await (early.get(path) || fetch(path));
+    const response = await take(path);
     if (!response.ok) throw new Error(`${path}: HTTP ${response.status} ${response.statusText}`.trim());
     return {path, text: await response.text()};
   }
@@ -582,11 +587,12 @@
 
     // The rest of the page once the first frame is out (or the shaders have failed, to show the
     // listings beside the compiler's messages).
-    const page = {W, call, invoke, heap, text, fail, faces: () => keptFaces, prefilterGiven: !!prefilter, offerWebGL2, showStatus, environment, switchCubeMap, useCubeMap,
-                  decodeBytes, hooks, SITE, BACKEND, canvas, cubemap, gpu: () => gpu, gpuShader: () => gpuShader};
+    const page = {W, call, invoke, heap, text, fail, offerWebGL2, showStatus, environment, switchCubeMap, decodeBytes,
+                  fetchText, hooks, SITE, BACKEND, canvas, cubemap, prefilterGiven: !!prefilter, faces: () => keptFaces,
+                  gpu: () => gpu, gpuShader: () => gpuShader};
     const controls = () => import('./controls.js').then((module) => module.start(page)).catch((error) => fail(error.message));
     afterFirstFrame = controls;
-    const [shader] = await shaderTexts;
+    const [shader, fragment] = await shaderTexts;  // WebGPU: the WGSL; WebGL2: the two stages
     if (BACKEND === 'webgpu') {
       gpuShader = shader;
       try {
@@ -596,7 +602,6 @@
         throw error;
       }
     } else {
-      const [, fragment] = await shaderTexts;
       if (prefilter) invoke('envmap_prefilter', SITE.prefilter, (await prefilter).text);  // before: the first frame needs it
       const error = call('envmap_set_shaders', SITE.shaders[0], shader.text, SITE.shaders[1], fragment.text);
       if (error) {

@@ -1,5 +1,6 @@
 #include "parse.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -61,6 +62,16 @@ Result<int> parse_int(std::string_view text, int min, int max) {
         return Error{"expected a whole number from " + std::to_string(min) + " to " + std::to_string(max) +
                      ", got " + quoted(text)};
     return int(value);
+}
+
+std::vector<std::string_view> split(std::string_view text, char separator) {
+    std::vector<std::string_view> pieces;
+    while (!text.empty()) {
+        const std::size_t end = std::min(text.find(separator), text.size());
+        pieces.push_back(text.substr(0, end));
+        text.remove_prefix(std::min(end + 1, text.size()));
+    }
+    return pieces;
 }
 
 Result<glm::vec3> parse_vec3(std::string_view text) {

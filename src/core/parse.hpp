@@ -4,6 +4,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -22,6 +23,10 @@ struct Size {
 // zeros ("1.6", "-0.25", "45"); for values within +-1e9 (beyond, the nearest of those). No printf:
 // its float formatting would double the web page's code.
 std::string format_number(double value);
+
+// The pieces of `text` between `separator`s, in order: "a\n\nb" gives "a", "" and "b"; a separator
+// at the end adds no empty piece, and "" gives none. They point into `text`.
+std::vector<std::string_view> split(std::string_view text, char separator);
 
 Result<float> parse_float(std::string_view text);            // finite decimal number
 Result<float> parse_float(std::string_view text, float min, float max);  // ... from min to max

@@ -25,7 +25,7 @@ Result<DesktopOptions> parse_desktop_options(int argc, const char* const* argv) 
         if (!applied) return Error{applied.error()};
         if (*applied) continue;
         const bool own = argument.name == "frames" || argument.name == "screenshot" || argument.name == "animate";
-        if (own && !argument.has_value) return Error{option_name(argument.name, OptionSyntax::CommandLine) + ": missing value"};
+        if (own && !argument.has_value) return Error{"--" + argument.name + ": missing value"};
         if (argument.name == "frames") {
             Result<int> frames = parse_int(argument.value, 1, 1000000000);
             if (!frames) return Error{"--frames: " + frames.error()};
@@ -38,7 +38,7 @@ Result<DesktopOptions> parse_desktop_options(int argc, const char* const* argv) 
             if (!animate) return Error{"--animate: " + animate.error()};
             options.animate = *animate;
         } else {
-            return Error{option_name(argument.name, OptionSyntax::CommandLine) + ": unknown option (see --help)"};
+            return Error{"--" + argument.name + ": unknown option (see --help)"};
         }
     }
     if (Status valid = validate_scene(options.scene); !valid) return Error{valid.error()};

@@ -162,9 +162,9 @@ Status Renderer::build_prefilter(Programs& programs, GlslDialect dialect) {
     return Ok{};
 }
 
-Status Renderer::build_for(Programs& programs, const Frame& frame) const {
-    const Mode mode = static_cast<Mode>(sphere_mode(frame, has_normal_map_));
-    const DrawUniforms u = describe_draw(frame, cube_hdr_, has_normal_map_, ClipDepth::MinusOneToOne).uniforms;
+Status Renderer::build_for(Programs& programs, const Frame& frame, const DrawDescription& description) const {
+    const Mode mode = static_cast<Mode>(description.sphere_mode);
+    const DrawUniforms& u = description.uniforms;
     const bool plain_sphere = plain(u, u.sphere_view), plain_background = plain(u, u.background_view);
     Status sphere = build_mode(programs, dialect_, mode, false, plain_sphere);
     Status glossy_sphere = glossy(frame) ? build_mode(programs, dialect_, mode, true, plain_sphere) : Status(Ok{});
@@ -183,7 +183,8 @@ Result<Renderer> Renderer::create(const ShaderSources& shaders, const Frame& fir
     Result<Shader> vertex = compile_shader(GL_VERTEX_SHADER, shaders.vertex, renderer.dialect_);
     if (!vertex) return Error{vertex.error()};
     renderer.programs_.vertex = std::move(vertex).value();
-    if (Status built = renderer.build_for(renderer.programs_, first); !built) return Error{built.error()};
+    if (Status built = renderer.build_for(renderer.programs_, first, renderer.describe(first)); !built)
+        return Error{built.error()};
 
     renderer.quad_vao_ = VertexArray::create();
     renderer.quad_positions_ = Buffer::create();
@@ -348,8 +349,10 @@ Status Renderer::build_glossy() {
     return Ok{};
 }
 
-Status Renderer::prepare(const Frame& frame) {
-    Status programs = build_for(programs_, frame);
+Status Renderer::prepare(const Frame& frame) { return prepare(frame, describe(frame)); }
+
+Status Renderer::prepare(const Frame& frame, const DrawDescription& description) {
+    Status programs = build_for(programs_, frame, description);
     if (frame.mipmaps) set_environment_filter(true);
     Status glossy_map = glossy(frame) ? build_glossy() : Status(Ok{});
     return programs ? glossy_map : programs;
@@ -377,9 +380,9 @@ void Renderer::build_sphere(int level) {
 }
 
 void Renderer::draw(const Frame& frame) {
-    static_cast<void>(prepare(frame));  // what failed is left out (see draw's comment); prepare() tells
     // What to draw and the uniforms' values: the core's, as the page's WebGPU renderer gets them.
-    const DrawDescription description = describe_draw(frame, cube_hdr_, has_normal_map_, ClipDepth::MinusOneToOne);
+    const DrawDescription description = describe(frame);
+    static_cast<void>(prepare(frame, description));  // what failed is left out (see draw's comment); prepare() tells
     const DrawUniforms& u = description.uniforms;
     if (description.subdivisions != sphere_level_) build_sphere(description.subdivisions);
     set_environment_filter(description.mipmaps != 0);

@@ -131,8 +131,14 @@ private:
     };
     static Status build_mode(Programs& programs, GlslDialect dialect, Mode mode, bool glossy, bool plain = false);
     static Status build_prefilter(Programs& programs, GlslDialect dialect);
-    // The programs that `frame` draws with (and the prefilter, if it is glossy).
-    Status build_for(Programs& programs, const Frame& frame) const;
+    // The programs that `frame`, described as `description`, draws with (and the prefilter, if it
+    // is glossy).
+    Status build_for(Programs& programs, const Frame& frame, const DrawDescription& description) const;
+    // The frame's description: what draw() draws and prepare() builds for.
+    DrawDescription describe(const Frame& frame) const {
+        return describe_draw(frame, cube_hdr_, has_normal_map_, ClipDepth::MinusOneToOne);
+    }
+    Status prepare(const Frame& frame, const DrawDescription& description);
 
     Renderer() = default;
     void build_sphere(int level);

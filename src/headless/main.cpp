@@ -64,8 +64,8 @@ int main(int argc, char** argv) {
             if (!argument.has_value) return fail(kExitBadOption, "--output: missing value (the PNG file to write)");
             output = argument.value;
         } else if (argument.name == "compare" || argument.name == "diff") {
-            if (!argument.has_value) return fail(kExitBadOption, option_name(argument.name, OptionSyntax::CommandLine) + ": missing value");
-            if (argument.value.empty()) return fail(kExitBadOption, option_name(argument.name, OptionSyntax::CommandLine) + ": empty path");
+            if (!argument.has_value) return fail(kExitBadOption, "--" + argument.name + ": missing value");
+            if (argument.value.empty()) return fail(kExitBadOption, "--" + argument.name + ": empty path");
             (argument.name == "compare" ? compare : diff) = argument.value;
         } else if (argument.name == "min-psnr") {
             if (!argument.has_value) return fail(kExitBadOption, "--min-psnr: missing value");
@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
                 return fail(kExitBadOption, "--backend: expected osmesa or egl, got \"" + argument.value + "\"");
             backend = argument.value == "egl" ? Backend::Egl : Backend::OSMesa;
         } else {
-            return fail(kExitBadOption, option_name(argument.name, OptionSyntax::CommandLine) + ": unknown option (see --help)");
+            return fail(kExitBadOption, "--" + argument.name + ": unknown option (see --help)");
         }
     }
     if (output.empty() && compare.empty())

@@ -128,11 +128,7 @@ EMSCRIPTEN_KEEPALIVE void environment_release() { cube_map = {}; }
 // NAME5" (GL order; FLIP 1 for the course's upside-down files), or "!" and why not.
 EMSCRIPTEN_KEEPALIVE const char* environment_match_faces(const char* names, const char* what) {
     std::vector<std::string> list;
-    for (std::string_view rest = names; !rest.empty();) {
-        const std::size_t end = std::min(rest.find('\n'), rest.size());
-        list.emplace_back(rest.substr(0, end));
-        rest.remove_prefix(std::min(end + 1, rest.size()));
-    }
+    for (const std::string_view name : split(names, '\n')) list.emplace_back(name);
     Result<CubeMapFiles> files = match_cube_map_files(what, list);
     if (!files) return reply("!" + files.error());
     std::string text = files->layout->flip_rows ? "1" : "0";
@@ -155,16 +151,16 @@ EMSCRIPTEN_KEEPALIVE std::uint8_t* environment_pictures(int width, int height) {
 // environment_heat_map the differences (RGBA, top row first).
 EMSCRIPTEN_KEEPALIVE const char* environment_compare(const char* view, int width, int height, const char* name) {
     if (pictures.size() != std::size_t(width) * height * 8) return reply(std::string(name) + ": no pixels");
+    // The view's options are a command line ("--part=3 --size=..."): read as envmap-render reads one.
+    const std::vector<std::string_view> pieces = split(view, ' ');
+    std::vector<std::string> words(pieces.begin(), pieces.end());
+    std::vector<const char*> argv{"envmap-render"};
+    for (const std::string& word : words) argv.push_back(word.c_str());
+    Result<std::vector<Argument>> arguments = split_arguments(int(argv.size()), argv.data(), {});
+    if (!arguments) return reply(arguments.error());
     SceneOptions scene;
-    for (std::string_view rest = view; !rest.empty();) {
-        const std::size_t end = std::min(rest.find(' '), rest.size());
-        const std::string_view word = rest.substr(0, end);
-        rest.remove_prefix(std::min(end + 1, rest.size()));
-        const std::size_t equals = std::min(word.find('='), word.size());
-        const std::string_view name = word.substr(std::min<std::size_t>(2, equals), equals - std::min<std::size_t>(2, equals));  // "--part=3"
-        const Argument argument{std::string(name), std::string(word.substr(std::min(equals + 1, word.size()))), true};
+    for (const Argument& argument : *arguments)
         if (Result<bool> applied = apply_scene_option(argument, scene); !applied) return reply(applied.error());
-    }
     Frame& frame = scene.frame;
     frame.width = width, frame.height = height;
     const std::size_t bytes = std::size_t(width) * height * 4;

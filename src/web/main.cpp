@@ -39,7 +39,7 @@ SceneOptions initial_scene() {
 }
 
 struct Page {
-    SceneOptions scene = initial_scene();  // the address's settings; envmap_check_settings hands its frame to the viewer
+    SceneOptions scene = initial_scene();  // the address's settings; envmap_settings hands its frame to the viewer
     bool fixed_size = false;  // size=WxH was given: the canvas keeps exactly that drawing buffer
     Viewer viewer{scene.frame, true};  // what is shown and how it moves
 
@@ -49,7 +49,7 @@ struct Page {
     std::optional<Renderer> renderer;
 
     // What the renderer was given, kept to rebuild it after a context loss: the shader sources, and
-    // whether web/main.js holds a checked cube map and normal map (upload_kept_image).
+    // whether web/main.js holds a checked cube map and normal map (uploaded by envmap_upload_image).
     std::optional<ShaderSources> shaders;
     bool have_cube_map = false, have_normal_map = false;
     bool hdr = false;  // the cube map holds half floats (linear radiance)
@@ -215,10 +215,7 @@ extern "C" {
 // as the command line, then what no single one can check (the eye at the target, up along the
 // sight). Unknown names are ignored (links may carry other parameters). "" or the first error.
 EMSCRIPTEN_KEEPALIVE const char* envmap_settings(const char* lines) {
-    for (std::string_view rest = lines; !rest.empty();) {
-        const std::size_t end = std::min(rest.find('\n'), rest.size());
-        const std::string_view line = rest.substr(0, end);
-        rest.remove_prefix(std::min(end + 1, rest.size()));
+    for (const std::string_view line : split(lines, '\n')) {
         const std::size_t equals = std::min(line.find('='), line.size());
         const std::string key(line.substr(0, equals));
         const std::string value(line.substr(std::min(equals + 1, line.size())));
@@ -284,11 +281,9 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_check_image(int kind, int width, int hei
 EMSCRIPTEN_KEEPALIVE const char* envmap_cube_map(const int* faces, const char* names, int hdr) {
     std::array<ImageInfo, kFaceCount> sizes;
     std::array<std::string, kFaceCount> face_names;
-    std::string_view rest = names;
+    const std::vector<std::string_view> lines = split(names, '\n');
     for (int face = 0; face < kFaceCount; ++face) {
-        const std::size_t end = std::min(rest.find('\n'), rest.size());
-        face_names[face] = std::string(rest.substr(0, end));
-        rest.remove_prefix(std::min(end + 1, rest.size()));
+        if (std::size_t(face) < lines.size()) face_names[face] = std::string(lines[face]);
         sizes[face] = {faces[3 * face], faces[3 * face + 1]};
         if (std::string error = check_image(0, sizes[face].width, sizes[face].height, face_names[face], hdr ? 8 : 4);
             !error.empty())

@@ -62,6 +62,15 @@ TEST(ParseInt, RefusesOutOfRangeAndNonIntegers) {
     EXPECT_FALSE(parse_int("2147483648", 0, 2147483647));
 }
 
+TEST(Split, PiecesBetweenSeparatorsNoneForEmptyAndNoTrailingEmptyPiece) {
+    using Pieces = std::vector<std::string_view>;
+    EXPECT_EQ(split("a\n\nb", '\n'), (Pieces{"a", "", "b"}));
+    EXPECT_EQ(split("part=3\neye=0,0,3\n", '\n'), (Pieces{"part=3", "eye=0,0,3"}));
+    EXPECT_EQ(split("\nx", '\n'), (Pieces{"", "x"}));
+    EXPECT_EQ(split("--part=3 --size=8x8", ' '), (Pieces{"--part=3", "--size=8x8"}));
+    EXPECT_TRUE(split("", ' ').empty());
+}
+
 TEST(ParseVec3, AcceptsNegativesAndExponents) {
     Result<glm::vec3> v = parse_vec3("-1.5,2e-3,+3E2");
     ASSERT_TRUE(v) << v.error();

@@ -71,7 +71,7 @@ struct Options {
     std::vector<Argument> arguments;
     std::string get(const std::string& name) const {
         for (const Argument& argument : arguments)
-            if (option_name(argument.name, OptionSyntax::CommandLine) == name) return argument.value;
+            if ("--" + argument.name == name) return argument.value;
         return {};
     }
 };
