@@ -50,7 +50,8 @@ const server = await serve({
   '/probes/': path.join(ROOT, 'bench', 'probes'),
 }, {cacheControl: 'no-store', lifetimeMs: 3 * 60 * 60 * 1000});
 const browser = await launchBrowser();
-const PIPELINES = ['bitmap-readback-array', 'bitmap-upload', 'bitmap-default-upload', 'img-decode-upload',
+const PIPELINES = ['bitmap-readback-array', 'bitmap-upload', 'bitmap-default-upload', 'bitmap-nocolour-upload',
+                   'bitmap-unpremultiplied-upload', 'img-decode-upload',
                    'img-decode-readback-array', 'img-onload-upload'];
 async function uploadProbe() {
   const url = (pipeline) => `${server.origin}/probes/upload.html?pipeline=${pipeline}&cubemap=${options.cubemap}`;

@@ -18,6 +18,7 @@ import {fileURLToPath} from 'node:url';
 
 import {codeBytes, describeBrowser, firstFrameCode, frameTimes, launchBrowser, loadPage} from './lib/browser.mjs';
 import {serve} from '../web/serve.mjs';
+import {sampleCpu} from './lib/cpu.mjs';
 import {median, summary} from './lib/stats.mjs';
 import {writeReport} from './lib/report.mjs';
 import {summarizeCalls, wrapApis} from './lib/apis.mjs';
@@ -383,6 +384,7 @@ async function main() {
   const loadSamples = [loadBefore[0]];  // the 1-minute load average, every 30 s of the run
   const sampler = setInterval(() => loadSamples.push(os.loadavg()[0]), 30000);
   sampler.unref();
+  const cpu = sampleCpu(30000);  // cores kept busy by the benchmark and by other work, every 30 s
   log(`load average ${loadBefore.map((l) => l.toFixed(2)).join(' ')}; ${options.runs} runs, ${options.frames} frames each`);
 
   const site = path.join(BUILD, 'web', 'site');
@@ -410,12 +412,13 @@ async function main() {
   const webgpuResults = await webgpuBench({runs: options.runs, frames: options.frames, site: path.join(BUILD, 'web', 'site')});
   clearInterval(sampler);
   loadSamples.push(os.loadavg()[0]);
+  const cpuUse = cpu.stop();
 
   const results = {
     meta: {
       date: started.toISOString(), finished: new Date().toISOString(), quick: options.quick, runs: options.runs,
       frames: options.frames, scaleFrames: config.scaleFrames, nativeFrames: config.nativeFrames,
-      loadBefore, loadAfter: os.loadavg(), loadSamples, quiet, waitedMinutes: options.waitQuiet, ...facts,
+      loadBefore, loadAfter: os.loadavg(), loadSamples, cpuUse, quiet, waitedMinutes: options.waitQuiet, ...facts,
     },
     pages: Object.fromEntries(PAGE_ORDER.map((p) => [p, PAGES[p]])),
     sets: sets.map(({name, label}) => ({name, label})),

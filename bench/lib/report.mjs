@@ -58,7 +58,7 @@ function profileTable(results, setName) {
     const values = results.profile[setName][p].map((run) => run[name]).filter((v) => Number.isFinite(v));
     return values.length ? fmt(median(values)) : '';
   };
-  const ORDER = ['code downloaded', 'envmap-wasm-ready', 'envmap-layout', 'first face requested', 'envmap-context',
+  const ORDER = ['code downloaded', 'envmap-wasm-ready', 'first face requested', 'envmap-context',
                  'envmap-shaders', 'faces downloaded', 'peer-textures', 'envmap-cube-map', 'envmap-first-frame',
                  'peer-first-frame', 'ready (draw issued)', 'first frame (synced)'];
   const rank = (name) => (ORDER.includes(name) ? ORDER.indexOf(name) : ORDER.length);
@@ -178,9 +178,19 @@ export function writeReport(results, charts) {
   const native = nativeTables(results);
   const scaling = scalingTables(results);
   const busiest = Math.max(m.loadBefore[0], ...(m.loadSamples || []));
-  const noisy = !m.quiet || busiest >= 2.5
-    ? `\n**The machine was not quiet**: load average ${load(m.loadBefore)} at the start${m.waitedMinutes ? ` (after waiting up to ${m.waitedMinutes} minutes for it to fall below 2.5${m.quiet ? '' : ', which it never did'})` : ''}, up to ${fmt(busiest, 1)} during the run. ` +
-      'Other work shared the 2 cores, so absolute times are inflated and spread; the ratios, measured side by side with the pages alternating, are what to read.\n'
+  // Quiet: work other than the benchmark's kept under a tenth of a core busy (median of the 30-s
+  // intervals), and never half a core. The load average cannot say: it counts the benchmark, whose
+  // browser alone keeps it near 3.5 on 2 cores. Reports from before the CPU split use the load.
+  const others = m.cpuUse?.others?.length ? m.cpuUse.others : null;
+  const quiet = others ? median(others) < 0.1 && Math.max(...others) < 0.5 : m.quiet && busiest < 2.5;
+  const cores = (list) => `${fmt(median(list), 2)} (${fmt(Math.min(...list), 2)}–${fmt(Math.max(...list), 2)})`;
+  const noisy = quiet ? '' : others
+    ? `\n**The machine was not quiet**: work other than the benchmark's kept ${cores(others)} cores busy (median, min–max of the 30-s intervals). ` +
+      'It shared the 2 cores, so absolute times are inflated and spread; the ratios, measured side by side with the pages alternating, are what to read.\n'
+    : `\n**The machine was not quiet**: load average ${load(m.loadBefore)} at the start${m.waitedMinutes ? ` (after waiting up to ${m.waitedMinutes} minutes for it to fall below 2.5${m.quiet ? '' : ', which it never did'})` : ''}, up to ${fmt(busiest, 1)} during the run. ` +
+      'Other work shared the 2 cores, so absolute times are inflated and spread; the ratios, measured side by side with the pages alternating, are what to read.\n';
+  const cpuRow = others
+    ? `\n| CPU use, every 30 s of the run | the benchmark ${cores(m.cpuUse.ours)} cores, other work ${cores(others)} (median, min–max): ${quiet ? 'quiet' : 'not quiet'} (quiet: other work under 0.1 core in the median interval and under 0.5 in every one) |`
     : '';
   const markdown = `# Benchmarks
 
@@ -196,7 +206,7 @@ ${noisy}
 | --- | --- |
 | CPU | ${m.cpu}, ${m.memory} |
 | system | ${m.system} |
-| load average (1, 5, 15 min) | ${load(m.loadBefore)} at the start, ${load(m.loadAfter)} at the end${m.loadSamples ? `; the 1-minute figure every 30 s of the run: median ${fmt(median(m.loadSamples), 1)}, from ${fmt(Math.min(...m.loadSamples), 1)} to ${fmt(Math.max(...m.loadSamples), 1)}` : ''} |
+| load average (1, 5, 15 min; the benchmark's own work counts) | ${load(m.loadBefore)} at the start, ${load(m.loadAfter)} at the end${m.loadSamples ? `; the 1-minute figure every 30 s of the run: median ${fmt(median(m.loadSamples), 1)}, from ${fmt(Math.min(...m.loadSamples), 1)} to ${fmt(Math.max(...m.loadSamples), 1)}` : ''} |${cpuRow}
 | browser | Chromium ${results.browser.version}, headless, WebGL2 on ${results.browser.webgl} |
 | native GL | ${mesa} |
 | tools | Node ${m.node}, three ${m.three}, esbuild ${m.esbuild} (three.js bundle), playwright-core ${m.playwright}, ${m.emscripten} |
