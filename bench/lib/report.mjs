@@ -58,7 +58,7 @@ function profileTable(results, setName) {
     const values = results.profile[setName][p].map((run) => run[name]).filter((v) => Number.isFinite(v));
     return values.length ? fmt(median(values)) : '';
   };
-  const ORDER = ['code downloaded', 'envmap-wasm-ready', 'first face requested', 'envmap-context',
+  const ORDER = ['code downloaded', 'envmap-wasm-ready', 'envmap-layout', 'first face requested', 'envmap-context',
                  'envmap-shaders', 'faces downloaded', 'peer-textures', 'envmap-cube-map', 'envmap-first-frame',
                  'peer-first-frame', 'ready (draw issued)', 'first frame (synced)'];
   const rank = (name) => (ORDER.includes(name) ? ORDER.indexOf(name) : ORDER.length);
