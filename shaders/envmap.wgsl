@@ -10,6 +10,10 @@ const MODE_MIRROR: i32 = 2;       // W07P3: reflect(p_w - e, n_w)
 const MODE_BUMP_MIRROR: i32 = 3;  // W07P4: reflect(p_w - e, n_bump), n_bump from the normal map
 const MODE_GLASS: i32 = 4;        // beyond week 7: a solid glass ball, refracted in and out, with Fresnel
 override MODE: i32 = MODE_NORMAL;
+// PLAIN true (the description's choice for the course's own view: shaded, shown as stored) makes
+// the tone map, the sRGB decoding and the debug view constants, as envmap.frag's PLAIN does, and
+// their branches fold away: SwiftShader runs a uniform's branches.
+override PLAIN: bool = false;
 
 const TONEMAP_NONE: i32 = 0;
 const TONEMAP_ACES: i32 = 1;
@@ -93,6 +97,7 @@ fn cube_face(d: vec3<f32>) -> i32 {
 }
 
 fn debug_view() -> i32 {
+    if (PLAIN) { return VIEW_SHADED; }
     if (MODE == MODE_BACKGROUND) { return u.background_view; }
     return u.sphere_view;
 }
@@ -103,7 +108,7 @@ fn seen(value: vec3<f32>, direction: vec3<f32>) -> vec3<f32> {
     let view = debug_view();
     if (view == VIEW_DIRECTION) { return 0.5 + 0.5 * normalize(direction); }
     if (view == VIEW_FACE) { return face_colour(cube_face(direction)); }
-    if (u.decode_srgb == 0) { return value; }
+    if (PLAIN || u.decode_srgb == 0) { return value; }
     return select(value / 12.92, pow((value + 0.055) / 1.055, vec3<f32>(2.4)), value >= vec3<f32>(0.04045));
 }
 
@@ -115,7 +120,7 @@ fn environment(direction: vec3<f32>) -> vec3<f32> {
 
 // Linear radiance to the screen: exposure, the tone map, then the sRGB encoding.
 fn tone_map(radiance: vec3<f32>) -> vec3<f32> {
-    if (u.tonemap == TONEMAP_NONE) { return radiance; }
+    if (PLAIN || u.tonemap == TONEMAP_NONE) { return radiance; }
     var x = u.exposure * radiance;
     if (u.tonemap == TONEMAP_ACES) {
         x = clamp(x * (2.51 * x + 0.03) / (x * (2.43 * x + 0.59) + 0.14), vec3<f32>(0.0), vec3<f32>(1.0));  // Narkowicz 2015

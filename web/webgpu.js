@@ -41,7 +41,7 @@ export function readDescription(heap, at) {
   const header = new Int32Array(heap.buffer, at, 8);
   return {
     mode: header[0], background: header[1], width: header[2], height: header[3], subdivisions: header[4],
-    mipmaps: header[5], uniforms: heap.slice(at + 32, at + DESCRIPTION_BYTES),
+    mipmaps: header[5], spherePlain: header[6], backgroundPlain: header[7], uniforms: heap.slice(at + 32, at + DESCRIPTION_BYTES),
     clear: new Float32Array(heap.buffer.slice(at + 32 + 224, at + 32 + 240)),
   };
 }
@@ -79,27 +79,37 @@ class GpuRenderer {
     return buffer;
   }
 
-  // Builds one pipeline per MODE from the WGSL source. Resolves to [] or the compiler's errors as
-  // "PATH:LINE:COLUMN: message" lines (getCompilationInfo), the pipelines staying as they were.
+  // Builds one PLAIN pipeline per MODE from the WGSL source (the course's own view; the others,
+  // with the tone map and debug views, are built the first time a frame needs them). Resolves to
+  // [] or the compiler's errors as "PATH:LINE:COLUMN: message" lines (getCompilationInfo), the
+  // pipelines staying as they were.
   async setShader(path, code) {
     const module = this.device.createShaderModule({code, label: path});
     const info = await module.getCompilationInfo();
     const errors = info.messages.filter((m) => m.type === 'error').map((m) => `${path}:${m.lineNum}:${m.linePos}: ${m.message}`);
     if (errors.length) return errors;
     const layout = this.device.createPipelineLayout({bindGroupLayouts: [this.layout]});
+    const describe = (mode, plain) => ({
+      layout,
+      vertex: {module, entryPoint: 'vertex_main', constants: {MODE: mode},
+               buffers: [{arrayStride: 12, attributes: [{shaderLocation: 0, offset: 0, format: 'float32x3'}]}]},
+      fragment: {module, entryPoint: 'fragment_main', constants: {MODE: mode, PLAIN: plain}, targets: [{format: this.format}]},
+      primitive: {topology: mode === BACKGROUND ? 'triangle-strip' : 'triangle-list', cullMode: 'back', frontFace: 'ccw'},
+      depthStencil: {format: 'depth24plus', depthWriteEnabled: true, depthCompare: 'less'},
+    });
     try {
-      this.pipelines = await Promise.all(Array.from({length: MODES}, (_, mode) => this.device.createRenderPipelineAsync({
-        layout,
-        vertex: {module, entryPoint: 'vertex_main', constants: {MODE: mode},
-                 buffers: [{arrayStride: 12, attributes: [{shaderLocation: 0, offset: 0, format: 'float32x3'}]}]},
-        fragment: {module, entryPoint: 'fragment_main', constants: {MODE: mode}, targets: [{format: this.format}]},
-        primitive: {topology: mode === BACKGROUND ? 'triangle-strip' : 'triangle-list', cullMode: 'back', frontFace: 'ccw'},
-        depthStencil: {format: 'depth24plus', depthWriteEnabled: true, depthCompare: 'less'},
-      })));
+      const plain = await Promise.all(Array.from({length: MODES}, (_, mode) => this.device.createRenderPipelineAsync(describe(mode, 1))));
+      this.pipelines = [[], plain];  // [general ones, as they are needed; PLAIN ones]
+      this.describePipeline = describe;
     } catch (error) {
       return [`${path}: ${error.message}`];
     }
     return [];
+  }
+
+  // The pipeline of a MODE, PLAIN (1) or not (0).
+  pipeline(mode, plain) {
+    return (this.pipelines[plain][mode] ??= this.device.createRenderPipeline(this.describePipeline(mode, plain)));
   }
 
   // The six faces (GL order, oriented as for WebGL2): ImageBitmaps ({image}) or the environment
@@ -205,12 +215,12 @@ class GpuRenderer {
     pass.setViewport(0, 0, width, height, 0, 1);
     pass.setBindGroup(0, this.group(mipmaps));
     // The sphere first, so that depth testing spares the background's hidden pixels.
-    pass.setPipeline(this.pipelines[description.mode]);
+    pass.setPipeline(this.pipeline(description.mode, description.spherePlain));
     pass.setVertexBuffer(0, this.positions);
     pass.setIndexBuffer(this.indices, 'uint32');
     pass.drawIndexed(this.indexCount);
     if (description.background) {
-      pass.setPipeline(this.pipelines[BACKGROUND]);
+      pass.setPipeline(this.pipeline(BACKGROUND, description.backgroundPlain));
       pass.setVertexBuffer(0, this.quad);
       pass.draw(4);
     }

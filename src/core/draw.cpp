@@ -47,6 +47,9 @@ DrawDescription describe_draw(const Frame& frame, bool hdr_environment, bool has
     };
     u.sphere_view = shown(draw.sphere_mode);
     u.background_view = shown(LookupMode::Background);
+    const auto plain = [&](std::int32_t view) { return u.tonemap == 0 && !u.decode_srgb && view == 0 ? 1 : 0; };
+    draw.sphere_plain = plain(u.sphere_view);
+    draw.background_plain = plain(u.background_view);
     return draw;
 }
 

@@ -45,7 +45,10 @@ struct DrawDescription {
     std::int32_t background = 0;  // 1: the background quad is drawn
     std::int32_t width = 0, height = 0, subdivisions = 0;
     std::int32_t mipmaps = 0;     // 1: trilinear filtering of the environment
-    std::int32_t unused[2] = {0, 0};
+    // 1: that draw is PLAIN, the course's own look (shaded, values shown as stored: no tone map, no
+    // sRGB decoding, no debug view), so that a renderer may draw it with those folded away
+    // (SwiftShader runs every branch on a uniform).
+    std::int32_t sphere_plain = 0, background_plain = 0;
     DrawUniforms uniforms;
 };
 static_assert(sizeof(DrawDescription) == 32 + 272, "the layout web/webgpu.js reads");

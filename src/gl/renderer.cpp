@@ -164,8 +164,7 @@ Status Renderer::build_prefilter(Programs& programs, GlslDialect dialect) {
 
 Status Renderer::build_for(Programs& programs, const Frame& frame, const DrawDescription& description) const {
     const Mode mode = static_cast<Mode>(description.sphere_mode);
-    const DrawUniforms& u = description.uniforms;
-    const bool plain_sphere = plain(u, u.sphere_view), plain_background = plain(u, u.background_view);
+    const bool plain_sphere = description.sphere_plain, plain_background = description.background_plain;
     Status sphere = build_mode(programs, dialect_, mode, false, plain_sphere);
     Status glossy_sphere = glossy(frame) ? build_mode(programs, dialect_, mode, true, plain_sphere) : Status(Ok{});
     Status prefilter = glossy(frame) ? build_prefilter(programs, dialect_) : Status(Ok{});
@@ -417,7 +416,7 @@ void Renderer::draw(const Frame& frame) {
     // The sphere first, so that depth testing spares the background's hidden pixels. Glossy where
     // the prefiltered map is there; else the exact lookups.
     const Mode mode = static_cast<Mode>(description.sphere_mode);
-    const bool plain_sphere = plain(u, u.sphere_view);
+    const bool plain_sphere = description.sphere_plain;
     const ModeProgram& glossy_program = programs_.modes[program_index(mode, true, plain_sphere)];
     const bool glossy_sphere = glossy(frame) && glossy_state_.built && glossy_program.program;
     const ModeProgram& sphere = glossy_sphere ? glossy_program : programs_.modes[program_index(mode, false, plain_sphere)];
@@ -432,7 +431,7 @@ void Renderer::draw(const Frame& frame) {
         glDrawElements(GL_TRIANGLES, sphere_index_count_, GL_UNSIGNED_INT, nullptr);
     }
 
-    const ModeProgram& background = programs_.modes[program_index(kModeBackground, false, plain(u, u.background_view))];
+    const ModeProgram& background = programs_.modes[program_index(kModeBackground, false, description.background_plain)];
     if (description.background && background.program) {
         use(background, identity, identity, u.texture_matrix, u.background_view);
         glBindVertexArray(quad_vao_.id());

@@ -96,8 +96,6 @@ private:
     static constexpr int program_index(Mode mode, bool glossy, bool plain = false) {
         return mode + (glossy ? kModeCount : 0) + (plain ? 2 * kModeCount : 0);
     }
-    // Whether a draw with these uniforms and this view can use the PLAIN program.
-    static bool plain(const DrawUniforms& u, std::int32_t view) { return u.tonemap == 0 && !u.decode_srgb && view == 0; }
     static bool has_glossy_variant(Mode mode) {
         return mode == kModeMirror || mode == kModeBumpMirror || mode == kModeGlass;
     }

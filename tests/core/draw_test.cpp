@@ -219,6 +219,26 @@ TEST(DescribeDraw, ViewRules) {
     }
 }
 
+// PLAIN: shaded and shown as stored, for each draw on its own.
+TEST(DescribeDraw, PlainRules) {
+    Frame frame = frame_of(Part::Mirror);
+    DrawDescription d = describe_draw(frame, false, true, ClipDepth::MinusOneToOne);
+    EXPECT_EQ(d.sphere_plain, 1);
+    EXPECT_EQ(d.background_plain, 1);
+    EXPECT_EQ(describe_draw(frame, true, true, ClipDepth::ZeroToOne).sphere_plain, 0);  // HDR: ACES
+    frame.exposure = 1.0f;  // 8-bit, EV +1: tone mapped and decoded
+    d = describe_draw(frame, false, true, ClipDepth::MinusOneToOne);
+    EXPECT_EQ(d.sphere_plain, 0);
+    EXPECT_EQ(d.background_plain, 0);
+    frame = frame_of(Part::BumpMirror);
+    frame.view = View::Uv;  // the sphere shows its uv, the background stays shaded
+    d = describe_draw(frame, false, true, ClipDepth::MinusOneToOne);
+    EXPECT_EQ(d.sphere_plain, 0);
+    EXPECT_EQ(d.background_plain, 1);
+    frame.view = View::Face;
+    EXPECT_EQ(describe_draw(frame, false, true, ClipDepth::MinusOneToOne).background_plain, 0);
+}
+
 TEST(DescribeDraw, ByteLayoutOfTheUniforms) {
     EXPECT_EQ(sizeof(DrawUniforms), 272u);
     EXPECT_EQ(offsetof(DrawUniforms, view), 0u);
@@ -242,6 +262,8 @@ TEST(DescribeDraw, ByteLayoutOfTheDescription) {
     EXPECT_EQ(offsetof(DrawDescription, height), 12u);
     EXPECT_EQ(offsetof(DrawDescription, subdivisions), 16u);
     EXPECT_EQ(offsetof(DrawDescription, mipmaps), 20u);
+    EXPECT_EQ(offsetof(DrawDescription, sphere_plain), 24u);
+    EXPECT_EQ(offsetof(DrawDescription, background_plain), 28u);
     EXPECT_EQ(offsetof(DrawDescription, uniforms), 32u);
     // Column-major matrices, as WGSL's mat4x4<f32>: element [c][r] at 4 * (4c + r) bytes.
     DrawDescription d;
