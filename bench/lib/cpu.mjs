@@ -73,9 +73,9 @@ export function sampleCpu(windowMs = 30000, root = process.pid) {
     const now = reading(), seconds = (now.at - windowStart.at) / 1000;
     if (seconds < 1) return;
     const cores = (ticks) => ticks / TICKS_PER_SECOND / seconds;
-    const other = Math.min(cores(now.busy - windowStart.busy), cores(others + now.steal - windowStart.steal));
+    const all = cores(now.busy - windowStart.busy), other = Math.min(all, cores(others + now.steal - windowStart.steal));
     samples.others.push(other);
-    samples.ours.push(Math.max(0, cores(now.busy - windowStart.busy) - other));
+    samples.ours.push(all - other);
     windowStart = now;
     others = 0;
   };

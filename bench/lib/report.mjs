@@ -180,15 +180,15 @@ export function writeReport(results, charts) {
   const busiest = Math.max(m.loadBefore[0], ...(m.loadSamples || []));
   // Quiet: work other than the benchmark's kept under a tenth of a core busy (median of the 30-s
   // intervals), and never half a core. The load average cannot say: it counts the benchmark, whose
-  // browser alone keeps it near 3.5 on 2 cores. Reports from before the CPU split use the load.
+  // browser alone keeps it near 4 on 2 cores. Reports from before the CPU split use the load.
   const others = m.cpuUse?.others?.length ? m.cpuUse.others : null;
   const quiet = others ? median(others) < 0.1 && Math.max(...others) < 0.5 : m.quiet && busiest < 2.5;
   const cores = (list) => `${fmt(median(list), 2)} (${fmt(Math.min(...list), 2)}–${fmt(Math.max(...list), 2)})`;
-  const noisy = quiet ? '' : others
-    ? `\n**The machine was not quiet**: work other than the benchmark's kept ${cores(others)} cores busy (median, min–max of the 30-s intervals). ` +
-      'It shared the 2 cores, so absolute times are inflated and spread; the ratios, measured side by side with the pages alternating, are what to read.\n'
-    : `\n**The machine was not quiet**: load average ${load(m.loadBefore)} at the start${m.waitedMinutes ? ` (after waiting up to ${m.waitedMinutes} minutes for it to fall below 2.5${m.quiet ? '' : ', which it never did'})` : ''}, up to ${fmt(busiest, 1)} during the run. ` +
-      'Other work shared the 2 cores, so absolute times are inflated and spread; the ratios, measured side by side with the pages alternating, are what to read.\n';
+  const busy = others
+    ? `work other than the benchmark's kept ${cores(others)} cores busy (median, min–max of the 30-s intervals)`
+    : `load average ${load(m.loadBefore)} at the start${m.waitedMinutes ? ` (after waiting up to ${m.waitedMinutes} minutes for it to fall below 2.5${m.quiet ? '' : ', which it never did'})` : ''}, up to ${fmt(busiest, 1)} during the run`;
+  const noisy = quiet ? '' : `\n**The machine was not quiet**: ${busy}. Other work shared the 2 cores, so absolute times ` +
+    'are inflated and spread; the ratios, measured side by side with the pages alternating, are what to read.\n';
   const cpuRow = others
     ? `\n| CPU use, every 30 s of the run | the benchmark ${cores(m.cpuUse.ours)} cores, other work ${cores(others)} (median, min–max): ${quiet ? 'quiet' : 'not quiet'} (quiet: other work under 0.1 core in the median interval and under 0.5 in every one) |`
     : '';

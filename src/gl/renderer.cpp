@@ -168,8 +168,8 @@ Status Renderer::build_for(Programs& programs, const Frame& frame, const DrawDes
     Status sphere = build_mode(programs, dialect_, mode, false, plain_sphere);
     Status glossy_sphere = glossy(frame) ? build_mode(programs, dialect_, mode, true, plain_sphere) : Status(Ok{});
     Status prefilter = glossy(frame) ? build_prefilter(programs, dialect_) : Status(Ok{});
-    Status background = frame.part != Part::Sphere ? build_mode(programs, dialect_, kModeBackground, false, plain_background)
-                                                   : Status(Ok{});
+    Status background = description.background ? build_mode(programs, dialect_, kModeBackground, false, plain_background)
+                                               : Status(Ok{});
     for (const Status* status : {&sphere, &glossy_sphere, &prefilter, &background})
         if (!*status) return *status;
     return Ok{};
