@@ -141,6 +141,10 @@ function editButtons(part, path, original, listing) {
 }
 
 // Controls.
+// Keys typed into a field are the field's: the shader editor (CodeMirror's contenteditable area),
+// text and number inputs, menus. The part keys 1-5 act everywhere else, radios and sliders included.
+const typing = (target) => target.isContentEditable ||
+  target.matches('select, textarea, input:not([type=radio], [type=checkbox], [type=range], [type=button], [type=file])');
 function setPart(part) {
   W.envmap_set_part(part);
   document.querySelector(`input[name=part][value="${part}"]`).checked = true;
@@ -239,11 +243,60 @@ function setSubdivisions(level) {
 }
 
 // The reference view (the current one) for a student's own code, as options and as an address.
+// The check draws at the size of the picture it is given; `size`, when the reader asked for the
+// course's reference view, is the size the lines then ask for.
+let referenceSize = null;
 function showReferenceView() {
-  const options = call('envmap_view_options');
+  let options = call('envmap_view_options');
+  if (referenceSize) options = options.replace(/--size=\S+/, `--size=${referenceSize}`);
   $('reference-cli').textContent = `envmap-render ${options} --output reference.png`;
   const query = options.split(' ').map((word) => word.slice(2)).join('&');
   $('reference-url').textContent = `${new URL('.', location.href).href}?${query}&animate=0`;
+}
+// Using the check holds the picture still: the lines show the view that is drawn, and the check
+// compares with it, so it must not orbit on while the reader sets it in their own code.
+function holdStill() {
+  if (W.envmap_animating()) {
+    W.envmap_set_animate(0);
+    $('animate').checked = false;
+  }
+  showReferenceView();
+}
+// The course's fixed reference view (core/compare.hpp's kReferenceView, the one README gives):
+// its camera and sphere, at 512x512, held still.
+async function useReferenceView() {
+  const {referenceView} = await environment();
+  const words = (await referenceView()).split(' ').map((word) => word.slice(2).split('='));
+  W.envmap_set_animate(0);
+  $('animate').checked = false;
+  for (const [name, value] of words) {
+    if (name === 'size') referenceSize = value;
+    else if (name === 'subdivisions') setSubdivisions(Number(value));
+    else change(name, value);
+  }
+  showReferenceView();
+}
+// A Copy button beside each line of the view.
+function copyButtons() {
+  for (const line of document.querySelectorAll('#check .view-line')) {
+    const button = document.createElement('button');
+    button.type = 'button';
+    button.className = 'copy';
+    button.textContent = 'Copy';
+    button.setAttribute('aria-label', `Copy ${line.id === 'reference-cli' ? 'the command line' : 'the address'}`);
+    button.addEventListener('click', async () => {
+      holdStill();
+      try {
+        await navigator.clipboard.writeText(line.textContent);
+        button.textContent = 'Copied';
+      } catch {  // no clipboard here (permissions): the line is selected, for Ctrl+C
+        getSelection().selectAllChildren(line);
+        button.textContent = 'Press Ctrl+C';
+      }
+      setTimeout(() => (button.textContent = 'Copy'), 2000);
+    });
+    line.after(button);
+  }
 }
 
 // "Check my picture": a dropped or chosen screenshot against the page's render (web/check.js).
@@ -251,7 +304,7 @@ function wireCheck() {
   const zone = $('check-drop');
   const check = (file) => {
     if (!file) return;
-    showReferenceView();
+    holdStill();
     $('check-verdict').hidden = true;
     if (BACKEND === 'webgpu') {  // the reference is drawn offscreen by the GL renderer
       const verdict = $('check-verdict');
@@ -277,10 +330,12 @@ function wireCheck() {
     zone.classList.remove('over');
     check(e.dataTransfer.files[0]);
   });
-  // The view changes as the reader orbits: the lines follow whenever the section comes into sight
-  // or the pointer enters it.
-  new IntersectionObserver((entries) => entries.some((e) => e.isIntersecting) && showReferenceView()).observe($('check'));
-  $('check').addEventListener('pointerenter', showReferenceView);
+  // The view changes as the reader orbits or drags: the lines follow whenever the section comes into
+  // sight or is used, and from then on the orbit holds still (the Orbit switch starts it again).
+  new IntersectionObserver((entries) => entries.some((e) => e.isIntersecting) && holdStill()).observe($('check'));
+  for (const event of ['pointerenter', 'focusin', 'dragenter']) $('check').addEventListener(event, holdStill);
+  $('use-reference-view').addEventListener('click', () => useReferenceView().catch((error) => fail(error.message)));
+  copyButtons();
 }
 
 function wireControls() {
@@ -334,7 +389,7 @@ function wireControls() {
     });
   }
   document.addEventListener('keydown', (e) => {
-    if (e.altKey || e.ctrlKey || e.metaKey || e.target.matches('select, textarea, input[type=text]')) return;
+    if (e.altKey || e.ctrlKey || e.metaKey || typing(e.target)) return;
     if (e.key >= '1' && e.key <= String(W.envmap_part_count())) setPart(Number(e.key));
   });
   // The keys that move the camera: core/viewer.hpp's ViewerKey numbers, as in the desktop window.

@@ -34,6 +34,11 @@ export async function comparePictures(reference, picture, width, height, view, n
           heat: new ImageData(new Uint8ClampedArray(E.HEAPU8.slice(heat, heat + width * height * 4)), width, height)};
 }
 
+// The course's fixed reference view as options: "--size=512x512 --eye=1.9,0.45,2.0 ...".
+export async function referenceView() {
+  return (await module()).ccall('environment_reference_view', 'string', [], []);
+}
+
 // All the bytes of a stream, telling `progress(text)` how far it is when it is large.
 async function readAll(stream, total, name, progress) {
   const reader = stream.getReader(), chunks = [];

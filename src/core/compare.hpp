@@ -15,6 +15,11 @@
 
 namespace envmap {
 
+// The course's fixed reference view, for a student's own program (README's table, the page's "Use
+// the reference view"): the options of envmap-render, the page's URL parameters without the dashes.
+constexpr const char* kReferenceView = "--size=512x512 --eye=1.9,0.45,2.0 --target=0,0,0 --up=0,1,0 --fovy=45 "
+                                       "--near=0.1 --far=10 --subdivisions=6";
+
 // A picture matches when its PSNR over the compared pixels is at least this (--min-psnr).
 constexpr double kDefaultMinPsnr = 35.0;
 // Part 4's bumps turn the 8-bit filtering of the normal map into visible differences: a correct

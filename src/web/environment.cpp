@@ -180,5 +180,7 @@ EMSCRIPTEN_KEEPALIVE const char* environment_compare_line() {
                  std::to_string(c.pixels) + (c.matches ? " 1 " : " 0 ") + format_number(float(c.min_psnr)));
 }
 EMSCRIPTEN_KEEPALIVE const std::uint8_t* environment_heat_map() { return heat_map.rgba.data(); }
+// core/compare.hpp's kReferenceView: "--size=512x512 --eye=1.9,0.45,2.0 ...".
+EMSCRIPTEN_KEEPALIVE const char* environment_reference_view() { return kReferenceView; }
 
 }  // extern "C"

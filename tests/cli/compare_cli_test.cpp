@@ -204,15 +204,23 @@ TEST(CompareCli, CpuReferenceOfEveryPartMatchesWithTheDefaultTextures) {
 }
 
 // The reference view that the README hands out to students (and the page's URL with the same names).
-const Options kReferenceView{"--size", "512x512", "--eye", "1.9,0.45,2.0", "--target", "0,0,0", "--up", "0,1,0",
+const Options kReadmeView{"--size", "512x512", "--eye", "1.9,0.45,2.0", "--target", "0,0,0", "--up", "0,1,0",
                              "--fovy", "45", "--near", "0.1", "--far", "10", "--subdivisions", "6"};
+
+// The page's "Use the reference view" sets core/compare.hpp's kReferenceView: the README's view.
+TEST(CompareCli, TheCoresReferenceViewIsTheReadmes) {
+    std::string readme;
+    for (std::size_t i = 0; i < kReadmeView.size(); i += 2)
+        readme += (i ? " " : "") + kReadmeView[i] + "=" + kReadmeView[i + 1];
+    EXPECT_EQ(std::string(envmap::kReferenceView), readme);
+}
 
 TEST(CompareCli, CpuReferenceOfEveryPartMatchesAtTheReadmesReferenceView) {
     TempDir dir;
     for (int n = 1; n <= 4; ++n) {
-        const Frame frame = frame_of(part(n) + kReferenceView);
+        const Frame frame = frame_of(part(n) + kReadmeView);
         const std::string picture = save(dir, "reference.png", reference_picture(frame, default_textures()));
-        const Line line = compare(part(n) + kReferenceView + Options{"--compare", picture}, kExitOk,
+        const Line line = compare(part(n) + kReadmeView + Options{"--compare", picture}, kExitOk,
                                   "reference view, part " + std::to_string(n));
         // Parts 1-3 with a wide margin; part 4's bumps turn the 8-bit filtering of the normal map
         // into differences (33 dB here), hence its own threshold.
@@ -221,15 +229,15 @@ TEST(CompareCli, CpuReferenceOfEveryPartMatchesAtTheReadmesReferenceView) {
     // Wrong at this view too: part 3's picture as part 4, and part 4 with its normal map upside down
     // (a student who did not flip it on upload): far below even part 4's threshold.
     const std::string part3 =
-        save(dir, "part3.png", reference_picture(frame_of(part(3) + kReferenceView), default_textures()));
-    const Line flat = compare(part(4) + kReferenceView + Options{"--compare", part3}, kExitDiffers,
+        save(dir, "part3.png", reference_picture(frame_of(part(3) + kReadmeView), default_textures()));
+    const Line flat = compare(part(4) + kReadmeView + Options{"--compare", part3}, kExitDiffers,
                               "reference view, part 3 checked as part 4");
     EXPECT_LT(flat.psnr, 25.0);
     Textures upside_down = default_textures();
     flip_rows(upside_down.normal_map);
     const std::string unflipped =
-        save(dir, "unflipped.png", reference_picture(frame_of(part(4) + kReferenceView), upside_down));
-    const Line bumps = compare(part(4) + kReferenceView + Options{"--compare", unflipped}, kExitDiffers,
+        save(dir, "unflipped.png", reference_picture(frame_of(part(4) + kReadmeView), upside_down));
+    const Line bumps = compare(part(4) + kReadmeView + Options{"--compare", unflipped}, kExitDiffers,
                                "reference view, part 4, normal map upside down");
     EXPECT_LT(bumps.psnr, 25.0);
 }

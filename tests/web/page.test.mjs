@@ -747,6 +747,18 @@ describe('the surface settings: glass, roughness and mipmaps', {timeout: 4 * TIM
   });
 });
 
+// A dropped picture: a DataTransfer with the file, as a drop from the desktop delivers it.
+async function dropPicture(page, file, name) {
+  const bytes = readFileSync(file).toString('base64');
+  await page.evaluate(([bytes, name]) => {
+    const data = new DataTransfer();
+    data.items.add(new File([Uint8Array.from(atob(bytes), (c) => c.charCodeAt(0))], name, {type: 'image/png'}));
+    document.getElementById('check-drop').dispatchEvent(new DragEvent('drop', {dataTransfer: data, bubbles: true, cancelable: true}));
+  }, [bytes, name]);
+  await page.waitForFunction(() => !document.getElementById('check-verdict').hidden, null, {timeout: TIMEOUT});
+  return page.locator('#check-verdict').textContent();
+}
+
 describe('the workbench: editing a part\'s shader, and checking a picture', {timeout: 6 * TIMEOUT}, () => {
   const view = '?part=3&animate=0&size=128x128&eye=1.6,0.9,2.2&cubemap=test-data/random-0';
   const editorText = (page) => page.evaluate(() => window.envmap.editor.text());
@@ -838,18 +850,6 @@ describe('the workbench: editing a part\'s shader, and checking a picture', {tim
     await page.close();
   });
 
-  // A dropped picture: a DataTransfer with the file, as a drop from the desktop delivers it.
-  async function dropPicture(page, file, name) {
-    const bytes = readFileSync(file).toString('base64');
-    await page.evaluate(([bytes, name]) => {
-      const data = new DataTransfer();
-      data.items.add(new File([Uint8Array.from(atob(bytes), (c) => c.charCodeAt(0))], name, {type: 'image/png'}));
-      document.getElementById('check-drop').dispatchEvent(new DragEvent('drop', {dataTransfer: data, bubbles: true, cancelable: true}));
-    }, [bytes, name]);
-    await page.waitForFunction(() => !document.getElementById('check-verdict').hidden, null, {timeout: TIMEOUT});
-    return page.locator('#check-verdict').textContent();
-  }
-
   test('"Check my picture": the native renderer\'s picture of the view matches, a mirrored one differs, a non-image is named', async () => {
     const native = path.join(out, 'check-native.png');
     execFileSync(RENDER, ['--part=3', '--size=128x128', '--eye=1.6,0.9,2.2', `--cubemap=${path.join(data, 'random-0')}`,
@@ -872,6 +872,83 @@ describe('the workbench: editing a part\'s shader, and checking a picture', {tim
     await page.locator('#check').scrollIntoViewIfNeeded();
     await page.screenshot({path: path.join(out, 'check-my-picture.png'), fullPage: false});
     await page.close();
+  });
+});
+
+describe('the workbench as a student uses it', {timeout: 8 * TIMEOUT}, () => {
+  const caption = (page) => page.locator('#caption-code').textContent();
+
+  test('digits typed into the shader editor are the editor\'s: the part stays, the keys work again outside it', async () => {
+    const page = await open('?part=3&animate=0&size=64x64&cubemap=test-data/random-0');
+    assert.equal(await state(page), 'ready', await alertText(page));
+    await page.locator('#part3 summary').click();
+    await page.locator('#part3 button', {hasText: 'Edit'}).click();
+    await page.locator('#part3 .cm-editor').waitFor({timeout: TIMEOUT});
+    // Real keys into CodeMirror's editable area (a synthetic event types nothing there).
+    await page.locator('#part3 .cm-content').click();
+    await page.keyboard.press('Control+End');
+    await page.keyboard.type('// 0.5*1234');
+    assert.equal(await caption(page), 'W07P3', 'the part stays 3 while typing digits in the editor');
+    assert.equal(await page.evaluate(() => window.envmap.editor.text().endsWith('// 0.5*1234')), true,
+                 'the digits went into the editor');
+    await page.locator('#part3 .cm-content').press('5');
+    assert.equal(await caption(page), 'W07P3');
+    // Outside the editor the part keys act as before, on the page and on a focused part radio.
+    await page.locator('#caption').click();
+    await page.keyboard.press('4');
+    assert.equal(await caption(page), 'W07P4');
+    await page.locator('input[name=part][value="2"]').focus();
+    await page.keyboard.press('1');
+    assert.equal(await caption(page), 'W07P1');
+    await page.close();
+  });
+
+  // The command line the section shows, as arguments for envmap-render (without its --output).
+  const shownOptions = async (page) => (await page.locator('#reference-cli').textContent())
+    .replace(/^envmap-render /, '').replace(/ --output reference\.png$/, '').split(' ');
+  test('with orbit on, the check holds the view still: the view it shows, rendered 3 s later, matches', async () => {
+    const page = await open('?part=3&size=128x128&cubemap=test-data/random-0');  // orbit on, the default
+    assert.equal(await state(page), 'ready', await alertText(page));
+    assert.equal(await page.locator('#animate').isChecked(), true, 'the orbit runs');
+    await page.locator('#check').scrollIntoViewIfNeeded();
+    await page.locator('#check-drop').hover();
+    const options = await shownOptions(page);
+    assert.equal(await page.locator('#animate').isChecked(), false, 'using the section stops the orbit');
+    const picture = path.join(out, 'check-orbit.png');
+    execFileSync(RENDER, [...options, `--cubemap=${path.join(data, 'random-0')}`, `--output=${picture}`]);
+    await page.waitForTimeout(3000);  // the student saves their picture, then drops it
+    assert.deepEqual(await shownOptions(page), options, 'the lines did not move');
+    const verdict = await dropPicture(page, picture, 'mine.png');
+    console.log(`# check with orbit on, 3 s later: ${verdict}`);
+    assert.match(verdict, /^mine\.png: .*: matches$/);
+    await page.close();
+  });
+
+  test('"Use the reference view" sets the course\'s 512x512 view; Copy copies each line', async () => {
+    const context = await browser.newContext({viewport: {width: 1280, height: 800}, deviceScaleFactor: 1,
+                                              permissions: ['clipboard-read', 'clipboard-write']});
+    const page = await open('?part=3&size=128x128&cubemap=test-data/random-0', {in: context});
+    assert.equal(await state(page), 'ready', await alertText(page));
+    await page.locator('#use-reference-view').click();
+    await page.waitForFunction(() => /--size=512x512/.test(document.getElementById('reference-cli').textContent),
+                               null, {timeout: TIMEOUT});
+    assert.equal(await page.locator('#reference-cli').textContent(),
+                 'envmap-render --part=3 --size=512x512 --eye=1.9,0.45,2 --target=0,0,0 --up=0,1,0 --fovy=45 ' +
+                 '--near=0.1 --far=10 --subdivisions=6 --output reference.png');
+    assert.match(await page.locator('#reference-url').textContent(),
+                 /\?part=3&size=512x512&eye=1\.9,0\.45,2&target=0,0,0&up=0,1,0&fovy=45&near=0\.1&far=10&subdivisions=6&animate=0$/);
+    assert.equal(await page.locator('#animate').isChecked(), false);
+    assert.match(await page.locator('#subdivisions-out').textContent(), /^6 /);
+    const picture = path.join(out, 'check-reference-view.png');
+    execFileSync(RENDER, [...await shownOptions(page), `--cubemap=${path.join(data, 'random-0')}`, `--output=${picture}`]);
+    assert.match(await dropPicture(page, picture, 'reference-view.png'), /^reference-view\.png: .*: matches$/);
+    for (const [index, id] of [[0, 'reference-cli'], [1, 'reference-url']]) {
+      await page.locator('#check button.copy').nth(index).click();
+      await page.waitForFunction((index) => document.querySelectorAll('#check button.copy')[index].textContent !== 'Copy',
+                                 index, {timeout: TIMEOUT});
+      assert.equal(await page.evaluate(() => navigator.clipboard.readText()), await page.locator(`#${id}`).textContent());
+    }
+    await context.close();
   });
 });
 
