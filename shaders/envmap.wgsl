@@ -18,6 +18,7 @@ override PLAIN: bool = false;
 const TONEMAP_NONE: i32 = 0;
 const TONEMAP_ACES: i32 = 1;
 const TONEMAP_REINHARD: i32 = 2;
+const TONEMAP_CLAMP: i32 = 3;
 const VIEW_SHADED: i32 = 0;
 const VIEW_DIRECTION: i32 = 1;    // the lookup direction d as 0.5 + 0.5 d
 const VIEW_FACE: i32 = 2;         // the cube face the lookup lands on, as FACE_COLOURS
@@ -126,7 +127,7 @@ fn tone_map(radiance: vec3<f32>) -> vec3<f32> {
         x = clamp(x * (2.51 * x + 0.03) / (x * (2.43 * x + 0.59) + 0.14), vec3<f32>(0.0), vec3<f32>(1.0));  // Narkowicz 2015
     } else if (u.tonemap == TONEMAP_REINHARD) {
         x = x / (1.0 + x);
-    } else {
+    } else {  // TONEMAP_CLAMP
         x = min(x, vec3<f32>(1.0));
     }
     return select(12.92 * x, 1.055 * pow(x, vec3<f32>(1.0 / 2.4)) - 0.055, x >= vec3<f32>(0.0031308));

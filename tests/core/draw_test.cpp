@@ -43,13 +43,7 @@ TEST(DescribeDraw, SphereModePerPart) {
     }
 }
 
-TEST(DescribeDraw, ModeValuesAreTheShadersMode) {
-    EXPECT_EQ(int(LookupMode::Normal), 0);
-    EXPECT_EQ(int(LookupMode::Background), 1);
-    EXPECT_EQ(int(LookupMode::Mirror), 2);
-    EXPECT_EQ(int(LookupMode::BumpMirror), 3);
-    EXPECT_EQ(int(LookupMode::Glass), 4);
-}
+// The MODE values against the shader files: tests/core/shader_twins_test.cpp.
 
 TEST(DescribeDraw, CopiesTheFramesSizesAndSwitches) {
     Frame frame = frame_of(Part::Glass);
