@@ -121,17 +121,17 @@ int main(int argc, char** argv) {
         frame.width = frame.height = size;
         for (int part : parts) {
             frame.part = Part(part);
-            for (int i = 0; i < warmup; ++i) renderer->draw(frame), read_pixels(size, size);
+            for (int i = 0; i < warmup; ++i) renderer->draw(renderer->describe(frame)), read_pixels(size, size);
             std::vector<double> finish, readback;
             for (int i = 0; i < frames; ++i) {
                 const double t0 = now_ms();
-                renderer->draw(frame);
+                renderer->draw(renderer->describe(frame));
                 glFinish();
                 finish.push_back(now_ms() - t0);
             }
             for (int i = 0; i < frames; ++i) {
                 const double t0 = now_ms();
-                renderer->draw(frame);
+                renderer->draw(renderer->describe(frame));
                 const Image image = read_pixels(size, size);
                 readback.push_back(now_ms() - t0);
                 if (image.rgba.empty()) return fail("read_pixels returned nothing");

@@ -67,6 +67,7 @@ out vec4 frag_colour;
 
 const float PI = 3.14159265358979;
 
+// part 4: the normal map's two mappings
 // The slides' tangent-to-world rotation: the columns t, b, n of a frame built from n alone.
 vec3 rotate_to_normal(vec3 n, vec3 v) {
     float sgn_nz = sign(n.z + 1.0e-12);
@@ -81,6 +82,7 @@ vec3 rotate_to_normal(vec3 n, vec3 v) {
 vec2 spherical_uv(vec3 n) {
     return vec2(1.0 - atan(n.z, n.x)/(2.0*PI), acos(clamp(n.y, -1.0, 1.0))/PI);
 }
+// end of part 4
 
 // The face view's colours, in GL face order +X, -X, +Y, -Y, +Z, -Z (core's face_view_colour).
 const vec3 FACE_COLOURS[6] = vec3[6](vec3(1.0, 0.2, 0.2), vec3(0.0, 0.8, 0.8), vec3(0.2, 0.8, 0.2),
@@ -123,6 +125,7 @@ vec3 tone_map(vec3 radiance) {
 }
 
 #if MODE == MODE_GLASS
+// part 5: the glass ball's way through, and its Fresnel term
 // The way out of the unit ball for the unit ray i that enters at n (n is also the point: the
 // sphere is at the origin) into glass of index eta: refract in, cross the chord to
 // p2 = n + L*t1 with L = -2 n.t1, refract out through the inner normal -p2. A ball entered from
@@ -140,23 +143,33 @@ float schlick(float eta, float cos_theta) {
     f0 *= f0;
     return f0 + (1.0 - f0)*pow(1.0 - cos_theta, 5.0);
 }
+// end of part 5
 #endif
 
 void main() {
 #if MODE == MODE_NORMAL
+    // part 1: the sphere looked up with its world-space normal
     vec3 colour = seen(texture(u_cube_map, normalize(v_normal)).rgb, v_normal);  // interpolation shortens the normal
+    // end of part 1
 #elif MODE == MODE_BACKGROUND
+    // part 2: the background quad, looked up with M_tex p
     vec3 colour = seen(texture(u_cube_map, v_direction).rgb, v_direction);
+    // end of part 2
 #elif MODE == MODE_MIRROR
+    // part 3: the mirror, looked up with the reflected eye ray
     vec3 colour = environment(reflect(v_position - u_eye, normalize(v_normal)));
+    // end of part 3
 #elif MODE == MODE_BUMP_MIRROR
+    // part 4: the bumpy mirror, its normal from the normal map
     vec3 n = normalize(v_normal);
     vec2 uv = spherical_uv(n);
     vec3 n_tangent = 2.0*texture(u_normal_map, uv).rgb - 1.0;
     // 8-bit texels are not quite unit length; reflect() needs a unit normal.
     vec3 colour = environment(reflect(v_position - u_eye, normalize(rotate_to_normal(n, n_tangent))));
     if (u_debug_view == VIEW_UV) colour = vec3(fract(uv), 0.0);  // u repeats, as the normal map does
+    // end of part 4
 #elif MODE == MODE_GLASS
+    // part 5: the glass ball, reflected and refracted
     vec3 n = normalize(v_normal);
     vec3 i = normalize(v_position - u_eye);
     vec3 reflected = environment(reflect(i, n));
@@ -169,6 +182,7 @@ void main() {
                                   schlick(u_ior.b, cos_theta));
     vec3 colour = mix(transmitted, reflected, fresnel);  // F C(r) + (1 - F) C(t2)
     if (u_debug_view != VIEW_SHADED) colour = seen(colour, through_ball(i, n, u_ior.g));  // the way out, green's
+    // end of part 5
 #endif
     // The debug views show their colours as they are; the picture is tone mapped.
     frag_colour = vec4(u_debug_view == VIEW_SHADED ? tone_map(colour) : colour, 1.0);

@@ -67,6 +67,7 @@ fn vertex_main(@location(0) a_position: vec3<f32>) -> Varyings {
 
 const PI: f32 = 3.14159265358979;
 
+// part 4: the normal map's two mappings
 // The slides' tangent-to-world rotation: the columns t, b, n of a frame built from n alone.
 fn rotate_to_normal(n: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     let sgn_nz = sign(n.z + 1.0e-12);
@@ -81,6 +82,7 @@ fn rotate_to_normal(n: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
 fn spherical_uv(n: vec3<f32>) -> vec2<f32> {
     return vec2<f32>(1.0 - atan2(n.z, n.x) / (2.0 * PI), acos(clamp(n.y, -1.0, 1.0)) / PI);
 }
+// end of part 4
 
 // The face view's colours, in GL face order +X, -X, +Y, -Y, +Z, -Z (core's face_view_colour).
 fn face_colour(face: i32) -> vec3<f32> {
@@ -133,6 +135,7 @@ fn tone_map(radiance: vec3<f32>) -> vec3<f32> {
     return select(12.92 * x, 1.055 * pow(x, vec3<f32>(1.0 / 2.4)) - 0.055, x >= vec3<f32>(0.0031308));
 }
 
+// part 5: the glass ball's way through, and its Fresnel term
 // The way out of the unit ball for the unit ray i that enters at n into glass of index eta:
 // refract in, cross the chord to p2 = n - 2 (n.t1) t1, refract out through the inner normal -p2.
 // Should refract() give 0 through rounding, reflect: a select, not a branch, so that the lookup
@@ -150,24 +153,34 @@ fn schlick(eta: f32, cos_theta: f32) -> f32 {
     f0 *= f0;
     return f0 + (1.0 - f0) * pow(1.0 - cos_theta, 5.0);
 }
+// end of part 5
 
 @fragment
 fn fragment_main(in: Varyings) -> @location(0) vec4<f32> {
     var colour: vec3<f32>;
     if (MODE == MODE_NORMAL) {
+        // part 1: the sphere looked up with its world-space normal
         colour = seen(textureSample(cube_map, cube_sampler, normalize(in.normal)).rgb, in.normal);  // interpolation shortens the normal
+        // end of part 1
     } else if (MODE == MODE_BACKGROUND) {
+        // part 2: the background quad, looked up with M_tex p
         colour = seen(textureSample(cube_map, cube_sampler, in.direction).rgb, in.direction);
+        // end of part 2
     } else if (MODE == MODE_MIRROR) {
+        // part 3: the mirror, looked up with the reflected eye ray
         colour = environment(reflect(in.position - u.eye.xyz, normalize(in.normal)));
+        // end of part 3
     } else if (MODE == MODE_BUMP_MIRROR) {
+        // part 4: the bumpy mirror, its normal from the normal map
         let n = normalize(in.normal);
         let uv = spherical_uv(n);
         let n_tangent = 2.0 * textureSample(normal_map, normal_sampler, uv).rgb - 1.0;
         // 8-bit texels are not quite unit length; reflect() needs a unit normal.
         colour = environment(reflect(in.position - u.eye.xyz, normalize(rotate_to_normal(n, n_tangent))));
         if (debug_view() == VIEW_UV) { colour = vec3<f32>(fract(uv), 0.0); }  // u repeats, as the normal map does
+        // end of part 4
     } else {  // MODE_GLASS
+        // part 5: the glass ball, reflected and refracted
         let n = normalize(in.normal);
         let i = normalize(in.position - u.eye.xyz);
         let reflected = environment(reflect(i, n));
@@ -180,6 +193,7 @@ fn fragment_main(in: Varyings) -> @location(0) vec4<f32> {
                                           schlick(u.ior.z, cos_theta));
         colour = mix(transmitted, reflected, fresnel);  // F C(r) + (1 - F) C(t2)
         if (debug_view() != VIEW_SHADED) { colour = seen(colour, through_ball(i, n, u.ior.y)); }  // the way out, green's
+        // end of part 5
     }
     // The debug views show their colours as they are; the picture is tone mapped.
     if (debug_view() != VIEW_SHADED) { return vec4<f32>(colour, 1.0); }

@@ -2,6 +2,8 @@
 // controls and their events, each part's shader listing with its lines marked, the shader editor,
 // "Check my picture", bring-your-own environments, and the WebGL2 / WebGPU switch. The scene is
 // C++'s (src/web/main.cpp): every control calls its named functions, and shows what they say.
+import {VIEWER_KEY} from './constants.js';
+
 let page, W, call, text, fail, offerWebGL2, environment, switchCubeMap, hooks, BACKEND, canvas;
 const $ = (id) => document.getElementById(id);
 const body = document.body;
@@ -39,41 +41,36 @@ async function useFiles(files) {
 }
 
 // The shader sources, shown in each part's "Read the shader source", with the lines that matter
-// for that part marked: in main(), the part's own `#if MODE ==` block; elsewhere the lines that
-// match, and for part 4 its two functions.
-// The same for the WGSL twin: its `if (MODE == ...)` chain in fragment_main, and the same names
-// (u.eye, in.normal, textureSample(cube_map ...).
-const MARKS = {
-  1: ['MODE_NORMAL', /MODE_NORMAL|v_normal|in\.normal|texture(Sample)?\((u_)?cube_map/],
-  2: ['MODE_BACKGROUND', /MODE_BACKGROUND|v_direction|in\.direction|u_texture_matrix|u\.texture_matrix|texture(Sample)?\((u_)?cube_map/],
-  3: ['MODE_MIRROR', /MODE_MIRROR|u_eye|u\.eye|v_position|in\.position|v_normal|in\.normal|environment\(|texture(Sample)?\((u_)?cube_map/],
-  4: ['MODE_BUMP_MIRROR', /MODE_BUMP_MIRROR|u_normal_map|normal_map|u_eye|u\.eye|v_position|in\.position|v_normal|in\.normal|environment\(|texture(Sample)?\((u_)?cube_map/,
-      /^(vec[23]|fn) (rotate_to_normal|spherical_uv)\(/],
-  5: ['MODE_GLASS', /MODE_GLASS|u_eye|u\.eye|u_ior|u\.ior|u_fresnel|v_position|in\.position|v_normal|in\.normal|environment\(/,
-      /^(vec3 through_ball|float schlick|fn through_ball|fn schlick)\(/],
+// for that part marked: its own blocks, between the shaders' "// part N: ..." and "// end of part N"
+// markers (the lookup in main(), part 4's mappings, part 5's way through the ball); outside every
+// part's block, the lines that use what the part uses. The same markers and names in the WGSL
+// twin (u.eye, in.normal, textureSample(cube_map ...).
+const USES = {
+  1: /v_normal|in\.normal|texture(Sample)?\((u_)?cube_map/,
+  2: /v_direction|in\.direction|u_texture_matrix|u\.texture_matrix|texture(Sample)?\((u_)?cube_map/,
+  3: /u_eye|u\.eye|v_position|in\.position|v_normal|in\.normal|environment\(|texture(Sample)?\((u_)?cube_map/,
+  4: /u_normal_map|normal_map|u_eye|u\.eye|v_position|in\.position|v_normal|in\.normal|environment\(|texture(Sample)?\((u_)?cube_map/,
+  5: /u_eye|u\.eye|u_ior|u\.ior|u_fresnel|v_position|in\.position|v_normal|in\.normal|environment\(/,
 };
+const BEGIN = /^\s*\/\/ part (\d):/, END = /^\s*\/\/ end of part (\d)$/;
 function showSources(sources) {
   for (const details of document.querySelectorAll('details[data-source]')) {
-    const [mode, lineMark, blockMark] = MARKS[details.dataset.source];
+    const part = details.dataset.source, uses = USES[part];
     sources.forEach(({path, text}) => {
       const title = document.createElement('p');
       title.className = 'file';
       title.textContent = path;
       const pre = document.createElement('pre');
-      let inBlock = false, chain = null;  // chain: in main()'s #if MODE blocks, whether in this part's
+      let block = null;  // the part whose block this line is in
       for (const line of text.replace(/\n$/, '').split('\n')) {
-        const branch = /^#(el)?if MODE == (\w+)/.exec(line) ||
-                       /^ {4}(\} else )?if \(MODE == (\w+)\) \{$|^ {4}\} else \{ {2}\/\/ ()(MODE_\w+)$/.exec(line);
-        if (branch) chain = (branch[2] ?? branch[4]) === mode;
-        if (blockMark && blockMark.test(line)) inBlock = true;
+        block = BEGIN.exec(line)?.[1] ?? block;
         const span = document.createElement('span');
         span.textContent = line + '\n';
-        if (chain ?? (inBlock || lineMark.test(line))) span.className = 'mark';
-        if ((line === '#endif' || line === '    }') && chain !== null) chain = null;
-        if (inBlock && line === '}') inBlock = false;
+        if (block ? block === part : uses.test(line)) span.className = 'mark';
+        if (END.exec(line)?.[1] === block) block = null;
         pre.append(span);
       }
-      if (path.endsWith('.frag')) details.append(title, editButtons(Number(details.dataset.source), path, text, pre), pre);
+      if (path.endsWith('.frag')) details.append(title, editButtons(Number(part), path, text, pre), pre);
       else details.append(title, pre);
     });
   }
@@ -392,8 +389,9 @@ function wireControls() {
     if (e.altKey || e.ctrlKey || e.metaKey || typing(e.target)) return;
     if (e.key >= '1' && e.key <= String(W.envmap_part_count())) setPart(Number(e.key));
   });
-  // The keys that move the camera: core/viewer.hpp's ViewerKey numbers, as in the desktop window.
-  const KEYS = {ArrowLeft: 0, ArrowRight: 1, ArrowUp: 2, ArrowDown: 3, '+': 4, '=': 4, '-': 5};
+  // The keys that move the camera: core/viewer.hpp's ViewerKey, as in the desktop window.
+  const KEYS = {ArrowLeft: VIEWER_KEY.ORBIT_LEFT, ArrowRight: VIEWER_KEY.ORBIT_RIGHT, ArrowUp: VIEWER_KEY.ORBIT_UP,
+                ArrowDown: VIEWER_KEY.ORBIT_DOWN, '+': VIEWER_KEY.ZOOM_IN, '=': VIEWER_KEY.ZOOM_IN, '-': VIEWER_KEY.ZOOM_OUT};
   canvas.addEventListener('keydown', (e) => {
     const key = KEYS[e.key];
     if (typeof key !== 'number') return;

@@ -31,18 +31,23 @@ export async function startWebGPU(canvas, onLost) {
   return new GpuRenderer(canvas, device);
 }
 
-const DESCRIPTION_BYTES = 32 + 272;  // core/draw.hpp: 8 int32, then DrawUniforms
-const FORMAT_8 = 'rgba8unorm', FORMAT_HDR = 'rgba16float';
-const MODES = 5;  // envmap.wgsl's MODE_NORMAL .. MODE_GLASS
-const BACKGROUND = 1;
+import {BINDING, DESCRIPTION, DRAW_CALL, MODE, MODE_COUNT, QUAD} from './constants.js';
 
-// A description read from the wasm's memory at `at`: the header's numbers and the uniforms' bytes.
+const FORMAT_8 = 'rgba8unorm', FORMAT_HDR = 'rgba16float';
+
+// A description read from the wasm's memory at `at` (core/draw.hpp's DrawDescription, its byte layout
+// from constants.js): its numbers, its draws in order, and the uniforms' bytes.
 export function readDescription(heap, at) {
-  const header = new Int32Array(heap.buffer, at, 8);
+  const int = (offset) => new DataView(heap.buffer).getInt32(at + offset, true);
+  const draws = Array.from({length: int(DESCRIPTION.drawCount)}, (_, i) => {
+    const call = DESCRIPTION.draws + i * DRAW_CALL.bytes;
+    return {mode: int(call + DRAW_CALL.mode), plain: int(call + DRAW_CALL.plain)};
+  });
+  const uniforms = at + DESCRIPTION.uniforms;
   return {
-    mode: header[0], background: header[1], width: header[2], height: header[3], subdivisions: header[4],
-    mipmaps: header[5], spherePlain: header[6], backgroundPlain: header[7], uniforms: heap.slice(at + 32, at + DESCRIPTION_BYTES),
-    clear: new Float32Array(heap.buffer.slice(at + 32 + 224, at + 32 + 240)),
+    width: int(DESCRIPTION.width), height: int(DESCRIPTION.height), subdivisions: int(DESCRIPTION.subdivisions),
+    mipmaps: int(DESCRIPTION.mipmaps), draws, uniforms: heap.slice(uniforms, uniforms + DESCRIPTION.uniformBytes),
+    clear: new Float32Array(heap.buffer.slice(uniforms + DESCRIPTION.clearColour, uniforms + DESCRIPTION.clearColour + 16)),
   };
 }
 
@@ -52,16 +57,15 @@ class GpuRenderer {
     this.context = canvas.getContext('webgpu');
     this.format = navigator.gpu.getPreferredCanvasFormat();
     this.context.configure({device, format: this.format, alphaMode: 'opaque'});
-    this.uniforms = device.createBuffer({size: 272, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST});
-    const corners = new Float32Array([-1, -1, 0.999, 1, -1, 0.999, -1, 1, 0.999, 1, 1, 0.999]);
-    this.quad = this.buffer(corners, GPUBufferUsage.VERTEX);
+    this.uniforms = device.createBuffer({size: DESCRIPTION.uniformBytes, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST});
+    this.quad = this.buffer(new Float32Array(QUAD), GPUBufferUsage.VERTEX);
     const visible = GPUShaderStage.VERTEX | GPUShaderStage.FRAGMENT;
     this.layout = device.createBindGroupLayout({entries: [
-      {binding: 0, visibility: visible, buffer: {type: 'uniform'}},
-      {binding: 1, visibility: GPUShaderStage.FRAGMENT, sampler: {}},
-      {binding: 2, visibility: GPUShaderStage.FRAGMENT, texture: {viewDimension: 'cube'}},
-      {binding: 3, visibility: GPUShaderStage.FRAGMENT, sampler: {}},
-      {binding: 4, visibility: GPUShaderStage.FRAGMENT, texture: {}},
+      {binding: BINDING.u, visibility: visible, buffer: {type: 'uniform'}},
+      {binding: BINDING.cube_sampler, visibility: GPUShaderStage.FRAGMENT, sampler: {}},
+      {binding: BINDING.cube_map, visibility: GPUShaderStage.FRAGMENT, texture: {viewDimension: 'cube'}},
+      {binding: BINDING.normal_sampler, visibility: GPUShaderStage.FRAGMENT, sampler: {}},
+      {binding: BINDING.normal_map, visibility: GPUShaderStage.FRAGMENT, texture: {}},
     ]});
     // Linear filtering as the GL renderer's: level 0 only (the course), or trilinear with mipmaps.
     this.samplers = [
@@ -94,11 +98,11 @@ class GpuRenderer {
       vertex: {module, entryPoint: 'vertex_main', constants: {MODE: mode},
                buffers: [{arrayStride: 12, attributes: [{shaderLocation: 0, offset: 0, format: 'float32x3'}]}]},
       fragment: {module, entryPoint: 'fragment_main', constants: {MODE: mode, PLAIN: plain}, targets: [{format: this.format}]},
-      primitive: {topology: mode === BACKGROUND ? 'triangle-strip' : 'triangle-list', cullMode: 'back', frontFace: 'ccw'},
+      primitive: {topology: mode === MODE.BACKGROUND ? 'triangle-strip' : 'triangle-list', cullMode: 'back', frontFace: 'ccw'},
       depthStencil: {format: 'depth24plus', depthWriteEnabled: true, depthCompare: 'less'},
     });
     try {
-      const plain = await Promise.all(Array.from({length: MODES}, (_, mode) => this.device.createRenderPipelineAsync(describe(mode, 1))));
+      const plain = await Promise.all(Array.from({length: MODE_COUNT}, (_, mode) => this.device.createRenderPipelineAsync(describe(mode, 1))));
       this.pipelines = [[], plain];  // [general ones, as they are needed; PLAIN ones]
       this.describePipeline = describe;
     } catch (error) {
@@ -188,11 +192,11 @@ class GpuRenderer {
 
   group(mipmaps) {
     return this.groups[mipmaps] ??= this.device.createBindGroup({layout: this.layout, entries: [
-      {binding: 0, resource: {buffer: this.uniforms}},
-      {binding: 1, resource: this.samplers[mipmaps]},
-      {binding: 2, resource: this.cube.createView({dimension: 'cube'})},
-      {binding: 3, resource: this.normalSampler},
-      {binding: 4, resource: this.normal.createView()},
+      {binding: BINDING.u, resource: {buffer: this.uniforms}},
+      {binding: BINDING.cube_sampler, resource: this.samplers[mipmaps]},
+      {binding: BINDING.cube_map, resource: this.cube.createView({dimension: 'cube'})},
+      {binding: BINDING.normal_sampler, resource: this.normalSampler},
+      {binding: BINDING.normal_map, resource: this.normal.createView()},
     ]});
   }
 
@@ -214,15 +218,17 @@ class GpuRenderer {
     });
     pass.setViewport(0, 0, width, height, 0, 1);
     pass.setBindGroup(0, this.group(mipmaps));
-    // The sphere first, so that depth testing spares the background's hidden pixels.
-    pass.setPipeline(this.pipeline(description.mode, description.spherePlain));
-    pass.setVertexBuffer(0, this.positions);
-    pass.setIndexBuffer(this.indices, 'uint32');
-    pass.drawIndexed(this.indexCount);
-    if (description.background) {
-      pass.setPipeline(this.pipeline(BACKGROUND, description.backgroundPlain));
-      pass.setVertexBuffer(0, this.quad);
-      pass.draw(4);
+    // The draws in the description's order: the sphere, then the background quad (in clip space).
+    for (const {mode, plain} of description.draws) {
+      pass.setPipeline(this.pipeline(mode, plain));
+      if (mode === MODE.BACKGROUND) {
+        pass.setVertexBuffer(0, this.quad);
+        pass.draw(4);
+      } else {
+        pass.setVertexBuffer(0, this.positions);
+        pass.setIndexBuffer(this.indices, 'uint32');
+        pass.drawIndexed(this.indexCount);
+      }
     }
     pass.end();
     return encoder;

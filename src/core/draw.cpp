@@ -17,8 +17,11 @@ LookupMode sphere_mode(const Frame& frame, bool has_normal_map) {
 
 DrawDescription describe_draw(const Frame& frame, bool hdr_environment, bool has_normal_map, ClipDepth depth) {
     DrawDescription draw;
-    draw.sphere_mode = sphere_mode(frame, has_normal_map);
-    draw.background = frame.part != Part::Sphere ? 1 : 0;
+    DrawCall& sphere = draw.draws[kSphereDraw];
+    DrawCall& background = draw.draws[kBackgroundDraw];
+    sphere.mode = sphere_mode(frame, has_normal_map);
+    background.mode = LookupMode::Background;
+    draw.draw_count = frame.part != Part::Sphere ? 2 : 1;
     draw.width = frame.width;
     draw.height = frame.height;
     draw.subdivisions = frame.subdivisions;
@@ -45,11 +48,22 @@ DrawDescription describe_draw(const Frame& frame, bool hdr_environment, bool has
     const auto shown = [&](LookupMode mode) {
         return std::int32_t(frame.view == View::Uv && mode != LookupMode::BumpMirror ? View::Shaded : frame.view);
     };
-    u.sphere_view = shown(draw.sphere_mode);
+    u.sphere_view = shown(sphere.mode);
     u.background_view = shown(LookupMode::Background);
     const auto plain = [&](std::int32_t view) { return u.tonemap == 0 && !u.decode_srgb && view == 0 ? 1 : 0; };
-    draw.sphere_plain = plain(u.sphere_view);
-    draw.background_plain = plain(u.background_view);
+    sphere.plain = plain(u.sphere_view);
+    background.plain = plain(u.background_view);
+
+    // The textures: the sphere's lookups read the environment, or with roughness its glossy copy;
+    // part 4's bumps read the normal map too.
+    if (glossy(frame)) {
+        sphere.glossy = 1;
+        draw.roughness = frame.roughness;
+        draw.glossy_lod = frame.roughness * float(kGlossyLevels - 1);
+    }
+    sphere.textures = texture_bit(sphere.glossy ? TextureUnit::Glossy : TextureUnit::CubeMap) |
+                      (sphere.mode == LookupMode::BumpMirror ? texture_bit(TextureUnit::NormalMap) : 0);
+    background.textures = texture_bit(TextureUnit::CubeMap);
     return draw;
 }
 

@@ -39,19 +39,47 @@ struct DrawUniforms {
 };
 static_assert(sizeof(DrawUniforms) == 272, "the layout of envmap.wgsl's struct Uniforms");
 
-// One frame's draws: the sphere with `sphere_mode`, then, unless part 1, the background quad.
+// The texture units (GL) a draw samples; the WebGPU bindings are kWgslBindings (shader_interface.hpp).
+enum class TextureUnit : std::int32_t { CubeMap = 0, NormalMap = 1, Glossy = 2 };
+constexpr std::int32_t texture_bit(TextureUnit unit) { return std::int32_t(1) << std::int32_t(unit); }
+
+// The glossy environment (roughness above 0 on parts 3-5): the cube map prefiltered with the GGX lobe
+// into kGlossyLevels mip levels, level k holding roughness k / (kGlossyLevels - 1).
+constexpr int kGlossyLevels = 7;
+
+// The background quad of the slides: the whole NDC square, just in front of the far plane, as a
+// triangle strip of four corners (x, y, z).
+constexpr float kBackgroundQuad[12] = {-1, -1, 0.999f, 1, -1, 0.999f, -1, 1, 0.999f, 1, 1, 0.999f};
+
+// One draw: the program (MODE, and its PLAIN and GLOSSY variants) and the textures it samples.
+struct DrawCall {
+    LookupMode mode = LookupMode::Normal;
+    // 1: the course's own look (shaded, values shown as stored: no tone map, no sRGB decoding, no
+    // debug view), so that a renderer may draw it with those folded away (SwiftShader runs every
+    // branch on a uniform).
+    std::int32_t plain = 0;
+    // 1: the lookups read the glossy environment at DrawDescription::glossy_lod (a renderer that has
+    // no glossy map yet draws the exact lookups).
+    std::int32_t glossy = 0;
+    std::int32_t textures = 0;  // texture_bit of each TextureUnit it samples
+};
+
+// One frame: its draws in order (the sphere, then, unless part 1, the background quad, so that
+// depth testing spares the background's hidden pixels), into a width x height viewport cleared to
+// uniforms.clear_colour. Everything a renderer needs: it reads no Frame.
 struct DrawDescription {
-    LookupMode sphere_mode = LookupMode::Normal;
-    std::int32_t background = 0;  // 1: the background quad is drawn
     std::int32_t width = 0, height = 0, subdivisions = 0;
-    std::int32_t mipmaps = 0;     // 1: trilinear filtering of the environment
-    // 1: that draw is PLAIN, the course's own look (shaded, values shown as stored: no tone map, no
-    // sRGB decoding, no debug view), so that a renderer may draw it with those folded away
-    // (SwiftShader runs every branch on a uniform).
-    std::int32_t sphere_plain = 0, background_plain = 0;
+    std::int32_t mipmaps = 0;     // 1: trilinear filtering of the environment (its mipmaps made)
+    std::int32_t draw_count = 0;  // the draws below that are drawn: 1 or 2
+    float roughness = 0.0f;       // GGX roughness of the glossy draws (0: none is glossy)
+    float glossy_lod = 0.0f;      // roughness * (kGlossyLevels - 1): the glossy map's level
+    std::int32_t unused = 0;
+    DrawCall draws[2];            // [0] the sphere, [1] the background quad
     DrawUniforms uniforms;
 };
-static_assert(sizeof(DrawDescription) == 32 + 272, "the layout web/webgpu.js reads");
+static_assert(sizeof(DrawCall) == 16, "the layout web/webgpu.js reads");
+static_assert(sizeof(DrawDescription) == 64 + 272, "the layout web/webgpu.js reads");
+constexpr int kSphereDraw = 0, kBackgroundDraw = 1;
 
 // The sphere's lookup for `frame`: part 4 without its normal map is drawn as part 3 (Mirror).
 LookupMode sphere_mode(const Frame& frame, bool has_normal_map);

@@ -79,6 +79,15 @@ inline constexpr GlslUniform kPrefilterUniforms[] = {
     {"u_min_lod", "float"},        {"u_samples", "int"},
 };
 
+// envmap.wgsl's bindings, all in group 0 (web/webgpu.js makes its bind group from these).
+struct WgslBinding {
+    const char* name;
+    int binding;
+};
+inline constexpr WgslBinding kWgslBindings[] = {
+    {"u", 0}, {"cube_sampler", 1}, {"cube_map", 2}, {"normal_sampler", 3}, {"normal_map", 4},
+};
+
 // The functions that envmap.frag and envmap.wgsl both define, by the same name.
 inline constexpr const char* kSharedHelpers[] = {
     "rotate_to_normal", "spherical_uv", "cube_face", "seen", "environment", "tone_map", "through_ball", "schlick",

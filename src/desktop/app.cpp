@@ -130,11 +130,12 @@ private:
         viewer_.resize(width, height);
         // Programs are built when a frame first needs them (a part, glossy): one that does not build
         // is reported once, and the frame is drawn without it.
-        Status prepared = renderer_->prepare(viewer_.frame());
+        const DrawDescription description = renderer_->describe(viewer_.frame());
+        Status prepared = renderer_->prepare(description);
         const std::string error = prepared ? std::string() : prepared.error();
         if (!error.empty() && error != draw_error_) complain(error);
         draw_error_ = error;
-        renderer_->draw(viewer_.frame());
+        renderer_->draw(description);
         return true;
     }
 

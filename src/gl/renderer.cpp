@@ -12,9 +12,6 @@ namespace {
 
 constexpr GLuint kPositionAttribute = 0;  // layout(location = 0) in shaders/envmap.vert
 
-// The background quad of the slides: the whole NDC square, just in front of the far plane.
-constexpr float kBackgroundQuad[] = {-1, -1, 0.999f, 1, -1, 0.999f, -1, 1, 0.999f, 1, 1, 0.999f};
-
 void set_sampling(GLenum target, GLint wrap_s, GLint wrap_t) {
     glTexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -73,7 +70,7 @@ glm::mat4 face_matrix(int face) {
 // were 36 dB from the exact integral, 512 are 38-46 dB) and cost little, their levels being
 // small: the 128x128 faces of level 1 are most of the work. Measured on llvmpipe: 135 ms for all
 // levels from the default 512x512 sky, 145 ms from 1024x1024 faces.
-constexpr int kGlossySamples[Renderer::kGlossyLevels] = {1, 64, 96, 128, 256, 512, 512};
+constexpr int kGlossySamples[kGlossyLevels] = {1, 64, 96, 128, 256, 512, 512};
 
 // The face size of a cube map given by ImageUpload without one: the default sky's.
 constexpr int kAssumedFaceSize = 512;
@@ -162,17 +159,18 @@ Status Renderer::build_prefilter(Programs& programs, GlslDialect dialect) {
     return Ok{};
 }
 
-Status Renderer::build_for(Programs& programs, const Frame& frame, const DrawDescription& description) const {
-    const Mode mode = static_cast<Mode>(description.sphere_mode);
-    const bool plain_sphere = description.sphere_plain, plain_background = description.background_plain;
-    Status sphere = build_mode(programs, dialect_, mode, false, plain_sphere);
-    Status glossy_sphere = glossy(frame) ? build_mode(programs, dialect_, mode, true, plain_sphere) : Status(Ok{});
-    Status prefilter = glossy(frame) ? build_prefilter(programs, dialect_) : Status(Ok{});
-    Status background = description.background ? build_mode(programs, dialect_, kModeBackground, false, plain_background)
-                                               : Status(Ok{});
-    for (const Status* status : {&sphere, &glossy_sphere, &prefilter, &background})
-        if (!*status) return *status;
-    return Ok{};
+Status Renderer::build_for(Programs& programs, const DrawDescription& description) const {
+    // Every program is built before an error is reported: the first failure is the one told.
+    Status first = Ok{};
+    for (int i = 0; i < description.draw_count; ++i) {
+        const DrawCall& call = description.draws[i];
+        for (int glossy = 0; glossy <= call.glossy; ++glossy) {
+            Status built = build_mode(programs, dialect_, static_cast<Mode>(call.mode), glossy, call.plain);
+            if (glossy && built) built = build_prefilter(programs, dialect_);
+            if (first && !built) first = built;
+        }
+    }
+    return first;
 }
 
 Result<Renderer> Renderer::create(const ShaderSources& shaders, const Frame& first) {
@@ -182,7 +180,7 @@ Result<Renderer> Renderer::create(const ShaderSources& shaders, const Frame& fir
     Result<Shader> vertex = compile_shader(GL_VERTEX_SHADER, shaders.vertex, renderer.dialect_);
     if (!vertex) return Error{vertex.error()};
     renderer.programs_.vertex = std::move(vertex).value();
-    if (Status built = renderer.build_for(renderer.programs_, first, renderer.describe(first)); !built)
+    if (Status built = renderer.build_for(renderer.programs_, renderer.describe(first)); !built)
         return Error{built.error()};
 
     renderer.quad_vao_ = VertexArray::create();
@@ -348,12 +346,12 @@ Status Renderer::build_glossy() {
     return Ok{};
 }
 
-Status Renderer::prepare(const Frame& frame) { return prepare(frame, describe(frame)); }
-
-Status Renderer::prepare(const Frame& frame, const DrawDescription& description) {
-    Status programs = build_for(programs_, frame, description);
-    if (frame.mipmaps) set_environment_filter(true);
-    Status glossy_map = glossy(frame) ? build_glossy() : Status(Ok{});
+Status Renderer::prepare(const DrawDescription& description) {
+    Status programs = build_for(programs_, description);
+    if (description.mipmaps) set_environment_filter(true);
+    const bool glossy = std::any_of(description.draws, description.draws + description.draw_count,
+                                    [](const DrawCall& call) { return call.glossy != 0; });
+    Status glossy_map = glossy ? build_glossy() : Status(Ok{});
     return programs ? glossy_map : programs;
 }
 
@@ -378,10 +376,8 @@ void Renderer::build_sphere(int level) {
     sphere_level_ = level;
 }
 
-void Renderer::draw(const Frame& frame) {
-    // What to draw and the uniforms' values: the core's, as the page's WebGPU renderer gets them.
-    const DrawDescription description = describe(frame);
-    static_cast<void>(prepare(frame, description));  // what failed is left out (see draw's comment); prepare() tells
+void Renderer::draw(const DrawDescription& description) {
+    static_cast<void>(prepare(description));  // what failed is left out (see draw's comment); prepare() tells
     const DrawUniforms& u = description.uniforms;
     if (description.subdivisions != sphere_level_) build_sphere(description.subdivisions);
     set_environment_filter(description.mipmaps != 0);
@@ -394,6 +390,7 @@ void Renderer::draw(const Frame& frame) {
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
 
+    // Every texture on its unit (TextureUnit): each draw samples those its `textures` names.
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_CUBE_MAP, cube_map_.id());
     glActiveTexture(GL_TEXTURE1);
@@ -402,40 +399,36 @@ void Renderer::draw(const Frame& frame) {
     glBindTexture(GL_TEXTURE_CUBE_MAP, glossy_.id());
 
     const glm::mat4 identity(1.0f);
-    auto use = [&](const ModeProgram& program, const glm::mat4& v, const glm::mat4& p, const glm::mat4& tex,
-                   std::int32_t view) {
+    for (int i = 0; i < description.draw_count; ++i) {
+        const DrawCall& call = description.draws[i];
+        const Mode mode = static_cast<Mode>(call.mode);
+        // Glossy where the prefiltered map is there; else the exact lookups.
+        const ModeProgram& glossy_program = programs_.modes[program_index(mode, true, call.plain)];
+        const bool glossy = call.glossy && glossy_state_.built && glossy_program.program;
+        const ModeProgram& program = glossy ? glossy_program : programs_.modes[program_index(mode, false, call.plain)];
+        if (!program.program) continue;
         glUseProgram(program.program.id());
-        program.matrices.set(identity, v, p, tex);
+        // The background quad's corners are in clip space already: M_tex turns them into directions.
+        const bool quad = mode == kModeBackground;
+        program.matrices.set(identity, quad ? identity : u.view, quad ? identity : u.projection,
+                             quad ? u.texture_matrix : identity);
         glUniform3fv(program.eye, 1, glm::value_ptr(u.eye));  // xyz
         glUniform1i(program.tonemap, u.tonemap);
         glUniform1f(program.exposure, u.exposure);
         glUniform1i(program.decode_srgb, u.decode_srgb);
-        glUniform1i(program.view, view);
-    };
-
-    // The sphere first, so that depth testing spares the background's hidden pixels. Glossy where
-    // the prefiltered map is there; else the exact lookups.
-    const Mode mode = static_cast<Mode>(description.sphere_mode);
-    const bool plain_sphere = description.sphere_plain;
-    const ModeProgram& glossy_program = programs_.modes[program_index(mode, true, plain_sphere)];
-    const bool glossy_sphere = glossy(frame) && glossy_state_.built && glossy_program.program;
-    const ModeProgram& sphere = glossy_sphere ? glossy_program : programs_.modes[program_index(mode, false, plain_sphere)];
-    if (sphere.program) {
-        use(sphere, u.view, u.projection, identity, u.sphere_view);
-        if (glossy_sphere) glUniform1f(sphere.glossy_lod, frame.roughness * float(kGlossyLevels - 1));
+        glUniform1i(program.view, quad ? u.background_view : u.sphere_view);
+        if (glossy) glUniform1f(program.glossy_lod, description.glossy_lod);
         if (mode == kModeGlass) {
-            glUniform3fv(sphere.ior, 1, glm::value_ptr(u.ior));  // eta - S, eta, eta + S
-            glUniform1f(sphere.fresnel, u.ior.w);
+            glUniform3fv(program.ior, 1, glm::value_ptr(u.ior));  // eta - S, eta, eta + S
+            glUniform1f(program.fresnel, u.ior.w);
         }
-        glBindVertexArray(sphere_vao_.id());
-        glDrawElements(GL_TRIANGLES, sphere_index_count_, GL_UNSIGNED_INT, nullptr);
-    }
-
-    const ModeProgram& background = programs_.modes[program_index(kModeBackground, false, description.background_plain)];
-    if (description.background && background.program) {
-        use(background, identity, identity, u.texture_matrix, u.background_view);
-        glBindVertexArray(quad_vao_.id());
-        glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+        if (quad) {
+            glBindVertexArray(quad_vao_.id());
+            glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+        } else {
+            glBindVertexArray(sphere_vao_.id());
+            glDrawElements(GL_TRIANGLES, sphere_index_count_, GL_UNSIGNED_INT, nullptr);
+        }
     }
     glBindVertexArray(0);
 }

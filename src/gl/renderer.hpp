@@ -1,4 +1,4 @@
-// Draws a Frame with GL. Owns every GL object it uses: the programs, the sphere and quad buffers,
+// Draws a frame's description (core/draw.hpp) with GL. Owns every GL object it uses: the programs, the sphere and quad buffers,
 // and the textures. It draws into whatever framebuffer is bound; the shells decide where the
 // pixels go (a canvas, a window, a PNG).
 #pragma once
@@ -51,23 +51,28 @@ public:
     bool hdr_environment() const { return cube_hdr_; }
     void set_normal_map(ImageUpload upload);
 
-    // Makes what `frame` needs and is not there yet: the programs of its parts (a program that
-    // failed is not tried again until reload_shaders); with mipmaps on, the environment's mipmaps;
-    // with a roughness above 0, the glossy cube map, once per cube map (prefiltered with the GGX
+    // `frame`'s description for this renderer (GL's clip depth; part 4 bumps once the normal map is
+    // in; the environment tone mapped if it is HDR): what the shells hand to prepare() and draw().
+    DrawDescription describe(const Frame& frame) const {
+        return describe_draw(frame, cube_hdr_, has_normal_map_, ClipDepth::MinusOneToOne);
+    }
+
+    // Makes what the description needs and is not there yet: the programs of its draws (a program
+    // that failed is not tried again until reload_shaders); with mipmaps on, the environment's
+    // mipmaps; for a glossy draw, the glossy cube map, once per cube map (prefiltered with the GGX
     // lobe: see shaders/prefilter.frag). draw() calls it; a shell may call it before, to learn of
     // a shader that does not build (the error names the file, MODE and the driver's log) or to
     // time the work. It leaves the bound framebuffer bound.
-    Status prepare(const Frame& frame);
+    Status prepare(const DrawDescription& description);
 
-    // Clears and draws the frame into the bound framebuffer, viewport (0, 0, width, height). What
-    // prepare could not build is left out: a program that does not build is not drawn, and a glossy
-    // sphere without its prefiltered map is drawn as the exact mirror.
-    void draw(const Frame& frame);
+    // Clears and draws the description's draws into the bound framebuffer, viewport (0, 0, width,
+    // height). What prepare could not build is left out: a program that does not build is not
+    // drawn, and a glossy draw without its prefiltered map is drawn with the exact lookups.
+    void draw(const DrawDescription& description);
 
-    // The glossy cube map: kGlossyLevels mip levels, level k holding roughness k / (kGlossyLevels - 1),
-    // kGlossyBaseSize texels a side at level 0 (halved at each level). Half floats (RGBA16F,
-    // clamped to 65504) where the context renders to them, else RGBA8.
-    static constexpr int kGlossyLevels = 7;
+    // The glossy cube map: the core's kGlossyLevels mip levels, level k holding roughness
+    // k / (kGlossyLevels - 1), kGlossyBaseSize texels a side at level 0 (halved at each level).
+    // Half floats (RGBA16F, clamped to 65504) where the context renders to them, else RGBA8.
     static constexpr int kGlossyBaseSize = 256;
     struct GlossyState {
         bool built = false;       // for the current cube map
@@ -129,14 +134,8 @@ private:
     };
     static Status build_mode(Programs& programs, GlslDialect dialect, Mode mode, bool glossy, bool plain = false);
     static Status build_prefilter(Programs& programs, GlslDialect dialect);
-    // The programs that `frame`, described as `description`, draws with (and the prefilter, if it
-    // is glossy).
-    Status build_for(Programs& programs, const Frame& frame, const DrawDescription& description) const;
-    // The frame's description: what draw() draws and prepare() builds for.
-    DrawDescription describe(const Frame& frame) const {
-        return describe_draw(frame, cube_hdr_, has_normal_map_, ClipDepth::MinusOneToOne);
-    }
-    Status prepare(const Frame& frame, const DrawDescription& description);
+    // The programs that the description draws with (and the prefilter, if a draw is glossy).
+    Status build_for(Programs& programs, const DrawDescription& description) const;
 
     Renderer() = default;
     void build_sphere(int level);

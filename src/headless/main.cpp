@@ -119,8 +119,9 @@ int main(int argc, char** argv) {
     renderer->set_cube_map(textures->cube_map);
     renderer->set_normal_map(textures->normal_map);
     // The textures are in: what the frame needs beyond its programs (mipmaps, the glossy map).
-    if (Status prepared = renderer->prepare(frame); !prepared) return fail(kExitRenderFailed, prepared.error());
-    renderer->draw(frame);
+    const DrawDescription description = renderer->describe(frame);
+    if (Status prepared = renderer->prepare(description); !prepared) return fail(kExitRenderFailed, prepared.error());
+    renderer->draw(description);
 
     const Image render = read_pixels(frame.width, frame.height);
     if (compare.empty()) {

@@ -48,8 +48,9 @@ function(envmap_copy_to_site source destination)
   set(site_files ${site_files} "${ENVMAP_SITE_DIR}/${destination}" PARENT_SCOPE)
 endfunction()
 
-# The core's data that the page needs before its wasm is in (site_constants.cpp, run with node at
-# build time), written into index.html's head.
+# The core's data that the page's JavaScript needs (site_constants.cpp, run with node at build
+# time): what the first frame needs before the wasm is in, written into index.html's head, and
+# constants.js, the module of the core's constants for the scripts that come after it.
 add_executable(envmap_site_constants site_constants.cpp)
 target_link_libraries(envmap_site_constants PRIVATE envmap_core envmap_warnings)
 # .cjs: the repository's package.json makes .js files ES modules, and this is a classic node script.
@@ -60,6 +61,10 @@ find_program(ENVMAP_NODE_EXECUTABLE node REQUIRED)
 add_custom_command(OUTPUT "${site_constants}"
   COMMAND ${ENVMAP_NODE_EXECUTABLE} $<TARGET_FILE:envmap_site_constants> > "${site_constants}"
   DEPENDS envmap_site_constants VERBATIM)
+add_custom_command(OUTPUT "${ENVMAP_SITE_DIR}/constants.js"
+  COMMAND ${ENVMAP_NODE_EXECUTABLE} $<TARGET_FILE:envmap_site_constants> --module > "${ENVMAP_SITE_DIR}/constants.js"
+  DEPENDS envmap_site_constants VERBATIM)
+list(APPEND site_files "${ENVMAP_SITE_DIR}/constants.js")
 
 # The page's files go in minified (web/assemble.mjs; web/ keeps the sources as they are).
 set(assemble "${PROJECT_SOURCE_DIR}/web/assemble.mjs")

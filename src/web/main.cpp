@@ -165,7 +165,8 @@ std::string check_image(int kind, int width, int height, const std::string& name
 }
 
 void draw() {
-    renderer_for(page.viewer.frame()).draw(page.viewer.frame());
+    Renderer& renderer = renderer_for(page.viewer.frame());
+    renderer.draw(renderer.describe(page.viewer.frame()));
     page.viewer.drawn();
 }
 
@@ -174,7 +175,7 @@ Result<Image> render_offscreen(Renderer& renderer, const Frame& frame) {
     Result<RenderTarget> target = RenderTarget::create(frame.width, frame.height);
     if (!target) return Error{target.error()};
     target->bind();
-    renderer.draw(frame);
+    renderer.draw(renderer.describe(frame));
     Image image = read_pixels(frame.width, frame.height);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     page.viewer.invalidate();  // the canvas is drawn again
@@ -503,8 +504,8 @@ EMSCRIPTEN_KEEPALIVE void envmap_resize(int width, int height) {
 }
 
 // The WebGPU twin (backend=webgpu, web/webgpu.js): the same core draws, described rather than
-// drawn (core/draw.hpp: DrawDescription, 304 bytes; its uniforms at byte 32 as envmap.wgsl's
-// struct Uniforms), for WebGPU's clip depth (0 to 1).
+// drawn (core/draw.hpp: DrawDescription, its byte layout in the site's constants.js; its uniforms
+// as envmap.wgsl's struct Uniforms), for WebGPU's clip depth (0 to 1).
 
 // Called once per animation frame, as envmap_frame: moves the orbit, and when something changed
 // and the page is ready for WebGPU, returns the frame to draw (marked drawn); else null. While the

@@ -1,18 +1,87 @@
-// The core's data that the course page needs before its wasm is there, written out at build time
-// (src/web/CMakeLists.txt runs this with node and puts the JSON into the page's head): the first
-// cube-map layout's face names and the image extensions, in the core's order. web/main.js checks
-// nothing against copies of these: the page has no copy but this one, made from the C++.
+// The core's data that the course page's JavaScript needs, written out at build time, so that
+// web/*.js has no copy of its own (src/web/CMakeLists.txt runs this with node):
+//   (no argument)  JSON for index.html's head, before the wasm is there: the first cube-map
+//                  layout's face names and the image extensions, in the core's order;
+//   --module       constants.js, an ES module for the scripts loaded after the first frame
+//                  (controls.js, webgpu.js): the byte layout of core/draw.hpp's DrawDescription,
+//                  the shaders' MODE, TONEMAP and VIEW constants, the texture units, envmap.wgsl's
+//                  bindings, the background quad, the glossy levels and viewer/ViewerKey.
+#include <cstddef>
 #include <cstdio>
+#include <cstring>
 
 #include "core/cubemap.hpp"
+#include "core/draw.hpp"
+#include "core/shader_interface.hpp"
+#include "core/viewer.hpp"
 
-int main() {
+namespace {
+
+using namespace envmap;
+
+void head_json() {
     std::printf("{\"firstLayout\":[");
-    for (int face = 0; face < envmap::kFaceCount; ++face)
-        std::printf("%s\"%s\"", face ? "," : "", envmap::kCubeMapLayouts[0].stems[face]);
+    for (int face = 0; face < kFaceCount; ++face)
+        std::printf("%s\"%s\"", face ? "," : "", kCubeMapLayouts[0].stems[face]);
     std::printf("],\"extensions\":[");
-    for (std::size_t i = 0; i < envmap::kImageExtensions.size(); ++i)
-        std::printf("%s\"%s\"", i ? "," : "", envmap::kImageExtensions[i]);
+    for (std::size_t i = 0; i < kImageExtensions.size(); ++i)
+        std::printf("%s\"%s\"", i ? "," : "", kImageExtensions[i]);
     std::printf("]}\n");
+}
+
+// `export const NAME = {A: 0, B: 1};` of the shader constants whose names start with `prefix`.
+void shader_constants(const char* name, const char* prefix) {
+    std::printf("export const %s = {", name);
+    const char* comma = "";
+    for (const ShaderConstant& constant : kShaderConstants) {
+        if (std::strncmp(constant.name, prefix, std::strlen(prefix)) != 0) continue;
+        std::printf("%s%s: %d", comma, constant.name + std::strlen(prefix), constant.value);
+        comma = ", ";
+    }
+    std::printf("};\n");
+}
+
+void module() {
+    std::printf("// Written at build time by src/web/site_constants.cpp from the core's headers: not to be edited.\n");
+    std::printf("// DrawDescription's byte layout (core/draw.hpp): offsets of its fields, of each DrawCall's\n"
+                "// and of the uniforms' clear colour, in bytes.\n");
+    std::printf("export const DESCRIPTION = {bytes: %zu, width: %zu, height: %zu, subdivisions: %zu, mipmaps: %zu, "
+                "drawCount: %zu, roughness: %zu, glossyLod: %zu, draws: %zu, uniforms: %zu, uniformBytes: %zu, "
+                "clearColour: %zu};\n",
+                sizeof(DrawDescription), offsetof(DrawDescription, width), offsetof(DrawDescription, height),
+                offsetof(DrawDescription, subdivisions), offsetof(DrawDescription, mipmaps),
+                offsetof(DrawDescription, draw_count), offsetof(DrawDescription, roughness),
+                offsetof(DrawDescription, glossy_lod), offsetof(DrawDescription, draws),
+                offsetof(DrawDescription, uniforms), sizeof(DrawUniforms), offsetof(DrawUniforms, clear_colour));
+    std::printf("export const DRAW_CALL = {bytes: %zu, mode: %zu, plain: %zu, glossy: %zu, textures: %zu};\n",
+                sizeof(DrawCall), offsetof(DrawCall, mode), offsetof(DrawCall, plain), offsetof(DrawCall, glossy),
+                offsetof(DrawCall, textures));
+    shader_constants("MODE", "MODE_");
+    std::printf("export const MODE_COUNT = %d;\n", int(LookupMode::Glass) + 1);
+    shader_constants("TONEMAP", "TONEMAP_");
+    shader_constants("VIEW", "VIEW_");
+    std::printf("export const TEXTURE_UNIT = {CUBE_MAP: %d, NORMAL_MAP: %d, GLOSSY: %d};\n", int(TextureUnit::CubeMap),
+                int(TextureUnit::NormalMap), int(TextureUnit::Glossy));
+    std::printf("export const BINDING = {");
+    for (std::size_t i = 0; i < std::size(kWgslBindings); ++i)
+        std::printf("%s%s: %d", i ? ", " : "", kWgslBindings[i].name, kWgslBindings[i].binding);
+    std::printf("};\n");
+    std::printf("export const QUAD = [");
+    for (std::size_t i = 0; i < std::size(kBackgroundQuad); ++i) std::printf("%s%g", i ? ", " : "", double(kBackgroundQuad[i]));
+    std::printf("];\n");
+    std::printf("export const GLOSSY_LEVELS = %d;\n", kGlossyLevels);
+    std::printf("export const VIEWER_KEY = {ORBIT_LEFT: %d, ORBIT_RIGHT: %d, ORBIT_UP: %d, ORBIT_DOWN: %d, ZOOM_IN: %d, "
+                "ZOOM_OUT: %d};\n",
+                int(ViewerKey::OrbitLeft), int(ViewerKey::OrbitRight), int(ViewerKey::OrbitUp),
+                int(ViewerKey::OrbitDown), int(ViewerKey::ZoomIn), int(ViewerKey::ZoomOut));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc > 1 && std::strcmp(argv[1], "--module") == 0)
+        module();
+    else
+        head_json();
     return 0;
 }

@@ -35,11 +35,13 @@ TEST(DescribeDraw, SphereModePerPart) {
     for (const auto& c : cases) {
         SCOPED_TRACE(int(c.part));
         const Frame frame = frame_of(c.part);
-        EXPECT_EQ(describe_draw(frame, false, true, ClipDepth::MinusOneToOne).sphere_mode, c.with_normal_map);
-        EXPECT_EQ(describe_draw(frame, false, false, ClipDepth::MinusOneToOne).sphere_mode, c.without_normal_map);
-        EXPECT_EQ(describe_draw(frame, true, false, ClipDepth::ZeroToOne).sphere_mode, c.without_normal_map);
+        EXPECT_EQ(describe_draw(frame, false, true, ClipDepth::MinusOneToOne).draws[kSphereDraw].mode, c.with_normal_map);
+        EXPECT_EQ(describe_draw(frame, false, false, ClipDepth::MinusOneToOne).draws[kSphereDraw].mode, c.without_normal_map);
+        EXPECT_EQ(describe_draw(frame, true, false, ClipDepth::ZeroToOne).draws[kSphereDraw].mode, c.without_normal_map);
         EXPECT_EQ(sphere_mode(frame, true), c.with_normal_map);
-        EXPECT_EQ(describe_draw(frame, false, true, ClipDepth::ZeroToOne).background, c.part == Part::Sphere ? 0 : 1);
+        const DrawDescription d = describe_draw(frame, false, true, ClipDepth::ZeroToOne);
+        EXPECT_EQ(d.draw_count, c.part == Part::Sphere ? 1 : 2) << "the background quad, unless part 1";
+        EXPECT_EQ(d.draws[kBackgroundDraw].mode, LookupMode::Background);
     }
 }
 
@@ -213,24 +215,48 @@ TEST(DescribeDraw, ViewRules) {
     }
 }
 
+// Glossy: the sphere of parts 3-5 with a roughness above 0 reads the glossy map at roughness * 6;
+// each draw names the textures it samples.
+TEST(DescribeDraw, GlossyDrawsAndTheTexturesEachSamples) {
+    const int cube = texture_bit(TextureUnit::CubeMap), normal = texture_bit(TextureUnit::NormalMap),
+              glossy = texture_bit(TextureUnit::Glossy);
+    for (Part part : {Part::Sphere, Part::Background, Part::Mirror, Part::BumpMirror, Part::Glass}) {
+        SCOPED_TRACE(int(part));
+        Frame frame = frame_of(part);
+        frame.roughness = 0.5f;
+        const bool reflects = part == Part::Mirror || part == Part::BumpMirror || part == Part::Glass;
+        DrawDescription d = describe_draw(frame, false, true, ClipDepth::MinusOneToOne);
+        EXPECT_EQ(d.draws[kSphereDraw].glossy, reflects ? 1 : 0);
+        EXPECT_FLOAT_EQ(d.glossy_lod, reflects ? 0.5f * (kGlossyLevels - 1) : 0.0f);
+        EXPECT_FLOAT_EQ(d.roughness, reflects ? 0.5f : 0.0f);
+        EXPECT_EQ(d.draws[kSphereDraw].textures, (reflects ? glossy : cube) | (part == Part::BumpMirror ? normal : 0));
+        EXPECT_EQ(d.draws[kBackgroundDraw].textures, cube);
+        EXPECT_EQ(d.draws[kBackgroundDraw].glossy, 0) << "the background is never glossy";
+        frame.roughness = 0.0f;
+        d = describe_draw(frame, false, false, ClipDepth::ZeroToOne);  // part 4 before its normal map: part 3
+        EXPECT_EQ(d.draws[kSphereDraw].glossy, 0);
+        EXPECT_EQ(d.draws[kSphereDraw].textures, cube);
+    }
+}
+
 // PLAIN: shaded and shown as stored, for each draw on its own.
 TEST(DescribeDraw, PlainRules) {
     Frame frame = frame_of(Part::Mirror);
     DrawDescription d = describe_draw(frame, false, true, ClipDepth::MinusOneToOne);
-    EXPECT_EQ(d.sphere_plain, 1);
-    EXPECT_EQ(d.background_plain, 1);
-    EXPECT_EQ(describe_draw(frame, true, true, ClipDepth::ZeroToOne).sphere_plain, 0);  // HDR: ACES
+    EXPECT_EQ(d.draws[kSphereDraw].plain, 1);
+    EXPECT_EQ(d.draws[kBackgroundDraw].plain, 1);
+    EXPECT_EQ(describe_draw(frame, true, true, ClipDepth::ZeroToOne).draws[kSphereDraw].plain, 0);  // HDR: ACES
     frame.exposure = 1.0f;  // 8-bit, EV +1: tone mapped and decoded
     d = describe_draw(frame, false, true, ClipDepth::MinusOneToOne);
-    EXPECT_EQ(d.sphere_plain, 0);
-    EXPECT_EQ(d.background_plain, 0);
+    EXPECT_EQ(d.draws[kSphereDraw].plain, 0);
+    EXPECT_EQ(d.draws[kBackgroundDraw].plain, 0);
     frame = frame_of(Part::BumpMirror);
     frame.view = View::Uv;  // the sphere shows its uv, the background stays shaded
     d = describe_draw(frame, false, true, ClipDepth::MinusOneToOne);
-    EXPECT_EQ(d.sphere_plain, 0);
-    EXPECT_EQ(d.background_plain, 1);
+    EXPECT_EQ(d.draws[kSphereDraw].plain, 0);
+    EXPECT_EQ(d.draws[kBackgroundDraw].plain, 1);
     frame.view = View::Face;
-    EXPECT_EQ(describe_draw(frame, false, true, ClipDepth::MinusOneToOne).background_plain, 0);
+    EXPECT_EQ(describe_draw(frame, false, true, ClipDepth::MinusOneToOne).draws[kBackgroundDraw].plain, 0);
 }
 
 TEST(DescribeDraw, ByteLayoutOfTheUniforms) {
@@ -249,21 +275,26 @@ TEST(DescribeDraw, ByteLayoutOfTheUniforms) {
 }
 
 TEST(DescribeDraw, ByteLayoutOfTheDescription) {
-    EXPECT_EQ(sizeof(DrawDescription), 304u);
-    EXPECT_EQ(offsetof(DrawDescription, sphere_mode), 0u);
-    EXPECT_EQ(offsetof(DrawDescription, background), 4u);
-    EXPECT_EQ(offsetof(DrawDescription, width), 8u);
-    EXPECT_EQ(offsetof(DrawDescription, height), 12u);
-    EXPECT_EQ(offsetof(DrawDescription, subdivisions), 16u);
-    EXPECT_EQ(offsetof(DrawDescription, mipmaps), 20u);
-    EXPECT_EQ(offsetof(DrawDescription, sphere_plain), 24u);
-    EXPECT_EQ(offsetof(DrawDescription, background_plain), 28u);
-    EXPECT_EQ(offsetof(DrawDescription, uniforms), 32u);
+    EXPECT_EQ(sizeof(DrawDescription), 336u);
+    EXPECT_EQ(offsetof(DrawDescription, width), 0u);
+    EXPECT_EQ(offsetof(DrawDescription, height), 4u);
+    EXPECT_EQ(offsetof(DrawDescription, subdivisions), 8u);
+    EXPECT_EQ(offsetof(DrawDescription, mipmaps), 12u);
+    EXPECT_EQ(offsetof(DrawDescription, draw_count), 16u);
+    EXPECT_EQ(offsetof(DrawDescription, roughness), 20u);
+    EXPECT_EQ(offsetof(DrawDescription, glossy_lod), 24u);
+    EXPECT_EQ(offsetof(DrawDescription, draws), 32u);
+    EXPECT_EQ(sizeof(DrawCall), 16u);
+    EXPECT_EQ(offsetof(DrawCall, mode), 0u);
+    EXPECT_EQ(offsetof(DrawCall, plain), 4u);
+    EXPECT_EQ(offsetof(DrawCall, glossy), 8u);
+    EXPECT_EQ(offsetof(DrawCall, textures), 12u);
+    EXPECT_EQ(offsetof(DrawDescription, uniforms), 64u);
     // Column-major matrices, as WGSL's mat4x4<f32>: element [c][r] at 4 * (4c + r) bytes.
     DrawDescription d;
     d.uniforms.projection[3][2] = 42.0f;
     float copied = 0.0f;
-    std::memcpy(&copied, reinterpret_cast<const unsigned char*>(&d) + 32 + 64 + 4 * (4 * 3 + 2), sizeof copied);
+    std::memcpy(&copied, reinterpret_cast<const unsigned char*>(&d) + 64 + 64 + 4 * (4 * 3 + 2), sizeof copied);
     EXPECT_EQ(copied, 42.0f);
 }
 

@@ -5,7 +5,8 @@
 // - envmap.wgsl's struct Uniforms: DrawUniforms's fields in order, with their types, at the byte
 //   offsets WGSL's alignment rules give them, and the struct's size;
 // - the GLSL uniforms the GL renderer sets, declared with their types, and no others;
-// - the helpers both languages define.
+// - envmap.wgsl's bindings, at the numbers web/webgpu.js binds;
+// - the helpers both languages define, and the part markers the page's listings go by.
 // Each drift is one line that names the file and the constant, field, uniform or helper; the last
 // tests drift a copy of each file on purpose and check that it is named.
 #include <algorithm>
@@ -160,6 +161,53 @@ void check_glsl_uniforms(const std::string& file, const std::string& text, const
                                "(core/shader_interface.hpp)");
 }
 
+void check_bindings(const std::string& file, const std::string& text, Problems& problems) {
+    static const std::regex declaration(R"(^@group\((\d+)\) @binding\((\d+)\) var(?:<\w+>)? (\w+)\s*:)");
+    std::vector<std::pair<std::string, int>> declared;
+    std::smatch m;
+    for (const std::string& line : lines_of(text)) {
+        if (!std::regex_search(line, m, declaration)) continue;
+        if (m[1] != "0") problems.push_back(file + ": binding " + std::string(m[3]) + " is in group " + std::string(m[1]) + ", not 0");
+        declared.emplace_back(m[3], std::stoi(m[2]));
+    }
+    for (const WgslBinding& binding : kWgslBindings) {
+        auto it = std::find_if(declared.begin(), declared.end(), [&](const auto& d) { return d.first == binding.name; });
+        if (it == declared.end())
+            problems.push_back(file + ": binding " + binding.name + " is not declared (the core's is @binding(" +
+                               std::to_string(binding.binding) + "))");
+        else if (it->second != binding.binding)
+            problems.push_back(file + ": binding " + binding.name + " is @binding(" + std::to_string(it->second) +
+                               "), the core's is @binding(" + std::to_string(binding.binding) + ")");
+    }
+    for (const auto& [name, number] : declared)
+        if (std::none_of(std::begin(kWgslBindings), std::end(kWgslBindings), [&](const WgslBinding& b) { return name == b.name; }))
+            problems.push_back(file + ": binding " + name + " is not one of the core's (core/shader_interface.hpp)");
+}
+
+// The part markers the page's listings mark lines by: "// part N: what" opens part N's block,
+// "// end of part N" closes it; every part 1-5 has at least one block, and blocks do not nest.
+void check_part_markers(const std::string& file, const std::string& text, Problems& problems) {
+    static const std::regex begin(R"(^\s*// part (\d):)"), end(R"(^\s*// end of part (\d)$)");
+    int open = 0;
+    int blocks[kPartCount + 1] = {};
+    std::smatch m;
+    for (const std::string& line : lines_of(text)) {
+        if (std::regex_search(line, m, begin)) {
+            if (open) problems.push_back(file + ": part " + std::string(m[1]) + "'s block opens inside part " + std::to_string(open) + "'s");
+            open = std::stoi(m[1]);
+        } else if (std::regex_search(line, m, end)) {
+            if (std::stoi(m[1]) != open)
+                problems.push_back(file + ": \"end of part " + std::string(m[1]) + "\" closes no block of part " + std::string(m[1]));
+            else if (open >= 1 && open <= kPartCount)
+                ++blocks[open];
+            open = 0;
+        }
+    }
+    if (open) problems.push_back(file + ": part " + std::to_string(open) + "'s last block is not closed");
+    for (int part = 1; part <= kPartCount; ++part)
+        if (!blocks[part]) problems.push_back(file + ": no block of part " + std::to_string(part) + " (\"// part " + std::to_string(part) + ": ...\")");
+}
+
 void check_helpers(const std::string& file, const std::string& text, bool wgsl, Problems& problems) {
     for (const char* helper : kSharedHelpers) {
         const std::regex definition(wgsl ? "^fn " + std::string(helper) + "\\(" : "^\\w+ " + std::string(helper) + "\\(");
@@ -182,6 +230,9 @@ Problems check_shaders(const Sources& s) {
     check_glsl_uniforms("envmap.vert", s.vert, kEnvmapVertUniforms, problems);
     check_glsl_uniforms("envmap.frag", s.frag, kEnvmapFragUniforms, problems);
     check_glsl_uniforms("prefilter.frag", s.prefilter, kPrefilterUniforms, problems);
+    check_bindings("envmap.wgsl", s.wgsl, problems);
+    check_part_markers("envmap.frag", s.frag, problems);
+    check_part_markers("envmap.wgsl", s.wgsl, problems);
     check_helpers("envmap.frag", s.frag, false, problems);
     check_helpers("envmap.wgsl", s.wgsl, true, problems);
     return problems;
@@ -247,15 +298,27 @@ TEST(ShaderTwins, AReorderedOrRetypedUniformFieldIsNamed) {
     EXPECT_TRUE(named(problems, {"envmap.wgsl", "no field background_view"})) << joined(problems);
 }
 
-TEST(ShaderTwins, AMissingHelperOrUniformIsNamed) {
+TEST(ShaderTwins, AMissingHelperOrUniformOrAMovedBindingIsNamed) {
     Sources s = the_files();
     s.wgsl = drifted(s.wgsl, "fn schlick(", "fn schlick_approximation(");
     s.prefilter = drifted(s.prefilter, "uniform int u_samples;", "uniform int u_sample_count;");
+    s.wgsl = drifted(s.wgsl, "@binding(4) var normal_map", "@binding(5) var normal_map");
     const Problems problems = check_shaders(s);
+    EXPECT_TRUE(named(problems, {"envmap.wgsl", "binding normal_map is @binding(5)", "core's is @binding(4)"})) << joined(problems);
     EXPECT_TRUE(named(problems, {"envmap.wgsl", "helper schlick "})) << joined(problems);
     EXPECT_TRUE(named(problems, {"prefilter.frag", "uniform u_samples (int) is not declared"})) << joined(problems);
     EXPECT_TRUE(named(problems, {"prefilter.frag", "uniform u_sample_count is declared"})) << joined(problems);
-    EXPECT_EQ(problems.size(), 3u) << joined(problems);
+    EXPECT_EQ(problems.size(), 4u) << joined(problems);
+}
+
+TEST(ShaderTwins, APartMarkerLostIsNamed) {
+    Sources s = the_files();
+    s.frag = drifted(s.frag, "    // end of part 3\n", "");
+    s.wgsl = drifted(s.wgsl, "        // part 2: the background quad, looked up with M_tex p\n", "");
+    const Problems problems = check_shaders(s);
+    EXPECT_TRUE(named(problems, {"envmap.frag", "part 4's block opens inside part 3's"})) << joined(problems);
+    EXPECT_TRUE(named(problems, {"envmap.wgsl", "\"end of part 2\" closes no block of part 2"})) << joined(problems);
+    EXPECT_TRUE(named(problems, {"envmap.wgsl", "no block of part 2"})) << joined(problems);
 }
 
 }  // namespace

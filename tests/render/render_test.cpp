@@ -404,7 +404,7 @@ CubeMap harmonic_cube_map(int size) {
 }
 
 // The bar of the issue: 35 dB against the exact integral. The map's levels are 1/6 apart in r
-// (Renderer::kGlossyLevels = 7): of the roughnesses tested only 0.5 and 1 lie on a level, the others
+// (kGlossyLevels = 7): of the roughnesses tested only 0.5 and 1 lie on a level, the others
 // are blends of two levels, which is where the approximation is weakest (measured, Mesa 22.3.6
 // llvmpipe: 38.4-49 dB from r = 0.25 up). Below the first level (0 < r < 1/6) the blend is of the
 // mirror and the first blur, and an 0.1 lobe is narrower than a texel of these environments: there
@@ -436,7 +436,7 @@ TEST_P(GlossyMatch, PrefilteredMapMatchesTheBruteForceIntegral) {
                     std::size_t(std::count(expected.mask.begin(), expected.mask.end(), 1)),
                     max_channel_difference(actual, expected.image, expected.mask));
         dump(name, actual, expected);
-        const double bar = roughness < 1.0 / (Renderer::kGlossyLevels - 1) ? kMinGlossyPsnrBelowFirstLevel : kMinGlossyPsnr;
+        const double bar = roughness < 1.0 / (kGlossyLevels - 1) ? kMinGlossyPsnrBelowFirstLevel : kMinGlossyPsnr;
         EXPECT_GE(db, bar) << name << ": render kept at " << keep(std::string(name) + "-actual", actual)
                                       << ", reference at " << keep(std::string(name) + "-expected", expected.image);
     }
@@ -603,7 +603,7 @@ TEST(LazyPrograms, TheFirstFrameCompilesWhatItDraws) {
     EXPECT_EQ(renderer->built_programs(), 2) << "the default frame is part 3";
     Frame glass;
     glass.part = Part::Glass;
-    ASSERT_TRUE(renderer->prepare(glass));
+    ASSERT_TRUE(renderer->prepare(renderer->describe(glass)));
     EXPECT_EQ(renderer->built_programs(), 3) << "part 5's program, on first use";
     ASSERT_TRUE(renderer->reload_shaders(*shaders));
     EXPECT_EQ(renderer->built_programs(), 9) << "reload builds all: 5 modes, 3 glossy variants, the prefilter";
@@ -621,17 +621,17 @@ TEST(LazyPrograms, ABrokenPartFailsWhenFirstNeededAndReloadSaysSoAtOnce) {
     lazy->set_cube_map(test::random_cube_map(16, 631));
     Frame glass = mirror;
     glass.part = Part::Glass;
-    Status prepared = lazy->prepare(glass);
+    Status prepared = lazy->prepare(lazy->describe(glass));
     ASSERT_FALSE(prepared) << "the glass block is broken";
     EXPECT_CONTAINS(prepared.error(), "envmap.frag (MODE 4)");
     EXPECT_CONTAINS(prepared.error(), "failed to compile");
     EXPECT_CONTAINS(prepared.error(), "this_is_not_glsl");
-    EXPECT_FALSE(lazy->prepare(glass)) << "the failure is kept, not tried again and forgotten";
+    EXPECT_FALSE(lazy->prepare(lazy->describe(glass))) << "the failure is kept, not tried again and forgotten";
     // The renderer draws on: part 3 as before.
     Result<RenderTarget> target = RenderTarget::create(64, 64);
     ASSERT_TRUE(target) << target.error();
     target->bind();
-    lazy->draw(mirror);
+    lazy->draw(lazy->describe(mirror));
     EXPECT_EQ(max_channel_difference(read_pixels(64, 64), expected), 0);
 
     EXPECT_FALSE(Renderer::create(broken, glass)) << "a first frame of part 5 needs the glass block";
@@ -647,9 +647,9 @@ TEST(LazyPrograms, ABrokenPartFailsWhenFirstNeededAndReloadSaysSoAtOnce) {
     ASSERT_FALSE(reloaded);
     EXPECT_CONTAINS(reloaded.error(), "envmap.frag (MODE 4)");
     EXPECT_CONTAINS(reloaded.error(), "this_is_not_glsl");
-    ASSERT_TRUE(renderer->prepare(glass)) << "the good sources stay: " << renderer->prepare(glass).error();
+    ASSERT_TRUE(renderer->prepare(renderer->describe(glass))) << "the good sources stay: " << renderer->prepare(renderer->describe(glass)).error();
     target->bind();
-    renderer->draw(mirror);
+    renderer->draw(renderer->describe(mirror));
     EXPECT_EQ(max_channel_difference(read_pixels(64, 64), expected), 0);
 }
 
@@ -665,13 +665,13 @@ TEST(LazyPrograms, WithoutThePrefilterShaderARoughSurfaceIsTheMirror) {
     Result<RenderTarget> target = RenderTarget::create(64, 64);
     ASSERT_TRUE(target) << target.error();
     target->bind();
-    renderer->draw(frame);
+    renderer->draw(renderer->describe(frame));
     const Image mirror = read_pixels(64, 64);
     frame.roughness = 0.6f;
-    Status prepared = renderer->prepare(frame);
+    Status prepared = renderer->prepare(renderer->describe(frame));
     ASSERT_FALSE(prepared);
     EXPECT_CONTAINS(prepared.error(), "prefilter.frag");
-    renderer->draw(frame);
+    renderer->draw(renderer->describe(frame));
     EXPECT_EQ(max_channel_difference(read_pixels(64, 64), mirror), 0);
     EXPECT_TRUE(renderer->reload_shaders(two)) << "no prefilter source is no error for reload";
 }

@@ -347,6 +347,23 @@ describe('the page and its controls', {timeout: 6 * TIMEOUT}, () => {
       for (const text of ['shaders/envmap.vert', 'shaders/envmap.frag', 'MODE_MIRROR', 'samplerCube'])
         assert.ok(source.includes(text), `part ${part}'s source shows ${text}`);
       assert.ok((await section.locator('details .mark').count()) > 0, `part ${part} marks its lines`);
+      // The shaders' part markers: every line of the part's own lookup in envmap.frag and envmap.wgsl
+      // is marked, and no line of another part's block.
+      const listings = await section.locator('details pre').evaluateAll((pres) => pres.map((pre) =>
+        [...pre.children].map((span) => ({text: span.textContent.trimEnd(), marked: span.classList.contains('mark')}))));
+      for (const lines of listings) {
+        let block = null;
+        for (const {text, marked} of lines) {
+          block = /^\s*\/\/ part (\d):/.exec(text)?.[1] ?? block;
+          if (block) assert.equal(marked, block === String(part), `part ${part}'s listing, part ${block}'s line: ${text}`);
+          if (/^\s*\/\/ end of part \d$/.test(text)) block = null;
+        }
+      }
+      const shown = listings.flat().filter((line) => line.marked).map((line) => line.text.trim());
+      const lookups = {1: 'seen(texture(u_cube_map, normalize(v_normal)).rgb, v_normal);', 2: 'seen(texture(u_cube_map, v_direction)',
+                       3: 'environment(reflect(v_position - u_eye, normalize(v_normal)));', 4: 'rotate_to_normal(n, n_tangent)',
+                       5: 'through_ball(i, n, u_ior.r)'};
+      assert.ok(shown.some((line) => line.includes(lookups[part])), `part ${part}'s lookup is marked`);
     }
     for (const [width, height] of [[1280, 800], [390, 844]]) {
       await page.setViewportSize({width, height});
