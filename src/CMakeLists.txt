@@ -14,6 +14,7 @@ add_library(envmap_core STATIC
   core/limits.cpp
   core/mapping.cpp
   core/options.cpp
+  core/options_help.cpp
   core/parse.cpp
   core/png_writer.cpp
   core/sphere.cpp

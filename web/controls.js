@@ -153,11 +153,10 @@ function setPart(part) {
   for (const control of document.querySelectorAll('#material [data-parts]'))
     control.hidden = !control.dataset.parts.split(' ').includes(String(part));
   $('material').hidden = !document.querySelector('#material [data-parts]:not([hidden])');
-  // The normal map's (u, v) exists in part 4 only: elsewhere the view goes back to the shaded one.
+  // The normal map's (u, v) exists in part 4 only (the core puts the view back to shaded elsewhere).
   const uv = $('debug-view').querySelector('option[value=uv]');
   uv.hidden = uv.disabled = part !== 4;
-  if (part !== 4 && $('debug-view').value === 'uv') change('view', 'shaded'), showView();
-  else showView();
+  showView();
 }
 
 // The environment's controls: exposure and tone map for an HDR one, and the face view's legend
@@ -230,8 +229,8 @@ function showSurface() {
     $(name).value = value;
     $(`${name}-out`).textContent = format(value);
   }
-  $('fresnel').checked = call('envmap_get', 'fresnel') === '1';
-  $('mipmaps').checked = call('envmap_get', 'mipmaps') === '1';
+  $('fresnel').checked = call('envmap_get', 'fresnel') === 'on';
+  $('mipmaps').checked = call('envmap_get', 'mipmaps') === 'on';
 }
 function setSubdivisions(level) {
   W.envmap_set_subdivisions(level);
@@ -341,10 +340,8 @@ function wireControls() {
   $('subdivisions').addEventListener('input', (e) => setSubdivisions(Number(e.target.value)));
   $('animate').addEventListener('change', (e) => W.envmap_set_animate(e.target.checked ? 1 : 0));
   for (const name of Object.keys(SURFACE)) {
-    $(name).addEventListener('input', (e) => {
-      if (change(name, e.target.value)) $(`${name}-out`).textContent = SURFACE[name](Number(e.target.value));
-      else showSurface();
-    });
+    // The core may move the pair's other value (ior and dispersion): every control shows the view's.
+    $(name).addEventListener('input', (e) => (change(name, e.target.value), showSurface()));
   }
   for (const name of ['fresnel', 'mipmaps'])
     $(name).addEventListener('change', (e) => change(name, e.target.checked ? 'on' : 'off') || showSurface());

@@ -28,6 +28,10 @@ constexpr float kMinIor = 1.0f;         // index of refraction eta
 constexpr float kMaxIor = 3.0f;
 constexpr float kMaxDispersion = 0.2f;  // S: red, green and blue see eta - S, eta, eta + S (eta - S >= 1)
 constexpr float kMaxRoughness = 1.0f;   // GGX roughness r, alpha = r^2; 0 is the exact mirror
+// One key press's (or a slider's) step of each (Viewer::step_ior and the others; the option table's).
+constexpr float kIorStep = 0.05f;
+constexpr float kDispersionStep = 0.01f;
+constexpr float kRoughnessStep = 0.05f;
 
 // Subdivision levels of the tetrahedron that the renderer accepts (4*4^L triangles).
 constexpr int kMinSubdivisions = 0;
@@ -45,6 +49,7 @@ enum class Tonemap : int {
 };
 constexpr float kMinExposure = -16.0f;  // EV, stops
 constexpr float kMaxExposure = 16.0f;
+constexpr float kExposureStep = 0.5f;  // EV per press of [ or ]
 
 // What the picture shows (--view, view=): the shaded picture, or a debug view of every lookup of
 // the environment: its direction d as colour 0.5 + 0.5 d, or which face it lands on (face_colour in

@@ -5,6 +5,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "limits.hpp"
 #include "parse.hpp"
 
 namespace envmap {
@@ -53,15 +54,6 @@ std::string option_name(std::string_view name, OptionSyntax syntax) {
 
 namespace {
 
-// Stores a parsed value, or turns the parser's message into "--option: message" (in `syntax`).
-template <class T, class Parse>
-Result<bool> store(const Argument& argument, OptionSyntax syntax, T& target, Parse parse) {
-    auto parsed = parse(argument.value);
-    if (!parsed) return Error{option_name(argument.name, syntax) + ": " + parsed.error()};
-    target = *parsed;
-    return true;
-}
-
 // One of a few words: the value whose name (`name_of`) it is, among `values`.
 template <class T, std::size_t N>
 Result<T> parse_word(std::string_view text, const T (&values)[N], const char* (*name_of)(T), const char* expected) {
@@ -89,56 +81,138 @@ Result<float> parse_positive(std::string_view text) {
 
 }  // namespace
 
-Result<bool> apply_scene_option(const Argument& argument, SceneOptions& options, OptionSyntax syntax) {
-    Frame& frame = options.frame;
-    Camera& camera = frame.camera;
-    const std::string& name = argument.name;
-    const bool takes_value = name == "part" || name == "size" || name == "eye" || name == "target" ||
-                             name == "up" || name == "fovy" || name == "near" || name == "far" ||
-                             name == "cubemap" || name == "normalmap" || name == "subdivisions" ||
-                             name == "ior" || name == "dispersion" || name == "fresnel" ||
-                             name == "roughness" || name == "mipmaps" || name == "exposure" ||
-                             name == "tonemap" || name == "view";
-    if (!takes_value) return false;
-    if (!argument.has_value) return Error{option_name(name, syntax) + ": missing value"};
+namespace {
 
-    auto number_from = [](float min, float max) {
-        return [min, max](std::string_view text) { return parse_float(text, min, max); };
-    };
-    if (name == "ior") return store(argument, syntax, frame.ior, number_from(kMinIor, kMaxIor));
-    if (name == "dispersion") return store(argument, syntax, frame.dispersion, number_from(0.0f, kMaxDispersion));
-    if (name == "roughness") return store(argument, syntax, frame.roughness, number_from(0.0f, kMaxRoughness));
-    if (name == "fresnel") return store(argument, syntax, frame.fresnel, parse_bool);
-    if (name == "mipmaps") return store(argument, syntax, frame.mipmaps, parse_bool);
-    if (name == "exposure") return store(argument, syntax, frame.exposure, number_from(kMinExposure, kMaxExposure));
-    if (name == "tonemap") return store(argument, syntax, frame.tonemap, parse_tonemap);
-    if (name == "view") return store(argument, syntax, frame.view, parse_view);
+constexpr OptionSpec kOptions[] = {
+#define ENVMAP_OPTION(name, kind, min, max, step, in_view, field, value, help) \
+    {#name, OptionKind::kind, float(min), float(max), float(step), in_view != 0},
+#include "options.def"
+#undef ENVMAP_OPTION
+};
 
-    if (name == "part") return store(argument, syntax, frame.part, parse_part);
-    if (name == "eye") return store(argument, syntax, camera.eye, parse_vec3);
-    if (name == "target") return store(argument, syntax, camera.target, parse_vec3);
-    if (name == "up") return store(argument, syntax, camera.up, parse_vec3);
-    if (name == "near") return store(argument, syntax, camera.near_plane, parse_positive);
-    if (name == "far") return store(argument, syntax, camera.far_plane, parse_positive);
-    if (name == "fovy")
-        return store(argument, syntax, camera.fovy_degrees, [](std::string_view text) -> Result<float> {
+// Where each option lives in `options`: the field's address, its type the option's kind's.
+using Field = void* (*)(SceneOptions&);
+constexpr Field kFields[] = {
+#define ENVMAP_OPTION(name, kind, min, max, step, in_view, field, value, help) \
+    [](SceneOptions& options) -> void* { return &options.field; },
+#include "options.def"
+#undef ENVMAP_OPTION
+};
+void* field_of(const OptionSpec& option, SceneOptions& options) { return kFields[&option - kOptions](options); }
+
+template <class T, class Parsed>
+Status put(void* field, Parsed parsed) {
+    if (!parsed) return Error{parsed.error()};
+    *static_cast<T*>(field) = *parsed;
+    return Ok{};
+}
+
+// `text` into the field of `option` (its kind's type), or what is wrong with it (without the name).
+Status parse_into(const OptionSpec& option, std::string_view text, void* field) {
+    switch (option.kind) {
+        case OptionKind::Part: return put<Part>(field, parse_part(text));
+        case OptionKind::Size: {
+            Result<Size> size = parse_size(text);
+            if (!size) return Error{size.error()};
+            Frame& frame = *static_cast<Frame*>(field);
+            frame.width = size->width, frame.height = size->height;
+            return Ok{};
+        }
+        case OptionKind::Vector: return put<glm::vec3>(field, parse_vec3(text));
+        case OptionKind::Number: return put<float>(field, parse_float(text, option.min, option.max));
+        case OptionKind::Positive: return put<float>(field, parse_positive(text));
+        case OptionKind::Degrees: {
             Result<float> value = parse_float(text);
             if (value && (*value <= 0.0f || *value >= 180.0f))
                 return Error{"expected degrees between 0 and 180, got " + std::string(text)};
-            return value;
-        });
-    if (name == "subdivisions")
-        return store(argument, syntax, frame.subdivisions,
-                     [](std::string_view text) { return parse_int(text, kMinSubdivisions, kMaxSubdivisions); });
-    if (name == "size") {
-        Size size;
-        Result<bool> stored = store(argument, syntax, size, parse_size);
-        frame.width = size.width, frame.height = size.height;
-        return stored;
+            return put<float>(field, value);
+        }
+        case OptionKind::Level: return put<int>(field, parse_int(text, int(option.min), int(option.max)));
+        case OptionKind::Switch: return put<bool>(field, parse_bool(text));
+        case OptionKind::Tonemap: return put<Tonemap>(field, parse_tonemap(text));
+        case OptionKind::View: return put<View>(field, parse_view(text));
+        case OptionKind::Path:
+            if (text.empty()) return Error{"empty path"};
+            *static_cast<std::string*>(field) = std::string(text);
+            return Ok{};
     }
-    if (argument.value.empty()) return Error{option_name(name, syntax) + ": empty path"};
-    (name == "cubemap" ? options.cubemap : options.normalmap) = argument.value;
+    return Error{"unknown kind"};
+}
+
+std::string vector_text(const glm::vec3& v) {
+    return format_number(v.x) + "," + format_number(v.y) + "," + format_number(v.z);
+}
+
+}  // namespace
+
+const OptionSpec* OptionTable::begin() const { return kOptions; }
+const OptionSpec* OptionTable::end() const { return kOptions + std::size(kOptions); }
+
+const OptionSpec* find_option(std::string_view name) {
+    for (const OptionSpec& option : kOptions)
+        if (name == option.name) return &option;
+    return nullptr;
+}
+
+Result<bool> apply_scene_option(const Argument& argument, SceneOptions& options, OptionSyntax syntax) {
+    const OptionSpec* option = find_option(argument.name);
+    if (!option) return false;
+    if (!argument.has_value) return Error{option_name(argument.name, syntax) + ": missing value"};
+    if (Status parsed = parse_into(*option, argument.value, field_of(*option, options)); !parsed)
+        return Error{option_name(argument.name, syntax) + ": " + parsed.error()};
     return true;
+}
+
+std::string option_value(const OptionSpec& option, const SceneOptions& options) {
+    const void* field = field_of(option, const_cast<SceneOptions&>(options));
+    switch (option.kind) {
+        case OptionKind::Part: return std::to_string(int(*static_cast<const Part*>(field)));
+        case OptionKind::Size: {
+            const Frame& frame = *static_cast<const Frame*>(field);
+            return size_text(frame.width, frame.height);
+        }
+        case OptionKind::Vector: return vector_text(*static_cast<const glm::vec3*>(field));
+        case OptionKind::Number: case OptionKind::Positive: case OptionKind::Degrees:
+            return format_number(*static_cast<const float*>(field));
+        case OptionKind::Level: return std::to_string(*static_cast<const int*>(field));
+        case OptionKind::Switch: return *static_cast<const bool*>(field) ? "on" : "off";
+        case OptionKind::Tonemap: return tonemap_name(*static_cast<const Tonemap*>(field));
+        case OptionKind::View: return view_name(*static_cast<const View*>(field));
+        case OptionKind::Path: return *static_cast<const std::string*>(field);
+    }
+    return {};
+}
+
+std::string view_options(const SceneOptions& options) {
+    static const SceneOptions defaults;
+    std::string text;
+    for (const OptionSpec& option : kOptions) {
+        if (option.kind == OptionKind::Path) continue;
+        const std::string value = option_value(option, options);
+        if (option.in_view || value != option_value(option, defaults))
+            text += (text.empty() ? "--" : " --") + std::string(option.name) + "=" + value;
+    }
+    return text;
+}
+
+void keep_valid(Frame& frame, std::string_view changed) {
+    if (!ior_and_dispersion_fit(frame.ior, frame.dispersion)) {
+        if (changed == "dispersion") frame.ior = std::min(kMaxIor, 1.0f + frame.dispersion);
+        else frame.dispersion = std::max(0.0f, frame.ior - 1.0f);
+    }
+    if (!view_allowed(frame.view, frame.part) && changed != "view") frame.view = View::Shaded;
+}
+
+Status change_option(SceneOptions& options, std::string_view name, std::string_view value, Change how,
+                     OptionSyntax syntax) {
+    SceneOptions changed = options;
+    Result<bool> applied = apply_scene_option(Argument{std::string(name), std::string(value), true}, changed, syntax);
+    if (!applied) return Error{applied.error()};
+    if (!*applied) return Error{option_name(name, syntax) + ": not a setting of the view"};
+    if (how == Change::Interactive) keep_valid(changed.frame, name);
+    if (Status valid = validate_scene(changed, syntax); !valid) return valid;
+    options = std::move(changed);
+    return Ok{};
 }
 
 Status validate_scene(const SceneOptions& options, OptionSyntax syntax) {
@@ -156,7 +230,7 @@ Status validate_scene(const SceneOptions& options, OptionSyntax syntax) {
                      "entering the glass would reflect totally); got " + format_number(ior) + " - " +
                      format_number(dispersion) + " = " + format_number(ior - dispersion)};
     }
-    if (options.frame.view == View::Uv && options.frame.part != Part::BumpMirror)
+    if (!view_allowed(options.frame.view, options.frame.part))
         return Error{o("view") + ": uv shows the normal map's coordinates, which only part 4 has"};
     // Numbers that are finite one by one can still overflow together (a target at 3e38, a far plane
     // of 3e38 with a near plane of 1e10, a field of view of 1e-38 degrees): the renderer needs
@@ -175,39 +249,6 @@ Status validate_scene(const SceneOptions& options, OptionSyntax syntax) {
     if (!finite(projection) || !finite(texture_matrix(view, projection)))
         return Error{o("fovy") + ", " + o("near") + " and " + o("far") + ": the numbers are too extreme to compute the projection with"};
     return Ok{};
-}
-
-const char* scene_options_help() {
-    return "  --part N             exercise: 1 cube-mapped sphere, 2 background, 3 mirror,\n"
-           "                       4 bump-mapped mirror, 5 glass sphere (beyond week 7) (default 3)\n"
-           "  --size WxH           image size in pixels (default 512x512)\n"
-           "  --eye x,y,z          camera position (default 0,0,3)\n"
-           "  --target x,y,z       point looked at (default 0,0,0)\n"
-           "  --up x,y,z           up direction (default 0,1,0)\n"
-           "  --fovy DEG           vertical field of view (default 45)\n"
-           "  --near N, --far F    clip planes (default 0.1 and 10)\n"
-           "  --cubemap PATH       a cube-map folder: posx..negz, px..nz, right..back or the\n"
-           "                       course's cm_left..cm_front, as PNG, JPEG or .hdr; or one file:\n"
-           "                       a 2:1 panorama, a 4:3 or 3:4 cross, a 6:1 or 1:6 strip\n"
-           "                       (default: textures/sky)\n"
-           "  --normalmap FILE     normal map for part 4 (default: textures/normalmap.png)\n"
-           "  --subdivisions L     sphere subdivision level 0-8 (default 6)\n"
-           "  --ior X              part 5: index of refraction of the glass, 1-3 (default 1.5)\n"
-           "  --dispersion S       part 5: red, green and blue see ior-S, ior and ior+S; 0-0.2,\n"
-           "                       and ior - S at least 1 (default 0)\n"
-           "  --fresnel on|off     part 5: Schlick's Fresnel reflection on the glass (default on;\n"
-           "                       off shows the light through the ball alone)\n"
-           "  --roughness R        parts 3-5: GGX roughness 0-1; 0 is the exact mirror (default 0)\n"
-           "  --mipmaps on|off     trilinear filtering (mipmaps) of the cube map (default off,\n"
-           "                       as in the course)\n"
-           "  --exposure EV        exposure in stops, -16 to 16: the environment's linear values\n"
-           "                       times 2^EV before the tone map (default 0)\n"
-           "  --tonemap T          aces, reinhard or clamp: how linear values become the screen's\n"
-           "                       (sRGB-encoded); default aces for HDR environments; 8-bit ones are\n"
-           "                       shown as stored unless --exposure or --tonemap is given\n"
-           "  --view V             shaded, or a debug view of every lookup: direction (0.5 + 0.5 d),\n"
-           "                       face (one colour per cube face), uv (part 4: the normal map's\n"
-           "                       u, v) (default shaded)\n";
 }
 
 }  // namespace envmap

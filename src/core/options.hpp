@@ -38,24 +38,77 @@ struct Argument {
 Result<std::vector<Argument>> split_arguments(int argc, const char* const* argv,
                                               std::initializer_list<std::string_view> flags);
 
-// Applies one scene option (--part, --size, --eye, --target, --up, --fovy, --near, --far,
-// --cubemap, --normalmap, --subdivisions, --ior, --dispersion, --fresnel, --roughness, --mipmaps,
-// --exposure, --tonemap, --view).
-// Returns false for an option that is not a scene option, and an error naming the option and what
-// it takes for a bad value.
+// The scene options, declared once in options.def: how each value is read and written.
+enum class OptionKind : unsigned char {
+    Part,      // 1..5
+    Size,      // WxH, 1..kMaxFramebufferSide each
+    Vector,    // x,y,z
+    Number,    // a decimal number from min to max
+    Positive,  // a decimal number above 0
+    Degrees,   // an angle between 0 and 180, both left out
+    Level,     // an integer from min to max
+    Switch,    // on|off (and 1/0, true/false, yes/no)
+    Tonemap,   // aces, reinhard or clamp (auto is left out)
+    View,      // shaded, direction, face or uv
+    Path,      // a file or folder, not empty
+};
+struct OptionSpec {
+    const char* name;  // bare: "eye" (--eye on the command line, eye= in the address)
+    OptionKind kind;
+    float min, max;    // Number and Level
+    float step;        // a key's or a slider's step (0: none)
+    bool in_view;      // always written by view_options (else only when not the default)
+};
+// Every scene option, in options.def's order (also --help's).
+struct OptionTable {
+    const OptionSpec* begin() const;
+    const OptionSpec* end() const;
+};
+inline constexpr OptionTable kSceneOptions{};
+// The scene option of that bare name, or null.
+const OptionSpec* find_option(std::string_view name);
+
+// Applies one scene option (any of options.def's) without the rules between options (those are
+// validate_scene's). Returns false for an option that is not a scene option, and an error naming
+// the option and what it takes for a bad value.
 Result<bool> apply_scene_option(const Argument& argument, SceneOptions& options,
                                 OptionSyntax syntax = OptionSyntax::CommandLine);
+
+// An option's value as the option takes it: "1.9,0.45,2", "512x512", "on", "aces" ("auto" for the
+// automatic tone map), a path.
+std::string option_value(const OptionSpec& option, const SceneOptions& options);
+// The view as options, for a student's own program and the picture check: "--part=3 --size=512x512
+// --eye=... " (the in_view options, then every other option that is not its default; no paths).
+std::string view_options(const SceneOptions& options);
 
 // Whether part 5's pair is allowed: eta - S at least 1 (within float rounding: 1.05 - 0.05 is 1).
 inline bool ior_and_dispersion_fit(float ior, float dispersion) {
     return double(ior) - double(dispersion) >= 1.0 - 1e-6;
 }
+// Whether a part has the view: uv, the normal map's coordinates, only part 4 has.
+inline bool view_allowed(View view, Part part) { return view != View::Uv || part == Part::BumpMirror; }
+
+// The rules between options, for a change made interactively (a key, a slider, a menu): after
+// `changed` was set, the pair's other value moves to keep it valid (a lower ior lowers the
+// dispersion to ior - 1, a higher dispersion raises the ior to 1 + dispersion), and a part that
+// has not the view goes back to the shaded one. Explicit values (the command line, the address)
+// that contradict each other are refused instead, by validate_scene.
+void keep_valid(Frame& frame, std::string_view changed);
+
+// How a change came: explicitly (refused when it contradicts another option) or interactively
+// (keep_valid adjusts the other one).
+enum class Change { Explicit, Interactive };
+// The one path that changes a scene by an option's name and value: parsed, the rules applied as
+// `how` says, then validated; on an error (naming the option) `options` is as it was.
+Status change_option(SceneOptions& options, std::string_view name, std::string_view value, Change how,
+                     OptionSyntax syntax = OptionSyntax::CommandLine);
 
 // Checks what single options cannot: eye != target, up not along the line of sight, near < far,
 // ior - dispersion at least 1, --view uv only in part 4.
 Status validate_scene(const SceneOptions& options, OptionSyntax syntax = OptionSyntax::CommandLine);
 
-// Help lines for the scene options, for --help.
-const char* scene_options_help();
+// Help lines for the scene options, for --help, from options.def (options_help.cpp: not linked into
+// the page, which has no --help).
+std::string scene_options_help();
 
 }  // namespace envmap

@@ -7,6 +7,17 @@
 
 namespace envmap {
 
+Status Viewer::change(std::string_view name, std::string_view value, OptionSyntax syntax) {
+    if (const OptionSpec* option = find_option(name); option && option->kind == OptionKind::Path)
+        return Error{option_name(name, syntax) + ": not a setting of the view"};
+    SceneOptions scene;
+    scene.frame = frame_;
+    if (Status changed = change_option(scene, name, value, Change::Interactive, syntax); !changed) return changed;
+    frame_ = scene.frame;
+    redraw_ = true;
+    return Ok{};
+}
+
 void Viewer::set_frame(const Frame& frame) {
     frame_ = frame;
     redraw_ = true;
@@ -15,6 +26,7 @@ void Viewer::set_frame(const Frame& frame) {
 bool Viewer::set_part(int number) {
     if (number < 1 || number > kPartCount) return false;
     frame_.part = Part(number);
+    keep_valid(frame_, "part");  // a view the part has not goes back to the shaded one
     redraw_ = true;
     return true;
 }
@@ -66,7 +78,7 @@ void Viewer::resize(int width, int height) {
 bool Viewer::set_ior(float ior) {
     if (!(ior >= kMinIor && ior <= kMaxIor)) return false;  // NaN too
     frame_.ior = ior;
-    if (!ior_and_dispersion_fit(frame_.ior, frame_.dispersion)) frame_.dispersion = ior - 1.0f;
+    keep_valid(frame_, "ior");
     redraw_ = true;
     return true;
 }
@@ -74,7 +86,7 @@ bool Viewer::set_ior(float ior) {
 bool Viewer::set_dispersion(float dispersion) {
     if (!(dispersion >= 0.0f && dispersion <= kMaxDispersion)) return false;
     frame_.dispersion = dispersion;
-    if (!ior_and_dispersion_fit(frame_.ior, frame_.dispersion)) frame_.ior = 1.0f + dispersion;
+    keep_valid(frame_, "dispersion");
     redraw_ = true;
     return true;
 }

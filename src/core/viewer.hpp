@@ -6,8 +6,11 @@
 #pragma once
 
 #include <optional>
+#include <string_view>
 
 #include "frame.hpp"
+#include "options.hpp"
+#include "result.hpp"
 
 namespace envmap {
 
@@ -18,10 +21,7 @@ constexpr double kMaxTimeStep = 0.1;  // seconds
 // An arrow key turns the eye as a drag across this fraction of the view's height does (pi/24).
 constexpr float kKeyOrbitFraction = 1.0f / 24.0f;
 
-// One key press's change of the glass and the surface (Viewer::step_ior and the others).
-constexpr float kIorStep = 0.05f;
-constexpr float kDispersionStep = 0.01f;
-constexpr float kRoughnessStep = 0.05f;
+// One key press's change of the glass and the surface: frame.hpp's kIorStep and the others.
 
 // The keys that move the camera, the same in every shell; each shell maps its own key codes to
 // these (arrow keys, + and -). web/main.js sends them as these numbers.
@@ -44,9 +44,15 @@ public:
 
     // A whole new frame (the shell's settings, read before the first draw).
     void set_frame(const Frame& frame);
+    // One scene option (options.def) by name and value, as a slider or a menu sets it: the same
+    // path as the command line's and the address's, with the rules of an interactive change
+    // (keep_valid: the pair's other value moves). A path option, an unknown name or a bad value is
+    // refused, naming the option in `syntax`, and the frame stays as it was.
+    Status change(std::string_view name, std::string_view value, OptionSyntax syntax);
 
     // Input events; each that changes the view marks a redraw.
-    bool set_part(int number);        // 1..kPartCount (5 the glass); false (nothing changes) for any other number
+    bool set_part(int number);        // 1..kPartCount (5 the glass); false (nothing changes) for any other number;
+                                      // a view the part has not (uv outside part 4) goes back to shaded
     bool set_subdivisions(int level);  // kMinSubdivisions..kMaxSubdivisions; false for any other level
     void set_animate(bool on);
     bool toggle_animate();             // returns whether the animation is now on
@@ -60,8 +66,8 @@ public:
     // The glass and the surface (Frame's ior, dispersion, fresnel, roughness, mipmaps): sliders and
     // switches. A value outside its range (kMinIor..kMaxIor, 0..kMaxDispersion, 0..kMaxRoughness)
     // returns false and changes nothing. The value set wins when the pair would break
-    // ior - dispersion >= 1: set_ior lowers the dispersion to ior - 1, set_dispersion raises the ior
-    // to 1 + dispersion.
+    // ior - dispersion >= 1 (keep_valid, options.hpp: the same rule as change()'s): set_ior lowers
+    // the dispersion to ior - 1, set_dispersion raises the ior to 1 + dispersion.
     bool set_ior(float ior);
     bool set_dispersion(float dispersion);
     bool set_roughness(float roughness);

@@ -185,7 +185,6 @@ private:
         switch (key) {
             case GLFW_KEY_1: case GLFW_KEY_2: case GLFW_KEY_3: case GLFW_KEY_4: case GLFW_KEY_5:
                 viewer_.set_part(key - GLFW_KEY_1 + 1);
-                if (frame.view == View::Uv && frame.part != Part::BumpMirror) change([](Frame& f) { f.view = View::Shaded; });
                 update_title();  // at once: the title names the part
                 say("envmap: %s", part_name(frame.part).c_str());
                 break;

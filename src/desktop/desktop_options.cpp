@@ -100,7 +100,7 @@ View next_view(const Frame& frame) {
     switch (frame.view) {
         case View::Shaded: return View::Direction;
         case View::Direction: return View::Face;
-        case View::Face: return frame.part == Part::BumpMirror ? View::Uv : View::Shaded;
+        case View::Face: return view_allowed(View::Uv, frame.part) ? View::Uv : View::Shaded;
         case View::Uv: return View::Shaded;
     }
     return View::Shaded;

@@ -33,7 +33,6 @@ Result<DesktopOptions> parse_desktop_options(int argc, const char* const* argv);
 std::string desktop_help();
 
 // The keys of exposure, tone map and debug view, as changes of the frame (no window needed).
-constexpr float kExposureStep = 0.5f;  // EV per press of [ or ]
 // V: shaded, direction, face, and uv in part 4 only, then shaded again.
 View next_view(const Frame& frame);
 // T: auto (aces for HDR, 8-bit as stored), aces, reinhard, clamp, then auto again.

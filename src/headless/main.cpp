@@ -39,7 +39,7 @@ void print_usage() {
                 "  --help               this text\n\n"
                 "Exit status: 0 done (with --compare: matches), 1 differs (--compare), 2 bad option,\n"
                 "3 bad input file (or a picture to compare of another size), 4 no GL context, 5 render failed.\n",
-                scene_options_help(), kOffLevels, kSilhouetteBand, kDifferenceMapWhite, kMinPsnrLowest,
+                scene_options_help().c_str(), kOffLevels, kSilhouetteBand, kDifferenceMapWhite, kMinPsnrLowest,
                 kMinPsnrHighest, kDefaultMinPsnr, kBumpMirrorMinPsnr);
 }
 

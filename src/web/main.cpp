@@ -182,10 +182,6 @@ Result<Image> render_offscreen(Renderer& renderer, const Frame& frame) {
     return image;
 }
 
-std::string short_vector(const glm::vec3& v) {
-    return format_number(v.x) + "," + format_number(v.y) + "," + format_number(v.z);
-}
-
 // One setting by its URL name, with the URL's syntax.
 std::string apply_setting(const std::string& key, const std::string& value) {
     if (key == "backend") {  // which renderer the page draws with
@@ -355,56 +351,30 @@ EMSCRIPTEN_KEEPALIVE int envmap_subdivisions() { return page.viewer.frame().subd
 EMSCRIPTEN_KEEPALIVE int envmap_animating() { return page.viewer.animating(); }
 EMSCRIPTEN_KEEPALIVE int envmap_hdr() { return page.hdr; }
 
-// A setting changed on the live page (a slider, a switch), by its URL name and with the URL's
-// syntax: checked with the rest of the scene as the address is; on an error the view stays as it
-// was and the message says why.
+// A setting changed on the live page (a slider, a switch, a menu), by its URL name and with the
+// URL's syntax: Viewer::change, an interactive change (the pair's other value moves: keep_valid);
+// on an error the view stays as it was and the message says why.
 EMSCRIPTEN_KEEPALIVE const char* envmap_change(const char* name, const char* value) {
-    SceneOptions changed = page.scene;
-    changed.frame = page.viewer.frame();
-    Result<bool> applied = apply_scene_option(Argument{name, value, true}, changed, OptionSyntax::Address);
-    if (!applied) return reply(applied.error());
-    if (!*applied) return reply(std::string(name) + ": not a setting of the view");
-    if (Status valid = validate_scene(changed, OptionSyntax::Address); !valid) return reply(valid.error());
-    page.scene.frame = changed.frame;
-    page.viewer.set_frame(changed.frame);
-    return ok();
+    Status changed = page.viewer.change(name, value, OptionSyntax::Address);
+    return changed ? ok() : reply(changed.error());
 }
 
-// A setting of the view as text, by its URL name, for the page's controls: roughness, ior,
-// dispersion, exposure (a number), fresnel and mipmaps ("1" or "0"), tonemap and view (their URL
-// values, tonemap "auto" when not given); "" for any other name.
+// A setting of the view as text, by its URL name (options.def's), as the address writes it:
+// "0.25", "on", "aces" ("auto" when not given), "512x512"; "" for any other name.
 EMSCRIPTEN_KEEPALIVE const char* envmap_get(const char* name) {
-    const Frame& frame = page.viewer.frame();
-    const std::string key = name;
-    if (key == "tonemap") return reply(frame.tonemap == Tonemap::Auto ? "auto" : tonemap_name(frame.tonemap));
-    if (key == "view") return reply(view_name(frame.view));
-    if (key == "exposure") return reply(format_number(frame.exposure));
-    if (key == "fresnel" || key == "mipmaps") return reply((key == "fresnel" ? frame.fresnel : frame.mipmaps) ? "1" : "0");
-    const float* value = key == "roughness" ? &frame.roughness : key == "ior" ? &frame.ior
-                       : key == "dispersion" ? &frame.dispersion : nullptr;
-    return reply(value ? format_number(*value) : std::string());
+    const OptionSpec* option = find_option(name);
+    SceneOptions scene;
+    scene.frame = page.viewer.frame();
+    return reply(option ? option_value(*option, scene) : std::string());
 }
 
-// The current view as the command line's options ("--part 3 --size 512x512 --eye=... "), for the
+// The current view as the command line's options ("--part=3 --size=512x512 --eye=... "), for the
 // page's reference view and the picture check: the same names as the address, which the page
 // writes without the dashes.
 EMSCRIPTEN_KEEPALIVE const char* envmap_view_options() {
-    const Frame& f = page.viewer.frame();
-    const Camera& c = f.camera;
-    std::string text = "--part=" + std::to_string(int(f.part)) + " --size=" + size_text(f.width, f.height) +
-                       " --eye=" + short_vector(c.eye) + " --target=" + short_vector(c.target) + " --up=" +
-                       short_vector(c.up) + " --fovy=" + format_number(c.fovy_degrees) + " --near=" +
-                       format_number(c.near_plane) + " --far=" + format_number(c.far_plane) +
-                       " --subdivisions=" + std::to_string(f.subdivisions);
-    if (f.part == Part::Glass)
-        text += " --ior=" + format_number(f.ior) + " --dispersion=" + format_number(f.dispersion) +
-                " --fresnel=" + (f.fresnel ? "on" : "off");
-    if (glossy(f)) text += " --roughness=" + format_number(f.roughness);
-    if (f.mipmaps) text += " --mipmaps=on";
-    if (f.exposure != 0.0f) text += " --exposure=" + format_number(f.exposure);
-    if (f.tonemap != Tonemap::Auto) text += std::string(" --tonemap=") + tonemap_name(f.tonemap);
-    if (f.view != View::Shaded) text += std::string(" --view=") + view_name(f.view);
-    return reply(text);
+    SceneOptions scene;
+    scene.frame = page.viewer.frame();
+    return reply(view_options(scene));
 }
 
 // The current view at `width` x `height`, drawn offscreen by the files' program (`edited` 0) or by

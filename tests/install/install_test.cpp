@@ -72,7 +72,7 @@ TEST_F(Installed, NoPathOfTheSourceOrBuildTreeIsInsideThePrograms) {
         Result<std::string> bytes = read_file(rodata);
         ASSERT_TRUE(bytes) << bytes.error();
         ASSERT_GT(bytes->size(), 1000u) << "no constant data in " << program;
-        ASSERT_NE(bytes->find("--subdivisions"), std::string::npos) << "not the constant data of " << program;
+        ASSERT_NE(bytes->find("sphere subdivision level"), std::string::npos) << "not the constant data of " << program;
         EXPECT_EQ(bytes->find(ENVMAP_SOURCE_DIR), std::string::npos) << program << " holds " << ENVMAP_SOURCE_DIR;
         EXPECT_EQ(bytes->find(ENVMAP_BUILD_DIR), std::string::npos) << program << " holds " << ENVMAP_BUILD_DIR;
     }

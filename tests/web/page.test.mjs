@@ -729,7 +729,7 @@ async function psnrOf(page, a, b) {
 }
 
 describe('the surface settings: glass, roughness and mipmaps', {timeout: 4 * TIMEOUT}, () => {
-  test('the sliders and switches change the picture; eta - S below 1 is refused and the view stays', async () => {
+  test('the sliders and switches change the picture; a slider that breaks eta - S >= 1 moves the other, an address is refused', async () => {
     const page = await open('?part=5&animate=0&size=128x128&cubemap=test-data/random-0');
     assert.equal(await state(page), 'ready', await alertText(page));
     const fetched = page.requested.length;
@@ -747,11 +747,16 @@ describe('the surface settings: glass, roughness and mipmaps', {timeout: 4 * TIM
     await expectChange('Fresnel off');
     await page.locator('#dispersion').fill('0.05');
     await expectChange('dispersion 0.05');
-    // eta 1.02 with S = 0.05 would send red in below 1: the core refuses the pair by both names.
+    // eta 1.02 with S = 0.05 would send red in below 1: as the desktop's I key, the slider's eta wins
+    // and S comes down to 0.02 (the core's one rule for interactive changes), both sliders showing it.
     await page.locator('#ior').fill('1.02');
-    assert.match(await page.locator('#surface-note').textContent(), /ior.*dispersion|dispersion.*ior/);
-    assert.ok((await snapshot(page)).equals(picture), 'a refused setting leaves the view as it was');
-    assert.equal(await page.locator('#ior').inputValue(), '1.2', 'the slider goes back to the view\'s value');
+    assert.equal(await page.locator('#surface-note').isHidden(), true, 'no complaint');
+    assert.equal(await page.locator('#ior-out').textContent(), '1.02');
+    assert.equal(await page.locator('#dispersion-out').textContent(), '0.020');
+    await expectChange('ior 1.02, dispersion 0.02');
+    await page.locator('#dispersion').fill('0.1');  // and the other way: eta goes up to 1.1
+    assert.equal(await page.locator('#ior-out').textContent(), '1.10');
+    await expectChange('dispersion 0.1, ior 1.1');
     await page.locator('#roughness').fill('0.5');
     await expectChange('roughness 0.5 (the prefiltered map, built now)');
     await page.locator('.parts label', {hasText: '1 Sphere'}).click();
@@ -761,6 +766,11 @@ describe('the surface settings: glass, roughness and mipmaps', {timeout: 4 * TIM
               'the mirror shows roughness only');
     assert.deepEqual(page.requested.slice(fetched).filter((url) => !url.endsWith('.js')), [], 'nothing fetched again');
     await page.close();
+    // The same pair given explicitly, in the address: refused by both names.
+    const refused = await open('?part=5&animate=0&size=64x64&ior=1.02&dispersion=0.05&cubemap=test-data/random-0');
+    assert.equal(await state(refused), 'error');
+    assert.match(await alertText(refused), /ior and dispersion: ior - dispersion must be at least 1/);
+    await refused.close();
   });
 });
 
