@@ -12,7 +12,6 @@ add_library(envmap_core STATIC
   core/image.cpp
   core/image_codec.cpp
   core/limits.cpp
-  core/mapping.cpp
   core/options.cpp
   core/options_help.cpp
   core/parse.cpp

@@ -20,7 +20,7 @@ target_compile_definitions(envmap_test_support PUBLIC
 
 file(GLOB core_tests CONFIGURE_DEPENDS core/*.cpp)
 add_executable(envmap_core_tests ${core_tests})
-target_link_libraries(envmap_core_tests PRIVATE envmap_test_support GTest::gtest_main envmap_warnings)
+target_link_libraries(envmap_core_tests PRIVATE envmap_test_support envmap_reference GTest::gtest_main envmap_warnings)
 gtest_discover_tests(envmap_core_tests)
 
 # The core takes bytes, never files: its library refers to no file or folder function at all.

@@ -50,6 +50,8 @@ double hit_sphere(const glm::dvec3& origin, const glm::dvec3& direction) {
 
 glm::dvec3 reflect(const glm::dvec3& d, const glm::dvec3& n) { return d - 2.0 * glm::dot(n, d) * n; }
 
+}  // namespace
+
 // The slides' rotate_to_normal, transcribed from the slides (double precision; sign(0) = 0 as GLSL).
 glm::dvec3 rotate_to_normal(const glm::dvec3& n, const glm::dvec3& v) {
     const double z = n.z + 1.0e-12;
@@ -60,7 +62,14 @@ glm::dvec3 rotate_to_normal(const glm::dvec3& n, const glm::dvec3& v) {
            glm::dvec3(sgn_nz * b, sgn_nz * (1.0 + n.y * n.y * a), -n.y) * v.y + n * v.z;
 }
 
-}  // namespace
+glm::dvec2 spherical_uv(const glm::dvec3& n) {
+    return {1.0 - std::atan2(n.z, n.x) / (2.0 * kPi), std::acos(std::clamp(n.y, -1.0, 1.0)) / kPi};
+}
+
+glm::dvec3 spherical_direction(const glm::dvec2& uv) {
+    const double phi = 2.0 * kPi * (1.0 - uv.x), theta = kPi * uv.y;
+    return {std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi)};
+}
 
 glm::dvec3 refract(const glm::dvec3& i, const glm::dvec3& n, double eta) {
     const double cos_i = glm::dot(n, i);
@@ -316,8 +325,8 @@ Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_
                         break;
                     }
                     case Part::BumpMirror: {
-                        const double u = 1.0 - std::atan2(n.z, n.x) / (2.0 * kPi);
-                        const double v = std::acos(std::clamp(n.y, -1.0, 1.0)) / kPi;
+                        const glm::dvec2 uv = spherical_uv(n);
+                        const double u = uv.x, v = uv.y;
                         const glm::dvec3 c = sample_bilinear(normal_texture, u, v, true);
                         auto bumped_direction = [&](const glm::dvec3& c_used) {
                             return reflect(d, glm::normalize(rotate_to_normal(n, 2.0 * c_used - 1.0)));

@@ -44,6 +44,7 @@
 #include <cstdint>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "core/cubemap.hpp"
@@ -109,6 +110,14 @@ glm::dvec3 refract(const glm::dvec3& i, const glm::dvec3& n, double eta);
 glm::dvec3 through_ball(const glm::dvec3& i, const glm::dvec3& n, double eta);
 // Schlick's reflected fraction for cos theta = -i.n.
 double schlick(double eta, double cos_theta);
+
+// W07P4's two mappings, the C++ twins of envmap.frag's and envmap.wgsl's (the project has no other):
+// the slides' tangent-to-world rotation (the frame [t b n] built from n alone, applied to v) and
+// the spherical inverse mapping of a unit normal, u = 1 - atan(z, x) / 2pi, v = acos(y) / pi, with
+// its inverse (sin(pi v) cos(2pi(1-u)), cos(pi v), sin(pi v) sin(2pi(1-u))).
+glm::dvec3 rotate_to_normal(const glm::dvec3& n, const glm::dvec3& v);
+glm::dvec2 spherical_uv(const glm::dvec3& n);
+glm::dvec3 spherical_direction(const glm::dvec2& uv);
 
 // Glossy reflections, exactly: the GGX lobe of the split-sum approximation (n = v = the reflected
 // direction r) integrated by brute force over the whole sphere of directions,
