@@ -579,6 +579,29 @@ ShaderSources broken_in_glass_block() {
     return broken;
 }
 
+// A uniform the renderer sets for a variant that the variant's program lost (not declared, or no
+// longer used, so that GL would ignore the renderer's value in silence) fails the build, naming it;
+// each variant has its own set (PLAIN has no tone map uniforms, MODE_NORMAL no u_eye).
+TEST(LazyPrograms, AUniformAVariantLostIsNamed) {
+    REQUIRE_GL();
+    Result<ShaderSources> shaders = load_shaders();
+    ASSERT_TRUE(shaders) << shaders.error();
+    ShaderSources drifted = *shaders;
+    const std::string line = "environment(reflect(v_position - u_eye, normalize(v_normal)))";
+    const std::size_t at = drifted.fragment.text.find(line);
+    ASSERT_NE(at, std::string::npos) << "the mirror's lookup changed: update this test";
+    drifted.fragment.text.replace(at, line.size(), "environment(reflect(v_position - vec3(0.0, 0.0, 3.0), normalize(v_normal)))");
+    Frame sphere = make_frame(Part::Sphere, kViews[0].eye, kViews[0].up, kViews[0].fovy, 5, 64);
+    Result<Renderer> renderer = Renderer::create(drifted, sphere);
+    ASSERT_TRUE(renderer) << "part 1 uses no u_eye: " << renderer.error();
+    Frame mirror = sphere;
+    mirror.part = Part::Mirror;
+    Status prepared = renderer->prepare(renderer->describe(mirror));
+    ASSERT_FALSE(prepared) << "the mirror's program lost u_eye";
+    EXPECT_CONTAINS(prepared.error(), "envmap.frag (MODE 2)");
+    EXPECT_CONTAINS(prepared.error(), "has no uniform u_eye");
+}
+
 TEST(LazyPrograms, TheFirstFrameCompilesWhatItDraws) {
     REQUIRE_GL();
     Result<ShaderSources> shaders = load_shaders();
