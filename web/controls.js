@@ -2,9 +2,9 @@
 // controls and their events, each part's shader listing with its lines marked, the shader editor,
 // "Check my picture", bring-your-own environments, and the WebGL2 / WebGPU switch. The scene is
 // C++'s (src/web/main.cpp): every control calls its named functions, and shows what they say.
-import {VIEWER_KEY} from './constants.js';
+import {FACES, PARTS, TRIANGLES, VIEWER_KEY} from './constants.js';
 
-let page, W, call, text, fail, offerWebGL2, environment, switchCubeMap, hooks, BACKEND, canvas;
+let page, W, call, fail, offerWebGL2, environment, switchCubeMap, hooks, BACKEND, canvas;
 const $ = (id) => document.getElementById(id);
 const body = document.body;
 const sentence = (words) => words.charAt(0).toUpperCase() + words.slice(1);
@@ -145,8 +145,8 @@ const typing = (target) => target.isContentEditable ||
 function setPart(part) {
   W.envmap_set_part(part);
   document.querySelector(`input[name=part][value="${part}"]`).checked = true;
-  $('caption-code').textContent = part <= 4 ? `W07P${part}` : `Part ${part}`;
-  $('caption-title').textContent = sentence(text(W.envmap_part_title(part)));
+  $('caption-code').textContent = PARTS[part].label;
+  $('caption-title').textContent = sentence(PARTS[part].title);
   for (const section of document.querySelectorAll('section[data-part]'))
     section.classList.toggle('current', section.dataset.part === String(part));
   // The surface controls that this part uses (data-parts), the others hidden.
@@ -188,9 +188,7 @@ function showView() {
   const legend = $('face-legend');
   legend.hidden = view !== 'face';
   if (view !== 'face') return;
-  const faces = call('envmap_face_legend').trim().split('\n');
-  legend.replaceChildren(...faces.map((line, i) => {
-    const [colour, name] = line.split(' ');
+  legend.replaceChildren(...FACES.map(({label: name, colour}, i) => {
     const item = document.createElement('li'), swatch = document.createElement('i'), label = document.createElement('span');
     swatch.style.background = colour;
     const file = faceFiles[i] || '';
@@ -235,7 +233,7 @@ function showSurface() {
 function setSubdivisions(level) {
   W.envmap_set_subdivisions(level);
   $('subdivisions').value = level;
-  $('subdivisions-out').textContent = `${level} · ${(4 * 4 ** level).toLocaleString('en')} triangles`;
+  $('subdivisions-out').textContent = `${level} · ${TRIANGLES[level].toLocaleString('en')} triangles`;
 }
 
 // The reference view (the current one) for a student's own code, as options and as an address.
@@ -384,7 +382,7 @@ function wireControls() {
   }
   document.addEventListener('keydown', (e) => {
     if (e.altKey || e.ctrlKey || e.metaKey || typing(e.target)) return;
-    if (e.key >= '1' && e.key <= String(W.envmap_part_count())) setPart(Number(e.key));
+    if (e.key >= '1' && e.key <= String(PARTS.length - 1)) setPart(Number(e.key));
   });
   // The keys that move the camera: core/viewer.hpp's ViewerKey, as in the desktop window.
   const KEYS = {ArrowLeft: VIEWER_KEY.ORBIT_LEFT, ArrowRight: VIEWER_KEY.ORBIT_RIGHT, ArrowUp: VIEWER_KEY.ORBIT_UP,
@@ -462,7 +460,7 @@ async function fetchSources() {
 
 export function start(shell) {
   page = shell;
-  ({W, call, text, fail, offerWebGL2, environment, switchCubeMap, hooks, BACKEND, canvas} = shell);
+  ({W, call, fail, offerWebGL2, environment, switchCubeMap, hooks, BACKEND, canvas} = shell);
   const cubemap = shell.cubemap, select = $('cubemap');
   if (![...select.options].some((o) => o.value === cubemap)) select.add(new Option(cubemap, cubemap));
   select.value = cubemap;

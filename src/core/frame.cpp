@@ -13,6 +13,8 @@ const char* part_code(Part part) {
     return "W07P?";
 }
 
+const char* part_label(Part part) { return part == Part::Glass ? "Part 5" : part_code(part); }
+
 const char* part_title(Part part) {
     switch (part) {
         case Part::Sphere: return "cube-mapped sphere";

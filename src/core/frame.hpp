@@ -22,6 +22,8 @@ constexpr int kPartCount = 5;
 // and messages.
 const char* part_code(Part part);
 const char* part_title(Part part);
+// What the course page calls each part beside its title: "W07P1" to "W07P4", "Part 5".
+const char* part_label(Part part);
 
 // The glass of part 5 and the surface of parts 3-5, as the options, the URL and the viewer take them.
 constexpr float kMinIor = 1.0f;         // index of refraction eta

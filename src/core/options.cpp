@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 #include <glm/geometric.hpp>
 
@@ -90,15 +91,19 @@ constexpr OptionSpec kOptions[] = {
 #undef ENVMAP_OPTION
 };
 
-// Where each option lives in `options`: the field's address, its type the option's kind's.
-using Field = void* (*)(SceneOptions&);
-constexpr Field kFields[] = {
-#define ENVMAP_OPTION(name, kind, min, max, step, in_view, field, value, help) \
-    [](SceneOptions& options) -> void* { return &options.field; },
+// Where each option lives in `options`: the field's byte offset, its type the option's kind's.
+// (SceneOptions holds strings, so offsetof is conditionally supported; GCC and Clang support it.)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Winvalid-offsetof"
+constexpr std::size_t kFields[] = {
+#define ENVMAP_OPTION(name, kind, min, max, step, in_view, field, value, help) offsetof(SceneOptions, field),
 #include "options.def"
 #undef ENVMAP_OPTION
 };
-void* field_of(const OptionSpec& option, SceneOptions& options) { return kFields[&option - kOptions](options); }
+#pragma GCC diagnostic pop
+void* field_of(const OptionSpec& option, SceneOptions& options) {
+    return reinterpret_cast<unsigned char*>(&options) + kFields[&option - kOptions];
+}
 
 template <class T, class Parsed>
 Status put(void* field, Parsed parsed) {

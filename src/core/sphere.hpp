@@ -16,5 +16,6 @@ struct SphereMesh {
 
 // 4 * 4^level triangles and 2 * 4^level + 2 vertices.
 SphereMesh make_sphere(int level);
+constexpr int sphere_triangle_count(int level) { return 4 << (2 * level); }
 
 }  // namespace envmap

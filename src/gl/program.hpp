@@ -25,6 +25,10 @@ struct ShaderSources {
     ShaderSource vertex;
     ShaderSource fragment;
     ShaderSource prefilter;
+    // The project's own files (natively, from the data folder): every uniform the renderer sets for a
+    // program variant must be in it, or its build fails naming the uniform. Off for shaders a person
+    // edits (ENVMAP_SHADER_DIR, the page's editor), whose variants may leave one out on purpose.
+    bool own_files = false;
 };
 
 // Which #version the current context takes: "300 es" on WebGL2 and on desktop contexts with

@@ -83,19 +83,21 @@ std::string mode_label(int mode, bool glossy) {
 
 // The uniforms a program variant uses (name, whether this variant uses it), each of which the
 // renderer sets: one that the program does not have (location -1: not declared, or not used, so
-// the compiler left it out) would be set in vain, silently. Natively only: the page builds the same
-// files, which every native test builds, and its shader editor must take a student's program that
-// leaves one out (a lookup with the normal instead of the reflected ray has no use for u_eye).
+// the compiler left it out) would be set in vain, silently. For the project's own files only
+// (ShaderSources::own_files): a person's edits may leave one out on purpose (a lookup with the
+// normal instead of the reflected ray has no use for u_eye). Natively only: the page builds the
+// same files, which every native test builds.
+#if defined(__EMSCRIPTEN__)
+constexpr bool kCheckUniforms = false;
+#else
+constexpr bool kCheckUniforms = true;
+#endif
 Status check_uniforms(const std::string& label, GLuint program,
                       std::initializer_list<std::pair<const char*, bool>> uniforms) {
-#if defined(__EMSCRIPTEN__)
-    static_cast<void>(label), static_cast<void>(program), static_cast<void>(uniforms);
-#else
     for (const auto& [name, used] : uniforms)
         if (used && glGetUniformLocation(program, name) < 0)
             return Error{label + ": the program has no uniform " + name + ", which the renderer sets for it "
                          "(declared and used in this variant? core/shader_interface.hpp lists them)"};
-#endif
     return Ok{};
 }
 
@@ -114,7 +116,7 @@ Status Renderer::build_mode(Programs& programs, GlslDialect dialect, Mode mode, 
     Result<Program> program = fragment ? link_program(programs.vertex, *fragment, programs.sources)
                                        : Result<Program>(Error{fragment.error()});
     const bool quad = mode == kModeBackground, glass = mode == kModeGlass;
-    if (program)
+    if (kCheckUniforms && programs.sources.own_files && program)
         if (Status complete = check_uniforms(source.path, program->id(), {
                 {"u_model", true}, {"u_view", true}, {"u_projection", true}, {"u_texture_matrix", quad},
                 {"u_cube_map", !glossy}, {"u_normal_map", mode == kModeBumpMirror}, {"u_glossy", glossy},
@@ -171,7 +173,7 @@ Status Renderer::build_prefilter(Programs& programs, GlslDialect dialect) {
         const ShaderSources pair{programs.sources.vertex, source};
         program = fragment ? link_program(programs.vertex, *fragment, pair) : Result<Program>(Error{fragment.error()});
     }
-    if (program)
+    if (kCheckUniforms && programs.sources.own_files && program)
         if (Status complete = check_uniforms(source.path, program->id(), {
                 {"u_model", true}, {"u_view", true}, {"u_projection", true}, {"u_texture_matrix", true},
                 {"u_cube_map", true}, {"u_roughness", true}, {"u_source_size", true}, {"u_min_lod", true},

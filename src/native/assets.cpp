@@ -47,6 +47,7 @@ Result<ShaderSources> load_shaders() {
         if (!text) return Error{text.error()};
         source->text = std::move(text).value();
     }
+    sources.own_files = environment("ENVMAP_SHADER_DIR").empty();
     return sources;
 }
 

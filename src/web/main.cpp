@@ -341,10 +341,6 @@ EMSCRIPTEN_KEEPALIVE int envmap_snapshot() {
 // The view, for the page's controls.
 
 EMSCRIPTEN_KEEPALIVE int envmap_part() { return int(page.viewer.frame().part); }
-EMSCRIPTEN_KEEPALIVE const char* envmap_part_title(int part) {
-    return part >= 1 && part <= kPartCount ? part_title(Part(part)) : "";
-}
-EMSCRIPTEN_KEEPALIVE int envmap_part_count() { return kPartCount; }
 EMSCRIPTEN_KEEPALIVE int envmap_width() { return page.viewer.frame().width; }
 EMSCRIPTEN_KEEPALIVE int envmap_height() { return page.viewer.frame().height; }
 EMSCRIPTEN_KEEPALIVE int envmap_subdivisions() { return page.viewer.frame().subdivisions; }
@@ -438,22 +434,6 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_environment_limits() {
     const std::uint64_t left = page.limits.max_bytes - std::min(page.claimed[1], page.limits.max_bytes);
     return reply(std::to_string(page.limits.device_max_cube_face) + " " + std::to_string(page.limits.device_max_texture) +
                  " " + std::to_string(left));
-}
-
-// The face view's legend: a line "#rrggbb LABEL" a face (face_view_colour and face_label, GL order).
-EMSCRIPTEN_KEEPALIVE const char* envmap_face_legend() {
-    std::string text;
-    for (int face = 0; face < kFaceCount; ++face) {
-        const glm::vec3 colour = face_view_colour(face);
-        text += "#";
-        for (int c = 0; c < 3; ++c) {
-            const int value = int(std::lround(std::clamp(colour[c], 0.0f, 1.0f) * 255.0f));
-            text += "0123456789abcdef"[value >> 4];
-            text += "0123456789abcdef"[value & 15];
-        }
-        text += std::string(" ") + face_label(Face(face)) + "\n";
-    }
-    return reply(text);
 }
 
 // The controls: events for the viewer (core/viewer.hpp), the same as the desktop window's.

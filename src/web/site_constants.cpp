@@ -5,12 +5,17 @@
 //   --module       constants.js, an ES module for the scripts loaded after the first frame
 //                  (controls.js, webgpu.js): the byte layout of core/draw.hpp's DrawDescription,
 //                  the shaders' MODE, TONEMAP and VIEW constants, the texture units, envmap.wgsl's
-//                  bindings, the background quad, the glossy levels and viewer/ViewerKey.
+//                  bindings, the background quad, the glossy levels, viewer/ViewerKey, the parts'
+//                  labels and titles, the face view's legend and the triangles per level.
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdio>
 #include <cstring>
 
 #include "core/cubemap.hpp"
+#include "core/frame.hpp"
+#include "core/sphere.hpp"
 #include "core/draw.hpp"
 #include "core/shader_interface.hpp"
 #include "core/viewer.hpp"
@@ -70,6 +75,22 @@ void module() {
     for (std::size_t i = 0; i < std::size(kBackgroundQuad); ++i) std::printf("%s%g", i ? ", " : "", double(kBackgroundQuad[i]));
     std::printf("];\n");
     std::printf("export const GLOSSY_LEVELS = %d;\n", kGlossyLevels);
+    // The parts (indexed by number: PARTS[0] is none), the face view's legend (face_label and
+    // face_view_colour, GL order) and the sphere's triangles per subdivision level.
+    std::printf("export const PARTS = [null");
+    for (int part = 1; part <= kPartCount; ++part)
+        std::printf(", {label: '%s', title: '%s'}", part_label(Part(part)), part_title(Part(part)));
+    std::printf("];\nexport const FACES = [");
+    for (int face = 0; face < kFaceCount; ++face) {
+        const glm::vec3 colour = face_view_colour(face);
+        std::printf("%s{label: '%s', colour: '#", face ? ", " : "", face_label(Face(face)));
+        for (int c = 0; c < 3; ++c) std::printf("%02x", int(std::lround(std::clamp(colour[c], 0.0f, 1.0f) * 255.0f)));
+        std::printf("'}");
+    }
+    std::printf("];\nexport const TRIANGLES = [");
+    for (int level = kMinSubdivisions; level <= kMaxSubdivisions; ++level)
+        std::printf("%s%d", level ? ", " : "", sphere_triangle_count(level));
+    std::printf("];\n");
     std::printf("export const VIEWER_KEY = {ORBIT_LEFT: %d, ORBIT_RIGHT: %d, ORBIT_UP: %d, ORBIT_DOWN: %d, ZOOM_IN: %d, "
                 "ZOOM_OUT: %d};\n",
                 int(ViewerKey::OrbitLeft), int(ViewerKey::OrbitRight), int(ViewerKey::OrbitUp),
