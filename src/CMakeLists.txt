@@ -11,6 +11,7 @@ add_library(envmap_core STATIC
   core/hdr.cpp
   core/image.cpp
   core/image_codec.cpp
+  core/json.cpp
   core/limits.cpp
   core/options.cpp
   core/options_help.cpp

@@ -3,6 +3,21 @@
 // chosen or dropped; the picture never leaves the page.
 const toImageData = (rgba, width, height) => new ImageData(new Uint8ClampedArray(rgba), width, height);
 
+// The heat map's colour key (core/compare.hpp's difference_map: each pixel's largest channel
+// difference, and the band along the outline that is left out, dimmed).
+export function heatKey() {
+  const key = document.createElement('div');
+  key.className = 'heat-key';
+  key.style.cssText = 'margin: 4px 0 0; font-size: 0.8rem';
+  for (const [colour, words] of [['#000', 'the same'], ['#f00', '32 levels off'], ['#ff0', '64'], ['#fff', '96 or more'],
+                                 ['#333', 'the outline, left out']]) {
+    const swatch = document.createElement('i');
+    swatch.style.cssText = `display: inline-block; width: 0.9em; height: 0.9em; margin: 0 3px 0 8px; vertical-align: -0.1em; border: 1px solid #888; background: ${colour}`;
+    key.append(swatch, words);
+  }
+  return key;
+}
+
 function paint(canvas, data) {
   canvas.width = data.width;
   canvas.height = data.height;
@@ -33,6 +48,8 @@ export async function checkPicture(file, {renderView, environment, call, $}) {
   paint($('check-yours'), yours);
   paint($('check-reference'), toImageData(reference, width, height));
   paint($('check-heat'), heat);
+  const caption = $('check-heat').nextElementSibling;
+  if (!caption.querySelector('.heat-key')) caption.append(heatKey());
   $('check-pictures').hidden = false;
   const db = psnr === Infinity ? 'identical' : `${psnr.toFixed(1)} dB`;
   const share = off.toFixed(2);

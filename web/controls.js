@@ -2,7 +2,7 @@
 // controls and their events, each part's shader listing with its lines marked, the shader editor,
 // "Check my picture", bring-your-own environments, and the WebGL2 / WebGPU switch. The scene is
 // C++'s (src/web/main.cpp): every control calls its named functions, and shows what they say.
-import {FACES, PARTS, TRIANGLES, VIEWER_KEY} from './constants.js';
+import {FACES, PARTS, TRIANGLES, VIEWER_KEY, VIEWS} from './constants.js';
 
 let page, W, call, fail, offerWebGL2, environment, switchCubeMap, hooks, BACKEND, canvas;
 const $ = (id) => document.getElementById(id);
@@ -101,7 +101,7 @@ function editButtons(part, path, original, listing) {
     row.remove();
     setPart(part);
     const {openEditor} = await import('./editor.js');
-    window.envmap.editor = openEditor({listing, path, original, text, page: {
+    window.envmap.editor = openEditor({listing, path, original, text, part, page: {
       build: (source) => call('envmap_edit_shader', part, source),
       reset: () => W.envmap_reset_shader(part),
       // The live check: this view by the edited program against the file's, as a heat map.
@@ -153,9 +153,8 @@ function setPart(part) {
   for (const control of document.querySelectorAll('#material [data-parts]'))
     control.hidden = !control.dataset.parts.split(' ').includes(String(part));
   $('material').hidden = !document.querySelector('#material [data-parts]:not([hidden])');
-  // The normal map's (u, v) exists in part 4 only (the core puts the view back to shaded elsewhere).
-  const uv = $('debug-view').querySelector('option[value=uv]');
-  uv.hidden = uv.disabled = part !== 4;
+  // The views this part has (the normal map's uv is part 4's); the core puts the view back to shaded.
+  for (const option of $('debug-view').options) option.hidden = option.disabled = !VIEWS[option.value].includes(part);
   showView();
 }
 

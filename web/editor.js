@@ -8,6 +8,8 @@ import {bracketMatching, indentOnInput} from '@codemirror/language';
 import {EditorState, StateEffect, StateField} from '@codemirror/state';
 import {Decoration, GutterMarker, gutter, highlightActiveLine, highlightActiveLineGutter, lineNumbers} from '@codemirror/view';
 
+import {heatKey} from './check.js';
+
 // The lines the driver's log blames: "ERROR: 0:23: 'x' : undeclared identifier" (ANGLE, Mesa)
 // and "0(23) : error" (other drivers). Line numbers are those of the file as shown: the renderer
 // adds its #define after #version together with a #line directive.
@@ -31,6 +33,38 @@ export function unboundedLoops(text) {
     if (loop && !/^\s*\w+\s*(<|<=|>|>=|!=)\s*[-+]?\d+(\.\d*)?\s*$/.test(loop[2])) found.push(i + 1);
   });
   return found;
+}
+
+// The line where a syntax error's cause usually is: the last line of code before `line`, where a
+// missing ';' leaves the compiler to complain on the next one. Blank lines, comments, preprocessor
+// lines and the blocks of other parts than `part` (between their markers: the compiler never saw
+// another MODE's lines) are skipped.
+export function lineBefore(text, line, part) {
+  const lines = text.split('\n');
+  for (let i = line - 2; i >= 0; --i) {
+    const other = /^\s*\/\/ end of part (\d)$/.exec(lines[i]);
+    if (other && other[1] !== String(part)) {
+      const begin = new RegExp(`^\\s*// part ${other[1]}:`);
+      while (i > 0 && !begin.test(lines[i])) --i;
+      continue;
+    }
+    const code = lines[i].replace(/\/\/.*$/, '').trim();
+    if (code && !code.startsWith('#')) return i + 1;
+  }
+  return 0;
+}
+
+// The lines of part `part`'s blocks in a shader: between its "// part N: ..." and "// end of part N"
+// markers (the shaders' own; the listings mark the same lines).
+export function partLines(text, part) {
+  const lines = [];
+  let inside = false;
+  text.split('\n').forEach((line, i) => {
+    if (new RegExp(`^\\s*// part ${part}:`).test(line)) inside = true;
+    if (inside) lines.push(i + 1);
+    if (new RegExp(`^\\s*// end of part ${part}$`).test(line)) inside = false;
+  });
+  return lines;
 }
 
 const setErrors = StateEffect.define();
@@ -74,9 +108,18 @@ const errorGutter = gutter({
   lineMarkerChange: (update) => update.transactions.some((t) => t.effects.some((e) => e.is(setErrors))),
 });
 
+// The part's own lines, tinted as the listing marks them.
+const partField = StateField.define({
+  create: () => [],
+  update: (value) => value,
+  provide: (field) => EditorView.decorations.from(field, (lines) => (view) =>
+    Decoration.set(lines.filter((line) => line <= view.state.doc.lines)
+      .map((line) => Decoration.line({class: 'cm-part-line'}).range(view.state.doc.line(line).from)))),
+});
+
 // An editor in `parent` with `text`; onEdit(text) after each change, debounced by `delay` ms, and
-// onPending() at once.
-export function createEditor(parent, text, onEdit, onPending, delay = 400) {
+// onPending() at once. `marked`: the lines to tint (the part's own), the first of them scrolled to.
+export function createEditor(parent, text, onEdit, onPending, delay = 400, marked = []) {
   let timer = 0;
   const view = new EditorView({
     parent,
@@ -85,7 +128,7 @@ export function createEditor(parent, text, onEdit, onPending, delay = 400) {
       extensions: [
         // What an editor for a student needs: line numbers, undo, colouring, brackets; no completion.
         minimalSetup, lineNumbers(), highlightActiveLine(), highlightActiveLineGutter(), bracketMatching(),
-        indentOnInput(), cpp(), errorsField, errorGutter,
+        indentOnInput(), cpp(), errorsField, errorGutter, partField.init(() => marked),
         EditorView.updateListener.of((update) => {
           if (!update.docChanged) return;
           onPending();
@@ -95,6 +138,7 @@ export function createEditor(parent, text, onEdit, onPending, delay = 400) {
       ],
     }),
   });
+  if (marked.length) view.dispatch({effects: EditorView.scrollIntoView(view.state.doc.line(marked[0]).from, {y: 'start', yMargin: 40})});
   return {
     view,
     text: () => view.state.doc.toString(),
@@ -128,6 +172,7 @@ const STYLE = `
 .editor-compare canvas { width: 128px; height: auto; border-radius: 4px; }
 .editor-compare p { margin: 0; font-size: 0.88rem; }
 .cm-error-line { background: rgba(220, 40, 30, 0.14); }
+.cm-part-line { background: var(--accent-soft); }
 .cm-error-gutter .cm-gutterElement { padding: 0 2px; color: #d93025; cursor: help; }
 `;
 let styled = false;
@@ -143,8 +188,9 @@ function addStyle() {
 //   page.alert(text) -> the page's alert over the picture ('' hides it)
 //   page.store(text) -> keeps the edits in this browser (null forgets them)
 //   page.compare()   -> a promise of {line, heat: ImageData} of this view against the reference, or {error}
-// `text` is what the editor starts with (the file, or the stored edits the reader asked back).
-export function openEditor({listing, path, original, text, page}) {
+// `text` is what the editor starts with (the file, or the stored edits the reader asked back);
+// `part` the part whose lines it opens at, tinted.
+export function openEditor({listing, path, original, text, page, part}) {
   addStyle();
   const box = document.createElement('div');
   box.className = 'editor';
@@ -174,23 +220,34 @@ export function openEditor({listing, path, original, text, page}) {
     warning.textContent = loops.length ? `Line ${loops.join(', ')}: a loop without a constant bound. A loop that ` +
       'never ends can freeze this tab; give it a fixed number of steps (for (int k = 0; k < 64; ++k)).' : '';
     const log = page.build(source);
-    const marked = editor.showErrors(errorLines(log));
-    status.textContent = log ? `Not built${marked ? ` (line ${[...errorLines(log).keys()].join(', ')})` : ''}: ` +
-      'the last program that built keeps drawing.' : 'Built: the picture shows your program.';
+    const errors = errorLines(log);
+    const marked = editor.showErrors(errors);
+    // A syntax error is often the line before's: a missing ';' is reported where the next line starts.
+    const [first, message] = [...errors][0] ?? [];
+    const before = first && /syntax error/i.test(message) ? lineBefore(source, first, part) : 0;
+    status.textContent = log ? `Not built${marked ? ` (line ${[...errors.keys()].join(', ')})` : ''}: ` +
+      (before ? `the cause may be on line ${before}, the last line of code before it (a missing ; shows on the next line). ` : '') +
+      'The last program that built keeps drawing.' : 'Built: the picture shows your program.';
     status.className = log ? 'editor-status error' : 'editor-status';
+    built = !log;
+    if (!built) result.hidden = true;  // a comparison of the last program that built is stale
     page.alert(log);
     return !log;
   };
+  let built = true;
   const editor = createEditor(host, text, build, () => {
     status.textContent = 'Editing…';
     status.className = 'editor-status';
-  });
+    result.hidden = true;  // the comparison was of the text before this edit
+  }, 400, partLines(original, part));
   button('Reset', () => {
     editor.setText(original);
     page.store(null);
     editor.showErrors(new Map());
     page.reset();
     page.alert('');
+    built = true;
+    result.hidden = true;
     status.textContent = 'Back to the original file.';
     status.className = 'editor-status';
   });
@@ -206,9 +263,17 @@ export function openEditor({listing, path, original, text, page}) {
   result.hidden = true;
   const heat = document.createElement('canvas');
   const line = document.createElement('p');
-  result.append(heat, line);
+  const words = document.createElement('div');
+  words.append(line, heatKey());
+  result.append(heat, words);
   button('Compare with the reference', async () => {
     result.hidden = false;
+    if (!built) {  // not the last program that built, in silence: the reader's text is what they see
+      heat.hidden = true;
+      line.textContent = 'Not compared: your program does not build. Fix the marked line first ' +
+        '(the picture still shows the last program that built).';
+      return;
+    }
     line.textContent = 'Comparing…';
     const {error, heat: picture, line: text} = await page.compare().catch((failure) => ({error: failure.message}));
     line.textContent = error || text;

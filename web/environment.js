@@ -27,10 +27,9 @@ export async function comparePictures(reference, picture, width, height, view, n
   E.HEAPU8.set(picture, at + reference.length);
   const error = E.ccall('environment_compare', 'string', ['string', 'number', 'number', 'string'], [view, width, height, name]);
   if (error) throw new Error(error);
-  const [psnr, off, compared, pixels, matches, threshold] = E.ccall('environment_compare_line', 'string', [], []).split(' ');
+  const figures = JSON.parse(E.ccall('environment_comparison', 'string', [], []));
   const heat = E._environment_heat_map();
-  return {psnr: psnr === 'inf' ? Infinity : Number(psnr), off: Number(off), compared: Number(compared), pixels: Number(pixels),
-          matches: matches === '1', threshold: Number(threshold),
+  return {...figures, psnr: figures.psnr ?? Infinity,
           heat: new ImageData(new Uint8ClampedArray(E.HEAPU8.slice(heat, heat + width * height * 4)), width, height)};
 }
 
@@ -92,7 +91,7 @@ function put(E, bytes) {
 }
 
 // One file as the whole environment: checked from its header (the kind by its aspect, the sizes
-// and the budget in `limits`, "MAX_CUBE_FACE MAX_TEXTURE BYTES"), decoded and converted into six
+// and the budget in `limits`, the page's envmap_environment_limits), decoded and converted into six
 // faces. `progress` hears of the download and of the conversion, whose time it is told.
 export async function convertFile(url, bytes, limits, progress) {
   const E = await module();
@@ -100,10 +99,10 @@ export async function convertFile(url, bytes, limits, progress) {
   progress(`Converting ${url}…`);
   await new Promise((resolve) => setTimeout(resolve, 0));  // the message is shown first
   const start = performance.now();
-  const [maxFace, maxTexture, bytesLeft] = limits.split(' ').map(Number);
-  const kind = E.ccall('environment_convert', 'string', ['number', 'string', 'number', 'number', 'number'],
-                       [bytes.length, url, maxFace, maxTexture, bytesLeft]);
-  if (!/^(equirectangular|horizontal|vertical)/.test(kind)) throw new Error(kind);
+  const {maxCubeFace, maxTexture, bytesLeft} = JSON.parse(limits);
+  const {kind, error} = JSON.parse(E.ccall('environment_convert', 'string', ['number', 'string', 'number', 'number', 'number'],
+                                           [bytes.length, url, maxCubeFace, maxTexture, bytesLeft]));
+  if (error) throw new Error(error);
   const faces = takeFaces(E, url, 6);
   const milliseconds = Math.round(performance.now() - start);
   console.info(`envmap: ${url} (${kind}) converted into six ${faces[0].width}x${faces[0].width} faces in ${milliseconds} ms`);
@@ -115,8 +114,9 @@ export async function convertFile(url, bytes, limits, progress) {
 export async function decodeRadiance(url, bytes, flip, limits) {
   const E = await module();
   put(E, bytes);
+  const {maxCubeFace, maxTexture, bytesLeft} = JSON.parse(limits);
   const error = E.ccall('environment_decode', 'string', ['number', 'string', 'number', 'number', 'number', 'number'],
-                        [bytes.length, url, flip ? 1 : 0, ...limits.split(' ').map(Number)]);
+                        [bytes.length, url, flip ? 1 : 0, maxCubeFace, maxTexture, bytesLeft]);
   if (error) throw new Error(error);
   return takeFaces(E, url, 1)[0];
 }
@@ -139,14 +139,14 @@ export async function loadFiles(fileList, page) {
   if (!files.length) throw new Error(`${what}: no PNG, JPEG or .hdr image there`);
   if (files.length === 1) return convertFile(files[0].name, await fileBytes(files[0], page.progress), page.limits(), page.progress);
   const E = await module();
-  const [flip, ...names] = E.ccall('environment_match_faces', 'string', ['string', 'string'],
-                                   [files.map((file) => file.name).join('\n'), what]).split('\n');
-  if (flip.startsWith('!')) throw new Error(flip.slice(1));
+  const {flip, names, error} = JSON.parse(E.ccall('environment_match_faces', 'string', ['string', 'string'],
+                                                 [files.map((file) => file.name).join('\n'), what]));
+  if (error) throw new Error(error);
   let loaded = 0;
   page.progress(`Loading 0 / 6 faces from ${what}`);
   return Promise.all(names.map(async (name) => {
     const file = files.find((f) => f.name === name);
-    const face = await page.decodeFace(name, await fileBytes(file, () => {}), flip === '1');
+    const face = await page.decodeFace(name, await fileBytes(file, () => {}), flip);
     page.progress(`Loading ${++loaded} / 6 faces from ${what}`);
     return face;
   }));

@@ -32,6 +32,8 @@
   const progress = {faces: 0, normalMap: false};
   const hooks = {};  // what web/controls.js adds once it is in: environment(faces), dropped(transfer)
 
+  // Every message over the picture can be closed; the picture (or the last good one) is under it.
+  $('alert-close').onclick = () => ($('alert').hidden = true);
   function fail(message) {
     console.error(`envmap: ${message}`);
     body.dataset.state = 'error';
@@ -259,10 +261,11 @@
   // once (GET, kept for decoding), and as soon as one is found the other five are asked for too.
   // Resolves to that extension, or undefined.
   async function probeFirstLayout(folder) {
-    const urls = SITE.extensions.map((extension) => `${folder}/${SITE.firstLayout[0]}${extension}`);
+    const first = SITE.layouts[0].stems;
+    const urls = SITE.extensions.map((extension) => `${folder}/${first[0]}${extension}`);
     const found = (await Promise.all(urls.map((url) => fetchEarly(url).then((r) => r.ok, () => false)))).indexOf(true);
     urls.forEach((url, i) => i !== found && early.delete(url));
-    if (found >= 0) for (const stem of SITE.firstLayout.slice(1)) fetchEarly(`${folder}/${stem}${SITE.extensions[found]}`);
+    if (found >= 0) for (const stem of first.slice(1)) fetchEarly(`${folder}/${stem}${SITE.extensions[found]}`);
     return SITE.extensions[found];
   }
 
@@ -270,12 +273,7 @@
   // its first face is asked for (HEAD) with every extension at once (the first layout may have
   // been looked for already, by probeFirstLayout). The default sky's is known.
   async function findLayout(folder) {
-    const lines = call('envmap_layouts').split('\n');
-    const extensions = lines.pop().split(' ');
-    const layouts = lines.map((line) => {
-      const [flip, ...stems] = line.split(' ');
-      return {flip: Number(flip), stems};
-    });
+    const {layouts, extensions} = SITE;
     if (folder === SITE.cubemap) return {layout: layouts[0], extension: SITE.cubemapExtension};
     const probed = probe?.folder === folder && await probe.extension;
     if (probed) return {layout: layouts[0], extension: probed};
@@ -528,7 +526,7 @@
         folder = localPath(given.get('cubemap'), 'cubemap');  // checked again, and reported, below
       } catch {}
       // The default sky by name: its faces are known (findLayout does not look for them).
-      if (folder === SITE.cubemap) SITE.firstLayout.forEach((stem) => fetchEarly(`${folder}/${stem}${SITE.cubemapExtension}`));
+      if (folder === SITE.cubemap) SITE.layouts[0].stems.forEach((stem) => fetchEarly(`${folder}/${stem}${SITE.cubemapExtension}`));
       else if (folder && !SITE.oneFile.test(folder)) probe = {folder, extension: probeFirstLayout(folder)};
     }
     // The first frame compiles the shaders' stripped copies (shaders/first/); the files themselves,

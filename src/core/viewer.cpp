@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "options.hpp"
+#include "parse.hpp"
 
 namespace envmap {
 
@@ -23,19 +25,11 @@ void Viewer::set_frame(const Frame& frame) {
     redraw_ = true;
 }
 
-bool Viewer::set_part(int number) {
-    if (number < 1 || number > kPartCount) return false;
-    frame_.part = Part(number);
-    keep_valid(frame_, "part");  // a view the part has not goes back to the shaded one
-    redraw_ = true;
-    return true;
-}
+// The typed setters (the desktop's keys, the page's part buttons) take the same path as change().
+bool Viewer::set_part(int number) { return bool(change("part", std::to_string(number), OptionSyntax::CommandLine)); }
 
 bool Viewer::set_subdivisions(int level) {
-    if (level < kMinSubdivisions || level > kMaxSubdivisions) return false;
-    frame_.subdivisions = level;
-    redraw_ = true;
-    return true;
+    return bool(change("subdivisions", std::to_string(level), OptionSyntax::CommandLine));
 }
 
 void Viewer::set_animate(bool on) { animate_ = on; }
@@ -75,38 +69,16 @@ void Viewer::resize(int width, int height) {
     redraw_ = true;
 }
 
-bool Viewer::set_ior(float ior) {
-    if (!(ior >= kMinIor && ior <= kMaxIor)) return false;  // NaN too
-    frame_.ior = ior;
-    keep_valid(frame_, "ior");
-    redraw_ = true;
-    return true;
+// As text, the same value a slider or the address would give (format_number: to a thousandth).
+bool Viewer::set_number(const char* name, float value) {
+    return bool(change(name, format_number(value), OptionSyntax::CommandLine));  // NaN is no number: refused
 }
 
-bool Viewer::set_dispersion(float dispersion) {
-    if (!(dispersion >= 0.0f && dispersion <= kMaxDispersion)) return false;
-    frame_.dispersion = dispersion;
-    keep_valid(frame_, "dispersion");
-    redraw_ = true;
-    return true;
-}
-
-bool Viewer::set_roughness(float roughness) {
-    if (!(roughness >= 0.0f && roughness <= kMaxRoughness)) return false;
-    frame_.roughness = roughness;
-    redraw_ = true;
-    return true;
-}
-
-void Viewer::set_fresnel(bool on) {
-    frame_.fresnel = on;
-    redraw_ = true;
-}
-
-void Viewer::set_mipmaps(bool on) {
-    frame_.mipmaps = on;
-    redraw_ = true;
-}
+bool Viewer::set_ior(float ior) { return set_number("ior", ior); }
+bool Viewer::set_dispersion(float dispersion) { return set_number("dispersion", dispersion); }
+bool Viewer::set_roughness(float roughness) { return set_number("roughness", roughness); }
+void Viewer::set_fresnel(bool on) { static_cast<void>(change("fresnel", on ? "on" : "off", OptionSyntax::CommandLine)); }
+void Viewer::set_mipmaps(bool on) { static_cast<void>(change("mipmaps", on ? "on" : "off", OptionSyntax::CommandLine)); }
 
 bool Viewer::toggle_fresnel() {
     set_fresnel(!frame_.fresnel);

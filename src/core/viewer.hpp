@@ -93,6 +93,8 @@ public:
     void drawn() { redraw_ = false; }
 
 private:
+    bool set_number(const char* name, float value);
+
     Frame frame_;
     bool animate_ = false;
     bool redraw_ = true;  // nothing is drawn yet

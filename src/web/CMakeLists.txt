@@ -87,7 +87,7 @@ endforeach()
 # page loads only when asked for.
 add_custom_command(OUTPUT "${ENVMAP_SITE_DIR}/editor.js"
   COMMAND ${ENVMAP_NODE_EXECUTABLE} "${PROJECT_SOURCE_DIR}/web/bundle-editor.mjs" "${ENVMAP_SITE_DIR}/editor.js"
-    DEPENDS "${PROJECT_SOURCE_DIR}/web/editor.js" "${PROJECT_SOURCE_DIR}/web/bundle-editor.mjs"
+    DEPENDS "${PROJECT_SOURCE_DIR}/web/editor.js" "${PROJECT_SOURCE_DIR}/web/check.js" "${PROJECT_SOURCE_DIR}/web/bundle-editor.mjs"
             "${PROJECT_SOURCE_DIR}/package-lock.json"
     WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" VERBATIM)
 list(APPEND site_files "${ENVMAP_SITE_DIR}/editor.js")

@@ -18,6 +18,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/json.hpp"
 #include "core/compare.hpp"
 #include "core/cubemap.hpp"
 #include "core/environment.hpp"
@@ -68,24 +69,26 @@ EMSCRIPTEN_KEEPALIVE std::uint8_t* environment_buffer(int length) {
 
 // The file in the buffer as the whole environment: its header read and checked (the kind by its
 // aspect, the sides, the texture budget of `max_bytes` given the device's sizes) before it is
-// decoded, then converted. "" when done: environment_face(i) then has face i (GL order, rows in
-// GL's order), environment_face_size() its side and environment_hdr() whether it holds half floats.
+// decoded, then converted. JSON: {"kind": "equirectangular panorama"} when done (environment_face(i)
+// then has face i, GL order, rows in GL's order; environment_width() its side and environment_hdr()
+// whether it holds half floats), else {"error": "..."}.
 EMSCRIPTEN_KEEPALIVE const char* environment_convert(int length, const char* name, int max_cube_face,
                                                      int max_texture, double max_bytes) {
     cube_map = {};
+    const auto failed = [](const std::string& error) { return reply("{\"error\":" + json_string(error) + "}"); };
     const TextureLimits limits = device_limits(max_cube_face, max_texture, max_bytes);
     Result<ImageInfo> info = read_image_info(bytes(length), name);
-    if (!info) return reply(info.error());
+    if (!info) return failed(info.error());
     const bool hdr = is_radiance(bytes(length));
     Result<EnvironmentKind> kind = check_environment(*info, hdr ? 8 : 4, name, limits);
-    if (!kind) return reply(kind.error());
+    if (!kind) return failed(kind.error());
     Result<Image> image = decode_image(bytes(length), name);
     file = {};  // the decoded picture replaces the file's bytes
-    if (!image) return reply(image.error());
+    if (!image) return failed(image.error());
     Result<CubeMap> faces = unwrap_environment(*image, *kind, name, limits);
-    if (!faces) return reply(faces.error());
+    if (!faces) return failed(faces.error());
     cube_map = std::move(faces).value();
-    return reply(std::string(environment_kind_name(*kind)));
+    return reply("{\"kind\":" + json_string(environment_kind_name(*kind)) + "}");
 }
 
 // One face file in the buffer (a Radiance .hdr face of a folder), its header checked against the
@@ -124,16 +127,18 @@ EMSCRIPTEN_KEEPALIVE int environment_hdr() { return cube_map.faces[0].hdr(); }
 EMSCRIPTEN_KEEPALIVE void environment_release() { cube_map = {}; }
 
 // Files the reader dropped or chose (their names, one a line) as a cube map: the six of them that
-// make the faces, found by the same names as in a folder (match_cube_map_files). "FLIP NAME0 ...
-// NAME5" (GL order; FLIP 1 for the course's upside-down files), or "!" and why not.
+// make the faces, found by the same names as in a folder (match_cube_map_files). JSON:
+// {"flip": true|false, "names": [six names, GL order]} (flip for the course's upside-down files),
+// or {"error": "..."}.
 EMSCRIPTEN_KEEPALIVE const char* environment_match_faces(const char* names, const char* what) {
     std::vector<std::string> list;
     for (const std::string_view name : split(names, '\n')) list.emplace_back(name);
     Result<CubeMapFiles> files = match_cube_map_files(what, list);
-    if (!files) return reply("!" + files.error());
-    std::string text = files->layout->flip_rows ? "1" : "0";
-    for (const std::string& path : files->paths) text += "\n" + path.substr(std::string(what).size() + 1);
-    return reply(text);
+    if (!files) return reply("{\"error\":" + json_string(files.error()) + "}");
+    std::string text = std::string("{\"flip\":") + (files->layout->flip_rows ? "true" : "false") + ",\"names\":[";
+    for (std::size_t i = 0; i < files->paths.size(); ++i)
+        text += (i ? "," : "") + json_string(files->paths[i].substr(std::string(what).size() + 1));
+    return reply(text + "]}");
 }
 
 // Where web/environment.js writes two pictures of `width` x `height` to compare (RGBA, top row
@@ -146,9 +151,8 @@ EMSCRIPTEN_KEEPALIVE std::uint8_t* environment_pictures(int width, int height) {
 
 // The two pictures of the view `view` (the page's envmap_view_options: "--part=3 --size=... --eye=..."),
 // at the pictures' size, compared as envmap-render --compare does (the band at the silhouette left
-// out; `name` names the picture in messages). "" when compared: environment_compare_line has the
-// figures, "PSNR OFF_PERCENT COMPARED PIXELS MATCHES THRESHOLD" (PSNR "inf" when equal), and
-// environment_heat_map the differences (RGBA, top row first).
+// out; `name` names the picture in messages). "" when compared: environment_comparison has the
+// figures, and environment_heat_map the differences (RGBA, top row first).
 EMSCRIPTEN_KEEPALIVE const char* environment_compare(const char* view, int width, int height, const char* name) {
     if (pictures.size() != std::size_t(width) * height * 8) return reply(std::string(name) + ": no pixels");
     // The view's options are a command line ("--part=3 --size=..."): read as envmap-render reads one.
@@ -173,11 +177,15 @@ EMSCRIPTEN_KEEPALIVE const char* environment_compare(const char* view, int width
     heat_map = difference_map(reference, picture, mask);
     return reply({});
 }
-EMSCRIPTEN_KEEPALIVE const char* environment_compare_line() {
+// The last comparison's figures, JSON: {"psnr": dB (null when the pictures agree), "off": percent of
+// the compared pixels more than kOffLevels off, "compared": pixels, "pixels": all, "matches": bool,
+// "threshold": dB}.
+EMSCRIPTEN_KEEPALIVE const char* environment_comparison() {
     const Comparison& c = comparison;
-    return reply((std::isinf(c.psnr) ? std::string("inf") : format_number(float(c.psnr))) + " " +
-                 format_number(float(100.0 * c.off_share)) + " " + std::to_string(c.compared) + " " +
-                 std::to_string(c.pixels) + (c.matches ? " 1 " : " 0 ") + format_number(float(c.min_psnr)));
+    return reply("{\"psnr\":" + json_number(std::isinf(c.psnr) ? NAN : double(float(c.psnr))) +
+                 ",\"off\":" + json_number(float(100.0 * c.off_share)) + ",\"compared\":" + std::to_string(c.compared) +
+                 ",\"pixels\":" + std::to_string(c.pixels) + ",\"matches\":" + (c.matches ? "true" : "false") +
+                 ",\"threshold\":" + json_number(float(c.min_psnr)) + "}");
 }
 EMSCRIPTEN_KEEPALIVE const std::uint8_t* environment_heat_map() { return heat_map.rgba.data(); }
 // core/compare.hpp's kReferenceView: "--size=512x512 --eye=1.9,0.45,2.0 ...".

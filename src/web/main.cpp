@@ -414,26 +414,12 @@ EMSCRIPTEN_KEEPALIVE void envmap_reset_shader(int part) {
     page.viewer.invalidate();
 }
 
-// The cube-map folder layouts of the core, for the page to look for the same names as the native
-// build: a line "FLIP STEM0 ... STEM5" per layout in the core's order (FLIP 1 for the course's
-// upside-down files), then a line of the file extensions.
-EMSCRIPTEN_KEEPALIVE const char* envmap_layouts() {
-    std::string text;
-    for (const CubeMapLayout& layout : kCubeMapLayouts) {
-        text += layout.flip_rows ? "1" : "0";
-        for (const char* stem : layout.stems) text += std::string(" ") + stem;
-        text += "\n";
-    }
-    for (std::size_t i = 0; i < kImageExtensions.size(); ++i) text += (i ? " " : "") + std::string(kImageExtensions[i]);
-    return reply(text);
-}
-
-// What the environment module may make (web/environment.js): "MAX_CUBE_FACE MAX_TEXTURE BYTES",
-// the device's sides and the texture bytes left beside the normal map.
+// What the environment module may make (web/environment.js), JSON: {"maxCubeFace": N, "maxTexture": N,
+// "bytesLeft": N}, the device's sides and the texture bytes left beside the normal map.
 EMSCRIPTEN_KEEPALIVE const char* envmap_environment_limits() {
     const std::uint64_t left = page.limits.max_bytes - std::min(page.claimed[1], page.limits.max_bytes);
-    return reply(std::to_string(page.limits.device_max_cube_face) + " " + std::to_string(page.limits.device_max_texture) +
-                 " " + std::to_string(left));
+    return reply("{\"maxCubeFace\":" + std::to_string(page.limits.device_max_cube_face) + ",\"maxTexture\":" +
+                 std::to_string(page.limits.device_max_texture) + ",\"bytesLeft\":" + std::to_string(left) + "}");
 }
 
 // The controls: events for the viewer (core/viewer.hpp), the same as the desktop window's.

@@ -1,7 +1,8 @@
 // The core's data that the course page's JavaScript needs, written out at build time, so that
 // web/*.js has no copy of its own (src/web/CMakeLists.txt runs this with node):
-//   (no argument)  JSON for index.html's head, before the wasm is there: the first cube-map
-//                  layout's face names and the image extensions, in the core's order;
+//   (no argument)  JSON for index.html's head, before the wasm is there: the cube-map layouts
+//                  (each face's file stem, and whether the files are upside down) and the image
+//                  extensions, in the core's order;
 //   --module       constants.js, an ES module for the scripts loaded after the first frame
 //                  (controls.js, webgpu.js): the byte layout of core/draw.hpp's DrawDescription,
 //                  the shaders' MODE, TONEMAP and VIEW constants, the texture units, envmap.wgsl's
@@ -15,6 +16,7 @@
 
 #include "core/cubemap.hpp"
 #include "core/frame.hpp"
+#include "core/options.hpp"
 #include "core/sphere.hpp"
 #include "core/draw.hpp"
 #include "core/shader_interface.hpp"
@@ -25,9 +27,13 @@ namespace {
 using namespace envmap;
 
 void head_json() {
-    std::printf("{\"firstLayout\":[");
-    for (int face = 0; face < kFaceCount; ++face)
-        std::printf("%s\"%s\"", face ? "," : "", kCubeMapLayouts[0].stems[face]);
+    std::printf("{\"layouts\":[");
+    for (std::size_t i = 0; i < std::size(kCubeMapLayouts); ++i) {
+        std::printf("%s{\"flip\":%d,\"stems\":[", i ? "," : "", kCubeMapLayouts[i].flip_rows ? 1 : 0);
+        for (int face = 0; face < kFaceCount; ++face)
+            std::printf("%s\"%s\"", face ? "," : "", kCubeMapLayouts[i].stems[face]);
+        std::printf("]}");
+    }
     std::printf("],\"extensions\":[");
     for (std::size_t i = 0; i < kImageExtensions.size(); ++i)
         std::printf("%s\"%s\"", i ? "," : "", kImageExtensions[i]);
@@ -87,7 +93,15 @@ void module() {
         for (int c = 0; c < 3; ++c) std::printf("%02x", int(std::lround(std::clamp(colour[c], 0.0f, 1.0f) * 255.0f)));
         std::printf("'}");
     }
-    std::printf("];\nexport const TRIANGLES = [");
+    std::printf("];\n// The views by name, each with the parts that have it (view_allowed).\nexport const VIEWS = {");
+    for (int view = 0; view <= int(View::Uv); ++view) {
+        std::printf("%s%s: [", view ? ", " : "", view_name(View(view)));
+        const char* comma = "";
+        for (int part = 1; part <= kPartCount; ++part)
+            if (view_allowed(View(view), Part(part))) std::printf("%s%d", comma, part), comma = ", ";
+        std::printf("]");
+    }
+    std::printf("};\nexport const TRIANGLES = [");
     for (int level = kMinSubdivisions; level <= kMaxSubdivisions; ++level)
         std::printf("%s%d", level ? ", " : "", sphere_triangle_count(level));
     std::printf("];\n");

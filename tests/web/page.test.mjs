@@ -930,6 +930,64 @@ describe('the workbench as a student uses it', {timeout: 8 * TIMEOUT}, () => {
     await page.close();
   });
 
+  test('the editor opens at the part\'s lines; a missing ; points at its line; a stale comparison goes, and none of a program that does not build', async () => {
+    const page = await open('?part=3&animate=0&size=64x64&cubemap=test-data/random-0');
+    assert.equal(await state(page), 'ready', await alertText(page));
+    await page.locator('#part3 summary').click();
+    await page.locator('#part3 button', {hasText: 'Edit'}).click();
+    await page.locator('#part3 .cm-editor').waitFor({timeout: TIMEOUT});
+    // Part 3's block is tinted and in sight, not line 1.
+    const tinted = await page.locator('#part3 .cm-part-line').allTextContents();
+    assert.ok(tinted.some((line) => line.includes('environment(reflect(v_position - u_eye, normalize(v_normal)));')), tinted.join('\n'));
+    assert.ok(tinted.every((line) => !line.includes('rotate_to_normal')), 'only part 3\'s lines');
+    assert.ok(await page.locator('#part3 .cm-part-line').first().isVisible(), 'scrolled to the part\'s lines');
+    const scrolled = await page.locator('#part3 .cm-scroller').evaluate((scroller) => scroller.scrollTop);
+    assert.ok(scrolled > 0, `the editor opens at the part's lines, not at line 1 (scrollTop ${scrolled})`);
+    const original = await page.evaluate(() => window.envmap.editor.text());
+    const lines = original.split('\n');
+    const lookup = lines.findIndex((line) => line.includes('vec3 colour = environment(reflect(v_position - u_eye')) + 1;
+
+    // A comparison (of an edit that builds), then an edit: the figures of the text before it go.
+    await page.evaluate((text) => window.envmap.editor.setText(text), original.replace('void main() {', 'void main() {  // mine'));
+    await page.waitForFunction(() => document.querySelector('.editor-status').textContent.startsWith('Built'), null, {timeout: TIMEOUT});
+    const compare = page.locator('#part3 .editor-bar button', {hasText: 'Compare with the reference'});
+    await compare.click();
+    await page.waitForFunction(() => /: (matches|differs)$/.test(document.querySelector('#part3 .editor-compare p').textContent),
+                               null, {timeout: TIMEOUT});
+    assert.match(await page.locator('#part3 .heat-key').textContent(), /the same.*32 levels off.*64.*96 or more.*outline/);
+    // The ';' of part 3's lookup left out: the compiler names a later line; the status names this one.
+    await page.evaluate((text) => window.envmap.editor.setText(text),
+                        original.replace('normalize(v_normal)));\n', 'normalize(v_normal)))\n'));
+    await page.waitForFunction(() => document.querySelector('.editor-status').textContent.startsWith('Not built'), null, {timeout: TIMEOUT});
+    const status = await page.locator('.editor-status').textContent();
+    const reported = Number(/^Not built \(line (\d+)/.exec(status)[1]);
+    assert.ok(reported > lookup, `the compiler reports line ${reported}, after the lookup's line ${lookup}`);
+    assert.match(status, new RegExp(`the cause may be on line ${lookup}, the last line of code before it`));
+    assert.equal(await page.locator('#part3 .editor-compare').isHidden(), true, 'the comparison before the edit is gone');
+    await compare.click();
+    assert.match(await page.locator('#part3 .editor-compare p').textContent(), /^Not compared: your program does not build/);
+    // Reset: back to the file, no comparison left on screen.
+    await page.locator('#part3 .editor-bar button', {hasText: 'Reset'}).click();
+    assert.equal(await page.locator('#part3 .editor-compare').isHidden(), true);
+    assert.match(await page.locator('.editor-status').textContent(), /^Back to the original file/);
+    await page.close();
+  });
+
+  test('a message over the picture can be closed; the key hint is beside the picture and names the arrow keys', async () => {
+    const page = await open('?part=3&animate=0&size=64x64&cubemap=test-data/random-0&ior=9');
+    assert.equal(await state(page), 'error');
+    assert.match(await alertText(page), /ior: expected a number from 1 to 3/);
+    await page.locator('#alert-close').click();
+    assert.equal(await page.locator('#alert').isHidden(), true, 'Close hides it');
+    assert.equal(await page.locator('#alert-close').isHidden(), true, 'and its button');
+    const hint = await page.locator('#viewer .hint').textContent();
+    assert.match(hint, /arrow keys/);
+    assert.match(hint, /\+/);
+    const [caption, hintBox] = await Promise.all([page.locator('#caption').boundingBox(), page.locator('#viewer .hint').boundingBox()]);
+    assert.ok(hintBox.y - caption.y < 60, `the hint is just under the caption (${hintBox.y - caption.y}px)`);
+    await page.close();
+  });
+
   // The command line the section shows, as arguments for envmap-render (without its --output).
   const shownOptions = async (page) => (await page.locator('#reference-cli').textContent())
     .replace(/^envmap-render /, '').replace(/ --output reference\.png$/, '').split(' ');
