@@ -173,6 +173,13 @@ const STYLE = `
 .editor-compare p { margin: 0; font-size: 0.88rem; }
 .cm-error-line { background: rgba(220, 40, 30, 0.14); }
 .cm-part-line { background: var(--accent-soft); }
+/* While a shader is edited on a narrow screen the picture is far above the editor: a small copy of
+   it stays in the corner (the canvas itself, so it shows every build). */
+@media (max-width: 959px) {
+  body.editing .stage { position: fixed; right: 10px; bottom: 10px; width: min(40vw, 220px); z-index: 10;
+    box-shadow: 0 4px 18px rgb(0 0 0 / 35%); border: 2px solid var(--card); }
+  body.editing .stage #view { width: 100% !important; height: auto !important; }
+}
 .cm-error-gutter .cm-gutterElement { padding: 0 2px; color: #d93025; cursor: help; }
 `;
 let styled = false;
@@ -192,6 +199,7 @@ function addStyle() {
 // `part` the part whose lines it opens at, tinted.
 export function openEditor({listing, path, original, text, page, part}) {
   addStyle();
+  document.body.classList.add('editing');
   const box = document.createElement('div');
   box.className = 'editor';
   const bar = document.createElement('div');

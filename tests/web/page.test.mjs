@@ -988,6 +988,27 @@ describe('the workbench as a student uses it', {timeout: 8 * TIMEOUT}, () => {
     await page.close();
   });
 
+  test('on a phone, a small picture stays in sight while the shader is edited', async () => {
+    const page = await open('?part=3&animate=0&cubemap=test-data/random-0', {viewport: {width: 390, height: 844}});
+    assert.equal(await state(page), 'ready', await alertText(page));
+    await page.locator('#part3 summary').click();
+    await page.locator('#part3 button', {hasText: 'Edit'}).click();
+    await page.locator('#part3 .cm-editor').waitFor({timeout: TIMEOUT});
+    await page.locator('#part3 .editor-bar').scrollIntoViewIfNeeded();
+    const box = await page.locator('#view').boundingBox();
+    assert.ok(box.width >= 100 && box.width <= 240, `a small picture (${box.width}px wide)`);
+    assert.ok(box.y >= 0 && box.y + box.height <= 844 && box.x >= 0 && box.x + box.width <= 390, `in sight: ${JSON.stringify(box)}`);
+    const editor = await page.locator('#part3 .editor-bar').boundingBox();
+    assert.ok(editor.y >= 0 && editor.y < 844, 'beside the editor');
+    const before = await snapshot(page);
+    await page.evaluate(() => window.envmap.editor.setText(window.envmap.editor.text()
+      .replace('environment(reflect(v_position - u_eye, normalize(v_normal)))', 'environment(normalize(v_normal))')));
+    await page.waitForFunction(() => document.querySelector('.editor-status').textContent.startsWith('Built'), null, {timeout: TIMEOUT});
+    assert.ok(!(await snapshot(page)).equals(before), 'the small picture shows the edited program');
+    await page.screenshot({path: path.join(out, 'editor-phone.png')});
+    await page.close();
+  });
+
   // The command line the section shows, as arguments for envmap-render (without its --output).
   const shownOptions = async (page) => (await page.locator('#reference-cli').textContent())
     .replace(/^envmap-render /, '').replace(/ --output reference\.png$/, '').split(' ');
