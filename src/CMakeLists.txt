@@ -7,6 +7,7 @@ add_library(envmap_core STATIC
   core/decimal.cpp
   core/draw.cpp
   core/environment.cpp
+  core/face_files.cpp
   core/frame.cpp
   core/hdr.cpp
   core/image.cpp

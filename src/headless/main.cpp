@@ -1,10 +1,12 @@
 // envmap-render: draws one part of week 7 into a PNG, with no display and no GPU.
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "context.hpp"
 #include "core/compare.hpp"
 #include "core/exit.hpp"
+#include "core/face_files.hpp"
 #include "core/options.hpp"
 #include "gl/renderer.hpp"
 #include "native/assets.hpp"
@@ -36,11 +38,41 @@ void print_usage() {
                 "                       band left out is dim grey\n"
                 "  --min-psnr DB        with --compare: the PSNR a match needs, %g to %g (default %g;\n"
                 "                       %g for part 4, whose bumps make the normal map's filtering show)\n"
+                "  --export-faces DIR   write the environment (--cubemap) as six face files in DIR and\n"
+                "                       exit: PNG, or .hdr for HDR environments, for your own program\n"
+                "  --layout L           with --export-faces: course (cm_left.png ... cm_front.png, upside\n"
+                "                       down, as the course's code loads them with UNPACK_FLIP_Y; default),\n"
+                "                       posx, px or right\n"
                 "  --help               this text\n\n"
                 "Exit status: 0 done (with --compare: matches), 1 differs (--compare), 2 bad option,\n"
                 "3 bad input file (or a picture to compare of another size), 4 no GL context, 5 render failed.\n",
                 scene_options_help().c_str(), kOffLevels, kSilhouetteBand, kDifferenceMapWhite, kMinPsnrLowest,
                 kMinPsnrHighest, kDefaultMinPsnr, kBumpMirrorMinPsnr);
+}
+
+// --export-faces DIR: the environment's six faces as files of `layout` in DIR (made if missing), for
+// a student's own program; nothing is rendered.
+int export_faces(const SceneOptions& scene, const std::string& folder, const std::string& layout_name) {
+    const CubeMapLayout* layout = layout_named(layout_name);
+    if (!layout)
+        return fail(kExitBadOption, "--layout: expected " + std::string(kLayoutNames) + ", got \"" + layout_name + "\"");
+    Result<CubeMap> cube_map = load_cube_map(scene.cubemap.empty() ? default_cubemap_dir() : scene.cubemap);
+    if (!cube_map) return fail(kExitBadInput, cube_map.error());
+    Result<std::array<FaceFile, kFaceCount>> files = face_files(*cube_map, *layout);
+    if (!files) return fail(kExitBadInput, files.error());
+    std::error_code error;
+    std::filesystem::create_directories(folder, error);
+    if (error || !std::filesystem::is_directory(folder))
+        return fail(kExitBadInput, folder + ": cannot make the folder (" + (error ? error.message() : "not a folder") + ")");
+    std::string names;
+    for (const FaceFile& file : *files) {
+        if (Status written = write_file(folder + "/" + file.name, file.bytes); !written)
+            return fail(kExitBadInput, written.error());
+        names += (names.empty() ? "" : " ") + file.name;
+    }
+    std::printf("envmap-render: %s: %s (%dx%d, the %s layout%s)\n", folder.c_str(), names.c_str(), cube_map->size(),
+                cube_map->size(), layout_name.c_str(), layout->flip_rows ? ", upside down: load them with UNPACK_FLIP_Y" : "");
+    return kExitOk;
 }
 
 }  // namespace
@@ -52,6 +84,7 @@ int main(int argc, char** argv) {
     SceneOptions scene;
     std::string output;
     std::string compare, diff;  // --compare, --diff
+    std::string export_dir, layout_name;  // --export-faces, --layout
     double min_psnr = 0.0;  // --min-psnr, or the part's default
     bool min_psnr_given = false;
     Backend backend = Backend::OSMesa;
@@ -73,6 +106,10 @@ int main(int argc, char** argv) {
             if (!parsed) return fail(kExitBadOption, "--min-psnr: " + parsed.error());
             min_psnr = *parsed;
             min_psnr_given = true;
+        } else if (argument.name == "export-faces" || argument.name == "layout") {
+            if (!argument.has_value || argument.value.empty())
+                return fail(kExitBadOption, "--" + argument.name + ": missing value");
+            (argument.name == "layout" ? layout_name : export_dir) = argument.value;
         } else if (argument.name == "backend") {
             if (argument.value != "osmesa" && argument.value != "egl")
                 return fail(kExitBadOption, "--backend: expected osmesa or egl, got \"" + argument.value + "\"");
@@ -81,8 +118,14 @@ int main(int argc, char** argv) {
             return fail(kExitBadOption, "--" + argument.name + ": unknown option (see --help)");
         }
     }
+    if (!layout_name.empty() && export_dir.empty()) return fail(kExitBadOption, "--layout: needs --export-faces DIR");
+    if (!export_dir.empty()) {
+        if (!output.empty() || !compare.empty())
+            return fail(kExitBadOption, "--export-faces: writes the faces and nothing else (leave out --output and --compare)");
+        return export_faces(scene, export_dir, layout_name.empty() ? "course" : layout_name);
+    }
     if (output.empty() && compare.empty())
-        return fail(kExitBadOption, "--output: required (the PNG file to write), unless --compare is given");
+        return fail(kExitBadOption, "--output: required (the PNG file to write), unless --compare or --export-faces is given");
     if (compare.empty() && !diff.empty()) return fail(kExitBadOption, "--diff: needs --compare IMAGE.png");
     if (compare.empty() && min_psnr_given) return fail(kExitBadOption, "--min-psnr: needs --compare IMAGE.png");
     if (!compare.empty() && (output == compare || diff == compare))

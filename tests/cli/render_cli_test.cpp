@@ -487,5 +487,97 @@ TEST(RenderCliErrors, BadToneMapAndViewValues) {
     expect_failure(scene.args({"--exposure", "20"}), scene.output, {"--exposure: ", "from -16 to 16"});
 }
 
+// --- The faces for a student's own program (--export-faces) ---
+
+// The faces exported in each layout, loaded back by the same program (the course's upside down, as
+// the course's own code uploads them with UNPACK_FLIP_Y), draw exactly the source's picture.
+TEST(ExportFaces, EveryLayoutLoadsBackToTheSamePicture) {
+    const Scene scene(16);
+    const std::vector<std::string> view{"--part", "3", "--size", "48x48", "--eye=1.6,0.9,2.2", "--subdivisions", "4"};
+    auto render = [&](const std::string& cubemap, const std::string& output) {
+        std::vector<std::string> args = view;
+        args.insert(args.end(), {"--cubemap", cubemap, "--output", output});
+        const test::Completed run = run_render(args);
+        EXPECT_EQ(run.status, kExitOk) << describe(run);
+        return load_output(output);
+    };
+    const Image source = render(scene.cubemap, scene.dir.file("source.png"));
+    const struct {
+        const char* layout;
+        std::vector<const char*> files;
+    } cases[] = {
+        {"course", {"cm_left.png", "cm_right.png", "cm_top.png", "cm_bottom.png", "cm_back.png", "cm_front.png"}},
+        {"posx", {"posx.png", "negx.png", "posy.png", "negy.png", "posz.png", "negz.png"}},
+        {"px", {"px.png", "nx.png", "py.png", "ny.png", "pz.png", "nz.png"}},
+        {"right", {"right.png", "left.png", "top.png", "bottom.png", "front.png", "back.png"}},
+    };
+    for (const auto& c : cases) {
+        SCOPED_TRACE(c.layout);
+        const std::string folder = scene.dir.file(std::string("faces-") + c.layout);
+        const test::Completed run = run_render({"--cubemap", scene.cubemap, "--export-faces", folder, "--layout", c.layout});
+        ASSERT_EQ(run.status, kExitOk) << describe(run);
+        EXPECT_CONTAINS(run.out, folder + ": " + c.files[0]);
+        for (const char* file : c.files) EXPECT_TRUE(fs::exists(folder + "/" + file)) << file;
+        EXPECT_EQ(render(folder, folder + ".png").rgba, source.rgba) << "the same picture, byte for byte";
+    }
+    // The course's files are upside down: +X (cm_left.png) is the source's +X turned over.
+    Result<Image> left = load_image(scene.dir.file("faces-course") + "/cm_left.png");
+    Result<Image> posx = load_image(scene.face("posx"));
+    ASSERT_TRUE(left && posx);
+    Image turned = *posx;
+    flip_rows(turned);
+    for (std::size_t i = 0; i < turned.rgba.size(); i += 4)
+        for (int c = 0; c < 3; ++c) EXPECT_EQ(left->rgba[i + c], turned.rgba[i + c]) << i;
+}
+
+// An HDR environment comes out as .hdr faces, which draw its picture again within RGBE's rounding.
+TEST(ExportFaces, AnHdrEnvironmentGivesHdrFaces) {
+    TempDir dir;
+    const int side = 8;
+    std::vector<float> rgb(std::size_t(6 * side) * side * 3);
+    for (std::size_t i = 0; i < rgb.size(); ++i) rgb[i] = 0.05f + float((i * 7919) % 1000) / 250.0f;  // up to 4
+    const std::string strip = dir.file("strip.hdr");
+    test::write_file(strip, encode_hdr(6 * side, side, rgb, false));
+    const std::string folder = dir.file("faces");
+    const test::Completed run = run_render({"--cubemap", strip, "--export-faces", folder, "--layout", "posx"});
+    ASSERT_EQ(run.status, kExitOk) << describe(run);
+    EXPECT_TRUE(fs::exists(folder + "/negz.hdr"));
+    const std::vector<std::string> view{"--part", "2", "--size", "48x48", "--eye=1.6,0.9,2.2", "--exposure", "-2"};
+    auto render = [&](const std::string& cubemap, const std::string& output) {
+        std::vector<std::string> args = view;
+        args.insert(args.end(), {"--cubemap", cubemap, "--output", output});
+        const test::Completed drawn = run_render(args);
+        EXPECT_EQ(drawn.status, kExitOk) << describe(drawn);
+        return load_output(output);
+    };
+    const double db = test::psnr(render(strip, dir.file("strip.png")), render(folder, dir.file("faces.png")));
+    EXPECT_GE(db, 45.0);
+}
+
+TEST(ExportFaces, BadUseIsNamed) {
+    const Scene scene;
+    const std::string folder = scene.dir.file("faces");
+    struct Case {
+        std::vector<std::string> args;
+        int status;
+        std::vector<std::string> words;
+    };
+    const Case cases[] = {
+        {{"--layout", "course", "--output", scene.output}, kExitBadOption, {"--layout: needs --export-faces DIR"}},
+        {{"--export-faces", folder, "--layout", "cubemap"}, kExitBadOption,
+         {"--layout: expected course, posx, px or right, got \"cubemap\""}},
+        {{"--export-faces", folder, "--output", scene.output}, kExitBadOption, {"--export-faces: writes the faces and nothing else"}},
+        {{"--export-faces", folder, "--cubemap", scene.dir.file("nowhere")}, kExitBadInput, {"nowhere"}},
+        {{"--export-faces", scene.face("posx")}, kExitBadInput, {"posx.png: cannot make the folder"}},
+    };
+    for (const Case& c : cases) {
+        const test::Completed run = run_render(c.args);
+        EXPECT_EQ(run.status, c.status) << describe(run);
+        for (const std::string& word : c.words) EXPECT_CONTAINS(run.err, word);
+        EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << "one line: " << run.err;
+    }
+    EXPECT_FALSE(fs::exists(folder)) << "nothing made on a bad option";
+}
+
 }  // namespace
 }  // namespace envmap
