@@ -1,12 +1,13 @@
-// Bundles the page's shader editor (web/editor.js and CodeMirror 6 from node_modules) into one
-// minified ES module for the site. The page loads it only when a reader presses "Edit".
-//   node web/bundle-editor.mjs OUT.js
+// Bundles a page module with what it imports from node_modules into one minified ES module for the
+// site: the shader editor (web/editor.js and CodeMirror 6), loaded only when a reader presses
+// "Edit", and the faces' download (web/download.js and fflate), loaded only when asked for.
+//   node web/bundle-editor.mjs OUT.js [ENTRY.js]   (ENTRY: editor.js unless given)
 import path from 'node:path';
 import {fileURLToPath} from 'node:url';
 
-const out = process.argv[2];
+const [out, entry = 'editor.js'] = process.argv.slice(2);
 if (!out) {
-  console.error('usage: node web/bundle-editor.mjs OUT.js');
+  console.error('usage: node web/bundle-editor.mjs OUT.js [ENTRY.js]');
   process.exit(2);
 }
 let esbuild;
@@ -19,6 +20,6 @@ try {
 }
 const here = path.dirname(fileURLToPath(import.meta.url));
 await esbuild.build({
-  entryPoints: [path.join(here, 'editor.js')], bundle: true, minify: true, format: 'esm', target: 'es2020',
+  entryPoints: [path.join(here, entry)], bundle: true, minify: true, format: 'esm', target: 'es2020',
   outfile: out, legalComments: 'none', logLevel: 'warning',
 });

@@ -292,6 +292,34 @@ function copyButtons() {
   }
 }
 
+// "Download these faces": the environment in use as the course's cm_*.png (or .hdr) files, one .zip
+// (web/download.js, loaded then), for the student's own program.
+function wireDownload() {
+  const row = document.createElement('p');
+  const button = document.createElement('button');
+  button.type = 'button';
+  button.id = 'download-faces';
+  button.textContent = 'Download these faces';
+  const note = document.createElement('span');
+  note.className = 'hint-inline';
+  note.textContent = ' the cube map in use, as the course names its files (cm_left.png …, upside down, for ' +
+    'UNPACK_FLIP_Y), in one .zip';
+  button.addEventListener('click', async () => {
+    const faces = page.faces();
+    if (!faces) return (note.textContent = ' the faces are still loading');
+    note.textContent = ' making the .zip…';
+    try {
+      const {downloadFaces} = await import('./download.js');
+      const names = await downloadFaces(faces, environment, 'course');
+      note.textContent = ` ${names.join(', ')} in envmap-faces-course.zip`;
+    } catch (error) {
+      note.textContent = ` ${error.message}`;
+    }
+  });
+  row.append(button, note);
+  $('check-drop').before(row);
+}
+
 // "Check my picture": a dropped or chosen screenshot against the page's render (web/check.js).
 function wireCheck() {
   const zone = $('check-drop');
@@ -471,6 +499,7 @@ export function start(shell) {
   $('animate').checked = !!W.envmap_animating();
   wireControls();
   wireCheck();
+  wireDownload();
   showReferenceView();
   hooks.environment = showEnvironment;
   if (shell.faces()) showEnvironment(shell.faces());

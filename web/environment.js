@@ -38,6 +38,29 @@ export async function referenceView() {
   return (await module()).ccall('environment_reference_view', 'string', [], []);
 }
 
+// "Download these faces": the six faces the page draws with (main.js's: ImageBitmaps, or the module's
+// pixels), GL order and orientation, as the files of `layout` (course, posx, px, right) that the
+// core writes: [{name, bytes}], PNG or .hdr.
+export async function faceFiles(faces, layout) {
+  const E = await module();
+  faces.forEach((face, i) => {
+    const side = face.width, hdr = !!face.hdr;
+    const at = E._environment_face_buffer(i, side, hdr ? 1 : 0);
+    if (!at) throw new Error(`${face.url}: not enough memory for the faces`);
+    let pixels = face.pixels;
+    if (!pixels) {  // an ImageBitmap, already in GL orientation: its pixels as they are
+      const canvas = new OffscreenCanvas(side, side).getContext('2d', {willReadFrequently: true});
+      canvas.drawImage(face.image, 0, 0);
+      pixels = canvas.getImageData(0, 0, side, side, {colorSpace: 'srgb'}).data;
+    }
+    if (hdr) new Uint16Array(E.HEAPU8.buffer, at, side * side * 4).set(pixels);
+    else E.HEAPU8.set(pixels, at);
+  });
+  const {files, error} = JSON.parse(E.ccall('environment_face_files', 'string', ['string'], [layout]));
+  if (error) throw new Error(error);
+  return files.map(({name, at, length}) => ({name, bytes: E.HEAPU8.slice(at, at + length)}));
+}
+
 // All the bytes of a stream, telling `progress(text)` how far it is when it is large.
 async function readAll(stream, total, name, progress) {
   const reader = stream.getReader(), chunks = [];

@@ -91,6 +91,13 @@ add_custom_command(OUTPUT "${ENVMAP_SITE_DIR}/editor.js"
             "${PROJECT_SOURCE_DIR}/package-lock.json"
     WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" VERBATIM)
 list(APPEND site_files "${ENVMAP_SITE_DIR}/editor.js")
+# "Download these faces", with fflate (npm ci) for the .zip: loaded only when asked for.
+add_custom_command(OUTPUT "${ENVMAP_SITE_DIR}/download.js"
+  COMMAND ${ENVMAP_NODE_EXECUTABLE} "${PROJECT_SOURCE_DIR}/web/bundle-editor.mjs" "${ENVMAP_SITE_DIR}/download.js" download.js
+    DEPENDS "${PROJECT_SOURCE_DIR}/web/download.js" "${PROJECT_SOURCE_DIR}/web/bundle-editor.mjs"
+            "${PROJECT_SOURCE_DIR}/package-lock.json"
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" VERBATIM)
+list(APPEND site_files "${ENVMAP_SITE_DIR}/download.js")
 foreach(file envmap.vert envmap.frag prefilter.frag envmap.wgsl)
   envmap_copy_to_site("${PROJECT_SOURCE_DIR}/shaders/${file}" "shaders/${file}")
 endforeach()

@@ -12,18 +12,20 @@
 #include <emscripten/emscripten.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "core/json.hpp"
 #include "core/compare.hpp"
 #include "core/cubemap.hpp"
 #include "core/environment.hpp"
+#include "core/face_files.hpp"
 #include "core/hdr.hpp"
 #include "core/image.hpp"
+#include "core/json.hpp"
 #include "core/limits.hpp"
 #include "core/options.hpp"
 #include "core/parse.hpp"
@@ -38,6 +40,7 @@ std::string message;
 std::vector<std::uint8_t> pictures;  // the reference and the picture to compare, one after the other
 Comparison comparison;
 Image heat_map;
+std::array<FaceFile, kFaceCount> exported;  // the last faces given as files
 
 const char* reply(std::string text) {
     message = std::move(text);
@@ -188,6 +191,37 @@ EMSCRIPTEN_KEEPALIVE const char* environment_comparison() {
                  ",\"threshold\":" + json_number(float(c.min_psnr)) + "}");
 }
 EMSCRIPTEN_KEEPALIVE const std::uint8_t* environment_heat_map() { return heat_map.rgba.data(); }
+// "Download these faces": where web/environment.js writes face `face` (GL order, rows in GL's order:
+// RGBA8, or RGBA half floats if `hdr`) of `side` x `side`; null for a bad face or size.
+EMSCRIPTEN_KEEPALIVE void* environment_face_buffer(int face, int side, int hdr) {
+    if (face < 0 || face >= kFaceCount || side <= 0 || side > kMaxImageSide) return nullptr;
+    Image& image = cube_map.faces[face];
+    image = Image{side, side, {}, {}};
+    if (hdr) {
+        image.half.assign(std::size_t(side) * side * 4, 0);
+        return image.half.data();
+    }
+    image.rgba.assign(std::size_t(side) * side * 4, 0);
+    return image.rgba.data();
+}
+// The six faces written there as files of the layout named `layout` (face_files.hpp: course, posx,
+// px, right). JSON: {"files": [{"name": "cm_left.png", "at": pointer, "length": bytes}, ...]}, the
+// bytes staying until the next call; or {"error": "..."}.
+EMSCRIPTEN_KEEPALIVE const char* environment_face_files(const char* layout) {
+    const CubeMapLayout* named = layout_named(layout);
+    if (!named) return reply("{\"error\":" + json_string(std::string("layout: expected ") + kLayoutNames) + "}");
+    Result<std::array<FaceFile, kFaceCount>> files = face_files(cube_map, *named);
+    cube_map = {};
+    if (!files) return reply("{\"error\":" + json_string(files.error()) + "}");
+    exported = std::move(files).value();
+    std::string text = "{\"files\":[";
+    for (std::size_t i = 0; i < exported.size(); ++i)
+        text += std::string(i ? "," : "") + "{\"name\":" + json_string(exported[i].name) + ",\"at\":" +
+                std::to_string(reinterpret_cast<std::uintptr_t>(exported[i].bytes.data())) + ",\"length\":" +
+                std::to_string(exported[i].bytes.size()) + "}";
+    return reply(text + "]}");
+}
+
 // core/compare.hpp's kReferenceView: "--size=512x512 --eye=1.9,0.45,2.0 ...".
 EMSCRIPTEN_KEEPALIVE const char* environment_reference_view() { return kReferenceView; }
 

@@ -1009,6 +1009,34 @@ describe('the workbench as a student uses it', {timeout: 8 * TIMEOUT}, () => {
     await page.close();
   });
 
+  test('"Download these faces" gives the course\'s six files in one .zip, which draw the same picture natively', async () => {
+    const {unzipSync} = await import('fflate');
+    for (const [source, extension] of [['random-0', '.png'], ['random-hdr', '.hdr']]) {
+      const page = await open(`?part=3&animate=0&size=64x64&cubemap=test-data/${source}`);
+      assert.equal(await state(page), 'ready', await alertText(page));
+      const [download] = await Promise.all([page.waitForEvent('download', {timeout: TIMEOUT}),
+                                            page.locator('#download-faces').click()]);
+      assert.equal(download.suggestedFilename(), 'envmap-faces-course.zip');
+      const zip = unzipSync(readFileSync(await download.path()));
+      const names = ['cm_left', 'cm_right', 'cm_top', 'cm_bottom', 'cm_back', 'cm_front'].map((stem) => stem + extension);
+      assert.deepEqual(Object.keys(zip).sort(), [...names].sort());
+      const folder = path.join(out, `downloaded-${source}`);
+      mkdirSync(folder, {recursive: true});
+      for (const name of names) writeFileSync(path.join(folder, name), zip[name]);
+      const render = (cubemap, file) => {
+        execFileSync(RENDER, ['--part=3', '--size=64x64', '--eye=1.6,0.9,2.2', `--cubemap=${cubemap}`, `--output=${file}`]);
+        return readFileSync(file);
+      };
+      const mine = render(folder, path.join(out, `downloaded-${source}.png`));
+      const theirs = render(path.join(data, source), path.join(out, `source-${source}.png`));
+      const db = await psnrOf(page, mine, theirs);
+      console.log(`# downloaded ${source} faces against the source: ${db === Infinity ? 'identical' : `${db.toFixed(1)} dB`}`);
+      assert.ok(extension === '.png' ? db === Infinity : db >= 45, `${source}: ${db} dB`);
+      assert.match(await page.locator('#download-faces + .hint-inline').textContent(), /cm_left/);
+      await page.close();
+    }
+  });
+
   // The command line the section shows, as arguments for envmap-render (without its --output).
   const shownOptions = async (page) => (await page.locator('#reference-cli').textContent())
     .replace(/^envmap-render /, '').replace(/ --output reference\.png$/, '').split(' ');
