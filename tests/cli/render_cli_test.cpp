@@ -489,18 +489,21 @@ TEST(RenderCliErrors, BadToneMapAndViewValues) {
 
 // --- The faces for a student's own program (--export-faces) ---
 
+// `view` rendered with `cubemap` into `output`, read back.
+Image render_with(const std::vector<std::string>& view, const std::string& cubemap, const std::string& output) {
+    std::vector<std::string> args = view;
+    args.insert(args.end(), {"--cubemap", cubemap, "--output", output});
+    const test::Completed run = run_render(args);
+    EXPECT_EQ(run.status, kExitOk) << describe(run);
+    return load_output(output);
+}
+
 // The faces exported in each layout, loaded back by the same program (the course's upside down, as
 // the course's own code uploads them with UNPACK_FLIP_Y), draw exactly the source's picture.
 TEST(ExportFaces, EveryLayoutLoadsBackToTheSamePicture) {
     const Scene scene(16);
     const std::vector<std::string> view{"--part", "3", "--size", "48x48", "--eye=1.6,0.9,2.2", "--subdivisions", "4"};
-    auto render = [&](const std::string& cubemap, const std::string& output) {
-        std::vector<std::string> args = view;
-        args.insert(args.end(), {"--cubemap", cubemap, "--output", output});
-        const test::Completed run = run_render(args);
-        EXPECT_EQ(run.status, kExitOk) << describe(run);
-        return load_output(output);
-    };
+    auto render = [&](const std::string& cubemap, const std::string& output) { return render_with(view, cubemap, output); };
     const Image source = render(scene.cubemap, scene.dir.file("source.png"));
     const struct {
         const char* layout;
@@ -543,13 +546,7 @@ TEST(ExportFaces, AnHdrEnvironmentGivesHdrFaces) {
     ASSERT_EQ(run.status, kExitOk) << describe(run);
     EXPECT_TRUE(fs::exists(folder + "/negz.hdr"));
     const std::vector<std::string> view{"--part", "2", "--size", "48x48", "--eye=1.6,0.9,2.2", "--exposure", "-2"};
-    auto render = [&](const std::string& cubemap, const std::string& output) {
-        std::vector<std::string> args = view;
-        args.insert(args.end(), {"--cubemap", cubemap, "--output", output});
-        const test::Completed drawn = run_render(args);
-        EXPECT_EQ(drawn.status, kExitOk) << describe(drawn);
-        return load_output(output);
-    };
+    auto render = [&](const std::string& cubemap, const std::string& output) { return render_with(view, cubemap, output); };
     const double db = test::psnr(render(strip, dir.file("strip.png")), render(folder, dir.file("faces.png")));
     EXPECT_GE(db, 45.0);
 }
