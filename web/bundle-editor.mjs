@@ -22,4 +22,5 @@ const here = path.dirname(fileURLToPath(import.meta.url));
 await esbuild.build({
   entryPoints: [path.join(here, entry)], bundle: true, minify: true, format: 'esm', target: 'es2020',
   outfile: out, legalComments: 'none', logLevel: 'warning',
+  external: ['./constants.js'],  // the site's, written at build time: imported as it is
 });

@@ -1,6 +1,8 @@
 // "Check my picture": the reader's screenshot against the page's own render of the same view,
 // compared in C++ by the environment module (core/compare.hpp, as envmap-render --compare does). Loaded when a picture is
 // chosen or dropped; the picture never leaves the page.
+import {FAIR_SUBDIVISIONS} from './constants.js';
+
 const toImageData = (rgba, width, height) => new ImageData(new Uint8ClampedArray(rgba), width, height);
 
 // The heat map's colour key (core/compare.hpp's difference_map: each pixel's largest channel
@@ -43,10 +45,21 @@ export async function checkPicture(file, {renderView, environment, call, $}) {
   bitmap.close();
   const yours = scratch.getImageData(0, 0, width, height);
   const {comparePictures} = await environment();
-  const {psnr, off, compared, pixels, matches, threshold, heat} =
-    await comparePictures(reference, yours.data, width, height, call('envmap_view_options'), name);
+  const view = call('envmap_view_options');
+  let best = {...await comparePictures(reference, yours.data, width, height, view, name), reference, level: 0};
+  // A correct picture of a coarser sphere differs inside the outline too: the reference at the levels
+  // a student's sphere may have (core/compare.hpp's kFairSubdivisions), the closest one deciding.
+  const current = Number(call('envmap_get', 'subdivisions'));
+  for (const level of FAIR_SUBDIVISIONS) {
+    if (best.matches || level === current) continue;
+    const other = renderView(width, height, 0, level);
+    if (typeof other === 'string') break;
+    const closer = await comparePictures(other, yours.data, width, height, view, name);
+    if (closer.psnr > best.psnr) best = {...closer, reference: other, level};
+  }
+  const {psnr, off, compared, pixels, matches, threshold, heat, level} = best;
   paint($('check-yours'), yours);
-  paint($('check-reference'), toImageData(reference, width, height));
+  paint($('check-reference'), toImageData(best.reference, width, height));
   paint($('check-heat'), heat);
   const caption = $('check-heat').nextElementSibling;
   if (!caption.querySelector('.heat-key')) caption.append(heatKey());
@@ -56,7 +69,8 @@ export async function checkPicture(file, {renderView, environment, call, $}) {
   const left = (100 * (1 - compared / pixels)).toFixed(1);
   const verdict = $('check-verdict');
   verdict.textContent = `${name}: ${db} PSNR, ${share}% of pixels more than 8 levels off ` +
-    `(${left}% left out along the outline; a match needs ${threshold} dB): ${matches ? 'matches' : 'differs'}`;
+    `(${left}% left out along the outline; a match needs ${threshold} dB` +
+    `${level ? `; the reference's sphere at subdivision ${level}` : ''}): ${matches ? 'matches' : 'differs'}`;
   verdict.className = matches ? 'verdict' : 'verdict differs';
   verdict.hidden = false;
   return verdict.textContent;

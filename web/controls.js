@@ -10,9 +10,10 @@ const body = document.body;
 const sentence = (words) => words.charAt(0).toUpperCase() + words.slice(1);
 
 // The current view at `width` x `height` drawn offscreen, by the files' program (`edited` 0) or the
-// reader's edited one (1): RGBA, top row first, or the reason it cannot be drawn.
-function renderView(width, height, edited) {
-  const error = call('envmap_render_view', width, height, edited);
+// reader's edited one (1), its sphere at `subdivisions` (the view's when not given): RGBA, top row
+// first, or the reason it cannot be drawn.
+function renderView(width, height, edited, subdivisions = -1) {
+  const error = call('envmap_render_view', width, height, edited, subdivisions);
   if (error) return error;
   const at = W.envmap_pixels();
   return page.heap().slice(at, at + width * height * 4);

@@ -161,11 +161,13 @@ std::string comparison_line(const Comparison& c) {
     char psnr[32];
     if (std::isinf(c.psnr)) std::snprintf(psnr, sizeof psnr, "inf");
     else std::snprintf(psnr, sizeof psnr, "%.2f", c.psnr);
-    char line[256];
+    char level[64] = "";
+    if (c.subdivisions) std::snprintf(level, sizeof level, "; the reference's sphere at subdivision %d", c.subdivisions);
+    char line[320];
     std::snprintf(line, sizeof line, "PSNR %s dB, %.2f%% of pixels more than %d levels off (%.1f%% left out at the "
-                  "silhouette; threshold %g dB): %s",
+                  "silhouette; threshold %g dB%s): %s",
                   psnr, 100.0 * c.off_share, kOffLevels,
-                  c.pixels ? 100.0 * double(c.pixels - c.compared) / double(c.pixels) : 0.0, c.min_psnr,
+                  c.pixels ? 100.0 * double(c.pixels - c.compared) / double(c.pixels) : 0.0, c.min_psnr, level,
                   c.matches ? "matches" : "differs");
     return line;
 }

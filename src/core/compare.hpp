@@ -48,6 +48,13 @@ double silhouette_distance(const Frame& frame, double px, double py);
 // `band` pixels of the silhouette (silhouette_distance <= band).
 std::vector<std::uint8_t> comparison_mask(const Frame& frame, double band = kSilhouetteBand);
 
+// A correct picture of a coarser sphere differs inside the outline too: its flat triangles move the
+// reflections (part 3 of the reference view, drawn at level 4 against the reference at 6: 31.9 dB;
+// at 5: 40.3 dB). When a picture differs from the reference at the view's level, the reference is
+// drawn again at each of these levels, the student's mesh being the course's subdivided
+// tetrahedron, and the closest one decides; the threshold stays as it is.
+constexpr int kFairSubdivisions[] = {4, 5, 6, 7, 8};
+
 struct Comparison {
     double psnr = 0.0;           // dB over R, G and B of the compared pixels; +infinity when they agree
     double off_share = 0.0;      // of the compared pixels, the share with a channel more than kOffLevels off
@@ -56,6 +63,7 @@ struct Comparison {
     std::size_t pixels = 0;      // all pixels
     double min_psnr = kDefaultMinPsnr;
     bool matches = false;        // psnr >= min_psnr
+    int subdivisions = 0;        // the level the reference's sphere was drawn at, when not the view's (0)
 };
 
 // Fails, naming both sizes, unless `picture` (named `name`, e.g. its file) is width x height.

@@ -177,10 +177,25 @@ int main(int argc, char** argv) {
     Result<Comparison> comparison =
         compare_pictures(render, picture, mask, compare, min_psnr_given ? min_psnr : default_min_psnr(frame.part));
     if (!comparison) return fail(kExitBadOption, comparison.error());
+    // Differs at the view's level: the reference at the levels a student's sphere may have instead.
+    Image reference = render;
+    for (int level : kFairSubdivisions) {
+        if (comparison->matches || level == frame.subdivisions) continue;
+        Frame coarser = frame;
+        coarser.subdivisions = level;
+        renderer->draw(renderer->describe(coarser));
+        Image other = read_pixels(frame.width, frame.height);
+        Result<Comparison> closer = compare_pictures(other, picture, mask, compare, comparison->min_psnr);
+        if (closer && closer->psnr > comparison->psnr) {
+            comparison = closer;
+            comparison->subdivisions = level;
+            reference = std::move(other);
+        }
+    }
     if (!output.empty())
-        if (Status written = write_png(output, render); !written) return fail(kExitBadInput, written.error());
+        if (Status written = write_png(output, reference); !written) return fail(kExitBadInput, written.error());
     if (!diff.empty())
-        if (Status written = write_png(diff, difference_map(render, picture, mask)); !written)
+        if (Status written = write_png(diff, difference_map(reference, picture, mask)); !written)
             return fail(kExitBadInput, written.error());
     std::printf("%s\n", comparison_line(*comparison).c_str());
     return comparison->matches ? kExitOk : kExitDiffers;

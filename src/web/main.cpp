@@ -375,14 +375,16 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_view_options() {
 
 // The current view at `width` x `height`, drawn offscreen by the files' program (`edited` 0) or by
 // the reader's edited one of its part (1), for the picture check and the editor's live check
-// (compared by the environment module): "" when drawn, and envmap_pixels() has it (RGBA, top row
-// first), else why not.
-EMSCRIPTEN_KEEPALIVE const char* envmap_render_view(int width, int height, int edited) {
+// (compared by the environment module), its sphere at `subdivisions` (the view's if out of range:
+// the check draws the reference at compare.hpp's kFairSubdivisions too): "" when drawn, and
+// envmap_pixels() has it (RGBA, top row first), else why not.
+EMSCRIPTEN_KEEPALIVE const char* envmap_render_view(int width, int height, int edited, int subdivisions) {
     if (!ready()) return reply("The page is still loading; check your picture once the view is drawn.");
     if (width <= 0 || height <= 0 || width > kMaxFramebufferSide || height > kMaxFramebufferSide)
         return reply(size_text(width, height) + " is larger than any picture this page draws");
     Frame frame = page.viewer.frame();
     frame.width = width, frame.height = height;
+    if (subdivisions >= kMinSubdivisions && subdivisions <= kMaxSubdivisions) frame.subdivisions = subdivisions;
     std::optional<Renderer>& mine = page.edited[int(frame.part)];
     if (edited && !mine) return reply("This part draws with the file's own shader: nothing to compare.");
     Result<Image> view = render_offscreen(edited ? *mine : *page.renderer, frame);

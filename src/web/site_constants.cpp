@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "core/compare.hpp"
 #include "core/cubemap.hpp"
 #include "core/frame.hpp"
 #include "core/options.hpp"
@@ -81,6 +82,9 @@ void module() {
     for (std::size_t i = 0; i < std::size(kBackgroundQuad); ++i) std::printf("%s%g", i ? ", " : "", double(kBackgroundQuad[i]));
     std::printf("];\n");
     std::printf("export const GLOSSY_LEVELS = %d;\n", kGlossyLevels);
+    std::printf("// The levels the picture check draws the reference at too (core/compare.hpp).\nexport const FAIR_SUBDIVISIONS = [");
+    for (std::size_t i = 0; i < std::size(kFairSubdivisions); ++i) std::printf("%s%d", i ? ", " : "", kFairSubdivisions[i]);
+    std::printf("];\n");
     // The parts (indexed by number: PARTS[0] is none), the face view's legend (face_label and
     // face_view_colour, GL order) and the sphere's triangles per subdivision level.
     std::printf("export const PARTS = [null");

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <random>
+#include <regex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -56,20 +57,25 @@ Frame frame_of(const Options& scene) {
 // The line of a comparison: "PSNR 41.27 dB, 0.35% of pixels more than 8 levels off (...): matches".
 struct Line {
     double psnr = -1.0, off_percent = -1.0, left_out_percent = -1.0, threshold = -1.0;
+    int subdivisions = 0;  // the level the reference was drawn at, when the line names one
     std::string verdict;
 };
 
 Line parse_line(const std::string& out) {
     Line line;
     EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << "one line on stdout:\n" << out;
-    char psnr[16] = {}, verdict[16] = {};
-    const int fields = std::sscanf(out.c_str(),
-                                   "PSNR %15s dB, %lf%% of pixels more than 8 levels off (%lf%% left out at the "
-                                   "silhouette; threshold %lf dB): %15s",
-                                   psnr, &line.off_percent, &line.left_out_percent, &line.threshold, verdict);
-    EXPECT_EQ(fields, 5) << "not a comparison line: " << out;
-    line.psnr = std::string(psnr) == "inf" ? INFINITY : std::atof(psnr);
-    line.verdict = verdict;
+    static const std::regex format(R"(^PSNR (inf|[\d.]+) dB, ([\d.]+)% of pixels more than 8 levels off \(([\d.]+)% left )"
+                                   R"(out at the silhouette; threshold ([\d.]+) dB(?:; the reference's sphere at )"
+                                   R"(subdivision (\d))?\): (matches|differs)\n$)");
+    std::smatch m;
+    EXPECT_TRUE(std::regex_match(out, m, format)) << "not a comparison line: " << out;
+    if (m.empty()) return line;
+    line.psnr = m[1] == "inf" ? INFINITY : std::stod(m[1]);
+    line.off_percent = std::stod(m[2]);
+    line.left_out_percent = std::stod(m[3]);
+    line.threshold = std::stod(m[4]);
+    line.subdivisions = m[5].matched ? std::stoi(m[5]) : 0;
+    line.verdict = m[6];
     return line;
 }
 
@@ -257,6 +263,26 @@ TEST(CompareCli, CpuReferenceOfEveryPartMatchesWithARandomCubeMapOffCentre) {
 }
 
 // --- Differs: real mistakes ---
+
+// A correct picture of a coarser sphere (the course's own mesh at subdivision 4 or 5) matches the
+// reference view at 6: the reference is drawn again at those levels when the first comparison
+// differs. A level-3 sphere still differs. (The wrong pictures below still differ, with it.)
+TEST(CompareCli, ACoarserSphereMatchesTheReferenceViewAtSix) {
+    TempDir dir;
+    for (int n = 1; n <= 4; ++n) {
+        for (int level : {3, 4, 5}) {
+            const std::string what = "part " + std::to_string(n) + " at subdivision " + std::to_string(level);
+            const std::string picture = dir.file("coarse.png");
+            Options own = part(n) + kReadmeView;
+            own[own.size() - 1] = std::to_string(level);  // --subdivisions, the view's last option
+            ASSERT_EQ(own[own.size() - 2], "--subdivisions");
+            const test::Completed drawn = run_render(own + Options{"--output", picture});
+            ASSERT_EQ(drawn.status, kExitOk) << describe(drawn);
+            const Line line = compare(part(n) + kReadmeView + Options{"--compare", picture}, level >= 4 ? kExitOk : kExitDiffers, what);
+            if (level >= 4) EXPECT_TRUE(line.subdivisions == 0 || line.subdivisions == level) << what;
+        }
+    }
+}
 
 TEST(CompareCli, TwoFacesSwappedDiffer) {
     TempDir dir;

@@ -1037,6 +1037,23 @@ describe('the workbench as a student uses it', {timeout: 8 * TIMEOUT}, () => {
     }
   });
 
+  test('"Check your own solution": a coarser sphere (subdivision 4) matches the reference view at 6, a level-3 one differs', async () => {
+    const page = await open('?part=3&animate=0&size=128x128&cubemap=test-data/random-0');
+    assert.equal(await state(page), 'ready', await alertText(page));
+    await page.locator('#use-reference-view').click();
+    await page.waitForFunction(() => /--size=512x512/.test(document.getElementById('reference-cli').textContent), null, {timeout: TIMEOUT});
+    const options = (await page.locator('#reference-cli').textContent()).replace(/^envmap-render /, '').replace(/ --output reference\.png$/, '').split(' ');
+    for (const [level, verdict] of [[4, /; the reference's sphere at subdivision 4\): matches$/], [3, /: differs$/]]) {
+      const picture = path.join(out, `check-subdivision-${level}.png`);
+      execFileSync(RENDER, [...options.filter((word) => !word.startsWith('--subdivisions=')), `--subdivisions=${level}`,
+                            `--cubemap=${path.join(data, 'random-0')}`, `--output=${picture}`]);
+      const text = await dropPicture(page, picture, `level-${level}.png`);
+      console.log(`# check, a sphere at subdivision ${level}: ${text}`);
+      assert.match(text, verdict);
+    }
+    await page.close();
+  });
+
   // The command line the section shows, as arguments for envmap-render (without its --output).
   const shownOptions = async (page) => (await page.locator('#reference-cli').textContent())
     .replace(/^envmap-render /, '').replace(/ --output reference\.png$/, '').split(' ');
