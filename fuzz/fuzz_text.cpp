@@ -168,6 +168,17 @@ void apply_all(const std::vector<Argument>& arguments, OptionSyntax syntax) {
     Status valid = validate_scene(scene, syntax);
     if (!valid) return check_message(valid.error(), syntax == OptionSyntax::CommandLine ? "--" : "");
     check_scene(scene);
+    // The same words again as a slider or a key would give them, one by one, to a valid scene: the
+    // interactive path (keep_valid, then validate_scene) keeps it valid, or refuses and leaves it.
+    for (const Argument& argument : arguments) {
+        SceneOptions before = scene;
+        Status changed = change_option(scene, argument.name, argument.value, Change::Interactive, syntax);
+        if (!changed) {
+            check_message(changed.error(), syntax == OptionSyntax::CommandLine ? "--" : "");
+            check(view_options(scene) == view_options(before), "a refused change left the scene changed");
+        }
+        check_scene(scene);
+    }
 }
 
 void command_line(std::string_view text) {

@@ -213,7 +213,7 @@ Status change_option(SceneOptions& options, std::string_view name, std::string_v
     SceneOptions changed = options;
     Result<bool> applied = apply_scene_option(Argument{std::string(name), std::string(value), true}, changed, syntax);
     if (!applied) return Error{applied.error()};
-    if (!*applied) return Error{option_name(name, syntax) + ": not a setting of the view"};
+    if (!*applied) return Error{option_name(printable(name), syntax) + ": not a setting of the view"};
     if (how == Change::Interactive) keep_valid(changed.frame, name);
     if (Status valid = validate_scene(changed, syntax); !valid) return valid;
     options = std::move(changed);

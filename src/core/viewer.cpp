@@ -11,7 +11,7 @@ namespace envmap {
 
 Status Viewer::change(std::string_view name, std::string_view value, OptionSyntax syntax) {
     if (const OptionSpec* option = find_option(name); option && option->kind == OptionKind::Path)
-        return Error{option_name(name, syntax) + ": not a setting of the view"};
+        return Error{option_name(option->name, syntax) + ": not a setting of the view"};
     SceneOptions scene;
     scene.frame = frame_;
     if (Status changed = change_option(scene, name, value, Change::Interactive, syntax); !changed) return changed;

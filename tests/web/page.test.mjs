@@ -1391,8 +1391,10 @@ describe('the WebGPU twin (backend=webgpu)', {timeout: 30 * TIMEOUT}, () => {
     const before = await snapshot(page), fetched = page.requested.length;
     for (let round = 1; round <= 2; ++round) {
       await page.evaluate(() => window.envmap.device().destroy());
-      await page.waitForFunction(() => document.body.dataset.state === 'restoring', null, {timeout: TIMEOUT});
-      assert.match(await page.locator('#progress').textContent(), /WebGPU device was lost \(destroyed/);
+      // The state and its message read together: a second restoring can be over before a later read.
+      const restoring = await page.waitForFunction(() => document.body.dataset.state === 'restoring' &&
+                                                         document.getElementById('progress').textContent, null, {timeout: TIMEOUT});
+      assert.match(await restoring.jsonValue(), /WebGPU device was lost \(destroyed/);
       await page.waitForFunction(() => document.body.dataset.state !== 'restoring', null, {timeout: TIMEOUT});
       assert.equal(await state(page), 'ready', await alertText(page));
       assert.ok((await snapshot(page)).equals(before), `round ${round}: the same picture`);
