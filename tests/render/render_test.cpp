@@ -567,16 +567,20 @@ TEST(Mipmaps, OnAMinifiedCheckerOnSmoothsTowardsTheMeanAndOffSparkles) {
 // more, a part whose block is broken fails when it is first drawn (and says which), and
 // reload_shaders checks every program at once.
 
-ShaderSources broken_in_glass_block() {
+// The project's shaders with `line` of envmap.frag replaced by `replacement`.
+ShaderSources edited_fragment(const std::string& line, const std::string& replacement) {
     Result<ShaderSources> shaders = load_shaders();
     EXPECT_TRUE(shaders) << shaders.error();
-    ShaderSources broken = *shaders;
-    const std::string line = "vec3 reflected = environment(reflect(i, n));";
-    const std::size_t at = broken.fragment.text.find(line);
-    EXPECT_NE(at, std::string::npos) << "the glass block changed: update this test";
-    if (at != std::string::npos)
-        broken.fragment.text.replace(at, line.size(), "vec3 reflected = environment(reflect(i, n)) + this_is_not_glsl;");
-    return broken;
+    ShaderSources edited = *shaders;
+    const std::size_t at = edited.fragment.text.find(line);
+    EXPECT_NE(at, std::string::npos) << "envmap.frag no longer has: " << line << " (update this test)";
+    if (at != std::string::npos) edited.fragment.text.replace(at, line.size(), replacement);
+    return edited;
+}
+
+ShaderSources broken_in_glass_block() {
+    return edited_fragment("vec3 reflected = environment(reflect(i, n));",
+                           "vec3 reflected = environment(reflect(i, n)) + this_is_not_glsl;");
 }
 
 // A uniform the renderer sets for a variant that the variant's program lost (not declared, or no
@@ -584,13 +588,8 @@ ShaderSources broken_in_glass_block() {
 // each variant has its own set (PLAIN has no tone map uniforms, MODE_NORMAL no u_eye).
 TEST(LazyPrograms, AUniformAVariantLostIsNamed) {
     REQUIRE_GL();
-    Result<ShaderSources> shaders = load_shaders();
-    ASSERT_TRUE(shaders) << shaders.error();
-    ShaderSources drifted = *shaders;
-    const std::string line = "environment(reflect(v_position - u_eye, normalize(v_normal)))";
-    const std::size_t at = drifted.fragment.text.find(line);
-    ASSERT_NE(at, std::string::npos) << "the mirror's lookup changed: update this test";
-    drifted.fragment.text.replace(at, line.size(), "environment(reflect(v_position - vec3(0.0, 0.0, 3.0), normalize(v_normal)))");
+    const ShaderSources drifted = edited_fragment("environment(reflect(v_position - u_eye, normalize(v_normal)))",
+                                                 "environment(reflect(v_position - vec3(0.0, 0.0, 3.0), normalize(v_normal)))");
     Frame sphere = make_frame(Part::Sphere, kViews[0].eye, kViews[0].up, kViews[0].fovy, 5, 64);
     Result<Renderer> renderer = Renderer::create(drifted, sphere);
     ASSERT_TRUE(renderer) << "part 1 uses no u_eye: " << renderer.error();

@@ -904,13 +904,18 @@ describe('the workbench: editing a part\'s shader, and checking a picture', {tim
 
 describe('the workbench as a student uses it', {timeout: 8 * TIMEOUT}, () => {
   const caption = (page) => page.locator('#caption-code').textContent();
-
-  test('digits typed into the shader editor are the editor\'s: the part stays, the keys work again outside it', async () => {
-    const page = await open('?part=3&animate=0&size=64x64&cubemap=test-data/random-0');
+  // Part 3's editor opened as a student opens it: the listing, then "Edit".
+  async function openPart3Editor(options) {
+    const page = await open('?part=3&animate=0&size=64x64&cubemap=test-data/random-0', options);
     assert.equal(await state(page), 'ready', await alertText(page));
     await page.locator('#part3 summary').click();
     await page.locator('#part3 button', {hasText: 'Edit'}).click();
     await page.locator('#part3 .cm-editor').waitFor({timeout: TIMEOUT});
+    return page;
+  }
+
+  test('digits typed into the shader editor are the editor\'s: the part stays, the keys work again outside it', async () => {
+    const page = await openPart3Editor();
     // Real keys into CodeMirror's editable area (a synthetic event types nothing there).
     await page.locator('#part3 .cm-content').click();
     await page.keyboard.press('Control+End');
@@ -931,11 +936,7 @@ describe('the workbench as a student uses it', {timeout: 8 * TIMEOUT}, () => {
   });
 
   test('the editor opens at the part\'s lines; a missing ; points at its line; a stale comparison goes, and none of a program that does not build', async () => {
-    const page = await open('?part=3&animate=0&size=64x64&cubemap=test-data/random-0');
-    assert.equal(await state(page), 'ready', await alertText(page));
-    await page.locator('#part3 summary').click();
-    await page.locator('#part3 button', {hasText: 'Edit'}).click();
-    await page.locator('#part3 .cm-editor').waitFor({timeout: TIMEOUT});
+    const page = await openPart3Editor();
     // Part 3's block is tinted and in sight, not line 1.
     const tinted = await page.locator('#part3 .cm-part-line').allTextContents();
     assert.ok(tinted.some((line) => line.includes('environment(reflect(v_position - u_eye, normalize(v_normal)));')), tinted.join('\n'));
@@ -989,11 +990,7 @@ describe('the workbench as a student uses it', {timeout: 8 * TIMEOUT}, () => {
   });
 
   test('on a phone, a small picture stays in sight while the shader is edited', async () => {
-    const page = await open('?part=3&animate=0&cubemap=test-data/random-0', {viewport: {width: 390, height: 844}});
-    assert.equal(await state(page), 'ready', await alertText(page));
-    await page.locator('#part3 summary').click();
-    await page.locator('#part3 button', {hasText: 'Edit'}).click();
-    await page.locator('#part3 .cm-editor').waitFor({timeout: TIMEOUT});
+    const page = await openPart3Editor({viewport: {width: 390, height: 844}});
     await page.locator('#part3 .editor-bar').scrollIntoViewIfNeeded();
     const box = await page.locator('#view').boundingBox();
     assert.ok(box.width >= 100 && box.width <= 240, `a small picture (${box.width}px wide)`);
