@@ -104,13 +104,15 @@ float stepped(float value, int steps, float step, float min, float max) {
 
 }  // namespace
 
-void Viewer::step_ior(int steps) { set_ior(stepped(frame_.ior, steps, kIorStep, kMinIor, kMaxIor)); }
-void Viewer::step_dispersion(int steps) {
-    set_dispersion(stepped(frame_.dispersion, steps, kDispersionStep, 0.0f, kMaxDispersion));
+// A number option's value `steps` of its step (options.def) away, within its range.
+void Viewer::step_number(const char* name, float value, int steps) {
+    const OptionSpec& option = *find_option(name);
+    set_number(name, stepped(value, steps, option.step, option.min, option.max));
 }
-void Viewer::step_roughness(int steps) {
-    set_roughness(stepped(frame_.roughness, steps, kRoughnessStep, 0.0f, kMaxRoughness));
-}
+
+void Viewer::step_ior(int steps) { step_number("ior", frame_.ior, steps); }
+void Viewer::step_dispersion(int steps) { step_number("dispersion", frame_.dispersion, steps); }
+void Viewer::step_roughness(int steps) { step_number("roughness", frame_.roughness, steps); }
 
 void Viewer::advance(double seconds) {
     const double step = seconds > 0.0 ? std::min(seconds, kMaxTimeStep) : 0.0;  // NaN too: no step

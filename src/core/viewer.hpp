@@ -75,8 +75,9 @@ public:
     void set_mipmaps(bool on);
     bool toggle_fresnel();  // returns whether it is now on
     bool toggle_mipmaps();
-    // Keys: `steps` steps up (> 0) or down of kIorStep, kDispersionStep or kRoughnessStep, onto that
-    // step's grid and kept inside the range (and ior - dispersion >= 1, as above).
+    // Keys: `steps` steps up (> 0) or down of the option's step (options.def: kIorStep,
+    // kDispersionStep, kRoughnessStep), onto that step's grid and kept inside the option's range
+    // (and ior - dispersion >= 1, as above).
     void step_ior(int steps);
     void step_dispersion(int steps);
     void step_roughness(int steps);
@@ -94,6 +95,7 @@ public:
 
 private:
     bool set_number(const char* name, float value);
+    void step_number(const char* name, float value, int steps);
 
     Frame frame_;
     bool animate_ = false;
