@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <initializer_list>
-#include <utility>
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -81,24 +79,16 @@ std::string mode_label(int mode, bool glossy) {
     return std::string(" (MODE ") + char('0' + mode) + (glossy ? ", GLOSSY 1)" : ")");
 }
 
-// The uniforms a program variant uses (name, whether this variant uses it), each of which the
-// renderer sets: one that the program does not have (location -1: not declared, or not used, so
-// the compiler left it out) would be set in vain, silently. For the project's own files only
-// (ShaderSources::own_files): a person's edits may leave one out on purpose (a lookup with the
-// normal instead of the reflected ray has no use for u_eye). Natively only: the page builds the
-// same files, which every native test builds.
 #if defined(__EMSCRIPTEN__)
-constexpr bool kCheckUniforms = false;
+constexpr bool kCheckUniforms = false;  // see UniformLookup
 #else
 constexpr bool kCheckUniforms = true;
 #endif
-Status check_uniforms(const std::string& label, GLuint program,
-                      std::initializer_list<std::pair<const char*, bool>> uniforms) {
-    for (const auto& [name, used] : uniforms)
-        if (used && glGetUniformLocation(program, name) < 0)
-            return Error{label + ": the program has no uniform " + name + ", which the renderer sets for it "
-                         "(declared and used in this variant? core/shader_interface.hpp lists them)"};
-    return Ok{};
+
+// "shaders/envmap.frag (MODE 2): the program has no uniform u_eye, ...".
+std::string missing_uniform(const std::string& label, const char* name) {
+    return label + ": the program has no uniform " + name + ", which the renderer sets for it "
+           "(declared and used in this variant? core/shader_interface.hpp lists them)";
 }
 
 }  // namespace
@@ -115,43 +105,48 @@ Status Renderer::build_mode(Programs& programs, GlslDialect dialect, Mode mode, 
     Result<Shader> fragment = compile_shader(GL_FRAGMENT_SHADER, source, dialect, defines);
     Result<Program> program = fragment ? link_program(programs.vertex, *fragment, programs.sources)
                                        : Result<Program>(Error{fragment.error()});
-    const bool quad = mode == kModeBackground, glass = mode == kModeGlass;
-    if (kCheckUniforms && programs.sources.own_files && program)
-        if (Status complete = check_uniforms(source.path, program->id(), {
-                {"u_model", true}, {"u_view", true}, {"u_projection", true}, {"u_texture_matrix", quad},
-                {"u_cube_map", !glossy}, {"u_normal_map", mode == kModeBumpMirror}, {"u_glossy", glossy},
-                {"u_glossy_lod", glossy}, {"u_eye", !quad && mode != kModeNormal}, {"u_ior", glass}, {"u_fresnel", glass},
-                {"u_tonemap", !plain}, {"u_exposure", !plain}, {"u_decode_srgb", !plain}, {"u_debug_view", !plain}});
-            !complete)
-            program = Error{complete.error()};
     if (!program) {
         programs.failures[index] = program.error();
         return Error{program.error()};
     }
+    // Each variant's own uniforms (PLAIN has the tone map's as constants, MODE_NORMAL no u_eye).
+    const bool quad = mode == kModeBackground, glass = mode == kModeGlass;
     ModeProgram& p = programs.modes[index];
     p.program = std::move(program).value();
     const GLuint id = p.program.id();
-    p.matrices.locate(id);
-    p.eye = glGetUniformLocation(id, "u_eye");
-    p.glossy_lod = glGetUniformLocation(id, "u_glossy_lod");
-    p.ior = glGetUniformLocation(id, "u_ior");
-    p.fresnel = glGetUniformLocation(id, "u_fresnel");
-    p.tonemap = glGetUniformLocation(id, "u_tonemap");
-    p.exposure = glGetUniformLocation(id, "u_exposure");
-    p.decode_srgb = glGetUniformLocation(id, "u_decode_srgb");
-    p.view = glGetUniformLocation(id, "u_debug_view");
+    UniformLookup find{id, kCheckUniforms && programs.sources.own_files};
+    p.matrices.locate(find, quad);
+    p.eye = find("u_eye", !quad && mode != kModeNormal);
+    p.glossy_lod = find("u_glossy_lod", glossy);
+    p.ior = find("u_ior", glass);
+    p.fresnel = find("u_fresnel", glass);
+    p.tonemap = find("u_tonemap", !plain);
+    p.exposure = find("u_exposure", !plain);
+    p.decode_srgb = find("u_decode_srgb", !plain);
+    p.view = find("u_debug_view", !plain);
     glUseProgram(id);
-    glUniform1i(glGetUniformLocation(id, "u_cube_map"), 0);
-    glUniform1i(glGetUniformLocation(id, "u_normal_map"), 1);
-    glUniform1i(glGetUniformLocation(id, "u_glossy"), 2);
+    glUniform1i(find("u_cube_map", !glossy), 0);
+    glUniform1i(find("u_normal_map", mode == kModeBumpMirror), 1);
+    glUniform1i(find("u_glossy", glossy), 2);
+    if (kCheckUniforms && find.missing) {
+        p = {};
+        programs.failures[index] = missing_uniform(source.path, find.missing);
+        return Error{programs.failures[index]};
+    }
     return Ok{};
 }
 
-void Renderer::VertexUniforms::locate(GLuint program) {
-    model = glGetUniformLocation(program, "u_model");
-    view = glGetUniformLocation(program, "u_view");
-    projection = glGetUniformLocation(program, "u_projection");
-    texture_matrix = glGetUniformLocation(program, "u_texture_matrix");
+GLint Renderer::UniformLookup::operator()(const char* name, bool used) {
+    const GLint location = glGetUniformLocation(program, name);
+    if (kCheckUniforms && strict && used && location < 0 && !missing) missing = name;
+    return location;
+}
+
+void Renderer::VertexUniforms::locate(UniformLookup& find, bool texture_matrix_used) {
+    model = find("u_model");
+    view = find("u_view");
+    projection = find("u_projection");
+    texture_matrix = find("u_texture_matrix", texture_matrix_used);
 }
 
 void Renderer::VertexUniforms::set(const glm::mat4& model_matrix, const glm::mat4& view_matrix,
@@ -173,13 +168,6 @@ Status Renderer::build_prefilter(Programs& programs, GlslDialect dialect) {
         const ShaderSources pair{programs.sources.vertex, source};
         program = fragment ? link_program(programs.vertex, *fragment, pair) : Result<Program>(Error{fragment.error()});
     }
-    if (kCheckUniforms && programs.sources.own_files && program)
-        if (Status complete = check_uniforms(source.path, program->id(), {
-                {"u_model", true}, {"u_view", true}, {"u_projection", true}, {"u_texture_matrix", true},
-                {"u_cube_map", true}, {"u_roughness", true}, {"u_source_size", true}, {"u_min_lod", true},
-                {"u_samples", true}});
-            !complete)
-            program = Error{complete.error()};
     if (!program) {
         programs.prefilter_failure = program.error();
         return Error{program.error()};
@@ -187,13 +175,19 @@ Status Renderer::build_prefilter(Programs& programs, GlslDialect dialect) {
     PrefilterProgram& p = programs.prefilter;
     p.program = std::move(program).value();
     const GLuint id = p.program.id();
-    p.matrices.locate(id);
-    p.roughness = glGetUniformLocation(id, "u_roughness");
-    p.source_size = glGetUniformLocation(id, "u_source_size");
-    p.min_lod = glGetUniformLocation(id, "u_min_lod");
-    p.samples = glGetUniformLocation(id, "u_samples");
+    UniformLookup find{id, kCheckUniforms && programs.sources.own_files};
+    p.matrices.locate(find, true);
+    p.roughness = find("u_roughness");
+    p.source_size = find("u_source_size");
+    p.min_lod = find("u_min_lod");
+    p.samples = find("u_samples");
     glUseProgram(id);
-    glUniform1i(glGetUniformLocation(id, "u_cube_map"), 0);
+    glUniform1i(find("u_cube_map"), 0);
+    if (kCheckUniforms && find.missing) {
+        p = {};
+        programs.prefilter_failure = missing_uniform(source.path, find.missing);
+        return Error{programs.prefilter_failure};
+    }
     return Ok{};
 }
 

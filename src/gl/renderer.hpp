@@ -105,10 +105,23 @@ private:
         return mode == kModeMirror || mode == kModeBumpMirror || mode == kModeGlass;
     }
 
-    // The matrices of shaders/envmap.vert, which every program shares.
+    // A program's uniforms looked up by name (glGetUniformLocation). With `strict` (natively, for
+    // the project's own files: ShaderSources::own_files) it notes the first that this variant uses
+    // and the program has not: location -1, not declared or left out by the compiler as unused, so
+    // the renderer's value would be set in vain, silently. A person's edits may leave one out on
+    // purpose (a lookup with the normal instead of the reflected ray has no use for u_eye); the
+    // page builds the same files, which every native test builds.
+    struct UniformLookup {
+        GLuint program;
+        bool strict;
+        const char* missing = nullptr;
+        GLint operator()(const char* name, bool used = true);
+    };
+    // The matrices of shaders/envmap.vert, which every program shares (M_tex used by the background
+    // and the prefilter only).
     struct VertexUniforms {
         GLint model = -1, view = -1, projection = -1, texture_matrix = -1;
-        void locate(GLuint program);
+        void locate(UniformLookup& find, bool texture_matrix_used);
         void set(const glm::mat4& model, const glm::mat4& view, const glm::mat4& projection,
                  const glm::mat4& texture_matrix) const;
     };
