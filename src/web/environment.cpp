@@ -46,6 +46,8 @@ const char* reply(std::string text) {
     message = std::move(text);
     return message.c_str();
 }
+// The JSON replies' failure: {"error": "..."}.
+const char* reply_error(const std::string& error) { return reply("{\"error\":" + json_string(error) + "}"); }
 
 std::string_view bytes(int length) {
     return {reinterpret_cast<const char*>(file.data()), std::size_t(length) <= file.size() ? std::size_t(length) : 0};
@@ -78,18 +80,17 @@ EMSCRIPTEN_KEEPALIVE std::uint8_t* environment_buffer(int length) {
 EMSCRIPTEN_KEEPALIVE const char* environment_convert(int length, const char* name, int max_cube_face,
                                                      int max_texture, double max_bytes) {
     cube_map = {};
-    const auto failed = [](const std::string& error) { return reply("{\"error\":" + json_string(error) + "}"); };
     const TextureLimits limits = device_limits(max_cube_face, max_texture, max_bytes);
     Result<ImageInfo> info = read_image_info(bytes(length), name);
-    if (!info) return failed(info.error());
+    if (!info) return reply_error(info.error());
     const bool hdr = is_radiance(bytes(length));
     Result<EnvironmentKind> kind = check_environment(*info, hdr ? 8 : 4, name, limits);
-    if (!kind) return failed(kind.error());
+    if (!kind) return reply_error(kind.error());
     Result<Image> image = decode_image(bytes(length), name);
     file = {};  // the decoded picture replaces the file's bytes
-    if (!image) return failed(image.error());
+    if (!image) return reply_error(image.error());
     Result<CubeMap> faces = unwrap_environment(*image, *kind, name, limits);
-    if (!faces) return failed(faces.error());
+    if (!faces) return reply_error(faces.error());
     cube_map = std::move(faces).value();
     return reply("{\"kind\":" + json_string(environment_kind_name(*kind)) + "}");
 }
@@ -137,7 +138,7 @@ EMSCRIPTEN_KEEPALIVE const char* environment_match_faces(const char* names, cons
     std::vector<std::string> list;
     for (const std::string_view name : split(names, '\n')) list.emplace_back(name);
     Result<CubeMapFiles> files = match_cube_map_files(what, list);
-    if (!files) return reply("{\"error\":" + json_string(files.error()) + "}");
+    if (!files) return reply_error(files.error());
     std::string text = std::string("{\"flip\":") + (files->layout->flip_rows ? "true" : "false") + ",\"names\":[";
     for (std::size_t i = 0; i < files->paths.size(); ++i)
         text += (i ? "," : "") + json_string(files->paths[i].substr(std::string(what).size() + 1));
@@ -209,10 +210,10 @@ EMSCRIPTEN_KEEPALIVE void* environment_face_buffer(int face, int side, int hdr) 
 // bytes staying until the next call; or {"error": "..."}.
 EMSCRIPTEN_KEEPALIVE const char* environment_face_files(const char* layout) {
     const CubeMapLayout* named = layout_named(layout);
-    if (!named) return reply("{\"error\":" + json_string(std::string("layout: expected ") + kLayoutNames) + "}");
+    if (!named) return reply_error(std::string("layout: expected ") + kLayoutNames);
     Result<std::array<FaceFile, kFaceCount>> files = face_files(cube_map, *named);
     cube_map = {};
-    if (!files) return reply("{\"error\":" + json_string(files.error()) + "}");
+    if (!files) return reply_error(files.error());
     exported = std::move(files).value();
     std::string text = "{\"files\":[";
     for (std::size_t i = 0; i < exported.size(); ++i)
