@@ -261,14 +261,12 @@ function holdStill() {
 async function useReferenceView() {
   const {referenceView} = await environment();
   const words = (await referenceView()).split(' ').map((word) => word.slice(2).split('='));
-  W.envmap_set_animate(0);
-  $('animate').checked = false;
   for (const [name, value] of words) {
     if (name === 'size') referenceSize = value;
     else if (name === 'subdivisions') setSubdivisions(Number(value));
     else change(name, value);
   }
-  showReferenceView();
+  holdStill();
 }
 // A Copy button beside each line of the view.
 function copyButtons() {
