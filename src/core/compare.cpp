@@ -11,34 +11,17 @@
 #include <glm/vec3.hpp>
 
 #include "parse.hpp"
+#include "rays.hpp"
 
 namespace envmap {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// The eye rays of a frame's camera, in double precision, from the picture's pixel coordinates
-// (x to the right, y down from the top edge), as lookAt and perspective place them.
-struct Rays {
-    glm::dvec3 eye, forward, right, up;
-    double half_width = 0, half_height = 0;  // tan(fovy / 2), times the aspect for the width
-    double width = 0, height = 0;
-
-    explicit Rays(const Frame& frame) : width(frame.width), height(frame.height) {
-        const Camera& camera = frame.camera;
-        eye = glm::dvec3(camera.eye);
-        forward = glm::normalize(glm::dvec3(camera.target) - eye);
-        right = glm::normalize(glm::cross(forward, glm::dvec3(camera.up)));
-        up = glm::cross(right, forward);
-        half_height = std::tan(double(camera.fovy_degrees) * kPi / 360.0);
-        half_width = half_height * width / height;
-    }
-
-    // Not normalised: only its direction matters.
-    glm::dvec3 direction(const glm::dvec2& p) const {
-        return forward + (2.0 * p.x / width - 1.0) * half_width * right + (1.0 - 2.0 * p.y / height) * half_height * up;
-    }
+// The eye rays, and the angle each makes with the direction to the sphere's centre.
+struct Rays : EyeRays {
+    using EyeRays::EyeRays;
+    glm::dvec3 direction(const glm::dvec2& p) const { return EyeRays::direction(p.x, p.y); }
 
     // The angle between the ray through p and the direction from the eye to the sphere's centre.
     double angle_to_centre(const glm::dvec2& p) const {

@@ -5,35 +5,17 @@
 
 #include <glm/geometric.hpp>
 
+#include "core/rays.hpp"
+
 namespace envmap::reference {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// The eye ray through a point of the image plane given in pixels (x to the right, y down from the
-// top row), built from the camera's own fields.
-struct Rays {
-    glm::dvec3 eye, forward, right, up;
-    double half_height = 0, half_width = 0;  // tan(fovy/2), times the aspect for the width
-    int width = 0, height = 0;
-
-    explicit Rays(const Frame& frame) : width(frame.width), height(frame.height) {
-        const Camera& camera = frame.camera;
-        eye = glm::dvec3(camera.eye);
-        forward = glm::normalize(glm::dvec3(camera.target) - eye);
-        right = glm::normalize(glm::cross(forward, glm::dvec3(camera.up)));
-        up = glm::cross(right, forward);
-        half_height = std::tan(double(camera.fovy_degrees) * kPi / 360.0);
-        half_width = half_height * double(width) / double(height);
-    }
-
-    // (px, py) in pixels from the top-left corner of the image: pixel (x, y)'s centre is
-    // (x + 0.5, y + 0.5).
-    glm::dvec3 direction(double px, double py) const {
-        const double ndc_x = 2.0 * px / width - 1.0;
-        const double ndc_y = 1.0 - 2.0 * py / height;
-        return glm::normalize(forward + ndc_x * half_width * right + ndc_y * half_height * up);
-    }
+// The eye ray through a point of the picture, in pixels from its top-left corner, normalised.
+struct Rays : EyeRays {
+    using EyeRays::EyeRays;
+    glm::dvec3 direction(double px, double py) const { return glm::normalize(EyeRays::direction(px, py)); }
 };
 
 // Distance along the unit ray from `origin` to the outside of the unit sphere, or < 0 for a miss.
