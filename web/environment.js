@@ -81,16 +81,6 @@ async function readAll(stream, total, name, progress) {
   return bytes;
 }
 
-async function fetchBytes(url, progress) {
-  let response;
-  try {
-    response = await fetch(url);
-  } catch (error) {
-    throw new Error(`${url}: could not be fetched (${error.message})`);
-  }
-  if (!response.ok) throw new Error(`${url}: HTTP ${response.status} ${response.statusText}`.trim());
-  return readAll(response.body, Number(response.headers.get('content-length')) || 0, url, progress);
-}
 const fileBytes = (file, progress) => readAll(file.stream(), file.size, file.name, progress);
 
 // The module's faces, copied out (they outlive the module's memory and a lost context).
@@ -146,9 +136,9 @@ export async function decodeRadiance(url, bytes, flip, limits) {
 
 export {isRadiance};
 
-// cubemap=FILE: one file on this site as the whole environment.
-export async function loadFileUrl(url, {limits, progress}) {
-  const bytes = await fetchBytes(url, progress);
+// cubemap=FILE: one file on this site as the whole environment, from its response (checked by the page).
+export async function loadFileUrl(url, response, {limits, progress}) {
+  const bytes = await readAll(response.body, Number(response.headers.get('content-length')) || 0, url, progress);
   return convertFile(url, bytes, limits(), progress);
 }
 

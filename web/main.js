@@ -223,6 +223,10 @@
   // upside down if `flip`. The ImageBitmap goes to WebGL as it is. Errors name the file and what
   // went wrong.
   async function decode(url, kind, flip) {
+    return decodeBytes(url, new Uint8Array(await (await fetched(url)).arrayBuffer()), kind, flip);
+  }
+  // The response to url, or an error that names it and what went wrong.
+  async function fetched(url) {
     let response;
     try {
       response = await take(url);
@@ -230,7 +234,7 @@
       throw new Error(`${url}: could not be fetched (${error.message})`);
     }
     if (!response.ok) throw new Error(`${url}: HTTP ${response.status} ${response.statusText}`.trim());
-    return decodeBytes(url, new Uint8Array(await response.arrayBuffer()), kind, flip);
+    return response;
   }
   async function decodeBytes(url, bytes, kind, flip) {
     // A Radiance .hdr face: the browser cannot decode it, the environment module can.
@@ -300,8 +304,8 @@
   // One file as the whole environment (cubemap=FILE), converted by the environment module.
   async function fetchOneFile(url) {
     progress.faces = 0;
-    const {loadFileUrl} = await environment();
-    return loadFileUrl(url, {limits: () => call('envmap_environment_limits'), progress: showStatus});
+    const [{loadFileUrl}, response] = await Promise.all([environment(), fetched(url)]);
+    return loadFileUrl(url, response, {limits: () => call('envmap_environment_limits'), progress: showStatus});
   }
 
   // Six decoded faces become the cube map once C++ has checked them as the native build does
