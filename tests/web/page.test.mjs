@@ -275,6 +275,7 @@ describe('errors', {timeout: 10 * TIMEOUT}, () => {
      ['test-data/oblong/py.png: 16x12', 'must be square']],
     ['a folder with no cube map', '?cubemap=test-data/nothing-here', ['test-data/nothing-here', 'no cube map']],
     ['a normal map that is not there', '?normalmap=test-data/none.png', ['test-data/none.png', 'HTTP 404']],
+    ['a panorama that is not there', '?cubemap=test-data/none.hdr', ['test-data/none.hdr', 'HTTP 404']],
     ['a bad eye', '?eye=1,2', ['eye', 'expected three numbers']],
     ['an unknown part', '?part=7', ['part', 'expected 1, 2, 3 or 4']],
     ['the eye at the target', '?eye=0,0,0', ['eye', 'target']],
