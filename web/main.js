@@ -184,10 +184,11 @@
       // (web/environment.js: {width, height, pixels, hdr}, rows in GL's order) as RGBA8 or, from
       // half floats, as RGBA16F.
       envmap_upload_image: (target, handle) => {
+        // Into the storage C++ made (texStorage2D): level 0, the image's own size.
         const image = images[handle];
-        if (!image.pixels) return gl.texImage2D(target, 0, gl.RGBA8, gl.RGBA, gl.UNSIGNED_BYTE, image);
-        gl.texImage2D(target, 0, image.hdr ? gl.RGBA16F : gl.RGBA8, image.width, image.height, 0, gl.RGBA,
-                      image.hdr ? gl.HALF_FLOAT : gl.UNSIGNED_BYTE, image.pixels);
+        if (!image.pixels) return gl.texSubImage2D(target, 0, 0, 0, gl.RGBA, gl.UNSIGNED_BYTE, image);
+        gl.texSubImage2D(target, 0, 0, 0, image.width, image.height, gl.RGBA, image.hdr ? gl.HALF_FLOAT : gl.UNSIGNED_BYTE,
+                         image.pixels);
       },
       emscripten_notify_memory_growth: () => {},
     };

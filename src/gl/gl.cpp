@@ -1,5 +1,7 @@
 #include "gl.hpp"
 
+#include <algorithm>
+
 #if defined(__EMSCRIPTEN__)
 // Two calls of the course page's own WebGL glue (web/main.js), beside the GL functions it forwards:
 // the framebuffer bound now, by the id the glue gave it, and an extension enabled (WebGL enables
@@ -56,15 +58,23 @@ GLuint bound_framebuffer() {
 #endif
 }
 
-void allocate_cube_map_levels(bool half_float, int size, int levels) {
+void allocate_levels(GLenum target, bool half_float, int width, int height, int levels) {
 #if defined(__EMSCRIPTEN__)
-    glTexStorage2D(GL_TEXTURE_CUBE_MAP, levels, half_float ? GL_RGBA16F : GL_RGBA8, size, size);
+    glTexStorage2D(target, levels, half_float ? GL_RGBA16F : GL_RGBA8, width, height);
 #else
+    const bool cube = target == GL_TEXTURE_CUBE_MAP;
     for (int level = 0; level < levels; ++level)
-        for (int face = 0; face < 6; ++face)
-            glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, level, half_float ? GL_RGBA16F : GL_RGBA8, size >> level,
-                         size >> level, 0, GL_RGBA, half_float ? GL_HALF_FLOAT : GL_UNSIGNED_BYTE, nullptr);
+        for (int face = 0; face < (cube ? 6 : 1); ++face)
+            glTexImage2D(cube ? GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face) : target, level,
+                         half_float ? GL_RGBA16F : GL_RGBA8, std::max(1, width >> level), std::max(1, height >> level), 0,
+                         GL_RGBA, half_float ? GL_HALF_FLOAT : GL_UNSIGNED_BYTE, nullptr);
 #endif
+}
+
+int full_levels(int width, int height) {
+    int levels = 1;
+    while ((std::max(width, height) >> levels) > 0) ++levels;
+    return levels;
 }
 
 }  // namespace envmap

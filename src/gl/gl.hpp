@@ -62,6 +62,7 @@
     X(PFNGLRENDERBUFFERSTORAGEPROC, glRenderbufferStorage)              \
     X(PFNGLSHADERSOURCEPROC, glShaderSource)                            \
     X(PFNGLTEXIMAGE2DPROC, glTexImage2D)                                \
+    X(PFNGLTEXSUBIMAGE2DPROC, glTexSubImage2D)                          \
     X(PFNGLTEXPARAMETERIPROC, glTexParameteri)                          \
     X(PFNGLUNIFORM1FPROC, glUniform1f)                                  \
     X(PFNGLUNIFORM1IPROC, glUniform1i)                                  \
@@ -103,9 +104,13 @@ bool enable_float_render_targets();
 // The framebuffer bound for drawing, to bind again after drawing elsewhere.
 GLuint bound_framebuffer();
 
-// Gives the bound cube-map texture `levels` mipmap levels without pixels, size x size at level 0,
-// in RGBA16F (half_float) or RGBA8. WebGL2 with glTexStorage2D (emscripten's glTexImage2D brings
-// its pixel-format tables into the page); desktop GL 3.3, which may lack it, level by level.
-void allocate_cube_map_levels(bool half_float, int size, int levels);
+// Gives the texture bound to `target` (GL_TEXTURE_2D or GL_TEXTURE_CUBE_MAP: every face) `levels`
+// mipmap levels without pixels, width x height at level 0, in RGBA16F (half_float) or RGBA8; the
+// pixels come by glTexSubImage2D. WebGL2 with glTexStorage2D, once (emscripten's glTexImage2D brings
+// its pixel-format tables into the page, and immutable storage uploads faster); desktop GL 3.3,
+// which may lack it, level by level.
+void allocate_levels(GLenum target, bool half_float, int width, int height, int levels);
+// The levels of a full mipmap chain down to 1x1.
+int full_levels(int width, int height);
 
 }  // namespace envmap

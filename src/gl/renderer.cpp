@@ -19,28 +19,32 @@ void set_sampling(GLenum target, GLint wrap_s, GLint wrap_t) {
     glTexParameteri(target, GL_TEXTURE_WRAP_T, wrap_t);
 }
 
+// Into the storage allocate_levels made: level 0 of `target`.
 void upload_rgba(GLenum target, const Image& image) {
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    if (image.hdr()) {  // linear radiance, kept in half floats: filterable, and renderable for mipmaps
-        glTexImage2D(target, 0, GL_RGBA16F, image.width, image.height, 0, GL_RGBA, GL_HALF_FLOAT, image.half.data());
-        return;
-    }
-    glTexImage2D(target, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                 image.rgba.data());
+    if (image.hdr())  // linear radiance, kept in half floats: filterable, and renderable for mipmaps
+        glTexSubImage2D(target, 0, 0, 0, image.width, image.height, GL_RGBA, GL_HALF_FLOAT, image.half.data());
+    else
+        glTexSubImage2D(target, 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
 }
 
-// Binds a texture, has `upload(target, i)` give it its pixels, and sets its sampling.
+// A new texture (storage is immutable) with every level a mipmap or the prefilter may need, then
+// `upload(target, i)` gives each face its pixels; then its sampling.
 template <typename Upload>
-void fill_cube_map(const Texture& texture, Upload&& upload) {
+void fill_cube_map(Texture& texture, int size, bool hdr, Upload&& upload) {
+    texture = Texture::create();
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_CUBE_MAP, texture.id());
+    allocate_levels(GL_TEXTURE_CUBE_MAP, hdr, size, size, full_levels(size, size));
     for (int i = 0; i < kFaceCount; ++i) upload(GL_TEXTURE_CUBE_MAP_POSITIVE_X + i, i);
     set_sampling(GL_TEXTURE_CUBE_MAP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
 }
 template <typename Upload>
-void fill_normal_map(const Texture& texture, Upload&& upload) {
+void fill_normal_map(Texture& texture, int width, int height, Upload&& upload) {
+    texture = Texture::create();
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, texture.id());
+    allocate_levels(GL_TEXTURE_2D, false, width, height, 1);
     upload(GL_TEXTURE_2D, 0);
     // u wraps around the sphere; v runs pole to pole.
     set_sampling(GL_TEXTURE_2D, GL_REPEAT, GL_CLAMP_TO_EDGE);
@@ -71,9 +75,6 @@ glm::mat4 face_matrix(int face) {
 // small: the 128x128 faces of level 1 are most of the work. Measured on llvmpipe: 135 ms for all
 // levels from the default 512x512 sky, 145 ms from 1024x1024 faces.
 constexpr int kGlossySamples[kGlossyLevels] = {1, 64, 96, 128, 256, 512, 512};
-
-// The face size of a cube map given by ImageUpload without one: the default sky's.
-constexpr int kAssumedFaceSize = 512;
 
 std::string mode_label(int mode, bool glossy) {
     return std::string(" (MODE ") + char('0' + mode) + (glossy ? ", GLOSSY 1)" : ")");
@@ -280,23 +281,24 @@ void Renderer::cube_map_changed(int face_size, bool hdr) {
 }
 
 void Renderer::set_cube_map(const CubeMap& cube_map) {
-    fill_cube_map(cube_map_, [&](GLenum target, int i) { upload_rgba(target, cube_map.faces[i]); });
-    cube_map_changed(cube_map.size(), cube_map.faces[0].hdr());
+    const bool hdr = cube_map.faces[0].hdr();
+    fill_cube_map(cube_map_, cube_map.size(), hdr, [&](GLenum target, int i) { upload_rgba(target, cube_map.faces[i]); });
+    cube_map_changed(cube_map.size(), hdr);
 }
 void Renderer::set_cube_map(ImageUpload upload, int face_size, bool hdr) {
-    fill_cube_map(cube_map_, upload);
-    cube_map_changed(face_size > 0 ? face_size : kAssumedFaceSize, hdr);
+    fill_cube_map(cube_map_, face_size, hdr, upload);
+    cube_map_changed(face_size, hdr);
 }
 
 void Renderer::set_normal_map(const Image& normal_map) {
     // The course uploads with UNPACK_FLIP_Y_WEBGL: t = 0 is the image's bottom row.
     Image flipped = normal_map;
     flip_rows(flipped);
-    fill_normal_map(normal_map_, [&](GLenum target, int) { upload_rgba(target, flipped); });
+    fill_normal_map(normal_map_, flipped.width, flipped.height, [&](GLenum target, int) { upload_rgba(target, flipped); });
     has_normal_map_ = true;
 }
-void Renderer::set_normal_map(ImageUpload upload) {
-    fill_normal_map(normal_map_, upload);
+void Renderer::set_normal_map(ImageUpload upload, int width, int height) {
+    fill_normal_map(normal_map_, width, height, upload);
     has_normal_map_ = true;
 }
 
@@ -335,7 +337,7 @@ Status Renderer::build_glossy() {
         glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
         glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
         glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, kGlossyLevels - 1);
-        allocate_cube_map_levels(half_float, kGlossyBaseSize, kGlossyLevels);
+        allocate_levels(GL_TEXTURE_CUBE_MAP, half_float, kGlossyBaseSize, kGlossyBaseSize, kGlossyLevels);
         glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_CUBE_MAP_POSITIVE_X, glossy_.id(), 0);
         return glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
     };

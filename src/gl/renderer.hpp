@@ -39,17 +39,17 @@ public:
     void set_normal_map(const Image& normal_map);
 
     // The same, for images the shell keeps and uploads itself (the course page hands the browser's
-    // decoded images straight to WebGL): the renderer binds its texture and sets its sampling, and
-    // calls upload(target, i) for face i (GL order, rows bottom first, as GL reads them) or for the
-    // normal map (i = 0, rows already bottom first, as set_normal_map turns them). `face_size` is
-    // the faces' width in texels: the glossy prefilter picks its mipmap levels by it (0: unknown,
-    // taken as 512, the default sky's). `hdr`: the faces are linear radiance (the shell uploads
-    // them as RGBA16F / HALF_FLOAT), tone mapped like set_cube_map's HDR faces.
+    // decoded images straight to WebGL): the renderer makes a texture of that size (immutable
+    // storage, every mipmap level for a cube map) and sets its sampling, and upload(target, i) fills
+    // level 0 of face i (GL order, rows bottom first, as GL reads them) or of the normal map (i = 0,
+    // rows already bottom first, as set_normal_map turns them) by glTexSubImage2D. `face_size`: the
+    // faces' width in texels. `hdr`: the faces are linear radiance (the shell uploads them as
+    // RGBA16F / HALF_FLOAT), tone mapped like set_cube_map's HDR faces.
     using ImageUpload = void (*)(GLenum target, int index);
-    void set_cube_map(ImageUpload upload, int face_size = 0, bool hdr = false);
+    void set_cube_map(ImageUpload upload, int face_size, bool hdr);
     // Whether the environment now in use is HDR (linear radiance).
     bool hdr_environment() const { return cube_hdr_; }
-    void set_normal_map(ImageUpload upload);
+    void set_normal_map(ImageUpload upload, int width, int height);
 
     // `frame`'s description for this renderer (GL's clip depth; part 4 bumps once the normal map is
     // in; the environment tone mapped if it is HDR): what the shells hand to prepare() and draw().

@@ -64,6 +64,7 @@ struct Page {
     std::array<int, kFaceCount> face_images{};
     int face_size = 0;
     int normal_map_image = 0;
+    ImageInfo normal_map_size;
 
     Image view;  // envmap_render_view's picture, for web/main.js to read (envmap_pixels)
 
@@ -104,7 +105,7 @@ Result<Renderer> make_renderer(const ShaderSources& shaders, const Frame& frame)
     Result<Renderer> renderer = Renderer::create(shaders, frame);
     if (!renderer) return renderer;
     if (page.have_cube_map) renderer->set_cube_map(upload_face, page.face_size, page.hdr);
-    if (page.have_normal_map) renderer->set_normal_map(upload_normal_map);
+    if (page.have_normal_map) renderer->set_normal_map(upload_normal_map, page.normal_map_size.width, page.normal_map_size.height);
     return renderer;
 }
 
@@ -300,8 +301,11 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_cube_map(const int* faces, const char* n
 EMSCRIPTEN_KEEPALIVE const char* envmap_normal_map(int width, int height, int image, const char* name) {
     if (std::string error = check_image(1, width, height, name); !error.empty()) return reply(error);
     page.normal_map_image = image;
+    page.normal_map_size = {width, height};
     page.have_normal_map = true;
-    each_renderer([](Renderer& renderer) { renderer.set_normal_map(upload_normal_map); });
+    each_renderer([](Renderer& renderer) {
+        renderer.set_normal_map(upload_normal_map, page.normal_map_size.width, page.normal_map_size.height);
+    });
     page.viewer.invalidate();
     return ok();
 }
