@@ -78,7 +78,7 @@
   // functions (src/web/js_math.cpp) and three calls of the page's own. Strings cross as UTF-8 in
   // the wasm's memory, which can grow: the views are made afresh for each use.
   let gl = null;
-  const images = [null];  // the decoded images C++ knows by handle (envmap_cube_map, envmap_normal_map)
+  const images = [null];  // the decoded images C++ knows by handle (envmap_face, envmap_normal_map)
   const heap = () => new Uint8Array(W.memory.buffer);
   const i32 = () => new Int32Array(W.memory.buffer);
   const f32 = () => new Float32Array(W.memory.buffer);
@@ -291,15 +291,18 @@
                     `as ${extensions.join(', ')})`);
   }
 
-  // Requests all six faces at once; resolves to them decoded, counting them in as they arrive.
+  // Requests all six faces at once, and each becomes a face of the new cube map as soon as it is
+  // decoded (WebGL2 uploads it then); resolves once all six are the cube map.
   function fetchFaces(folder, {layout, extension}) {
     progress.faces = 0;
     showProgress();
     const mine = generation;
-    return Promise.all(layout.stems.map(async (stem) => {
+    let add = null;  // made with the first face decoded, which says whether they are HDR
+    return Promise.all(layout.stems.map(async (stem, i) => {
       const face = await decode(`${folder}/${stem}${extension}`, 0, layout.flip);
-      if (mine === generation) ++progress.faces, showProgress();
-      return face;
+      if (mine !== generation) return face.image?.close?.();  // a newer choice came meanwhile
+      ++progress.faces, showProgress();
+      (add ??= newCubeMap(face.hdr))(i, face);
     }));
   }
   // One file as the whole environment (cubemap=FILE), converted by the environment module.
@@ -309,27 +312,34 @@
     return loadFileUrl(url, response, {limits: () => call('envmap_environment_limits'), progress: showStatus});
   }
 
-  // Six decoded faces become the cube map once C++ has checked them as the native build does
-  // (square, all the same size), in one call. The images are kept, to build the textures again
-  // after a lost context.
+  // A new cube map: the function returned gives C++ face i (GL order) as soon as it is decoded.
+  // C++ checks each face, and all six together with the last (square, all the same size), as the
+  // native build does; a message is thrown, and the last cube map stays. The images are kept, to
+  // build the textures again after a lost context.
   let keptFaces = null, faceHandles = [];
+  function newCubeMap(hdr) {
+    W.envmap_begin_faces(hdr ? 1 : 0);
+    const faces = [], handles = [];
+    let left = 6, failed = false;
+    return (i, face) => {
+      if (failed) return;
+      faces[i] = face;
+      handles[i] = keep(face.image ?? face);
+      const error = call('envmap_face', i, face.width, face.height, handles[i], face.url);
+      if (error) throw failed = true, release(handles.filter((handle) => handle)), new Error(error);
+      if (--left) return;
+      release(faceHandles);
+      faceHandles = handles;
+      keptFaces = faces;
+      gpu?.setCubeMap(faces);
+      hooks.environment?.(faces);
+      mark('cube-map');
+    };
+  }
+  // Six faces at once (one file, dropped files).
   function useCubeMap(faces) {
-    const handles = faces.map((face) => keep(face.image ?? face));
-    const sizes = new Int32Array(faces.flatMap(({width, height}, i) => [width, height, handles[i]]));
-    const at = W.malloc(sizes.byteLength);
-    i32().set(sizes, at >> 2);
-    try {
-      const error = call('envmap_cube_map', at, faces.map((face) => face.url).join('\n'), faces[0].hdr ? 1 : 0);
-      if (error) throw release(handles), new Error(error);
-    } finally {
-      W.free(at);
-    }
-    release(faceHandles);
-    faceHandles = handles;
-    keptFaces = faces;
-    gpu?.setCubeMap(faces);
-    hooks.environment?.(faces);
-    mark('cube-map');
+    const add = newCubeMap(faces[0].hdr);
+    faces.forEach((face, i) => add(i, face));
   }
   let normalMap = null, normalHandle = 0;
   function useNormalMap({url, image}) {
@@ -352,10 +362,12 @@
     body.dataset.state = 'loading';
     $('alert').hidden = true;
     try {
-      const faces = typeof folderOrFaces !== 'string' ? await folderOrFaces(mine)
-                  : SITE.oneFile.test(folderOrFaces) ? await fetchOneFile(folderOrFaces)
-                  : await fetchFaces(folderOrFaces, await findLayout(folderOrFaces));
-      if (mine === generation && faces) useCubeMap(faces);
+      if (typeof folderOrFaces === 'string' && !SITE.oneFile.test(folderOrFaces)) {
+        await fetchFaces(folderOrFaces, await findLayout(folderOrFaces));
+      } else {
+        const faces = typeof folderOrFaces !== 'string' ? await folderOrFaces(mine) : await fetchOneFile(folderOrFaces);
+        if (mine === generation && faces) useCubeMap(faces);
+      }
     } finally {
       if (mine === generation) switching = false;
     }
@@ -539,7 +551,6 @@
     const shaderTexts = Promise.all((BACKEND === 'webgpu' ? [SITE.wgsl] : SITE.firstShaders).map(fetchText));
     showProgress();
     const wasm = loadWasm();
-    await new Promise((resolve) => setTimeout(resolve));  // lets the wasm compile start, off the main thread
     makeContext();
     await wasm;
     mark('wasm-ready');
@@ -560,11 +571,11 @@
     const oneFile = SITE.oneFile.test(cubemap);
     const found = oneFile ? null : await findLayout(cubemap);
     mark('layout');
-    const textures = Promise.all([
-      oneFile ? null : fetchFaces(cubemap, found),
-      decode(normalmap, 1, true).then((image) => (progress.normalMap = true, showProgress(), image)),
-    ]);
-    textures.catch(() => {});  // handled below, after the context and the shaders
+    const faces = oneFile ? null : fetchFaces(cubemap, found);
+    faces?.catch(() => {});  // handled below, after the context and the shaders
+    // Parts 1-3 and 5 draw without it: only part 4's first frame waits for the normal map.
+    const normal = decode(normalmap, 1, true).then((image) => (progress.normalMap = true, showProgress(), image));
+    normal.catch(() => {});
 
     sizeCanvas();
     if (gl) {
@@ -614,11 +625,10 @@
     }
     mark('shaders');
 
-    const [faces, normal] = await textures;
-    useCubeMap(faces ?? await fetchOneFile(cubemap));
-    useNormalMap(normal);
+    await (faces ?? fetchOneFile(cubemap).then(useCubeMap));
     if (gpu) W.envmap_gpu_ready(1);
     requestAnimationFrame(loop);
+    useNormalMap(await normal);
   }
 
   start().catch((error) => fail(error.message));

@@ -73,6 +73,9 @@ class GpuRenderer {
       device.createSampler({magFilter: 'linear', minFilter: 'linear', mipmapFilter: 'linear'}),
     ];
     this.normalSampler = device.createSampler({magFilter: 'linear', minFilter: 'linear', addressModeU: 'repeat'});
+    // Until the normal map is in (only part 4 waits for it): a flat one, 1x1.
+    this.normal = device.createTexture({size: [1, 1], format: FORMAT_8, usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST});
+    device.queue.writeTexture({texture: this.normal}, new Uint8Array([128, 128, 255, 255]), {bytesPerRow: 4}, [1, 1]);
     this.pipelines = [];
     this.groups = [null, null];
   }

@@ -28,15 +28,13 @@ void upload_rgba(GLenum target, const Image& image) {
         glTexSubImage2D(target, 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
 }
 
-// A new texture (storage is immutable) with every level a mipmap or the prefilter may need, then
-// `upload(target, i)` gives each face its pixels; then its sampling.
-template <typename Upload>
-void fill_cube_map(Texture& texture, int size, bool hdr, Upload&& upload) {
+// A new texture (storage is immutable) with every level a mipmap or the prefilter may need, bound
+// to unit 0; its faces come by upload_cube_face.
+void allocate_cube_map(Texture& texture, int size, bool hdr) {
     texture = Texture::create();
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_CUBE_MAP, texture.id());
     allocate_levels(GL_TEXTURE_CUBE_MAP, hdr, size, size, full_levels(size, size));
-    for (int i = 0; i < kFaceCount; ++i) upload(GL_TEXTURE_CUBE_MAP_POSITIVE_X + i, i);
     set_sampling(GL_TEXTURE_CUBE_MAP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
 }
 template <typename Upload>
@@ -281,13 +279,46 @@ void Renderer::cube_map_changed(int face_size, bool hdr) {
 }
 
 void Renderer::set_cube_map(const CubeMap& cube_map) {
-    const bool hdr = cube_map.faces[0].hdr();
-    fill_cube_map(cube_map_, cube_map.size(), hdr, [&](GLenum target, int i) { upload_rgba(target, cube_map.faces[i]); });
-    cube_map_changed(cube_map.size(), hdr);
+    begin_cube_map(cube_map.size(), cube_map.faces[0].hdr());
+    for (int i = 0; i < kFaceCount; ++i) {
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_CUBE_MAP, pending_cube_map_.id());
+        upload_rgba(GL_TEXTURE_CUBE_MAP_POSITIVE_X + i, cube_map.faces[i]);
+        pending_faces_ |= 1 << i;
+    }
+    end_cube_map();
 }
 void Renderer::set_cube_map(ImageUpload upload, int face_size, bool hdr) {
-    fill_cube_map(cube_map_, face_size, hdr, upload);
-    cube_map_changed(face_size, hdr);
+    begin_cube_map(face_size, hdr);
+    for (int i = 0; i < kFaceCount; ++i) upload_cube_face(upload, i);
+    end_cube_map();
+}
+
+void Renderer::begin_cube_map(int face_size, bool hdr) {
+    allocate_cube_map(pending_cube_map_, face_size, hdr);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, cube_map_.id());  // the one in use stays bound
+    pending_size_ = face_size;
+    pending_hdr_ = hdr;
+    pending_faces_ = 0;
+}
+void Renderer::upload_cube_face(ImageUpload upload, int face) {
+    if (!pending_cube_map_) return;
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, pending_cube_map_.id());
+    upload(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, face);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, cube_map_.id());
+    pending_faces_ |= 1 << face;
+}
+bool Renderer::end_cube_map() {
+    if (!pending_cube_map_ || pending_faces_ != (1 << kFaceCount) - 1) {
+        pending_cube_map_.reset();  // faces left out (or none begun): nothing changes
+        return false;
+    }
+    cube_map_ = std::move(pending_cube_map_);  // the old texture goes, pending_cube_map_ is empty
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, cube_map_.id());
+    cube_map_changed(pending_size_, pending_hdr_);
+    return true;
 }
 
 void Renderer::set_normal_map(const Image& normal_map) {

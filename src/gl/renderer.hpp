@@ -47,6 +47,13 @@ public:
     // RGBA16F / HALF_FLOAT), tone mapped like set_cube_map's HDR faces.
     using ImageUpload = void (*)(GLenum target, int index);
     void set_cube_map(ImageUpload upload, int face_size, bool hdr);
+    // The same, face by face as each one decodes (the course page): begin_cube_map makes the new
+    // texture, upload_cube_face fills face `face` of it by upload(target, face), and end_cube_map
+    // puts it in use if all six are in (else it drops it: false, and nothing changes). Until then the
+    // cube map in use stays, and stays bound.
+    void begin_cube_map(int face_size, bool hdr);
+    void upload_cube_face(ImageUpload upload, int face);
+    bool end_cube_map();
     // Whether the environment now in use is HDR (linear radiance).
     bool hdr_environment() const { return cube_hdr_; }
     void set_normal_map(ImageUpload upload, int width, int height);
@@ -168,6 +175,9 @@ private:
     Buffer quad_positions_;
 
     Texture cube_map_, normal_map_;
+    Texture pending_cube_map_;  // begin_cube_map's, until end_cube_map
+    int pending_size_ = 0, pending_faces_ = 0;  // pending_faces_: a bit per face uploaded
+    bool pending_hdr_ = false;
     bool has_cube_map_ = false, has_normal_map_ = false;
     int cube_face_size_ = 0;
     bool cube_hdr_ = false;        // RGBA16F faces of linear radiance (else 8-bit sRGB-encoded ones)

@@ -60,6 +60,17 @@ struct Page {
     std::array<std::optional<std::string>, kPartCount + 1> edited_text;
     std::array<std::optional<Renderer>, kPartCount + 1> edited;
 
+    // A cube map coming in face by face (envmap_begin_faces, then envmap_face as each decodes):
+    // what has come so far. `size` is the first face's width, the new texture's.
+    struct PendingFaces {
+        std::array<ImageInfo, kFaceCount> sizes{};
+        std::array<std::string, kFaceCount> names;
+        std::array<int, kFaceCount> images{};
+        int arrived = 0;  // a bit per face
+        int size = 0;
+        bool hdr = false;
+    } pending;
+
     // The images web/main.js keeps, by the handles it gave: the six faces (GL order) and the normal map.
     std::array<int, kFaceCount> face_images{};
     int face_size = 0;
@@ -81,12 +92,13 @@ struct Page {
 
 Page page;
 
-// Uploads the image web/main.js keeps as `image` (a handle it gave with envmap_cube_map or
+// Uploads the image web/main.js keeps as `image` (a handle it gave with envmap_face or
 // envmap_normal_map) into the bound texture's `target`: the page's glue (web/main.js).
 extern "C" __attribute__((import_module("env"), import_name("envmap_upload_image"))) void
 envmap_upload_image(GLenum target, int image);
 
 void upload_face(GLenum target, int face) { envmap_upload_image(target, page.face_images[face]); }
+void upload_pending_face(GLenum target, int face) { envmap_upload_image(target, page.pending.images[face]); }
 void upload_normal_map(GLenum target, int) { envmap_upload_image(target, page.normal_map_image); }
 
 const char* reply(std::string message) {
@@ -95,9 +107,14 @@ const char* reply(std::string message) {
 }
 const char* ok() { return reply({}); }
 
-bool ready() { return page.renderer && page.have_cube_map && page.have_normal_map && !page.context_lost; }
+// The textures the frame's picture needs: the cube map, and the normal map in part 4 only (parts
+// 1-3 and 5 are complete without it).
+bool have_textures() {
+    return page.have_cube_map && (page.have_normal_map || page.viewer.frame().part != Part::BumpMirror);
+}
+bool ready() { return page.renderer && have_textures() && !page.context_lost; }
 // The same for the WebGPU twin: the textures are checked and kept, and web/webgpu.js has them in.
-bool gpu_ready() { return page.have_cube_map && page.have_normal_map && page.gpu_ready && !page.gpu_lost; }
+bool gpu_ready() { return have_textures() && page.gpu_ready && !page.gpu_lost; }
 bool webgpu() { return page.backend == "webgpu"; }
 
 // A renderer from these shaders with the textures web/main.js keeps, compiling what `frame` needs.
@@ -272,29 +289,45 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_check_image(int kind, int width, int hei
     return reply(check_image(kind, width, height, name));
 }
 
-// Six decoded faces (GL order), in one call: `faces` holds width, height and the page's image
-// handle of each (18 ints), `names` their names a line each; `hdr` whether they hold half floats.
-// Checked as the native build checks them (each within the limits, square, all the same size);
-// "" when they are now the cube map, else why not, and the last cube map stays.
-EMSCRIPTEN_KEEPALIVE const char* envmap_cube_map(const int* faces, const char* names, int hdr) {
-    std::array<ImageInfo, kFaceCount> sizes;
-    std::array<std::string, kFaceCount> face_names;
-    const std::vector<std::string_view> lines = split(names, '\n');
-    for (int face = 0; face < kFaceCount; ++face) {
-        if (std::size_t(face) < lines.size()) face_names[face] = std::string(lines[face]);
-        sizes[face] = {faces[3 * face], faces[3 * face + 1]};
-        if (std::string error = check_image(0, sizes[face].width, sizes[face].height, face_names[face], hdr ? 8 : 4);
-            !error.empty())
-            return reply(error);
+// A new cube map, face by face: envmap_begin_faces, then envmap_face for each face as it decodes
+// (any order; GL order's index), with its size, the page's image handle and its name; `hdr`
+// whether they hold half floats. Each face is checked against the limits and goes into a new
+// texture at once; the sixth also checks them together as the native build does (square, all the
+// same size). "" or why not; until the six are in and pass, the last cube map stays.
+EMSCRIPTEN_KEEPALIVE void envmap_begin_faces(int hdr) {
+    page.pending = {};
+    page.pending.hdr = hdr;
+}
+EMSCRIPTEN_KEEPALIVE const char* envmap_face(int face, int width, int height, int image, const char* name) {
+    Page::PendingFaces& faces = page.pending;
+    if (face < 0 || face >= kFaceCount || (faces.arrived >> face & 1)) return reply("envmap_face: no such face, or given twice");
+    if (std::string error = check_image(0, width, height, name, faces.hdr ? 8 : 4); !error.empty()) return reply(error);
+    faces.sizes[face] = {width, height};
+    faces.names[face] = name;
+    faces.images[face] = image;
+    faces.arrived |= 1 << face;
+    if (!faces.size) {
+        faces.size = width;
+        each_renderer([](Renderer& renderer) { renderer.begin_cube_map(page.pending.size, page.pending.hdr); });
     }
-    if (Status valid = validate_faces(sizes, face_names); !valid) return reply(valid.error());
-    for (int face = 0; face < kFaceCount; ++face) page.face_images[face] = faces[3 * face + 2];
-    page.face_size = sizes[0].width;
-    page.have_cube_map = true;
-    page.hdr = hdr;
-    each_renderer([](Renderer& renderer) { renderer.set_cube_map(upload_face, page.face_size, page.hdr); });
+    if (width == faces.size && height == faces.size)
+        each_renderer([face](Renderer& renderer) { renderer.upload_cube_face(upload_pending_face, face); });
+    if (faces.arrived != (1 << kFaceCount) - 1) return ok();
+
+    const Status valid = validate_faces(faces.sizes, faces.names);
+    if (valid) {
+        page.face_images = faces.images;
+        page.face_size = faces.size;
+        page.hdr = faces.hdr;
+        page.have_cube_map = true;
+    }
+    // A renderer made after the first face (or after a lost context) has none of them: all six.
+    each_renderer([&valid](Renderer& renderer) {
+        if (!renderer.end_cube_map() && valid) renderer.set_cube_map(upload_face, page.face_size, page.hdr);
+    });
+    page.pending = {};
     page.viewer.invalidate();
-    return ok();
+    return valid ? ok() : reply(valid.error());
 }
 
 // The decoded normal map (rows already bottom first), by its handle: checked as its header was.
