@@ -5,6 +5,7 @@
 // paired ratios B/A and each/hand-written.
 //
 //   node bench/ab.mjs --a DIR --b DIR [--runs N] [--frames N] [--cubemap /data/humus|/textures/sky]
+//                     [--network BYTES_PER_S,LATENCY_MS]  (e.g. 1250000,40 or 200000,150)
 //   (DIR: a built site, e.g. build/web/site; bench/ab.mjs --build REV DIR builds commit REV's page
 //   into DIR first, from a scratch worktree)
 //
@@ -36,6 +37,10 @@ function parse(argv) {
     else if (argv[i] === '--frames') options.frames = Number(next());
     else if (argv[i] === '--cubemap') options.cubemap = next();
     else if (argv[i] === '--build') options.build.push([next(), path.resolve(next())]);
+    else if (argv[i] === '--network') {
+      const [throughput, latency] = next().split(',').map(Number);
+      options.network = {throughput, latency};
+    }
     else throw new Error(`${argv[i]}: unknown option (see the comment at the top of bench/ab.mjs)`);
   }
   if (!options.build.length && (!options.a || !options.b)) throw new Error('--a DIR and --b DIR are both needed');
@@ -76,10 +81,11 @@ const browser = await launchBrowser();
 const first = {a: [], b: [], hand: []}, frame = {a: [], b: [], hand: []};
 try {
   const pages = Object.keys(URLS);
-  for (const name of pages) await (await loadPage(browser, URLS[name])).close();  // warm-up
+  const load = (name) => loadPage(browser, URLS[name], {network: options.network, timeoutMs: 180000});
+  for (const name of pages) await (await load(name)).close();  // warm-up
   for (let run = 0; run < options.runs; ++run) {
     for (const name of pages.map((_, i) => pages[(i + run) % pages.length])) {
-      const loaded = await loadPage(browser, URLS[name]);
+      const loaded = await load(name);
       first[name].push(loaded.firstFrame);
       frame[name].push(median((await frameTimes(loaded.page, {parts: [3], frames: options.frames}))[3]));
       await loaded.close();
@@ -95,7 +101,8 @@ const row = (label, values) => {
   console.log(`${label.padEnd(22)} A ${med(values.a)}  B ${med(values.b)}  hand ${med(values.hand)}  ` +
               `B/A ${ratio('b', 'a')}  A/hand ${ratio('a', 'hand')}  B/hand ${ratio('b', 'hand')}`);
 };
-console.log(`${options.cubemap}, ${options.runs} alternating runs (medians in ms; ratios: medians of paired runs)`);
+const network = options.network ? `, network ${options.network.throughput} B/s and ${options.network.latency} ms` : '';
+console.log(`${options.cubemap}${network}, ${options.runs} alternating runs (medians in ms; ratios: medians of paired runs)`);
 console.log(`A = ${options.a}\nB = ${options.b}`);
 row('first complete frame', first);
 row('W07P3 frame time', frame);

@@ -53,8 +53,9 @@
     return link;
   }
   const showStatus = (text) => body.dataset.state !== 'error' && ($('progress').textContent = text);
-  const showProgress = () => showStatus(`Loading ${progress.faces} / 6 faces` +
-                                        (progress.normalMap ? ', normal map ✓' : ', normal map …'));
+  // progress.normalMap: null where the first frame does not wait for it (parts other than 4).
+  const showProgress = () => body.dataset.state === 'loading' && showStatus(`Loading ${progress.faces} / 6 faces` +
+    (progress.normalMap === null ? '' : progress.normalMap ? ', normal map ✓' : ', normal map …'));
 
   // From the first moment, files dropped anywhere on the page are the page's: the browser would
   // otherwise leave the page to show them. Once the controls are in they become the environment.
@@ -573,8 +574,13 @@
     mark('layout');
     const faces = oneFile ? null : fetchFaces(cubemap, found);
     faces?.catch(() => {});  // handled below, after the context and the shaders
-    // Parts 1-3 and 5 draw without it: only part 4's first frame waits for the normal map.
-    const normal = decode(normalmap, 1, true).then((image) => (progress.normalMap = true, showProgress(), image));
+    // Only part 4 draws the normal map: in the other parts it is asked for once the first frame is
+    // out, and its bytes do not share the network with the faces'.
+    let firstFrame;
+    const firstFrameOut = W.envmap_part() === 4 ? null : new Promise((resolve) => (firstFrame = resolve));
+    if (firstFrameOut) progress.normalMap = null;
+    const normal = Promise.resolve(firstFrameOut).then(() => decode(normalmap, 1, true))
+      .then((image) => (progress.normalMap = true, showProgress(), image));
     normal.catch(() => {});
 
     sizeCanvas();
@@ -605,7 +611,7 @@
                   fetchText, hooks, SITE, BACKEND, canvas, cubemap, prefilterGiven: !!prefilter, faces: () => keptFaces,
                   gpu: () => gpu, gpuShader: () => gpuShader};
     const controls = () => import('./controls.js').then((module) => module.start(page)).catch((error) => fail(error.message));
-    afterFirstFrame = controls;
+    afterFirstFrame = () => (firstFrame?.(), controls());
     const [shader, fragment] = await shaderTexts;  // WebGPU: the WGSL; WebGL2: the two stages
     if (BACKEND === 'webgpu') {
       gpuShader = shader;

@@ -73,8 +73,16 @@ async function newPage(browser, initScripts = []) {
 // Returns {firstFrame, ready, marks, resources} (times in ms since navigation start) and the page,
 // still open, for frame timing; call close() when done.
 // initScripts: more functions to run in the page before its scripts (bench/profile.mjs).
-export async function loadPage(browser, url, {timeoutMs = 90000, onResponse, initScripts} = {}) {
+// network: {throughput (bytes/s), latency (ms)}, a student's network emulated through CDP's
+// Network.emulateNetworkConditions (download and upload both limited to `throughput`).
+export async function loadPage(browser, url, {timeoutMs = 90000, onResponse, initScripts, network} = {}) {
   const {context, page} = await newPage(browser, initScripts);
+  if (network) {
+    const cdp = await context.newCDPSession(page);
+    await cdp.send('Network.enable');
+    await cdp.send('Network.emulateNetworkConditions', {offline: false, latency: network.latency,
+                   downloadThroughput: network.throughput, uploadThroughput: network.throughput});
+  }
   if (onResponse) page.on('response', onResponse);
   const errors = [];
   page.on('pageerror', (error) => errors.push(error.message));

@@ -249,6 +249,42 @@ describe('loading', {timeout: 4 * TIMEOUT}, () => {
     await page.close();
   });
 
+  test('parts 1-3 and 5 are ready without the normal map and ask for it after; part 4 waits for it', async () => {
+    const normalMap = '/textures/normalmap.png';
+    for (const part of [1, 2, 3, 5]) {
+      // Every fetch, with the page's state when it was made.
+      const page = await open(`?part=${part}&animate=0`, {
+        setup: (p) => p.addInitScript(() => {
+          const fetch = window.fetch;
+          window.fetched = [];
+          window.fetch = (url, ...rest) => (window.fetched.push([String(url), document.body?.dataset.state]), fetch(url, ...rest));
+        }),
+      });
+      assert.equal(await state(page), 'ready', await alertText(page));
+      await page.waitForFunction(() => window.fetched.some(([url]) => url.endsWith('normalmap.png')), null, {timeout: TIMEOUT});
+      assert.deepEqual(await page.evaluate(() => window.fetched.filter(([url]) => url.endsWith('normalmap.png'))),
+                       [['textures/normalmap.png', 'ready']], `part ${part}: the normal map is asked for once, after "ready"`);
+      await page.waitForFunction(() => performance.getEntriesByType('resource').some((r) => r.name.endsWith('/normalmap.png')),
+                                 null, {timeout: TIMEOUT});
+      assert.equal(await page.evaluate(() => document.getElementById('progress').textContent), '', 'no loading line after "ready"');
+      await page.close();
+    }
+    // Part 4 with the normal map held back: the faces are in, and still no picture.
+    let release;
+    const held = new Promise((resolve) => (release = resolve));
+    const page = await open('?part=4&animate=0', {
+      wait: false,
+      setup: (p) => p.route(`**${normalMap}`, async (route) => (await held, route.continue())),
+    });
+    await page.waitForFunction(() => /6 \/ 6 faces, normal map …/.test(document.getElementById('progress').textContent),
+                               null, {timeout: TIMEOUT});
+    await page.waitForTimeout(300);
+    assert.equal(await state(page), 'loading', 'part 4 waits for its normal map');
+    release();
+    assert.equal(await settled(page), 'ready', await alertText(page));
+    await page.close();
+  });
+
   test('the default page loads the sky and the normal map, and is ready', async () => {
     const page = await open('');
     assert.equal(await state(page), 'ready', await alertText(page));
