@@ -5,11 +5,13 @@
 //
 // Serves DIR (default build/web/site) on 127.0.0.1 (loopback only, unless --host says otherwise),
 // port 8000 by default (0 picks a free one), and prints the page's URL. GET and HEAD only; nothing
-// outside the served folders; no directory listings.
+// outside the served folders; no directory listings; code and text gzip-compressed where the browser
+// accepts it.
 import {createReadStream, promises as fs} from 'node:fs';
 import http from 'node:http';
 import path from 'node:path';
 import {fileURLToPath} from 'node:url';
+import {gzipSync} from 'node:zlib';
 
 const TYPES = {
   '.html': 'text/html; charset=utf-8', '.css': 'text/css; charset=utf-8',
@@ -19,6 +21,17 @@ const TYPES = {
   '.txt': 'text/plain; charset=utf-8', '.md': 'text/plain; charset=utf-8',
   '.png': 'image/png', '.hdr': 'image/vnd.radiance', '.jpg': 'image/jpeg', '.jpeg': 'image/jpeg', '.svg': 'image/svg+xml',
 };
+
+const COMPRESSED = /^(text\/|application\/(wasm|json)|image\/svg)/;
+// Each text file gzip-compressed once (level 9, as the byte budget counts it), until it changes.
+const gzipped = new Map();
+async function compressed(file, stat) {
+  const kept = gzipped.get(file);
+  if (kept && kept.mtimeMs === stat.mtimeMs && kept.size === stat.size) return kept.body;
+  const body = gzipSync(await fs.readFile(file), {level: 9});
+  gzipped.set(file, {mtimeMs: stat.mtimeMs, size: stat.size, body});
+  return body;
+}
 
 // Starts serving `mounts`, {'/': site, '/test-data/': folder, ...}: URL prefixes (each beginning and
 // ending with '/') to folders; the longest prefix that matches a request wins. Options:
@@ -65,13 +78,27 @@ export function serve(mounts, {host = '127.0.0.1', port = 0, cacheControl = 'no-
       return reply(404, 'Not Found');
     }
     if (!stat.isFile()) return reply(404, 'Not Found');
+    const type = TYPES[path.extname(file).toLowerCase()] || 'application/octet-stream';
+    // Code and text go gzip-compressed where the browser takes it, as a static host sends them
+    // (what a student's network carries); images as they are.
+    const gzip = COMPRESSED.test(type) && /\bgzip\b/.test(request.headers['accept-encoding'] || '');
+    let body = null;
+    if (gzip) {
+      try {
+        body = await compressed(file, stat);
+      } catch {
+        return reply(404, 'Not Found');
+      }
+    }
     response.writeHead(200, {
-      'Content-Type': TYPES[path.extname(file).toLowerCase()] || 'application/octet-stream',
-      'Content-Length': stat.size,
+      'Content-Type': type,
+      'Content-Length': body ? body.length : stat.size,
       'Cache-Control': cacheControl,
+      ...(body ? {'Content-Encoding': 'gzip', 'Vary': 'Accept-Encoding'} : {}),
     });
     if (request.method === 'HEAD') return response.end();
-    served.bytes += stat.size;
+    served.bytes += body ? body.length : stat.size;
+    if (body) return response.end(body);
     createReadStream(file).on('error', () => response.destroy()).pipe(response);
   });
   let timer;

@@ -17,9 +17,11 @@
 import assert from 'node:assert/strict';
 import {execFileSync} from 'node:child_process';
 import {copyFileSync, mkdirSync, mkdtempSync, readFileSync, rmSync, unlinkSync, writeFileSync} from 'node:fs';
+import http from 'node:http';
 import os from 'node:os';
 import path from 'node:path';
 import {pathToFileURL} from 'node:url';
+import {gunzipSync} from 'node:zlib';
 import {after, before, describe, test} from 'node:test';
 
 import {launch} from './browser.mjs';
@@ -283,6 +285,29 @@ describe('loading', {timeout: 4 * TIMEOUT}, () => {
     release();
     assert.equal(await settled(page), 'ready', await alertText(page));
     await page.close();
+  });
+
+  test('the server sends code and text gzip-compressed where asked, images as they are', async () => {
+    const get = (file, encoding) => new Promise((resolve, reject) => {
+      http.get(`${base}${file}`, {headers: encoding ? {'Accept-Encoding': encoding} : {}}, (response) => {
+        const chunks = [];
+        response.on('data', (chunk) => chunks.push(chunk));
+        response.on('end', () => resolve({headers: response.headers, body: Buffer.concat(chunks)}));
+      }).on('error', reject);
+    });
+    for (const file of ['index.html', 'main.js', 'envmap.wasm', 'style.css', 'shaders/envmap.frag']) {
+      const plain = readFileSync(path.join(SITE, file));
+      const zipped = await get(file, 'gzip, deflate, br');
+      assert.equal(zipped.headers['content-encoding'], 'gzip', file);
+      assert.equal(Number(zipped.headers['content-length']), zipped.body.length, file);
+      assert.ok(gunzipSync(zipped.body).equals(plain), `${file}: the same bytes once unzipped`);
+      const asIs = await get(file);
+      assert.equal(asIs.headers['content-encoding'], undefined, `${file} without Accept-Encoding`);
+      assert.ok(asIs.body.equals(plain), file);
+    }
+    const face = await get('textures/sky/posx.jpg', 'gzip');
+    assert.equal(face.headers['content-encoding'], undefined, 'a JPEG goes as it is');
+    assert.ok(face.body.equals(readFileSync(path.join(SITE, 'textures/sky/posx.jpg'))));
   });
 
   test('the default page loads the sky and the normal map, and is ready', async () => {
