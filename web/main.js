@@ -552,6 +552,9 @@
     const shaderTexts = Promise.all((BACKEND === 'webgpu' ? [SITE.wgsl] : SITE.firstShaders).map(fetchText));
     showProgress();
     const wasm = loadWasm();
+    // A folder's faces are asked for as soon as the probe finds their extension, before the context
+    // takes the main thread for a while (a round trip at most: the probe is the first request).
+    if (probe) await probe.extension;
     makeContext();
     await wasm;
     mark('wasm-ready');
