@@ -35,8 +35,7 @@ std::string info_log(GLuint id, Get get, GetLog get_log) {
 
 }  // namespace
 
-Result<Shader> compile_shader(GLenum stage, const ShaderSource& source, GlslDialect dialect, const std::string& defines) {
-    const char* stage_name = stage == GL_VERTEX_SHADER ? "vertex" : "fragment";
+Shader start_compile(GLenum stage, const ShaderSource& source, GlslDialect dialect, const std::string& defines) {
     // Swap the file's #version line for the context's, add the defines, then "#line 2" so that the
     // driver counts the rest of the file from its own second line.
     std::string body = source.text;
@@ -51,25 +50,43 @@ Result<Shader> compile_shader(GLenum stage, const ShaderSource& source, GlslDial
     Shader shader(glCreateShader(stage));
     glShaderSource(shader.id(), 3, strings, nullptr);
     glCompileShader(shader.id());
-    GLint ok = GL_FALSE;
-    glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
-    if (!ok)
-        return Error{source.path + ": " + stage_name + " shader failed to compile:\n" +
-                     info_log(shader.id(), glGetShaderiv, glGetShaderInfoLog)};
     return shader;
 }
 
-Result<Program> link_program(const Shader& vertex, const Shader& fragment, const ShaderSources& sources) {
+Status check_compiled(const Shader& shader, GLenum stage, const std::string& path) {
+    GLint ok = GL_FALSE;
+    glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
+    if (ok) return Ok{};
+    return Error{path + ": " + (stage == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader failed to compile:\n" +
+                 info_log(shader.id(), glGetShaderiv, glGetShaderInfoLog)};
+}
+
+Program start_link(const Shader& vertex, const Shader& fragment) {
     Program program = Program::create();
     glAttachShader(program.id(), vertex.id());
     glAttachShader(program.id(), fragment.id());
     glLinkProgram(program.id());
+    return program;  // the shaders are deleted with their Shader objects, once detached or unused
+}
+
+Status check_linked(const Program& program, const ShaderSources& sources) {
     GLint ok = GL_FALSE;
     glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
-    if (!ok)
-        return Error{sources.vertex.path + " + " + sources.fragment.path + ": program failed to link:\n" +
-                     info_log(program.id(), glGetProgramiv, glGetProgramInfoLog)};
-    return program;  // the shaders are deleted with their Shader objects, once detached or unused
+    if (ok) return Ok{};
+    return Error{sources.vertex.path + " + " + sources.fragment.path + ": program failed to link:\n" +
+                 info_log(program.id(), glGetProgramiv, glGetProgramInfoLog)};
+}
+
+Result<Shader> compile_shader(GLenum stage, const ShaderSource& source, GlslDialect dialect, const std::string& defines) {
+    Shader shader = start_compile(stage, source, dialect, defines);
+    if (Status compiled = check_compiled(shader, stage, source.path); !compiled) return Error{compiled.error()};
+    return shader;
+}
+
+Result<Program> link_program(const Shader& vertex, const Shader& fragment, const ShaderSources& sources) {
+    Program program = start_link(vertex, fragment);
+    if (Status linked = check_linked(program, sources); !linked) return Error{linked.error()};
+    return program;
 }
 
 }  // namespace envmap

@@ -45,4 +45,12 @@ Result<Shader> compile_shader(GLenum stage, const ShaderSource& source, GlslDial
 // One vertex shader may serve several programs.
 Result<Program> link_program(const Shader& vertex, const Shader& fragment, const ShaderSources& sources);
 
+// Both in two steps: start_* issues the work and asks the driver nothing; check_* asks for the
+// status, which waits until the driver is done (WebGL compiles beside the page until then). A
+// renderer starts every program it needs, then checks them.
+Shader start_compile(GLenum stage, const ShaderSource& source, GlslDialect dialect, const std::string& defines = {});
+Status check_compiled(const Shader& shader, GLenum stage, const std::string& path);
+Program start_link(const Shader& vertex, const Shader& fragment);
+Status check_linked(const Program& program, const ShaderSources& sources);
+
 }  // namespace envmap

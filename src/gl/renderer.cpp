@@ -92,26 +92,36 @@ std::string missing_uniform(const std::string& label, const char* name) {
 
 }  // namespace
 
-Status Renderer::build_mode(Programs& programs, GlslDialect dialect, Mode mode, bool glossy, bool plain) {
+void Renderer::start_mode(Programs& programs, GlslDialect dialect, Mode mode, bool glossy, bool plain) {
     const int index = program_index(mode, glossy, plain);
-    if (programs.modes[index].program) return Ok{};
-    if (!programs.failures[index].empty()) return Error{programs.failures[index]};
+    PendingProgram& pending = programs.pending[index];
+    if (programs.modes[index].program || !programs.failures[index].empty() || pending.program) return;
     std::string defines = std::string("#define MODE ") + char('0' + mode) + '\n';
     if (glossy) defines += "#define GLOSSY 1\n";
     if (plain) defines += "#define PLAIN 1\n";
     // The file's path in messages says which program it was: "shaders/envmap.frag (MODE 4): ...".
-    const ShaderSource source{programs.sources.fragment.path + mode_label(mode, glossy), programs.sources.fragment.text};
-    Result<Shader> fragment = compile_shader(GL_FRAGMENT_SHADER, source, dialect, defines);
-    Result<Program> program = fragment ? link_program(programs.vertex, *fragment, programs.sources)
-                                       : Result<Program>(Error{fragment.error()});
-    if (!program) {
-        programs.failures[index] = program.error();
-        return Error{program.error()};
+    pending.path = programs.sources.fragment.path + mode_label(mode, glossy);
+    pending.fragment = start_compile(GL_FRAGMENT_SHADER, {pending.path, programs.sources.fragment.text}, dialect, defines);
+    pending.program = start_link(programs.vertex, pending.fragment);
+}
+
+Status Renderer::build_mode(Programs& programs, GlslDialect dialect, Mode mode, bool glossy, bool plain) {
+    const int index = program_index(mode, glossy, plain);
+    if (programs.modes[index].program) return Ok{};
+    if (!programs.failures[index].empty()) return Error{programs.failures[index]};
+    start_mode(programs, dialect, mode, glossy, plain);
+    PendingProgram pending = std::move(programs.pending[index]);
+    programs.pending[index] = {};
+    Status built = check_compiled(pending.fragment, GL_FRAGMENT_SHADER, pending.path);
+    if (built) built = check_linked(pending.program, programs.sources);
+    if (!built) {
+        programs.failures[index] = built.error();
+        return built;
     }
     // Each variant's own uniforms (PLAIN has the tone map's as constants, MODE_NORMAL no u_eye).
     const bool quad = mode == kModeBackground, glass = mode == kModeGlass;
     ModeProgram& p = programs.modes[index];
-    p.program = std::move(program).value();
+    p.program = std::move(pending.program);
     const GLuint id = p.program.id();
     UniformLookup find{id, kCheckUniforms && programs.sources.own_files};
     p.matrices.locate(find, quad);
@@ -129,7 +139,7 @@ Status Renderer::build_mode(Programs& programs, GlslDialect dialect, Mode mode, 
     glUniform1i(find("u_glossy", glossy), 2);
     if (kCheckUniforms && find.missing) {
         p = {};
-        programs.failures[index] = missing_uniform(source.path, find.missing);
+        programs.failures[index] = missing_uniform(pending.path, find.missing);
         return Error{programs.failures[index]};
     }
     return Ok{};
@@ -190,8 +200,18 @@ Status Renderer::build_prefilter(Programs& programs, GlslDialect dialect) {
     return Ok{};
 }
 
+void Renderer::start_for(Programs& programs, const DrawDescription& description) const {
+    for (int i = 0; i < description.draw_count; ++i) {
+        const DrawCall& call = description.draws[i];
+        for (int glossy = 0; glossy <= call.glossy; ++glossy)
+            start_mode(programs, dialect_, static_cast<Mode>(call.mode), glossy, call.plain);
+    }
+}
+
 Status Renderer::build_for(Programs& programs, const DrawDescription& description) const {
-    // Every program is built before an error is reported: the first failure is the one told.
+    // Every compile and link is issued before the first status is asked for; every program is
+    // built before an error is reported: the first failure is the one told.
+    start_for(programs, description);
     Status first = Ok{};
     for (int i = 0; i < description.draw_count; ++i) {
         const DrawCall& call = description.draws[i];
@@ -208,11 +228,13 @@ Result<Renderer> Renderer::create(const ShaderSources& shaders, const Frame& fir
     Renderer renderer;
     renderer.dialect_ = detect_glsl_dialect();
     renderer.programs_.sources = shaders;
-    Result<Shader> vertex = compile_shader(GL_VERTEX_SHADER, shaders.vertex, renderer.dialect_);
-    if (!vertex) return Error{vertex.error()};
-    renderer.programs_.vertex = std::move(vertex).value();
-    if (Status built = renderer.build_for(renderer.programs_, renderer.describe(first)); !built)
-        return Error{built.error()};
+    // The vertex shader's status is asked for once the first frame's fragment shaders are issued too.
+    renderer.programs_.vertex = start_compile(GL_VERTEX_SHADER, shaders.vertex, renderer.dialect_);
+    const DrawDescription description = renderer.describe(first);
+    renderer.start_for(renderer.programs_, description);
+    if (Status compiled = check_compiled(renderer.programs_.vertex, GL_VERTEX_SHADER, shaders.vertex.path); !compiled)
+        return Error{compiled.error()};
+    if (Status built = renderer.build_for(renderer.programs_, description); !built) return Error{built.error()};
 
     renderer.quad_vao_ = VertexArray::create();
     renderer.quad_positions_ = Buffer::create();

@@ -144,17 +144,26 @@ private:
         GLint roughness = -1, source_size = -1, min_lod = -1, samples = -1;
     };
     // The programs as built so far, from one set of sources and one compiled vertex stage.
+    // A program issued (compiled and linked) but not yet asked about (start_mode).
+    struct PendingProgram {
+        Shader fragment;
+        Program program;
+        std::string path;  // for messages: "shaders/envmap.frag (MODE 2)"
+    };
     struct Programs {
         ShaderSources sources;
         Shader vertex;
         std::array<ModeProgram, kProgramCount> modes;
+        std::array<PendingProgram, kProgramCount> pending;
         std::array<std::string, kProgramCount> failures;  // why a program did not build ("" if not tried)
         PrefilterProgram prefilter;
         std::string prefilter_failure;
     };
+    static void start_mode(Programs& programs, GlslDialect dialect, Mode mode, bool glossy, bool plain = false);
     static Status build_mode(Programs& programs, GlslDialect dialect, Mode mode, bool glossy, bool plain = false);
     static Status build_prefilter(Programs& programs, GlslDialect dialect);
     // The programs that the description draws with (and the prefilter, if a draw is glossy).
+    void start_for(Programs& programs, const DrawDescription& description) const;
     Status build_for(Programs& programs, const DrawDescription& description) const;
 
     Renderer() = default;
