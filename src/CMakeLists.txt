@@ -3,6 +3,7 @@
 add_library(envmap_core STATIC
   core/camera.cpp
   core/compare.cpp
+  core/mistakes.cpp
   core/cubemap.cpp
   core/decimal.cpp
   core/draw.cpp

@@ -1,15 +1,22 @@
 // envmap-render: draws one part of week 7 into a PNG, with no display and no GPU.
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "context.hpp"
 #include "core/compare.hpp"
 #include "core/exit.hpp"
 #include "core/face_files.hpp"
+#include "core/mistakes.hpp"
 #include "core/options.hpp"
 #include "gl/renderer.hpp"
 #include "native/assets.hpp"
+#include "native/files.hpp"
 
 using namespace envmap;
 
@@ -23,6 +30,7 @@ int fail(int status, const std::string& message) {
 void print_usage() {
     std::printf("Usage: envmap-render --part N [options] --output FILE.png\n"
                 "       envmap-render --part N [options] --compare IMAGE.png [--diff DIFF.png] [--min-psnr DB]\n"
+                "       envmap-render --part N [options] --compare DIR [--report FILE.csv] [--min-psnr DB]\n"
                 "Renders one exercise of week 7 (environment and normal mapping) without a display.\n\n"
                 "%s"
                 "  --backend NAME       which backend draws: osmesa (default) or egl (EGL surfaceless);\n"
@@ -32,7 +40,13 @@ void print_usage() {
                 "                       against this render, and print one line: the PSNR over R, G, B,\n"
                 "                       the share of pixels more than %d levels off in a channel, and\n"
                 "                       \"matches\" or \"differs\". Pixels within %g px of the sphere's\n"
-                "                       silhouette are left out (meshes differ there); alpha is ignored\n"
+                "                       silhouette are left out (meshes differ there); alpha is ignored.\n"
+                "                       When it differs, a second line names the likely mistake (the\n"
+                "                       nearest of the known ones, drawn as variants) or \"none known\"\n"
+                "  --compare DIR        check every .png, .jpg and .jpeg in DIR, in name order: each\n"
+                "                       picture's lines begin with its name\n"
+                "  --report FILE.csv    with --compare: write file,psnr_db,off_percent,verdict,likely_mistake\n"
+                "                       a row per picture (verdict matches, differs or error)\n"
                 "  --diff DIFF.png      with --compare: write a heat map of the differences, black where\n"
                 "                       the pictures agree, red, yellow, white from %d levels off; the\n"
                 "                       band left out is dim grey\n"
@@ -44,7 +58,8 @@ void print_usage() {
                 "                       down, as the course's code loads them with UNPACK_FLIP_Y; default),\n"
                 "                       posx, px or right\n"
                 "  --help               this text\n\n"
-                "Exit status: 0 done (with --compare: matches), 1 differs (--compare), 2 bad option,\n"
+                "Exit status: 0 done (with --compare: matches; DIR: all match), 1 differs (--compare; DIR: any\n"
+                "picture differs or cannot be read), 2 bad option,\n"
                 "3 bad input file (or a picture to compare of another size), 4 no GL context, 5 render failed.\n",
                 scene_options_help().c_str(), kOffLevels, kSilhouetteBand, kDifferenceMapWhite, kMinPsnrLowest,
                 kMinPsnrHighest, kDefaultMinPsnr, kBumpMirrorMinPsnr);
@@ -75,6 +90,142 @@ int export_faces(const SceneOptions& scene, const std::string& folder, const std
     return kExitOk;
 }
 
+
+// What every picture of a run is compared with, each drawn once when first needed: the reference
+// at the view's level and at the levels a student's sphere may have (kFairSubdivisions), and the
+// variant of each named mistake that can happen in the view's part (core/mistakes.hpp).
+class References {
+public:
+    References(Renderer& renderer, const Frame& frame, const SceneTextures& textures)
+        : renderer_(renderer), frame_(frame), textures_(textures) {}
+
+    Result<Image> at_level(int level) {
+        if (auto kept = levels_.find(level); kept != levels_.end()) return kept->second;
+        Frame coarser = frame_;
+        coarser.subdivisions = level;
+        Result<Image> drawn = draw(renderer_.describe(coarser));
+        if (drawn) levels_.emplace(level, *drawn);
+        return drawn;
+    }
+
+    Result<std::vector<std::pair<const Mistake*, Image>>*> variants() {
+        if (drawn_variants_) return &variants_;
+        Result<Image> reference = at_level(frame_.subdivisions);
+        if (!reference) return Error{reference.error()};
+        for (const Mistake* mistake : mistakes_for(frame_.part)) {
+            Image picture;
+            if (mistake->kind == MistakeKind::Picture) {
+                picture = *reference;
+                change_picture(*mistake, picture);
+            } else {
+                if (mistake->kind == MistakeKind::CubeMap)
+                    renderer_.set_cube_map(mistake_cube_map(*mistake, textures_.cube_map));
+                DrawDescription description = renderer_.describe(mistake_frame(*mistake, frame_));
+                change_description(*mistake, description);
+                Result<Image> drawn = draw(description);
+                if (mistake->kind == MistakeKind::CubeMap) renderer_.set_cube_map(textures_.cube_map);
+                if (!drawn) return Error{drawn.error()};
+                picture = std::move(drawn).value();
+            }
+            variants_.emplace_back(mistake, std::move(picture));
+        }
+        drawn_variants_ = true;
+        return &variants_;
+    }
+
+private:
+    Result<Image> draw(const DrawDescription& description) {
+        if (Status prepared = renderer_.prepare(description); !prepared) return Error{prepared.error()};
+        renderer_.draw(description);
+        return read_pixels(frame_.width, frame_.height);
+    }
+
+    Renderer& renderer_;
+    const Frame& frame_;
+    const SceneTextures& textures_;
+    std::map<int, Image> levels_;
+    std::vector<std::pair<const Mistake*, Image>> variants_;
+    bool drawn_variants_ = false;
+};
+
+// One picture checked: its comparison with the nearest reference, that reference, and when it
+// differs the likely mistake (none: "none known").
+struct Checked {
+    Comparison comparison;
+    Image reference;
+    bool has_likely = false;
+    VariantScore likely;
+};
+
+Result<Checked> check_picture(References& references, const Frame& frame, const Image& picture, const std::string& name,
+                              double min_psnr) {
+    const std::vector<std::uint8_t> mask = comparison_mask(frame);
+    Result<Image> reference = references.at_level(frame.subdivisions);
+    if (!reference) return Error{reference.error()};
+    Result<Comparison> comparison = compare_pictures(*reference, picture, mask, name, min_psnr);
+    if (!comparison) return Error{comparison.error()};
+    Checked checked{*comparison, *reference, false, {}};
+    // Differs at the view's level: the reference at the levels a student's sphere may have instead.
+    for (int level : kFairSubdivisions) {
+        if (checked.comparison.matches || level == frame.subdivisions) continue;
+        Result<Image> other = references.at_level(level);
+        if (!other) return Error{other.error()};
+        Result<Comparison> closer = compare_pictures(*other, picture, mask, name, min_psnr);
+        if (closer && closer->psnr > checked.comparison.psnr) {
+            checked.comparison = *closer;
+            checked.comparison.subdivisions = level;
+            checked.reference = *other;
+        }
+    }
+    if (checked.comparison.matches) return checked;
+    Result<std::vector<std::pair<const Mistake*, Image>>*> variants = references.variants();
+    if (!variants) return Error{variants.error()};
+    std::vector<VariantScore> scores;
+    for (const auto& [mistake, variant] : **variants) {
+        Result<Comparison> score = compare_pictures(variant, picture, mask, name, min_psnr);
+        if (score) scores.push_back({mistake, score->psnr});
+    }
+    if (const VariantScore* likely = likely_mistake(scores, checked.comparison.psnr, min_psnr)) {
+        checked.has_likely = true;
+        checked.likely = *likely;
+    }
+    return checked;
+}
+
+// The lines of one checked picture: the comparison, and when it differs the likely mistake.
+std::string checked_lines(const Checked& checked, const std::string& prefix) {
+    std::string lines = prefix + comparison_line(checked.comparison) + "\n";
+    if (!checked.comparison.matches)
+        lines += prefix + likely_mistake_line(checked.has_likely ? &checked.likely : nullptr) + "\n";
+    return lines;
+}
+
+// A --report field: quoted when it holds a comma, a quote or a line break (RFC 4180).
+std::string csv_field(const std::string& text) {
+    if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+    std::string quoted = "\"";
+    for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return quoted + "\"";
+}
+
+// A plain number for --report: "inf" where the pictures agree exactly, else two decimals.
+std::string csv_number(double value) {
+    if (value > 1e300) return "inf";
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f", value);
+    return text;
+}
+
+bool is_picture_name(const std::string& name) {
+    std::string lower = name;
+    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    for (const char* extension : {".png", ".jpg", ".jpeg"}) {
+        const std::size_t length = std::char_traits<char>::length(extension);
+        if (lower.size() > length && lower.compare(lower.size() - length, length, extension) == 0) return true;
+    }
+    return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -83,7 +234,7 @@ int main(int argc, char** argv) {
 
     SceneOptions scene;
     std::string output;
-    std::string compare, diff;  // --compare, --diff
+    std::string compare, diff, report;  // --compare, --diff, --report
     std::string export_dir, layout_name;  // --export-faces, --layout
     double min_psnr = 0.0;  // --min-psnr, or the part's default
     bool min_psnr_given = false;
@@ -96,10 +247,10 @@ int main(int argc, char** argv) {
         if (argument.name == "output") {
             if (!argument.has_value) return fail(kExitBadOption, "--output: missing value (the PNG file to write)");
             output = argument.value;
-        } else if (argument.name == "compare" || argument.name == "diff") {
+        } else if (argument.name == "compare" || argument.name == "diff" || argument.name == "report") {
             if (!argument.has_value) return fail(kExitBadOption, "--" + argument.name + ": missing value");
             if (argument.value.empty()) return fail(kExitBadOption, "--" + argument.name + ": empty path");
-            (argument.name == "compare" ? compare : diff) = argument.value;
+            (argument.name == "compare" ? compare : argument.name == "diff" ? diff : report) = argument.value;
         } else if (argument.name == "min-psnr") {
             if (!argument.has_value) return fail(kExitBadOption, "--min-psnr: missing value");
             Result<double> parsed = parse_min_psnr(argument.value);
@@ -128,6 +279,13 @@ int main(int argc, char** argv) {
         return fail(kExitBadOption, "--output: required (the PNG file to write), unless --compare or --export-faces is given");
     if (compare.empty() && !diff.empty()) return fail(kExitBadOption, "--diff: needs --compare IMAGE.png");
     if (compare.empty() && min_psnr_given) return fail(kExitBadOption, "--min-psnr: needs --compare IMAGE.png");
+    if (compare.empty() && !report.empty()) return fail(kExitBadOption, "--report: needs --compare IMAGE.png or DIR");
+    const bool folder = !compare.empty() && std::filesystem::is_directory(compare);
+    if (folder && !diff.empty()) return fail(kExitBadOption, "--diff: needs --compare IMAGE.png, not a folder (" + compare + ")");
+    if (folder && !output.empty())
+        return fail(kExitBadOption, "--output: needs --compare IMAGE.png, not a folder (" + compare + ")");
+    if (!report.empty() && (report == compare || report == output || report == diff))
+        return fail(kExitBadOption, "--report: must not overwrite " + report);
     if (!compare.empty() && (output == compare || diff == compare))
         return fail(kExitBadOption, (output == compare ? "--output" : "--diff") + std::string(": must not overwrite ") +
                                         "the picture to compare, " + compare);
@@ -136,7 +294,14 @@ int main(int argc, char** argv) {
     // The picture to compare is read first: not an image, or not the size of the view, is said
     // before anything is rendered.
     Image picture;
-    if (!compare.empty()) {
+    std::vector<std::string> names;  // --compare DIR: its pictures, in name order
+    if (folder) {
+        Result<std::vector<std::string>> listed = list_files(compare);
+        if (!listed) return fail(kExitBadInput, listed.error());
+        for (const std::string& name : *listed)
+            if (is_picture_name(name)) names.push_back(name);
+        std::sort(names.begin(), names.end());
+    } else if (!compare.empty()) {
         Result<Image> loaded = load_image(compare);
         if (!loaded) return fail(kExitBadInput, loaded.error());
         picture = std::move(loaded).value();
@@ -173,30 +338,49 @@ int main(int argc, char** argv) {
     }
 
     // Compared before anything is written, so that a failure leaves no file behind.
-    const std::vector<std::uint8_t> mask = comparison_mask(frame);
-    Result<Comparison> comparison =
-        compare_pictures(render, picture, mask, compare, min_psnr_given ? min_psnr : default_min_psnr(frame.part));
-    if (!comparison) return fail(kExitBadOption, comparison.error());
-    // Differs at the view's level: the reference at the levels a student's sphere may have instead.
-    Image reference = render;
-    for (int level : kFairSubdivisions) {
-        if (comparison->matches || level == frame.subdivisions) continue;
-        Frame coarser = frame;
-        coarser.subdivisions = level;
-        renderer->draw(renderer->describe(coarser));
-        Image other = read_pixels(frame.width, frame.height);
-        Result<Comparison> closer = compare_pictures(other, picture, mask, compare, comparison->min_psnr);
-        if (closer && closer->psnr > comparison->psnr) {
-            comparison = closer;
-            comparison->subdivisions = level;
-            reference = std::move(other);
-        }
+    const double threshold = min_psnr_given ? min_psnr : default_min_psnr(frame.part);
+    References references(*renderer, frame, *textures);
+    if (!folder) {
+        Result<Checked> checked = check_picture(references, frame, picture, compare, threshold);
+        if (!checked) return fail(kExitBadOption, checked.error());
+        if (!output.empty())
+            if (Status written = write_png(output, checked->reference); !written) return fail(kExitBadInput, written.error());
+        if (!diff.empty())
+            if (Status written = write_png(diff, difference_map(checked->reference, picture, comparison_mask(frame)));
+                !written)
+                return fail(kExitBadInput, written.error());
+        if (!report.empty()) names.push_back(compare);
+        std::printf("%s", checked_lines(*checked, "").c_str());
+        if (report.empty()) return checked->comparison.matches ? kExitOk : kExitDiffers;
     }
-    if (!output.empty())
-        if (Status written = write_png(output, reference); !written) return fail(kExitBadInput, written.error());
-    if (!diff.empty())
-        if (Status written = write_png(diff, difference_map(reference, picture, mask)); !written)
-            return fail(kExitBadInput, written.error());
-    std::printf("%s\n", comparison_line(*comparison).c_str());
-    return comparison->matches ? kExitOk : kExitDiffers;
+
+    // --compare DIR (and --report): every picture in name order; one that cannot be read, or is of
+    // another size, is that picture's error, and the others go on.
+    std::string csv = "file,psnr_db,off_percent,verdict,likely_mistake\n";
+    bool all_match = true;
+    for (const std::string& name : names) {
+        const std::string path = folder ? compare + "/" + name : compare;
+        const std::string prefix = folder ? name + ": " : "";
+        Result<Image> loaded = folder ? load_image(path) : Result<Image>(picture);
+        Result<Checked> checked = Error{loaded ? std::string() : loaded.error()};
+        if (loaded) {
+            Status same = check_picture_size(*loaded, frame.width, frame.height, path);
+            checked = same ? check_picture(references, frame, *loaded, path, threshold) : Result<Checked>(Error{same.error()});
+        }
+        if (!checked) {
+            all_match = false;
+            if (folder) std::printf("%serror: %s\n", prefix.c_str(), checked.error().c_str());
+            csv += csv_field(name) + ",,,error,\n";
+            continue;
+        }
+        const Comparison& c = checked->comparison;
+        all_match = all_match && c.matches;
+        if (folder) std::printf("%s", checked_lines(*checked, prefix).c_str());
+        csv += csv_field(name) + "," + csv_number(c.psnr) + "," + csv_number(100.0 * c.off_share) + "," +
+               (c.matches ? "matches" : "differs") + "," +
+               (c.matches ? "" : checked->has_likely ? checked->likely.mistake->id : "none") + "\n";
+    }
+    if (!report.empty())
+        if (Status written = write_file(report, csv); !written) return fail(kExitBadInput, written.error());
+    return all_match ? kExitOk : kExitDiffers;
 }

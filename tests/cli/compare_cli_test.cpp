@@ -59,11 +59,30 @@ struct Line {
     double psnr = -1.0, off_percent = -1.0, left_out_percent = -1.0, threshold = -1.0;
     int subdivisions = 0;  // the level the reference was drawn at, when the line names one
     std::string verdict;
+    // The second line's, on a picture that differs: the likely mistake's id, or "none known".
+    std::string mistake;
+    double mistake_psnr = -1.0;
 };
 
-Line parse_line(const std::string& out) {
+// "likely mistake: ID: what (NN.N dB)" or "likely mistake: none known", after "PREFIX".
+void parse_mistake(const std::string& text, Line& line) {
+    static const std::regex format(R"(^likely mistake: (?:none known|([a-z0-9-]+): [^\n]+ \((inf|[\d.]+) dB\))\n$)");
+    std::smatch m;
+    EXPECT_TRUE(std::regex_match(text, m, format)) << "not a likely-mistake line: " << text;
+    if (m.empty()) return;
+    line.mistake = m[1].matched ? std::string(m[1]) : "none known";
+    if (m[2].matched) line.mistake_psnr = m[2] == "inf" ? INFINITY : std::stod(m[2]);
+}
+
+Line parse_line(const std::string& all) {
     Line line;
-    EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << "one line on stdout:\n" << out;
+    // A match is one line; a picture that differs has a second, its likely mistake.
+    const std::size_t first_end = all.find('\n');
+    const std::string out = first_end == std::string::npos ? all : all.substr(0, first_end + 1);
+    const std::string rest = first_end == std::string::npos ? std::string() : all.substr(first_end + 1);
+    const bool differs = out.find(": differs\n") != std::string::npos;
+    EXPECT_EQ(std::count(all.begin(), all.end(), '\n'), differs ? 2 : 1) << "lines on stdout:\n" << all;
+    if (differs) parse_mistake(rest, line);
     static const std::regex format(R"(^PSNR (inf|[\d.]+) dB, ([\d.]+)% of pixels more than 8 levels off \(([\d.]+)% left )"
                                    R"(out at the silhouette; threshold ([\d.]+) dB(?:; the reference's sphere at )"
                                    R"(subdivision (\d))?\): (matches|differs)\n$)");
@@ -179,6 +198,17 @@ Image mirrored_left_right(Image image) {
 }
 
 Options part(int n) { return {"--part", std::to_string(n)}; }
+
+// The lines of a text, without their line breaks.
+std::vector<std::string> lines_of(const std::string& text) {
+    std::vector<std::string> lines;
+    for (std::size_t at = 0; at < text.size();) {
+        const std::size_t end = text.find('\n', at);
+        lines.push_back(text.substr(at, end == std::string::npos ? std::string::npos : end - at));
+        at = end == std::string::npos ? text.size() : end + 1;
+    }
+    return lines;
+}
 
 // Runs a comparison and checks its form: one line on stdout, nothing on stderr, exit 0 with
 // "matches" or 1 with "differs".
@@ -335,6 +365,120 @@ TEST(CompareCli, WrongPartDiffers) {
     }
 }
 
+// --- The likely mistake: each named from a picture the CPU reference made with that mistake ---
+
+struct MadeMistake {
+    std::string id;
+    int checked;  // the part checked
+    Image picture;
+    Options view{};  // beyond the part: the camera (a view that shows the mistake)
+};
+
+std::vector<MadeMistake> made_mistakes() {
+    const Textures& right = default_textures();
+    auto with = [&](int made, auto change, const reference::Mistaken& mistaken = {}) {
+        Textures textures = right;
+        change(textures);
+        return reference::render(frame_of(part(made)), textures.cube_map, textures.normal_map, {}, mistaken).image;
+    };
+    auto same = [](Textures&) {};
+    std::vector<MadeMistake> made;
+    for (int n : {1, 3, 4}) {
+        Image flipped = reference_picture(frame_of(part(n)), right);
+        flip_rows(flipped);
+        made.push_back({"flipped-vertically", n, flipped});
+        made.push_back({"x-faces-swapped", n, with(n, [](Textures& t) { std::swap(t.cube_map.faces[0], t.cube_map.faces[1]); })});
+        made.push_back({"faces-not-flipped", n, with(n, [](Textures& t) {
+                            for (Image& face : t.cube_map.faces) flip_rows(face);
+                        })});
+    }
+    // The view's rotation must not be the identity, or V and V^-1 agree: the README's reference view.
+    const Options turned{"--eye", "1.9,0.45,2.0"};
+    for (int n : {2, 3}) {
+        Textures textures = right;
+        made.push_back({"view-not-inverted", n,
+                        reference::render(frame_of(part(n) + turned), textures.cube_map, textures.normal_map, {}, {true}).image,
+                        turned});
+    }
+    made.push_back({"normal-lookup", 3, with(2, same)});  // part 2's picture, checked as part 3
+    for (const auto& [shown, checked] : {std::pair{1, 3}, std::pair{4, 3}, std::pair{5, 3}, std::pair{3, 4}, std::pair{2, 4},
+                                         std::pair{3, 2}})
+        made.push_back({"part-" + std::to_string(shown), checked, with(shown, same)});
+    return made;
+}
+
+TEST(CompareCli, EachNamedMistakeIsNamedFromAPictureOfTheCpuReference) {
+    TempDir dir;
+    for (const MadeMistake& made : made_mistakes()) {
+        const std::string what = made.id + ", checked as part " + std::to_string(made.checked);
+        const Line line = compare(part(made.checked) + made.view + Options{"--compare", save(dir, "mistake.png", made.picture)},
+                                  kExitDiffers, what);
+        EXPECT_EQ(line.mistake, made.id) << what;
+        EXPECT_GE(line.mistake_psnr, default_min_psnr(Part(made.checked))) << what;
+        EXPECT_GT(line.mistake_psnr, line.psnr) << what << ": nearer the variant than the reference";
+        std::printf("[ mistake  ] %-46s %7.2f dB from the variant\n", what.c_str(), line.mistake_psnr);
+    }
+}
+
+TEST(CompareCli, APictureOfNoKnownMistakeSaysNoneKnown) {
+    TempDir dir;
+    for (int n : {2, 3}) {
+        const Image mirrored = mirrored_left_right(reference_picture(frame_of(part(n)), default_textures()));
+        const Line line = compare(part(n) + Options{"--compare", save(dir, "mirrored.png", mirrored)}, kExitDiffers,
+                                  "part " + std::to_string(n) + ", mirrored left to right");
+        EXPECT_EQ(line.mistake, "none known");
+    }
+}
+
+TEST(CompareCli, AFolderIsCheckedPictureByPictureWithItsReport) {
+    TempDir dir;
+    const std::string folder = dir.file("class");
+    fs::create_directories(folder);
+    const Frame frame = frame_of(part(3));
+    Image flipped = reference_picture(frame, default_textures());
+    flip_rows(flipped);
+    save(dir, "class/alice.png", reference_picture(frame, default_textures()));
+    save(dir, "class/Bob.PNG", flipped);
+    save(dir, "class/carol.png", solid_image(64, 64, 10, 20, 30));
+    test::write_file(folder + "/dave.jpg", "not a picture");
+    test::write_file(folder + "/notes.txt", "left alone");
+    const std::string report = dir.file("report.csv");
+    const test::Completed run = run_render(part(3) + Options{"--compare", folder, "--report", report});
+    EXPECT_EQ(run.status, kExitDiffers) << describe(run);
+    EXPECT_EQ(run.err, "");
+    // In name order (Bob.PNG before alice.png: byte order), each line prefixed by its name.
+    const std::vector<std::string> lines = lines_of(run.out);
+    ASSERT_EQ(lines.size(), 5u) << run.out;
+    EXPECT_EQ(lines[0].rfind("Bob.PNG: PSNR ", 0), 0u) << lines[0];
+    EXPECT_CONTAINS(lines[0], ": differs");
+    EXPECT_EQ(lines[1].rfind("Bob.PNG: likely mistake: flipped-vertically: ", 0), 0u) << lines[1];
+    EXPECT_EQ(lines[2].rfind("alice.png: PSNR ", 0), 0u) << lines[2];
+    EXPECT_CONTAINS(lines[2], ": matches");
+    EXPECT_EQ(lines[3].rfind("carol.png: error: ", 0), 0u) << lines[3];
+    EXPECT_CONTAINS(lines[3], "64x64");
+    EXPECT_EQ(lines[4].rfind("dave.jpg: error: ", 0), 0u) << lines[4];
+    const std::vector<std::string> rows = lines_of(test::read_file_or_die(report));
+    ASSERT_EQ(rows.size(), 5u);
+    EXPECT_EQ(rows[0], "file,psnr_db,off_percent,verdict,likely_mistake");
+    EXPECT_TRUE(std::regex_match(rows[1], std::regex(R"(Bob\.PNG,\d+\.\d\d,\d+\.\d\d,differs,flipped-vertically)"))) << rows[1];
+    EXPECT_TRUE(std::regex_match(rows[2], std::regex(R"(alice\.png,(inf|\d+\.\d\d),\d+\.\d\d,matches,)"))) << rows[2];
+    EXPECT_EQ(rows[3], "carol.png,,,error,");
+    EXPECT_EQ(rows[4], "dave.jpg,,,error,");
+
+    // All matching: exit 0. A folder that is not there: exit 3, naming it.
+    const std::string good = dir.file("good");
+    fs::create_directories(good);
+    save(dir, "good/one.png", reference_picture(frame, default_textures()));
+    EXPECT_EQ(run_render(part(3) + Options{"--compare", good}).status, kExitOk);
+    const test::Completed missing = run_render(part(3) + Options{"--compare", dir.file("nowhere") + "/"});
+    EXPECT_EQ(missing.status, kExitBadInput) << describe(missing);
+    EXPECT_CONTAINS(missing.err, "nowhere");
+    // --diff and --output take one picture, not a folder.
+    const test::Completed diff = run_render(part(3) + Options{"--compare", good, "--diff", dir.file("d.png")});
+    EXPECT_EQ(diff.status, kExitBadOption);
+    EXPECT_CONTAINS(diff.err, "--diff: needs --compare IMAGE.png, not a folder");
+}
+
 TEST(CompareCli, MinPsnrMovesTheThreshold) {
     TempDir dir;
     const std::string picture = save(dir, "reference.png", reference_picture(frame_of(part(2)), default_textures()));
@@ -433,7 +577,8 @@ TEST(CompareCli, HelpDocumentsTheOptionsAndTheExitStatuses) {
     const test::Completed run = run_render({"--help"});
     EXPECT_EQ(run.status, 0) << describe(run);
     for (const char* needle : {"--compare IMAGE.png", "--diff DIFF.png", "--min-psnr DB", "default 35", "30 for part 4", "1 to 100",
-                               "2 px", "1 differs", "0 done (with --compare: matches)", "3 bad input file"})
+                               "2 px", "1 differs", "0 done (with --compare: matches", "3 bad input file",
+                               "--compare DIR", "--report FILE.csv", "likely mistake", "file,psnr_db,off_percent,verdict,likely_mistake"})
         EXPECT_CONTAINS(run.out, needle);
 }
 

@@ -215,7 +215,8 @@ CubeSample sample_cube(const CubeMap& cube_map, const glm::dvec3& direction) {
     return sample;
 }
 
-Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_map, const Margins& margins) {
+Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_map, const Margins& margins,
+               const Mistaken& mistaken) {
     const Rays rays(frame);
     const int width = frame.width, height = frame.height;
     Picture picture;
@@ -275,8 +276,12 @@ Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_
 
             bool shows_environment = true;
             if (!hit) {
+                // The view's rotation: its rows are right, up and -forward (lookAt).
+                auto view_rotation = [&](const glm::dvec3& w) {
+                    return glm::dvec3(glm::dot(rays.right, w), glm::dot(rays.up, w), -glm::dot(rays.forward, w));
+                };
                 if (sphere_only) colour = low = high = clear, shows_environment = false;
-                else look_up(d);
+                else look_up(mistaken.view_not_inverted ? view_rotation(view_rotation(d)) : d);
             } else {
                 const glm::dvec3 n = rays.eye + t_hit * d;  // on the unit sphere: its own normal
                 switch (frame.part) {

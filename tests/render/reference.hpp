@@ -99,10 +99,19 @@ struct Picture {
     Image nearest_allowed(const Image& actual) const;
 };
 
+// The look-ups as a student may get them wrong (core/mistakes.hpp), each from its own formula here,
+// for the tests that a picture's likely mistake is named from a picture not made by the renderer.
+struct Mistaken {
+    // view-not-inverted: the background's direction from M_tex built with V, not V^-1: the view's
+    // rotation applied twice to the eye ray, R_V (R_V d).
+    bool view_not_inverted = false;
+};
+
 // The picture of `frame` (part, camera, size, clear colour) with these textures. The normal map is
 // only used for part 4; it is given as decoded (top row first) and sampled as the renderer uploads
 // it (row-flipped: GL's t = 0 is the image's bottom row).
-Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_map, const Margins& margins = {});
+Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_map, const Margins& margins = {},
+               const Mistaken& mistaken = {});
 
 // The direction GLSL's refract(i, n, eta) gives (unit i and n): zero for total internal reflection.
 glm::dvec3 refract(const glm::dvec3& i, const glm::dvec3& n, double eta);

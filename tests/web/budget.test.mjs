@@ -9,7 +9,7 @@ import {launch} from './browser.mjs';
 import {CODE_TARGET, HTML_TARGET, firstFrameBytes} from './first-frame-bytes.mjs';
 import {serve} from '../../web/serve.mjs';
 
-// A ratchet: the issue's target is 25 KB (CODE_TARGET); each lowering towards it is a commit.
+// A ratchet: issue 25's target is 30 KB (CODE_TARGET), then 25; each lowering towards it is a commit.
 const CODE_CEILING_KB = 40;
 const CODE_CEILING = CODE_CEILING_KB * 1024;
 

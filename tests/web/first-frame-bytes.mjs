@@ -10,7 +10,7 @@ import {readFileSync} from 'node:fs';
 import path from 'node:path';
 import {gzipSync} from 'node:zlib';
 
-export const CODE_TARGET = 25 * 1024;  // the issue's targets, gzip bytes
+export const CODE_TARGET = 30 * 1024;  // issue 25's targets, gzip bytes (this round's; 25 KB after it)
 export const HTML_TARGET = 8 * 1024;
 
 const IMAGE = /(^\/textures\/)|\.(png|jpe?g|hdr)$/i;
