@@ -156,6 +156,12 @@ function milestones(loaded, facePrefix) {
   };
 }
 
+// A student's network (issue 25): CDP's Network.emulateNetworkConditions on every load.
+const NETWORKS = [
+  {name: '1.25 MB/s, 40 ms', throughput: 1250000, latency: 40},
+  {name: '200 KB/s, 150 ms', throughput: 200000, latency: 150},
+];
+
 // ---------------------------------------------------------------------------------------------
 // Browser measurements
 async function browserBench(options, config, base) {
@@ -193,6 +199,24 @@ async function browserBench(options, config, base) {
         log(`${set.name} run ${r + 1}/${runs}: first frame`,
             PAGE_ORDER.map((p) => `${p} ${ff[p][r].toFixed(0)} ms`).join(', '), '| W07P3',
             PAGE_ORDER.map((p) => `${p} ${ft[p][3][r].toFixed(1)} ms`).join(', '));
+      }
+    }
+
+    // The first frame again on each throttled network, both cube maps, against the same peers.
+    results.networks = NETWORKS;
+    results.network = {};
+    for (const network of NETWORKS) {
+      results.network[network.name] = {};
+      for (const set of config.sets) {
+        const ff = (results.network[network.name][set.name] = Object.fromEntries(PAGE_ORDER.map((p) => [p, []])));
+        for (let r = 0; r < runs; ++r) {
+          for (const page of rotate(PAGE_ORDER, r)) {
+            const loaded = await loadPage(browser, pageUrl(base, page, {cubemap: set.url}), {network, timeoutMs: 180000});
+            ff[page].push(loaded.firstFrame);
+            await loaded.close();
+          }
+        }
+        log(`${set.name}, ${network.name}: first frame`, PAGE_ORDER.map((p) => `${p} ${median(ff[p]).toFixed(0)} ms`).join(', '));
       }
     }
 
@@ -366,6 +390,7 @@ async function main() {
   prepareThreePeer();
 
   const humus = existsSync(path.join(HUMUS, 'posx.jpg'));
+  if (!humus) log(`${HUMUS}/posx.jpg is missing: this run leaves out the 1024² set (RESULTS.md says so)`);
   const sets = [{name: 'sky', label: 'textures/sky (512² JPEG, ours)', url: '/textures/sky', folder: path.join(ROOT, 'textures', 'sky')}];
   if (humus) sets.push({name: 'humus', label: 'testdata/humus-cubemap (1024² JPEG)', url: '/data/humus', folder: HUMUS});
   const config = {

@@ -1,8 +1,10 @@
 // bench/RESULTS.md from the results of one run (bench/results.json).
 import {fmt, median, pairedRatio, spread, summary} from './stats.mjs';
 
+// Issue 25's: the first frame against the hand-written page per cube map (the 1024² set 1.0×, the
+// sky 1.2×), against three.js, and on the two throttled networks.
 const TARGETS = {
-  firstHand: 1.0, firstThree: 0.5, frameHand: 1.05, codeThree: 0.25,
+  firstHand: {sky: 1.2, humus: 1.0}, firstThree: 0.8, networkHand: 1.0, frameHand: 1.05, codeThree: 0.25,
 };
 
 const kb = (bytes) => `${(bytes / 1024).toFixed(1)} KB`;
@@ -19,10 +21,20 @@ function targetRows(results) {
     const ff = results.firstFrame[set.name];
     const hand = pairedRatio(ff.ours, ff.hand);
     const three = pairedRatio(ff.ours, ff.three);
-    rows.push([`first frame, ${set.name}`, `≤ ${TARGETS.firstHand.toFixed(1)}× ${P.hand.label}`,
-               `${spread(summary(ff.ours))} ms`, `${spread(summary(ff.hand))} ms`, ratioText(hand), verdict(hand, TARGETS.firstHand)]);
+    const target = TARGETS.firstHand[set.name] ?? 1.0;
+    rows.push([`first frame, ${set.name}`, `≤ ${target.toFixed(1)}× ${P.hand.label}`,
+               `${spread(summary(ff.ours))} ms`, `${spread(summary(ff.hand))} ms`, ratioText(hand), verdict(hand, target)]);
     rows.push([`first frame, ${set.name}`, `≤ ${TARGETS.firstThree}× ${P.three.label}`,
                `${spread(summary(ff.ours))} ms`, `${spread(summary(ff.three))} ms`, ratioText(three), verdict(three, TARGETS.firstThree)]);
+  }
+  for (const network of results.networks ?? []) {  // absent from runs before they were measured
+    for (const set of results.sets) {
+      const ff = results.network[network.name][set.name];
+      const hand = pairedRatio(ff.ours, ff.hand);
+      rows.push([`first frame, ${set.name}, ${network.name}`, `≤ ${TARGETS.networkHand.toFixed(1)}× ${P.hand.label}`,
+                 `${spread(summary(ff.ours))} ms`, `${spread(summary(ff.hand))} ms`, ratioText(hand),
+                 verdict(hand, TARGETS.networkHand)]);
+    }
   }
   for (const set of results.sets) {
     const ft = results.frameTime[set.name];
@@ -48,6 +60,25 @@ function firstFrameTable(results) {
   const pages = Object.keys(results.pages);
   return table(['cube map', ...pages.map((p) => `${results.pages[p].label} (ms)`)],
                results.sets.map((set) => [set.label, ...pages.map((p) => spread(summary(results.firstFrame[set.name][p])))]));
+}
+
+// The first frame on the throttled networks (absent from runs before they were measured).
+function networkTable(results) {
+  if (!results.networks) return '';
+  const pages = Object.keys(results.pages);
+  const rows = results.networks.flatMap((network) => results.sets.map((set) => [
+    network.name, set.label, ...pages.map((p) => spread(summary(results.network[network.name][set.name][p]))),
+    ratioText(pairedRatio(results.network[network.name][set.name].ours, results.network[network.name][set.name].hand)),
+  ]));
+  return `
+### On a student's network
+
+The same first frame with the network throttled (CDP's \`Network.emulateNetworkConditions\`,
+download and upload at the throughput, every request paying the latency), served gzip-compressed as
+a static host serves code and text. Here bytes and round trips count as much as the CPU.
+
+${table(['network', 'cube map', ...pages.map((p) => `${results.pages[p].label} (ms)`), 'ours / hand-written'], rows)}
+`;
 }
 
 function profileTable(results, setName) {
@@ -223,8 +254,9 @@ right after drawing it, and a 1x1 \`readPixels\` then waits until the GPU has fi
 canvas, camera at (0, 0, 3) looking at the origin, fovy 45°, W07P3 (mirror sphere + background).
 
 ${firstFrameTable(results)}
-
+${results.sets.some((set) => set.name === 'humus') ? '' : '\n**The 1024² set was missing** (../shared/testdata/humus-cubemap): this run measured the sky alone.\n'}
 ${chart('first-frame')}
+${networkTable(results)}
 
 ### Where the time goes (${main.label})
 

@@ -77,16 +77,4 @@ Status check_linked(const Program& program, const ShaderSources& sources) {
                  info_log(program.id(), glGetProgramiv, glGetProgramInfoLog)};
 }
 
-Result<Shader> compile_shader(GLenum stage, const ShaderSource& source, GlslDialect dialect, const std::string& defines) {
-    Shader shader = start_compile(stage, source, dialect, defines);
-    if (Status compiled = check_compiled(shader, stage, source.path); !compiled) return Error{compiled.error()};
-    return shader;
-}
-
-Result<Program> link_program(const Shader& vertex, const Shader& fragment, const ShaderSources& sources) {
-    Program program = start_link(vertex, fragment);
-    if (Status linked = check_linked(program, sources); !linked) return Error{linked.error()};
-    return program;
-}
-
 }  // namespace envmap

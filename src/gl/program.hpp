@@ -36,18 +36,12 @@ struct ShaderSources {
 enum class GlslDialect { Es300, Core330 };
 GlslDialect detect_glsl_dialect();
 
-// Compiles one stage, with `defines` ("#define MODE 2\n" lines) before the file's second line. A
-// failure names the stage and the file and carries the driver's log.
-Result<Shader> compile_shader(GLenum stage, const ShaderSource& source, GlslDialect dialect,
-                              const std::string& defines = {});
-
-// Links a vertex and a fragment shader (of `sources`, named in a failure with the driver's log).
-// One vertex shader may serve several programs.
-Result<Program> link_program(const Shader& vertex, const Shader& fragment, const ShaderSources& sources);
-
-// Both in two steps: start_* issues the work and asks the driver nothing; check_* asks for the
-// status, which waits until the driver is done (WebGL compiles beside the page until then). A
-// renderer starts every program it needs, then checks them.
+// Compiling one stage, with `defines` ("#define MODE 2\n" lines) before the file's second line, and
+// linking a vertex and a fragment shader (one vertex shader may serve several programs), each in two
+// steps: start_* issues the work and asks the driver nothing; check_* asks for the status, which
+// waits until the driver is done (WebGL compiles beside the page until then). A renderer starts
+// every program it needs, then checks them. A failure names the stage and the file (the program's
+// files, `sources`) and carries the driver's log.
 Shader start_compile(GLenum stage, const ShaderSource& source, GlslDialect dialect, const std::string& defines = {});
 Status check_compiled(const Shader& shader, GLenum stage, const std::string& path);
 Program start_link(const Shader& vertex, const Shader& fragment);

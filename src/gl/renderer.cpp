@@ -170,19 +170,21 @@ Status Renderer::build_prefilter(Programs& programs, GlslDialect dialect) {
     if (programs.prefilter.program) return Ok{};
     if (!programs.prefilter_failure.empty()) return Error{programs.prefilter_failure};
     const ShaderSource& source = programs.sources.prefilter;
-    Result<Program> program = Error{"the prefilter shader (shaders/prefilter.frag) was not given: glossy "
-                                    "reflections need it, and a roughness above 0 draws the exact mirror"};
-    if (!source.text.empty()) {
-        Result<Shader> fragment = compile_shader(GL_FRAGMENT_SHADER, source, dialect);
-        const ShaderSources pair{programs.sources.vertex, source};
-        program = fragment ? link_program(programs.vertex, *fragment, pair) : Result<Program>(Error{fragment.error()});
+    if (source.text.empty()) {
+        programs.prefilter_failure = "the prefilter shader (shaders/prefilter.frag) was not given: glossy "
+                                     "reflections need it, and a roughness above 0 draws the exact mirror";
+        return Error{programs.prefilter_failure};
     }
-    if (!program) {
-        programs.prefilter_failure = program.error();
-        return Error{program.error()};
+    const Shader fragment = start_compile(GL_FRAGMENT_SHADER, source, dialect);
+    Program program = start_link(programs.vertex, fragment);
+    Status built = check_compiled(fragment, GL_FRAGMENT_SHADER, source.path);
+    if (built) built = check_linked(program, ShaderSources{programs.sources.vertex, source});
+    if (!built) {
+        programs.prefilter_failure = built.error();
+        return built;
     }
     PrefilterProgram& p = programs.prefilter;
-    p.program = std::move(program).value();
+    p.program = std::move(program);
     const GLuint id = p.program.id();
     UniformLookup find{id, kCheckUniforms && programs.sources.own_files};
     p.matrices.locate(find, true);
@@ -258,9 +260,9 @@ Result<Renderer> Renderer::create(const ShaderSources& shaders, const Frame& fir
 Status Renderer::reload_shaders(const ShaderSources& shaders) {
     Programs programs;
     programs.sources = shaders;
-    Result<Shader> vertex = compile_shader(GL_VERTEX_SHADER, shaders.vertex, dialect_);
-    if (!vertex) return Error{vertex.error()};
-    programs.vertex = std::move(vertex).value();
+    programs.vertex = start_compile(GL_VERTEX_SHADER, shaders.vertex, dialect_);
+    if (Status compiled = check_compiled(programs.vertex, GL_VERTEX_SHADER, shaders.vertex.path); !compiled)
+        return compiled;
     for (int mode = 0; mode < kModeCount; ++mode) {
         for (bool glossy : {false, true}) {
             if (glossy && !has_glossy_variant(Mode(mode))) continue;
