@@ -11,12 +11,24 @@ namespace {
 constexpr int kAllParts = (1 << 1) | (1 << 2) | (1 << 3) | (1 << 4) | (1 << 5);
 constexpr int kWithBackground = kAllParts & ~(1 << 1);
 constexpr int part_bit(Part part) { return 1 << int(part); }
+constexpr int kMirrors = part_bit(Part::Mirror) | part_bit(Part::BumpMirror);
 
 std::vector<Mistake> make_catalogue() {
     std::vector<Mistake> catalogue = {
-        {"normal-lookup", "the sphere was looked up with its normal instead of the reflected eye ray",
-         "a mirror looks up reflect(p_w - e, n_w): the ray from the eye, reflected about the normal",
-         MistakeKind::Frame, part_bit(Part::Mirror), Part::Background},
+        {"normal-lookup", "the mirror was looked up with its normal instead of the reflected eye ray",
+         "a mirror looks up reflect(p_w - e, n): the ray from the eye, reflected about the normal",
+         MistakeKind::Shader, kMirrors, Part::Sphere, 3},
+        {"eye-reversed", "the eye ray was taken as e - p instead of p - e",
+         "the incident ray runs from the eye to the surface: i = p_w - e", MistakeKind::Shader, kMirrors, Part::Sphere, 1},
+        {"reflect-arguments-swapped", "reflect's arguments were swapped: reflect(n, i)",
+         "GLSL's reflect(I, N) takes the incident ray first, then the normal", MistakeKind::Shader, kMirrors,
+         Part::Sphere, 2},
+        {"normal-map-not-rotated", "the normal map's 2c - 1 was used as the world normal, not rotated to the sphere",
+         "the normal map holds tangent-space normals: rotate_to_normal(n, 2c - 1) turns them to world space",
+         MistakeKind::Shader, part_bit(Part::BumpMirror), Part::Sphere, 4},
+        {"normal-map-not-decoded", "the normal map's colour c was rotated instead of 2c - 1",
+         "a normal map stores 0.5 + 0.5 n: decode it with 2c - 1 before rotating it", MistakeKind::Shader,
+         part_bit(Part::BumpMirror), Part::Sphere, 5},
         {"view-not-inverted", "the background's M_tex was built with V instead of its inverse",
          "M_tex = [(V^-1)3x3 0; 0 0] * P^-1: invert the view's rotation (for lookAt, its transpose) first",
          MistakeKind::Description, kWithBackground},
@@ -90,6 +102,13 @@ CubeMap mistake_cube_map(const Mistake& mistake, const CubeMap& cube_map) {
 
 void change_picture(const Mistake& mistake, Image& picture) {
     if (mistake.kind == MistakeKind::Picture) flip_rows(picture);  // flipped-vertically
+}
+
+std::string mistake_shader(const Mistake& mistake, const std::string& mistakes_frag) {
+    const std::size_t first_line = mistakes_frag.find('\n');
+    if (first_line == std::string::npos) return mistakes_frag;
+    return mistakes_frag.substr(0, first_line + 1) + "#define MISTAKE " + std::to_string(mistake.shader) + "\n#line 2\n" +
+           mistakes_frag.substr(first_line + 1);
 }
 
 const VariantScore* likely_mistake(const std::vector<VariantScore>& scores, double reference_psnr, double min_psnr) {

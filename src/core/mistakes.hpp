@@ -20,6 +20,7 @@ enum class MistakeKind {
     CubeMap,      // the faces the program was given
     Frame,        // the frame: another part's picture
     Description,  // a uniform of the draws (a matrix built wrongly)
+    Shader,       // the look-up: shaders/mistakes.frag with MISTAKE = Mistake::shader
 };
 
 struct Mistake {
@@ -29,6 +30,7 @@ struct Mistake {
     MistakeKind kind;
     int parts;         // a bit (1 << part) for each part it can happen in
     Part shown = Part::Sphere;  // MistakeKind::Frame: the part whose picture it draws
+    int shader = 0;             // MistakeKind::Shader: mistakes.frag's MISTAKE_<ID> (the id upper-cased)
 };
 
 // The catalogue, in the order a tie is decided: a mistake that belongs to the part checked comes
@@ -39,11 +41,13 @@ std::vector<const Mistake*> mistakes_for(Part part);
 const Mistake* find_mistake(const std::string& id);
 
 // The variant's inputs: the frame to describe (Frame), the description's change (Description), the
-// faces (CubeMap: GL order, as the renderer takes them), the picture (Picture, in place).
+// faces (CubeMap: GL order, as the renderer takes them), the picture (Picture, in place), and for a
+// Shader mistake the fragment shader: mistakes.frag's text with MISTAKE defined (its line numbers kept).
 Frame mistake_frame(const Mistake& mistake, const Frame& frame);
 void change_description(const Mistake& mistake, DrawDescription& description);
 CubeMap mistake_cube_map(const Mistake& mistake, const CubeMap& cube_map);
 void change_picture(const Mistake& mistake, Image& picture);
+std::string mistake_shader(const Mistake& mistake, const std::string& mistakes_frag);
 
 // A variant's score against the student's picture: PSNR over the compared pixels.
 struct VariantScore {

@@ -96,8 +96,8 @@ int export_faces(const SceneOptions& scene, const std::string& folder, const std
 // variant of each named mistake that can happen in the view's part (core/mistakes.hpp).
 class References {
 public:
-    References(Renderer& renderer, const Frame& frame, const SceneTextures& textures)
-        : renderer_(renderer), frame_(frame), textures_(textures) {}
+    References(Renderer& renderer, const Frame& frame, const SceneTextures& textures, const ShaderSources& shaders)
+        : renderer_(renderer), frame_(frame), textures_(textures), shaders_(shaders) {}
 
     Result<Image> at_level(int level) {
         if (auto kept = levels_.find(level); kept != levels_.end()) return kept->second;
@@ -117,6 +117,13 @@ public:
             if (mistake->kind == MistakeKind::Picture) {
                 picture = *reference;
                 change_picture(*mistake, picture);
+            } else if (mistake->kind == MistakeKind::Shader) {
+                // The course's own look only (mistakes.frag has no tone map nor debug view).
+                const DrawDescription description = renderer_.describe(frame_);
+                if (!description.draws[kSphereDraw].plain) continue;
+                Result<Image> drawn = draw_mistaken(*mistake, description);
+                if (!drawn) return Error{drawn.error()};
+                picture = std::move(drawn).value();
             } else {
                 if (mistake->kind == MistakeKind::CubeMap)
                     renderer_.set_cube_map(mistake_cube_map(*mistake, textures_.cube_map));
@@ -134,15 +141,34 @@ public:
     }
 
 private:
-    Result<Image> draw(const DrawDescription& description) {
-        if (Status prepared = renderer_.prepare(description); !prepared) return Error{prepared.error()};
-        renderer_.draw(description);
+    Result<Image> draw(const DrawDescription& description, Renderer* other = nullptr) {
+        Renderer& renderer = other ? *other : renderer_;
+        if (Status prepared = renderer.prepare(description); !prepared) return Error{prepared.error()};
+        renderer.draw(description);
         return read_pixels(frame_.width, frame_.height);
+    }
+
+    // A look-up mistake: a renderer of its own, from shaders/mistakes.frag with MISTAKE defined.
+    Result<Image> draw_mistaken(const Mistake& mistake, const DrawDescription& description) {
+        if (mistakes_frag_.empty()) {
+            Result<std::string> text = read_file(shader_dir() + "/mistakes.frag");
+            if (!text) return Error{text.error()};
+            mistakes_frag_ = std::move(text).value();
+        }
+        const ShaderSources sources{shaders_.vertex,
+                                    {shader_dir() + "/mistakes.frag (" + mistake.id + ")", mistake_shader(mistake, mistakes_frag_)}};
+        Result<Renderer> renderer = Renderer::create(sources, frame_);
+        if (!renderer) return Error{renderer.error()};
+        renderer->set_cube_map(textures_.cube_map);
+        renderer->set_normal_map(textures_.normal_map);
+        return draw(description, &*renderer);
     }
 
     Renderer& renderer_;
     const Frame& frame_;
     const SceneTextures& textures_;
+    const ShaderSources& shaders_;
+    std::string mistakes_frag_;
     std::map<int, Image> levels_;
     std::vector<std::pair<const Mistake*, Image>> variants_;
     bool drawn_variants_ = false;
@@ -339,7 +365,7 @@ int main(int argc, char** argv) {
 
     // Compared before anything is written, so that a failure leaves no file behind.
     const double threshold = min_psnr_given ? min_psnr : default_min_psnr(frame.part);
-    References references(*renderer, frame, *textures);
+    References references(*renderer, frame, *textures, *shaders);
     if (!folder) {
         Result<Checked> checked = check_picture(references, frame, picture, compare, threshold);
         if (!checked) return fail(kExitBadOption, checked.error());

@@ -401,6 +401,20 @@ std::vector<MadeMistake> made_mistakes() {
                         turned});
     }
     made.push_back({"normal-lookup", 3, with(2, same)});  // part 2's picture, checked as part 3
+    // The look-ups, each from the reference's own formula.
+    auto mistaken = [](auto set) {
+        reference::Mistaken m;
+        set(m);
+        return m;
+    };
+    for (int n : {3, 4}) {
+        made.push_back({"eye-reversed", n, with(n, same, mistaken([](auto& m) { m.eye_reversed = true; }))});
+        made.push_back({"reflect-arguments-swapped", n,
+                        with(n, same, mistaken([](auto& m) { m.reflect_arguments_swapped = true; }))});
+    }
+    made.push_back({"normal-lookup", 4, with(4, same, mistaken([](auto& m) { m.normal_lookup = true; }))});
+    made.push_back({"normal-map-not-rotated", 4, with(4, same, mistaken([](auto& m) { m.normal_map_not_rotated = true; }))});
+    made.push_back({"normal-map-not-decoded", 4, with(4, same, mistaken([](auto& m) { m.normal_map_not_decoded = true; }))});
     for (const auto& [shown, checked] : {std::pair{1, 3}, std::pair{4, 3}, std::pair{5, 3}, std::pair{3, 4}, std::pair{2, 4},
                                          std::pair{3, 2}})
         made.push_back({"part-" + std::to_string(shown), checked, with(shown, same)});

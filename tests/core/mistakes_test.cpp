@@ -1,12 +1,15 @@
 // The catalogue of named mistakes (core/mistakes.hpp): its ids, which part each belongs to, what
 // each variant changes, and how the likely one is chosen. That each is named from a picture of the
 // CPU reference is tests/cli/compare_cli_test.cpp's.
+#include <algorithm>
+#include <cctype>
 #include <set>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "core/mistakes.hpp"
+#include "support/test_support.hpp"
 
 namespace envmap {
 namespace {
@@ -20,6 +23,7 @@ TEST(Mistakes, TheCatalogueHasTheIssuesIdsOnceEach) {
         EXPECT_EQ(find_mistake(mistake.id), &mistake);
     }
     for (const char* id : {"flipped-vertically", "x-faces-swapped", "faces-not-flipped", "view-not-inverted", "normal-lookup",
+                           "eye-reversed", "reflect-arguments-swapped", "normal-map-not-rotated", "normal-map-not-decoded",
                            "part-1", "part-2", "part-3", "part-4", "part-5"})
         EXPECT_TRUE(ids.count(id)) << id;
     EXPECT_EQ(find_mistake("no-such-mistake"), nullptr);
@@ -50,7 +54,6 @@ TEST(Mistakes, EachPartHasItsOwnFirstAndNotItsOwnPart) {
 TEST(Mistakes, EachVariantChangesWhatItSays) {
     Frame frame;
     frame.part = Part::Mirror;
-    EXPECT_EQ(mistake_frame(*find_mistake("normal-lookup"), frame).part, Part::Background) << "part 2's picture";
     EXPECT_EQ(mistake_frame(*find_mistake("part-5"), frame).part, Part::Glass);
     EXPECT_EQ(mistake_frame(*find_mistake("x-faces-swapped"), frame).part, Part::Mirror);
 
@@ -84,6 +87,26 @@ TEST(Mistakes, EachVariantChangesWhatItSays) {
     for (int column = 0; column < 3; ++column)
         for (int row = 0; row < 3; ++row) EXPECT_EQ(description.uniforms.texture_matrix[column][row], rotation[column][row]);
     EXPECT_EQ(description.uniforms.texture_matrix[3], glm::vec4(0.0f)) << "the last column stays zero";
+}
+
+// Each look-up mistake's MISTAKE value is shaders/mistakes.frag's MISTAKE_<ID>, and the file has no other.
+TEST(Mistakes, TheShaderOfTheLookUpMistakesDefinesEachOnceWithTheCoresValue) {
+    const std::string text = test::read_file_or_die(std::string(ENVMAP_SOURCE_DIR) + "/shaders/mistakes.frag");
+    int defined = 0;
+    for (std::size_t at = text.find("#define MISTAKE_"); at != std::string::npos; at = text.find("#define MISTAKE_", at + 1))
+        ++defined;
+    int shaders = 0;
+    for (const Mistake& mistake : mistake_catalogue()) {
+        if (mistake.kind != MistakeKind::Shader) continue;
+        ++shaders;
+        std::string name = std::string("MISTAKE_") + mistake.id;
+        std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return c == '-' ? '_' : char(std::toupper(c)); });
+        const std::string line = "#define " + name + " " + std::to_string(mistake.shader) + " ";
+        EXPECT_NE(text.find(line), std::string::npos) << "mistakes.frag lacks \"" << line << "\"";
+        const std::string shader = mistake_shader(mistake, text);
+        EXPECT_EQ(shader.rfind("#version 300 es\n#define MISTAKE " + std::to_string(mistake.shader) + "\n#line 2\n", 0), 0u);
+    }
+    EXPECT_EQ(defined, shaders) << "a MISTAKE_ in mistakes.frag that the catalogue does not know";
 }
 
 TEST(Mistakes, TheNearestVariantIsNamedWhenItPassesAndBeatsTheReference) {

@@ -284,12 +284,19 @@ Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_
                 else look_up(mistaken.view_not_inverted ? view_rotation(view_rotation(d)) : d);
             } else {
                 const glm::dvec3 n = rays.eye + t_hit * d;  // on the unit sphere: its own normal
+                // The mirror's look-up about a normal, or as a mistake has it.
+                auto mirror = [&](const glm::dvec3& normal) {
+                    const glm::dvec3 i = mistaken.eye_reversed ? -d : d;
+                    if (mistaken.normal_lookup) return normal;
+                    if (mistaken.reflect_arguments_swapped) return reflect(normal, i);
+                    return reflect(i, normal);
+                };
                 switch (frame.part) {
                     case Part::Sphere:
                     case Part::Background:
                         look_up(n);
                         break;
-                    case Part::Mirror: look_up(reflect(d, n)); break;
+                    case Part::Mirror: look_up(mirror(n)); break;
                     case Part::Glass: {
                         const double ior = frame.ior, spread = frame.dispersion;
                         const double etas[3] = {std::max(1.0, ior - spread), ior, ior + spread};
@@ -316,7 +323,9 @@ Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_
                         const double u = uv.x, v = uv.y;
                         const glm::dvec3 c = sample_bilinear(normal_texture, u, v, true);
                         auto bumped_direction = [&](const glm::dvec3& c_used) {
-                            return reflect(d, glm::normalize(rotate_to_normal(n, 2.0 * c_used - 1.0)));
+                            if (mistaken.normal_map_not_rotated) return mirror(glm::normalize(2.0 * c_used - 1.0));
+                            const glm::dvec3 tangent = mistaken.normal_map_not_decoded ? c_used : 2.0 * c_used - 1.0;
+                            return mirror(glm::normalize(rotate_to_normal(n, tangent)));
                         };
                         if (std::abs(n.z) < margins.frame_flip_z) comparable = view_ok = false;
                         look_up(bumped_direction(c));

@@ -105,6 +105,12 @@ struct Mistaken {
     // view-not-inverted: the background's direction from M_tex built with V, not V^-1: the view's
     // rotation applied twice to the eye ray, R_V (R_V d).
     bool view_not_inverted = false;
+    // The look-ups of parts 3 and 4 (shaders/mistakes.frag's), with i = p - e and n the (bumped) normal:
+    bool eye_reversed = false;            // i = e - p
+    bool reflect_arguments_swapped = false;  // reflect(n, i/|i|) = n - 2 (i.n) i / |i|^2
+    bool normal_lookup = false;           // n itself
+    bool normal_map_not_rotated = false;  // part 4: n = normalize(2c - 1)
+    bool normal_map_not_decoded = false;  // part 4: n = normalize(rotate_to_normal(n, c))
 };
 
 // The picture of `frame` (part, camera, size, clear colour) with these textures. The normal map is
