@@ -89,12 +89,16 @@ TEST(Mistakes, EachVariantChangesWhatItSays) {
     EXPECT_EQ(description.uniforms.texture_matrix[3], glm::vec4(0.0f)) << "the last column stays zero";
 }
 
-// Each look-up mistake's MISTAKE value is shaders/mistakes.frag's MISTAKE_<ID>, and the file has no other.
-TEST(Mistakes, TheShaderOfTheLookUpMistakesDefinesEachOnceWithTheCoresValue) {
+// Each look-up mistake's MISTAKE value is shaders/mistakes.frag's MISTAKE_<ID>, and mistakes.wgsl's
+// (its WebGPU twin); neither file has another.
+TEST(Mistakes, TheShadersOfTheLookUpMistakesDefineEachOnceWithTheCoresValue) {
     const std::string text = test::read_file_or_die(std::string(ENVMAP_SOURCE_DIR) + "/shaders/mistakes.frag");
-    int defined = 0;
+    const std::string wgsl = test::read_file_or_die(std::string(ENVMAP_SOURCE_DIR) + "/shaders/mistakes.wgsl");
+    int defined = 0, constants = 0;
     for (std::size_t at = text.find("#define MISTAKE_"); at != std::string::npos; at = text.find("#define MISTAKE_", at + 1))
         ++defined;
+    for (std::size_t at = wgsl.find("const MISTAKE_"); at != std::string::npos; at = wgsl.find("const MISTAKE_", at + 1))
+        ++constants;
     int shaders = 0;
     for (const Mistake& mistake : mistake_catalogue()) {
         if (mistake.kind != MistakeKind::Shader) continue;
@@ -103,10 +107,13 @@ TEST(Mistakes, TheShaderOfTheLookUpMistakesDefinesEachOnceWithTheCoresValue) {
         std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return c == '-' ? '_' : char(std::toupper(c)); });
         const std::string line = "#define " + name + " " + std::to_string(mistake.shader) + " ";
         EXPECT_NE(text.find(line), std::string::npos) << "mistakes.frag lacks \"" << line << "\"";
+        const std::string constant = "const " + name + ": i32 = " + std::to_string(mistake.shader) + ";";
+        EXPECT_NE(wgsl.find(constant), std::string::npos) << "mistakes.wgsl lacks \"" << constant << "\"";
         const std::string shader = mistake_shader(mistake, text);
         EXPECT_EQ(shader.rfind("#version 300 es\n#define MISTAKE " + std::to_string(mistake.shader) + "\n#line 2\n", 0), 0u);
     }
     EXPECT_EQ(defined, shaders) << "a MISTAKE_ in mistakes.frag that the catalogue does not know";
+    EXPECT_EQ(constants, shaders) << "a MISTAKE_ in mistakes.wgsl that the catalogue does not know";
 }
 
 TEST(Mistakes, TheNearestVariantIsNamedWhenItPassesAndBeatsTheReference) {

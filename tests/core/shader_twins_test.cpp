@@ -258,6 +258,16 @@ bool named(const Problems& problems, const std::vector<std::string>& words) {
     });
 }
 
+// mistakes.wgsl, the WebGPU twin of mistakes.frag (the look-up mistakes): envmap.wgsl's uniform
+// struct and bindings (the MISTAKE values are tests/core/mistakes_test.cpp's).
+TEST(ShaderTwins, TheLookUpMistakesTwinTakesTheUniformsAndBindings) {
+    Problems problems;
+    const std::string text = shader("mistakes.wgsl");
+    check_uniform_struct("mistakes.wgsl", text, problems);
+    check_bindings("mistakes.wgsl", text, problems);
+    EXPECT_TRUE(problems.empty()) << joined(problems);
+}
+
 TEST(ShaderTwins, TheShaderFilesMatchTheCore) {
     const Problems problems = check_shaders(the_files());
     EXPECT_TRUE(problems.empty()) << joined(problems);

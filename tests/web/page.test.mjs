@@ -1463,6 +1463,34 @@ describe('the WebGPU twin (backend=webgpu)', {timeout: 30 * TIMEOUT}, () => {
     await page.close();
   });
 
+  test('mistakes.wgsl, the look-up mistakes\' WebGPU twin, builds a pipeline for every mode and mistake', async () => {
+    const code = readFileSync(new URL('../../shaders/mistakes.wgsl', import.meta.url), 'utf8');
+    const page = await open('?backend=webgpu&animate=0', {in: gpuBrowser});
+    const found = await page.evaluate(async (code) => {
+      const device = await (await navigator.gpu.requestAdapter()).requestDevice();
+      const module = device.createShaderModule({code});
+      const errors = (await module.getCompilationInfo()).messages.filter((m) => m.type === 'error')
+        .map((m) => `${m.lineNum}:${m.linePos} ${m.message}`);
+      for (const MODE of [1, 2, 3]) {
+        for (const MISTAKE of [1, 2, 3, 4, 5]) {
+          device.pushErrorScope('validation');
+          const buffers = [{arrayStride: 12, attributes: [{shaderLocation: 0, offset: 0, format: 'float32x3'}]}];
+          await device.createRenderPipelineAsync({
+            layout: 'auto', primitive: {topology: 'triangle-list'},
+            vertex: {module, entryPoint: 'vertex_main', constants: {MODE}, buffers},
+            fragment: {module, entryPoint: 'fragment_main', constants: {MODE, MISTAKE}, targets: [{format: 'rgba8unorm'}]},
+          }).catch((error) => errors.push(`MODE ${MODE}, MISTAKE ${MISTAKE}: ${error.message}`));
+          const error = await device.popErrorScope();
+          if (error) errors.push(`MODE ${MODE}, MISTAKE ${MISTAKE}: ${error.message}`);
+        }
+      }
+      device.destroy();
+      return errors;
+    }, code);
+    assert.deepEqual(found, []);
+    await page.close();
+  });
+
   test('without an adapter the page names the cause and offers WebGL2; the switch shows only where an adapter is found', async () => {
     const page = await open('?backend=webgpu&animate=0&size=64x64');  // the default browser: no WebGPU adapter
     assert.equal(await state(page), 'error');
