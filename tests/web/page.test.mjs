@@ -16,7 +16,7 @@
 // ENVMAP_WEB_TEST_OUT=DIR keeps the renders, references, masks and screenshots there.
 import assert from 'node:assert/strict';
 import {execFileSync} from 'node:child_process';
-import {copyFileSync, mkdirSync, mkdtempSync, readFileSync, rmSync, unlinkSync, writeFileSync} from 'node:fs';
+import {copyFileSync, mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, unlinkSync, writeFileSync} from 'node:fs';
 import http from 'node:http';
 import os from 'node:os';
 import path from 'node:path';
@@ -1324,8 +1324,15 @@ describe('bring your own environment', {timeout: 30 * TIMEOUT}, () => {
     assert.ok((await snapshot(page)).equals(cross), 'a dropped .hdr cross draws as cubemap= of it');
     assert.equal(await page.evaluate(() => document.body.dataset.hdr), '1');
     assert.match(await page.locator('#cubemap option:checked').textContent(), /^Yours: hcross\.hdr$/);
-    // The folder input (a folder cannot be dropped by a test: webkitGetAsEntry is null then).
-    await page.locator('#environment-folder').setInputFiles(path.join(data, 'random-3'));
+    // The folder input (a folder cannot be dropped by a test: webkitGetAsEntry is null then): the
+    // course's own textures/ folder, its cm_* faces among other pictures and files.
+    const textures = path.join(data, 'course-textures');
+    mkdirSync(textures, {recursive: true});
+    for (const file of readdirSync(path.join(data, 'random-3'))) copyFileSync(path.join(data, 'random-3', file), path.join(textures, file));
+    copyFileSync(path.join(data, 'normal.png'), path.join(textures, 'normalmap.png'));
+    copyFileSync(path.join(data, 'random-0', 'posx.png'), path.join(textures, 'earth.png'));
+    writeFileSync(path.join(textures, 'readme.txt'), 'the course\'s textures');
+    await page.locator('#environment-folder').setInputFiles(textures);
     assert.equal(await settled(page), 'ready', await alertText(page));
     await page.waitForFunction(() => document.body.dataset.hdr === '0', null, {timeout: TIMEOUT});
     assert.ok((await snapshot(page)).equals(course), 'the course\'s upside-down cm_* files, from a chosen folder');
