@@ -104,10 +104,13 @@ void change_picture(const Mistake& mistake, Image& picture) {
     if (mistake.kind == MistakeKind::Picture) flip_rows(picture);  // flipped-vertically
 }
 
-std::string mistake_shader(const Mistake& mistake, const std::string& mistakes_frag) {
+std::string mistake_shader(const Mistake& mistake, const std::string& envmap_frag, const std::string& mistakes_frag) {
+    // envmap.frag up to its own main(): its declarations and helpers, then mistakes.frag's main(),
+    // counted from its own second line as source string 1 (a driver's message says "1:LINE").
+    const std::size_t main_at = envmap_frag.find("\nvoid main()");
     const std::size_t first_line = mistakes_frag.find('\n');
-    if (first_line == std::string::npos) return mistakes_frag;
-    return mistakes_frag.substr(0, first_line + 1) + "#define MISTAKE " + std::to_string(mistake.shader) + "\n#line 2\n" +
+    if (main_at == std::string::npos || first_line == std::string::npos) return {};
+    return envmap_frag.substr(0, main_at + 1) + "#define MISTAKE " + std::to_string(mistake.shader) + "\n#line 2 1\n" +
            mistakes_frag.substr(first_line + 1);
 }
 

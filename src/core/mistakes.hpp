@@ -42,12 +42,13 @@ const Mistake* find_mistake(const std::string& id);
 
 // The variant's inputs: the frame to describe (Frame), the description's change (Description), the
 // faces (CubeMap: GL order, as the renderer takes them), the picture (Picture, in place), and for a
-// Shader mistake the fragment shader: mistakes.frag's text with MISTAKE defined (its line numbers kept).
+// Shader mistake the fragment shader: envmap.frag's declarations and helpers (all before its main),
+// MISTAKE defined, then mistakes.frag's main ("" if either text lacks its parts).
 Frame mistake_frame(const Mistake& mistake, const Frame& frame);
 void change_description(const Mistake& mistake, DrawDescription& description);
 CubeMap mistake_cube_map(const Mistake& mistake, const CubeMap& cube_map);
 void change_picture(const Mistake& mistake, Image& picture);
-std::string mistake_shader(const Mistake& mistake, const std::string& mistakes_frag);
+std::string mistake_shader(const Mistake& mistake, const std::string& envmap_frag, const std::string& mistakes_frag);
 
 // A variant's score against the student's picture: PSNR over the compared pixels.
 struct VariantScore {

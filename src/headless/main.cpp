@@ -156,7 +156,8 @@ private:
             mistakes_frag_ = std::move(text).value();
         }
         const ShaderSources sources{shaders_.vertex,
-                                    {shader_dir() + "/mistakes.frag (" + mistake.id + ")", mistake_shader(mistake, mistakes_frag_)}};
+                                    {shader_dir() + "/mistakes.frag (" + mistake.id + ")",
+                                     mistake_shader(mistake, shaders_.fragment.text, mistakes_frag_)}};
         Result<Renderer> renderer = Renderer::create(sources, frame_);
         if (!renderer) return Error{renderer.error()};
         renderer->set_cube_map(textures_.cube_map);

@@ -109,8 +109,12 @@ TEST(Mistakes, TheShadersOfTheLookUpMistakesDefineEachOnceWithTheCoresValue) {
         EXPECT_NE(text.find(line), std::string::npos) << "mistakes.frag lacks \"" << line << "\"";
         const std::string constant = "const " + name + ": i32 = " + std::to_string(mistake.shader) + ";";
         EXPECT_NE(wgsl.find(constant), std::string::npos) << "mistakes.wgsl lacks \"" << constant << "\"";
-        const std::string shader = mistake_shader(mistake, text);
-        EXPECT_EQ(shader.rfind("#version 300 es\n#define MISTAKE " + std::to_string(mistake.shader) + "\n#line 2\n", 0), 0u);
+        const std::string envmap = test::read_file_or_die(std::string(ENVMAP_SOURCE_DIR) + "/shaders/envmap.frag");
+        const std::string shader = mistake_shader(mistake, envmap, text);
+        const std::string seam = "#define MISTAKE " + std::to_string(mistake.shader) + "\n#line 2 1\n";
+        EXPECT_EQ(shader.find(seam), envmap.find("\nvoid main()") + 1) << "envmap.frag's declarations, then the seam";
+        EXPECT_EQ(shader.substr(shader.find(seam) + seam.size()), text.substr(text.find('\n') + 1)) << "then mistakes.frag";
+        EXPECT_EQ(shader.find("rotate_to_normal(vec3 n"), envmap.find("rotate_to_normal(vec3 n")) << "envmap.frag's, once";
     }
     EXPECT_EQ(defined, shaders) << "a MISTAKE_ in mistakes.frag that the catalogue does not know";
     EXPECT_EQ(constants, shaders) << "a MISTAKE_ in mistakes.wgsl that the catalogue does not know";

@@ -258,14 +258,16 @@ bool named(const Problems& problems, const std::vector<std::string>& words) {
     });
 }
 
-// mistakes.wgsl, the WebGPU twin of mistakes.frag (the look-up mistakes): envmap.wgsl's uniform
-// struct and bindings (the MISTAKE values are tests/core/mistakes_test.cpp's).
-TEST(ShaderTwins, TheLookUpMistakesTwinTakesTheUniformsAndBindings) {
-    Problems problems;
-    const std::string text = shader("mistakes.wgsl");
-    check_uniform_struct("mistakes.wgsl", text, problems);
-    check_bindings("mistakes.wgsl", text, problems);
-    EXPECT_TRUE(problems.empty()) << joined(problems);
+// mistakes.frag and mistakes.wgsl, the look-up mistakes, hold only their entry point: they are
+// compiled after envmap.frag's declarations (before its main) and after envmap.wgsl, so that the
+// uniforms, bindings and helpers stay one per language. (Their MISTAKE values: tests/core/mistakes_test.cpp.)
+TEST(ShaderTwins, TheLookUpMistakesDeclareNothingOfTheirOwnTwins) {
+    const std::string glsl = shader("mistakes.frag"), wgsl = shader("mistakes.wgsl");
+    for (const char* own : {"uniform ", "\nin ", "\nout ", "rotate_to_normal(vec3", "spherical_uv(vec3"})
+        EXPECT_EQ(glsl.find(own), std::string::npos) << "mistakes.frag declares " << own;
+    for (const char* own : {"struct ", "@binding", "fn rotate_to_normal", "fn spherical_uv", "fn vertex_main", "override MODE:"})
+        EXPECT_EQ(wgsl.find(own), std::string::npos) << "mistakes.wgsl declares " << own;
+    EXPECT_NE(wgsl.find("fn mistake_main(in: Varyings)"), std::string::npos);
 }
 
 TEST(ShaderTwins, TheShaderFilesMatchTheCore) {

@@ -1471,7 +1471,9 @@ describe('the WebGPU twin (backend=webgpu)', {timeout: 30 * TIMEOUT}, () => {
   });
 
   test('mistakes.wgsl, the look-up mistakes\' WebGPU twin, builds a pipeline for every mode and mistake', async () => {
-    const code = readFileSync(new URL('../../shaders/mistakes.wgsl', import.meta.url), 'utf8');
+    // envmap.wgsl, then mistakes.wgsl's entry point, as the module is put together.
+    const code = ['envmap.wgsl', 'mistakes.wgsl'].map((file) => readFileSync(new URL(`../../shaders/${file}`, import.meta.url), 'utf8'))
+      .join('\n');
     const page = await open('?backend=webgpu&animate=0', {in: gpuBrowser});
     const found = await page.evaluate(async (code) => {
       const device = await (await navigator.gpu.requestAdapter()).requestDevice();
@@ -1485,7 +1487,7 @@ describe('the WebGPU twin (backend=webgpu)', {timeout: 30 * TIMEOUT}, () => {
           await device.createRenderPipelineAsync({
             layout: 'auto', primitive: {topology: 'triangle-list'},
             vertex: {module, entryPoint: 'vertex_main', constants: {MODE}, buffers},
-            fragment: {module, entryPoint: 'fragment_main', constants: {MODE, MISTAKE}, targets: [{format: 'rgba8unorm'}]},
+            fragment: {module, entryPoint: 'mistake_main', constants: {MODE, MISTAKE}, targets: [{format: 'rgba8unorm'}]},
           }).catch((error) => errors.push(`MODE ${MODE}, MISTAKE ${MISTAKE}: ${error.message}`));
           const error = await device.popErrorScope();
           if (error) errors.push(`MODE ${MODE}, MISTAKE ${MISTAKE}: ${error.message}`);
