@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -91,31 +92,35 @@ int export_faces(const SceneOptions& scene, const std::string& folder, const std
 }
 
 
-// What every picture of a run is compared with, each drawn once when first needed: the reference
-// at the view's level and at the levels a student's sphere may have (kFairSubdivisions), and the
-// variant of each named mistake that can happen in the view's part (core/mistakes.hpp).
+// What every picture of a run is compared with, each made once when first needed: the pixels
+// compared (the mask), the reference at the view's level and at the levels a student's sphere may
+// have (kFairSubdivisions), and the variant of each named mistake that can happen in the view's part
+// (core/mistakes.hpp).
 class References {
 public:
     References(Renderer& renderer, const Frame& frame, const SceneTextures& textures, const ShaderSources& shaders)
-        : renderer_(renderer), frame_(frame), textures_(textures), shaders_(shaders) {}
+        : renderer_(renderer), frame_(frame), textures_(textures), shaders_(shaders), mask_(comparison_mask(frame)) {}
 
-    Result<Image> at_level(int level) {
-        if (auto kept = levels_.find(level); kept != levels_.end()) return kept->second;
+    const std::vector<std::uint8_t>& mask() const { return mask_; }
+
+    // The reference at `level`, kept for the run.
+    Result<const Image*> at_level(int level) {
+        if (auto kept = levels_.find(level); kept != levels_.end()) return &kept->second;
         Frame coarser = frame_;
         coarser.subdivisions = level;
         Result<Image> drawn = draw(renderer_.describe(coarser));
-        if (drawn) levels_.emplace(level, *drawn);
-        return drawn;
+        if (!drawn) return Error{drawn.error()};
+        return &levels_.emplace(level, std::move(drawn).value()).first->second;
     }
 
-    Result<std::vector<std::pair<const Mistake*, Image>>*> variants() {
+    Result<const std::vector<std::pair<const Mistake*, Image>>*> variants() {
         if (drawn_variants_) return &variants_;
-        Result<Image> reference = at_level(frame_.subdivisions);
+        Result<const Image*> reference = at_level(frame_.subdivisions);
         if (!reference) return Error{reference.error()};
         for (const Mistake* mistake : mistakes_for(frame_.part)) {
             Image picture;
             if (mistake->kind == MistakeKind::Picture) {
-                picture = *reference;
+                picture = **reference;
                 change_picture(*mistake, picture);
             } else if (mistake->kind == MistakeKind::Shader) {
                 // The course's own look only (mistakes.frag has no tone map nor debug view).
@@ -169,35 +174,34 @@ private:
     const Frame& frame_;
     const SceneTextures& textures_;
     const ShaderSources& shaders_;
+    const std::vector<std::uint8_t> mask_;
     std::string mistakes_frag_;
     std::map<int, Image> levels_;
     std::vector<std::pair<const Mistake*, Image>> variants_;
     bool drawn_variants_ = false;
 };
 
-// One picture checked: its comparison with the nearest reference, that reference, and when it
-// differs the likely mistake (none: "none known").
+// One picture checked: its comparison with the nearest reference, that reference (kept by
+// References), and when it differs the likely mistake (none: "none known").
 struct Checked {
     Comparison comparison;
-    Image reference;
-    bool has_likely = false;
-    VariantScore likely;
+    const Image* reference = nullptr;
+    std::optional<VariantScore> likely;
 };
 
-Result<Checked> check_picture(References& references, const Frame& frame, const Image& picture, const std::string& name,
-                              double min_psnr) {
-    const std::vector<std::uint8_t> mask = comparison_mask(frame);
-    Result<Image> reference = references.at_level(frame.subdivisions);
+Result<Checked> check_picture(References& references, const Image& picture, const std::string& name, double min_psnr,
+                              int subdivisions) {
+    Result<const Image*> reference = references.at_level(subdivisions);
     if (!reference) return Error{reference.error()};
-    Result<Comparison> comparison = compare_pictures(*reference, picture, mask, name, min_psnr);
+    Result<Comparison> comparison = compare_pictures(**reference, picture, references.mask(), name, min_psnr);
     if (!comparison) return Error{comparison.error()};
-    Checked checked{*comparison, *reference, false, {}};
+    Checked checked{*comparison, *reference, std::nullopt};
     // Differs at the view's level: the reference at the levels a student's sphere may have instead.
     for (int level : kFairSubdivisions) {
-        if (checked.comparison.matches || level == frame.subdivisions) continue;
-        Result<Image> other = references.at_level(level);
+        if (checked.comparison.matches || level == subdivisions) continue;
+        Result<const Image*> other = references.at_level(level);
         if (!other) return Error{other.error()};
-        Result<Comparison> closer = compare_pictures(*other, picture, mask, name, min_psnr);
+        Result<Comparison> closer = compare_pictures(**other, picture, references.mask(), name, min_psnr);
         if (closer && closer->psnr > checked.comparison.psnr) {
             checked.comparison = *closer;
             checked.comparison.subdivisions = level;
@@ -205,17 +209,14 @@ Result<Checked> check_picture(References& references, const Frame& frame, const 
         }
     }
     if (checked.comparison.matches) return checked;
-    Result<std::vector<std::pair<const Mistake*, Image>>*> variants = references.variants();
+    Result<const std::vector<std::pair<const Mistake*, Image>>*> variants = references.variants();
     if (!variants) return Error{variants.error()};
     std::vector<VariantScore> scores;
     for (const auto& [mistake, variant] : **variants) {
-        Result<Comparison> score = compare_pictures(variant, picture, mask, name, min_psnr);
+        Result<Comparison> score = compare_pictures(variant, picture, references.mask(), name, min_psnr);
         if (score) scores.push_back({mistake, score->psnr});
     }
-    if (const VariantScore* likely = likely_mistake(scores, checked.comparison.psnr, min_psnr)) {
-        checked.has_likely = true;
-        checked.likely = *likely;
-    }
+    if (const VariantScore* likely = likely_mistake(scores, checked.comparison.psnr, min_psnr)) checked.likely = *likely;
     return checked;
 }
 
@@ -223,7 +224,7 @@ Result<Checked> check_picture(References& references, const Frame& frame, const 
 std::string checked_lines(const Checked& checked, const std::string& prefix) {
     std::string lines = prefix + comparison_line(checked.comparison) + "\n";
     if (!checked.comparison.matches)
-        lines += prefix + likely_mistake_line(checked.has_likely ? &checked.likely : nullptr) + "\n";
+        lines += prefix + likely_mistake_line(checked.likely ? &*checked.likely : nullptr) + "\n";
     return lines;
 }
 
@@ -241,6 +242,15 @@ std::string csv_number(double value) {
     char text[32];
     std::snprintf(text, sizeof text, "%.2f", value);
     return text;
+}
+
+// The --report row of one picture: its figures, or "error" when it could not be checked.
+std::string report_row(const std::string& name, const Result<Checked>& checked) {
+    if (!checked) return csv_field(name) + ",,,error,\n";
+    const Comparison& c = checked->comparison;
+    return csv_field(name) + "," + csv_number(c.psnr) + "," + csv_number(100.0 * c.off_share) + "," +
+           (c.matches ? "matches" : "differs") + "," + (c.matches ? "" : checked->likely ? checked->likely->mistake->id : "none") +
+           "\n";
 }
 
 bool is_picture_name(const std::string& name) {
@@ -367,47 +377,36 @@ int main(int argc, char** argv) {
     // Compared before anything is written, so that a failure leaves no file behind.
     const double threshold = min_psnr_given ? min_psnr : default_min_psnr(frame.part);
     References references(*renderer, frame, *textures, *shaders);
+    std::string csv = "file,psnr_db,off_percent,verdict,likely_mistake\n";
+    auto write_report = [&]() -> Status { return report.empty() ? Status{Ok{}} : write_file(report, csv); };
     if (!folder) {
-        Result<Checked> checked = check_picture(references, frame, picture, compare, threshold);
+        Result<Checked> checked = check_picture(references, picture, compare, threshold, frame.subdivisions);
         if (!checked) return fail(kExitBadOption, checked.error());
         if (!output.empty())
-            if (Status written = write_png(output, checked->reference); !written) return fail(kExitBadInput, written.error());
+            if (Status written = write_png(output, *checked->reference); !written) return fail(kExitBadInput, written.error());
         if (!diff.empty())
-            if (Status written = write_png(diff, difference_map(checked->reference, picture, comparison_mask(frame)));
-                !written)
+            if (Status written = write_png(diff, difference_map(*checked->reference, picture, references.mask())); !written)
                 return fail(kExitBadInput, written.error());
-        if (!report.empty()) names.push_back(compare);
         std::printf("%s", checked_lines(*checked, "").c_str());
-        if (report.empty()) return checked->comparison.matches ? kExitOk : kExitDiffers;
+        csv += report_row(compare, checked);
+        if (Status written = write_report(); !written) return fail(kExitBadInput, written.error());
+        return checked->comparison.matches ? kExitOk : kExitDiffers;
     }
 
-    // --compare DIR (and --report): every picture in name order; one that cannot be read, or is of
-    // another size, is that picture's error, and the others go on.
-    std::string csv = "file,psnr_db,off_percent,verdict,likely_mistake\n";
+    // --compare DIR: every picture in name order; one that cannot be read, or is of another size, is
+    // that picture's error, and the others go on.
     bool all_match = true;
     for (const std::string& name : names) {
-        const std::string path = folder ? compare + "/" + name : compare;
-        const std::string prefix = folder ? name + ": " : "";
-        Result<Image> loaded = folder ? load_image(path) : Result<Image>(picture);
-        Result<Checked> checked = Error{loaded ? std::string() : loaded.error()};
-        if (loaded) {
-            Status same = check_picture_size(*loaded, frame.width, frame.height, path);
-            checked = same ? check_picture(references, frame, *loaded, path, threshold) : Result<Checked>(Error{same.error()});
-        }
-        if (!checked) {
-            all_match = false;
-            if (folder) std::printf("%serror: %s\n", prefix.c_str(), checked.error().c_str());
-            csv += csv_field(name) + ",,,error,\n";
-            continue;
-        }
-        const Comparison& c = checked->comparison;
-        all_match = all_match && c.matches;
-        if (folder) std::printf("%s", checked_lines(*checked, prefix).c_str());
-        csv += csv_field(name) + "," + csv_number(c.psnr) + "," + csv_number(100.0 * c.off_share) + "," +
-               (c.matches ? "matches" : "differs") + "," +
-               (c.matches ? "" : checked->has_likely ? checked->likely.mistake->id : "none") + "\n";
+        const std::string path = compare + "/" + name;
+        Result<Image> loaded = load_image(path);
+        Status same = loaded ? check_picture_size(*loaded, frame.width, frame.height, path) : Status{Error{loaded.error()}};
+        Result<Checked> checked = same ? check_picture(references, *loaded, path, threshold, frame.subdivisions)
+                                       : Result<Checked>(Error{same.error()});
+        all_match = all_match && checked && checked->comparison.matches;
+        if (checked) std::printf("%s", checked_lines(*checked, name + ": ").c_str());
+        else std::printf("%s: error: %s\n", name.c_str(), checked.error().c_str());
+        csv += report_row(name, checked);
     }
-    if (!report.empty())
-        if (Status written = write_file(report, csv); !written) return fail(kExitBadInput, written.error());
+    if (Status written = write_report(); !written) return fail(kExitBadInput, written.error());
     return all_match ? kExitOk : kExitDiffers;
 }
