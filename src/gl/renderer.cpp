@@ -304,12 +304,8 @@ void Renderer::cube_map_changed(int face_size, bool hdr) {
 
 void Renderer::set_cube_map(const CubeMap& cube_map) {
     begin_cube_map(cube_map.size(), cube_map.faces[0].hdr());
-    for (int i = 0; i < kFaceCount; ++i) {
-        glActiveTexture(GL_TEXTURE0);
-        glBindTexture(GL_TEXTURE_CUBE_MAP, pending_cube_map_.id());
-        upload_rgba(GL_TEXTURE_CUBE_MAP_POSITIVE_X + i, cube_map.faces[i]);
-        pending_faces_ |= 1 << i;
-    }
+    for (int i = 0; i < kFaceCount; ++i)
+        fill_pending_face(i, [&](GLenum target, int face) { upload_rgba(target, cube_map.faces[face]); });
     end_cube_map();
 }
 void Renderer::set_cube_map(ImageUpload upload, int face_size, bool hdr) {
@@ -325,14 +321,7 @@ void Renderer::begin_cube_map(int face_size, bool hdr) {
     pending_hdr_ = hdr;
     pending_faces_ = 0;
 }
-void Renderer::upload_cube_face(ImageUpload upload, int face) {
-    if (!pending_cube_map_) return;
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_CUBE_MAP, pending_cube_map_.id());
-    upload(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, face);
-    glBindTexture(GL_TEXTURE_CUBE_MAP, cube_map_.id());
-    pending_faces_ |= 1 << face;
-}
+void Renderer::upload_cube_face(ImageUpload upload, int face) { fill_pending_face(face, upload); }
 bool Renderer::end_cube_map() {
     if (!pending_cube_map_ || pending_faces_ != (1 << kFaceCount) - 1) {
         pending_cube_map_.reset();  // faces left out (or none begun): nothing changes

@@ -185,6 +185,16 @@ private:
 
     Texture cube_map_, normal_map_;
     Texture pending_cube_map_;  // begin_cube_map's, until end_cube_map
+    // Face `face` of the pending cube map by upload(target, face); the cube map in use stays bound.
+    template <typename Upload>
+    void fill_pending_face(int face, Upload&& upload) {
+        if (!pending_cube_map_) return;
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_CUBE_MAP, pending_cube_map_.id());
+        upload(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, face);
+        glBindTexture(GL_TEXTURE_CUBE_MAP, cube_map_.id());
+        pending_faces_ |= 1 << face;
+    }
     int pending_size_ = 0, pending_faces_ = 0;  // pending_faces_: a bit per face uploaded
     bool pending_hdr_ = false;
     bool has_cube_map_ = false, has_normal_map_ = false;
