@@ -198,9 +198,33 @@
       throw new Error(`envmap.wasm stopped (exit code ${code})`);
     }}};
   }
+  // envmap.wasm is in two (web/split.mjs): what no first frame runs is envmap-later.wasm, which
+  // comes in after the first frame (loadLater). A call of one of its functions before then finds a
+  // placeholder in the table, which fetches and adds the module there and then (synchronously:
+  // the call cannot wait) and goes on. Both modules share the memory, the table and the glue.
+  let glue = null, laterIn = false;
+  function addLater(module) {
+    if (laterIn) return;
+    new WebAssembly.Instance(module, {...glue, primary: W});  // puts its functions in the table
+    laterIn = true;
+  }
+  function laterNow() {
+    const request = new XMLHttpRequest();
+    request.open('GET', 'envmap-later.wasm', false);
+    request.overrideMimeType('text/plain; charset=x-user-defined');  // the bytes, one per character
+    request.send();
+    if (request.status !== 200) throw new Error(`envmap-later.wasm: HTTP ${request.status} ${request.statusText}`.trim());
+    addLater(new WebAssembly.Module(Uint8Array.from(request.responseText, (c) => c.charCodeAt(0) & 0xff)));
+  }
+  const loadLater = () => laterIn || WebAssembly.compileStreaming(fetch('envmap-later.wasm')).then(addLater);
+  const placeholders = new Proxy({}, {get: (_, slot) => (...args) => {
+    if (!laterIn) laterNow();
+    return W.__indirect_function_table.get(Number(slot))(...args);
+  }});
   async function loadWasm() {
     const response = take('envmap.wasm');
-    const {instance} = await WebAssembly.instantiateStreaming(response, imports());
+    glue = imports();
+    const {instance} = await WebAssembly.instantiateStreaming(response, {...glue, placeholder: placeholders});
     W = instance.exports;
     W._initialize();
   }
@@ -613,7 +637,8 @@
     const page = {W, call, invoke, heap, text, fail, offerWebGL2, showStatus, environment, switchCubeMap, decodeBytes,
                   fetchText, hooks, SITE, BACKEND, canvas, cubemap, prefilterGiven: !!prefilter, faces: () => keptFaces,
                   gpu: () => gpu, gpuShader: () => gpuShader};
-    const controls = () => import('./controls.js').then((module) => module.start(page)).catch((error) => fail(error.message));
+    const controls = () => Promise.all([import('./controls.js'), loadLater()]).then(([module]) => module.start(page))
+      .catch((error) => fail(error.message));
     afterFirstFrame = () => (firstFrame?.(), controls());
     const [shader, fragment] = await shaderTexts;  // WebGPU: the WGSL; WebGL2: the two stages
     if (BACKEND === 'webgpu') {

@@ -6,18 +6,19 @@ set(ENVMAP_SITE_DIR "${PROJECT_BINARY_DIR}/site" CACHE PATH "Where the page is a
 add_executable(envmap_web main.cpp libc_overrides.cpp js_math.cpp)
 target_link_libraries(envmap_web PRIVATE envmap_gl envmap_warnings)
 set_target_properties(envmap_web PROPERTIES
-  OUTPUT_NAME envmap
+  OUTPUT_NAME envmap-named
   SUFFIX ".wasm"
-  RUNTIME_OUTPUT_DIRECTORY "${ENVMAP_SITE_DIR}")
+  RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
 # A standalone module (envmap.wasm alone, no Emscripten JS runtime): web/main.js instantiates it
 # with its own glue, which forwards the renderer's GL calls to the canvas's WebGL2 context, the
 # Math functions (js_math.cpp) and the few calls of main.cpp and gl.cpp. Undefined symbols become
 # imports (ERROR_ON_UNDEFINED_SYMBOLS=0): one the glue lacks fails the instantiation, with the
 # import's name, and every browser test with it. Small output (see web/size-report.mjs): -Oz, no
 # file system, no main() (--no-entry: a reactor, whose _initialize the glue calls), emmalloc, and
-# a small strtof (libc_overrides.cpp).
+# a small strtof (libc_overrides.cpp). Linked with its functions' names (--profiling-funcs: the
+# same code, plus a names section), which web/split.mjs needs and takes out (below).
 target_link_options(envmap_web PRIVATE
-  -Oz --no-entry -sSTANDALONE_WASM -sERROR_ON_UNDEFINED_SYMBOLS=0 -sWARN_ON_UNDEFINED_SYMBOLS=0
+  -Oz --no-entry --profiling-funcs -sSTANDALONE_WASM -sERROR_ON_UNDEFINED_SYMBOLS=0 -sWARN_ON_UNDEFINED_SYMBOLS=0
   -sFILESYSTEM=0 -sALLOW_MEMORY_GROWTH=1 -sMALLOC=emmalloc -sSUPPORT_ERRNO=0
   "-sEXPORTED_FUNCTIONS=['_malloc','_free']")
 
@@ -37,7 +38,6 @@ target_link_options(envmap_environment PRIVATE
   -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=2GB -sMALLOC=emmalloc -sJS_MATH=1
   -sTEXTDECODER=2 -sDYNAMIC_EXECUTION=0 -sSUPPORT_ERRNO=0 "-sINCOMING_MODULE_JS_API=[]"
   "-sEXPORTED_RUNTIME_METHODS=['ccall','HEAPU8']")
-add_dependencies(envmap_web envmap_environment)
 
 # The page's own files, the shaders (fetched by the page and shown in it) and the textures.
 set(site_files)
@@ -108,5 +108,17 @@ file(GLOB_RECURSE textures CONFIGURE_DEPENDS RELATIVE "${PROJECT_SOURCE_DIR}"
 foreach(file ${textures})
   envmap_copy_to_site("${PROJECT_SOURCE_DIR}/${file}" "${file}")
 endforeach()
+# envmap.wasm in two: what the first frame runs (envmap.wasm), and the functions it never runs
+# (web/later-functions.txt, which `node bench/floor.mjs --write` makes from the page's own runs) in
+# envmap-later.wasm, which web/main.js loads after the first frame, or the moment one of them is
+# first called. Binaryen's wasm-split (Debian's binaryen, which emscripten depends on).
+find_program(ENVMAP_WASM_SPLIT wasm-split REQUIRED)
+set(split "${PROJECT_SOURCE_DIR}/web/split.mjs")
+set(later_functions "${PROJECT_SOURCE_DIR}/web/later-functions.txt")
+add_custom_command(OUTPUT "${ENVMAP_SITE_DIR}/envmap.wasm" "${ENVMAP_SITE_DIR}/envmap-later.wasm"
+  COMMAND ${ENVMAP_NODE_EXECUTABLE} "${split}" "${ENVMAP_WASM_SPLIT}" $<TARGET_FILE:envmap_web> "${later_functions}"
+          "${ENVMAP_SITE_DIR}/envmap.wasm" "${ENVMAP_SITE_DIR}/envmap-later.wasm"
+  DEPENDS envmap_web "${split}" "${later_functions}" VERBATIM)
+list(APPEND site_files "${ENVMAP_SITE_DIR}/envmap.wasm" "${ENVMAP_SITE_DIR}/envmap-later.wasm")
 add_custom_target(envmap_site ALL DEPENDS ${site_files})
-add_dependencies(envmap_web envmap_site)
+add_dependencies(envmap_site envmap_environment)

@@ -10,7 +10,7 @@ import {CODE_TARGET, HTML_TARGET, firstFrameBytes} from './first-frame-bytes.mjs
 import {serve} from '../../web/serve.mjs';
 
 // A ratchet: issue 25's target is 30 KB (CODE_TARGET), then 25; each lowering towards it is a commit.
-const CODE_CEILING_KB = 40;
+const CODE_CEILING_KB = 37;
 const CODE_CEILING = CODE_CEILING_KB * 1024;
 
 const SITE = process.env.ENVMAP_WEB_SITE;
@@ -48,6 +48,14 @@ for (const [view, query] of Object.entries(VIEWS)) {
       assert.ok(paths.some((p) => p.endsWith('.js')), `no .js among ${paths.join(', ')}`);
       assert.deepEqual(paths.filter((p) => p.startsWith('/textures/') || /\.(png|jpe?g|hdr)$/i.test(p)), []);
       assert.ok(!paths.some((p) => /\/(index\.html)?$/.test(p)), 'the HTML document is budgeted on its own');
+    });
+
+    // web/split.mjs: what no first frame runs is envmap-later.wasm (web/later-functions.txt). Were
+    // the first frame to call one of its functions, the page would fetch it before "ready".
+    test('envmap-later.wasm is not loaded before the first frame', () => {
+      assert.ok(!measured.files.some((f) => f.path === '/envmap-later.wasm'),
+                'envmap-later.wasm came in before the first frame: a function the first frame runs is in ' +
+                'web/later-functions.txt (node bench/floor.mjs --write makes the list again)');
     });
 
     test(`the code before the first frame is at most ${CODE_CEILING_KB} KB gzip (target ${kb(CODE_TARGET)})`, (t) => {

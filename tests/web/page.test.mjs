@@ -324,6 +324,40 @@ describe('loading', {timeout: 4 * TIMEOUT}, () => {
     assert.deepEqual(page.errors, []);
     await page.close();
   });
+
+  // envmap.wasm is in two (web/split.mjs): a call of a function that is in envmap-later.wasm,
+  // made before that module has come in on its own, fetches it there and then and goes on.
+  test('a function of envmap-later.wasm called before it is in is fetched then, and gives the same picture', async () => {
+    const query = '?animate=0&size=96x96&part=3';
+    const plain = await open(query);
+    assert.equal(await state(plain), 'ready', await alertText(plain));
+    const expected = await snapshot(plain);
+    await plain.close();
+
+    let release;
+    const held = new Promise((resolve) => (release = resolve));
+    const kinds = [];
+    const page = await open(query, {
+      wait: false,
+      setup: (p) => p.route('**/envmap-later.wasm', async (route) => {
+        const kind = route.request().resourceType();
+        kinds.push(kind);
+        if (kind !== 'xhr') await held;  // the page's own fetch after the first frame waits
+        await route.continue();
+      }),
+    });
+    await page.waitForFunction(() => document.body.dataset.state === 'ready', null, {timeout: TIMEOUT});
+    assert.notEqual(await page.evaluate(() => document.body.dataset.controls), 'ready', 'the controls wait for it');
+    // window.envmap.snapshot() runs envmap_snapshot, which no first frame runs.
+    const picture = await snapshot(page);
+    assert.deepEqual(kinds.sort(), ['fetch', 'xhr'], 'fetched after the first frame, and then at once when needed');
+    assert.ok(picture.equals(expected), 'the same picture as the page with both modules in');
+    release();
+    assert.equal(await settled(page), 'ready', await alertText(page));
+    assert.ok((await snapshot(page)).equals(expected), 'and the same once its own fetch is in too');
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
 });
 
 describe('errors', {timeout: 10 * TIMEOUT}, () => {
