@@ -6,11 +6,15 @@
 //   (--timeline: also every call of the last run, in order, with the page's own marks)
 //   node bench/profile.mjs --upload [--runs N] [--cubemap ...]
 //   (six faces, already downloaded, decoded and uploaded in each of the ways of bench/probes/upload.html)
+//   node bench/profile.mjs --worker [--runs N] [--cubemap ...] [--network BYTES,LATENCY]
+//   (a first frame's work, bench/probes/first-frame.js, on the main thread or in a worker with an
+//   OffscreenCanvas, while the page parses and lays out the course page's own text)
 //
 // Needs what bench/run.mjs built (build/bench). Prints, for each page, the median over the runs of
 // the main-thread time spent in each kind of call and when each stage ended (ms after navigation).
 // A diagnostic, not part of the report; bench/RESULTS.md's milestones come from bench/run.mjs.
-import {existsSync} from 'node:fs';
+import {existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync} from 'node:fs';
+import os from 'node:os';
 import path from 'node:path';
 import {fileURLToPath} from 'node:url';
 
@@ -25,13 +29,18 @@ const HUMUS = path.resolve(ROOT, '..', 'shared', 'testdata', 'humus-cubemap');
 
 function parse(argv) {
   const options = {runs: 5, cubemap: existsSync(HUMUS) ? '/data/humus' : '/textures/sky', pages: ['ours', 'hand', 'three'],
-                   timeline: false, upload: false};
+                   timeline: false, upload: false, worker: false, network: null};
   for (let i = 0; i < argv.length; ++i) {
     if (argv[i] === '--runs') options.runs = Number(argv[++i]);
     else if (argv[i] === '--cubemap') options.cubemap = argv[++i];
     else if (argv[i] === '--page') options.pages = [argv[++i]];
     else if (argv[i] === '--timeline') options.timeline = true;
     else if (argv[i] === '--upload') options.upload = true;
+    else if (argv[i] === '--worker') options.worker = true;
+    else if (argv[i] === '--network') {
+      const [throughput, latency] = argv[++i].split(',').map(Number);
+      options.network = {throughput, latency};
+    }
     else throw new Error(`${argv[i]}: unknown option`);
   }
   return options;
@@ -44,7 +53,38 @@ const URLS = {
 };
 
 const options = parse(process.argv.slice(2));
+// --worker's page: the probe's head, then the course page's body as the site has it (its scripts
+// and its canvas left out), so that both ways have the same HTML to parse and lay out.
+const probePage = mkdtempSync(path.join(os.tmpdir(), 'envmap-probe-'));
+if (options.worker) {
+  const site = readFileSync(path.join(BUILD, 'web', 'site', 'index.html'), 'utf8');
+  const body = site.slice(site.indexOf('<body')).replace(/<script[\s\S]*?<\/script>/g, '').replace(/<canvas id="view"[^>]*><\/canvas>/, '');
+  writeFileSync(path.join(probePage, 'index.html'), `<!doctype html><html lang="en"><head><meta charset="utf-8">
+<title>First frame, main thread or worker (bench/profile.mjs --worker)</title><link rel="stylesheet" href="/style.css">
+<script>
+'use strict';
+const params = new URLSearchParams(location.search), folder = params.get('cubemap');
+const canvas = document.createElement('canvas');
+canvas.width = canvas.height = 512;
+window.probe = new Promise((resolve, reject) => {
+  const done = (times) => (times.error ? reject(new Error(times.error)) : resolve({...times, at: performance.now()}));
+  if (params.get('thread') === 'worker') {
+    const worker = new Worker('/probes/first-frame.js'), offscreen = canvas.transferControlToOffscreen();
+    worker.onmessage = ({data}) => done(data);
+    worker.postMessage({canvas: offscreen, folder}, [offscreen]);
+  } else {
+    const script = document.createElement('script');
+    script.src = '/probes/first-frame.js';
+    script.onload = () => firstFrame(canvas, folder).then(done, reject);
+    document.head.append(script);
+  }
+});
+document.addEventListener('DOMContentLoaded', () => document.querySelector('.stage')?.prepend(canvas));
+</script></head>
+${body}`);
+}
 const server = await serve({
+  '/probe/': probePage,
   '/': path.join(BUILD, 'web', 'site'), '/peers/handwritten/': path.join(ROOT, 'bench', 'peers', 'handwritten'),
   '/peers/three/': path.join(BUILD, 'three'), '/data/humus/': HUMUS, '/data/faces/': path.join(BUILD, 'faces'),
   '/probes/': path.join(ROOT, 'bench', 'probes'),
@@ -68,12 +108,47 @@ async function uploadProbe() {
   for (const [pipeline, list] of Object.entries(times))
     console.log(`  ${pipeline.padEnd(28)} ${median(list).toFixed(0).padStart(6)} [${Math.min(...list).toFixed(0)}-${Math.max(...list).toFixed(0)}]`);
 }
+// The same first frame's work on the main thread and in a worker, alternating, from a fresh
+// context each time; the time is when the main thread learns the frame is done.
+async function workerProbe() {
+  const load = async (thread) => {
+    const context = await browser.newContext({viewport: {width: 1280, height: 900}});
+    const page = await context.newPage();
+    if (options.network) {
+      const cdp = await context.newCDPSession(page);
+      await cdp.send('Network.enable');
+      await cdp.send('Network.emulateNetworkConditions', {offline: false, latency: options.network.latency,
+        downloadThroughput: options.network.throughput, uploadThroughput: options.network.throughput});
+    }
+    await page.goto(`${server.origin}/probe/?thread=${thread}&cubemap=${options.cubemap}`);
+    const times = await page.evaluate(() => window.probe);
+    // What the faces' requests show: the emulated network applies to a worker's fetches too.
+    times.faceRequests = await page.evaluate(() => performance.getEntriesByType('resource').filter((r) => /\.jpg$/.test(r.name)).length);
+    await context.close();
+    return times;
+  };
+  const THREADS = ['main', 'worker'];
+  for (const thread of THREADS) await load(thread);  // warm-up
+  const runs = Object.fromEntries(THREADS.map((t) => [t, []]));
+  for (let r = 0; r < options.runs; ++r)
+    for (const thread of r % 2 ? [...THREADS].reverse() : THREADS) runs[thread].push(await load(thread));
+  const m = (list, key) => median(list.map((x) => x[key])).toFixed(0).padStart(6);
+  console.log(`first frame of ${options.cubemap}${options.network ? ` at ${options.network.throughput} B/s + ` +
+              `${options.network.latency} ms` : ''}, ${options.runs} runs each, medians (ms)`);
+  console.log('  thread    done  context  program  faces  draw   (done: after navigation, main thread; the rest: durations)');
+  for (const [thread, list] of Object.entries(runs))
+    console.log(`  ${thread.padEnd(7)} ${m(list, 'at')} ${m(list, 'context')}   ${m(list, 'program')} ${m(list, 'faces')} ${m(list, 'draw')}`);
+  console.log(`  ratio worker / main (done): ${(median(runs.worker.map((x) => x.at)) / median(runs.main.map((x) => x.at))).toFixed(2)}`);
+}
+
 try {
   if (options.upload) await uploadProbe();
+  else if (options.worker) await workerProbe();
   else await pageProfile();
 } finally {
   await browser.close();
   await server.close();
+  rmSync(probePage, {recursive: true, force: true});
 }
 
 async function pageProfile() {
