@@ -4,6 +4,7 @@ add_library(envmap_core STATIC
   core/camera.cpp
   core/compare.cpp
   core/mistakes.cpp
+  core/mistake_texts.cpp
   core/cubemap.cpp
   core/decimal.cpp
   core/draw.cpp

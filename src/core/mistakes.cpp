@@ -1,6 +1,5 @@
 #include "mistakes.hpp"
 
-#include <cstdio>
 #include <utility>
 
 #include <glm/matrix.hpp>
@@ -15,43 +14,19 @@ constexpr int kMirrors = part_bit(Part::Mirror) | part_bit(Part::BumpMirror);
 
 std::vector<Mistake> make_catalogue() {
     std::vector<Mistake> catalogue = {
-        {"normal-lookup", "the mirror was looked up with its normal instead of the reflected eye ray",
-         "a mirror looks up reflect(p_w - e, n): the ray from the eye, reflected about the normal",
-         MistakeKind::Shader, kMirrors, Part::Sphere, 3},
-        {"eye-reversed", "the eye ray was taken as e - p instead of p - e",
-         "the incident ray runs from the eye to the surface: i = p_w - e", MistakeKind::Shader, kMirrors, Part::Sphere, 1},
-        {"reflect-arguments-swapped", "reflect's arguments were swapped: reflect(n, i)",
-         "GLSL's reflect(I, N) takes the incident ray first, then the normal", MistakeKind::Shader, kMirrors,
-         Part::Sphere, 2},
-        {"normal-map-not-rotated", "the normal map's 2c - 1 was used as the world normal, not rotated to the sphere",
-         "the normal map holds tangent-space normals: rotate_to_normal(n, 2c - 1) turns them to world space",
-         MistakeKind::Shader, part_bit(Part::BumpMirror), Part::Sphere, 4},
-        {"normal-map-not-decoded", "the normal map's colour c was rotated instead of 2c - 1",
-         "a normal map stores 0.5 + 0.5 n: decode it with 2c - 1 before rotating it", MistakeKind::Shader,
-         part_bit(Part::BumpMirror), Part::Sphere, 5},
-        {"view-not-inverted", "the background's M_tex was built with V instead of its inverse",
-         "M_tex = [(V^-1)3x3 0; 0 0] * P^-1: invert the view's rotation (for lookAt, its transpose) first",
-         MistakeKind::Description, kWithBackground},
-        {"x-faces-swapped", "+X and -X are exchanged (the course's cm_left and cm_right)",
-         "the course's +X face is cm_left.png and -X is cm_right.png: check the order of the six files",
-         MistakeKind::CubeMap, kAllParts},
-        {"faces-not-flipped", "every face is upside down: the course's faces uploaded without UNPACK_FLIP_Y_WEBGL",
-         "call gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, true) before the faces' texImage2D", MistakeKind::CubeMap,
-         kAllParts},
-        {"flipped-vertically", "the picture is upside down: its rows were saved as readPixels gives them, bottom first",
-         "flip the rows before writing the file, or save the canvas (toBlob) in the task that drew it",
-         MistakeKind::Picture, kAllParts},
+        {"normal-lookup", MistakeKind::Shader, kMirrors, Part::Sphere, 3},
+        {"eye-reversed", MistakeKind::Shader, kMirrors, Part::Sphere, 1},
+        {"reflect-arguments-swapped", MistakeKind::Shader, kMirrors, Part::Sphere, 2},
+        {"normal-map-not-rotated", MistakeKind::Shader, part_bit(Part::BumpMirror), Part::Sphere, 4},
+        {"normal-map-not-decoded", MistakeKind::Shader, part_bit(Part::BumpMirror), Part::Sphere, 5},
+        {"view-not-inverted", MistakeKind::Description, kWithBackground},
+        {"x-faces-swapped", MistakeKind::CubeMap, kAllParts},
+        {"faces-not-flipped", MistakeKind::CubeMap, kAllParts},
+        {"flipped-vertically", MistakeKind::Picture, kAllParts},
     };
     static const char* const kPartIds[] = {"", "part-1", "part-2", "part-3", "part-4", "part-5"};
-    static const char* const kPartLines[] = {"", "the picture is part 1's (the sphere alone, looked up with its normal)",
-                                             "the picture is part 2's (the sphere looked up with its normal, and the background)",
-                                             "the picture is part 3's (the mirror sphere)",
-                                             "the picture is part 4's (the bump-mapped mirror)",
-                                             "the picture is part 5's (the glass sphere)"};
     for (int shown = 1; shown <= kPartCount; ++shown)
-        catalogue.push_back({kPartIds[shown], kPartLines[shown],
-                             "check that the program draws the part being checked (--part, or the page's part)",
-                             MistakeKind::Frame, kAllParts & ~(1 << shown), Part(shown)});
+        catalogue.push_back({kPartIds[shown], MistakeKind::Frame, kAllParts & ~(1 << shown), Part(shown)});
     return catalogue;
 }
 
@@ -91,12 +66,21 @@ void change_description(const Mistake& mistake, DrawDescription& description) {
     u.texture_matrix = rotation * glm::inverse(u.projection);
 }
 
+FaceChange mistake_faces(const Mistake& mistake) {
+    FaceChange change;
+    if (mistake.kind != MistakeKind::CubeMap) return change;
+    if (std::string(mistake.id) == "x-faces-swapped") std::swap(change.source[0], change.source[1]);
+    else change.flip = true;  // faces-not-flipped
+    return change;
+}
+
 CubeMap mistake_cube_map(const Mistake& mistake, const CubeMap& cube_map) {
+    const FaceChange change = mistake_faces(mistake);
     CubeMap changed = cube_map;
-    if (mistake.kind != MistakeKind::CubeMap) return changed;
-    if (std::string(mistake.id) == "x-faces-swapped") std::swap(changed.faces[0], changed.faces[1]);
-    else
-        for (Image& face : changed.faces) flip_rows(face);  // faces-not-flipped
+    for (int face = 0; face < kFaceCount; ++face) {
+        changed.faces[face] = cube_map.faces[change.source[face]];
+        if (change.flip) flip_rows(changed.faces[face]);
+    }
     return changed;
 }
 
@@ -123,11 +107,5 @@ const VariantScore* likely_mistake(const std::vector<VariantScore>& scores, doub
     return best;
 }
 
-std::string likely_mistake_line(const VariantScore* likely) {
-    if (!likely) return "likely mistake: none known";
-    char figure[32];
-    std::snprintf(figure, sizeof figure, " (%.1f dB)", likely->psnr);
-    return std::string("likely mistake: ") + likely->mistake->id + ": " + likely->mistake->what + figure;
-}
 
 }  // namespace envmap

@@ -4,6 +4,7 @@
 // of the frame, of its description, of the cube map, or of the finished picture; the shell draws them.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -24,9 +25,7 @@ enum class MistakeKind {
 };
 
 struct Mistake {
-    const char* id;    // "x-faces-swapped"
-    const char* what;  // one line: what the picture shows was done
-    const char* hint;  // where to look
+    const char* id;  // "x-faces-swapped"
     MistakeKind kind;
     int parts;         // a bit (1 << part) for each part it can happen in
     Part shown = Part::Sphere;  // MistakeKind::Frame: the part whose picture it draws
@@ -46,6 +45,14 @@ const Mistake* find_mistake(const std::string& id);
 // MISTAKE defined, then mistakes.frag's main ("" if either text lacks its parts).
 Frame mistake_frame(const Mistake& mistake, const Frame& frame);
 void change_description(const Mistake& mistake, DrawDescription& description);
+// A CubeMap mistake's faces: face i (GL order) of the variant is face source[i] of the cube map,
+// its rows flipped where `flip` (no change for the other kinds). mistake_cube_map applies it to
+// pixels; the page, whose faces are the browser's images, uploads by it.
+struct FaceChange {
+    std::array<int, kFaceCount> source{0, 1, 2, 3, 4, 5};
+    bool flip = false;
+};
+FaceChange mistake_faces(const Mistake& mistake);
 CubeMap mistake_cube_map(const Mistake& mistake, const CubeMap& cube_map);
 void change_picture(const Mistake& mistake, Image& picture);
 std::string mistake_shader(const Mistake& mistake, const std::string& envmap_frag, const std::string& mistakes_frag);
@@ -59,6 +66,15 @@ struct VariantScore {
 // than the reference did (`reference_psnr`); ties (within 0.05 dB) go to the earlier in `scores`.
 // nullptr when none is that near: "none known".
 const VariantScore* likely_mistake(const std::vector<VariantScore>& scores, double reference_psnr, double min_psnr);
+
+// The words, apart from the catalogue (core/mistake_texts.cpp), so that what only draws and scores
+// the variants (the course page's first module) does not carry them: what the picture shows was
+// done, in one line, and where to look.
+struct MistakeText {
+    const char* what;
+    const char* hint;
+};
+MistakeText mistake_text(const Mistake& mistake);
 // "likely mistake: x-faces-swapped: +X and -X are exchanged ... (41.3 dB)" or "likely mistake: none known".
 std::string likely_mistake_line(const VariantScore* likely);
 

@@ -14,6 +14,7 @@
 #include "core/exit.hpp"
 #include "core/face_files.hpp"
 #include "core/mistakes.hpp"
+#include "gl/mistake_variant.hpp"
 #include "core/options.hpp"
 #include "gl/renderer.hpp"
 #include "native/assets.hpp"
@@ -115,60 +116,47 @@ public:
 
     Result<const std::vector<std::pair<const Mistake*, Image>>*> variants() {
         if (drawn_variants_) return &variants_;
-        Result<const Image*> reference = at_level(frame_.subdivisions);
-        if (!reference) return Error{reference.error()};
         for (const Mistake* mistake : mistakes_for(frame_.part)) {
-            Image picture;
-            if (mistake->kind == MistakeKind::Picture) {
-                picture = **reference;
-                change_picture(*mistake, picture);
-            } else if (mistake->kind == MistakeKind::Shader) {
-                // The course's own look only (mistakes.frag has no tone map nor debug view).
-                const DrawDescription description = renderer_.describe(frame_);
-                if (!description.draws[kSphereDraw].plain) continue;
-                Result<Image> drawn = draw_mistaken(*mistake, description);
-                if (!drawn) return Error{drawn.error()};
-                picture = std::move(drawn).value();
-            } else {
-                if (mistake->kind == MistakeKind::CubeMap)
-                    renderer_.set_cube_map(mistake_cube_map(*mistake, textures_.cube_map));
-                DrawDescription description = renderer_.describe(mistake_frame(*mistake, frame_));
-                change_description(*mistake, description);
-                Result<Image> drawn = draw(description);
-                if (mistake->kind == MistakeKind::CubeMap) renderer_.set_cube_map(textures_.cube_map);
-                if (!drawn) return Error{drawn.error()};
-                picture = std::move(drawn).value();
-            }
-            variants_.emplace_back(mistake, std::move(picture));
+            Result<std::optional<Image>> drawn = draw_mistake_variant(*mistake, frame_, renderer_, *this);
+            if (!drawn) return Error{drawn.error()};
+            if (*drawn) variants_.emplace_back(mistake, std::move(**drawn));
         }
+        own_.reset();
         drawn_variants_ = true;
         return &variants_;
     }
 
-private:
-    Result<Image> draw(const DrawDescription& description, Renderer* other = nullptr) {
-        Renderer& renderer = other ? *other : renderer_;
+    // For draw_mistake_variant (gl/mistake_variant.hpp): a description drawn and read back, and a
+    // renderer of a faces or look-up mistake (one at a time).
+    Result<Image> draw(Renderer& renderer, const DrawDescription& description) {
         if (Status prepared = renderer.prepare(description); !prepared) return Error{prepared.error()};
         renderer.draw(description);
         return read_pixels(frame_.width, frame_.height);
     }
-
-    // A look-up mistake: a renderer of its own, from shaders/mistakes.frag with MISTAKE defined.
-    Result<Image> draw_mistaken(const Mistake& mistake, const DrawDescription& description) {
-        if (mistakes_frag_.empty()) {
-            Result<std::string> text = read_file(shader_dir() + "/mistakes.frag");
-            if (!text) return Error{text.error()};
-            mistakes_frag_ = std::move(text).value();
+    Result<Renderer*> renderer_for(const Mistake& mistake) {
+        ShaderSources sources = shaders_;
+        if (mistake.kind == MistakeKind::Shader) {
+            if (mistakes_frag_.empty()) {
+                Result<std::string> text = read_file(shader_dir() + "/mistakes.frag");
+                if (!text) return Error{text.error()};
+                mistakes_frag_ = std::move(text).value();
+            }
+            sources.fragment = {shader_dir() + "/mistakes.frag (" + mistake.id + ")",
+                                mistake_shader(mistake, shaders_.fragment.text, mistakes_frag_)};
+            sources.own_files = false;  // a variant may leave a uniform unused (normal-lookup: u_eye)
         }
-        const ShaderSources sources{shaders_.vertex,
-                                    {shader_dir() + "/mistakes.frag (" + mistake.id + ")",
-                                     mistake_shader(mistake, shaders_.fragment.text, mistakes_frag_)}};
+        own_.reset();
         Result<Renderer> renderer = Renderer::create(sources, frame_);
         if (!renderer) return Error{renderer.error()};
-        renderer->set_cube_map(textures_.cube_map);
+        if (mistake.kind == MistakeKind::CubeMap) renderer->set_cube_map(mistake_cube_map(mistake, textures_.cube_map));
+        else renderer->set_cube_map(textures_.cube_map);
         renderer->set_normal_map(textures_.normal_map);
-        return draw(description, &*renderer);
+        own_.emplace(std::move(renderer).value());
+        return &*own_;
     }
+
+private:
+    Result<Image> draw(const DrawDescription& description) { return draw(renderer_, description); }
 
     Renderer& renderer_;
     const Frame& frame_;
@@ -178,6 +166,7 @@ private:
     std::string mistakes_frag_;
     std::map<int, Image> levels_;
     std::vector<std::pair<const Mistake*, Image>> variants_;
+    std::optional<Renderer> own_;  // renderer_for's
     bool drawn_variants_ = false;
 };
 

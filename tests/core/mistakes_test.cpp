@@ -18,8 +18,8 @@ TEST(Mistakes, TheCatalogueHasTheIssuesIdsOnceEach) {
     std::set<std::string> ids;
     for (const Mistake& mistake : mistake_catalogue()) {
         EXPECT_TRUE(ids.insert(mistake.id).second) << mistake.id << " twice";
-        EXPECT_NE(std::string(mistake.what), "") << mistake.id;
-        EXPECT_NE(std::string(mistake.hint), "") << mistake.id;
+        EXPECT_NE(std::string(mistake_text(mistake).what), "") << mistake.id;
+        EXPECT_NE(std::string(mistake_text(mistake).hint), "") << mistake.id;
         EXPECT_EQ(find_mistake(mistake.id), &mistake);
     }
     for (const char* id : {"flipped-vertically", "x-faces-swapped", "faces-not-flipped", "view-not-inverted", "normal-lookup",

@@ -35,6 +35,12 @@
 //       difference beyond that range; for parts 1-3 the range is empty and it is the plain PSNR,
 //       which browser_vs_native_plain always is.
 //
+//   envmap-web-tool mistake --out FILE --id ID --face-size S --seed K [--panorama on] SCENE OPTIONS
+//       a student's mistaken picture of the view, from the CPU reference (see write_mistake).
+//   cubemap and mistake take --panorama on: the smooth function of `environment --kind panorama`
+//   as the cube map (128 texels a side) instead of the random one, for checks that name mistakes
+//   (a random cube map's texels make every small difference large).
+//
 // Exit status: 0 done, 2 bad usage, 3 bad input file.
 #include <algorithm>
 #include <cmath>
@@ -88,6 +94,8 @@ float linear(std::uint8_t level) {
     return float(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
 }
 
+CubeMap panorama_cube_map(bool hdr);
+
 int write_cube(const Options& options) {
     const std::string out = options.get("--out");
     Result<int> layout = integer(options, "--layout", 0, int(kCubeMapLayouts.size()) - 1);
@@ -97,7 +105,7 @@ int write_cube(const Options& options) {
     for (const Result<int>* value : {&layout, &size, &seed})
         if (!*value) return fail(2, value->error());
 
-    CubeMap cube = test::random_cube_map(*size, std::uint32_t(*seed));
+    CubeMap cube = options.get("--panorama") == "on" ? panorama_cube_map(false) : test::random_cube_map(*size, std::uint32_t(*seed));
     if (const std::string odd = options.get("--face"); !odd.empty()) {
         const std::size_t colon = odd.find(':');
         Result<int> face = parse_int(odd.substr(0, colon), 0, kFaceCount - 1);
@@ -336,6 +344,40 @@ int compare(const Options& options) {
     return 0;
 }
 
+// A student's mistaken picture, from the CPU reference alone (tests/render/reference.hpp): the
+// view that SCENE OPTIONS give with the random cube map of the seed, made as the mistake --id says,
+// each change made here (not by the core's variants, which the page and envmap-render draw): flipped-vertically, x-faces-swapped, faces-not-flipped, eye-reversed, normal-lookup,
+// reflect-arguments-swapped, view-not-inverted. Another part's picture is --part of that part.
+int write_mistake(const Options& options) {
+    SceneOptions scene;
+    for (const Argument& argument : options.arguments) {
+        Result<bool> applied = apply_scene_option(argument, scene);
+        if (!applied) return fail(2, applied.error());
+    }
+    if (Status valid = validate_scene(scene); !valid) return fail(2, valid.error());
+    Result<int> size = integer(options, "--face-size", 1, 4096);
+    Result<int> seed = integer(options, "--seed", 0, 1 << 30);
+    for (const Result<int>* value : {&size, &seed})
+        if (!*value) return fail(2, value->error());
+    CubeMap cube = options.get("--panorama") == "on" ? panorama_cube_map(false) : test::random_cube_map(*size, std::uint32_t(*seed));
+    const std::string id = options.get("--id");
+    reference::Mistaken mistaken;
+    bool flip_picture = false;
+    if (id == "flipped-vertically") flip_picture = true;
+    else if (id == "x-faces-swapped") std::swap(cube.faces[0], cube.faces[1]);
+    else if (id == "faces-not-flipped")
+        for (Image& face : cube.faces) flip_rows(face);
+    else if (id == "eye-reversed") mistaken.eye_reversed = true;
+    else if (id == "normal-lookup") mistaken.normal_lookup = true;
+    else if (id == "reflect-arguments-swapped") mistaken.reflect_arguments_swapped = true;
+    else if (id == "view-not-inverted") mistaken.view_not_inverted = true;
+    else return fail(2, "--id: " + id + " is not one this tool makes");
+    Image picture = reference::render(scene.frame, cube, solid_image(1, 1, 128, 128, 255), {}, mistaken).image;
+    if (flip_picture) flip_rows(picture);
+    if (Status written = write_png(options.get("--out"), picture); !written) return fail(3, written.error());
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -348,5 +390,6 @@ int main(int argc, char** argv) {
     if (command == "normalmap") return write_normal_map(options);
     if (command == "environment") return write_environment(options);
     if (command == "compare") return compare(options);
-    return fail(2, "unknown command \"" + command + "\" (cubemap, normalmap or compare)");
+    if (command == "mistake") return write_mistake(options);
+    return fail(2, "unknown command \"" + command + "\" (cubemap, normalmap, environment, compare or mistake)");
 }
