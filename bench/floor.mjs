@@ -30,6 +30,8 @@ const LIST = path.join(ROOT, 'web', 'later-functions.txt');
 const VIEWS = {
   'the default page': {query: ''},
   "the bench's view": {query: '?part=3&animate=0&size=512x512&eye=0,0,3&subdivisions=6'},
+  // The same with a folder (bench/run.mjs's 1024² set, profile.mjs always): the folder's probe.
+  "the bench's view of a folder": {query: '?part=3&animate=0&size=512x512&eye=0,0,3&subdivisions=6&cubemap=textures/debug'},
   'the default page on WebGPU': {query: '?backend=webgpu', webgpu: true},
 };
 

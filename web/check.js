@@ -20,6 +20,57 @@ export function heatKey() {
   return key;
 }
 
+// A face upside down, for the faces-not-flipped mistake (web/main.js uploads it where C++ asks for
+// a face flipped): an ImageBitmap drawn flipped into a canvas, a face of pixels with its rows reversed.
+const flipped = new WeakMap();
+function upsideDown(image) {
+  if (flipped.has(image)) return flipped.get(image);
+  let copy;
+  if (image.pixels) {
+    const row = image.width * 4, pixels = new image.pixels.constructor(image.pixels.length);
+    for (let y = 0; y < image.height; ++y) pixels.set(image.pixels.subarray(y * row, (y + 1) * row), (image.height - 1 - y) * row);
+    copy = {...image, pixels};
+  } else {
+    copy = new OffscreenCanvas(image.width, image.height);
+    const context = copy.getContext('2d');
+    context.setTransform(1, 0, 0, -1, 0, image.height);
+    context.drawImage(image, 0, 0);
+  }
+  flipped.set(image, copy);
+  return copy;
+}
+
+// When a picture differs: the named mistake (core/mistakes.hpp) it most likely is, as
+// envmap-render --compare names it. C++ draws each variant of the part's mistakes at the picture's
+// size (envmap_render_mistake); each is compared with the picture as the reference was, and the core
+// names the nearest (envmap_likely_mistake): "likely mistake: ID: what (NN.N dB)" and a hint, or
+// "likely mistake: none known". The variants of a view are drawn once (`variants`).
+let mistakesShader = null, variants = {key: null, pictures: []};
+export async function likelyMistake(page, picture, width, height, view, name, best) {
+  const {call, invoke, pixels, fetchText, hooks, environment} = page;
+  hooks.upsideDown ??= upsideDown;
+  mistakesShader ??= fetchText('shaders/mistakes.frag').then(({text}) => call('envmap_set_mistakes_shader', text));
+  await mistakesShader;
+  const key = `${view} ${width}x${height}`;
+  if (variants.key !== key || variants.faces !== page.faces()) {
+    const pictures = [];
+    for (let i = 0; ; ++i) {
+      const drawn = call('envmap_render_mistake', i, width, height);
+      if (drawn === 'end') break;
+      if (drawn === 'skip') continue;
+      if (drawn) throw new Error(drawn);
+      pictures.push({index: i, pixels: pixels(width, height)});
+    }
+    variants = {key, faces: page.faces(), pictures};
+  }
+  const {comparePictures, mistakeLine} = await environment();
+  call('envmap_render_mistake', -1, width, height);  // a new set of scores
+  for (const {index, pixels: variant} of variants.pictures)
+    invoke('envmap_score_mistake', index, (await comparePictures(variant, picture, width, height, view, name)).psnr);
+  const [id = '', db] = call('envmap_likely_mistake', best.psnr, best.threshold).split(' ');
+  return mistakeLine(id, db === 'inf' ? Infinity : Number(db));
+}
+
 function paint(canvas, data) {
   canvas.width = data.width;
   canvas.height = data.height;
@@ -27,9 +78,11 @@ function paint(canvas, data) {
 }
 
 // `file`: a File or Blob; `page`: renderView(width, height, edited) (the page's own render of the
-// view, or why not), environment() (the module that compares), call, and getElementById. Resolves
-// to the verdict text, or throws an Error whose message names the file and what is wrong.
-export async function checkPicture(file, {renderView, environment, call, $}) {
+// view, or why not), environment() (the module that compares), call, getElementById, and what
+// likelyMistake needs. Resolves to the verdict text (and the likely mistake's line where it
+// differs), or throws an Error whose message names the file and what is wrong.
+export async function checkPicture(file, page) {
+  const {renderView, environment, call, $} = page;
   const name = file.name || 'the picture';
   let bitmap;
   try {
@@ -73,5 +126,13 @@ export async function checkPicture(file, {renderView, environment, call, $}) {
     `${level ? `; the reference's sphere at subdivision ${level}` : ''}): ${matches ? 'matches' : 'differs'}`;
   verdict.className = matches ? 'verdict' : 'verdict differs';
   verdict.hidden = false;
-  return verdict.textContent;
+  const mistake = $('check-mistake') ?? Object.assign(document.createElement('p'), {id: 'check-mistake', className: 'mistake'});
+  verdict.after(mistake);
+  mistake.hidden = matches;
+  if (matches) return verdict.textContent;
+  mistake.textContent = 'Looking for the likely mistake…';
+  const [line, hint] = (await likelyMistake(page, yours.data, width, height, view, name, best)).split('\n');
+  mistake.textContent = line;
+  if (hint) mistake.append(document.createElement('br'), `Where to look: ${hint}`);
+  return `${verdict.textContent}\n${mistake.textContent}`;
 }

@@ -14,10 +14,16 @@ const sentence = (words) => words.charAt(0).toUpperCase() + words.slice(1);
 // first, or the reason it cannot be drawn.
 function renderView(width, height, edited, subdivisions = -1) {
   const error = call('envmap_render_view', width, height, edited, subdivisions);
-  if (error) return error;
+  return error || pixels(width, height);
+}
+// The picture C++ drew last offscreen (envmap_pixels): RGBA, top row first.
+function pixels(width, height) {
   const at = W.envmap_pixels();
   return page.heap().slice(at, at + width * height * 4);
 }
+// What web/check.js needs of the page to check a picture and name its likely mistake.
+const checking = () => ({renderView, pixels, environment, call, invoke: page.invoke, fetchText: page.fetchText,
+                         hooks, faces: page.faces, $});
 
 // Files the reader dropped or chose: six faces (matched by the layouts' names), a folder of them,
 // or one file as the whole environment. The old environment stays until the new one is in.
@@ -81,9 +87,9 @@ function showSources(sources) {
 // program draws that part. Edits are kept in this browser only, and never built on load: a loop
 // that never ends would freeze the tab before the reader could undo it; "Restore my edits" asks.
 const editKey = (part) => `envmap-edit-part-${part}`;
-const stored = (part) => {
+const stored = (key) => {
   try {
-    return localStorage.getItem(editKey(part));
+    return localStorage.getItem(key);
   } catch {
     return null;
   }
@@ -98,11 +104,14 @@ function editButtons(part, path, original, listing) {
     row.append(note);
     return row;
   }
-  const open = async (text) => {
+  const open = async (text, lab = null) => {
     row.remove();
     setPart(part);
     const {openEditor} = await import('./editor.js');
-    window.envmap.editor = openEditor({listing, path, original, text, part, page: {
+    if (lab) await useReferenceView();  // the checkpoints are at the course's fixed view, held still
+    const key = lab ? labKey(part) : editKey(part);
+    window.envmap.editor = openEditor({listing, part, lab: !!lab, ...(lab ?? {path, original, text}), page: {
+      checked: (matches) => labProgress(part, matches),
       build: (source) => call('envmap_edit_shader', part, source),
       reset: () => W.envmap_reset_shader(part),
       // The live check: this view by the edited program against the file's, as a heat map.
@@ -112,15 +121,21 @@ function editButtons(part, path, original, listing) {
         const error = views.find((view) => typeof view === 'string');
         if (error) return {error};
         const {comparePictures} = await environment();
-        const {psnr, off, matches, heat} = await comparePictures(...views, width, height, call('envmap_view_options'), 'your shader');
-        return {heat, line: `${psnr === Infinity ? 'identical' : `${psnr.toFixed(1)} dB`} against the reference, ` +
-                `${off.toFixed(2)}% of pixels more than 8 levels off: ${matches ? 'matches' : 'differs'}`};
+        const view = call('envmap_view_options');
+        const best = await comparePictures(...views, width, height, view, 'your shader');
+        const {psnr, off, matches, heat} = best;
+        const line = `${psnr === Infinity ? 'identical' : `${psnr.toFixed(1)} dB`} against the reference, ` +
+                     `${off.toFixed(2)}% of pixels more than 8 levels off: ${matches ? 'matches' : 'differs'}`;
+        if (matches) return {heat, line, matches};
+        const {likelyMistake} = await import('./check.js');
+        const [likely, hint] = (await likelyMistake(checking(), views[1], width, height, view, 'your shader', best)).split('\n');
+        return {heat, line: `${line}; ${likely}`, hint, matches};
       },
       alert: (text) => Object.assign($('alert'), {textContent: text, hidden: !text}),
       store: (text) => {
         try {
-          if (text === null) localStorage.removeItem(editKey(part));
-          else localStorage.setItem(editKey(part), text);
+          if (text === null) localStorage.removeItem(key);
+          else localStorage.setItem(key, text);
         } catch {}
       },
     }});
@@ -133,9 +148,36 @@ function editButtons(part, path, original, listing) {
     row.append(button);
   };
   add('Edit', original);
-  const edits = stored(part);
+  const edits = stored(editKey(part));
   if (edits !== null && edits !== original) add('Restore my edits', edits);
+  if (part <= LAB_PARTS) {
+    const button = document.createElement('button');
+    button.type = 'button';
+    button.textContent = 'Try it yourself';
+    button.addEventListener('click', () => {
+      const lab = `shaders/lab/part${part}.frag`;
+      page.fetchText(lab).then(({text}) => open(null, {path: lab, original: text, text: stored(labKey(part)) ?? text}))
+        .catch((error) => fail(`The lab did not load: ${error.message}`));
+    });
+    row.append(button);
+  }
   return row;
+}
+
+// "Try it yourself" (parts 1-4): a short starting shader (shaders/lab/partN.frag), checked against
+// the reference after every build. Each part's text and whether it last matched are kept in this
+// browser; nothing is built on load.
+const LAB_PARTS = 4;
+const labKey = (part) => `envmap-lab-part-${part}`;
+function labProgress(part, matches) {
+  let done = {};
+  try {
+    done = JSON.parse(localStorage.getItem('envmap-lab') ?? '{}');
+    if (matches !== null) localStorage.setItem('envmap-lab', JSON.stringify({...done, [part]: matches}));
+  } catch {}
+  if (matches !== null) done[part] = matches;
+  return `Your progress: ${Array.from({length: LAB_PARTS}, (_, i) =>
+    `part ${i + 1} ${done[i + 1] === true ? '✔' : done[i + 1] === false ? '✘' : '·'}`).join(', ')}`;
 }
 
 // Controls.
@@ -333,7 +375,7 @@ function wireCheck() {
       verdict.hidden = false;
       return;
     }
-    import('./check.js').then(({checkPicture}) => checkPicture(file, {renderView, environment, call, $})).catch((error) => {
+    import('./check.js').then(({checkPicture}) => checkPicture(file, checking())).catch((error) => {
       const verdict = $('check-verdict');
       verdict.textContent = error.message;
       verdict.className = 'verdict differs';

@@ -194,10 +194,13 @@ function addStyle() {
 //   page.reset()     -> back to the file's own program
 //   page.alert(text) -> the page's alert over the picture ('' hides it)
 //   page.store(text) -> keeps the edits in this browser (null forgets them)
-//   page.compare()   -> a promise of {line, heat: ImageData} of this view against the reference, or {error}
+//   page.compare()   -> a promise of {line, heat: ImageData, hint, matches} of this view against the reference
+//                       (where it differs, the line names the likely mistake and `hint` says where to look), or {error}
 // `text` is what the editor starts with (the file, or the stored edits the reader asked back);
-// `part` the part whose lines it opens at, tinted.
-export function openEditor({listing, path, original, text, page, part}) {
+// `part` the part whose lines it opens at, tinted. `lab`: "Try it yourself", a starting shader whose
+// every build is checked against the reference at once (✔ or ✘, the likely mistake and where to
+// look); page.checked(matches) records the result (null: none yet) and gives the progress line.
+export function openEditor({listing, path, original, text, page, part, lab = false}) {
   addStyle();
   document.body.classList.add('editing');
   const box = document.createElement('div');
@@ -240,9 +243,10 @@ export function openEditor({listing, path, original, text, page, part}) {
     built = !log;
     if (!built) result.hidden = true;  // a comparison of the last program that built is stale
     page.alert(log);
+    afterBuild();
     return !log;
   };
-  let built = true;
+  let built = true, afterBuild = () => {};
   const editor = createEditor(host, text, build, () => {
     status.textContent = 'Editing…';
     status.className = 'editor-status';
@@ -252,6 +256,7 @@ export function openEditor({listing, path, original, text, page, part}) {
     editor.setText(original);
     page.store(null);
     editor.showErrors(new Map());
+    if (lab) return build(original);  // the starting shader again
     page.reset();
     page.alert('');
     built = true;
@@ -274,7 +279,9 @@ export function openEditor({listing, path, original, text, page, part}) {
   const words = document.createElement('div');
   words.append(line, heatKey());
   result.append(heat, words);
-  button('Compare with the reference', async () => {
+  // The comparison with the reference; in the lab, the checkpoint after every build: ✔ or ✘.
+  let comparing = 0;
+  const compare = async () => {
     result.hidden = false;
     if (!built) {  // not the last program that built, in silence: the reader's text is what they see
       heat.hidden = true;
@@ -282,17 +289,27 @@ export function openEditor({listing, path, original, text, page, part}) {
         '(the picture still shows the last program that built).';
       return;
     }
+    const mine = ++comparing;
     line.textContent = 'Comparing…';
-    const {error, heat: picture, line: text} = await page.compare().catch((failure) => ({error: failure.message}));
-    line.textContent = error || text;
+    const {error, heat: picture, line: text, hint, matches} = await page.compare().catch((failure) => ({error: failure.message}));
+    if (mine !== comparing) return;  // a newer build's checkpoint is on its way
+    line.textContent = error || (lab ? `${matches ? '✔' : '✘'} ${text}` : text);
+    if (hint && !error) line.append(document.createElement('br'), `Where to look: ${hint}`);
     heat.hidden = !!error;
     if (error) return;
+    if (lab) progress.textContent = page.checked(matches);
     heat.width = picture.width;
     heat.height = picture.height;
     heat.getContext('2d').putImageData(picture, 0, 0);
-  });
-  box.append(bar, warning, status, result, host);
+  };
+  button(lab ? 'Check now' : 'Compare with the reference', compare);
+  const progress = document.createElement('p');
+  progress.className = 'editor-progress';
+  progress.hidden = !lab;
+  if (lab) progress.textContent = page.checked(null);
+  afterBuild = () => lab && built && compare();
+  box.append(bar, progress, warning, status, result, host);
   listing.replaceWith(box);
-  if (text !== original) build(text);
+  if (lab || text !== original) build(text);  // the lab draws the student's program from the start
   return editor;
 }

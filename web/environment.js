@@ -34,6 +34,11 @@ export async function comparePictures(reference, picture, width, height, view, n
 }
 
 // The course's fixed reference view as options: "--size=512x512 --eye=1.9,0.45,2.0 ...".
+// "likely mistake: ID: what (NN.N dB)\nwhere to look", or "likely mistake: none known" (id "").
+export async function mistakeLine(id, psnr) {
+  return (await module()).ccall('environment_mistake_line', 'string', ['string', 'number'], [id, psnr]);
+}
+
 export async function referenceView() {
   return (await module()).ccall('environment_reference_view', 'string', [], []);
 }

@@ -184,9 +184,10 @@
       // ignores the UNPACK_* settings) goes in as RGBA8; a face the environment module made
       // (web/environment.js: {width, height, pixels, hdr}, rows in GL's order) as RGBA8 or, from
       // half floats, as RGBA16F.
-      envmap_upload_image: (target, handle) => {
-        // Into the storage C++ made (texStorage2D): level 0, the image's own size.
-        const image = images[handle];
+      envmap_upload_image: (target, handle, flip) => {
+        // Into the storage C++ made (texStorage2D): level 0, the image's own size. `flip`: upside
+        // down, for a mistake's faces (web/check.js, loaded by then, makes the copy).
+        const image = flip ? hooks.upsideDown(images[handle]) : images[handle];
         if (!image.pixels) return gl.texSubImage2D(target, 0, 0, 0, gl.RGBA, gl.UNSIGNED_BYTE, image);
         gl.texSubImage2D(target, 0, 0, 0, image.width, image.height, gl.RGBA, image.hdr ? gl.HALF_FLOAT : gl.UNSIGNED_BYTE,
                          image.pixels);
@@ -472,7 +473,7 @@
   // and then the rest of the page (web/controls.js) comes in.
   let afterFirstFrame = null;
   function loop(time) {
-    if ((gpu ? drawGpu(time) : W.envmap_frame(time)) && !switching && /^(loading|restoring)$/.test(body.dataset.state)) {
+    if ((gpu ? gpu.frame(time) : W.envmap_frame(time)) && !switching && /^(loading|restoring)$/.test(body.dataset.state)) {
       body.dataset.state = 'ready';
       $('progress').textContent = '';
       performance.mark('envmap-first-frame');
@@ -481,59 +482,31 @@
     requestAnimationFrame(loop);
   }
 
-  // WebGPU: the frame the core describes, when it has changed (core/draw.hpp), with the sphere of
-  // its subdivision level.
-  let meshLevel = -1, readDescription = null;
-  function describe(at) {
-    const description = readDescription(heap(), at);
-    if (description.subdivisions !== meshLevel) {
-      const count = W.envmap_gpu_mesh(description.subdivisions), memory = W.memory.buffer;
-      const positions = new Float32Array(memory, W.envmap_gpu_positions(), 3 * W.envmap_gpu_vertex_count());
-      gpu.setMesh(positions.slice(), new Uint32Array(memory, W.envmap_gpu_indices(), count).slice());
-      meshLevel = description.subdivisions;
-    }
-    return description;
-  }
-  function drawGpu(time) {
-    const at = W.envmap_gpu_frame(time);
-    if (!at) return 0;
-    gpu.draw(describe(at));
-    return 1;
-  }
-
-  // The WebGPU device, made (again after a loss) from what the page keeps: the shader's text, the
-  // decoded images. Nothing is downloaded again.
+  // WebGPU: web/webgpu.js's page (startPage): the device made (again after a loss) from what the
+  // page keeps, and each frame the core describes drawn by it.
   let gpuShader = null;
   async function startGpu(shader) {
-    const webgpu = await import('./webgpu.js');
-    readDescription = webgpu.readDescription;
-    gpu = await webgpu.startWebGPU(canvas, gpuLost);
-    meshLevel = -1;
-    const errors = await gpu.setShader(shader.path, shader.text);
-    if (errors.length) throw new Error(errors.join('\n'));
-    if (keptFaces) gpu.setCubeMap(keptFaces);
-    if (normalMap) gpu.setNormalMap(normalMap);
-  }
-  function gpuLost(reason, message) {
-    W.envmap_gpu_ready(0);
-    if (body.dataset.state === 'error') return;
-    body.dataset.state = 'restoring';
-    $('progress').textContent = `The WebGPU device was lost (${reason || 'unknown'}${message ? `: ${message}` : ''}); restoring it…`;
-    startGpu(gpuShader).then(() => W.envmap_gpu_ready(1), (error) => fail(error.message));
+    gpu = await (await import('./webgpu.js')).startPage({
+      W, heap, canvas, shader, kept: () => ({faces: keptFaces, normalMap}), failed: fail,
+      lost: (reason, message) => {
+        if (body.dataset.state === 'error') return false;
+        body.dataset.state = 'restoring';
+        $('progress').textContent = `The WebGPU device was lost (${reason || 'unknown'}${message ? `: ${message}` : ''}); restoring it…`;
+        return true;
+      },
+    });
   }
 
   async function drawNow() {
-    if (!gpu) return W.envmap_snapshot() && gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
-    const at = W.envmap_gpu_snapshot();
-    if (at) gpu.draw(describe(at));
-    await gpu.device.queue.onSubmittedWorkDone();
+    if (gpu) return gpu.drawNow();
+    W.envmap_snapshot() && gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
   }
 
   // For tests and bug reports: the current frame, read back from GL or WebGPU, as a PNG data URL.
   async function snapshot() {
     if (gpu) {
-      const at = W.envmap_gpu_snapshot();
-      return at ? pictureUrl(await gpu.snapshot(describe(at))) : null;
+      const pixels = await gpu.snapshot();
+      return pixels && pictureUrl(pixels);
     }
     if (!W.envmap_snapshot()) return null;
     const width = W.envmap_width(), height = W.envmap_height(), row = width * 4;

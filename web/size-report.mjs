@@ -30,7 +30,8 @@ if (!rows.length) {
   process.exit(1);
 }
 const ON_DEMAND = new Set(['controls.js', 'shaders/envmap.vert', 'shaders/envmap.frag', 'shaders/prefilter.frag', 'editor.js', 'check.js', 'environment.js', 'envmap-environment.js', 'envmap-environment.wasm', 'webgpu.js',
-                           'shaders/envmap.wgsl', 'constants.js', 'download.js', 'envmap-later.wasm']);
+                           'shaders/envmap.wgsl', 'constants.js', 'download.js', 'envmap-later.wasm',
+                           'shaders/mistakes.frag', ...[1, 2, 3, 4].map((n) => `shaders/lab/part${n}.frag`)]);
 const kb = (n) => (n / 1024).toFixed(1).padStart(6);
 const sum = (list) => list.reduce((total, row) => ({raw: total.raw + row.raw, gzip: total.gzip + row.gzip}), {raw: 0, gzip: 0});
 const later = rows.filter((row) => ON_DEMAND.has(row.name));

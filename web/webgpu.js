@@ -33,6 +33,64 @@ export async function startWebGPU(canvas, onLost) {
 
 import {BINDING, DESCRIPTION, DRAW_CALL, MODE, MODE_COUNT, QUAD} from './constants.js';
 
+// The course page on WebGPU (web/main.js, backend=webgpu): the renderer on a device, made again
+// after a loss from what the page keeps (nothing is downloaded again), drawing each frame the core
+// describes (envmap_gpu_frame) with the sphere of its subdivision level. `page`: W (the wasm's
+// exports), heap(), canvas, shader ({path, text} of envmap.wgsl), kept() ({faces, normalMap}, the
+// decoded images), lost(reason, message) (false: the page has failed, do not restore) and
+// failed(message). Throws where the device or the shader cannot be made.
+export async function startPage({W, heap, canvas, shader, kept, lost, failed}) {
+  let gpu = null, meshLevel = -1;
+  const describe = (at) => {
+    const description = readDescription(heap(), at);
+    if (description.subdivisions !== meshLevel) {
+      const count = W.envmap_gpu_mesh(description.subdivisions), memory = W.memory.buffer;
+      const positions = new Float32Array(memory, W.envmap_gpu_positions(), 3 * W.envmap_gpu_vertex_count());
+      gpu.setMesh(positions.slice(), new Uint32Array(memory, W.envmap_gpu_indices(), count).slice());
+      meshLevel = description.subdivisions;
+    }
+    return description;
+  };
+  const start = async () => {
+    gpu = await startWebGPU(canvas, (reason, message) => {
+      W.envmap_gpu_ready(0);
+      if (lost(reason, message)) start().then(() => W.envmap_gpu_ready(1), (error) => failed(error.message));
+    });
+    meshLevel = -1;
+    const errors = await gpu.setShader(shader.path, shader.text);
+    if (errors.length) throw new Error(errors.join('\n'));
+    const {faces, normalMap} = kept();
+    if (faces) gpu.setCubeMap(faces);
+    if (normalMap) gpu.setNormalMap(normalMap);
+  };
+  await start();
+  return {
+    get device() {
+      return gpu.device;
+    },
+    setCubeMap: (faces) => gpu.setCubeMap(faces),
+    setNormalMap: (image) => gpu.setNormalMap(image),
+    // Draws the frame when it has changed: 1, else 0.
+    frame(time) {
+      const at = W.envmap_gpu_frame(time);
+      if (!at) return 0;
+      gpu.draw(describe(at));
+      return 1;
+    },
+    // Draws the current frame and resolves once the GPU has finished it (bench/webgpu.mjs).
+    async drawNow() {
+      const at = W.envmap_gpu_snapshot();
+      if (at) gpu.draw(describe(at));
+      await gpu.device.queue.onSubmittedWorkDone();
+    },
+    // The current frame as ImageData, or null before it can be drawn.
+    async snapshot() {
+      const at = W.envmap_gpu_snapshot();
+      return at ? gpu.snapshot(describe(at)) : null;
+    },
+  };
+}
+
 const FORMAT_8 = 'rgba8unorm', FORMAT_HDR = 'rgba16float';
 
 // A description read from the wasm's memory at `at` (core/draw.hpp's DrawDescription, its byte layout

@@ -19,6 +19,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/mistakes.hpp"
 #include "core/compare.hpp"
 #include "core/cubemap.hpp"
 #include "core/environment.hpp"
@@ -147,6 +148,17 @@ EMSCRIPTEN_KEEPALIVE const char* environment_match_faces(const char* names, cons
 
 // Where web/environment.js writes two pictures of `width` x `height` to compare (RGBA, top row
 // first): the reference, then the picture; null when no picture the page draws is that large.
+// The picture check's likely mistake in words (core/mistakes.hpp): "likely mistake: ID: what
+// (NN.N dB)" and on a second line where to look, or "likely mistake: none known" for "" or an
+// unknown id. envmap.wasm names the id (envmap_likely_mistake) and this module the words.
+EMSCRIPTEN_KEEPALIVE const char* environment_mistake_line(const char* id, double psnr) {
+    const Mistake* mistake = find_mistake(id);
+    const VariantScore score{mistake, psnr};
+    static std::string line;
+    line = likely_mistake_line(mistake ? &score : nullptr) + (mistake ? std::string("\n") + mistake_text(*mistake).hint : "");
+    return line.c_str();
+}
+
 EMSCRIPTEN_KEEPALIVE std::uint8_t* environment_pictures(int width, int height) {
     if (width <= 0 || height <= 0 || width > kMaxFramebufferSide || height > kMaxFramebufferSide) return nullptr;
     pictures.assign(std::size_t(width) * height * 8, 0);

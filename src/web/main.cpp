@@ -19,10 +19,12 @@
 #include <vector>
 
 #include "core/cubemap.hpp"
+#include "core/mistakes.hpp"
 #include "core/options.hpp"
 #include "core/parse.hpp"
 #include "core/sphere.hpp"
 #include "core/viewer.hpp"
+#include "gl/mistake_variant.hpp"
 #include "gl/renderer.hpp"
 
 using namespace envmap;
@@ -79,6 +81,13 @@ struct Page {
 
     Image view;  // envmap_render_view's picture, for web/main.js to read (envmap_pixels)
 
+    // The picture check's named mistakes (envmap_render_mistake): shaders/mistakes.frag once the
+    // page has given it, the renderer of the mistake drawn last, its faces, and the scores so far.
+    std::string mistakes_frag;
+    std::optional<Renderer> mistaken;
+    FaceChange faces_changed;
+    std::vector<VariantScore> scores;
+
     std::string message;  // the last message returned to JavaScript
 
     // The WebGPU twin (backend=webgpu, web/webgpu.js): no GL context is made; the page draws what
@@ -94,12 +103,16 @@ Page page;
 
 // Uploads the image web/main.js keeps as `image` (a handle it gave with envmap_face or
 // envmap_normal_map) into the bound texture's `target`: the page's glue (web/main.js).
+// `flip`: its rows upside down (a mistake's faces).
 extern "C" __attribute__((import_module("env"), import_name("envmap_upload_image"))) void
-envmap_upload_image(GLenum target, int image);
+envmap_upload_image(GLenum target, int image, int flip);
 
-void upload_face(GLenum target, int face) { envmap_upload_image(target, page.face_images[face]); }
-void upload_pending_face(GLenum target, int face) { envmap_upload_image(target, page.pending.images[face]); }
-void upload_normal_map(GLenum target, int) { envmap_upload_image(target, page.normal_map_image); }
+void upload_face(GLenum target, int face) { envmap_upload_image(target, page.face_images[face], 0); }
+void upload_pending_face(GLenum target, int face) { envmap_upload_image(target, page.pending.images[face], 0); }
+void upload_normal_map(GLenum target, int) { envmap_upload_image(target, page.normal_map_image, 0); }
+void upload_changed_face(GLenum target, int face) {
+    envmap_upload_image(target, page.face_images[page.faces_changed.source[face]], page.faces_changed.flip);
+}
 
 const char* reply(std::string message) {
     page.message = std::move(message);
@@ -117,11 +130,12 @@ bool ready() { return page.renderer && have_textures() && !page.context_lost; }
 bool gpu_ready() { return have_textures() && page.gpu_ready && !page.gpu_lost; }
 bool webgpu() { return page.backend == "webgpu"; }
 
-// A renderer from these shaders with the textures web/main.js keeps, compiling what `frame` needs.
-Result<Renderer> make_renderer(const ShaderSources& shaders, const Frame& frame) {
+// A renderer from these shaders with the textures web/main.js keeps (the faces by `faces`),
+// compiling what `frame` needs.
+Result<Renderer> make_renderer(const ShaderSources& shaders, const Frame& frame, Renderer::ImageUpload faces = upload_face) {
     Result<Renderer> renderer = Renderer::create(shaders, frame);
     if (!renderer) return renderer;
-    if (page.have_cube_map) renderer->set_cube_map(upload_face, page.face_size, page.hdr);
+    if (page.have_cube_map) renderer->set_cube_map(faces, page.face_size, page.hdr);
     if (page.have_normal_map) renderer->set_normal_map(upload_normal_map, page.normal_map_size.width, page.normal_map_size.height);
     return renderer;
 }
@@ -188,17 +202,44 @@ void draw() {
     page.viewer.drawn();
 }
 
-// Draws `frame` with `renderer` into an offscreen target of its size and reads it back.
-Result<Image> render_offscreen(Renderer& renderer, const Frame& frame) {
-    Result<RenderTarget> target = RenderTarget::create(frame.width, frame.height);
+// Draws `description` (of a frame of this size) with `renderer` into an offscreen target and reads it back.
+Result<Image> render_offscreen(Renderer& renderer, int width, int height, const DrawDescription& description) {
+    Result<RenderTarget> target = RenderTarget::create(width, height);
     if (!target) return Error{target.error()};
+    if (Status prepared = renderer.prepare(description); !prepared) return Error{prepared.error()};
     target->bind();
-    renderer.draw(renderer.describe(frame));
-    Image image = read_pixels(frame.width, frame.height);
+    renderer.draw(description);
+    Image image = read_pixels(width, height);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     page.viewer.invalidate();  // the canvas is drawn again
     return image;
 }
+Result<Image> render_offscreen(Renderer& renderer, const Frame& frame) {
+    return render_offscreen(renderer, frame.width, frame.height, renderer.describe(frame));
+}
+
+// The shell draw_mistake_variant (gl/mistake_variant.hpp) draws a named mistake with, for a frame
+// of the picture's size.
+struct MistakeShell {
+    const Frame& frame;
+    Result<Image> draw(Renderer& renderer, const DrawDescription& description) {
+        return render_offscreen(renderer, frame.width, frame.height, description);
+    }
+    Result<Renderer*> renderer_for(const Mistake& mistake) {
+        ShaderSources sources = *page.shaders;
+        if (mistake.kind == MistakeKind::Shader) {  // web/check.js gives mistakes.frag first
+            sources.fragment = {"shaders/mistakes.frag (" + std::string(mistake.id) + ")",
+                                mistake_shader(mistake, page.shaders->fragment.text, page.mistakes_frag)};
+            sources.own_files = false;  // a variant may leave a uniform unused (normal-lookup: u_eye)
+        }
+        page.mistaken.reset();
+        page.faces_changed = mistake_faces(mistake);
+        Result<Renderer> renderer = make_renderer(sources, frame, upload_changed_face);
+        if (!renderer) return Error{renderer.error()};
+        page.mistaken.emplace(std::move(renderer).value());
+        return &*page.mistaken;
+    }
+};
 
 // One setting by its URL name, with the URL's syntax.
 std::string apply_setting(const std::string& key, const std::string& value) {
@@ -347,6 +388,7 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_normal_map(int width, int height, int im
 EMSCRIPTEN_KEEPALIVE void envmap_context_lost() {
     page.context_lost = true;
     page.renderer.reset();
+    page.mistaken.reset();
     for (std::optional<Renderer>& edited : page.edited) edited.reset();
 }
 
@@ -430,6 +472,43 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_render_view(int width, int height, int e
     return ok();
 }
 EMSCRIPTEN_KEEPALIVE const std::uint8_t* envmap_pixels() { return page.view.rgba.data(); }
+
+// The picture check's named mistakes (core/mistakes.hpp), as envmap-render --compare names them:
+// web/check.js gives shaders/mistakes.frag, has each variant of the view's part drawn in turn at the
+// picture's size, scores it against the picture, and asks which one is likely.
+EMSCRIPTEN_KEEPALIVE void envmap_set_mistakes_shader(const char* text) { page.mistakes_frag = text; }
+// Draws the variant `index` of the part's mistakes: "" when drawn, and envmap_pixels() has it;
+// "end" past the last; "skip" where it cannot be drawn in this view; else why not. -1: a new set
+// of scores begins (envmap_score_mistake).
+EMSCRIPTEN_KEEPALIVE const char* envmap_render_mistake(int index, int width, int height) {
+    if (index < 0) return page.scores.clear(), ok();
+    if (!ready()) return reply("The page is still loading; check your picture once the view is drawn.");
+    if (width <= 0 || height <= 0 || width > kMaxFramebufferSide || height > kMaxFramebufferSide)
+        return reply(size_text(width, height) + " is larger than any picture this page draws");
+    Frame frame = page.viewer.frame();
+    frame.width = width, frame.height = height;
+    const std::vector<const Mistake*> mistakes = mistakes_for(frame.part);
+    if (index >= int(mistakes.size())) return page.mistaken.reset(), reply("end");
+    MistakeShell shell{frame};
+    Result<std::optional<Image>> drawn = draw_mistake_variant(*mistakes[index], frame, *page.renderer, shell);
+    if (!drawn) return reply(drawn.error());
+    if (!*drawn) return reply("skip");
+    page.view = std::move(**drawn);
+    return ok();
+}
+// The PSNR of variant `index` (drawn last) against the picture.
+EMSCRIPTEN_KEEPALIVE void envmap_score_mistake(int index, double psnr) {
+    const std::vector<const Mistake*> mistakes = mistakes_for(page.viewer.frame().part);
+    if (index >= 0 && index < int(mistakes.size())) page.scores.push_back({mistakes[index], psnr});
+}
+// The likely mistake among those scored: "ID PSNR" (the PSNR as a number, or inf), or "" for none
+// known. Its words are the environment module's (environment_mistake_line), so that this module
+// does not carry them.
+EMSCRIPTEN_KEEPALIVE const char* envmap_likely_mistake(double reference_psnr, double min_psnr) {
+    const VariantScore* likely = likely_mistake(page.scores, reference_psnr, min_psnr);
+    if (!likely) return ok();
+    return reply(likely->mistake->id + (" " + (std::isinf(likely->psnr) ? std::string("inf") : format_number(likely->psnr))));
+}
 
 // The shader editor: `text` as part `part`'s fragment shader. "" when it built (the part now draws
 // with it), else the driver's log, and the last program that built keeps drawing.

@@ -19,6 +19,8 @@ const VIEWS = {
   'the default page': '',
   // bench/run.mjs's pageUrl() for our page with its own sky (the first-frame and code figures).
   "the benchmark's view": '?part=3&animate=0&size=512x512&eye=0,0,3&subdivisions=6',
+  // bench/run.mjs's view of the 1024² set: a folder given, found by the page's probe.
+  "the benchmark's view of a folder": '?part=3&animate=0&size=512x512&eye=0,0,3&subdivisions=6&cubemap=textures/debug',
 };
 
 let server, browser;

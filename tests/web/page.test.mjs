@@ -15,7 +15,7 @@
 //
 // ENVMAP_WEB_TEST_OUT=DIR keeps the renders, references, masks and screenshots there.
 import assert from 'node:assert/strict';
-import {execFileSync} from 'node:child_process';
+import {execFileSync, spawnSync} from 'node:child_process';
 import {copyFileSync, mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, unlinkSync, writeFileSync} from 'node:fs';
 import http from 'node:http';
 import os from 'node:os';
@@ -932,15 +932,21 @@ describe('the workbench: editing a part\'s shader, and checking a picture', {tim
                                  null, {timeout: TIMEOUT});
       return page.locator('#part3 .editor-compare p').textContent();
     };
-    assert.match(await liveCheck(), /: differs$/, 'the live check catches the reversed eye ray');
+    // ... and names it, with where to look (the page's catalogue, web/check.js).
+    assert.match(await liveCheck(), /: differs; likely mistake: eye-reversed: .* dB\)Where to look: the incident ray/,
+                 'the live check catches the reversed eye ray, and names it');
     // +X and -X swapped (and mirrored): caught.
     await setEditorText(page, original.replace('vec3 environment(vec3 direction) {', 'vec3 environment(vec3 direction) {\n    direction.x = -direction.x;'));
     await page.waitForFunction(() => document.querySelector('.editor-status').textContent.startsWith('Built'), null, {timeout: TIMEOUT});
-    assert.match(await liveCheck(), /: differs$/, 'the live check catches two faces swapped');
+    const swapped = await liveCheck();
+    console.log(`# live check, x mirrored: ${swapped}`);
+    assert.match(swapped, /: differs; likely mistake: /, 'the live check catches two faces swapped');
     // M_tex left out of the background: the quad's own NDC position as the direction.
     await setEditorText(page, original.replace('texture(u_cube_map, v_direction)', 'texture(u_cube_map, v_position)'));
     await page.waitForFunction(() => document.querySelector('.editor-status').textContent.startsWith('Built'), null, {timeout: TIMEOUT});
-    assert.match(await liveCheck(), /: differs$/, 'the live check catches M_tex left out');
+    const noMtex = await liveCheck();
+    console.log(`# live check, M_tex left out: ${noMtex}`);
+    assert.match(noMtex, /: differs; likely mistake: /, 'the live check catches M_tex left out');
     await setEditorText(page, byHand);
     await page.waitForFunction(() => document.querySelector('.editor-status').textContent.startsWith('Built'), null, {timeout: TIMEOUT});
     assert.match(await liveCheck(), /: matches$/, 'the live check passes the hand-written reflect');
@@ -1147,6 +1153,46 @@ describe('the workbench as a student uses it', {timeout: 8 * TIMEOUT}, () => {
     await page.close();
   });
 
+  // The CPU reference's own mistaken pictures (envmap-web-tool mistake): the page names each as
+  // envmap-render --compare does, with its hint, and says "none known" for a picture of nothing in
+  // the catalogue.
+  test('a picture that differs is told its likely mistake and where to look, as envmap-render --compare tells it', async () => {
+    const scene = ['--part=3', '--size=128x128', '--eye=1.6,0.9,2.2'];
+    tool('cubemap', '--out', path.join(data, 'smooth'), '--layout', '0', '--face-size', '1', '--seed', '0', '--panorama', 'on');
+    const page = await open('?part=3&size=128x128&eye=1.6,0.9,2.2&animate=0&cubemap=test-data/smooth');
+    assert.equal(await state(page), 'ready', await alertText(page));
+    const named = async (picture, name) => {
+      await dropPicture(page, picture, name);
+      await page.waitForFunction(() => /^likely mistake: /.test(document.getElementById('check-mistake')?.textContent),
+                                 null, {timeout: TIMEOUT});
+      return page.locator('#check-mistake').textContent();
+    };
+    for (const id of ['flipped-vertically', 'x-faces-swapped', 'faces-not-flipped', 'eye-reversed', 'reflect-arguments-swapped']) {
+      const picture = path.join(out, `mistake-${id}.png`);
+      tool('mistake', '--out', picture, '--id', id, '--face-size', '1', '--seed', '0', '--panorama', 'on', ...scene);
+      const line = await named(picture, `${id}.png`);
+      console.log(`# the page on ${id}.png: ${line}`);
+      assert.match(await page.locator('#check-verdict').textContent(), new RegExp(`^${id}\\.png: .*: differs$`));
+      const cli = spawnSync(RENDER, [...scene, `--cubemap=${path.join(data, 'smooth')}`, `--compare=${picture}`],
+                            {encoding: 'utf8'});
+      assert.equal(cli.status, 1, cli.stderr);
+      const cliId = /^likely mistake: ([a-z0-9-]+):/m.exec(cli.stdout)?.[1];
+      assert.equal(cliId, id, `envmap-render --compare: ${cli.stdout}`);
+      assert.match(line, new RegExp(`^likely mistake: ${id}: .* \\(\\d+\\.\\d dB\\)Where to look: \\S`));
+    }
+    // Noise is no mistake of the catalogue.
+    const noise = path.join(out, 'mistake-noise.png');
+    execFileSync('convert', ['-size', '128x128', 'xc:', '+noise', 'Random', noise]);
+    assert.equal(await named(noise, 'noise.png'), 'likely mistake: none known');
+    // A match has no such line.
+    const right = path.join(out, 'mistake-none.png');
+    execFileSync(RENDER, [...scene, `--cubemap=${path.join(data, 'smooth')}`, `--output=${right}`]);
+    assert.match(await dropPicture(page, right, 'right.png'), /: matches$/);
+    assert.equal(await page.locator('#check-mistake').isVisible(), false);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
   // The command line the section shows, as arguments for envmap-render (without its --output).
   const shownOptions = async (page) => (await page.locator('#reference-cli').textContent())
     .replace(/^envmap-render /, '').replace(/ --output reference\.png$/, '').split(' ');
@@ -1194,6 +1240,42 @@ describe('the workbench as a student uses it', {timeout: 8 * TIMEOUT}, () => {
     }
     await context.close();
   });
+});
+
+// "Try it yourself": each part's starting shader draws, its checkpoint says ✘ and names the likely
+// mistake; the student's fix (typed into the editor) says ✔, and the progress is kept.
+describe('the lab: Try it yourself', {timeout: 12 * TIMEOUT}, () => {
+  const FIXES = {
+    1: ['vec3 colour = 0.5 + 0.5*n;', 'vec3 colour = texture(u_cube_map, n).rgb;', 'none known'],
+    2: ['vec3 colour = vec3(0.1);', 'vec3 colour = texture(u_cube_map, v_direction).rgb;', 'part-1'],
+    3: ['vec3 direction = n;', 'vec3 direction = reflect(v_position - u_eye, n);', 'normal-lookup'],
+    4: ['vec3 bumped = n;', 'vec3 bumped = normalize(rotate_to_normal(n, 2.0*c - 1.0));', 'part-3'],
+  };
+  const checkpoint = (page) => page.waitForFunction(() => /^[✔✘]/.test(document.querySelector('.editor-compare p')?.textContent ?? ''),
+                                                    null, {timeout: TIMEOUT}).then(() => page.locator('.editor-compare p').textContent());
+  for (const [part, [todo, fix, mistake]] of Object.entries(FIXES)) {
+    test(`part ${part}: the starting shader draws and is told ✘ ${mistake}…; the fix is told ✔`, async () => {
+      const page = await open(`?part=${part}&size=96x96&cubemap=test-data/random-0`);  // orbit on: the lab stops it
+      assert.equal(await state(page), 'ready', await alertText(page));
+      const before = await snapshot(page);
+      await page.locator(`#part${part} summary`).click();
+      await page.locator(`#part${part} button`, {hasText: 'Try it yourself'}).click();
+      await page.locator(`#part${part} .cm-editor`).waitFor({timeout: TIMEOUT});
+      assert.equal(await page.locator('#animate').isChecked(), false, 'the lab holds the view still');
+      assert.match(await page.evaluate(() => window.envmap.editor.text()), /TODO/);
+      const wrong = await checkpoint(page);
+      console.log(`# lab part ${part}, the starting shader: ${wrong}`);
+      assert.match(wrong, new RegExp(`^✘ .*: differs; likely mistake: ${mistake}`));
+      assert.ok(!(await snapshot(page)).equals(before), 'the picture shows the student\'s program');
+      await page.evaluate(([todo, fix]) => window.envmap.editor.setText(window.envmap.editor.text().replace(todo, fix)), [todo, fix]);
+      await page.waitForFunction(() => /^✔/.test(document.querySelector('.editor-compare p')?.textContent ?? ''), null, {timeout: TIMEOUT});
+      assert.match(await page.locator('.editor-compare p').textContent(), /^✔ .*: matches$/);
+      assert.match(await page.locator('.editor-progress').textContent(), new RegExp(`part ${part} ✔`));
+      assert.equal(JSON.parse(await page.evaluate(() => localStorage.getItem('envmap-lab')))[part], true);
+      assert.deepEqual(page.errors, []);
+      await page.close();
+    });
+  }
 });
 
 describe('bring your own environment', {timeout: 30 * TIMEOUT}, () => {
