@@ -287,17 +287,30 @@ Image mask_image(const std::vector<std::uint8_t>& mask, int width, int height) {
     return image;
 }
 
-int compare(const Options& options) {
+// SCENE OPTIONS (as envmap-render takes them), --face-size and --seed: compare's and mistake's.
+struct SceneArguments {
     SceneOptions scene;
+    int size = 0, seed = 0;
+};
+Result<SceneArguments> scene_arguments(const Options& options) {
+    SceneArguments parsed;
     for (const Argument& argument : options.arguments) {
-        Result<bool> applied = apply_scene_option(argument, scene);
-        if (!applied) return fail(2, applied.error());
+        Result<bool> applied = apply_scene_option(argument, parsed.scene);
+        if (!applied) return Error{applied.error()};
     }
-    if (Status valid = validate_scene(scene); !valid) return fail(2, valid.error());
+    if (Status valid = validate_scene(parsed.scene); !valid) return Error{valid.error()};
     Result<int> size = integer(options, "--face-size", 1, 4096);
     Result<int> seed = integer(options, "--seed", 0, 1 << 30);
     for (const Result<int>* value : {&size, &seed})
-        if (!*value) return fail(2, value->error());
+        if (!*value) return Error{value->error()};
+    parsed.size = *size, parsed.seed = *seed;
+    return parsed;
+}
+
+int compare(const Options& options) {
+    Result<SceneArguments> parsed = scene_arguments(options);
+    if (!parsed) return fail(2, parsed.error());
+    const SceneOptions& scene = parsed->scene;
 
     Result<Image> browser = load_image(options.get("--browser"));
     if (!browser) return fail(3, "--browser: " + browser.error());
@@ -316,7 +329,7 @@ int compare(const Options& options) {
                                ", but --size is " + std::to_string(frame.width) + "x" + std::to_string(frame.height));
 
     const std::string panorama = options.get("--panorama");
-    CubeMap cube = panorama.empty() ? test::random_cube_map(*size, std::uint32_t(*seed)) : panorama_cube_map(panorama == "hdr");
+    CubeMap cube = panorama.empty() ? test::random_cube_map(parsed->size, std::uint32_t(parsed->seed)) : panorama_cube_map(panorama == "hdr");
     if (options.get("--hdr") == "on")  // the faces `cubemap --hdr on` writes: filtered as linear values
         for (Image& face : cube.faces) {
             face.half.resize(face.rgba.size());
@@ -349,17 +362,10 @@ int compare(const Options& options) {
 // each change made here (not by the core's variants, which the page and envmap-render draw): flipped-vertically, x-faces-swapped, faces-not-flipped, eye-reversed, normal-lookup,
 // reflect-arguments-swapped, view-not-inverted. Another part's picture is --part of that part.
 int write_mistake(const Options& options) {
-    SceneOptions scene;
-    for (const Argument& argument : options.arguments) {
-        Result<bool> applied = apply_scene_option(argument, scene);
-        if (!applied) return fail(2, applied.error());
-    }
-    if (Status valid = validate_scene(scene); !valid) return fail(2, valid.error());
-    Result<int> size = integer(options, "--face-size", 1, 4096);
-    Result<int> seed = integer(options, "--seed", 0, 1 << 30);
-    for (const Result<int>* value : {&size, &seed})
-        if (!*value) return fail(2, value->error());
-    CubeMap cube = options.get("--panorama") == "on" ? panorama_cube_map(false) : test::random_cube_map(*size, std::uint32_t(*seed));
+    Result<SceneArguments> parsed = scene_arguments(options);
+    if (!parsed) return fail(2, parsed.error());
+    const SceneOptions& scene = parsed->scene;
+    CubeMap cube = options.get("--panorama") == "on" ? panorama_cube_map(false) : test::random_cube_map(parsed->size, std::uint32_t(parsed->seed));
     const std::string id = options.get("--id");
     reference::Mistaken mistaken;
     bool flip_picture = false;
