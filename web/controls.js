@@ -77,7 +77,7 @@ function showSources(sources) {
         if (END.exec(line)?.[1] === block) block = null;
         pre.append(span);
       }
-      if (path.endsWith('.frag')) details.append(title, editButtons(Number(part), path, text, pre), pre);
+      if (path.endsWith('.frag')) details.append(title, editButtons(Number(part), path, text, pre, title), pre);
       else details.append(title, pre);
     });
   }
@@ -94,7 +94,7 @@ const stored = (key) => {
     return null;
   }
 };
-function editButtons(part, path, original, listing) {
+function editButtons(part, path, original, listing, title) {
   const row = document.createElement('div');
   row.className = 'actions';
   if (BACKEND === 'webgpu') {  // the editor builds GLSL programs: WebGL2's
@@ -108,7 +108,10 @@ function editButtons(part, path, original, listing) {
     row.remove();
     setPart(part);
     const {openEditor} = await import('./editor.js');
-    if (lab) await useReferenceView();  // the checkpoints are at the course's fixed view, held still
+    if (lab) {
+      await useReferenceView();  // the checkpoints are at the course's fixed view, held still
+      title.textContent = `${lab.path}: Try it yourself, your program for part ${part}`;
+    }
     const key = lab ? labKey(part) : editKey(part);
     window.envmap.editor = openEditor({listing, part, lab: !!lab, ...(lab ?? {path, original, text}), page: {
       checked: (matches) => labProgress(part, matches),

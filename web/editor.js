@@ -164,6 +164,7 @@ const STYLE = `
 .editor { margin: 6px 0 0; border: 1px solid var(--line); border-radius: 8px; overflow: hidden; background: var(--card); }
 .editor-bar { display: flex; flex-wrap: wrap; gap: 6px; padding: 6px; border-bottom: 1px solid var(--line); }
 .editor-status, .editor-warning { margin: 0; padding: 4px 10px; font-size: 0.88rem; color: var(--muted); }
+.editor-progress { margin: 0; padding: 6px 10px 0; font-size: 0.93rem; font-weight: 600; }
 .editor-status.error, .editor-warning { color: #b3261e; }
 .editor-host .cm-editor { max-height: 70vh; font-size: 0.85rem; }
 .editor-host .cm-scroller { font-family: ui-monospace, SFMono-Regular, Menlo, Consolas, monospace; }
