@@ -2,7 +2,8 @@
 // Where the milliseconds before the first frame go, page by page: every call of the browser APIs
 // that load, decode, upload, compile and draw is wrapped (before any page script runs) and timed.
 //
-//   node bench/profile.mjs [--runs N] [--cubemap /data/humus|/textures/sky] [--page ours|hand|three] [--timeline]
+//   node bench/profile.mjs [--runs N] [--cubemap /data/humus|/textures/sky] [--page ours,hand,three,hand-text] [--timeline]
+//   (hand-text: the hand-written page with the course page's text, a floor for ours; not in the default set)
 //   (--timeline: also every call of the last run, in order, with the page's own marks)
 //   node bench/profile.mjs --upload [--runs N] [--cubemap ...]
 //   (six faces, already downloaded, decoded and uploaded in each of the ways of bench/probes/upload.html)
@@ -13,7 +14,7 @@
 // Needs what bench/run.mjs built (build/bench). Prints, for each page, the median over the runs of
 // the main-thread time spent in each kind of call and when each stage ended (ms after navigation).
 // A diagnostic, not part of the report; bench/RESULTS.md's milestones come from bench/run.mjs.
-import {existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync} from 'node:fs';
+import {cpSync, existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync} from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import {fileURLToPath} from 'node:url';
@@ -33,7 +34,7 @@ function parse(argv) {
   for (let i = 0; i < argv.length; ++i) {
     if (argv[i] === '--runs') options.runs = Number(argv[++i]);
     else if (argv[i] === '--cubemap') options.cubemap = argv[++i];
-    else if (argv[i] === '--page') options.pages = [argv[++i]];
+    else if (argv[i] === '--page') options.pages = argv[++i].split(',');
     else if (argv[i] === '--timeline') options.timeline = true;
     else if (argv[i] === '--upload') options.upload = true;
     else if (argv[i] === '--worker') options.worker = true;
@@ -50,15 +51,29 @@ const URLS = {
   ours: (c) => `/?part=3&animate=0&size=512x512&eye=0,0,3&cubemap=${c.replace(/^\/+/, '')}`,
   hand: (c) => `/peers/handwritten/?part=3&cubemap=${c}&ext=jpg`,
   three: (c) => `/peers/three/?cubemap=${c}&ext=jpg`,
+  // The hand-written page with the course page's text after its canvas: the same picture and the
+  // same text to parse and lay out as our page, drawn the hand-written way (a floor for ours).
+  'hand-text': (c) => `/hand-text/?part=3&cubemap=${c}&ext=jpg`,
 };
 
 const options = parse(process.argv.slice(2));
 // --worker's page: the probe's head, then the course page's body as the site has it (its scripts
 // and its canvas left out), so that both ways have the same HTML to parse and lay out.
 const probePage = mkdtempSync(path.join(os.tmpdir(), 'envmap-probe-'));
+const handText = mkdtempSync(path.join(os.tmpdir(), 'envmap-hand-text-'));
+const courseSite = readFileSync(path.join(BUILD, 'web', 'site', 'index.html'), 'utf8');
+const courseBody = courseSite.slice(courseSite.indexOf('<body'), courseSite.indexOf('</body>'))
+  .replace(/^<body[^>]*>/, '').replace(/<script[\s\S]*?<\/script>/g, '').replace(/<canvas id="view"[^>]*><\/canvas>/, '');
+if (options.pages.includes('hand-text')) {
+  const peer = path.join(ROOT, 'bench', 'peers', 'handwritten');
+  const html = readFileSync(path.join(peer, 'index.html'), 'utf8');
+  writeFileSync(path.join(handText, 'index.html'),
+                html.replace('</head>', '<link rel="stylesheet" href="/style.css">\n</head>')
+                  .replace('</canvas>', `</canvas>\n${courseBody}`));
+  cpSync(path.join(peer, 'main.js'), path.join(handText, 'main.js'));
+}
 if (options.worker) {
-  const site = readFileSync(path.join(BUILD, 'web', 'site', 'index.html'), 'utf8');
-  const body = site.slice(site.indexOf('<body')).replace(/<script[\s\S]*?<\/script>/g, '').replace(/<canvas id="view"[^>]*><\/canvas>/, '');
+  const body = `<body>${courseBody}</body>`;
   writeFileSync(path.join(probePage, 'index.html'), `<!doctype html><html lang="en"><head><meta charset="utf-8">
 <title>First frame, main thread or worker (bench/profile.mjs --worker)</title><link rel="stylesheet" href="/style.css">
 <script>
@@ -84,7 +99,7 @@ document.addEventListener('DOMContentLoaded', () => document.querySelector('.sta
 ${body}`);
 }
 const server = await serve({
-  '/probe/': probePage,
+  '/probe/': probePage, '/hand-text/': handText,
   '/': path.join(BUILD, 'web', 'site'), '/peers/handwritten/': path.join(ROOT, 'bench', 'peers', 'handwritten'),
   '/peers/three/': path.join(BUILD, 'three'), '/data/humus/': HUMUS, '/data/faces/': path.join(BUILD, 'faces'),
   '/probes/': path.join(ROOT, 'bench', 'probes'),
@@ -148,7 +163,7 @@ try {
 } finally {
   await browser.close();
   await server.close();
-  rmSync(probePage, {recursive: true, force: true});
+  for (const dir of [probePage, handText]) rmSync(dir, {recursive: true, force: true});
 }
 
 async function pageProfile() {
