@@ -5,14 +5,25 @@
 namespace envmap {
 namespace {
 
+// The messages, out of line and cold (see parse.hpp's expected): the checks run on every load.
+[[gnu::noinline, gnu::cold]] Error too_large(const std::string& name, int width, int height, const char* whose, int limit,
+                                             const char* what) {
+    return Error{name + ": " + size_text(width, height) + " is larger than " + whose + std::to_string(limit) +
+                 " pixels a side for " + what};
+}
+[[gnu::noinline, gnu::cold]] Error over_budget(const std::string& name, const std::string& what, std::uint64_t bytes,
+                                               std::uint64_t taken, std::uint64_t left, const TextureLimits& limits) {
+    const std::string needs = name + ": " + what + " " + mebibytes(bytes) + " of texture memory, more than ";
+    if (taken == 0) return Error{needs + "the limit of " + mebibytes(limits.max_bytes)};
+    return Error{needs + "the " + mebibytes(left) + " left (all textures together may take " +
+                 mebibytes(limits.max_bytes) + ")"};
+}
+
 Status check_side(const std::string& name, int width, int height, int cap, int device, const char* what) {
     const int side = std::max(width, height);
     if (device > 0 && device <= cap && side > device)
-        return Error{name + ": " + size_text(width, height) + " is larger than this device's limit of " +
-                     std::to_string(device) + " pixels a side for " + what};
-    if (side > cap)
-        return Error{name + ": " + size_text(width, height) + " is larger than the limit of " + std::to_string(cap) +
-                     " pixels a side for " + what};
+        return too_large(name, width, height, "this device's limit of ", device, what);
+    if (side > cap) return too_large(name, width, height, "the limit of ", cap, what);
     return Ok{};
 }
 
@@ -33,12 +44,12 @@ std::uint64_t texture_bytes(int width, int height, int bytes_per_texel) {
 
 Status check_texture_budget(const std::string& name, const std::string& what, std::uint64_t bytes,
                             std::uint64_t taken, const TextureLimits& limits) {
-    const std::uint64_t left = limits.max_bytes - std::min(taken, limits.max_bytes);
-    if (bytes <= left) return Ok{};
-    const std::string needs = name + ": " + what + " " + mebibytes(bytes) + " of texture memory, more than ";
-    if (taken == 0) return Error{needs + "the limit of " + mebibytes(limits.max_bytes)};
-    return Error{needs + "the " + mebibytes(left) + " left (all textures together may take " +
-                 mebibytes(limits.max_bytes) + ")"};
+    if (texture_budget_fits(bytes, taken, limits)) return Ok{};
+    return over_budget(name, what, bytes, taken, limits.max_bytes - std::min(taken, limits.max_bytes), limits);
+}
+
+bool texture_budget_fits(std::uint64_t bytes, std::uint64_t taken, const TextureLimits& limits) {
+    return bytes <= limits.max_bytes - std::min(taken, limits.max_bytes);
 }
 
 std::string mebibytes(std::uint64_t bytes) {

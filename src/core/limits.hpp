@@ -41,6 +41,9 @@ std::uint64_t texture_bytes(int width, int height, int bytes_per_texel = 4);
 // with something taken, "... more than the 3 MiB left (all textures together may take 512 MiB)".
 Status check_texture_budget(const std::string& name, const std::string& what, std::uint64_t bytes,
                             std::uint64_t taken, const TextureLimits& limits);
+// Whether `bytes` more fit beside `taken` (check_texture_budget's test, for a caller that would
+// rather not build its WHAT before it is needed).
+bool texture_budget_fits(std::uint64_t bytes, std::uint64_t taken, const TextureLimits& limits);
 
 // "1536 MiB", "1.5 MiB": whole mebibytes, or rounded to a tenth.
 std::string mebibytes(std::uint64_t bytes);

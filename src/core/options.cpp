@@ -60,7 +60,7 @@ template <class T, std::size_t N>
 Result<T> parse_word(std::string_view text, const T (&values)[N], const char* (*name_of)(T), const char* expected) {
     for (const T value : values)
         if (text == name_of(value)) return value;
-    return Error{std::string("expected ") + expected + ", got \"" + printable(text.substr(0, 64)) + "\""};
+    return envmap::expected(expected, text);
 }
 
 // Auto is the default, not a value to give: leaving --tonemap out is how to ask for it.
@@ -76,7 +76,7 @@ Result<View> parse_view(std::string_view text) {
 
 Result<float> parse_positive(std::string_view text) {
     Result<float> value = parse_float(text);
-    if (value && *value <= 0.0f) return Error{"expected a number above 0, got " + std::string(text)};
+    if (value && *value <= 0.0f) return expected("a number above 0", text);
     return value;
 }
 
@@ -129,7 +129,7 @@ Status parse_into(const OptionSpec& option, std::string_view text, void* field) 
         case OptionKind::Degrees: {
             Result<float> value = parse_float(text);
             if (value && (*value <= 0.0f || *value >= 180.0f))
-                return Error{"expected degrees between 0 and 180, got " + std::string(text)};
+                return expected("degrees between 0 and 180", text);
             return put<float>(field, value);
         }
         case OptionKind::Level: return put<int>(field, parse_int(text, int(option.min), int(option.max)));
@@ -220,23 +220,46 @@ Status change_option(SceneOptions& options, std::string_view name, std::string_v
     return Ok{};
 }
 
-Status validate_scene(const SceneOptions& options, OptionSyntax syntax) {
+namespace {
+
+// What validate_scene found wrong, in words: out of line and cold (see parse.hpp's expected), so
+// that the checks themselves, which run on every load, stay small.
+enum class Invalid { EyeAtTarget, Up, NearFar, IorDispersion, ViewUv, CameraOverflow, ProjectionOverflow };
+[[gnu::noinline, gnu::cold]] Error invalid(Invalid what, const SceneOptions& options, OptionSyntax syntax) {
     const auto o = [syntax](std::string_view name) { return option_name(name, syntax); };
+    switch (what) {
+        case Invalid::EyeAtTarget: return Error{o("eye") + " and " + o("target") + ": the eye must not be at the target"};
+        case Invalid::Up:
+            return Error{o("up") + ": must not be zero or along the line of sight from " + o("eye") + " to " + o("target")};
+        case Invalid::NearFar: return Error{o("near") + " and " + o("far") + ": near must be less than far"};
+        case Invalid::IorDispersion: {
+            const double ior = options.frame.ior, dispersion = options.frame.dispersion;
+            return Error{o("ior") + " and " + o("dispersion") + ": ior - dispersion must be at least 1 (below 1, light "
+                         "entering the glass would reflect totally); got " + format_number(ior) + " - " +
+                         format_number(dispersion) + " = " + format_number(ior - dispersion)};
+        }
+        case Invalid::ViewUv: return Error{o("view") + ": uv shows the normal map's coordinates, which only part 4 has"};
+        case Invalid::CameraOverflow:
+            return Error{o("eye") + ", " + o("target") + " and " + o("up") + ": the numbers are too large to compute the camera with"};
+        case Invalid::ProjectionOverflow:
+            return Error{o("fovy") + ", " + o("near") + " and " + o("far") + ": the numbers are too extreme to compute the projection with"};
+    }
+    return Error{"invalid"};
+}
+
+}  // namespace
+
+Status validate_scene(const SceneOptions& options, OptionSyntax syntax) {
     const Camera& camera = options.frame.camera;
     const glm::vec3 sight = camera.target - camera.eye;
-    if (glm::length(sight) < 1e-6f) return Error{o("eye") + " and " + o("target") + ": the eye must not be at the target"};
+    if (glm::length(sight) < 1e-6f) return invalid(Invalid::EyeAtTarget, options, syntax);
     // <=, not <: a zero up vector makes both sides 0 and must be refused too.
     if (glm::length(glm::cross(sight, camera.up)) <= 1e-6f * glm::length(sight) * glm::length(camera.up))
-        return Error{o("up") + ": must not be zero or along the line of sight from " + o("eye") + " to " + o("target")};
-    if (camera.near_plane >= camera.far_plane) return Error{o("near") + " and " + o("far") + ": near must be less than far"};
-    if (!ior_and_dispersion_fit(options.frame.ior, options.frame.dispersion)) {
-        const double ior = options.frame.ior, dispersion = options.frame.dispersion;
-        return Error{o("ior") + " and " + o("dispersion") + ": ior - dispersion must be at least 1 (below 1, light "
-                     "entering the glass would reflect totally); got " + format_number(ior) + " - " +
-                     format_number(dispersion) + " = " + format_number(ior - dispersion)};
-    }
-    if (!view_allowed(options.frame.view, options.frame.part))
-        return Error{o("view") + ": uv shows the normal map's coordinates, which only part 4 has"};
+        return invalid(Invalid::Up, options, syntax);
+    if (camera.near_plane >= camera.far_plane) return invalid(Invalid::NearFar, options, syntax);
+    if (!ior_and_dispersion_fit(options.frame.ior, options.frame.dispersion))
+        return invalid(Invalid::IorDispersion, options, syntax);
+    if (!view_allowed(options.frame.view, options.frame.part)) return invalid(Invalid::ViewUv, options, syntax);
     // Numbers that are finite one by one can still overflow together (a target at 3e38, a far plane
     // of 3e38 with a near plane of 1e10, a field of view of 1e-38 degrees): the renderer needs
     // finite matrices, or it draws nothing and says nothing.
@@ -247,12 +270,11 @@ Status validate_scene(const SceneOptions& options, OptionSyntax syntax) {
         return true;
     };
     const glm::mat4 view = camera.view();
-    if (!finite(view))
-        return Error{o("eye") + ", " + o("target") + " and " + o("up") + ": the numbers are too large to compute the camera with"};
+    if (!finite(view)) return invalid(Invalid::CameraOverflow, options, syntax);
     const Frame& frame = options.frame;
     const glm::mat4 projection = camera.projection(float(frame.width) / float(frame.height));
     if (!finite(projection) || !finite(texture_matrix(view, projection)))
-        return Error{o("fovy") + ", " + o("near") + " and " + o("far") + ": the numbers are too extreme to compute the projection with"};
+        return invalid(Invalid::ProjectionOverflow, options, syntax);
     return Ok{};
 }
 

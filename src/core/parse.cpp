@@ -17,7 +17,21 @@ std::string quoted(std::string_view text) {
     return out + (text.size() > 64 ? "...\"" : "\"");
 }
 
+[[gnu::noinline, gnu::cold]] Error unknown_part(std::string_view text) {
+    return Error{"unknown part " + quoted(text) + ": expected 1, 2, 3 or 4 (W07P1 to W07P4), or 5 (the glass sphere)"};
+}
+
 }  // namespace
+
+// Out of line and cold: the parsers' own code stays small where it runs on every load (the course
+// page's first module, where no message is ever built on the way to the first frame).
+Error expected(const char* what, std::string_view got) {
+    return Error{std::string("expected ") + what + ", got " + quoted(got)};
+}
+Error expected_from(const char* what, double min, double max, std::string_view got) {
+    return Error{std::string("expected ") + what + " from " + format_number(min) + " to " + format_number(max) +
+                 ", got " + quoted(got)};
+}
 
 Result<float> parse_float(std::string_view text) {
     const std::string copy(text);  // the parser needs a terminated string
@@ -26,7 +40,7 @@ Result<float> parse_float(std::string_view text) {
     errno = 0;
     const float value = plain ? decimal_to_float(copy.c_str(), &end) : 0.0f;
     if (!plain || end != copy.c_str() + copy.size() || errno == ERANGE || !std::isfinite(value))
-        return Error{"expected a number, got " + quoted(text)};
+        return expected("a number", text);
     return value;
 }
 
@@ -45,8 +59,7 @@ std::string format_number(double value) {
 Result<float> parse_float(std::string_view text, float min, float max) {
     Result<float> value = parse_float(text);
     if (!value || *value < min || *value > max)
-        return Error{"expected a number from " + format_number(min) + " to " + format_number(max) + ", got " +
-                     quoted(text)};
+        return expected_from("a number", min, max, text);
     return value;
 }
 
@@ -57,10 +70,9 @@ Result<int> parse_int(std::string_view text, int min, int max) {
     errno = 0;
     const long value = plain ? std::strtol(copy.c_str(), &end, 10) : 0;
     if (!plain || end != copy.c_str() + copy.size() || errno == ERANGE)
-        return Error{"expected a whole number, got " + quoted(text)};
+        return expected("a whole number", text);
     if (value < min || value > max)
-        return Error{"expected a whole number from " + std::to_string(min) + " to " + std::to_string(max) +
-                     ", got " + quoted(text)};
+        return expected_from("a whole number", min, max, text);
     return int(value);
 }
 
@@ -80,9 +92,9 @@ Result<glm::vec3> parse_vec3(std::string_view text) {
     for (int i = 0; i < 3; ++i) {
         const std::size_t comma = rest.find(',');
         if ((i < 2) != (comma != std::string_view::npos))
-            return Error{"expected three numbers x,y,z, got " + quoted(text)};
+            return expected("three numbers x,y,z", text);
         Result<float> component = parse_float(rest.substr(0, comma));
-        if (!component) return Error{"expected three numbers x,y,z, got " + quoted(text)};
+        if (!component) return expected("three numbers x,y,z", text);
         v[i] = *component;
         rest = comma == std::string_view::npos ? std::string_view() : rest.substr(comma + 1);
     }
@@ -91,26 +103,24 @@ Result<glm::vec3> parse_vec3(std::string_view text) {
 
 Result<Size> parse_size(std::string_view text) {
     const std::size_t x = text.find_first_of("xX");
-    const std::string range = "from 1 to " + std::to_string(kMaxFramebufferSide);
-    if (x == std::string_view::npos) return Error{"expected WIDTHxHEIGHT (e.g. 512x512), got " + quoted(text)};
+    if (x == std::string_view::npos) return expected("WIDTHxHEIGHT (e.g. 512x512)", text);
     Result<int> width = parse_int(text.substr(0, x), 1, kMaxFramebufferSide);
     Result<int> height = parse_int(text.substr(x + 1), 1, kMaxFramebufferSide);
     if (!width || !height)
-        return Error{"expected WIDTHxHEIGHT with each " + range + ", got " + quoted(text)};
+        return expected_from("WIDTHxHEIGHT with each", 1, kMaxFramebufferSide, text);
     return Size{*width, *height};
 }
 
 Result<Part> parse_part(std::string_view text) {
     Result<int> part = parse_int(text, 1, kPartCount);
-    if (!part)
-        return Error{"unknown part " + quoted(text) + ": expected 1, 2, 3 or 4 (W07P1 to W07P4), or 5 (the glass sphere)"};
+    if (!part) return unknown_part(text);
     return Part(*part);
 }
 
 Result<bool> parse_bool(std::string_view text) {
     if (text == "1" || text == "true" || text == "on" || text == "yes") return true;
     if (text == "0" || text == "false" || text == "off" || text == "no") return false;
-    return Error{"expected on or off (or 1 or 0), got " + quoted(text)};
+    return expected("on or off (or 1 or 0)", text);
 }
 
 }  // namespace envmap

@@ -24,6 +24,11 @@ struct Size {
 // its float formatting would double the web page's code.
 std::string format_number(double value);
 
+// "expected WHAT, got \"TEXT\"" and "expected WHAT from MIN to MAX, got \"TEXT\"" (TEXT cut at 64
+// characters, unprintable ones as ?): built out of line, never inlined into a parser.
+[[gnu::noinline, gnu::cold]] Error expected(const char* what, std::string_view got);
+[[gnu::noinline, gnu::cold]] Error expected_from(const char* what, double min, double max, std::string_view got);
+
 // The pieces of `text` between `separator`s, in order: "a\n\nb" gives "a", "" and "b"; a separator
 // at the end adds no empty piece, and "" gives none. They point into `text`.
 std::vector<std::string_view> split(std::string_view text, char separator);

@@ -189,9 +189,10 @@ std::string check_image(int kind, int width, int height, const std::string& name
     if (!fits) return fits.error();
     const int side = std::max(width, height);
     const std::uint64_t bytes = kind ? texture_bytes(width, height) : cube_map_bytes(side, bytes_per_texel);
-    const std::string what = kind ? size_text(width, height) + " needs" : "six faces of " + size_text(side, side) + " need";
-    if (Status budget = check_texture_budget(name, what, bytes, page.claimed[!kind], page.limits); !budget)
-        return budget.error();
+    if (!texture_budget_fits(bytes, page.claimed[!kind], page.limits)) {  // the words only when needed
+        const std::string what = kind ? size_text(width, height) + " needs" : "six faces of " + size_text(side, side) + " need";
+        return check_texture_budget(name, what, bytes, page.claimed[!kind], page.limits).error();
+    }
     page.claimed[kind] = bytes;
     return {};
 }

@@ -10,7 +10,7 @@ import {CODE_TARGET, HTML_TARGET, firstFrameBytes} from './first-frame-bytes.mjs
 import {serve} from '../../web/serve.mjs';
 
 // A ratchet: issue 25's target is 30 KB (CODE_TARGET), then 25; each lowering towards it is a commit.
-const CODE_CEILING_KB = 37;
+const CODE_CEILING_KB = 36;
 const CODE_CEILING = CODE_CEILING_KB * 1024;
 
 const SITE = process.env.ENVMAP_WEB_SITE;
