@@ -309,7 +309,9 @@ TEST(CompareCli, ACoarserSphereMatchesTheReferenceViewAtSix) {
             const test::Completed drawn = run_render(own + Options{"--output", picture});
             ASSERT_EQ(drawn.status, kExitOk) << describe(drawn);
             const Line line = compare(part(n) + kReadmeView + Options{"--compare", picture}, level >= 4 ? kExitOk : kExitDiffers, what);
-            if (level >= 4) EXPECT_TRUE(line.subdivisions == 0 || line.subdivisions == level) << what;
+            if (level >= 4) {
+                EXPECT_TRUE(line.subdivisions == 0 || line.subdivisions == level) << what;
+            }
         }
     }
 }
