@@ -324,9 +324,17 @@
     showProgress();
     const mine = generation;
     let add = null;  // made with the first face decoded, which says whether they are HDR
+    let broken = false;  // a face could not be read: the others are let go as they come
     return Promise.all(layout.stems.map(async (stem, i) => {
-      const face = await decode(`${folder}/${stem}${extension}`, 0, layout.flip);
-      if (mine !== generation) return face.image?.close?.();  // a newer choice came meanwhile
+      let face;
+      try {
+        face = await decode(`${folder}/${stem}${extension}`, 0, layout.flip);
+      } catch (error) {
+        broken = true;
+        add?.abort();
+        throw error;
+      }
+      if (mine !== generation || broken) return face.image?.close?.();  // a newer choice came meanwhile
       ++progress.faces, showProgress();
       (add ??= newCubeMap(face.hdr))(i, face);
     }));
@@ -347,8 +355,8 @@
     W.envmap_begin_faces(hdr ? 1 : 0);
     const faces = [], handles = [];
     let left = 6, failed = false;
-    return (i, face) => {
-      if (failed) return;
+    const add = (i, face) => {
+      if (failed) return face.image?.close?.();
       faces[i] = face;
       handles[i] = keep(face.image ?? face);
       const error = call('envmap_face', i, face.width, face.height, handles[i], face.url);
@@ -361,6 +369,9 @@
       hooks.environment?.(faces);
       mark('cube-map');
     };
+    // A face that could not be read: those kept so far go, and those still to come are closed.
+    add.abort = () => failed || (failed = true, release(handles.filter((handle) => handle)));
+    return add;
   }
   // Six faces at once (one file, dropped files).
   function useCubeMap(faces) {
