@@ -49,7 +49,11 @@ let mistakesShader = null, variants = {key: null, pictures: []};
 export async function likelyMistake(page, picture, width, height, view, name, best) {
   const {call, invoke, pixels, fetchText, hooks, environment} = page;
   hooks.upsideDown ??= upsideDown;
-  mistakesShader ??= fetchText('shaders/mistakes.frag').then(({text}) => call('envmap_set_mistakes_shader', text));
+  mistakesShader ??= fetchText('shaders/mistakes.frag').then(({text}) => call('envmap_set_mistakes_shader', text))
+    .catch((error) => {
+      mistakesShader = null;  // asked for again by the next check
+      throw error;
+    });
   await mistakesShader;
   const key = `${view} ${width}x${height}`;
   if (variants.key !== key || variants.faces !== page.faces()) {

@@ -107,5 +107,4 @@ const VariantScore* likely_mistake(const std::vector<VariantScore>& scores, doub
     return best;
 }
 
-
 }  // namespace envmap

@@ -19,7 +19,6 @@
 #include <string_view>
 #include <vector>
 
-#include "core/mistakes.hpp"
 #include "core/compare.hpp"
 #include "core/cubemap.hpp"
 #include "core/environment.hpp"
@@ -28,6 +27,7 @@
 #include "core/image.hpp"
 #include "core/json.hpp"
 #include "core/limits.hpp"
+#include "core/mistakes.hpp"
 #include "core/options.hpp"
 #include "core/parse.hpp"
 
@@ -146,8 +146,6 @@ EMSCRIPTEN_KEEPALIVE const char* environment_match_faces(const char* names, cons
     return reply(text + "]}");
 }
 
-// Where web/environment.js writes two pictures of `width` x `height` to compare (RGBA, top row
-// first): the reference, then the picture; null when no picture the page draws is that large.
 // The picture check's likely mistake in words (core/mistakes.hpp): "likely mistake: ID: what
 // (NN.N dB)" and on a second line where to look, or "likely mistake: none known" for "" or an
 // unknown id. envmap.wasm names the id (envmap_likely_mistake) and this module the words.
@@ -159,6 +157,8 @@ EMSCRIPTEN_KEEPALIVE const char* environment_mistake_line(const char* id, double
     return line.c_str();
 }
 
+// Where web/environment.js writes two pictures of `width` x `height` to compare (RGBA, top row
+// first): the reference, then the picture; null when no picture the page draws is that large.
 EMSCRIPTEN_KEEPALIVE std::uint8_t* environment_pictures(int width, int height) {
     if (width <= 0 || height <= 0 || width > kMaxFramebufferSide || height > kMaxFramebufferSide) return nullptr;
     pictures.assign(std::size_t(width) * height * 8, 0);

@@ -203,6 +203,11 @@ void draw() {
     page.viewer.drawn();
 }
 
+// Whether an offscreen picture of this size can be drawn (envmap_render_view, envmap_render_mistake).
+bool drawable(int width, int height) {
+    return width > 0 && height > 0 && width <= kMaxFramebufferSide && height <= kMaxFramebufferSide;
+}
+
 // Draws `description` (of a frame of this size) with `renderer` into an offscreen target and reads it back.
 Result<Image> render_offscreen(Renderer& renderer, int width, int height, const DrawDescription& description) {
     Result<RenderTarget> target = RenderTarget::create(width, height);
@@ -460,8 +465,7 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_view_options() {
 // envmap_pixels() has it (RGBA, top row first), else why not.
 EMSCRIPTEN_KEEPALIVE const char* envmap_render_view(int width, int height, int edited, int subdivisions) {
     if (!ready()) return reply("The page is still loading; check your picture once the view is drawn.");
-    if (width <= 0 || height <= 0 || width > kMaxFramebufferSide || height > kMaxFramebufferSide)
-        return reply(size_text(width, height) + " is larger than any picture this page draws");
+    if (!drawable(width, height)) return reply(size_text(width, height) + " is larger than any picture this page draws");
     Frame frame = page.viewer.frame();
     frame.width = width, frame.height = height;
     if (subdivisions >= kMinSubdivisions && subdivisions <= kMaxSubdivisions) frame.subdivisions = subdivisions;
@@ -484,8 +488,7 @@ EMSCRIPTEN_KEEPALIVE void envmap_set_mistakes_shader(const char* text) { page.mi
 EMSCRIPTEN_KEEPALIVE const char* envmap_render_mistake(int index, int width, int height) {
     if (index < 0) return page.scores.clear(), ok();
     if (!ready()) return reply("The page is still loading; check your picture once the view is drawn.");
-    if (width <= 0 || height <= 0 || width > kMaxFramebufferSide || height > kMaxFramebufferSide)
-        return reply(size_text(width, height) + " is larger than any picture this page draws");
+    if (!drawable(width, height)) return reply(size_text(width, height) + " is larger than any picture this page draws");
     Frame frame = page.viewer.frame();
     frame.width = width, frame.height = height;
     const std::vector<const Mistake*> mistakes = mistakes_for(frame.part);
