@@ -112,36 +112,54 @@ Status put(void* field, Parsed parsed) {
     return Ok{};
 }
 
-// `text` into the field of `option` (its kind's type), or what is wrong with it (without the name).
-Status parse_into(const OptionSpec& option, std::string_view text, void* field) {
-    switch (option.kind) {
-        case OptionKind::Part: return put<Part>(field, parse_part(text));
-        case OptionKind::Size: {
-            Result<Size> size = parse_size(text);
-            if (!size) return Error{size.error()};
-            Frame& frame = *static_cast<Frame*>(field);
-            frame.width = size->width, frame.height = size->height;
-            return Ok{};
-        }
-        case OptionKind::Vector: return put<glm::vec3>(field, parse_vec3(text));
-        case OptionKind::Number: return put<float>(field, parse_float(text, option.min, option.max));
-        case OptionKind::Positive: return put<float>(field, parse_positive(text));
-        case OptionKind::Degrees: {
-            Result<float> value = parse_float(text);
-            if (value && (*value <= 0.0f || *value >= 180.0f))
-                return expected("degrees between 0 and 180", text);
-            return put<float>(field, value);
-        }
-        case OptionKind::Level: return put<int>(field, parse_int(text, int(option.min), int(option.max)));
-        case OptionKind::Switch: return put<bool>(field, parse_bool(text));
-        case OptionKind::Tonemap: return put<Tonemap>(field, parse_tonemap(text));
-        case OptionKind::View: return put<View>(field, parse_view(text));
-        case OptionKind::Path:
-            if (text.empty()) return Error{"empty path"};
-            *static_cast<std::string*>(field) = std::string(text);
-            return Ok{};
-    }
-    return Error{"unknown kind"};
+// `text` into the field of `option` (its kind's type), or what is wrong with it (without the name):
+// one function per kind, called through kParsers. Each stays out of line, so that the page's
+// first module holds only the kinds its first frame reads (web/split.mjs moves the others).
+using Parser = Status (*)(const OptionSpec& option, std::string_view text, void* field);
+Status parse_part_into(const OptionSpec&, std::string_view text, void* field) { return put<Part>(field, parse_part(text)); }
+Status parse_size_into(const OptionSpec&, std::string_view text, void* field) {
+    Result<Size> size = parse_size(text);
+    if (!size) return Error{size.error()};
+    Frame& frame = *static_cast<Frame*>(field);
+    frame.width = size->width, frame.height = size->height;
+    return Ok{};
+}
+Status parse_vector_into(const OptionSpec&, std::string_view text, void* field) {
+    return put<glm::vec3>(field, parse_vec3(text));
+}
+Status parse_number_into(const OptionSpec& option, std::string_view text, void* field) {
+    return put<float>(field, parse_float(text, option.min, option.max));
+}
+Status parse_positive_into(const OptionSpec&, std::string_view text, void* field) {
+    return put<float>(field, parse_positive(text));
+}
+Status parse_degrees_into(const OptionSpec&, std::string_view text, void* field) {
+    Result<float> value = parse_float(text);
+    if (value && (*value <= 0.0f || *value >= 180.0f)) return expected("degrees between 0 and 180", text);
+    return put<float>(field, value);
+}
+Status parse_level_into(const OptionSpec& option, std::string_view text, void* field) {
+    return put<int>(field, parse_int(text, int(option.min), int(option.max)));
+}
+Status parse_switch_into(const OptionSpec&, std::string_view text, void* field) { return put<bool>(field, parse_bool(text)); }
+Status parse_tonemap_into(const OptionSpec&, std::string_view text, void* field) {
+    return put<Tonemap>(field, parse_tonemap(text));
+}
+Status parse_view_into(const OptionSpec&, std::string_view text, void* field) { return put<View>(field, parse_view(text)); }
+Status parse_path_into(const OptionSpec&, std::string_view text, void* field) {
+    if (text.empty()) return Error{"empty path"};
+    *static_cast<std::string*>(field) = std::string(text);
+    return Ok{};
+}
+// In OptionKind's order.
+constexpr Parser kParsers[] = {parse_part_into,    parse_size_into,   parse_vector_into, parse_number_into,
+                               parse_positive_into, parse_degrees_into, parse_level_into, parse_switch_into,
+                               parse_tonemap_into, parse_view_into,   parse_path_into};
+static_assert(std::size(kParsers) == std::size_t(OptionKind::Path) + 1, "one parser per OptionKind");
+
+// "--name: what" (or "name: what" in the address): out of line and cold, as parse.hpp's expected.
+[[gnu::noinline, gnu::cold]] Error named(std::string_view name, OptionSyntax syntax, std::string_view what) {
+    return Error{option_name(name, syntax) + ": " + std::string(what)};
 }
 
 std::string vector_text(const glm::vec3& v) {
@@ -162,9 +180,9 @@ const OptionSpec* find_option(std::string_view name) {
 Result<bool> apply_scene_option(const Argument& argument, SceneOptions& options, OptionSyntax syntax) {
     const OptionSpec* option = find_option(argument.name);
     if (!option) return false;
-    if (!argument.has_value) return Error{option_name(argument.name, syntax) + ": missing value"};
-    if (Status parsed = parse_into(*option, argument.value, field_of(*option, options)); !parsed)
-        return Error{option_name(argument.name, syntax) + ": " + parsed.error()};
+    if (!argument.has_value) return named(argument.name, syntax, "missing value");
+    if (Status parsed = kParsers[int(option->kind)](*option, argument.value, field_of(*option, options)); !parsed)
+        return named(argument.name, syntax, parsed.error());
     return true;
 }
 

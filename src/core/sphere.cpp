@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
@@ -9,33 +10,39 @@ namespace envmap {
 namespace {
 
 // Splits every triangle into four at its edge midpoints. Midpoints are shared between the two
-// triangles of an edge, so the mesh stays closed and indexed: every edge is listed once, sorted,
-// and its midpoint is vertex (count so far + its place in the list). A sorted list is smaller
-// code than a hash map, which counts on the web.
+// triangles of an edge, so the mesh stays closed and indexed: the first triangle with an edge
+// makes its midpoint, and the other finds it in the list of edges kept at the edge's lower vertex
+// (at most six edges meet at a vertex). No sort and no hash map: small code, which counts on the
+// web.
 void subdivide(SphereMesh& mesh) {
-    auto edge = [](std::uint32_t a, std::uint32_t b) {
-        return a < b ? (std::uint64_t(a) << 32) | b : (std::uint64_t(b) << 32) | a;
+    constexpr std::uint32_t none = ~0u;
+    struct Edge {
+        std::uint32_t other, next;  // the upper vertex; the next edge of the same lower vertex
     };
-    std::vector<std::uint64_t> edges;
-    edges.reserve(mesh.indices.size());
-    for (std::size_t i = 0; i < mesh.indices.size(); i += 3)
-        for (int k = 0; k < 3; ++k) edges.push_back(edge(mesh.indices[i + k], mesh.indices[i + (k + 1) % 3]));
-    std::sort(edges.begin(), edges.end());
-    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-
     const auto first = std::uint32_t(mesh.positions.size());
-    for (std::uint64_t e : edges)
-        mesh.positions.push_back(glm::normalize(mesh.positions[e >> 32] + mesh.positions[e & 0xffffffffu]));
+    std::vector<std::uint32_t> edges_at(first, none);  // each vertex's first edge (its midpoint: first + edge)
+    std::vector<Edge> edges;
+    edges.reserve(mesh.indices.size() / 2);  // a closed mesh has 3/2 edges per triangle
+    mesh.positions.reserve(first + mesh.indices.size() / 2);
     auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
-        return first + std::uint32_t(std::lower_bound(edges.begin(), edges.end(), edge(a, b)) - edges.begin());
+        if (b < a) std::swap(a, b);
+        std::uint32_t e = edges_at[a];
+        while (e != none && edges[e].other != b) e = edges[e].next;
+        if (e == none) {
+            e = std::uint32_t(edges.size());
+            edges.push_back({b, edges_at[a]});
+            edges_at[a] = e;
+            mesh.positions.push_back(glm::normalize(mesh.positions[a] + mesh.positions[b]));
+        }
+        return first + e;
     };
 
-    std::vector<std::uint32_t> finer;
-    finer.reserve(mesh.indices.size() * 4);
+    std::vector<std::uint32_t> finer(mesh.indices.size() * 4);
     for (std::size_t i = 0; i < mesh.indices.size(); i += 3) {
         const std::uint32_t a = mesh.indices[i], b = mesh.indices[i + 1], c = mesh.indices[i + 2];
         const std::uint32_t ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
-        finer.insert(finer.end(), {a, ab, ca, ab, b, bc, ca, bc, c, ab, bc, ca});
+        const std::uint32_t four[12] = {a, ab, ca, ab, b, bc, ca, bc, c, ab, bc, ca};
+        std::copy(four, four + 12, finer.begin() + std::ptrdiff_t(4 * i));
     }
     mesh.indices = std::move(finer);
 }
