@@ -3,8 +3,14 @@
 // no first frame of the page ran; `node bench/floor.mjs --write` makes the list again). web/main.js
 // loads the second module after the first frame, or the moment a moved function is first called.
 // Neither output keeps the functions' names (the input has them, from --profiling-funcs).
+//
+// wasm-split leaves all of the data (every string) in the first module. So after it, the text
+// that only the second module's functions use (most of the messages) moves there too
+// (moveLaterText): zeros in envmap.wasm, and an active data segment of envmap-later.wasm that
+// writes the same bytes at the same addresses when it is instantiated, before any of its
+// functions can run.
 //   node web/split.mjs WASM-SPLIT IN.wasm LIST OUT.wasm LATER.wasm
-import {spawnSync} from 'node:child_process';
+import {execFileSync, spawnSync} from 'node:child_process';
 import {mkdtempSync, readFileSync, rmSync, writeFileSync} from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -31,9 +37,126 @@ try {
   const missing = (`${run.stdout}${run.stderr}`.match(/does not exist/g) || []).length;
   // A function renamed or gone since the list was made stays in the first module: the page works,
   // and tests/web/budget.test.mjs counts the bytes.
+  const moved = moveLaterText(path.join(path.dirname(wasmSplit), 'wasm-dis'), first, later);
   if (missing)
     console.log(`web/split.mjs: ${missing} of the ${names.length} names in ${path.basename(listFile)} are not in ` +
                 `${path.basename(input)}; they stay in ${path.basename(first)} (node bench/floor.mjs --write lists them again)`);
+  if (process.env.ENVMAP_SPLIT_VERBOSE) console.log(`web/split.mjs: ${moved} bytes of text moved to ${path.basename(later)}`);
 } finally {
   rmSync(scratch, {recursive: true, force: true});
+}
+
+// The sections of a module: {id, start (of the contents), end}.
+function sections(bytes) {
+  const list = [];
+  for (let at = 8; at < bytes.length;) {
+    const id = bytes[at];
+    const [size, start] = uleb(bytes, at + 1);
+    list.push({id, start, end: start + size, from: at});
+    at = start + size;
+  }
+  return list;
+}
+function uleb(bytes, at) {
+  let value = 0, shift = 0, byte;
+  do {
+    byte = bytes[at++];
+    value += (byte & 0x7f) * 2 ** shift;
+    shift += 7;
+  } while (byte & 0x80);
+  return [value, at];
+}
+function sleb32(bytes, at) {
+  let value = 0, shift = 0, byte;
+  do {
+    byte = bytes[at++];
+    value |= (byte & 0x7f) << shift;
+    shift += 7;
+  } while (byte & 0x80);
+  if (shift < 32 && byte & 0x40) value |= -1 << shift;
+  return [value, at];
+}
+function ulebBytes(value) {
+  const out = [];
+  do {
+    let byte = value & 0x7f;
+    value = Math.floor(value / 128);
+    if (value) byte |= 0x80;
+    out.push(byte);
+  } while (value);
+  return out;
+}
+function slebBytes(value) {
+  const out = [];
+  for (;;) {
+    const byte = value & 0x7f;
+    value >>= 7;
+    if ((value === 0 && !(byte & 0x40)) || (value === -1 && byte & 0x40)) return out.push(byte), out;
+    out.push(byte | 0x80);
+  }
+}
+
+// The text of envmap.wasm's data that nothing in envmap.wasm can reach, into envmap-later.wasm.
+// What the first module can reach: every address its code names (i32.const, the halves of an
+// i64.const, a load's or store's offset, read from wasm-dis's text) and every aligned word of its
+// data (pointers in tables). A string is a run of at least four printable characters that starts
+// after a 0 byte and ends in one; the linker shares tails ("part" is the end of "no such part"),
+// so each string moves up to the first byte the first module can reach, and the rest stays.
+// Returns the number of bytes moved.
+function moveLaterText(wasmDis, firstFile, laterFile) {
+  const first = readFileSync(firstFile), later = readFileSync(laterFile);
+  const data = sections(first).find((section) => section.id === 11);
+  if (!data) return 0;
+  const segments = [];
+  let [count, at] = uleb(first, data.start);
+  for (; count; --count) {
+    if (first[at] !== 0 || first[at + 1] !== 0x41) return 0;  // only active segments at a constant address
+    let address;
+    [address, at] = sleb32(first, at + 2);
+    if (first[at++] !== 0x0b) return 0;
+    let length;
+    [length, at] = uleb(first, at);
+    segments.push({address, at, length});
+    at += length;
+  }
+  const reached = new Set();
+  const text = execFileSync(wasmDis, ['--enable-mutable-globals', firstFile], {encoding: 'utf8', maxBuffer: 1 << 28});
+  for (const [, value] of text.matchAll(/i32\.const (-?\d+)/g)) reached.add(Number(value) >>> 0);
+  for (const [, value] of text.matchAll(/offset=(\d+)/g)) reached.add(Number(value));
+  for (const [, value] of text.matchAll(/i64\.const (-?\d+)/g)) {
+    const bits = BigInt.asUintN(64, BigInt(value));
+    reached.add(Number(bits & 0xffffffffn)).add(Number(bits >> 32n));
+  }
+  for (const {address, at, length} of segments)
+    for (let i = (4 - address % 4) % 4; i + 4 <= length; i += 4) reached.add(first.readUInt32LE(at + i));
+  const printable = (byte) => (byte >= 0x20 && byte < 0x7f) || byte === 0x0a || byte === 0x09;
+  const moves = [];  // {address, bytes}
+  for (const {address, at, length} of segments) {
+    for (let i = 0; i < length;) {
+      let end = i;
+      while (end < length && printable(first[at + end])) ++end;
+      const string = end - i >= 4 && end < length && first[at + end] === 0 && (i === 0 || first[at + i - 1] === 0);
+      if (string) {
+        let cut = i;
+        while (cut < end && !reached.has(address + cut)) ++cut;
+        if (cut > i) {
+          moves.push({address: address + i, bytes: Buffer.from(first.subarray(at + i, at + cut))});
+          first.fill(0, at + i, at + cut);
+        }
+      }
+      i = Math.max(end, i) + 1;
+    }
+  }
+  if (!moves.length) return 0;
+  // envmap-later.wasm gets a data section (it has none), after its code section, for memory 0
+  // (the memory it imports from envmap.wasm).
+  const laterSections = sections(later);
+  if (laterSections.some((section) => section.id === 11 || section.id === 12)) throw new Error(`${laterFile} has data already`);
+  const code = laterSections.find((section) => section.id === 10);
+  const body = [...ulebBytes(moves.length)];
+  for (const {address, bytes} of moves) body.push(0, 0x41, ...slebBytes(address), 0x0b, ...ulebBytes(bytes.length), ...bytes);
+  const section = Buffer.from([11, ...ulebBytes(body.length), ...body]);
+  writeFileSync(laterFile, Buffer.concat([later.subarray(0, code.end), section, later.subarray(code.end)]));
+  writeFileSync(firstFile, first);
+  return moves.reduce((sum, move) => sum + move.bytes.length, 0);
 }
