@@ -17,9 +17,15 @@ set_target_properties(envmap_web PROPERTIES
 # file system, no main() (--no-entry: a reactor, whose _initialize the glue calls), emmalloc, and
 # a small strtof (libc_overrides.cpp). Linked with its functions' names (--profiling-funcs: the
 # same code, plus a names section), which web/split.mjs needs and takes out (below).
+# Binaryen's inlining, tuned for the split: a function with one caller is inlined only if it is
+# at most 32 bytes (its default inlines any size, which put the out-of-line, cold message code back
+# into the functions every first frame runs), and any function of at most 6 bytes is (default 2).
+# Measured with bench/floor.mjs --write for each pair (first module, gzip -9): defaults 23,291 B;
+# one caller 20: 22,089; 20 and 6: 21,309; 32 and 6: 21,260; 50 and 6: 21,347; 32 and 12: 22,157.
 target_link_options(envmap_web PRIVATE
   -Oz --no-entry --profiling-funcs -sSTANDALONE_WASM -sERROR_ON_UNDEFINED_SYMBOLS=0 -sWARN_ON_UNDEFINED_SYMBOLS=0
   -sFILESYSTEM=0 -sALLOW_MEMORY_GROWTH=1 -sMALLOC=emmalloc -sSUPPORT_ERRNO=0
+  -sBINARYEN_EXTRA_PASSES=--one-caller-inline-max-function-size=32,--always-inline-max-function-size=6
   "-sEXPORTED_FUNCTIONS=['_malloc','_free']")
 
 # The second module, fetched only when an environment needs it (web/environment.js): one file as
