@@ -18,12 +18,25 @@ glm::mat4 Camera::projection(float aspect, ClipDepth depth) const {
                                          : glm::perspectiveRH_NO(fovy, aspect, near_plane, far_plane);
 }
 
+glm::mat4 inverse_perspective(const glm::mat4& p) {
+    // Column-major, m[column][row]. The z and w rows of P, over its columns 2 and 3, are
+    // [[A, B], [C, 0]] (A = p[2][2], B = p[3][2], C = p[2][3], which is -1 for a right-handed P);
+    // their inverse is [[0, 1/C], [1/B, -A/(B C)]].
+    glm::mat4 inverse(0.0f);
+    inverse[0][0] = 1.0f / p[0][0];
+    inverse[1][1] = 1.0f / p[1][1];
+    inverse[3][2] = 1.0f / p[2][3];
+    inverse[2][3] = 1.0f / p[3][2];
+    inverse[3][3] = -p[2][2] / (p[3][2] * p[2][3]);
+    return inverse;
+}
+
 glm::mat4 texture_matrix(const glm::mat4& view, const glm::mat4& projection) {
-    const glm::mat3 inverse_view_rotation = glm::inverse(glm::mat3(view));
+    const glm::mat3 inverse_view_rotation = glm::transpose(glm::mat3(view));
     glm::mat4 rotation(0.0f);  // the bottom row and the last column stay zero
     for (int column = 0; column < 3; ++column)
         rotation[column] = glm::vec4(inverse_view_rotation[column], 0.0f);
-    return rotation * glm::inverse(projection);
+    return rotation * inverse_perspective(projection);
 }
 
 Camera orbit(const Camera& camera, float yaw_radians, float pitch_radians) {

@@ -27,8 +27,14 @@ struct Camera {
 
 // M_tex = [(V^-1)^3x3 0; 0 0] * P^-1: maps an NDC position on the far-plane quad to the world-space
 // direction of the ray through that pixel (W07P2). P^-1 is the inverse of the projection given, so
-// that M_tex is right for either ClipDepth.
+// that M_tex is right for either ClipDepth. V's rotation is orthonormal: its inverse is its
+// transpose.
 glm::mat4 texture_matrix(const glm::mat4& view, const glm::mat4& projection);
+
+// P^-1 of a perspective projection (Camera::projection, either ClipDepth): P has five entries that
+// are not zero (x and y scaled; z and w from z alone), and so has its inverse, in closed form.
+// glm::inverse's general 4x4 gives the same, with 1 KB more in the page's first module.
+glm::mat4 inverse_perspective(const glm::mat4& projection);
 
 // Turns the eye about the target: yaw about the up vector, pitch towards it. The elevation stays
 // short of the poles so that lookAt keeps a well-defined frame.

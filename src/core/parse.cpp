@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <string>
 
 #include "decimal.hpp"
@@ -63,16 +64,19 @@ Result<float> parse_float(std::string_view text, float min, float max) {
     return value;
 }
 
+// An optional sign, then decimal digits and nothing else (what strtol reads of a whole word, on
+// every target alike; the C library's strtol is larger code in the page's first module).
 Result<int> parse_int(std::string_view text, int min, int max) {
-    const std::string copy(text);
-    const bool plain = !copy.empty() && copy.find_first_not_of("+-0123456789") == std::string::npos;
-    char* end = nullptr;
-    errno = 0;
-    const long value = plain ? std::strtol(copy.c_str(), &end, 10) : 0;
-    if (!plain || end != copy.c_str() + copy.size() || errno == ERANGE)
-        return expected("a whole number", text);
-    if (value < min || value > max)
-        return expected_from("a whole number", min, max, text);
+    const bool sign = text.size() > 1 && (text[0] == '+' || text[0] == '-');
+    long long value = 0;
+    bool whole = !text.empty();
+    for (std::size_t i = sign; i < text.size() && whole; ++i) {
+        whole = text[i] >= '0' && text[i] <= '9' && value <= (std::numeric_limits<long long>::max() - 9) / 10;
+        if (whole) value = value * 10 + (text[i] - '0');
+    }
+    if (!whole) return expected("a whole number", text);
+    if (text[0] == '-') value = -value;
+    if (value < min || value > max) return expected_from("a whole number", min, max, text);
     return int(value);
 }
 

@@ -1,11 +1,13 @@
 // The camera of the slides and W07P2's M_tex, checked against geometry worked out here from eye,
 // target, up, fovy and aspect alone (no GLM matrices in the expectations).
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 #include <glm/vec4.hpp>
 
 #include "core/camera.hpp"
@@ -95,6 +97,24 @@ TEST(TextureMatrix, DirectionDoesNotDependOnNdcDepth) {
         for (float z : {-0.9f, 0.0f, 0.5f}) {
             const Vec3d other = normalized(from(glm::vec3(m_tex * glm::vec4(0.7f, -0.9f, z, 1.0f))));
             EXPECT_GT(dot(at_far, other), 0.99999) << "z = " << z;
+        }
+    }
+}
+
+// The closed form against glm's general 4x4 inverse, and P times it against the identity, for every
+// camera case and both clip-depth conventions.
+TEST(TextureMatrix, InversePerspectiveIsTheInverse) {
+    for (const CameraCase& c : camera_cases()) {
+        for (const ClipDepth depth : {ClipDepth::MinusOneToOne, ClipDepth::ZeroToOne}) {
+            SCOPED_TRACE(c.name + (depth == ClipDepth::ZeroToOne ? ", zero to one" : ", minus one to one"));
+            const glm::mat4 p = c.camera.projection(float(c.aspect), depth);
+            const glm::mat4 closed = inverse_perspective(p), general = glm::inverse(p), product = p * closed;
+            for (int column = 0; column < 4; ++column)
+                for (int row = 0; row < 4; ++row) {
+                    const float scale = std::max(1.0f, std::abs(general[column][row]));
+                    EXPECT_NEAR(closed[column][row], general[column][row], 1e-5f * scale) << column << ", " << row;
+                    EXPECT_NEAR(product[column][row], column == row ? 1.0f : 0.0f, 1e-5f) << column << ", " << row;
+                }
         }
     }
 }

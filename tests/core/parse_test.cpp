@@ -51,7 +51,7 @@ TEST(ParseInt, RefusesOutOfRangeAndNonIntegers) {
     Result<int> out_of_range = parse_int("9", 0, 8);
     ASSERT_FALSE(out_of_range);
     EXPECT_CONTAINS(out_of_range.error(), "from 0 to 8");
-    for (const char* text : {"", "1.5", "1e2", "three", " 3", "3 ", "0x3", "--3"}) {
+    for (const char* text : {"", "1.5", "1e2", "three", " 3", "3 ", "0x3", "--3", "+", "-", "+-3", "3-"}) {
         Result<int> parsed = parse_int(text, 0, 8);
         EXPECT_FALSE(parsed) << text;
         if (!parsed) { EXPECT_CONTAINS(parsed.error(), "expected a whole number"); }
