@@ -32,10 +32,9 @@ glm::mat4 inverse_perspective(const glm::mat4& p) {
 }
 
 glm::mat4 texture_matrix(const glm::mat4& view, const glm::mat4& projection) {
-    const glm::mat3 inverse_view_rotation = glm::transpose(glm::mat3(view));
     glm::mat4 rotation(0.0f);  // the bottom row and the last column stay zero
     for (int column = 0; column < 3; ++column)
-        rotation[column] = glm::vec4(inverse_view_rotation[column], 0.0f);
+        for (int row = 0; row < 3; ++row) rotation[column][row] = view[row][column];  // V's rotation, transposed
     return rotation * inverse_perspective(projection);
 }
 

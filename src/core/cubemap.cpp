@@ -21,17 +21,24 @@ const char* face_label(Face face) {
     return labels[int(face)];
 }
 
+namespace {
+
+// What is wrong with face i, in words: out of line and cold (see parse.hpp's expected).
+[[gnu::noinline, gnu::cold]] Error face_mismatch(const std::array<ImageInfo, kFaceCount>& sizes,
+                                                 const std::array<std::string, kFaceCount>& names, int i) {
+    const ImageInfo& face = sizes[i];
+    if (face.width != face.height)
+        return Error{names[i] + ": " + size_text(face.width, face.height) + ", but cube map faces must be square"};
+    return Error{names[i] + ": " + size_text(face.width, face.height) + ", but " + names[0] + " is " +
+                 size_text(sizes[0].width, sizes[0].height) + "; all six faces must be the same size"};
+}
+
+}  // namespace
+
 Status validate_faces(const std::array<ImageInfo, kFaceCount>& sizes,
                       const std::array<std::string, kFaceCount>& names) {
-    for (int i = 0; i < kFaceCount; ++i) {
-        const ImageInfo& face = sizes[i];
-        if (face.width != face.height)
-            return Error{names[i] + ": " + size_text(face.width, face.height) +
-                         ", but cube map faces must be square"};
-        if (face.width != sizes[0].width)
-            return Error{names[i] + ": " + size_text(face.width, face.height) + ", but " + names[0] + " is " +
-                         size_text(sizes[0].width, sizes[0].height) + "; all six faces must be the same size"};
-    }
+    for (int i = 0; i < kFaceCount; ++i)
+        if (sizes[i].width != sizes[i].height || sizes[i].width != sizes[0].width) return face_mismatch(sizes, names, i);
     return Ok{};
 }
 

@@ -6,10 +6,12 @@ namespace envmap {
 namespace {
 
 // The messages, out of line and cold (see parse.hpp's expected): the checks run on every load.
-[[gnu::noinline, gnu::cold]] Error too_large(const std::string& name, int width, int height, const char* whose, int limit,
-                                             const char* what) {
-    return Error{name + ": " + size_text(width, height) + " is larger than " + whose + std::to_string(limit) +
-                 " pixels a side for " + what};
+// (The words are chosen here, not by the callers: the text stays out of the page's first module.)
+[[gnu::noinline, gnu::cold]] Error too_large(const std::string& name, int width, int height, bool device, int limit,
+                                             bool normal_map) {
+    return Error{name + ": " + size_text(width, height) + " is larger than " +
+                 (device ? "this device's limit of " : "the limit of ") + std::to_string(limit) +
+                 " pixels a side for " + (normal_map ? "a normal map" : "a cube-map face")};
 }
 [[gnu::noinline, gnu::cold]] Error over_budget(const std::string& name, const std::string& what, std::uint64_t bytes,
                                                std::uint64_t taken, std::uint64_t left, const TextureLimits& limits) {
@@ -19,22 +21,21 @@ namespace {
                  mebibytes(limits.max_bytes) + ")"};
 }
 
-Status check_side(const std::string& name, int width, int height, int cap, int device, const char* what) {
+Status check_side(const std::string& name, int width, int height, int cap, int device, bool normal_map) {
     const int side = std::max(width, height);
-    if (device > 0 && device <= cap && side > device)
-        return too_large(name, width, height, "this device's limit of ", device, what);
-    if (side > cap) return too_large(name, width, height, "the limit of ", cap, what);
+    if (device > 0 && device <= cap && side > device) return too_large(name, width, height, true, device, normal_map);
+    if (side > cap) return too_large(name, width, height, false, cap, normal_map);
     return Ok{};
 }
 
 }  // namespace
 
 Status check_cube_face_size(const std::string& name, int width, int height, const TextureLimits& limits) {
-    return check_side(name, width, height, limits.max_cube_face, limits.device_max_cube_face, "a cube-map face");
+    return check_side(name, width, height, limits.max_cube_face, limits.device_max_cube_face, false);
 }
 
 Status check_normal_map_size(const std::string& name, int width, int height, const TextureLimits& limits) {
-    return check_side(name, width, height, limits.max_normal_map, limits.device_max_texture, "a normal map");
+    return check_side(name, width, height, limits.max_normal_map, limits.device_max_texture, true);
 }
 
 std::uint64_t cube_map_bytes(int side, int bytes_per_texel) { return 6 * texture_bytes(side, side, bytes_per_texel); }

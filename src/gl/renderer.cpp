@@ -12,6 +12,16 @@ namespace {
 
 constexpr GLuint kPositionAttribute = 0;  // layout(location = 0) in shaders/envmap.vert
 
+// Why glossy reflections cannot be drawn, in words: out of line and cold (see core/parse.hpp's
+// expected), so that the text stays out of the page's first module.
+[[gnu::noinline, gnu::cold]] std::string no_prefilter_source() {
+    return "the prefilter shader (shaders/prefilter.frag) was not given: glossy reflections need it, and a "
+           "roughness above 0 draws the exact mirror";
+}
+[[gnu::noinline, gnu::cold]] std::string no_cube_map_target() {
+    return "glossy reflections: the context cannot render into a cube-map texture";
+}
+
 void set_sampling(GLenum target, GLint wrap_s, GLint wrap_t) {
     glTexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -171,8 +181,7 @@ Status Renderer::build_prefilter(Programs& programs, GlslDialect dialect) {
     if (!programs.prefilter_failure.empty()) return Error{programs.prefilter_failure};
     const ShaderSource& source = programs.sources.prefilter;
     if (source.text.empty()) {
-        programs.prefilter_failure = "the prefilter shader (shaders/prefilter.frag) was not given: glossy "
-                                     "reflections need it, and a roughness above 0 draws the exact mirror";
+        programs.prefilter_failure = no_prefilter_source();
         return Error{programs.prefilter_failure};
     }
     const Shader fragment = start_compile(GL_FRAGMENT_SHADER, source, dialect);
@@ -390,7 +399,7 @@ Status Renderer::build_glossy() {
         if (!glossy_state_.half_float && !allocate(false)) {  // RGBA8: where half floats do not render
             glossy_.reset();
             glBindFramebuffer(GL_FRAMEBUFFER, previous_framebuffer);
-            glossy_failure_ = "glossy reflections: the context cannot render into a cube-map texture";
+            glossy_failure_ = no_cube_map_target();
             return Error{glossy_failure_};
         }
     }

@@ -120,6 +120,28 @@ const char* reply(std::string message) {
 }
 const char* ok() { return reply({}); }
 
+// The page's own messages, in words: out of line and cold (see core/parse.hpp's expected), so that
+// their text stays out of the page's first module.
+enum class Says { NoSuchFace, Backend, NoPixels };
+[[gnu::noinline, gnu::cold]] std::string says(Says what, const std::string& name = {}) {
+    switch (what) {
+        case Says::NoSuchFace: return "envmap_face: no such face, or given twice";
+        case Says::Backend: return "backend: expected webgl2 or webgpu on the page (osmesa or egl are the native renderer's)";
+        case Says::NoPixels: return name + ": no pixels";
+    }
+    return {};
+}
+// The budget's message for check_image (below), with the words for what the image needs.
+[[gnu::noinline, gnu::cold]] std::string over_budget(int kind, int width, int height, const std::string& name,
+                                                     std::uint64_t bytes) {
+    const int side = std::max(width, height);
+    const std::string what = kind ? size_text(width, height) + " needs" : "six faces of " + size_text(side, side) + " need";
+    return check_texture_budget(name, what, bytes, page.claimed[!kind], page.limits).error();
+}
+[[gnu::noinline, gnu::cold]] std::string prefixed(const char* name, const std::string& what) {
+    return std::string(name) + ": " + what;
+}
+
 // The textures the frame's picture needs: the cube map, and the normal map in part 4 only (parts
 // 1-3 and 5 are complete without it).
 bool have_textures() {
@@ -183,16 +205,13 @@ Renderer& renderer_for(const Frame& frame) {
 // map together (half-float faces take 8 bytes a texel). "" or the message; what passes is counted
 // against the budget.
 std::string check_image(int kind, int width, int height, const std::string& name, int bytes_per_texel = 4) {
-    if (width <= 0 || height <= 0) return name + ": no pixels";
+    if (width <= 0 || height <= 0) return says(Says::NoPixels, name);
     Status fits = kind ? check_normal_map_size(name, width, height, page.limits)
                        : check_cube_face_size(name, width, height, page.limits);
     if (!fits) return fits.error();
     const int side = std::max(width, height);
     const std::uint64_t bytes = kind ? texture_bytes(width, height) : cube_map_bytes(side, bytes_per_texel);
-    if (!texture_budget_fits(bytes, page.claimed[!kind], page.limits)) {  // the words only when needed
-        const std::string what = kind ? size_text(width, height) + " needs" : "six faces of " + size_text(side, side) + " need";
-        return check_texture_budget(name, what, bytes, page.claimed[!kind], page.limits).error();
-    }
+    if (!texture_budget_fits(bytes, page.claimed[!kind], page.limits)) return over_budget(kind, width, height, name, bytes);
     page.claimed[kind] = bytes;
     return {};
 }
@@ -250,14 +269,13 @@ struct MistakeShell {
 // One setting by its URL name, with the URL's syntax.
 std::string apply_setting(const std::string& key, const std::string& value) {
     if (key == "backend") {  // which renderer the page draws with
-        if (value != "webgl2" && value != "webgpu")
-            return "backend: expected webgl2 or webgpu on the page (osmesa or egl are the native renderer's)";
+        if (value != "webgl2" && value != "webgpu") return says(Says::Backend);
         page.backend = value;
         return {};
     }
     if (key == "animate") {
         Result<bool> animate = parse_bool(value);
-        if (!animate) return "animate: " + animate.error();
+        if (!animate) return prefixed("animate", animate.error());
         page.viewer.set_animate(*animate);
         return {};
     }
@@ -347,7 +365,7 @@ EMSCRIPTEN_KEEPALIVE void envmap_begin_faces(int hdr) {
 }
 EMSCRIPTEN_KEEPALIVE const char* envmap_face(int face, int width, int height, int image, const char* name) {
     Page::PendingFaces& faces = page.pending;
-    if (face < 0 || face >= kFaceCount || (faces.arrived >> face & 1)) return reply("envmap_face: no such face, or given twice");
+    if (face < 0 || face >= kFaceCount || (faces.arrived >> face & 1)) return reply(says(Says::NoSuchFace));
     if (std::string error = check_image(0, width, height, name, faces.hdr ? 8 : 4); !error.empty()) return reply(error);
     faces.sizes[face] = {width, height};
     faces.names[face] = name;
