@@ -67,6 +67,7 @@ out vec4 frag_colour;
 
 const float PI = 3.14159265358979;
 
+#if MODE == MODE_BUMP_MIRROR
 // part 4: the normal map's two mappings
 // The slides' tangent-to-world rotation: the columns t, b, n of a frame built from n alone.
 vec3 rotate_to_normal(vec3 n, vec3 v) {
@@ -83,6 +84,7 @@ vec2 spherical_uv(vec3 n) {
     return vec2(1.0 - atan(n.z, n.x)/(2.0*PI), acos(clamp(n.y, -1.0, 1.0))/PI);
 }
 // end of part 4
+#endif
 
 // The face view's colours, in GL face order +X, -X, +Y, -Y, +Z, -Z (core's face_view_colour).
 const vec3 FACE_COLOURS[6] = vec3[6](vec3(1.0, 0.2, 0.2), vec3(0.0, 0.8, 0.8), vec3(0.2, 0.8, 0.2),

@@ -5,10 +5,13 @@
 //   css   minified by esbuild;
 //   glsl  the first frame's copy of a shader (shaders/first/): comments and indentation out, every
 //         line kept, so that the driver's line numbers are the file's (the listings show the file);
+//         given MODES (a file that lists MODE values, from site_constants --first-modes PART), only
+//         the code of those MODEs of envmap.frag stays (shaders/first/PART/: a part's first frame);
 //   html  index.html with the core's constants (src/web/site_constants.cpp's JSON) written in.
-//   node web/assemble.mjs KIND IN OUT [CONSTANTS.json]
-import {readFileSync, writeFileSync} from 'node:fs';
+//   node web/assemble.mjs KIND IN OUT [CONSTANTS.json | MODES]
+import {mkdirSync, readFileSync, writeFileSync} from 'node:fs';
 import {createRequire} from 'node:module';
+import path from 'node:path';
 
 const [kind, input, output, constants] = process.argv.slice(2);
 const source = readFileSync(input, 'utf8');
@@ -29,11 +32,58 @@ function stripGlsl(text) {
   return out.split('\n').map((line) => line.trim().replace(/\s+/g, ' ')).join('\n').replace(/\n+$/, '\n');
 }
 
+// The lines inside the branches of `#if MODE == MODE_X` blocks (and their #elif and #else) that none
+// of `modes` takes blanked, the line count kept. The directives stay: each program is built with
+// one MODE, and the driver still picks its branch. Other conditions stay as they are; one that
+// names MODE in any other way fails the build.
+function keepModes(text, modes) {
+  const values = new Map([...text.matchAll(/^#define (MODE_\w+) (\d+)$/gm)].map(([, name, value]) => [name, Number(value)]));
+  const open = [];  // per #if: {mode: whether it is a MODE test, on: this branch kept, named: the MODEs tested so far}
+  const on = () => open.every((block) => block.on);
+  const test = (condition, line) => {
+    const match = /^MODE == (MODE_\w+)$/.exec(condition.trim());
+    if (!match || !values.has(match[1])) {
+      if (/\bMODE\b/.test(condition)) throw new Error(`${input}:${line}: #if on MODE other than "MODE == MODE_X": ${condition}`);
+      return null;
+    }
+    return values.get(match[1]);
+  };
+  return text.split('\n').map((line, i) => {
+    const directive = /^#(if|ifdef|ifndef|elif|else|endif)\b(.*)$/.exec(line);
+    if (!directive) return on() ? line : '';
+    const [, word, rest] = directive;
+    if (word === 'if' || word === 'ifdef' || word === 'ifndef') {
+      const tested = word === 'if' ? test(rest, i + 1) : null;
+      const shown = on();
+      open.push(tested === null ? {mode: false, on: true} : {mode: true, on: modes.includes(tested), named: [tested]});
+      return shown ? line : '';
+    }
+    const block = open[open.length - 1];
+    if (!block) throw new Error(`${input}:${i + 1}: #${word} without #if`);
+    const around = open.slice(0, -1).every((b) => b.on);  // the directive stays where the blocks around it do
+    if (!block.mode) {
+      if (word === 'endif') open.pop();
+      else if (word === 'elif' && test(rest, i + 1) !== null) throw new Error(`${input}:${i + 1}: #elif on MODE after another test`);
+      return around ? line : '';
+    }
+    if (word === 'endif') open.pop();
+    else if (word === 'else') block.on = modes.some((mode) => !block.named.includes(mode));
+    else {
+      const tested = test(rest, i + 1);
+      if (tested === null) throw new Error(`${input}:${i + 1}: #elif of a MODE test on something else: ${rest}`);
+      block.on = modes.includes(tested) && !block.named.includes(tested);
+      block.named.push(tested);
+    }
+    return around ? line : '';
+  }).join('\n');
+}
+
 let result;
 if (kind === 'js' || kind === 'css') {
   result = esbuild().transformSync(source, {loader: kind, minify: true, legalComments: 'none', sourcefile: input}).code;
 } else if (kind === 'glsl') {
   result = stripGlsl(source);
+  if (constants) result = keepModes(result, readFileSync(constants, 'utf8').trim().split(/\s+/).slice(1).map(Number));
 } else if (kind === 'html') {
   const json = readFileSync(constants, 'utf8').trim();
   JSON.parse(json);  // fails the build on a malformed one
@@ -43,4 +93,5 @@ if (kind === 'js' || kind === 'css') {
   console.error(`web/assemble.mjs: unknown kind ${kind} (js, css, glsl or html)`);
   process.exit(2);
 }
+mkdirSync(path.dirname(output), {recursive: true});
 writeFileSync(output, result);

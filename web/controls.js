@@ -522,14 +522,16 @@ function showBackendSwitch() {
 // and the shader files as they are, comments and all, for the listings: the GLSL and, beside it,
 // the WGSL of the WebGPU twin (the one WebGPU compiled, if it did).
 async function fetchSources() {
-  const {SITE: {shaders, prefilter, wgsl}, fetchText} = page;
+  const {SITE: {prefilter, wgsl}, fetchText} = page;
   if (BACKEND === 'webgl2' && !page.prefilterGiven) fetchText(prefilter).then(({path, text}) => page.invoke('envmap_prefilter', path, text));
-  const listings = await Promise.all([...shaders.map((path) => fetchText(path).catch(() => null)),
+  const listings = await Promise.all([page.wholeShaders().catch(() => []),  // web/main.js has them already
                                       page.gpuShader() ?? fetchText(wgsl).catch(() => null)]);
-  showSources(listings.filter(Boolean));
+  showSources(listings.flat().filter(Boolean));
 }
 
 export function start(shell) {
+  // The look of what this module (and web/check.js) makes: web/later.css, before any of it is made.
+  document.head.append(Object.assign(document.createElement('link'), {rel: 'stylesheet', href: 'later.css'}));
   page = shell;
   ({W, call, fail, offerWebGL2, environment, switchCubeMap, hooks, BACKEND, canvas} = shell);
   const cubemap = shell.cubemap, select = $('cubemap');

@@ -535,6 +535,14 @@
     return copy.toDataURL('image/png');
   }
 
+  // The shader files themselves, once the first frame is out: every WebGL2 program from then on is
+  // built from them (the listings show them too). Resolves to [vertex, fragment], each {path, text}.
+  let whole = null;
+  const wholeShaders = () => (whole ??= Promise.all(SITE.shaders.map(fetchText)).then((files) => {
+    if (gl) invoke('envmap_whole_shaders', files[0].path, files[0].text, files[1].path, files[1].text);
+    return files;
+  }));
+
   async function fetchText(path) {
     const response = await take(path);
     if (!response.ok) throw new Error(`${path}: HTTP ${response.status} ${response.statusText}`.trim());
@@ -555,9 +563,10 @@
       if (folder === SITE.cubemap) SITE.layouts[0].stems.forEach((stem) => fetchEarly(`${folder}/${stem}${SITE.cubemapExtension}`));
       else if (folder && !SITE.oneFile.test(folder)) probe = {folder, extension: probeFirstLayout(folder)};
     }
-    // The first frame compiles the shaders' stripped copies (shaders/first/); the files themselves,
-    // comments and all, are what the listings show, fetched once the frame is out.
-    const shaderTexts = Promise.all((BACKEND === 'webgpu' ? [SITE.wgsl] : SITE.firstShaders).map(fetchText));
+    // The first frame compiles the shaders' stripped copies (shaders/first/: envmap.frag's with only
+    // the code of the part the page opens on); the files themselves, comments and all, are what the
+    // listings show and what every later program is built from, fetched once the frame is out.
+    let shaderTexts = Promise.all((BACKEND === 'webgpu' ? [SITE.wgsl] : SITE.firstShaders).map(fetchText));
     showProgress();
     const wasm = loadWasm();
     // A folder's faces are asked for as soon as the probe finds their extension, before the context
@@ -572,6 +581,9 @@
     if (!given.has('animate') && matchMedia('(prefers-reduced-motion: reduce)').matches) lines.push('animate=0');
     const invalid = call('envmap_settings', lines.join('\n'));
     if (invalid) throw new Error(`In the address: ${invalid}`);
+    // A part= the head could not read as C++ does ("+4", "04"): that part's copy after all.
+    if (BACKEND === 'webgl2' && W.envmap_part() !== SITE.firstPart)
+      shaderTexts = Promise.all([SITE.firstShaders[0], `shaders/first/${W.envmap_part()}/envmap.frag`].map(fetchText));
     const cubemap = given.has('cubemap') ? localPath(text(W.envmap_cubemap()), 'cubemap') : SITE.cubemap;
     const normalmap = given.has('normalmap') ? localPath(text(W.envmap_normalmap()), 'normalmap') : SITE.normalmap;
     const prefilter = W.envmap_glossy() ? fetchText(SITE.prefilter) : null;
@@ -612,7 +624,8 @@
     // device(): the WebGPU device, for tests that lose it (device.destroy()); drawNow(): draws the
     // current frame and resolves once the GPU has finished it (bench/webgpu.mjs times it);
     // setPart/setSubdivisions/draw: bench/'s frame timing.
-    window.envmap = {snapshot, device: () => gpu?.device, drawNow, setPart: (part) => W.envmap_set_part(part),
+    window.envmap = {snapshot, device: () => gpu?.device, drawNow,
+                     setPart: async (part) => (await wholeShaders().catch(() => {}), W.envmap_set_part(part)),
                      setSubdivisions: (level) => W.envmap_set_subdivisions(level),
                      draw: () => W.envmap_snapshot()};
 
@@ -620,9 +633,9 @@
     // listings beside the compiler's messages).
     const page = {W, call, invoke, heap, text, fail, offerWebGL2, showStatus, environment, switchCubeMap, decodeBytes,
                   fetchText, hooks, SITE, BACKEND, canvas, cubemap, prefilterGiven: !!prefilter, faces: () => keptFaces,
-                  gpu: () => gpu, gpuShader: () => gpuShader};
-    const controls = () => Promise.all([import('./controls.js'), loadLater()]).then(([module]) => module.start(page))
-      .catch((error) => fail(error.message));
+                  gpu: () => gpu, gpuShader: () => gpuShader, wholeShaders};
+    const controls = () => Promise.all([import('./controls.js'), loadLater(), wholeShaders().catch(() => {})])
+      .then(([module]) => module.start(page)).catch((error) => fail(error.message));
     afterFirstFrame = () => (firstFrame?.(), controls());
     const [shader, fragment] = await shaderTexts;  // WebGPU: the WGSL; WebGL2: the two stages
     if (BACKEND === 'webgpu') {

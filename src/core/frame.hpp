@@ -17,6 +17,8 @@ enum class Part : int {
     Glass = 5,       // beyond week 7: a solid glass ball, refracted in and out, with Fresnel and dispersion
 };
 constexpr int kPartCount = 5;
+// The part the course page opens on (its address's part= says another).
+constexpr Part kPagePart = Part::Mirror;
 
 // "W07P3", "mirror sphere" ("Glass", "glass sphere" for part 5): used in window titles, the page
 // and messages.

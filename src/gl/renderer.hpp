@@ -31,6 +31,10 @@ public:
     // The prefilter's source alone, given later (the course page fetches it once the first frame
     // is out): built the next time a glossy frame needs it; the other programs stay as they are.
     void set_prefilter_source(const ShaderSource& prefilter);
+    // The same shaders' whole text, in place of the copy the programs so far were built from (the
+    // course page's first frame builds from a copy with only its part's code): the programs built
+    // stay, and the others are built from this text when a frame first needs them.
+    void replace_sources(const ShaderSources& shaders) { programs_.sources = shaders; }
 
     // Uploads the six faces (GL order, already oriented) to texture unit 0: RGBA8, or RGBA16F
     // (half floats, linear radiance) for HDR faces (Image::hdr). An HDR environment is tone mapped.

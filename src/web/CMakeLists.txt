@@ -1,6 +1,6 @@
 # The course page: the core and the renderer compiled to WebGL2, plus the page in web/, the shader
 # files and the textures, all in one folder that any static file server can serve as it is:
-#   build/web/site/index.html style.css main.js envmap.wasm shaders/ textures/
+#   build/web/site/index.html style.css main.js envmap.wasm shaders/ textures/ (and what comes later)
 set(ENVMAP_SITE_DIR "${PROJECT_BINARY_DIR}/site" CACHE PATH "Where the page is assembled")
 
 add_executable(envmap_web main.cpp libc_overrides.cpp js_math.cpp)
@@ -76,18 +76,25 @@ list(APPEND site_files "${ENVMAP_SITE_DIR}/constants.js")
 set(assemble "${PROJECT_SOURCE_DIR}/web/assemble.mjs")
 function(envmap_assemble kind source destination)
   add_custom_command(OUTPUT "${ENVMAP_SITE_DIR}/${destination}"
-    COMMAND ${CMAKE_COMMAND} -E make_directory "${ENVMAP_SITE_DIR}/shaders/first"
     COMMAND ${ENVMAP_NODE_EXECUTABLE} "${assemble}" ${kind} "${source}" "${ENVMAP_SITE_DIR}/${destination}" ${ARGN}
     DEPENDS "${source}" "${assemble}" ${ARGN} WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" VERBATIM)
   set(site_files ${site_files} "${ENVMAP_SITE_DIR}/${destination}" PARENT_SCOPE)
 endfunction()
 envmap_assemble(html "${PROJECT_SOURCE_DIR}/web/index.html" "index.html" "${site_constants}")
 envmap_assemble(css "${PROJECT_SOURCE_DIR}/web/style.css" "style.css")
+envmap_assemble(css "${PROJECT_SOURCE_DIR}/web/later.css" "later.css")  # with web/controls.js
 foreach(file main.js controls.js check.js environment.js webgpu.js)
   envmap_assemble(js "${PROJECT_SOURCE_DIR}/web/${file}" "${file}")
 endforeach()
-foreach(file envmap.vert envmap.frag)
-  envmap_assemble(glsl "${PROJECT_SOURCE_DIR}/shaders/${file}" "shaders/first/${file}")
+envmap_assemble(glsl "${PROJECT_SOURCE_DIR}/shaders/envmap.vert" "shaders/first/envmap.vert")
+# envmap.frag's first-frame copy for each part (shaders/first/PART/), with only the code of the MODEs
+# that part's first frame draws (the core says which: site_constants --first-modes).
+foreach(part RANGE 1 5)  # core/frame.hpp's kPartCount
+  set(modes "${PROJECT_BINARY_DIR}/first-modes-${part}.txt")
+  add_custom_command(OUTPUT "${modes}"
+    COMMAND ${ENVMAP_NODE_EXECUTABLE} $<TARGET_FILE:envmap_site_constants> --first-modes ${part} > "${modes}"
+    DEPENDS envmap_site_constants VERBATIM)
+  envmap_assemble(glsl "${PROJECT_SOURCE_DIR}/shaders/envmap.frag" "shaders/first/${part}/envmap.frag" "${modes}")
 endforeach()
 # The shader editor, with CodeMirror from node_modules (npm ci), bundled into one module that the
 # page loads only when asked for.

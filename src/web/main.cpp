@@ -35,7 +35,7 @@ namespace {
 // slowly orbiting; URL parameters override each of these.
 SceneOptions initial_scene() {
     SceneOptions scene;
-    scene.frame.part = Part::Mirror;
+    scene.frame.part = kPagePart;
     scene.frame.camera.eye = {1.6f, 0.9f, 2.2f};
     return scene;
 }
@@ -337,6 +337,17 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_set_shaders(const char* vertex_path, con
     const std::string error = build_renderer();
     if (!error.empty()) page.shaders.reset();
     return reply(error);
+}
+
+// The shader files themselves once the first frame is out (envmap_set_shaders had their first-frame
+// copies, with only that part's code): every program from now on is built from them, and those
+// built stay (their code is the same).
+EMSCRIPTEN_KEEPALIVE void envmap_whole_shaders(const char* vertex_path, const char* vertex, const char* fragment_path,
+                                               const char* fragment) {
+    if (!page.shaders) return;
+    page.shaders->vertex = {vertex_path, vertex};
+    page.shaders->fragment = {fragment_path, fragment};
+    each_renderer([](Renderer& renderer) { renderer.replace_sources(*page.shaders); });
 }
 
 // The roughness prefilter's shader (fetched before the first frame only if it is glossy): built

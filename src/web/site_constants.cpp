@@ -3,6 +3,7 @@
 //   (no argument)  JSON for index.html's head, before the wasm is there: the cube-map layouts
 //                  (each face's file stem, and whether the files are upside down) and the image
 //                  extensions, in the core's order;
+//   --first-modes PART  the MODEs that part's first frame draws, for its first-frame copy of envmap.frag
 //   --module       constants.js, an ES module for the scripts loaded after the first frame
 //                  (controls.js, webgpu.js): the byte layout of core/draw.hpp's DrawDescription,
 //                  the shaders' MODE, TONEMAP and VIEW constants, the texture units, envmap.wgsl's
@@ -12,6 +13,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include "core/compare.hpp"
@@ -38,7 +40,23 @@ void head_json() {
     std::printf("],\"extensions\":[");
     for (std::size_t i = 0; i < kImageExtensions.size(); ++i)
         std::printf("%s\"%s\"", i ? "," : "", kImageExtensions[i]);
-    std::printf("]}\n");
+    std::printf("],\"part\":%d,\"parts\":%d}\n", int(kPagePart), kPartCount);
+}
+
+// The MODEs of shaders/envmap.frag that the first frame of `part` can draw: "PART MODE..." (the
+// background from part 2 on, and the sphere's own: part 4's without its normal map too).
+// web/assemble.mjs keeps only their code in that part's first-frame copy.
+int first_modes(int part) {
+    if (part < 1 || part > kPartCount) return std::fprintf(stderr, "--first-modes: no part %d\n", part), 2;
+    Frame frame;
+    frame.part = Part(part);
+    std::printf("%d", part);
+    if (frame.part != Part::Sphere) std::printf(" %d", int(LookupMode::Background));
+    const LookupMode with = sphere_mode(frame, true), without = sphere_mode(frame, false);
+    std::printf(" %d", int(with));
+    if (without != with) std::printf(" %d", int(without));
+    std::printf("\n");
+    return 0;
 }
 
 // `export const NAME = {A: 0, B: 1};` of the shader constants whose names start with `prefix`.
@@ -120,6 +138,8 @@ void module() {
 int main(int argc, char** argv) {
     if (argc > 1 && std::strcmp(argv[1], "--module") == 0)
         module();
+    else if (argc > 2 && std::strcmp(argv[1], "--first-modes") == 0)
+        return first_modes(std::atoi(argv[2]));
     else
         head_json();
     return 0;

@@ -763,19 +763,19 @@ describe('hostile addresses', {timeout: 10 * TIMEOUT}, () => {
 describe('shaders the driver cannot compile', {timeout: 4 * TIMEOUT}, () => {
   // The page from a server whose shaders/ folder holds a broken copy of one stage.
   const stages = [
-    // The background's lookup: a program the first frame (part 3) builds.
+    // The background's lookup: a program the first frame (part 3, from its copy in first/3/) builds.
     ['fragment', 'envmap.frag', (text) => text.replace('texture(u_cube_map, v_direction)', 'texture(u_cube_mapp, v_direction)'),
-     'u_cube_mapp'],
-    ['vertex', 'envmap.vert', (text) => text.replace('u_model * p', 'u_modell * p'), 'u_modell'],
+     'u_cube_mapp', 'first/3/envmap.frag'],
+    ['vertex', 'envmap.vert', (text) => text.replace('u_model * p', 'u_modell * p'), 'u_modell', 'first/envmap.vert'],
   ];
-  for (const [stage, file, breakIt, word] of stages) {
+  for (const [stage, file, breakIt, word, firstCopy] of stages) {
     test(`a broken ${stage} shader shows the driver's log on the page and in the console`, async () => {
       const shaders = path.join(data, `broken-${stage}`);
       // Both the file and its first-frame copy (shaders/first/, which the first frame compiles).
-      mkdirSync(path.join(shaders, 'first'), {recursive: true});
-      for (const name of ['envmap.vert', 'envmap.frag', 'prefilter.frag', 'first/envmap.vert', 'first/envmap.frag'])
+      mkdirSync(path.join(shaders, 'first', '3'), {recursive: true});
+      for (const name of ['envmap.vert', 'envmap.frag', 'prefilter.frag', 'first/envmap.vert', 'first/3/envmap.frag'])
         copyFileSync(path.join(SITE, 'shaders', name), path.join(shaders, name));
-      for (const copy of [file, `first/${file}`]) {
+      for (const copy of [file, firstCopy]) {
         const text = readFileSync(path.join(shaders, copy), 'utf8');
         assert.ok(breakIt(text) !== text, `the ${copy} the test breaks still has the line it changes`);
         writeFileSync(path.join(shaders, copy), breakIt(text));
