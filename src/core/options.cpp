@@ -157,9 +157,10 @@ constexpr Parser kParsers[] = {parse_part_into,    parse_size_into,   parse_vect
                                parse_tonemap_into, parse_view_into,   parse_path_into};
 static_assert(std::size(kParsers) == std::size_t(OptionKind::Path) + 1, "one parser per OptionKind");
 
-// "--name: what" (or "name: what" in the address): out of line and cold, as parse.hpp's expected.
-[[gnu::noinline, gnu::cold]] Error named(std::string_view name, OptionSyntax syntax, std::string_view what) {
-    return Error{option_name(name, syntax) + ": " + std::string(what)};
+// "--name: what" (or "name: what" in the address; no `what`: the value is missing): out of line and
+// cold, as parse.hpp's expected, with its words.
+[[gnu::noinline, gnu::cold]] Error named(std::string_view name, OptionSyntax syntax, const std::string* what) {
+    return Error{option_name(name, syntax) + ": " + (what ? *what : "missing value")};
 }
 
 std::string vector_text(const glm::vec3& v) {
@@ -180,9 +181,9 @@ const OptionSpec* find_option(std::string_view name) {
 Result<bool> apply_scene_option(const Argument& argument, SceneOptions& options, OptionSyntax syntax) {
     const OptionSpec* option = find_option(argument.name);
     if (!option) return false;
-    if (!argument.has_value) return named(argument.name, syntax, "missing value");
+    if (!argument.has_value) return named(argument.name, syntax, nullptr);
     if (Status parsed = kParsers[int(option->kind)](*option, argument.value, field_of(*option, options)); !parsed)
-        return named(argument.name, syntax, parsed.error());
+        return named(argument.name, syntax, &parsed.error());
     return true;
 }
 

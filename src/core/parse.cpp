@@ -18,8 +18,26 @@ std::string quoted(std::string_view text) {
     return out + (text.size() > 64 ? "...\"" : "\"");
 }
 
+// What each parser below expected, in words. The words are here, in a cold function, and not at
+// the call (see expected in parse.hpp): the parsers run on every load of the course page, and the
+// text stays out of its first module.
+enum class Words { Number, WholeNumber, Vector, Size, SizeRange, Switch, UnknownPart, Parts };
+[[gnu::noinline, gnu::cold]] const char* words(Words what) {
+    switch (what) {
+        case Words::Number: return "a number";
+        case Words::WholeNumber: return "a whole number";
+        case Words::Vector: return "three numbers x,y,z";
+        case Words::Size: return "WIDTHxHEIGHT (e.g. 512x512)";
+        case Words::SizeRange: return "WIDTHxHEIGHT with each";
+        case Words::Switch: return "on or off (or 1 or 0)";
+        case Words::UnknownPart: return "unknown part ";
+        case Words::Parts: return ": expected 1, 2, 3 or 4 (W07P1 to W07P4), or 5 (the glass sphere)";
+    }
+    return "";
+}
+
 [[gnu::noinline, gnu::cold]] Error unknown_part(std::string_view text) {
-    return Error{"unknown part " + quoted(text) + ": expected 1, 2, 3 or 4 (W07P1 to W07P4), or 5 (the glass sphere)"};
+    return Error{words(Words::UnknownPart) + quoted(text) + words(Words::Parts)};
 }
 
 }  // namespace
@@ -41,7 +59,7 @@ Result<float> parse_float(std::string_view text) {
     errno = 0;
     const float value = plain ? decimal_to_float(copy.c_str(), &end) : 0.0f;
     if (!plain || end != copy.c_str() + copy.size() || errno == ERANGE || !std::isfinite(value))
-        return expected("a number", text);
+        return expected(words(Words::Number), text);
     return value;
 }
 
@@ -60,7 +78,7 @@ std::string format_number(double value) {
 Result<float> parse_float(std::string_view text, float min, float max) {
     Result<float> value = parse_float(text);
     if (!value || *value < min || *value > max)
-        return expected_from("a number", min, max, text);
+        return expected_from(words(Words::Number), min, max, text);
     return value;
 }
 
@@ -74,9 +92,9 @@ Result<int> parse_int(std::string_view text, int min, int max) {
         whole = text[i] >= '0' && text[i] <= '9' && value <= (std::numeric_limits<long long>::max() - 9) / 10;
         if (whole) value = value * 10 + (text[i] - '0');
     }
-    if (!whole) return expected("a whole number", text);
+    if (!whole) return expected(words(Words::WholeNumber), text);
     if (text[0] == '-') value = -value;
-    if (value < min || value > max) return expected_from("a whole number", min, max, text);
+    if (value < min || value > max) return expected_from(words(Words::WholeNumber), min, max, text);
     return int(value);
 }
 
@@ -96,9 +114,9 @@ Result<glm::vec3> parse_vec3(std::string_view text) {
     for (int i = 0; i < 3; ++i) {
         const std::size_t comma = rest.find(',');
         if ((i < 2) != (comma != std::string_view::npos))
-            return expected("three numbers x,y,z", text);
+            return expected(words(Words::Vector), text);
         Result<float> component = parse_float(rest.substr(0, comma));
-        if (!component) return expected("three numbers x,y,z", text);
+        if (!component) return expected(words(Words::Vector), text);
         v[i] = *component;
         rest = comma == std::string_view::npos ? std::string_view() : rest.substr(comma + 1);
     }
@@ -107,11 +125,11 @@ Result<glm::vec3> parse_vec3(std::string_view text) {
 
 Result<Size> parse_size(std::string_view text) {
     const std::size_t x = text.find_first_of("xX");
-    if (x == std::string_view::npos) return expected("WIDTHxHEIGHT (e.g. 512x512)", text);
+    if (x == std::string_view::npos) return expected(words(Words::Size), text);
     Result<int> width = parse_int(text.substr(0, x), 1, kMaxFramebufferSide);
     Result<int> height = parse_int(text.substr(x + 1), 1, kMaxFramebufferSide);
     if (!width || !height)
-        return expected_from("WIDTHxHEIGHT with each", 1, kMaxFramebufferSide, text);
+        return expected_from(words(Words::SizeRange), 1, kMaxFramebufferSide, text);
     return Size{*width, *height};
 }
 
@@ -124,7 +142,7 @@ Result<Part> parse_part(std::string_view text) {
 Result<bool> parse_bool(std::string_view text) {
     if (text == "1" || text == "true" || text == "on" || text == "yes") return true;
     if (text == "0" || text == "false" || text == "off" || text == "no") return false;
-    return expected("on or off (or 1 or 0)", text);
+    return expected(words(Words::Switch), text);
 }
 
 }  // namespace envmap
