@@ -37,7 +37,7 @@ try {
   const missing = (`${run.stdout}${run.stderr}`.match(/does not exist/g) || []).length;
   // A function renamed or gone since the list was made stays in the first module: the page works,
   // and tests/web/budget.test.mjs counts the bytes.
-  const moved = moveLaterText(path.join(path.dirname(wasmSplit), 'wasm-dis'), first, later);
+  const moved = moveLaterText(path.join(path.dirname(wasmSplit), 'wasm-dis'), input, first, later);
   if (missing)
     console.log(`web/split.mjs: ${missing} of the ${names.length} names in ${path.basename(listFile)} are not in ` +
                 `${path.basename(input)}; they stay in ${path.basename(first)} (node bench/floor.mjs --write lists them again)`);
@@ -96,14 +96,35 @@ function slebBytes(value) {
   }
 }
 
+// [source, length] of each copy in wasm-dis's text (of a module with its names) whose source and
+// length are constants: memory.copy, and calls of the C library's memcpy and memmove.
+function constantCopies(text) {
+  const copies = [];
+  for (const {index: at} of text.matchAll(/\((memory\.copy|call \$(__memcpy|memcpy|memmove))\s/g)) {
+    const operands = [];  // the three operands' texts, by balanced parentheses
+    for (let i = at + 1, depth = 0, start = -1; i < text.length && operands.length < 3; ++i) {
+      if (text[i] === '(') {
+        if (depth++ === 0) start = i;
+      } else if (text[i] === ')') {
+        if (--depth === 0) operands.push(text.slice(start, i + 1));
+        if (depth < 0) break;
+      }
+    }
+    const constant = (operand) => /^\(i32\.const (-?\d+)\)$/.exec(operand ?? '')?.[1];
+    const [source, length] = [constant(operands[1]), constant(operands[2])];
+    if (source !== undefined && length !== undefined) copies.push([Number(source) >>> 0, Number(length)]);
+  }
+  return copies;
+}
+
 // The text of envmap.wasm's data that nothing in envmap.wasm can reach, into envmap-later.wasm.
 // What the first module can reach: every address its code names (i32.const, the halves of an
-// i64.const, a load's or store's offset, read from wasm-dis's text) and every aligned word of its
-// data (pointers in tables). A string is a run of at least four printable characters that starts
+// i64.const, a load's or store's offset, read from wasm-dis's text), every aligned word of its
+// data (pointers in tables) and every byte a memory.copy from a constant address copies. A string is a run of at least four printable characters that starts
 // after a 0 byte and ends in one; the linker shares tails ("part" is the end of "no such part"),
 // so each string moves up to the first byte the first module can reach, and the rest stays.
 // Returns the number of bytes moved.
-function moveLaterText(wasmDis, firstFile, laterFile) {
+function moveLaterText(wasmDis, namedFile, firstFile, laterFile) {
   const first = readFileSync(firstFile), later = readFileSync(laterFile);
   const data = sections(first).find((section) => section.id === 11);
   if (!data) return 0;
@@ -129,6 +150,11 @@ function moveLaterText(wasmDis, firstFile, laterFile) {
   }
   for (const {address, at, length} of segments)
     for (let i = (4 - address % 4) % 4; i + 4 <= length; i += 4) reached.add(first.readUInt32LE(at + i));
+  // A copy from a constant address reaches every byte it copies (a struct's default, say): found
+  // by name in the module before the split (the same data at the same addresses), in either half.
+  const named = execFileSync(wasmDis, ['--enable-mutable-globals', namedFile], {encoding: 'utf8', maxBuffer: 1 << 28});
+  for (const [source, length] of constantCopies(named))
+    for (let i = 0; i < length; ++i) reached.add(source + i);
   const printable = (byte) => (byte >= 0x20 && byte < 0x7f) || byte === 0x0a || byte === 0x09;
   const moves = [];  // {address, bytes}
   for (const {address, at, length} of segments) {
