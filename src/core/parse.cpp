@@ -140,8 +140,9 @@ Result<Part> parse_part(std::string_view text) {
 }
 
 Result<bool> parse_bool(std::string_view text) {
-    if (text == "1" || text == "true" || text == "on" || text == "yes") return true;
-    if (text == "0" || text == "false" || text == "off" || text == "no") return false;
+    static const char* const kWords[] = {"0", "false", "off", "no", "1", "true", "on", "yes"};  // off, then on
+    for (int i = 0; i < 8; ++i)
+        if (text == kWords[i]) return i >= 4;
     return expected(words(Words::Switch), text);
 }
 

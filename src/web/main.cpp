@@ -93,7 +93,7 @@ struct Page {
     // The WebGPU twin (backend=webgpu, web/webgpu.js): no GL context is made; the page draws what
     // envmap_gpu_frame describes. gpu_ready: its pipelines and textures are in; gpu_lost: the device
     // was lost (time stands still, as for a lost GL context).
-    std::string backend = "webgl2";
+    bool webgpu = false;  // backend=webgpu (else webgl2)
     bool gpu_ready = false, gpu_lost = false;
     DrawDescription gpu_description;  // what envmap_gpu_frame / envmap_gpu_snapshot point to
     SphereMesh gpu_mesh;              // envmap_gpu_mesh's
@@ -150,7 +150,7 @@ bool have_textures() {
 bool ready() { return page.renderer && have_textures() && !page.context_lost; }
 // The same for the WebGPU twin: the textures are checked and kept, and web/webgpu.js has them in.
 bool gpu_ready() { return have_textures() && page.gpu_ready && !page.gpu_lost; }
-bool webgpu() { return page.backend == "webgpu"; }
+bool webgpu() { return page.webgpu; }
 
 // A renderer from these shaders with the textures web/main.js keeps (the faces by `faces`),
 // compiling what `frame` needs.
@@ -270,7 +270,7 @@ struct MistakeShell {
 std::string apply_setting(const std::string& key, const std::string& value) {
     if (key == "backend") {  // which renderer the page draws with
         if (value != "webgl2" && value != "webgpu") return says(Says::Backend);
-        page.backend = value;
+        page.webgpu = value == "webgpu";
         return {};
     }
     if (key == "animate") {

@@ -612,7 +612,9 @@ describe('the page and its controls', {timeout: 6 * TIMEOUT}, () => {
       assert.equal(await state(page), 'restoring');
 
       await page.evaluate(() => window.loseContext.restoreContext());
-      assert.equal(await settled(page), 'ready', await alertText(page));
+      // (settled() takes "restoring" as settled: the restored context's first frame is waited for.)
+      await page.waitForFunction(() => /^(ready|error)$/.test(document.body.dataset.state), null, {timeout: TIMEOUT});
+      assert.equal(await state(page), 'ready', await alertText(page));
       assert.equal(await page.locator('#progress').textContent(), '');
       assert.ok((await snapshot(page)).equals(before), `round ${round}: the same picture as before the loss`);
     }
