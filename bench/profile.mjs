@@ -3,6 +3,7 @@
 // that load, decode, upload, compile and draw is wrapped (before any page script runs) and timed.
 //
 //   node bench/profile.mjs [--runs N] [--cubemap /data/humus|/textures/sky] [--page ours,hand,three,hand-text] [--timeline]
+//                          [--network BYTES,LATENCY]
 //   (hand-text: the hand-written page with the course page's text, a floor for ours; not in the default set)
 //   (--timeline: also every call of the last run, in order, with the page's own marks)
 //   node bench/profile.mjs --upload [--runs N] [--cubemap ...]
@@ -169,7 +170,7 @@ try {
 async function pageProfile() {
   const wrapped = async (url) => {
     // loadPage's own instrumentation goes in first; the wrappers come next in the same context.
-    return loadPage(browser, url, {initScripts: [wrapApis]});
+    return loadPage(browser, url, {initScripts: [wrapApis], network: options.network ?? undefined});
   };
   for (const page of options.pages) await (await wrapped(server.origin + URLS[page](options.cubemap))).close();  // warm-up
   const report = {};
