@@ -1,7 +1,8 @@
 #!/usr/bin/env node
 // The WebGPU twin beside WebGL2: first complete frame and frame time of the course page drawn by
-// WebGPU (backend=webgpu), by WebGL2 (the default), and of the hand-written WebGL2 page, in one
-// headless Chromium with SwiftShader's WebGPU adapter (the flags of tests/web/browser.mjs).
+// WebGPU (backend=webgpu), by WebGL2 (the default), of the hand-written WebGL2 page, and of a
+// hand-written WebGPU page (bench/peers/webgpu: the same draw done plainly, the WebGPU twin's
+// floor), in one headless Chromium with SwiftShader's WebGPU adapter (tests/web/browser.mjs's flags).
 //
 //   node bench/webgpu.mjs [--runs N] [--frames N]      (bench/run.mjs runs it too)
 //
@@ -10,7 +11,8 @@
 // - first frame: navigation start to data-state "ready", then the GPU's work finished (WebGL2:
 //   a 1x1 readPixels; WebGPU: queue.onSubmittedWorkDone()).
 // - frame time: W07P3 drawn on demand, waited for the same way (window.envmap.drawNow() on our
-//   page, window.bench.draw() + readPixels on the hand-written one).
+//   page, window.bench.drawNow() on the WebGPU peer, window.bench.draw() + readPixels on the
+//   WebGL2 one).
 import {writeFileSync} from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -27,6 +29,7 @@ const PAGES = {
   webgpu: {label: 'envmap, WebGPU', query: '?part=3&animate=0&size=512x512&eye=0,0,3&backend=webgpu'},
   webgl2: {label: 'envmap, WebGL2', query: '?part=3&animate=0&size=512x512&eye=0,0,3'},
   hand: {label: 'hand-written WebGL2', query: 'peers/handwritten/?part=3&subdivisions=6&cubemap=%2Ftextures%2Fsky&ext=jpg'},
+  handWebgpu: {label: 'hand-written WebGPU', query: 'peers/webgpu/?subdivisions=6&cubemap=%2Ftextures%2Fsky&ext=jpg'},
 };
 const ORDER = Object.keys(PAGES);
 
@@ -39,7 +42,7 @@ function instrument() {
     if (state !== 'ready' || B.ready !== undefined) return;
     B.ready = performance.now();
     observer.disconnect();
-    const device = window.envmap?.device?.();
+    const device = window.envmap?.device?.() ?? window.bench?.device;
     if (device) await device.queue.onSubmittedWorkDone();
     else document.querySelector('canvas').getContext('webgl2').readPixels(0, 0, 1, 1, 0x1908, 0x1401, new Uint8Array(4));
     B.firstFrame = performance.now();
@@ -55,7 +58,7 @@ async function load(browser, url, frames) {
   await page.waitForFunction(() => window.__bench?.firstFrame !== undefined || window.__bench?.error, null, {timeout: 90000});
   const result = await page.evaluate(async (frames) => {
     if (window.__bench.error) return {error: window.__bench.error};
-    const draw = window.envmap?.drawNow ?? (async () => {
+    const draw = window.envmap?.drawNow ?? window.bench?.drawNow ?? (async () => {
       window.bench.draw();
       window.bench.gl.readPixels(0, 0, 1, 1, 0x1908, 0x1401, new Uint8Array(4));
     });
@@ -74,7 +77,8 @@ async function load(browser, url, frames) {
 }
 
 export async function webgpuBench({runs = 7, frames = 20, site = path.join(ROOT, 'build', 'web', 'site')} = {}) {
-  const server = await serve({'/': site, '/peers/handwritten/': path.join(ROOT, 'bench', 'peers', 'handwritten')},
+  const server = await serve({'/': site, '/peers/handwritten/': path.join(ROOT, 'bench', 'peers', 'handwritten'),
+                              '/peers/webgpu/': path.join(ROOT, 'bench', 'peers', 'webgpu')},
                              {cacheControl: 'no-store', lifetimeMs: 60 * 60_000});
   const browser = await chromium.launch({executablePath: CHROMIUM, headless: true, args: [...FLAGS, ...WEBGPU_FLAGS]});
   const first = Object.fromEntries(ORDER.map((p) => [p, []])), frame = Object.fromEntries(ORDER.map((p) => [p, []]));
@@ -95,14 +99,21 @@ export async function webgpuBench({runs = 7, frames = 20, site = path.join(ROOT,
     await server.close();
   }
   const row = (list) => `${median(list).toFixed(1)} (${Math.min(...list).toFixed(1)}–${Math.max(...list).toFixed(1)})`;
+  const ratio = (of, page, peer) => `${(median(of[page]) / median(of[peer])).toFixed(2)}×`;
   const lines = [
     '# WebGPU beside WebGL2 (bench/webgpu.mjs)', '',
     `Headless Chromium, SwiftShader (WebGL2 through ANGLE, WebGPU through Vulkan), 512x512, W07P3, the default sky;`,
     `medians of ${runs} alternating runs (min–max); median 1-minute load during the run ${median(loads).toFixed(2)} on ${os.cpus().length} cores.`, '',
-    '| page | first complete frame, ms | frame time (draw, GPU done), ms | first frame vs hand-written | frame time vs hand-written |',
-    '| --- | --- | --- | --- | --- |',
-    ...ORDER.map((p) => `| ${PAGES[p].label} | ${row(first[p])} | ${row(frame[p])} | ${(median(first[p]) / median(first.hand)).toFixed(2)}× | ` +
-                        `${(median(frame[p]) / median(frame.hand)).toFixed(2)}× |`),
+    '| page | first complete frame, ms | frame time (draw, GPU done), ms | first frame vs hand-written WebGL2 | frame time vs hand-written WebGL2 | first frame vs hand-written WebGPU | frame time vs hand-written WebGPU |',
+    '| --- | --- | --- | --- | --- | --- | --- |',
+    ...ORDER.map((p) => `| ${PAGES[p].label} | ${row(first[p])} | ${row(frame[p])} | ${ratio(first, p, 'hand')} | ` +
+                        `${ratio(frame, p, 'hand')} | ${ratio(first, p, 'handWebgpu')} | ${ratio(frame, p, 'handWebgpu')} |`),
+    '',
+    // Issue 22's targets (WebGPU's frame time at most 1.0x WebGL2's, its first frame at most 1.1x),
+    // and the floor: the same draw done plainly in WebGPU.
+    `WebGPU against WebGL2 (the course page's twins): first frame ${ratio(first, 'webgpu', 'webgl2')}, frame time ` +
+    `${ratio(frame, 'webgpu', 'webgl2')}. The hand-written WebGPU page against the same WebGL2 page: ` +
+    `${ratio(first, 'handWebgpu', 'webgl2')} and ${ratio(frame, 'handWebgpu', 'webgl2')}.`,
     '',
   ];
   writeFileSync(path.join(ROOT, 'bench', 'WEBGPU.md'), lines.join('\n'));
