@@ -11,7 +11,7 @@ import {gzipSync} from 'node:zlib';
 const here = path.dirname(fileURLToPath(import.meta.url));
 const site = process.argv[2] || path.join(here, '..', 'build', 'web', 'site');
 const CODE = /\.(html|css|js|mjs|wasm|vert|frag|wgsl)$/;
-const TARGET_KB = 25, HTML_TARGET_KB = 8;  // issue 9's: the first frame's code, and the HTML on its own
+const TARGET_KB = 30, HTML_TARGET_KB = 8;  // issue 25's: the first frame's code, and the HTML on its own
 
 function files(dir) {
   return readdirSync(dir).flatMap((name) => {
@@ -31,11 +31,16 @@ if (!rows.length) {
 }
 const ON_DEMAND = new Set(['controls.js', 'shaders/envmap.vert', 'shaders/envmap.frag', 'shaders/prefilter.frag', 'editor.js', 'check.js', 'environment.js', 'envmap-environment.js', 'envmap-environment.wasm', 'webgpu.js',
                            'shaders/envmap.wgsl', 'constants.js', 'download.js', 'envmap-later.wasm',
-                           'shaders/mistakes.frag', ...[1, 2, 3, 4].map((n) => `shaders/lab/part${n}.frag`)]);
+                           'shaders/mistakes.frag', 'later.css', ...[1, 2, 3, 4].map((n) => `shaders/lab/part${n}.frag`)]);
+// envmap.frag's first-frame copies, one per part (shaders/first/PART/): the first frame loads the one
+// of its part, the page's own (index.html's "part") unless the address says another.
+const pagePart = /"part":(\d+)/.exec(readFileSync(path.join(site, 'index.html'), 'utf8'))?.[1];
+const otherPart = (name) => /^shaders\/first\/\d+\//.test(name) && !name.startsWith(`shaders/first/${pagePart}/`);
 const kb = (n) => (n / 1024).toFixed(1).padStart(6);
 const sum = (list) => list.reduce((total, row) => ({raw: total.raw + row.raw, gzip: total.gzip + row.gzip}), {raw: 0, gzip: 0});
 const later = rows.filter((row) => ON_DEMAND.has(row.name));
-const first = rows.filter((row) => !ON_DEMAND.has(row.name));
+const others = rows.filter((row) => otherPart(row.name));
+const first = rows.filter((row) => !ON_DEMAND.has(row.name) && !otherPart(row.name));
 console.log('file                      raw KB  gzip KB');
 for (const row of first) console.log(`${row.name.padEnd(24)} ${kb(row.raw)}   ${kb(row.gzip)}`);
 if (later.length) {
@@ -43,6 +48,10 @@ if (later.length) {
   for (const row of later) console.log(`${row.name.padEnd(24)} ${kb(row.raw)}   ${kb(row.gzip)}`);
   const extra = sum(later);
   console.log(`${'on demand, together'.padEnd(24)} ${kb(extra.raw)}   ${kb(extra.gzip)}`);
+}
+if (others.length) {
+  console.log(`in place of shaders/first/${pagePart}/envmap.frag, where the address asks for another part:`);
+  for (const row of others) console.log(`${row.name.padEnd(24)} ${kb(row.raw)}   ${kb(row.gzip)}`);
 }
 const html = first.filter((row) => row.name === 'index.html'), code = sum(first.filter((row) => row.name !== 'index.html'));
 const verdict = (bytes, target) => `target: at most ${target} KB gzip: ${bytes <= target * 1024 ? 'met' : 'MISSED'}`;
