@@ -43,18 +43,21 @@ void head_json() {
     std::printf("],\"part\":%d,\"parts\":%d}\n", int(kPagePart), kPartCount);
 }
 
-// The MODEs of shaders/envmap.frag that the first frame of `part` can draw: "PART MODE..." (the
-// background from part 2 on, and the sphere's own: part 4's without its normal map too).
-// web/assemble.mjs keeps only their code in that part's first-frame copy.
+// The MODEs of shaders/envmap.frag that the first frame of `part` can draw: "PART MODE...", those
+// of the draws describe_draw gives it, with its normal map and without (part 4 draws as part 3
+// until the map is in). web/assemble.mjs keeps only their code in that part's first-frame copy.
 int first_modes(int part) {
     if (part < 1 || part > kPartCount) return std::fprintf(stderr, "--first-modes: no part %d\n", part), 2;
     Frame frame;
     frame.part = Part(part);
+    int modes = 0;  // a bit per LookupMode
+    for (const bool has_normal_map : {true, false}) {
+        const DrawDescription description = describe_draw(frame, false, has_normal_map, ClipDepth::MinusOneToOne);
+        for (int i = 0; i < description.draw_count; ++i) modes |= 1 << int(description.draws[i].mode);
+    }
     std::printf("%d", part);
-    if (frame.part != Part::Sphere) std::printf(" %d", int(LookupMode::Background));
-    const LookupMode with = sphere_mode(frame, true), without = sphere_mode(frame, false);
-    std::printf(" %d", int(with));
-    if (without != with) std::printf(" %d", int(without));
+    for (int mode = 0; mode <= int(LookupMode::Glass); ++mode)
+        if (modes >> mode & 1) std::printf(" %d", mode);
     std::printf("\n");
     return 0;
 }
