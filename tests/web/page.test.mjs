@@ -325,6 +325,26 @@ describe('loading', {timeout: 4 * TIMEOUT}, () => {
     await page.close();
   });
 
+  // The first frame compiles envmap.frag's copy for its own part (shaders/first/PART/), which the
+  // head asks for from part=; C++ reads the address too, and where it is given twice takes the last.
+  test('the first frame fetches its own part\'s shader copy, also where part= is given twice', async () => {
+    const copies = (page) => page.requested.filter((url) => url.startsWith('/shaders/first/'));
+    const page = await open('?part=5&animate=0&size=64x64&cubemap=test-data/random-0');
+    assert.equal(await state(page), 'ready', await alertText(page));
+    assert.deepEqual(copies(page), ['/shaders/first/envmap.vert', '/shaders/first/5/envmap.frag']);
+    const twice = await open('?part=2&part=4&animate=0&size=64x64&cubemap=test-data/random-0');
+    assert.equal(await state(twice), 'ready', await alertText(twice));
+    assert.equal(await twice.evaluate(() => document.querySelector('.parts input:checked').value), '4');
+    assert.deepEqual(copies(twice), ['/shaders/first/envmap.vert', '/shaders/first/2/envmap.frag', '/shaders/first/4/envmap.frag'],
+                     'the vertex copy once; the fragment copy of part 4 after the head\'s guess of 2');
+    // Parts switched after the first frame build from the files themselves.
+    await twice.keyboard.press('5');
+    await twice.waitForFunction(() => document.querySelector('.parts input:checked').value === '5', null, {timeout: TIMEOUT});
+    assert.equal(await state(twice), 'ready', await alertText(twice));
+    assert.deepEqual([...page.errors, ...twice.errors], []);
+    await Promise.all([page.close(), twice.close()]);
+  });
+
   // envmap.wasm is in two (web/split.mjs): a call of a function that is in envmap-later.wasm,
   // made before that module has come in on its own, fetches it there and then and goes on.
   test('a function of envmap-later.wasm called before it is in is fetched then, and gives the same picture', async () => {
