@@ -37,22 +37,22 @@ try {
   const missing = (`${run.stdout}${run.stderr}`.match(/does not exist/g) || []).length;
   // A function renamed or gone since the list was made stays in the first module: the page works,
   // and tests/web/budget.test.mjs counts the bytes.
-  const moved = moveLaterText(path.join(path.dirname(wasmSplit), 'wasm-dis'), input, first, later);
   if (missing)
     console.log(`web/split.mjs: ${missing} of the ${names.length} names in ${path.basename(listFile)} are not in ` +
                 `${path.basename(input)}; they stay in ${path.basename(first)} (node bench/floor.mjs --write lists them again)`);
+  const moved = moveLaterText(path.join(path.dirname(wasmSplit), 'wasm-dis'), input, first, later);
   if (process.env.ENVMAP_SPLIT_VERBOSE) console.log(`web/split.mjs: ${moved} bytes of text moved to ${path.basename(later)}`);
 } finally {
   rmSync(scratch, {recursive: true, force: true});
 }
 
-// The sections of a module: {id, start (of the contents), end}.
+// The sections of a module: {id, start, end} of each one's contents.
 function sections(bytes) {
   const list = [];
   for (let at = 8; at < bytes.length;) {
     const id = bytes[at];
     const [size, start] = uleb(bytes, at + 1);
-    list.push({id, start, end: start + size, from: at});
+    list.push({id, start, end: start + size});
     at = start + size;
   }
   return list;

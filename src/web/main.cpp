@@ -132,7 +132,7 @@ enum class Says { NoSuchFace, Backend, NoPixels };
     return {};
 }
 // The budget's message for check_image (below), with the words for what the image needs.
-[[gnu::noinline, gnu::cold]] std::string over_budget(int kind, int width, int height, const std::string& name,
+[[gnu::noinline, gnu::cold]] std::string budget_message(int kind, int width, int height, const std::string& name,
                                                      std::uint64_t bytes) {
     const int side = std::max(width, height);
     const std::string what = kind ? size_text(width, height) + " needs" : "six faces of " + size_text(side, side) + " need";
@@ -211,7 +211,7 @@ std::string check_image(int kind, int width, int height, const std::string& name
     if (!fits) return fits.error();
     const int side = std::max(width, height);
     const std::uint64_t bytes = kind ? texture_bytes(width, height) : cube_map_bytes(side, bytes_per_texel);
-    if (!texture_budget_fits(bytes, page.claimed[!kind], page.limits)) return over_budget(kind, width, height, name, bytes);
+    if (!texture_budget_fits(bytes, page.claimed[!kind], page.limits)) return budget_message(kind, width, height, name, bytes);
     page.claimed[kind] = bytes;
     return {};
 }
