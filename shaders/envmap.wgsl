@@ -14,6 +14,9 @@ override MODE: i32 = MODE_NORMAL;
 // the tone map, the sRGB decoding and the debug view constants, as envmap.frag's PLAIN does, and
 // their branches fold away: SwiftShader runs a uniform's branches.
 override PLAIN: bool = false;
+// GLOSSY true (for the sphere of parts 3-5 with a roughness above 0) reads the lookups from the
+// environment prefiltered with the GGX lobe (shaders/prefilter.wgsl), as envmap.frag's GLOSSY.
+override GLOSSY: bool = false;
 
 const TONEMAP_NONE: i32 = 0;
 const TONEMAP_ACES: i32 = 1;
@@ -36,6 +39,7 @@ struct Uniforms {
     decode_srgb: i32,             // 1: an 8-bit environment tone mapped, each lookup decoded to linear first
     sphere_view: i32,             // VIEW_* of the sphere
     background_view: i32,         // VIEW_* of the background
+    glossy_lod: f32,              // under GLOSSY: roughness * (levels - 1), the glossy map's level
 }
 
 @group(0) @binding(0) var<uniform> u: Uniforms;
@@ -43,6 +47,8 @@ struct Uniforms {
 @group(0) @binding(2) var cube_map: texture_cube<f32>;
 @group(0) @binding(3) var normal_sampler: sampler;  // u repeats, v is clamped
 @group(0) @binding(4) var normal_map: texture_2d<f32>;  // linear data (never sRGB-decoded)
+@group(0) @binding(5) var glossy_sampler: sampler;  // trilinear
+@group(0) @binding(6) var glossy_map: texture_cube<f32>;  // mip level k prefiltered for roughness k / (levels - 1)
 
 struct Varyings {
     @builtin(position) clip: vec4<f32>,
@@ -115,9 +121,11 @@ fn seen(value: vec3<f32>, direction: vec3<f32>) -> vec3<f32> {
     return select(value / 12.92, pow((value + 0.055) / 1.055, vec3<f32>(2.4)), value >= vec3<f32>(0.04045));
 }
 
-// The colour the sphere sees in a direction. Sampled at level 0 or, with mipmaps, at the level
-// the footprint asks for: the sampler decides (web/webgpu.js).
+// The colour the sphere sees in a direction: the environment, or with roughness its GGX-blurred
+// copy. The environment is sampled at level 0 or, with mipmaps, at the level the footprint asks
+// for: the sampler decides (web/webgpu.js).
 fn environment(direction: vec3<f32>) -> vec3<f32> {
+    if (GLOSSY) { return seen(textureSampleLevel(glossy_map, glossy_sampler, direction, u.glossy_lod).rgb, direction); }
     return seen(textureSample(cube_map, cube_sampler, direction).rgb, direction);
 }
 

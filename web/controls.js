@@ -257,10 +257,6 @@ function change(name, value) {
   const error = call('envmap_change', name, String(value));
   const note = $('surface-note');
   note.textContent = error;
-  // Roughness needs the GGX prefilter, which WebGPU does not have yet: the mirror stays exact.
-  if (!error && BACKEND === 'webgpu' && Number(call('envmap_get', 'roughness')) > 0)
-    note.append('Roughness above 0 is not on WebGPU yet (it needs its own prefilter pass): the mirror stays exact here. ',
-                offerWebGL2('See it with WebGL2'));
   note.hidden = !note.textContent;
   return !error;
 }
@@ -540,7 +536,6 @@ export function start(shell) {
   setPart(W.envmap_part());
   setSubdivisions(W.envmap_subdivisions());
   showSurface();
-  if (BACKEND === 'webgpu') change('roughness', call('envmap_get', 'roughness'));  // says so if above 0
   showTone();
   $('animate').checked = !!W.envmap_animating();
   wireControls();

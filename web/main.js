@@ -498,7 +498,7 @@
   let gpuShader = null;
   async function startGpu(shader) {
     gpu = await (await import('./webgpu.js')).startPage({
-      W, heap, canvas, shader, kept: () => ({faces: keptFaces, normalMap}), failed: fail,
+      W, heap, canvas, shader, fetchText, kept: () => ({faces: keptFaces, normalMap}), failed: fail,
       lost: (reason, message) => {
         if (body.dataset.state === 'error') return false;
         body.dataset.state = 'restoring';
@@ -587,7 +587,7 @@
       shaderTexts = Promise.all([shaderTexts.then(([vertex]) => vertex), fetchText(`shaders/first/${W.envmap_part()}/envmap.frag`)]);
     const cubemap = given.has('cubemap') ? localPath(text(W.envmap_cubemap()), 'cubemap') : SITE.cubemap;
     const normalmap = given.has('normalmap') ? localPath(text(W.envmap_normalmap()), 'normalmap') : SITE.normalmap;
-    const prefilter = W.envmap_glossy() ? fetchText(SITE.prefilter) : null;
+    const prefilter = gl && W.envmap_glossy() ? fetchText(SITE.prefilter) : null;
 
     // Every request goes out before the context is made (which can take a while): the faces and
     // the normal map download and decode meanwhile, and the shaders compile as soon as both the

@@ -30,7 +30,7 @@ if (!rows.length) {
   process.exit(1);
 }
 const ON_DEMAND = new Set(['controls.js', 'shaders/envmap.vert', 'shaders/envmap.frag', 'shaders/prefilter.frag', 'editor.js', 'check.js', 'environment.js', 'envmap-environment.js', 'envmap-environment.wasm', 'webgpu.js',
-                           'shaders/envmap.wgsl', 'constants.js', 'download.js', 'envmap-later.wasm',
+                           'shaders/envmap.wgsl', 'shaders/prefilter.wgsl', 'constants.js', 'download.js', 'envmap-later.wasm',
                            'shaders/mistakes.frag', 'later.css', ...[1, 2, 3, 4].map((n) => `shaders/lab/part${n}.frag`)]);
 // envmap.frag's first-frame copies, one per part (shaders/first/PART/): the first frame loads the one
 // of its part, the page's own (index.html's "part") unless the address says another.

@@ -4,8 +4,11 @@
 // clip-space depth from 0 to 1) with shaders/envmap.wgsl. It owns every GPU object it makes; the
 // page keeps the decoded images, so that a lost device is rebuilt without a download.
 //
-// Not here yet (the page says so and offers WebGL2): roughness above 0 and shader editing, which
-// need their own prefilter passes (WebGPU has no generateMipmap).
+// Roughness above 0 reads a glossy cube map that shaders/prefilter.wgsl draws, level by level and
+// face by face, from the environment's mipmaps (box-filtered here: WebGPU has no generateMipmap),
+// fetched and built the first time a frame is glossy.
+//
+// Not here yet (the page says so and offers WebGL2): shader editing.
 
 // The renderer on a new device, or an Error that says why WebGPU cannot draw here, in a sentence a
 // student can act on. onLost(reason, message) hears of every loss of the device.
@@ -31,16 +34,18 @@ export async function startWebGPU(canvas, onLost) {
   return new GpuRenderer(canvas, device);
 }
 
-import {BINDING, DESCRIPTION, DRAW_CALL, MODE, MODE_COUNT, QUAD} from './constants.js';
+import {BINDING, DESCRIPTION, DRAW_CALL, GLOSSY, GLOSSY_LEVELS, MODE, MODE_COUNT, QUAD} from './constants.js';
+
+const PREFILTER = 'shaders/prefilter.wgsl';
 
 // The course page on WebGPU (web/main.js, backend=webgpu): the renderer on a device, made again
 // after a loss from what the page keeps (nothing is downloaded again), drawing each frame the core
 // describes (envmap_gpu_frame) with the sphere of its subdivision level. `page`: W (the wasm's
-// exports), heap(), canvas, shader ({path, text} of envmap.wgsl), kept() ({faces, normalMap}, the
-// decoded images), lost(reason, message) (false: the page has failed, do not restore) and
-// failed(message). Throws where the device or the shader cannot be made.
-export async function startPage({W, heap, canvas, shader, kept, lost, failed}) {
-  let gpu = null, meshLevel = -1;
+// exports), heap(), canvas, shader ({path, text} of envmap.wgsl), fetchText(path), kept() ({faces,
+// normalMap}, the decoded images), lost(reason, message) (false: the page has failed, do not
+// restore) and failed(message). Throws where the device or the shader cannot be made.
+export async function startPage({W, heap, canvas, shader, fetchText, kept, lost, failed}) {
+  let gpu = null, meshLevel = -1, prefilter = null, preparing = null;
   const describe = (at) => {
     const description = readDescription(heap(), at);
     if (description.subdivisions !== meshLevel) {
@@ -51,17 +56,37 @@ export async function startPage({W, heap, canvas, shader, kept, lost, failed}) {
     }
     return description;
   };
+  // The prefilter's pipeline on this device: prefilter.wgsl is fetched once, when a frame is first
+  // glossy (or at the start, if the first frame is).
+  const usePrefilter = async (renderer) => {
+    const {path, text} = await (prefilter ??= fetchText(PREFILTER));
+    const errors = await renderer.setPrefilter(path, text);
+    if (errors.length) throw new Error(errors.join('\n'));
+  };
   const start = async () => {
-    gpu = await startWebGPU(canvas, (reason, message) => {
+    const renderer = await startWebGPU(canvas, (reason, message) => {
       W.envmap_gpu_ready(0);
       if (lost(reason, message)) start().then(() => W.envmap_gpu_ready(1), (error) => failed(error.message));
     });
-    meshLevel = -1;
-    const errors = await gpu.setShader(shader.path, shader.text);
+    const errors = await renderer.setShader(shader.path, shader.text);
     if (errors.length) throw new Error(errors.join('\n'));
+    if (prefilter || W.envmap_glossy()) await usePrefilter(renderer);
     const {faces, normalMap} = kept();
-    if (faces) gpu.setCubeMap(faces);
-    if (normalMap) gpu.setNormalMap(normalMap);
+    if (faces) renderer.setCubeMap(faces);
+    if (normalMap) renderer.setNormalMap(normalMap);
+    gpu = renderer;
+    meshLevel = -1;
+  };
+  // A glossy frame before the prefilter is in is not drawn: once it is, the frame is drawn again
+  // (envmap_gpu_ready), unless the device was lost meanwhile (its restart draws it).
+  const prepare = (description) => {
+    if (gpu.canDraw(description)) return Promise.resolve();
+    return preparing ??= usePrefilter(gpu).finally(() => (preparing = null));
+  };
+  const drawLater = (description) => {
+    const renderer = gpu;
+    prepare(description).then(() => renderer === gpu && !renderer.lost && W.envmap_gpu_ready(1),
+                              (error) => renderer.lost || failed(error.message));
   };
   await start();
   return {
@@ -70,23 +95,27 @@ export async function startPage({W, heap, canvas, shader, kept, lost, failed}) {
     },
     setCubeMap: (faces) => gpu.setCubeMap(faces),
     setNormalMap: (image) => gpu.setNormalMap(image),
-    // Draws the frame when it has changed: 1, else 0.
+    // Draws the frame when it has changed and can be drawn now: 1, else 0.
     frame(time) {
       const at = W.envmap_gpu_frame(time);
       if (!at) return 0;
-      gpu.draw(describe(at));
+      const description = describe(at);
+      if (!gpu.canDraw(description)) return drawLater(description), 0;
+      gpu.draw(description);
       return 1;
     },
     // Draws the current frame and resolves once the GPU has finished it (bench/webgpu.mjs).
     async drawNow() {
-      const at = W.envmap_gpu_snapshot();
-      if (at) gpu.draw(describe(at));
+      let at = W.envmap_gpu_snapshot();
+      if (at) await prepare(describe(at));
+      if ((at = W.envmap_gpu_snapshot())) gpu.draw(describe(at));
       await gpu.device.queue.onSubmittedWorkDone();
     },
     // The current frame as ImageData, or null before it can be drawn.
     async snapshot() {
-      const at = W.envmap_gpu_snapshot();
-      return at ? gpu.snapshot(describe(at)) : null;
+      let at = W.envmap_gpu_snapshot();
+      if (at) await prepare(describe(at));
+      return (at = W.envmap_gpu_snapshot()) ? gpu.snapshot(describe(at)) : null;
     },
   };
 }
@@ -99,7 +128,7 @@ export function readDescription(heap, at) {
   const int = (offset) => new DataView(heap.buffer).getInt32(at + offset, true);
   const draws = Array.from({length: int(DESCRIPTION.drawCount)}, (_, i) => {
     const call = DESCRIPTION.draws + i * DRAW_CALL.bytes;
-    return {mode: int(call + DRAW_CALL.mode), plain: int(call + DRAW_CALL.plain)};
+    return {mode: int(call + DRAW_CALL.mode), plain: int(call + DRAW_CALL.plain), glossy: int(call + DRAW_CALL.glossy)};
   });
   const uniforms = at + DESCRIPTION.uniforms;
   return {
@@ -112,6 +141,7 @@ export function readDescription(heap, at) {
 class GpuRenderer {
   constructor(canvas, device) {
     this.device = device;
+    device.lost.then(() => (this.lost = true));
     this.context = canvas.getContext('webgpu');
     this.format = navigator.gpu.getPreferredCanvasFormat();
     this.context.configure({device, format: this.format, alphaMode: 'opaque'});
@@ -124,6 +154,8 @@ class GpuRenderer {
       {binding: BINDING.cube_map, visibility: GPUShaderStage.FRAGMENT, texture: {viewDimension: 'cube'}},
       {binding: BINDING.normal_sampler, visibility: GPUShaderStage.FRAGMENT, sampler: {}},
       {binding: BINDING.normal_map, visibility: GPUShaderStage.FRAGMENT, texture: {}},
+      {binding: BINDING.glossy_sampler, visibility: GPUShaderStage.FRAGMENT, sampler: {}},
+      {binding: BINDING.glossy_map, visibility: GPUShaderStage.FRAGMENT, texture: {viewDimension: 'cube'}},
     ]});
     // Linear filtering as the GL renderer's: level 0 only (the course), or trilinear with mipmaps.
     this.samplers = [
@@ -134,6 +166,9 @@ class GpuRenderer {
     // Until the normal map is in (only part 4 waits for it): a flat one, 1x1.
     this.normal = device.createTexture({size: [1, 1], format: FORMAT_8, usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST});
     device.queue.writeTexture({texture: this.normal}, new Uint8Array([128, 128, 255, 255]), {bytesPerRow: 4}, [1, 1]);
+    // Until a frame is glossy: a 1x1 cube that no pipeline of this frame reads.
+    this.glossy = device.createTexture({size: [1, 1, 6], format: FORMAT_HDR, usage: GPUTextureUsage.TEXTURE_BINDING});
+    this.glossyBuilt = false;
     this.pipelines = [];
     this.groups = [null, null];
   }
@@ -144,27 +179,34 @@ class GpuRenderer {
     return buffer;
   }
 
-  // Builds one PLAIN pipeline per MODE from the WGSL source (the course's own view; the others,
-  // with the tone map and debug views, are built the first time a frame needs them). Resolves to
-  // [] or the compiler's errors as "PATH:LINE:COLUMN: message" lines (getCompilationInfo), the
-  // pipelines staying as they were.
-  async setShader(path, code) {
+  // A module of `code`, or the compiler's errors as "PATH:LINE:COLUMN: message" lines
+  // (getCompilationInfo).
+  async compile(path, code) {
     const module = this.device.createShaderModule({code, label: path});
     const info = await module.getCompilationInfo();
     const errors = info.messages.filter((m) => m.type === 'error').map((m) => `${path}:${m.lineNum}:${m.linePos}: ${m.message}`);
-    if (errors.length) return errors;
+    return errors.length ? {errors} : {module};
+  }
+
+  // Builds one PLAIN pipeline per MODE from the WGSL source (the course's own view; the others,
+  // with the tone map, the debug views or GLOSSY, are built the first time a frame needs them).
+  // Resolves to [] or the compiler's errors, the pipelines staying as they were.
+  async setShader(path, code) {
+    const {module, errors} = await this.compile(path, code);
+    if (errors) return errors;
     const layout = this.device.createPipelineLayout({bindGroupLayouts: [this.layout]});
-    const describe = (mode, plain) => ({
+    const describe = (mode, plain, glossy = 0) => ({
       layout,
       vertex: {module, entryPoint: 'vertex_main', constants: {MODE: mode},
                buffers: [{arrayStride: 12, attributes: [{shaderLocation: 0, offset: 0, format: 'float32x3'}]}]},
-      fragment: {module, entryPoint: 'fragment_main', constants: {MODE: mode, PLAIN: plain}, targets: [{format: this.format}]},
+      fragment: {module, entryPoint: 'fragment_main', constants: {MODE: mode, PLAIN: plain, GLOSSY: glossy},
+                 targets: [{format: this.format}]},
       primitive: {topology: mode === MODE.BACKGROUND ? 'triangle-strip' : 'triangle-list', cullMode: 'back', frontFace: 'ccw'},
       depthStencil: {format: 'depth24plus', depthWriteEnabled: true, depthCompare: 'less'},
     });
     try {
       const plain = await Promise.all(Array.from({length: MODE_COUNT}, (_, mode) => this.device.createRenderPipelineAsync(describe(mode, 1))));
-      this.pipelines = [[], plain];  // [general ones, as they are needed; PLAIN ones]
+      this.pipelines = [[], plain, [], []];  // by plain + 2 glossy: only the PLAIN ones made now
       this.describePipeline = describe;
     } catch (error) {
       return [`${path}: ${error.message}`];
@@ -172,9 +214,30 @@ class GpuRenderer {
     return [];
   }
 
-  // The pipeline of a MODE, PLAIN (1) or not (0).
-  pipeline(mode, plain) {
-    return (this.pipelines[plain][mode] ??= this.device.createRenderPipeline(this.describePipeline(mode, plain)));
+  // The pipeline of a MODE, PLAIN (1) or not (0), GLOSSY (1) or not.
+  pipeline(mode, plain, glossy) {
+    return (this.pipelines[plain + 2 * glossy][mode] ??= this.device.createRenderPipeline(this.describePipeline(mode, plain, glossy)));
+  }
+
+  // The prefilter's pipeline from prefilter.wgsl: [] or the compiler's errors (as setShader's).
+  async setPrefilter(path, code) {
+    const {module, errors} = await this.compile(path, code);
+    if (errors) return errors;
+    try {
+      this.prefilter = await this.device.createRenderPipelineAsync({
+        layout: 'auto', vertex: {module, entryPoint: 'vertex_main'},
+        fragment: {module, entryPoint: 'fragment_main', targets: [{format: FORMAT_HDR}]},
+      });
+    } catch (error) {
+      return [`${path}: ${error.message}`];
+    }
+    this.glossyBuilt = false;
+    return [];
+  }
+
+  // Whether a description can be drawn now: a glossy one needs the prefilter's pipeline.
+  canDraw(description) {
+    return !!this.prefilter || !description.draws.some((call) => call.glossy);
   }
 
   // The six faces (GL order, oriented as for WebGL2): ImageBitmaps ({image}) or the environment
@@ -194,7 +257,7 @@ class GpuRenderer {
         this.device.queue.copyExternalImageToTexture({source: face.image}, {texture: this.cube, origin: [0, 0, layer]}, [size, size]);
       }
     });
-    this.mipmapped = false;
+    this.mipmapped = this.glossyBuilt = false;
     this.groups = [null, null];
   }
 
@@ -251,6 +314,49 @@ class GpuRenderer {
     this.mipmapped = true;
   }
 
+  // The glossy cube map (GLOSSY_LEVELS levels, GLOSSY.baseSize a side at level 0, in half floats):
+  // level k holds the environment prefiltered for roughness k / (levels - 1), drawn from its
+  // mipmaps face by face with GLOSSY.samples[k] samples per texel, as the GL renderer draws it.
+  buildGlossy() {
+    const device = this.device, source = this.cube.width;
+    if (!this.mipmapped) this.makeMipmaps();
+    if (this.glossy.width !== GLOSSY.baseSize) {
+      this.glossy.destroy();
+      this.glossy = device.createTexture({size: [GLOSSY.baseSize, GLOSSY.baseSize, 6], format: FORMAT_HDR, mipLevelCount: GLOSSY_LEVELS,
+                                          usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.RENDER_ATTACHMENT});
+    }
+    // prefilter.wgsl's struct Level for every level and face, 256 bytes apart (a uniform binding's offset alignment).
+    const STRIDE = 256, values = new ArrayBuffer(STRIDE * GLOSSY_LEVELS * 6);
+    for (let level = 0; level < GLOSSY_LEVELS; ++level) {
+      const size = GLOSSY.baseSize >> level;
+      for (let face = 0; face < 6; ++face) {
+        const at = STRIDE * (6 * level + face);
+        new Float32Array(values, at, 4).set([level / (GLOSSY_LEVELS - 1), source, Math.max(0, Math.log2(source / size)), size]);
+        new Uint32Array(values, at + 16, 2).set([GLOSSY.samples[level], face]);
+      }
+    }
+    const buffer = this.buffer(values, GPUBufferUsage.UNIFORM), environment = this.cube.createView({dimension: 'cube'});
+    const encoder = device.createCommandEncoder();
+    for (let level = 0; level < GLOSSY_LEVELS; ++level) {
+      for (let face = 0; face < 6; ++face) {
+        const view = this.glossy.createView({dimension: '2d', baseMipLevel: level, mipLevelCount: 1, baseArrayLayer: face, arrayLayerCount: 1});
+        const pass = encoder.beginRenderPass({colorAttachments: [{view, loadOp: 'clear', storeOp: 'store'}]});
+        pass.setPipeline(this.prefilter);
+        pass.setBindGroup(0, device.createBindGroup({layout: this.prefilter.getBindGroupLayout(0), entries: [
+          {binding: 0, resource: {buffer, offset: STRIDE * (6 * level + face), size: 32}},
+          {binding: 1, resource: this.samplers[1]},
+          {binding: 2, resource: environment},
+        ]}));
+        pass.draw(3);
+        pass.end();
+      }
+    }
+    device.queue.submit([encoder.finish()]);
+    buffer.destroy();  // once the queue is done with it
+    this.glossyBuilt = true;
+    this.groups = [null, null];
+  }
+
   group(mipmaps) {
     return this.groups[mipmaps] ??= this.device.createBindGroup({layout: this.layout, entries: [
       {binding: BINDING.u, resource: {buffer: this.uniforms}},
@@ -258,6 +364,8 @@ class GpuRenderer {
       {binding: BINDING.cube_map, resource: this.cube.createView({dimension: 'cube'})},
       {binding: BINDING.normal_sampler, resource: this.normalSampler},
       {binding: BINDING.normal_map, resource: this.normal.createView()},
+      {binding: BINDING.glossy_sampler, resource: this.samplers[1]},
+      {binding: BINDING.glossy_map, resource: this.glossy.createView({dimension: 'cube'})},
     ]});
   }
 
@@ -270,6 +378,7 @@ class GpuRenderer {
     }
     const mipmaps = description.mipmaps ? 1 : 0;
     if (mipmaps && !this.mipmapped) this.makeMipmaps();
+    if (!this.glossyBuilt && description.draws.some((call) => call.glossy)) this.buildGlossy();
     device.queue.writeBuffer(this.uniforms, 0, description.uniforms);
     const [r, g, b] = description.clear;
     const encoder = device.createCommandEncoder();
@@ -280,8 +389,8 @@ class GpuRenderer {
     pass.setViewport(0, 0, width, height, 0, 1);
     pass.setBindGroup(0, this.group(mipmaps));
     // The draws in the description's order: the sphere, then the background quad (in clip space).
-    for (const {mode, plain} of description.draws) {
-      pass.setPipeline(this.pipeline(mode, plain));
+    for (const {mode, plain, glossy} of description.draws) {
+      pass.setPipeline(this.pipeline(mode, plain, glossy));
       if (mode === MODE.BACKGROUND) {
         pass.setVertexBuffer(0, this.quad);
         pass.draw(4);

@@ -59,7 +59,7 @@ DrawDescription describe_draw(const Frame& frame, bool hdr_environment, bool has
     if (glossy(frame)) {
         sphere.glossy = 1;
         draw.roughness = frame.roughness;
-        draw.glossy_lod = frame.roughness * float(kGlossyLevels - 1);
+        u.glossy_lod = frame.roughness * float(kGlossyLevels - 1);
     }
     sphere.textures = texture_bit(sphere.glossy ? TextureUnit::Glossy : TextureUnit::CubeMap) |
                       (sphere.mode == LookupMode::BumpMirror ? texture_bit(TextureUnit::NormalMap) : 0);

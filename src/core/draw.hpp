@@ -35,7 +35,8 @@ struct DrawUniforms {
     std::int32_t decode_srgb = 0;    // 1: an 8-bit environment tone mapped, each lookup decoded first
     std::int32_t sphere_view = 0;    // View of the sphere's draw (uv only where the normal map is used)
     std::int32_t background_view = 0;  // View of the background's draw (never uv)
-    std::int32_t unused[3] = {0, 0, 0};
+    float glossy_lod = 0.0f;         // a glossy draw's level of the glossy map: roughness * (kGlossyLevels - 1)
+    std::int32_t unused[2] = {0, 0};
 };
 static_assert(sizeof(DrawUniforms) == 272, "the layout of envmap.wgsl's struct Uniforms");
 
@@ -45,7 +46,16 @@ constexpr std::int32_t texture_bit(TextureUnit unit) { return std::int32_t(1) <<
 
 // The glossy environment (roughness above 0 on parts 3-5): the cube map prefiltered with the GGX lobe
 // into kGlossyLevels mip levels, level k holding roughness k / (kGlossyLevels - 1).
+// Level 0 is kGlossyBaseSize texels a side, halved at each level. Every renderer draws it alike,
+// from the same sample pattern (shaders/prefilter.frag and its twin prefilter.wgsl).
 constexpr int kGlossyLevels = 7;
+constexpr int kGlossyBaseSize = 256;
+// Samples of the GGX lobe per texel, by level (level 0 is the mirror: one lookup). With filtered
+// importance sampling the narrow lobes need few; the wide ones need more (at r = 1, 64 samples
+// were 36 dB from the exact integral, 512 are 38-46 dB) and cost little, their levels being
+// small: the 128x128 faces of level 1 are most of the work. Measured on llvmpipe: 135 ms for all
+// levels from the default 512x512 sky, 145 ms from 1024x1024 faces.
+constexpr int kGlossySamples[kGlossyLevels] = {1, 64, 96, 128, 256, 512, 512};
 
 // The background quad of the slides: the whole NDC square, just in front of the far plane, as a
 // triangle strip of four corners (x, y, z).
@@ -58,7 +68,7 @@ struct DrawCall {
     // debug view), so that a renderer may draw it with those folded away (SwiftShader runs every
     // branch on a uniform).
     std::int32_t plain = 0;
-    // 1: the lookups read the glossy environment at DrawDescription::glossy_lod (a renderer that has
+    // 1: the lookups read the glossy environment at DrawUniforms::glossy_lod (a renderer that has
     // no glossy map yet draws the exact lookups).
     std::int32_t glossy = 0;
     std::int32_t textures = 0;  // texture_bit of each TextureUnit it samples
@@ -72,8 +82,7 @@ struct DrawDescription {
     std::int32_t mipmaps = 0;     // 1: trilinear filtering of the environment (its mipmaps made)
     std::int32_t draw_count = 0;  // the draws below that are drawn: 1 or 2
     float roughness = 0.0f;       // GGX roughness of the glossy draws (0: none is glossy)
-    float glossy_lod = 0.0f;      // roughness * (kGlossyLevels - 1): the glossy map's level
-    std::int32_t unused = 0;
+    std::int32_t unused[2] = {0, 0};
     DrawCall draws[2];            // [0] the sphere, [1] the background quad
     DrawUniforms uniforms;
 };

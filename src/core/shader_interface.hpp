@@ -54,6 +54,7 @@ inline constexpr UniformField kUniformFields[] = {
     {"decode_srgb", "i32", offsetof(DrawUniforms, decode_srgb)},
     {"sphere_view", "i32", offsetof(DrawUniforms, sphere_view)},
     {"background_view", "i32", offsetof(DrawUniforms, background_view)},
+    {"glossy_lod", "f32", offsetof(DrawUniforms, glossy_lod)},
 };
 
 // A GLSL uniform that the GL renderer (src/gl/renderer.cpp) sets, as the shader declares it.
@@ -86,7 +87,11 @@ struct WgslBinding {
 };
 inline constexpr WgslBinding kWgslBindings[] = {
     {"u", 0}, {"cube_sampler", 1}, {"cube_map", 2}, {"normal_sampler", 3}, {"normal_map", 4},
+    {"glossy_sampler", 5}, {"glossy_map", 6},
 };
+
+// The functions that prefilter.frag and its twin prefilter.wgsl both define.
+inline constexpr const char* kPrefilterHelpers[] = {"hammersley"};
 
 // The functions that envmap.frag and envmap.wgsl both define, by the same name.
 inline constexpr const char* kSharedHelpers[] = {

@@ -77,12 +77,6 @@ glm::mat4 face_matrix(int face) {
                      glm::vec4(a[2][0], a[2][1], a[2][2], 0));
 }
 
-// Samples of the GGX lobe per texel, by level (level 0 is the mirror: one lookup). With filtered
-// importance sampling the narrow lobes need few; the wide ones need more (at r = 1, 64 samples
-// were 36 dB from the exact integral, 512 are 38-46 dB) and cost little, their levels being
-// small: the 128x128 faces of level 1 are most of the work. Measured on llvmpipe: 135 ms for all
-// levels from the default 512x512 sky, 145 ms from 1024x1024 faces.
-constexpr int kGlossySamples[kGlossyLevels] = {1, 64, 96, 128, 256, 512, 512};
 
 std::string mode_label(int mode, bool glossy) {
     return std::string(" (MODE ") + char('0' + mode) + (glossy ? ", GLOSSY 1)" : ")");
@@ -504,7 +498,7 @@ void Renderer::draw(const DrawDescription& description) {
         glUniform1f(program.exposure, u.exposure);
         glUniform1i(program.decode_srgb, u.decode_srgb);
         glUniform1i(program.view, quad ? u.background_view : u.sphere_view);
-        if (glossy) glUniform1f(program.glossy_lod, description.glossy_lod);
+        if (glossy) glUniform1f(program.glossy_lod, description.uniforms.glossy_lod);
         if (mode == kModeGlass) {
             glUniform3fv(program.ior, 1, glm::value_ptr(u.ior));  // eta - S, eta, eta + S
             glUniform1f(program.fresnel, u.ior.w);

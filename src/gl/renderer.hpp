@@ -82,9 +82,8 @@ public:
     void draw(const DrawDescription& description);
 
     // The glossy cube map: the core's kGlossyLevels mip levels, level k holding roughness
-    // k / (kGlossyLevels - 1), kGlossyBaseSize texels a side at level 0 (halved at each level).
+    // k / (kGlossyLevels - 1), kGlossyBaseSize texels a side at level 0 (core/draw.hpp).
     // Half floats (RGBA16F, clamped to 65504) where the context renders to them, else RGBA8.
-    static constexpr int kGlossyBaseSize = 256;
     struct GlossyState {
         bool built = false;       // for the current cube map
         bool half_float = false;  // RGBA16F (else RGBA8)

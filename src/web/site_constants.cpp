@@ -79,12 +79,12 @@ void module() {
     std::printf("// DrawDescription's byte layout (core/draw.hpp): offsets of its fields, of each DrawCall's\n"
                 "// and of the uniforms' clear colour, in bytes.\n");
     std::printf("export const DESCRIPTION = {bytes: %zu, width: %zu, height: %zu, subdivisions: %zu, mipmaps: %zu, "
-                "drawCount: %zu, roughness: %zu, glossyLod: %zu, draws: %zu, uniforms: %zu, uniformBytes: %zu, "
+                "drawCount: %zu, roughness: %zu, draws: %zu, uniforms: %zu, uniformBytes: %zu, "
                 "clearColour: %zu};\n",
                 sizeof(DrawDescription), offsetof(DrawDescription, width), offsetof(DrawDescription, height),
                 offsetof(DrawDescription, subdivisions), offsetof(DrawDescription, mipmaps),
                 offsetof(DrawDescription, draw_count), offsetof(DrawDescription, roughness),
-                offsetof(DrawDescription, glossy_lod), offsetof(DrawDescription, draws),
+                offsetof(DrawDescription, draws),
                 offsetof(DrawDescription, uniforms), sizeof(DrawUniforms), offsetof(DrawUniforms, clear_colour));
     std::printf("export const DRAW_CALL = {bytes: %zu, mode: %zu, plain: %zu, glossy: %zu, textures: %zu};\n",
                 sizeof(DrawCall), offsetof(DrawCall, mode), offsetof(DrawCall, plain), offsetof(DrawCall, glossy),
@@ -103,6 +103,10 @@ void module() {
     for (std::size_t i = 0; i < std::size(kBackgroundQuad); ++i) std::printf("%s%g", i ? ", " : "", double(kBackgroundQuad[i]));
     std::printf("];\n");
     std::printf("export const GLOSSY_LEVELS = %d;\n", kGlossyLevels);
+    std::printf("// The glossy map's level 0 size and the GGX samples per texel of each level (core/draw.hpp).\n"
+                "export const GLOSSY = {baseSize: %d, samples: [", kGlossyBaseSize);
+    for (int level = 0; level < kGlossyLevels; ++level) std::printf("%s%d", level ? ", " : "", kGlossySamples[level]);
+    std::printf("]};\n");
     std::printf("// The levels the picture check draws the reference at too (core/compare.hpp).\nexport const FAIR_SUBDIVISIONS = [");
     for (std::size_t i = 0; i < std::size(kFairSubdivisions); ++i) std::printf("%s%d", i ? ", " : "", kFairSubdivisions[i]);
     std::printf("];\n");

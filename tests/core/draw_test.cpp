@@ -227,7 +227,7 @@ TEST(DescribeDraw, GlossyDrawsAndTheTexturesEachSamples) {
         const bool reflects = part == Part::Mirror || part == Part::BumpMirror || part == Part::Glass;
         DrawDescription d = describe_draw(frame, false, true, ClipDepth::MinusOneToOne);
         EXPECT_EQ(d.draws[kSphereDraw].glossy, reflects ? 1 : 0);
-        EXPECT_FLOAT_EQ(d.glossy_lod, reflects ? 0.5f * (kGlossyLevels - 1) : 0.0f);
+        EXPECT_FLOAT_EQ(d.uniforms.glossy_lod, reflects ? 0.5f * (kGlossyLevels - 1) : 0.0f);
         EXPECT_FLOAT_EQ(d.roughness, reflects ? 0.5f : 0.0f);
         EXPECT_EQ(d.draws[kSphereDraw].textures, (reflects ? glossy : cube) | (part == Part::BumpMirror ? normal : 0));
         EXPECT_EQ(d.draws[kBackgroundDraw].textures, cube);
@@ -272,6 +272,7 @@ TEST(DescribeDraw, ByteLayoutOfTheUniforms) {
     EXPECT_EQ(offsetof(DrawUniforms, decode_srgb), 248u);
     EXPECT_EQ(offsetof(DrawUniforms, sphere_view), 252u);
     EXPECT_EQ(offsetof(DrawUniforms, background_view), 256u);
+    EXPECT_EQ(offsetof(DrawUniforms, glossy_lod), 260u);
 }
 
 TEST(DescribeDraw, ByteLayoutOfTheDescription) {
@@ -282,7 +283,6 @@ TEST(DescribeDraw, ByteLayoutOfTheDescription) {
     EXPECT_EQ(offsetof(DrawDescription, mipmaps), 12u);
     EXPECT_EQ(offsetof(DrawDescription, draw_count), 16u);
     EXPECT_EQ(offsetof(DrawDescription, roughness), 20u);
-    EXPECT_EQ(offsetof(DrawDescription, glossy_lod), 24u);
     EXPECT_EQ(offsetof(DrawDescription, draws), 32u);
     EXPECT_EQ(sizeof(DrawCall), 16u);
     EXPECT_EQ(offsetof(DrawCall, mode), 0u);

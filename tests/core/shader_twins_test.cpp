@@ -1,5 +1,5 @@
-// The shader twins kept in step: shaders/envmap.vert, envmap.frag, prefilter.frag and envmap.wgsl
-// read as text and checked against the core's tables (core/shader_interface.hpp):
+// The shader twins kept in step: shaders/envmap.vert, envmap.frag, prefilter.frag, envmap.wgsl and
+// prefilter.wgsl read as text and checked against the core's tables (core/shader_interface.hpp):
 // - every MODE_*, TONEMAP_* and VIEW_* constant, in both languages, with the core's value, and none
 //   that the core does not have;
 // - envmap.wgsl's struct Uniforms: DrawUniforms's fields in order, with their types, at the byte
@@ -208,8 +208,10 @@ void check_part_markers(const std::string& file, const std::string& text, Proble
         if (!blocks[part]) problems.push_back(file + ": no block of part " + std::to_string(part) + " (\"// part " + std::to_string(part) + ": ...\")");
 }
 
-void check_helpers(const std::string& file, const std::string& text, bool wgsl, Problems& problems) {
-    for (const char* helper : kSharedHelpers) {
+template <std::size_t N>
+void check_helpers(const std::string& file, const std::string& text, bool wgsl, const char* const (&helpers)[N],
+                   Problems& problems) {
+    for (const char* helper : helpers) {
         const std::regex definition(wgsl ? "^fn " + std::string(helper) + "\\(" : "^\\w+ " + std::string(helper) + "\\(");
         const std::vector<std::string> lines = lines_of(text);
         if (std::none_of(lines.begin(), lines.end(), [&](const std::string& line) { return std::regex_search(line, definition); }))
@@ -218,9 +220,12 @@ void check_helpers(const std::string& file, const std::string& text, bool wgsl, 
 }
 
 struct Sources {
-    std::string vert, frag, prefilter, wgsl;
+    std::string vert, frag, prefilter, wgsl, prefilter_wgsl;
 };
-Sources the_files() { return {shader("envmap.vert"), shader("envmap.frag"), shader("prefilter.frag"), shader("envmap.wgsl")}; }
+Sources the_files() {
+    return {shader("envmap.vert"), shader("envmap.frag"), shader("prefilter.frag"), shader("envmap.wgsl"),
+            shader("prefilter.wgsl")};
+}
 
 Problems check_shaders(const Sources& s) {
     Problems problems;
@@ -233,8 +238,10 @@ Problems check_shaders(const Sources& s) {
     check_bindings("envmap.wgsl", s.wgsl, problems);
     check_part_markers("envmap.frag", s.frag, problems);
     check_part_markers("envmap.wgsl", s.wgsl, problems);
-    check_helpers("envmap.frag", s.frag, false, problems);
-    check_helpers("envmap.wgsl", s.wgsl, true, problems);
+    check_helpers("envmap.frag", s.frag, false, kSharedHelpers, problems);
+    check_helpers("envmap.wgsl", s.wgsl, true, kSharedHelpers, problems);
+    check_helpers("prefilter.frag", s.prefilter, false, kPrefilterHelpers, problems);
+    check_helpers("prefilter.wgsl", s.prefilter_wgsl, true, kPrefilterHelpers, problems);
     return problems;
 }
 
@@ -307,20 +314,22 @@ TEST(ShaderTwins, AReorderedOrRetypedUniformFieldIsNamed) {
     s.wgsl = drifted(s.wgsl, "    clear_colour: vec4<f32>,\n", "");
     problems = check_shaders(s);
     EXPECT_TRUE(named(problems, {"envmap.wgsl", "field 6 is exposure", "DrawUniforms's is clear_colour"})) << joined(problems);
-    EXPECT_TRUE(named(problems, {"envmap.wgsl", "no field background_view"})) << joined(problems);
+    EXPECT_TRUE(named(problems, {"envmap.wgsl", "no field glossy_lod"})) << joined(problems);
 }
 
 TEST(ShaderTwins, AMissingHelperOrUniformOrAMovedBindingIsNamed) {
     Sources s = the_files();
     s.wgsl = drifted(s.wgsl, "fn schlick(", "fn schlick_approximation(");
     s.prefilter = drifted(s.prefilter, "uniform int u_samples;", "uniform int u_sample_count;");
-    s.wgsl = drifted(s.wgsl, "@binding(4) var normal_map", "@binding(5) var normal_map");
+    s.wgsl = drifted(s.wgsl, "@binding(4) var normal_map", "@binding(7) var normal_map");
+    s.prefilter_wgsl = drifted(s.prefilter_wgsl, "fn hammersley(", "fn hammersley_point(");
     const Problems problems = check_shaders(s);
-    EXPECT_TRUE(named(problems, {"envmap.wgsl", "binding normal_map is @binding(5)", "core's is @binding(4)"})) << joined(problems);
+    EXPECT_TRUE(named(problems, {"envmap.wgsl", "binding normal_map is @binding(7)", "core's is @binding(4)"})) << joined(problems);
+    EXPECT_TRUE(named(problems, {"prefilter.wgsl", "helper hammersley "})) << joined(problems);
     EXPECT_TRUE(named(problems, {"envmap.wgsl", "helper schlick "})) << joined(problems);
     EXPECT_TRUE(named(problems, {"prefilter.frag", "uniform u_samples (int) is not declared"})) << joined(problems);
     EXPECT_TRUE(named(problems, {"prefilter.frag", "uniform u_sample_count is declared"})) << joined(problems);
-    EXPECT_EQ(problems.size(), 4u) << joined(problems);
+    EXPECT_EQ(problems.size(), 5u) << joined(problems);
 }
 
 TEST(ShaderTwins, APartMarkerLostIsNamed) {

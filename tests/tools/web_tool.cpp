@@ -23,7 +23,9 @@
 //       --eye, --size, ... as envmap-render takes them) give, with the cube map as written by
 //       `cubemap` (regenerated from the seed, not read back), and the PSNR of the browser render
 //       against it and against the native render, over the reference's mask (away from
-//       silhouettes and face edges). Prints one line of JSON:
+//       silhouettes and face edges). Part 3 with a --roughness above 0 is compared with the
+//       brute-force GGX integral (reference::render_glossy_mirror) at every other pixel; the
+//       other glossy parts with the native render alone. Prints one line of JSON:
 //       {"browser_vs_reference": dB, "browser_vs_native": dB, "native_vs_reference": dB,
 //        "browser_vs_native_plain": dB, "compared": fraction}   (identical images give 999)
 //       --panorama on|hdr takes as the cube map the function that `environment --kind panorama`
@@ -337,7 +339,12 @@ int compare(const Options& options) {
                 face.half[i] = glm::packHalf1x16(i % 4 == 3 ? 1.0f : linear(face.rgba[i]));
             face.rgba.clear();
         }
-    const reference::Picture expected = reference::render(frame, cube, normal_map);
+    // Part 3 with a roughness: the brute-force GGX integral at every other pixel (the reference
+    // models no other glossy part).
+    const bool glossy_mirror = frame.part == Part::Mirror && frame.roughness > 0.0f;
+    const reference::Picture expected =
+        glossy_mirror ? reference::render_glossy_mirror(frame, reference::GgxIntegral(cube, 2 * cube.size()), 2)
+                      : reference::render(frame, cube, normal_map);
     auto db = [](double value) { return std::isinf(value) ? 999.0 : value; };
     const double browser_reference = db(test::psnr(*browser, expected.nearest_allowed(*browser), expected.mask));
     const double native_reference = db(test::psnr(*native, expected.nearest_allowed(*native), expected.mask));

@@ -72,6 +72,10 @@ before(async () => {
     tool('cubemap', '--out', path.join(data, `random-${layout}`), '--layout', `${layout}`,
          '--face-size', `${FACE_SIZE}`, '--seed', `${100 + layout}`);
   tool('normalmap', '--out', path.join(data, 'normal.png'), '--seed', '7');
+  // For roughness against the GGX integral: 64x64 faces (16 are too coarse for a lobe of r = 0.25,
+  // as the native render tests found), 8-bit and HDR.
+  tool('cubemap', '--out', path.join(data, 'glossy-64'), '--layout', '0', '--face-size', '64', '--seed', '601');
+  tool('cubemap', '--out', path.join(data, 'glossy-64-hdr'), '--layout', '0', '--face-size', '64', '--seed', '602', '--hdr', 'on');
   // Broken cube maps.
   tool('cubemap', '--out', path.join(data, 'missing'), '--layout', '0', '--face-size', '16', '--seed', '1');
   unlinkSync(path.join(data, 'missing', 'negy.png'));
@@ -1588,6 +1592,51 @@ describe('the WebGPU twin (backend=webgpu)', {timeout: 30 * TIMEOUT}, () => {
     });
   }
 
+  // Roughness: the glossy map that prefilter.wgsl draws against WebGL2's (prefilter.frag), on the
+  // three parts that reflect, from an 8-bit and an HDR environment; part 3 against the CPU
+  // reference's brute-force GGX integral too, as the native render tests have it. Each page is
+  // opened once and its roughness slider moved, as a student would.
+  const GLOSSY_PSNR = 35;
+  for (const hdr of [false, true]) {
+    for (const part of [3, 4, 5]) {
+      test(`roughness 0.25, 0.5 and 1 on part ${part}, ${hdr ? 'HDR' : '8-bit'}: WebGPU's glossy map is WebGL2's`, async () => {
+        const cubemap = hdr ? 'glossy-64-hdr' : 'glossy-64', seed = hdr ? 602 : 601;
+        const settings = {...scene, part, eye: '1.6,0.9,2.2', roughness: '0.25'};
+        const pages = {};
+        for (const backend of ['webgpu', 'webgl2']) {
+          pages[backend] = await open(`?${new URLSearchParams({...settings, cubemap: `test-data/${cubemap}`, backend})}`, {in: gpuBrowser});
+          assert.equal(await state(pages[backend]), 'ready', await alertText(pages[backend]));
+          await pages[backend].waitForFunction(() => document.body.dataset.controls === 'ready', null, {timeout: TIMEOUT});
+        }
+        for (const roughness of ['0.25', '0.5', '1']) {
+          const name = `webgpu-glossy-part${part}-${cubemap}-r${roughness}`, png = {};
+          for (const [backend, page] of Object.entries(pages)) {
+            await page.locator('#roughness').fill(roughness);
+            assert.equal(await page.locator('#roughness-out').textContent(), Number(roughness).toFixed(2));
+            png[backend] = path.join(out, `${name}-${backend}.png`);
+            writeFileSync(png[backend], await snapshot(page));
+          }
+          const args = Object.entries({...settings, roughness}).filter(([k]) => k !== 'animate' && k !== 'normalmap')
+            .map(([k, v]) => `--${k}=${v}`);
+          const result = JSON.parse(tool('compare', '--browser', png.webgpu, '--native', png.webgl2, '--face-size', '64',
+                                         '--seed', `${seed}`, '--hdr', hdr ? 'on' : 'off', '--normalmap', path.join(data, 'normal.png'),
+                                         '--dump', path.join(out, name), ...args));
+          console.log(`# ${name}: ${JSON.stringify(result)} (browser: WebGPU, native: WebGL2)`);
+          assert.ok(result.compared > 0.05, `the mask leaves too little to compare: ${result.compared}`);
+          assert.ok(result.browser_vs_native_plain >= MIN_PSNR, `r ${roughness}: WebGPU vs WebGL2: ${result.browser_vs_native_plain} dB`);
+          if (part === 3) {
+            assert.ok(result.browser_vs_reference >= GLOSSY_PSNR, `r ${roughness}: WebGPU vs the GGX integral: ${result.browser_vs_reference} dB`);
+            assert.ok(result.native_vs_reference >= GLOSSY_PSNR, `r ${roughness}: WebGL2 vs the GGX integral: ${result.native_vs_reference} dB`);
+          }
+        }
+        for (const page of Object.values(pages)) {
+          assert.deepEqual(page.errors, []);
+          await page.close();
+        }
+      });
+    }
+  }
+
   test('a lost device (device.destroy()) comes back with the same picture, without downloading anything', async () => {
     const page = await open(`?${new URLSearchParams({...scene, part: 4, cubemap: 'test-data/random-0', backend: 'webgpu'})}`,
                             {in: gpuBrowser});
@@ -1604,6 +1653,43 @@ describe('the WebGPU twin (backend=webgpu)', {timeout: 30 * TIMEOUT}, () => {
       assert.ok((await snapshot(page)).equals(before), `round ${round}: the same picture`);
     }
     assert.deepEqual(page.requested.slice(fetched).filter((url) => !url.endsWith('.js')), [], 'nothing downloaded again');
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
+  test('a device lost while the prefilter loads, and after the glossy map is made, comes back with the same picture', async () => {
+    const settings = {...scene, part: 3, eye: '1.6,0.9,2.2', cubemap: 'test-data/glossy-64', backend: 'webgpu'};
+    const fresh = await open(`?${new URLSearchParams({...settings, roughness: '0.5'})}`, {in: gpuBrowser});
+    assert.equal(await state(fresh), 'ready', await alertText(fresh));
+    const expected = await snapshot(fresh);
+    await fresh.close();
+
+    // The mirror first; roughness 0.5 fetches prefilter.wgsl, and the device goes while it is on its way.
+    let lostDuringFetch;
+    const lost = new Promise((resolve) => (lostDuringFetch = resolve));
+    const page = await open(`?${new URLSearchParams({...settings, roughness: '0'})}`, {
+      in: gpuBrowser,
+      setup: (p) => p.route('**/shaders/prefilter.wgsl', async (route) => {
+        await p.evaluate(() => window.envmap.device().destroy());
+        await p.waitForFunction(() => document.body.dataset.state === 'restoring', null, {timeout: TIMEOUT});
+        lostDuringFetch();
+        await route.continue();
+      }),
+    });
+    assert.equal(await state(page), 'ready', await alertText(page));
+    await page.waitForFunction(() => document.body.dataset.controls === 'ready', null, {timeout: TIMEOUT});
+    await page.locator('#roughness').fill('0.5');
+    await lost;  // the device was lost while prefilter.wgsl loaded
+    await page.waitForFunction(() => document.body.dataset.state !== 'restoring', null, {timeout: TIMEOUT});
+    assert.equal(await state(page), 'ready', await alertText(page));
+    assert.ok((await snapshot(page)).equals(expected), 'the glossy picture after the loss');
+    // Lost again with the glossy map made: the new device makes it again.
+    await page.evaluate(() => window.envmap.device().destroy());
+    await page.waitForFunction(() => document.body.dataset.state === 'restoring', null, {timeout: TIMEOUT});
+    await page.waitForFunction(() => document.body.dataset.state !== 'restoring', null, {timeout: TIMEOUT});
+    assert.equal(await state(page), 'ready', await alertText(page));
+    assert.ok((await snapshot(page)).equals(expected), 'the glossy picture after the second loss');
+    assert.equal(page.requested.filter((url) => url.endsWith('/shaders/prefilter.wgsl')).length, 1, 'prefilter.wgsl fetched once');
     assert.deepEqual(page.errors, []);
     await page.close();
   });
@@ -1657,7 +1743,7 @@ describe('the WebGPU twin (backend=webgpu)', {timeout: 30 * TIMEOUT}, () => {
     await withAdapter.close();
   });
 
-  test('a WGSL error is shown at its line; roughness and the editor say they are WebGL2\'s, and offer it', async () => {
+  test('a WGSL error is shown at its line; the editor says it is WebGL2\'s, and offers it', async () => {
     const wgsl = readFileSync(path.join(SITE, 'shaders', 'envmap.wgsl'), 'utf8');
     const lines = wgsl.split('\n'), line = lines.findIndex((text) => text.includes('let a = -1.0 / (1.0 + abs(n.z));')) + 1;
     assert.ok(line > 0);
@@ -1672,8 +1758,7 @@ describe('the WebGPU twin (backend=webgpu)', {timeout: 30 * TIMEOUT}, () => {
 
     const rough = await open(`?${new URLSearchParams({...scene, part: 3, roughness: '0.5', backend: 'webgpu'})}`, {in: gpuBrowser});
     assert.equal(await state(rough), 'ready', await alertText(rough));
-    assert.match(await rough.locator('#surface-note').textContent(), /Roughness above 0 is not on WebGPU yet/);
-    assert.match(await rough.locator('#surface-note a.offer').getAttribute('href'), /backend=webgl2/);
+    assert.ok(await rough.locator('#surface-note').isHidden(), 'roughness is drawn here: nothing to say');
     await rough.locator('details[data-source="3"] summary').click();
     await rough.waitForFunction(() => document.querySelector('details[data-source="3"] .note'), null, {timeout: TIMEOUT});
     assert.match(await rough.locator('details[data-source="3"] .note').textContent(), /Editing the shader is not on WebGPU yet/);
