@@ -47,28 +47,30 @@ function upsideDown(image) {
 // "likely mistake: none known". The variants of a view are drawn once (`variants`).
 let mistakesShader = null, variants = {key: null, pictures: []};
 export async function likelyMistake(page, picture, width, height, view, name, best) {
-  const {call, invoke, pixels, fetchText, hooks, environment} = page;
-  hooks.upsideDown ??= upsideDown;
-  mistakesShader ??= fetchText('shaders/mistakes.frag').then(({text}) => call('envmap_set_mistakes_shader', text))
-    .catch((error) => {
-      mistakesShader = null;  // asked for again by the next check
-      throw error;
-    });
-  await mistakesShader;
+  const {call, invoke, renderMistake, fetchText, hooks, environment} = page;
+  if (!page.gpu) {  // WebGL2: mistakes.frag, for C++'s renderers (web/webgpu.js fetches mistakes.wgsl itself)
+    hooks.upsideDown ??= upsideDown;
+    mistakesShader ??= fetchText('shaders/mistakes.frag').then(({text}) => call('envmap_set_mistakes_shader', text))
+      .catch((error) => {
+        mistakesShader = null;  // asked for again by the next check
+        throw error;
+      });
+    await mistakesShader;
+  }
   const key = `${view} ${width}x${height}`;
   if (variants.key !== key || variants.faces !== page.faces()) {
     const pictures = [];
     for (let i = 0; ; ++i) {
-      const drawn = call('envmap_render_mistake', i, width, height);
+      const drawn = await renderMistake(i, width, height);
       if (drawn === 'end') break;
       if (drawn === 'skip') continue;
-      if (drawn) throw new Error(drawn);
-      pictures.push({index: i, pixels: pixels(width, height)});
+      if (typeof drawn === 'string') throw new Error(drawn);
+      pictures.push({index: i, pixels: drawn});
     }
     variants = {key, faces: page.faces(), pictures};
   }
   const {comparePictures, mistakeLine} = await environment();
-  call('envmap_render_mistake', -1, width, height);  // a new set of scores
+  await renderMistake(-1, width, height);  // a new set of scores
   for (const {index, pixels: variant} of variants.pictures)
     invoke('envmap_score_mistake', index, (await comparePictures(variant, picture, width, height, view, name)).psnr);
   const [id = '', db] = call('envmap_likely_mistake', best.psnr, best.threshold).split(' ');
@@ -95,7 +97,7 @@ export async function checkPicture(file, page) {
     throw new Error(`${name}: not a picture this browser can read (a PNG or JPEG screenshot of your canvas)`);
   }
   const {width, height} = bitmap;
-  const reference = renderView(width, height, 0);
+  const reference = await renderView(width, height, 0);
   if (typeof reference === 'string') throw new Error(/^\d/.test(reference) ? `${name}: ${reference}` : reference);
   const scratch = new OffscreenCanvas(width, height).getContext('2d', {willReadFrequently: true});
   scratch.drawImage(bitmap, 0, 0);
@@ -109,7 +111,7 @@ export async function checkPicture(file, page) {
   const current = Number(call('envmap_get', 'subdivisions'));
   for (const level of FAIR_SUBDIVISIONS) {
     if (best.matches || level === current) continue;
-    const other = renderView(width, height, 0, level);
+    const other = await renderView(width, height, 0, level);
     if (typeof other === 'string') break;
     const closer = await comparePictures(other, yours.data, width, height, view, name);
     if (closer.psnr > best.psnr) best = {...closer, reference: other, level};

@@ -10,11 +10,18 @@ const body = document.body;
 const sentence = (words) => words.charAt(0).toUpperCase() + words.slice(1);
 
 // The current view at `width` x `height` drawn offscreen, by the files' program (`edited` 0) or the
-// reader's edited one (1), its sphere at `subdivisions` (the view's when not given): RGBA, top row
-// first, or the reason it cannot be drawn.
-function renderView(width, height, edited, subdivisions = -1) {
+// reader's edited one (1), its sphere at `subdivisions` (the view's when not given): a promise of
+// RGBA, top row first, or of the reason it cannot be drawn. WebGL2's C++ renderer or WebGPU's.
+async function renderView(width, height, edited, subdivisions = -1) {
+  if (page.gpu()) return page.gpu().renderView(width, height, edited, subdivisions);
   const error = call('envmap_render_view', width, height, edited, subdivisions);
   return error || pixels(width, height);
+}
+// Variant `index` of the view's named mistakes at `width` x `height` (-1: a new set of scores): a
+// promise of RGBA, or of "end", "skip" or why it cannot be drawn.
+async function renderMistake(index, width, height) {
+  if (page.gpu()) return page.gpu().renderMistake(index, width, height);
+  return call('envmap_render_mistake', index, width, height) || (index < 0 ? '' : pixels(width, height));
 }
 // The picture C++ drew last offscreen (envmap_pixels): RGBA, top row first.
 function pixels(width, height) {
@@ -22,7 +29,7 @@ function pixels(width, height) {
   return page.heap().slice(at, at + width * height * 4);
 }
 // What web/check.js needs of the page to check a picture and name its likely mistake.
-const checking = () => ({renderView, pixels, environment, call, invoke: page.invoke, fetchText: page.fetchText,
+const checking = () => ({renderView, renderMistake, gpu: page.gpu(), environment, call, invoke: page.invoke, fetchText: page.fetchText,
                          hooks, faces: page.faces, $});
 
 // Files the reader dropped or chose: six faces (matched by the layouts' names), a folder of them,
@@ -120,7 +127,7 @@ function editButtons(part, path, original, listing, title) {
       // The live check: this view by the edited program against the file's, as a heat map.
       compare: async () => {
         const width = W.envmap_width(), height = W.envmap_height();
-        const views = [0, 1].map((edited) => renderView(width, height, edited));
+        const views = [await renderView(width, height, 0), await renderView(width, height, 1)];
         const error = views.find((view) => typeof view === 'string');
         if (error) return {error};
         const {comparePictures} = await environment();
@@ -367,13 +374,6 @@ function wireCheck() {
     if (!file) return;
     holdStill();
     $('check-verdict').hidden = true;
-    if (BACKEND === 'webgpu') {  // the reference is drawn offscreen by the GL renderer
-      const verdict = $('check-verdict');
-      verdict.replaceChildren('The check draws its reference with WebGL2. ', offerWebGL2('Check it with WebGL2'));
-      verdict.className = 'verdict';
-      verdict.hidden = false;
-      return;
-    }
     import('./check.js').then(({checkPicture}) => checkPicture(file, checking())).catch((error) => {
       const verdict = $('check-verdict');
       verdict.textContent = error.message;

@@ -498,7 +498,7 @@
   let gpuShader = null;
   async function startGpu(shader) {
     gpu = await (await import('./webgpu.js')).startPage({
-      W, heap, canvas, shader, fetchText, kept: () => ({faces: keptFaces, normalMap}), failed: fail,
+      W, call, heap, canvas, shader, fetchText, kept: () => ({faces: keptFaces, normalMap}), failed: fail,
       lost: (reason, message) => {
         if (body.dataset.state === 'error') return false;
         body.dataset.state = 'restoring';

@@ -44,8 +44,8 @@ const PREFILTER = 'shaders/prefilter.wgsl';
 // exports), heap(), canvas, shader ({path, text} of envmap.wgsl), fetchText(path), kept() ({faces,
 // normalMap}, the decoded images), lost(reason, message) (false: the page has failed, do not
 // restore) and failed(message). Throws where the device or the shader cannot be made.
-export async function startPage({W, heap, canvas, shader, fetchText, kept, lost, failed}) {
-  let gpu = null, meshLevel = -1, prefilter = null, preparing = null;
+export async function startPage({W, call, heap, canvas, shader, fetchText, kept, lost, failed}) {
+  let gpu = null, meshLevel = -1, prefilter = null, preparing = null, mistakes = null;
   const describe = (at) => {
     const description = readDescription(heap(), at);
     if (description.subdivisions !== meshLevel) {
@@ -88,6 +88,26 @@ export async function startPage({W, heap, canvas, shader, fetchText, kept, lost,
     prepare(description).then(() => renderer === gpu && !renderer.lost && W.envmap_gpu_ready(1),
                               (error) => renderer.lost || failed(error.message));
   };
+  // What renderView and renderMistake draw, as the core describes it (envmap_gpu_describe_offscreen):
+  // RGBA bytes, top row first, or what the core says.
+  const offscreen = async (index, width, height, edited, subdivisions = -1) => {
+    const said = call('envmap_gpu_describe_offscreen', index, width, height, edited, gpu.edited?.has(W.envmap_part()) ? 1 : 0, subdivisions);
+    if (said) return said;
+    const [at, MISTAKE, flipFaces, flipPicture, ...source] = new Int32Array(heap().buffer, W.envmap_gpu_offscreen(), 10);
+    const description = describe(at), drawn = {};
+    if (edited) drawn.program = gpu.edited.get(W.envmap_part());
+    if (MISTAKE) {
+      mistakes ??= fetchText('shaders/mistakes.wgsl').catch((error) => ((mistakes = null), Promise.reject(error)));
+      drawn.program = await gpu.mistakeProgram(MISTAKE, shader, await mistakes);
+    }
+    if (flipFaces || source.some((from, face) => from !== face)) drawn.cube = gpu.variantCube(kept().faces, source, !!flipFaces);
+    await prepare(description);
+    const pixels = (await gpu.snapshot(description, drawn)).data, row = width * 4;
+    if (!flipPicture) return pixels;
+    const flipped = new Uint8ClampedArray(pixels.length);
+    for (let y = 0; y < height; ++y) flipped.set(pixels.subarray(y * row, (y + 1) * row), (height - 1 - y) * row);
+    return flipped;
+  };
   await start();
   return {
     get device() {
@@ -111,6 +131,14 @@ export async function startPage({W, heap, canvas, shader, fetchText, kept, lost,
       if ((at = W.envmap_gpu_snapshot())) gpu.draw(describe(at));
       await gpu.device.queue.onSubmittedWorkDone();
     },
+    // The picture check and the editor's live check (web/check.js, web/controls.js): the view at
+    // width x height by the files' program (`edited` 0) or the reader's (1), its sphere at
+    // `subdivisions` (the view's if not a level), as RGBA bytes, top row first; or why not.
+    renderView: (width, height, edited, subdivisions = -1) => offscreen(-1, width, height, edited, subdivisions),
+    // Variant `index` of the part's named mistakes (core/mistakes.hpp), drawn as the core says
+    // (envmap_gpu_mistake): RGBA bytes, or "end", "skip" or why not. -1: a new set of scores.
+    renderMistake: (index, width, height) => (index < 0 ? call('envmap_render_mistake', -1, width, height)
+                                                         : offscreen(index, width, height, 0)),
     // The current frame as ImageData, or null before it can be drawn.
     async snapshot() {
       let at = W.envmap_gpu_snapshot();
@@ -169,7 +197,6 @@ class GpuRenderer {
     // Until a frame is glossy: a 1x1 cube that no pipeline of this frame reads.
     this.glossy = device.createTexture({size: [1, 1, 6], format: FORMAT_HDR, usage: GPUTextureUsage.TEXTURE_BINDING});
     this.glossyBuilt = false;
-    this.pipelines = [];
     this.groups = [null, null];
   }
 
@@ -188,35 +215,66 @@ class GpuRenderer {
     return errors.length ? {errors} : {module};
   }
 
-  // Builds one PLAIN pipeline per MODE from the WGSL source (the course's own view; the others,
-  // with the tone map, the debug views or GLOSSY, are built the first time a frame needs them).
-  // Resolves to [] or the compiler's errors, the pipelines staying as they were.
-  async setShader(path, code) {
-    const {module, errors} = await this.compile(path, code);
-    if (errors) return errors;
-    const layout = this.device.createPipelineLayout({bindGroupLayouts: [this.layout]});
-    const describe = (mode, plain, glossy = 0) => ({
+  // A program: the pipelines of a module's fragment entry point (with its own override constants,
+  // beside MODE, PLAIN and GLOSSY), one per draw kind, made the first time a frame draws it;
+  // warm(kinds) makes some at once, asynchronously, and resolves to [] or why they cannot be made.
+  program(module, path, entryPoint = 'fragment_main', constants = {}) {
+    const layout = this.pipelineLayout ??= this.device.createPipelineLayout({bindGroupLayouts: [this.layout]});
+    const describe = (mode, plain, glossy) => ({
       layout,
       vertex: {module, entryPoint: 'vertex_main', constants: {MODE: mode},
                buffers: [{arrayStride: 12, attributes: [{shaderLocation: 0, offset: 0, format: 'float32x3'}]}]},
-      fragment: {module, entryPoint: 'fragment_main', constants: {MODE: mode, PLAIN: plain, GLOSSY: glossy},
+      fragment: {module, entryPoint, constants: {...constants, MODE: mode, PLAIN: plain, GLOSSY: glossy},
                  targets: [{format: this.format}]},
       primitive: {topology: mode === MODE.BACKGROUND ? 'triangle-strip' : 'triangle-list', cullMode: 'back', frontFace: 'ccw'},
       depthStencil: {format: 'depth24plus', depthWriteEnabled: true, depthCompare: 'less'},
     });
-    try {
-      const plain = await Promise.all(Array.from({length: MODE_COUNT}, (_, mode) => this.device.createRenderPipelineAsync(describe(mode, 1))));
-      this.pipelines = [[], plain, [], []];  // by plain + 2 glossy: only the PLAIN ones made now
-      this.describePipeline = describe;
-    } catch (error) {
-      return [`${path}: ${error.message}`];
-    }
+    const made = new Map(), key = ({mode, plain, glossy}) => mode + 8 * plain + 16 * glossy;
+    return {
+      pipeline: (draw) => made.get(key(draw)) ?? made.set(key(draw), this.device.createRenderPipeline(describe(draw.mode, draw.plain, draw.glossy))).get(key(draw)),
+      warm: (kinds) => Promise.all(kinds.map(async (draw) => {
+        if (!made.has(key(draw))) made.set(key(draw), await this.device.createRenderPipelineAsync(describe(draw.mode, draw.plain, draw.glossy)));
+      })).then(() => [], (error) => [`${path}: ${error.message}`]),
+    };
+  }
+
+  // The files' program from the WGSL source, with one PLAIN pipeline per MODE made now (the
+  // course's own view; the others, with the tone map, the debug views or GLOSSY, are made the first
+  // time a frame needs them). Resolves to [] or the compiler's errors, the program staying as it was.
+  async setShader(path, code) {
+    const {module, errors} = await this.compile(path, code);
+    if (errors) return errors;
+    const files = this.program(module, path);
+    const failed = await files.warm(Array.from({length: MODE_COUNT}, (_, mode) => ({mode, plain: 1, glossy: 0})));
+    if (failed.length) return failed;
+    this.files = files;
+    this.mistakes = new Map();  // mistakes.wgsl's programs come after this module
     return [];
   }
 
-  // The pipeline of a MODE, PLAIN (1) or not (0), GLOSSY (1) or not.
-  pipeline(mode, plain, glossy) {
-    return (this.pipelines[plain + 2 * glossy][mode] ??= this.device.createRenderPipeline(this.describePipeline(mode, plain, glossy)));
+  // The program of the picture check's named look-up mistake MISTAKE (shaders/mistakes.wgsl's entry
+  // point after the files' module, as mistakes.frag's main after envmap.frag's declarations).
+  async mistakeProgram(MISTAKE, files, mistakes) {
+    if (!this.mistakes.has(MISTAKE)) {
+      const {module, errors} = await this.compile(mistakes.path, `${files.text}\n${mistakes.text}`);
+      if (errors) throw new Error(errors.join('\n'));
+      this.mistakes.set(MISTAKE, this.program(module, mistakes.path, 'mistake_main', {MISTAKE}));
+    }
+    return this.mistakes.get(MISTAKE);
+  }
+
+  // The faces of a named cube-map mistake: face i from face source[i] of `faces`, upside down where
+  // `flip`, in a texture of its own (level 0 only).
+  variantCube(faces, source, flip) {
+    const key = `${source} ${flip}`;
+    if (this.variant?.key === key) return this.variant.texture;
+    this.variant?.texture.destroy();
+    const size = faces[0].width, hdr = !!faces[0].hdr;
+    const texture = this.device.createTexture({size: [size, size, 6], format: hdr ? FORMAT_HDR : FORMAT_8,
+                                               usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST | GPUTextureUsage.RENDER_ATTACHMENT});
+    source.forEach((from, layer) => this.upload(texture, layer, faces[from], flip));
+    this.variant = {key, texture};
+    return texture;
   }
 
   // The prefilter's pipeline from prefilter.wgsl: [] or the compiler's errors (as setShader's).
@@ -249,16 +307,24 @@ class GpuRenderer {
       size: [size, size, 6], format: hdr ? FORMAT_HDR : FORMAT_8, mipLevelCount: Math.floor(Math.log2(size)) + 1,
       usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST | GPUTextureUsage.RENDER_ATTACHMENT,
     });
-    faces.forEach((face, layer) => {
-      if (face.pixels) {
-        this.device.queue.writeTexture({texture: this.cube, origin: [0, 0, layer]}, face.pixels,
-                                       {bytesPerRow: size * (hdr ? 8 : 4), rowsPerImage: size}, [size, size, 1]);
-      } else {
-        this.device.queue.copyExternalImageToTexture({source: face.image}, {texture: this.cube, origin: [0, 0, layer]}, [size, size]);
-      }
-    });
+    faces.forEach((face, layer) => this.upload(this.cube, layer, face, false));
+    this.variant?.texture.destroy();
+    this.variant = null;
     this.mipmapped = this.glossyBuilt = false;
     this.groups = [null, null];
+  }
+
+  // A face into layer `layer` of a cube texture's level 0, its rows upside down where `flip`.
+  upload(texture, layer, face, flip) {
+    const size = face.width, destination = {texture, origin: [0, 0, layer]};
+    if (!face.pixels) return this.device.queue.copyExternalImageToTexture({source: face.image, flipY: flip}, destination, [size, size]);
+    const row = face.pixels.length / size;
+    let pixels = face.pixels;
+    if (flip) {
+      pixels = new pixels.constructor(pixels.length);
+      for (let y = 0; y < size; ++y) pixels.set(face.pixels.subarray(y * row, (y + 1) * row), (size - 1 - y) * row);
+    }
+    this.device.queue.writeTexture(destination, pixels, {bytesPerRow: row * pixels.BYTES_PER_ELEMENT, rowsPerImage: size}, [size, size, 1]);
   }
 
   setNormalMap(bitmap) {
@@ -357,11 +423,16 @@ class GpuRenderer {
     this.groups = [null, null];
   }
 
-  group(mipmaps) {
-    return this.groups[mipmaps] ??= this.device.createBindGroup({layout: this.layout, entries: [
+  // The bind group of a frame, with the environment or, for a named mistake, `cube`.
+  group(mipmaps, cube = null) {
+    if (cube) return this.makeGroup(mipmaps, cube);
+    return this.groups[mipmaps] ??= this.makeGroup(mipmaps, this.cube);
+  }
+  makeGroup(mipmaps, cube) {
+    return this.device.createBindGroup({layout: this.layout, entries: [
       {binding: BINDING.u, resource: {buffer: this.uniforms}},
       {binding: BINDING.cube_sampler, resource: this.samplers[mipmaps]},
-      {binding: BINDING.cube_map, resource: this.cube.createView({dimension: 'cube'})},
+      {binding: BINDING.cube_map, resource: cube.createView({dimension: 'cube'})},
       {binding: BINDING.normal_sampler, resource: this.normalSampler},
       {binding: BINDING.normal_map, resource: this.normal.createView()},
       {binding: BINDING.glossy_sampler, resource: this.samplers[1]},
@@ -369,8 +440,9 @@ class GpuRenderer {
     ]});
   }
 
-  // Draws a description into `target` (a texture view of the canvas's format and the frame's size).
-  encode(description, target) {
+  // Draws a description into `target` (a texture view of the canvas's format and the frame's size)
+  // with the files' program or `program`, and the environment or `cube`.
+  encode(description, target, {program = this.files, cube = null} = {}) {
     const {width, height} = description, device = this.device;
     if (this.depth?.width !== width || this.depth?.height !== height) {
       this.depth?.destroy();
@@ -387,10 +459,11 @@ class GpuRenderer {
       depthStencilAttachment: {view: this.depth.createView(), depthClearValue: 1, depthLoadOp: 'clear', depthStoreOp: 'store'},
     });
     pass.setViewport(0, 0, width, height, 0, 1);
-    pass.setBindGroup(0, this.group(mipmaps));
+    pass.setBindGroup(0, this.group(mipmaps, cube));
     // The draws in the description's order: the sphere, then the background quad (in clip space).
-    for (const {mode, plain, glossy} of description.draws) {
-      pass.setPipeline(this.pipeline(mode, plain, glossy));
+    for (const draw of description.draws) {
+      const {mode} = draw;
+      pass.setPipeline(program.pipeline(draw));
       if (mode === MODE.BACKGROUND) {
         pass.setVertexBuffer(0, this.quad);
         pass.draw(4);
@@ -409,13 +482,13 @@ class GpuRenderer {
   }
 
   // The picture of a description, read back: RGBA rows top first (WebGPU's order), as ImageData.
-  async snapshot(description) {
+  async snapshot(description, drawn = {}) {
     const {width, height} = description, device = this.device;
     const texture = device.createTexture({size: [width, height], format: this.format,
                                           usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC});
     const row = Math.ceil(width * 4 / 256) * 256;  // copies go in rows of a multiple of 256 bytes
     const read = device.createBuffer({size: row * height, usage: GPUBufferUsage.COPY_DST | GPUBufferUsage.MAP_READ});
-    const encoder = this.encode(description, texture.createView());
+    const encoder = this.encode(description, texture.createView(), drawn);
     encoder.copyTextureToBuffer({texture}, {buffer: read, bytesPerRow: row}, [width, height]);
     device.queue.submit([encoder.finish()]);
     await read.mapAsync(GPUMapMode.READ);

@@ -84,8 +84,10 @@ CubeMap mistake_cube_map(const Mistake& mistake, const CubeMap& cube_map) {
     return changed;
 }
 
+bool flips_picture(const Mistake& mistake) { return mistake.kind == MistakeKind::Picture; }  // flipped-vertically
+
 void change_picture(const Mistake& mistake, Image& picture) {
-    if (mistake.kind == MistakeKind::Picture) flip_rows(picture);  // flipped-vertically
+    if (flips_picture(mistake)) flip_rows(picture);
 }
 
 std::string mistake_shader(const Mistake& mistake, const std::string& envmap_frag, const std::string& mistakes_frag) {

@@ -55,6 +55,8 @@ struct FaceChange {
 FaceChange mistake_faces(const Mistake& mistake);
 CubeMap mistake_cube_map(const Mistake& mistake, const CubeMap& cube_map);
 void change_picture(const Mistake& mistake, Image& picture);
+// change_picture's one change, for a shell that changes the picture itself: its rows upside down.
+bool flips_picture(const Mistake& mistake);
 std::string mistake_shader(const Mistake& mistake, const std::string& envmap_frag, const std::string& mistakes_frag);
 
 // A variant's score against the student's picture: PSNR over the compared pixels.

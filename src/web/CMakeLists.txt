@@ -112,7 +112,7 @@ add_custom_command(OUTPUT "${ENVMAP_SITE_DIR}/download.js"
     WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" VERBATIM)
 list(APPEND site_files "${ENVMAP_SITE_DIR}/download.js")
 # mistakes.frag: the picture check's named look-up mistakes; lab/: "Try it yourself"'s starting shaders.
-foreach(file envmap.vert envmap.frag prefilter.frag envmap.wgsl prefilter.wgsl mistakes.frag
+foreach(file envmap.vert envmap.frag prefilter.frag envmap.wgsl prefilter.wgsl mistakes.frag mistakes.wgsl
              lab/part1.frag lab/part2.frag lab/part3.frag lab/part4.frag)
   envmap_copy_to_site("${PROJECT_SOURCE_DIR}/shaders/${file}" "shaders/${file}")
 endforeach()

@@ -492,15 +492,24 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_view_options() {
 // (compared by the environment module), its sphere at `subdivisions` (the view's if out of range:
 // the check draws the reference at compare.hpp's kFairSubdivisions too): "" when drawn, and
 // envmap_pixels() has it (RGBA, top row first), else why not.
-EMSCRIPTEN_KEEPALIVE const char* envmap_render_view(int width, int height, int edited, int subdivisions) {
-    if (!ready()) return reply("The page is still loading; check your picture once the view is drawn.");
-    if (!drawable(width, height)) return reply(size_text(width, height) + " is larger than any picture this page draws");
+// The view to draw offscreen at `width` x `height` (and `subdivisions` where it is a level), when
+// the renderer is `is_ready`; else why it cannot be drawn.
+Result<Frame> offscreen_frame(bool is_ready, int width, int height, int subdivisions = -1) {
+    if (!is_ready) return Error{"The page is still loading; check your picture once the view is drawn."};
+    if (!drawable(width, height)) return Error{size_text(width, height) + " is larger than any picture this page draws"};
     Frame frame = page.viewer.frame();
     frame.width = width, frame.height = height;
     if (subdivisions >= kMinSubdivisions && subdivisions <= kMaxSubdivisions) frame.subdivisions = subdivisions;
-    std::optional<Renderer>& mine = page.edited[int(frame.part)];
-    if (edited && !mine) return reply("This part draws with the file's own shader: nothing to compare.");
-    Result<Image> view = render_offscreen(edited ? *mine : *page.renderer, frame);
+    return frame;
+}
+constexpr const char* kNotEdited = "This part draws with the file's own shader: nothing to compare.";
+
+EMSCRIPTEN_KEEPALIVE const char* envmap_render_view(int width, int height, int edited, int subdivisions) {
+    Result<Frame> frame = offscreen_frame(ready(), width, height, subdivisions);
+    if (!frame) return reply(frame.error());
+    std::optional<Renderer>& mine = page.edited[int(frame->part)];
+    if (edited && !mine) return reply(kNotEdited);
+    Result<Image> view = render_offscreen(edited ? *mine : *page.renderer, *frame);
     if (!view) return reply(view.error());
     page.view = std::move(view).value();
     return ok();
@@ -516,14 +525,12 @@ EMSCRIPTEN_KEEPALIVE void envmap_set_mistakes_shader(const char* text) { page.mi
 // of scores begins (envmap_score_mistake).
 EMSCRIPTEN_KEEPALIVE const char* envmap_render_mistake(int index, int width, int height) {
     if (index < 0) return page.scores.clear(), ok();
-    if (!ready()) return reply("The page is still loading; check your picture once the view is drawn.");
-    if (!drawable(width, height)) return reply(size_text(width, height) + " is larger than any picture this page draws");
-    Frame frame = page.viewer.frame();
-    frame.width = width, frame.height = height;
-    const std::vector<const Mistake*> mistakes = mistakes_for(frame.part);
+    Result<Frame> frame = offscreen_frame(ready(), width, height);
+    if (!frame) return reply(frame.error());
+    const std::vector<const Mistake*> mistakes = mistakes_for(frame->part);
     if (index >= int(mistakes.size())) return page.mistaken.reset(), reply("end");
-    MistakeShell shell{frame};
-    Result<std::optional<Image>> drawn = draw_mistake_variant(*mistakes[index], frame, *page.renderer, shell);
+    MistakeShell shell{*frame};
+    Result<std::optional<Image>> drawn = draw_mistake_variant(*mistakes[index], *frame, *page.renderer, shell);
     if (!drawn) return reply(drawn.error());
     if (!*drawn) return reply("skip");
     page.view = std::move(**drawn);
@@ -612,6 +619,48 @@ EMSCRIPTEN_KEEPALIVE const DrawDescription* envmap_gpu_snapshot() {
     if (!gpu_ready()) return nullptr;
     page.gpu_description = describe_draw(page.viewer.frame(), page.hdr, page.have_normal_map, ClipDepth::ZeroToOne);
     return &page.gpu_description;
+}
+
+// The picture check and the editor's live check on WebGPU: what envmap_render_view and
+// envmap_render_mistake draw on GL, described for web/webgpu.js to draw offscreen and read back.
+// `index` -1: the current view at `width` x `height` (its sphere at `subdivisions`, if a level) by
+// the files' program (`edited` 0) or the reader's, which web/webgpu.js holds (`has_edited`);
+// `index` >= 0: variant `index` of the part's named mistakes. "" when described (envmap_gpu_offscreen()
+// says what to draw), else as envmap_render_view and envmap_render_mistake ("end", "skip" or why not).
+struct GpuOffscreen {
+    const DrawDescription* description;
+    // How to draw a mistake's variant: mistakes.wgsl's MISTAKE (0: the files' program), the faces
+    // (face i from face source[i], flipped or not), and the picture flipped or not.
+    std::int32_t shader, flip_faces, flip_picture;
+    std::int32_t source[kFaceCount];
+};
+GpuOffscreen gpu_offscreen;
+EMSCRIPTEN_KEEPALIVE const GpuOffscreen* envmap_gpu_offscreen() { return &gpu_offscreen; }
+EMSCRIPTEN_KEEPALIVE const char* envmap_gpu_describe_offscreen(int index, int width, int height, int edited, int has_edited,
+                                                               int subdivisions) {
+    Result<Frame> frame = offscreen_frame(gpu_ready(), width, height, index < 0 ? subdivisions : -1);
+    if (!frame) return reply(frame.error());
+    GpuOffscreen& drawn = gpu_offscreen;
+    drawn = {&page.gpu_description, 0, 0, 0, {0, 1, 2, 3, 4, 5}};
+    DrawDescription& description = page.gpu_description;
+    if (index < 0) {
+        if (edited && !has_edited) return reply(kNotEdited);
+        description = describe_draw(*frame, page.hdr, page.have_normal_map, ClipDepth::ZeroToOne);
+        return ok();
+    }
+    const std::vector<const Mistake*> mistakes = mistakes_for(frame->part);
+    if (index >= int(mistakes.size())) return reply("end");
+    const Mistake& mistake = *mistakes[index];
+    description = describe_draw(mistake_frame(mistake, *frame), page.hdr, page.have_normal_map, ClipDepth::ZeroToOne);
+    change_description(mistake, description);
+    const bool shader = mistake.kind == MistakeKind::Shader;
+    if (shader && !description.draws[kSphereDraw].plain) return reply("skip");  // as draw_mistake_variant
+    const FaceChange faces = mistake_faces(mistake);
+    drawn.shader = shader ? mistake.shader : 0;
+    drawn.flip_faces = faces.flip;
+    drawn.flip_picture = flips_picture(mistake);
+    std::copy(faces.source.begin(), faces.source.end(), drawn.source);
+    return ok();
 }
 
 // web/webgpu.js's pipelines and textures are in (1), or its device was lost (0: time stands still

@@ -1694,6 +1694,61 @@ describe('the WebGPU twin (backend=webgpu)', {timeout: 30 * TIMEOUT}, () => {
     await page.close();
   });
 
+  // "Check your own solution" on WebGPU: the reference and every named mistake drawn offscreen by
+  // WebGPU and read back (rows padded to 256 bytes: a 200x150 picture has rows of 800), compared by
+  // the same core code as on WebGL2. Each picture gets the same verdict, PSNR within 0.5 dB, and
+  // the same likely mistake on both.
+  test('the picture check on WebGPU: the verdict, PSNR and likely mistake of WebGL2', async () => {
+    tool('cubemap', '--out', path.join(data, 'smooth-gpu'), '--layout', '0', '--face-size', '1', '--seed', '0', '--panorama', 'on');
+    const scene = ['--part=3', '--size=128x128', '--eye=1.6,0.9,2.2'];
+    const pictures = [];
+    const native = (name, options) => {
+      const picture = path.join(out, `gpu-check-${name}.png`);
+      execFileSync(RENDER, [...scene, ...options, `--cubemap=${path.join(data, 'smooth-gpu')}`, `--output=${picture}`]);
+      pictures.push(picture);
+      return picture;
+    };
+    native('right', []);
+    native('other-size', ['--size=200x150']);
+    execFileSync('convert', [pictures[0], '-flop', path.join(out, 'gpu-check-mirrored.png')]);
+    pictures.push(path.join(out, 'gpu-check-mirrored.png'));
+    for (const id of ['flipped-vertically', 'x-faces-swapped', 'faces-not-flipped', 'eye-reversed', 'reflect-arguments-swapped']) {
+      const picture = path.join(out, `gpu-check-${id}.png`);
+      tool('mistake', '--out', picture, '--id', id, '--face-size', '1', '--seed', '0', '--panorama', 'on', ...scene);
+      pictures.push(picture);
+    }
+    const verdicts = {};
+    for (const backend of ['webgpu', 'webgl2']) {
+      const page = await open(`?part=3&size=128x128&eye=1.6,0.9,2.2&animate=0&cubemap=test-data/smooth-gpu&backend=${backend}`, {in: gpuBrowser});
+      assert.equal(await state(page), 'ready', await alertText(page));
+      assert.equal(await page.evaluate(() => document.body.dataset.backend), backend);
+      verdicts[backend] = [];
+      for (const picture of pictures) {
+        const name = path.basename(picture);
+        const verdict = await dropPicture(page, picture, name);
+        let mistake = '';
+        if (/differs$/.test(verdict)) {
+          await page.waitForFunction(() => /^likely mistake: /.test(document.getElementById('check-mistake')?.textContent), null, {timeout: TIMEOUT});
+          mistake = /^likely mistake: ([a-z0-9-]+|none known)/.exec(await page.locator('#check-mistake').textContent())[1];
+        }
+        verdicts[backend].push({name, verdict, mistake});
+      }
+      assert.deepEqual(page.errors, []);
+      await page.close();
+    }
+    const db = (verdict) => (/: identical PSNR/.test(verdict) ? Infinity : Number(/: (\d+\.\d) dB PSNR/.exec(verdict)[1]));
+    for (const [i, gpu] of verdicts.webgpu.entries()) {
+      const gl = verdicts.webgl2[i];
+      console.log(`# check ${gpu.name}: WebGPU "${gpu.verdict}" ${gpu.mistake} | WebGL2 "${gl.verdict}" ${gl.mistake}`);
+      assert.equal(/matches$/.test(gpu.verdict), /matches$/.test(gl.verdict), `${gpu.name}: the same verdict`);
+      assert.ok(Math.abs(db(gpu.verdict) - db(gl.verdict)) <= 0.5 || db(gpu.verdict) === db(gl.verdict), `${gpu.name}: PSNR within 0.5 dB`);
+      assert.equal(gpu.mistake, gl.mistake, `${gpu.name}: the same likely mistake`);
+    }
+    assert.deepEqual(verdicts.webgpu.map((v) => /matches$/.test(v.verdict)), [true, true, false, false, false, false, false, false]);
+    assert.deepEqual(verdicts.webgpu.slice(3).map((v) => v.mistake),
+                     ['flipped-vertically', 'x-faces-swapped', 'faces-not-flipped', 'eye-reversed', 'reflect-arguments-swapped']);
+  });
+
   test('mistakes.wgsl, the look-up mistakes\' WebGPU twin, builds a pipeline for every mode and mistake', async () => {
     // envmap.wgsl, then mistakes.wgsl's entry point, as the module is put together.
     const code = ['envmap.wgsl', 'mistakes.wgsl'].map((file) => readFileSync(new URL(`../../shaders/${file}`, import.meta.url), 'utf8'))
