@@ -84,16 +84,20 @@ function showSources(sources) {
         if (END.exec(line)?.[1] === block) block = null;
         pre.append(span);
       }
-      if (path.endsWith('.frag')) details.append(title, editButtons(Number(part), path, text, pre, title), pre);
+      // The file the reader may edit: the fragment shader the backend draws with.
+      if (BACKEND === 'webgpu' ? path === page.SITE.wgsl : path.endsWith('.frag'))
+        details.append(title, editButtons(Number(part), path, text, pre, title), pre);
       else details.append(title, pre);
     });
   }
 }
 
 // "Edit" turns a part's fragment shader into an editor (web/editor.js, loaded only then) whose
-// program draws that part. Edits are kept in this browser only, and never built on load: a loop
-// that never ends would freeze the tab before the reader could undo it; "Restore my edits" asks.
-const editKey = (part) => `envmap-edit-part-${part}`;
+// program draws that part: envmap.frag on WebGL2 (built by C++'s GL renderer), envmap.wgsl on
+// WebGPU (by web/webgpu.js). Edits are kept in this browser only, per part and backend, and never
+// built on load: a loop that never ends would freeze the tab before the reader could undo it;
+// "Restore my edits" asks.
+const editKey = (part) => `envmap-edit-${BACKEND === 'webgpu' ? 'wgsl-' : ''}part-${part}`;
 const stored = (key) => {
   try {
     return localStorage.getItem(key);
@@ -104,13 +108,7 @@ const stored = (key) => {
 function editButtons(part, path, original, listing, title) {
   const row = document.createElement('div');
   row.className = 'actions';
-  if (BACKEND === 'webgpu') {  // the editor builds GLSL programs: WebGL2's
-    const note = document.createElement('p');
-    note.className = 'note';
-    note.append('Editing the shader is not on WebGPU yet. ', offerWebGL2('Edit it with WebGL2'));
-    row.append(note);
-    return row;
-  }
+  const gpu = page.gpu();
   const open = async (text, lab = null) => {
     row.remove();
     setPart(part);
@@ -122,8 +120,8 @@ function editButtons(part, path, original, listing, title) {
     const key = lab ? labKey(part) : editKey(part);
     window.envmap.editor = openEditor({listing, part, lab: !!lab, ...(lab ?? {path, original, text}), page: {
       checked: (matches) => labProgress(part, matches),
-      build: (source) => call('envmap_edit_shader', part, source),
-      reset: () => W.envmap_reset_shader(part),
+      build: (source) => (gpu ? gpu.editShader(part, source) : call('envmap_edit_shader', part, source)),
+      reset: () => (gpu ? gpu.resetShader(part) : W.envmap_reset_shader(part)),
       // The live check: this view by the edited program against the file's, as a heat map.
       compare: async () => {
         const width = W.envmap_width(), height = W.envmap_height();
@@ -160,7 +158,12 @@ function editButtons(part, path, original, listing, title) {
   add('Edit', original);
   const edits = stored(editKey(part));
   if (edits !== null && edits !== original) add('Restore my edits', edits);
-  if (part <= LAB_PARTS) {
+  if (part <= LAB_PARTS && gpu) {  // the lab's starting shaders are GLSL
+    const note = document.createElement('p');
+    note.className = 'note';
+    note.append('"Try it yourself" starts from GLSL shaders: ', offerWebGL2('try it with WebGL2'));
+    row.append(note);
+  } else if (part <= LAB_PARTS) {
     const button = document.createElement('button');
     button.type = 'button';
     button.textContent = 'Try it yourself';

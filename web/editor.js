@@ -1,7 +1,7 @@
 // The shader editor of the course page: CodeMirror 6 (npm, bundled into the site's editor.js at
 // build time by web/bundle-editor.mjs), loaded only when a reader presses "Edit". It knows nothing
-// of WebGL or the wasm: main.js gives it the text and a function that builds it, and it shows
-// where the build failed.
+// of WebGL, WebGPU or the wasm: controls.js gives it the text (GLSL or WGSL) and a function that
+// builds it, and it shows where the build failed.
 import {EditorView, minimalSetup} from 'codemirror';
 import {cpp} from '@codemirror/lang-cpp';
 import {bracketMatching, indentOnInput} from '@codemirror/language';
@@ -10,27 +10,33 @@ import {Decoration, GutterMarker, gutter, highlightActiveLine, highlightActiveLi
 
 import {heatKey} from './check.js';
 
-// The lines the driver's log blames: "ERROR: 0:23: 'x' : undeclared identifier" (ANGLE, Mesa)
-// and "0(23) : error" (other drivers). Line numbers are those of the file as shown: the renderer
-// adds its #define after #version together with a #line directive.
+// The lines the compiler's log blames, each with its message and column (0 where the log gives
+// none): GLSL's "ERROR: 0:23: 'x' : undeclared identifier" (ANGLE, Mesa) and "0(23) : error" (other
+// drivers), WGSL's "shaders/envmap.wgsl:23:14: message" (web/webgpu.js, from getCompilationInfo).
+// Line numbers are those of the file as shown: the GL renderer adds its #define after #version
+// together with a #line directive.
 export function errorLines(log) {
   const lines = new Map();
   for (const row of log.split('\n')) {
-    const found = /(?:ERROR|WARNING):\s*\d+:(\d+):\s*(.*)/.exec(row) || /\d+\((\d+)\)\s*:\s*(?:error|warning)\s*\w*:?\s*(.*)/i.exec(row);
-    if (found && !lines.has(Number(found[1]))) lines.set(Number(found[1]), found[2].trim());
+    const wgsl = /^[^\s:]+\.wgsl:(\d+):(\d+): (.*)/.exec(row);
+    const found = wgsl || /(?:ERROR|WARNING):\s*\d+:(\d+):\s*(.*)/.exec(row) ||
+                  /\d+\((\d+)\)\s*:\s*(?:error|warning)\s*\w*:?\s*(.*)/i.exec(row);
+    const line = Number(found?.[1]);
+    if (found && !lines.has(line)) lines.set(line, {message: (wgsl ? found[3] : found[2]).trim(), column: wgsl ? Number(found[2]) : 0});
   }
   return lines;
 }
 
-// Loops a shader may not leave: a `while`, a `do`, or a `for` whose condition does not compare
-// the loop variable with a number. A loop that never ends can hang the browser's GPU process.
+// Loops a shader may not leave: a `while`, a `do` (GLSL), a `loop` (WGSL), or a `for` whose
+// condition does not compare the loop variable with a number (64, 64u, 64.0). A loop that never
+// ends can hang the browser's GPU process.
 export function unboundedLoops(text) {
   const found = [];
   text.split('\n').forEach((line, i) => {
     const code = line.replace(/\/\/.*$/, '');
-    if (/\b(while|do)\b/.test(code)) found.push(i + 1);
+    if (/\b(while|do|loop)\b/.test(code)) found.push(i + 1);
     const loop = /\bfor\s*\(([^;]*);([^;]*);/.exec(code);
-    if (loop && !/^\s*\w+\s*(<|<=|>|>=|!=)\s*[-+]?\d+(\.\d*)?\s*$/.test(loop[2])) found.push(i + 1);
+    if (loop && !/^\s*\w+\s*(<|<=|>|>=|!=)\s*[-+]?\d+(\.\d*)?[uif]?\s*$/.test(loop[2])) found.push(i + 1);
   });
   return found;
 }
@@ -91,10 +97,14 @@ const errorsField = StateField.define({
   provide: (field) => EditorView.decorations.from(field, (errors) => {
     return (view) => {
       const ranges = [];
-      for (const line of [...errors.keys()].sort((a, b) => a - b))
-        if (line >= 1 && line <= view.state.doc.lines)
-          ranges.push(Decoration.line({class: 'cm-error-line'}).range(view.state.doc.line(line).from));
-      return Decoration.set(ranges);
+      for (const [line, {column}] of [...errors].sort(([a], [b]) => a - b)) {
+        if (line < 1 || line > view.state.doc.lines) continue;
+        const {from, to} = view.state.doc.line(line);
+        ranges.push(Decoration.line({class: 'cm-error-line'}).range(from));
+        // The column the compiler names (WGSL's): the character there underlined.
+        if (column >= 1 && from + column - 1 < to) ranges.push(Decoration.mark({class: 'cm-error-at'}).range(from + column - 1, from + column));
+      }
+      return Decoration.set(ranges, true);
     };
   }),
 });
@@ -103,7 +113,7 @@ const errorGutter = gutter({
   lineMarker(view, line) {
     const errors = view.state.field(errorsField);
     const number = view.state.doc.lineAt(line.from).number;
-    return errors.has(number) ? new ErrorMarker(errors.get(number)) : null;
+    return errors.has(number) ? new ErrorMarker(errors.get(number).message) : null;
   },
   lineMarkerChange: (update) => update.transactions.some((t) => t.effects.some((e) => e.is(setErrors))),
 });
@@ -173,6 +183,7 @@ const STYLE = `
 .editor-compare canvas { width: 128px; height: auto; border-radius: 4px; }
 .editor-compare p { margin: 0; font-size: 0.88rem; }
 .cm-error-line { background: rgba(220, 40, 30, 0.14); }
+.cm-error-at { text-decoration: underline wavy #d93025; text-decoration-skip-ink: none; }
 .cm-part-line { background: var(--accent-soft); }
 /* While a shader is edited on a narrow screen the picture is far above the editor: a small copy of
    it stays in the corner (the canvas itself, so it shows every build). */
@@ -191,7 +202,7 @@ function addStyle() {
 }
 
 // Turns one part's fragment-shader listing into an editor with a toolbar. `page` is main.js's side:
-//   page.build(text) -> '' or the driver's log (the last good program keeps drawing on an error)
+//   page.build(text) -> '' or the compiler's log, or a promise of it (the last good program keeps drawing on an error)
 //   page.reset()     -> back to the file's own program
 //   page.alert(text) -> the page's alert over the picture ('' hides it)
 //   page.store(text) -> keeps the edits in this browser (null forgets them)
@@ -225,19 +236,24 @@ export function openEditor({listing, path, original, text, page, part, lab = fal
   const host = document.createElement('div');
   host.className = 'editor-host';
 
-  const build = (source) => {
+  const wgsl = path.endsWith('.wgsl');
+  let building = 0;
+  const build = async (source) => {
     page.store(source === original ? null : source);
     const loops = unboundedLoops(source);
     warning.hidden = !loops.length;
     warning.textContent = loops.length ? `Line ${loops.join(', ')}: a loop without a constant bound. A loop that ` +
-      'never ends can freeze this tab; give it a fixed number of steps (for (int k = 0; k < 64; ++k)).' : '';
-    const log = page.build(source);
+      `never ends can freeze this tab; give it a fixed number of steps (${wgsl ? 'for (var k = 0u; k < 64u; k++)' : 'for (int k = 0; k < 64; ++k)'}).` : '';
+    const mine = ++building;
+    const log = await page.build(source);
+    if (mine !== building) return false;  // a newer edit's build has started
     const errors = errorLines(log);
     const marked = editor.showErrors(errors);
     // A syntax error is often the line before's: a missing ';' is reported where the next line starts.
-    const [first, message] = [...errors][0] ?? [];
-    const before = first && /syntax error/i.test(message) ? lineBefore(source, first, part) : 0;
-    status.textContent = log ? `Not built${marked ? ` (line ${[...errors.keys()].join(', ')})` : ''}: ` +
+    const [first, {message} = {}] = [...errors][0] ?? [];
+    const before = first && /syntax error|expected ';'/i.test(message) ? lineBefore(source, first, part) : 0;
+    const at = (line) => (errors.get(line).column ? `${line}:${errors.get(line).column}` : line);
+    status.textContent = log ? `Not built${marked ? ` (line ${[...errors.keys()].map(at).join(', ')})` : ''}: ` +
       (before ? `the cause may be on line ${before}, the last line of code before it (a missing ; shows on the next line). ` : '') +
       'The last program that built keeps drawing.' : 'Built: the picture shows your program.';
     status.className = log ? 'editor-status error' : 'editor-status';

@@ -8,7 +8,8 @@
 // face by face, from the environment's mipmaps (box-filtered here: WebGPU has no generateMipmap),
 // fetched and built the first time a frame is glossy.
 //
-// Not here yet (the page says so and offers WebGL2): shader editing.
+// The shader editor's programs (the reader's envmap.wgsl, per part) are kept as text, and made again
+// on a new device.
 
 // The renderer on a new device, or an Error that says why WebGPU cannot draw here, in a sentence a
 // student can act on. onLost(reason, message) hears of every loss of the device.
@@ -46,6 +47,7 @@ const PREFILTER = 'shaders/prefilter.wgsl';
 // restore) and failed(message). Throws where the device or the shader cannot be made.
 export async function startPage({W, call, heap, canvas, shader, fetchText, kept, lost, failed}) {
   let gpu = null, meshLevel = -1, prefilter = null, preparing = null, mistakes = null;
+  const editedText = new Map();  // part: the reader's WGSL that last built
   const describe = (at) => {
     const description = readDescription(heap(), at);
     if (description.subdivisions !== meshLevel) {
@@ -71,6 +73,7 @@ export async function startPage({W, call, heap, canvas, shader, fetchText, kept,
     const errors = await renderer.setShader(shader.path, shader.text);
     if (errors.length) throw new Error(errors.join('\n'));
     if (prefilter || W.envmap_glossy()) await usePrefilter(renderer);
+    for (const [part, code] of editedText) await renderer.setEdited(part, shader.path, code, []);
     const {faces, normalMap} = kept();
     if (faces) renderer.setCubeMap(faces);
     if (normalMap) renderer.setNormalMap(normalMap);
@@ -88,14 +91,15 @@ export async function startPage({W, call, heap, canvas, shader, fetchText, kept,
     prepare(description).then(() => renderer === gpu && !renderer.lost && W.envmap_gpu_ready(1),
                               (error) => renderer.lost || failed(error.message));
   };
+  // The program the page draws the current part with: the reader's, if they edited it.
+  const drawnBy = () => ({program: gpu.edited.get(W.envmap_part())});
   // What renderView and renderMistake draw, as the core describes it (envmap_gpu_describe_offscreen):
   // RGBA bytes, top row first, or what the core says.
   const offscreen = async (index, width, height, edited, subdivisions = -1) => {
     const said = call('envmap_gpu_describe_offscreen', index, width, height, edited, gpu.edited?.has(W.envmap_part()) ? 1 : 0, subdivisions);
     if (said) return said;
     const [at, MISTAKE, flipFaces, flipPicture, ...source] = new Int32Array(heap().buffer, W.envmap_gpu_offscreen(), 10);
-    const description = describe(at), drawn = {};
-    if (edited) drawn.program = gpu.edited.get(W.envmap_part());
+    const description = describe(at), drawn = edited ? drawnBy() : {};
     if (MISTAKE) {
       mistakes ??= fetchText('shaders/mistakes.wgsl').catch((error) => ((mistakes = null), Promise.reject(error)));
       drawn.program = await gpu.mistakeProgram(MISTAKE, shader, await mistakes);
@@ -121,14 +125,14 @@ export async function startPage({W, call, heap, canvas, shader, fetchText, kept,
       if (!at) return 0;
       const description = describe(at);
       if (!gpu.canDraw(description)) return drawLater(description), 0;
-      gpu.draw(description);
+      gpu.draw(description, drawnBy());
       return 1;
     },
     // Draws the current frame and resolves once the GPU has finished it (bench/webgpu.mjs).
     async drawNow() {
       let at = W.envmap_gpu_snapshot();
       if (at) await prepare(describe(at));
-      if ((at = W.envmap_gpu_snapshot())) gpu.draw(describe(at));
+      if ((at = W.envmap_gpu_snapshot())) gpu.draw(describe(at), drawnBy());
       await gpu.device.queue.onSubmittedWorkDone();
     },
     // The picture check and the editor's live check (web/check.js, web/controls.js): the view at
@@ -143,7 +147,23 @@ export async function startPage({W, call, heap, canvas, shader, fetchText, kept,
     async snapshot() {
       let at = W.envmap_gpu_snapshot();
       if (at) await prepare(describe(at));
-      return (at = W.envmap_gpu_snapshot()) ? gpu.snapshot(describe(at)) : null;
+      return (at = W.envmap_gpu_snapshot()) ? gpu.snapshot(describe(at), drawnBy()) : null;
+    },
+    // The shader editor: the reader's envmap.wgsl for `part`, checked by the compiler and made
+    // into the pipelines of the part's current draws. Resolves to "" (the part now draws with it)
+    // or the errors, one "PATH:LINE:COLUMN: message" a line, the last program that built drawing on.
+    async editShader(part, code) {
+      const at = W.envmap_gpu_snapshot(), draws = at ? describe(at).draws : [];
+      const errors = await gpu.setEdited(part, shader.path, code, draws);
+      if (errors.length) return errors.join('\n');
+      editedText.set(part, code);
+      W.envmap_gpu_ready(1);  // drawn again
+      return '';
+    },
+    resetShader(part) {
+      editedText.delete(part);
+      gpu.edited.delete(part);
+      W.envmap_gpu_ready(1);
     },
   };
 }
@@ -197,6 +217,7 @@ class GpuRenderer {
     // Until a frame is glossy: a 1x1 cube that no pipeline of this frame reads.
     this.glossy = device.createTexture({size: [1, 1, 6], format: FORMAT_HDR, usage: GPUTextureUsage.TEXTURE_BINDING});
     this.glossyBuilt = false;
+    this.edited = new Map();  // part: the reader's program (setEdited)
     this.groups = [null, null];
   }
 
@@ -209,7 +230,9 @@ class GpuRenderer {
   // A module of `code`, or the compiler's errors as "PATH:LINE:COLUMN: message" lines
   // (getCompilationInfo).
   async compile(path, code) {
+    this.device.pushErrorScope('validation');  // the errors are the caller's to show, not the console's
     const module = this.device.createShaderModule({code, label: path});
+    this.device.popErrorScope();
     const info = await module.getCompilationInfo();
     const errors = info.messages.filter((m) => m.type === 'error').map((m) => `${path}:${m.lineNum}:${m.linePos}: ${m.message}`);
     return errors.length ? {errors} : {module};
@@ -250,6 +273,17 @@ class GpuRenderer {
     this.files = files;
     this.mistakes = new Map();  // mistakes.wgsl's programs come after this module
     return [];
+  }
+
+  // The reader's program for `part` (the shader editor), with the pipelines of `draws` made now:
+  // [] or the compiler's errors, the part's last program that built staying.
+  async setEdited(part, path, code, draws) {
+    const {module, errors} = await this.compile(path, code);
+    if (errors) return errors;
+    const program = this.program(module, path);
+    const failed = await program.warm(draws);
+    if (!failed.length) this.edited.set(part, program);
+    return failed;
   }
 
   // The program of the picture check's named look-up mistake MISTAKE (shaders/mistakes.wgsl's entry
@@ -477,8 +511,8 @@ class GpuRenderer {
     return encoder;
   }
 
-  draw(description) {
-    this.device.queue.submit([this.encode(description, this.context.getCurrentTexture().createView()).finish()]);
+  draw(description, drawn) {
+    this.device.queue.submit([this.encode(description, this.context.getCurrentTexture().createView(), drawn).finish()]);
   }
 
   // The picture of a description, read back: RGBA rows top first (WebGPU's order), as ImageData.

@@ -1798,7 +1798,7 @@ describe('the WebGPU twin (backend=webgpu)', {timeout: 30 * TIMEOUT}, () => {
     await withAdapter.close();
   });
 
-  test('a WGSL error is shown at its line; the editor says it is WebGL2\'s, and offers it', async () => {
+  test('a WGSL error in the file is shown at its line; the listings show the WGSL beside the GLSL', async () => {
     const wgsl = readFileSync(path.join(SITE, 'shaders', 'envmap.wgsl'), 'utf8');
     const lines = wgsl.split('\n'), line = lines.findIndex((text) => text.includes('let a = -1.0 / (1.0 + abs(n.z));')) + 1;
     assert.ok(line > 0);
@@ -1815,8 +1815,7 @@ describe('the WebGPU twin (backend=webgpu)', {timeout: 30 * TIMEOUT}, () => {
     assert.equal(await state(rough), 'ready', await alertText(rough));
     assert.ok(await rough.locator('#surface-note').isHidden(), 'roughness is drawn here: nothing to say');
     await rough.locator('details[data-source="3"] summary').click();
-    await rough.waitForFunction(() => document.querySelector('details[data-source="3"] .note'), null, {timeout: TIMEOUT});
-    assert.match(await rough.locator('details[data-source="3"] .note').textContent(), /Editing the shader is not on WebGPU yet/);
+    await rough.locator('details[data-source="3"] button', {hasText: 'Edit'}).waitFor({timeout: TIMEOUT});
     const files = await rough.locator('details[data-source="3"] p.file').allTextContents();
     assert.deepEqual(files, ['shaders/envmap.vert', 'shaders/envmap.frag', 'shaders/envmap.wgsl'], 'the WGSL beside the GLSL');
     // Part 3's lines are marked in the WGSL too: its branch of fragment_main, and not part 4's.
@@ -1824,6 +1823,88 @@ describe('the WebGPU twin (backend=webgpu)', {timeout: 30 * TIMEOUT}, () => {
     assert.ok(marked.some((line) => line.includes('colour = environment(reflect(in.position - u.eye.xyz, normalize(in.normal)));')), marked.join(''));
     assert.ok(!marked.some((line) => line.includes('textureSample(normal_map')), 'part 4\'s lookup is not part 3\'s');
     await rough.close();
+  });
+
+  // The WGSL editor, as the GLSL one: "Edit" opens envmap.wgsl (the file WebGPU draws with), an error
+  // is marked at the line and column getCompilationInfo names while the last program that built
+  // keeps drawing, a correct rewrite draws the same picture (the live check says identical), a
+  // mistake is named, the edits are kept per backend and never built on load, Reset and Download.
+  test('the WGSL editor: errors at their line and column, the last good pipeline draws on, a rewrite draws the same', async () => {
+    const query = `?${new URLSearchParams({...scene, part: 3, eye: '1.6,0.9,2.2', cubemap: 'test-data/random-0', backend: 'webgpu'})}`;
+    const page = await open(query, {in: gpuBrowser});
+    assert.equal(await state(page), 'ready', await alertText(page));
+    const files = await snapshot(page);
+    await page.locator('#part3 summary').click();
+    assert.ok(await page.locator('#part3 button', {hasText: 'Try it yourself'}).count() === 0, 'the lab is GLSL\'s');
+    assert.match(await page.locator('#part3 .actions .note').textContent(), /Try it yourself.*GLSL/);
+    await page.locator('#part3 button', {hasText: 'Edit'}).click();
+    await page.locator('#part3 .cm-editor').waitFor({timeout: TIMEOUT});
+    const original = await page.evaluate(() => window.envmap.editor.text());
+    assert.equal(original, readFileSync(path.join(SITE, 'shaders', 'envmap.wgsl'), 'utf8'), 'the editor holds envmap.wgsl');
+    const lookup = 'colour = environment(reflect(in.position - u.eye.xyz, normalize(in.normal)));';
+    const line = original.split('\n').findIndex((text) => text.includes(lookup)) + 1;
+    const column = original.split('\n')[line - 1].indexOf(lookup) + 'colour = environment(reflect('.length + 1;
+    const edit = async (text, status) => {
+      await page.evaluate((text) => window.envmap.editor.setText(text), text);
+      await page.waitForFunction((status) => new RegExp(status).test(document.querySelector('.editor-status')?.textContent ?? ''),
+                                 status, {timeout: TIMEOUT});
+      return page.locator('.editor-status').textContent();
+    };
+    const compare = async () => {
+      await page.locator('#part3 .editor-bar button', {hasText: 'Compare with the reference'}).click();
+      await page.waitForFunction(() => !/^(Comparing|Looking)/.test(document.querySelector('#part3 .editor-compare p').textContent),
+                                 null, {timeout: TIMEOUT});
+      return page.locator('#part3 .editor-compare p').textContent();
+    };
+
+    // The reflection written out by hand: the same picture, and the live check says so.
+    const rewrite = original.replace(lookup, 'let i = in.position - u.eye.xyz; let n = normalize(in.normal); colour = environment(i - 2.0 * dot(n, i) * n);');
+    assert.match(await edit(rewrite, '^Built'), /^Built: the picture shows your program/);
+    assert.match(await compare(), /^identical against the reference, 0\.00% of pixels more than 8 levels off: matches$/);
+    assert.ok((await snapshot(page)).equals(files), 'the rewrite draws the files\' picture');
+
+    // An undeclared name at a known line and column: marked there; the rewrite keeps drawing.
+    const broken = rewrite.replace('colour = environment(i - 2.0 * dot(n, i) * n);', 'colour = environment(wrong - 2.0 * dot(n, i) * n);');
+    const brokenColumn = broken.split('\n')[line - 1].indexOf('wrong') + 1;
+    const status = await edit(broken, '^Not built');
+    assert.match(status, new RegExp(`^Not built \\(line ${line}:${brokenColumn}\\): The last program that built keeps drawing`));
+    assert.match(await alertText(page), new RegExp(`^shaders/envmap\\.wgsl:${line}:${brokenColumn}: .*wrong`));
+    assert.equal(await page.locator('#part3 .cm-error-at').textContent(), 'w', 'the column is marked');
+    assert.ok((await snapshot(page)).equals(files), 'the last program that built draws on');
+    assert.match(await compare(), /^Not compared: your program does not build/);
+
+    // A mistake the catalogue knows: named, as on WebGL2.
+    await edit(original.replace(lookup, lookup.replace('in.position - u.eye.xyz', 'u.eye.xyz - in.position')), '^Built');
+    assert.match(await compare(), /: differs; likely mistake: eye-reversed: /);
+    const mistaken = await snapshot(page);
+    assert.ok(!mistaken.equals(files), 'the mistake is drawn');
+    // A lost device comes back drawing the reader's program, made again from its text.
+    await page.evaluate(() => window.envmap.device().destroy());
+    await page.waitForFunction(() => document.body.dataset.state === 'restoring', null, {timeout: TIMEOUT});
+    await page.waitForFunction(() => document.body.dataset.state !== 'restoring', null, {timeout: TIMEOUT});
+    assert.ok((await snapshot(page)).equals(mistaken), 'the edited program after the loss');
+    const keys = await page.evaluate(() => Object.keys(localStorage).filter((key) => key.startsWith('envmap-edit')));
+    assert.deepEqual(keys, ['envmap-edit-wgsl-part-3'], 'kept per backend: the GLSL edits are another key');
+
+    // Download: the text as envmap.wgsl.
+    const [download] = await Promise.all([page.waitForEvent('download'), page.locator('#part3 .editor-bar button', {hasText: 'Download'}).click()]);
+    assert.equal(download.suggestedFilename(), 'envmap.wgsl');
+    assert.match(readFileSync(await download.path(), 'utf8'), /u\.eye\.xyz - in\.position/);
+    // Reset: the file's own program again.
+    await page.locator('#part3 .editor-bar button', {hasText: 'Reset'}).click();
+    await page.waitForFunction(() => document.querySelector('.editor-status').textContent.startsWith('Back to the original'), null, {timeout: TIMEOUT});
+    assert.ok((await snapshot(page)).equals(files), 'Reset draws the files\' picture');
+
+    // Kept edits are never built on load: the file draws, and "Restore my edits" asks.
+    await edit(original.replace(lookup, lookup.replace('in.position - u.eye.xyz', 'u.eye.xyz - in.position')), '^Built');
+    await page.reload();
+    await settled(page);
+    assert.ok((await snapshot(page)).equals(files), 'the file draws after a reload');
+    await page.locator('#part3 summary').click();
+    assert.equal(await page.locator('#part3 button', {hasText: 'Restore my edits'}).count(), 1);
+    assert.deepEqual(page.errors, []);
+    assert.deepEqual(page.console.filter((text) => /WebGPU|WGSL/.test(text)), [], 'the compiler\'s errors are the editor\'s, not the console\'s');
+    await page.close();
   });
 
   test('no navigator.gpu, or a device that cannot be made: the cause is named and WebGL2 offered', async () => {
