@@ -30,7 +30,7 @@ function pixels(width, height) {
 }
 // What web/check.js needs of the page to check a picture and name its likely mistake.
 const checking = () => ({renderView, renderMistake, gpu: page.gpu(), environment, call, invoke: page.invoke, fetchText: page.fetchText,
-                         hooks, faces: page.faces, $});
+                         hooks, faces: () => page.kept().faces, $});
 
 // Files the reader dropped or chose: six faces (matched by the layouts' names), a folder of them,
 // or one file as the whole environment. The old environment stays until the new one is in.
@@ -355,7 +355,7 @@ function wireDownload() {
   note.textContent = ' the cube map in use, as the course names its files (cm_left.png …, upside down, for ' +
     'UNPACK_FLIP_Y), in one .zip';
   button.addEventListener('click', async () => {
-    const faces = page.faces();
+    const {faces} = page.kept();
     if (!faces) return (note.textContent = ' the faces are still loading');
     note.textContent = ' making the .zip…';
     try {
@@ -502,20 +502,53 @@ function wireControls() {
 // drawing and ask for the context back; when it comes back, C++ makes every GL object again from
 
 // The WebGL2 / WebGPU switch, shown only once an adapter has been found (navigator.gpu exists in
-// browsers where requestAdapter then fails). It opens this address with the other backend.
+// browsers where requestAdapter then fails). It opens this address with the other backend. Beside
+// it, "Side by side" (side-by-side=on): WebGPU's picture beside WebGL2's (web/side-by-side.js).
 function showBackendSwitch() {
   const offer = async () => page.gpu() || (navigator.gpu && await navigator.gpu.requestAdapter().catch(() => null));
+  const asked = call('envmap_get', 'side-by-side') === 'on';
   setTimeout(() => offer().then((found) => {
-    if (!found) return;
+    if (!found) {
+      if (asked) showNote('side-by-side=on: this browser found no WebGPU adapter, so only WebGL2 draws.');
+      return;
+    }
     for (const link of document.querySelectorAll('#backend a')) {
       const query = new URLSearchParams(location.search);
       query.set('backend', link.dataset.backend);
       link.href = `?${query}`;
       link.toggleAttribute('aria-current', link.dataset.backend === BACKEND);
     }
+    $('backend').append(' · ', sideBySideSwitch(asked));
     $('backend').hidden = false;
   }), 0);
 }
+// On WebGL2 a switch; on WebGPU a link to the same view on WebGL2, side by side (WebGL2 draws on
+// the page's canvas).
+function sideBySideSwitch(on) {
+  const query = new URLSearchParams(location.search);
+  if (BACKEND === 'webgpu') {
+    if (on) showNote('side-by-side=on draws WebGL2 on the page\'s canvas and WebGPU beside it: follow "Side by side" under the picture.');
+    query.set('backend', 'webgl2');
+    query.set('side-by-side', 'on');
+    return Object.assign(document.createElement('a'), {href: `?${query}`, textContent: 'Side by side', id: 'side-by-side-link'});
+  }
+  const label = document.createElement('label'), box = Object.assign(document.createElement('input'), {type: 'checkbox', id: 'side-by-side'});
+  label.append(box, ' Side by side');
+  let running = null;
+  const set = async (wanted) => {
+    box.checked = wanted;
+    query.set('side-by-side', wanted ? 'on' : 'off');
+    history.replaceState(null, '', `?${query}`);
+    if (!wanted) return running?.then((side) => side?.stop()), running = null;
+    running ??= import('./side-by-side.js')
+      .then(({startSideBySide}) => startSideBySide({...page, renderView: (width, height) => renderView(width, height, 0)}))
+      .catch((error) => (showNote(`Side by side: ${error.message}`), box.checked = false, running = null));
+  };
+  box.addEventListener('change', () => set(box.checked));
+  if (on) set(true);
+  return label;
+}
+const showNote = (text) => Object.assign($('alert'), {textContent: text, hidden: false});
 
 // The prefilter's shader, for roughness above 0 (the first frame fetched it only if it was glossy),
 // and the shader files as they are, comments and all, for the listings: the GLSL and, beside it,
@@ -546,7 +579,7 @@ export function start(shell) {
   wireDownload();
   showReferenceView();
   hooks.environment = showEnvironment;
-  if (shell.faces()) showEnvironment(shell.faces());
+  if (shell.kept().faces) showEnvironment(shell.kept().faces);
   showBackendSwitch();
   fetchSources().catch((error) => console.error(`envmap: ${error.message}`));
   body.dataset.controls = 'ready';

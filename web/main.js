@@ -379,6 +379,7 @@
     faces.forEach((face, i) => add(i, face));
   }
   let normalMap = null, normalHandle = 0;
+  const kept = () => ({faces: keptFaces, normalMap});  // the decoded images, for WebGPU and the check
   function useNormalMap({url, image}) {
     const handle = keep(image);
     const error = call('envmap_normal_map', image.width, image.height, handle, url);
@@ -498,7 +499,7 @@
   let gpuShader = null;
   async function startGpu(shader) {
     gpu = await (await import('./webgpu.js')).startPage({
-      W, call, heap, canvas, shader, fetchText, kept: () => ({faces: keptFaces, normalMap}), failed: fail,
+      W, call, heap, canvas, shader, fetchText, kept, failed: fail,
       lost: (reason, message) => {
         if (body.dataset.state === 'error') return false;
         body.dataset.state = 'restoring';
@@ -633,7 +634,7 @@
     // The rest of the page once the first frame is out (or the shaders have failed, to show the
     // listings beside the compiler's messages).
     const page = {W, call, invoke, heap, text, fail, offerWebGL2, showStatus, environment, switchCubeMap, decodeBytes,
-                  fetchText, hooks, SITE, BACKEND, canvas, cubemap, prefilterGiven: !!prefilter, faces: () => keptFaces,
+                  fetchText, hooks, SITE, BACKEND, canvas, cubemap, prefilterGiven: !!prefilter, kept,
                   gpu: () => gpu, gpuShader: () => gpuShader, wholeShaders};
     const controls = () => Promise.all([import('./controls.js'), loadLater(), wholeShaders().catch(() => {})])
       .then(([module]) => module.start(page)).catch((error) => fail(error.message));

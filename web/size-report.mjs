@@ -29,7 +29,7 @@ if (!rows.length) {
   console.error(`size-report: no page in ${site} (cmake --preset web && cmake --build --preset web)`);
   process.exit(1);
 }
-const ON_DEMAND = new Set(['controls.js', 'shaders/envmap.vert', 'shaders/envmap.frag', 'shaders/prefilter.frag', 'editor.js', 'check.js', 'environment.js', 'envmap-environment.js', 'envmap-environment.wasm', 'webgpu.js',
+const ON_DEMAND = new Set(['controls.js', 'shaders/envmap.vert', 'shaders/envmap.frag', 'shaders/prefilter.frag', 'editor.js', 'check.js', 'environment.js', 'envmap-environment.js', 'envmap-environment.wasm', 'webgpu.js', 'side-by-side.js',
                            'shaders/envmap.wgsl', 'shaders/prefilter.wgsl', 'constants.js', 'download.js', 'envmap-later.wasm',
                            'shaders/mistakes.frag', 'shaders/mistakes.wgsl', 'later.css', ...[1, 2, 3, 4].map((n) => `shaders/lab/part${n}.frag`)]);
 // envmap.frag's first-frame copies, one per part (shaders/first/PART/): the first frame loads the one

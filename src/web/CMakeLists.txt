@@ -83,7 +83,7 @@ endfunction()
 envmap_assemble(html "${PROJECT_SOURCE_DIR}/web/index.html" "index.html" "${site_constants}")
 envmap_assemble(css "${PROJECT_SOURCE_DIR}/web/style.css" "style.css")
 envmap_assemble(css "${PROJECT_SOURCE_DIR}/web/later.css" "later.css")  # with web/controls.js
-foreach(file main.js controls.js check.js environment.js webgpu.js)
+foreach(file main.js controls.js check.js environment.js webgpu.js side-by-side.js)
   envmap_assemble(js "${PROJECT_SOURCE_DIR}/web/${file}" "${file}")
 endforeach()
 envmap_assemble(glsl "${PROJECT_SOURCE_DIR}/shaders/envmap.vert" "shaders/first/envmap.vert")

@@ -94,6 +94,7 @@ struct Page {
     // envmap_gpu_frame describes. gpu_ready: its pipelines and textures are in; gpu_lost: the device
     // was lost (time stands still, as for a lost GL context).
     bool webgpu = false;  // backend=webgpu (else webgl2)
+    bool side_by_side = false;  // side-by-side=on: WebGPU's picture beside WebGL2's (web/side-by-side.js)
     bool gpu_ready = false, gpu_lost = false;
     DrawDescription gpu_description;  // what envmap_gpu_frame / envmap_gpu_snapshot point to
     SphereMesh gpu_mesh;              // envmap_gpu_mesh's
@@ -273,10 +274,11 @@ std::string apply_setting(const std::string& key, const std::string& value) {
         page.webgpu = value == "webgpu";
         return {};
     }
-    if (key == "animate") {
-        Result<bool> animate = parse_bool(value);
-        if (!animate) return prefixed("animate", animate.error());
-        page.viewer.set_animate(*animate);
+    if (key == "animate" || key == "side-by-side") {  // the page's switches
+        Result<bool> on = parse_bool(value);
+        if (!on) return prefixed(key.c_str(), on.error());
+        if (key == "animate") page.viewer.set_animate(*on);
+        else page.side_by_side = *on;
         return {};
     }
     Result<bool> applied = apply_scene_option(Argument{key, value, true}, page.scene, OptionSyntax::Address);
@@ -472,6 +474,7 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_change(const char* name, const char* val
 // A setting of the view as text, by its URL name (options.def's), as the address writes it:
 // "0.25", "on", "aces" ("auto" when not given), "512x512"; "" for any other name.
 EMSCRIPTEN_KEEPALIVE const char* envmap_get(const char* name) {
+    if (std::string_view(name) == "side-by-side") return reply(page.side_by_side ? "on" : "off");  // the page's own
     const OptionSpec* option = find_option(name);
     SceneOptions scene;
     scene.frame = page.viewer.frame();

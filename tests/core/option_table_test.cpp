@@ -159,7 +159,7 @@ TEST(OptionTable, TheReadmesTablesNameEveryOptionAndNoOther) {
     const std::string readme = test::read_file_or_die(std::string(ENVMAP_SOURCE_DIR) + "/README.md");
     const std::set<std::string> address = readme_names(readme, "| parameter | example | meaning |");
     const std::set<std::string> command_line = readme_names(readme, "| option | range (default) | meaning |");
-    const std::set<std::string> page_only = {"animate", "backend"};
+    const std::set<std::string> page_only = {"animate", "backend", "side-by-side"};  // src/web/main.cpp's apply_setting
     for (const OptionSpec& option : kSceneOptions)
         EXPECT_TRUE(address.count(option.name)) << option.name << " is not in README's table of URL parameters";
     for (const std::string& name : address)

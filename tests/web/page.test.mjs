@@ -1749,6 +1749,58 @@ describe('the WebGPU twin (backend=webgpu)', {timeout: 30 * TIMEOUT}, () => {
                      ['flipped-vertically', 'x-faces-swapped', 'faces-not-flipped', 'eye-reversed', 'reflect-arguments-swapped']);
   });
 
+  // side-by-side=on: WebGL2 on the page's canvas, WebGPU beside it, the PSNR between them and the
+  // frame time of each, for every part; the switch turns it off and on; a lost device comes back.
+  test('side by side: every part at 40 dB or more between WebGL2 and WebGPU, with both frame times', async () => {
+    const figures = async (page) => {
+      await page.waitForFunction(() => /^WebGL2 and WebGPU: /.test(document.getElementById('pair-figures')?.textContent ?? ''),
+                                 null, {timeout: TIMEOUT});
+      return page.locator('#pair-figures').textContent();
+    };
+    for (const part of [1, 2, 3, 4, 5]) {
+      const page = await open(`?${new URLSearchParams({...scene, part, eye: '1.6,0.9,2.2', cubemap: 'test-data/random-1', 'side-by-side': 'on'})}`,
+                              {in: gpuBrowser});
+      assert.equal(await state(page), 'ready', await alertText(page));
+      const text = await figures(page);
+      console.log(`# side by side, part ${part}: ${text}`);
+      const match = /^WebGL2 and WebGPU: (identical|(\d+\.\d) dB PSNR) .*Frame time: WebGL2 (\d+(\.\d)?) ms, WebGPU (\d+(\.\d)?) ms \(medians of \d+/.exec(text);
+      assert.ok(match, text);
+      assert.ok(match[1] === 'identical' || Number(match[2]) >= MIN_PSNR, `part ${part}: ${match[1]}`);
+      assert.ok(Number(match[3]) > 0 && Number(match[5]) > 0, 'both frame times');
+      assert.ok(await page.locator('#side-by-side').isChecked(), 'the switch says on');
+      assert.equal(await page.locator('.pair-label').allTextContents().then((l) => l.join(' ')), 'WebGL2 WebGPU');
+      if (part === 4) {
+        // A lost device: WebGPU's side comes back with the same picture; WebGL2's never stopped.
+        const before = await page.evaluate(async () => {
+          const pixels = await window.envmap.sideBySide.snapshot();
+          return Array.from(pixels.data.subarray(0, 4096));
+        });
+        await page.evaluate(() => window.envmap.sideBySide.device().destroy());
+        await page.waitForFunction(() => /WebGPU device was lost/.test(document.getElementById('pair-figures').textContent), null, {timeout: TIMEOUT});
+        await page.waitForFunction(() => /^WebGPU is back|^WebGL2 and WebGPU/.test(document.getElementById('pair-figures').textContent), null, {timeout: TIMEOUT});
+        const after = await page.evaluate(async () => {
+          const pixels = await window.envmap.sideBySide.snapshot();
+          return Array.from(pixels.data.subarray(0, 4096));
+        });
+        assert.deepEqual(after, before, 'the same picture after the loss');
+        assert.equal(await state(page), 'ready');
+        // Off: one canvas again, and the address says so; on again: the figures come back.
+        await page.locator('#side-by-side').uncheck();
+        assert.equal(await page.locator('#gpu-view').count(), 0);
+        assert.match(await page.evaluate(() => location.search), /side-by-side=off/);
+        await page.locator('#side-by-side').check();
+        assert.match(await figures(page), /^WebGL2 and WebGPU: /);
+      }
+      assert.deepEqual(page.errors, []);
+      await page.close();
+    }
+    // A value it cannot read is refused, naming the parameter, before anything is drawn.
+    const bad = await open('?side-by-side=maybe&animate=0&size=64x64', {in: gpuBrowser});
+    assert.equal(await state(bad), 'error');
+    assert.match(await alertText(bad), /side-by-side/);
+    await bad.close();
+  });
+
   test('mistakes.wgsl, the look-up mistakes\' WebGPU twin, builds a pipeline for every mode and mistake', async () => {
     // envmap.wgsl, then mistakes.wgsl's entry point, as the module is put together.
     const code = ['envmap.wgsl', 'mistakes.wgsl'].map((file) => readFileSync(new URL(`../../shaders/${file}`, import.meta.url), 'utf8'))
