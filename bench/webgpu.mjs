@@ -98,6 +98,14 @@ export async function webgpuBench({runs = 7, frames = 20, site = path.join(ROOT,
     await browser.close();
     await server.close();
   }
+  // Each target of issue 22 against its floor: met, or below the floor (the hand-written WebGPU page
+  // misses it too, so SwiftShader's WebGPU cannot meet it), or missed above the floor.
+  const targets = (first, frame) => [['frame time', frame, 1.0], ['first complete frame', first, 1.1]].map(([name, of, target]) => {
+    const ours = median(of.webgpu) / median(of.webgl2), floor = median(of.handWebgpu) / median(of.webgl2);
+    const verdict = ours <= target ? 'met' : floor > target ? `missed, below the floor: the hand-written WebGPU page is ${floor.toFixed(2)}×, ` +
+      `ours ${(ours / floor).toFixed(2)}× that page` : `missed: the hand-written WebGPU page is ${floor.toFixed(2)}×, ours ${(ours / floor).toFixed(2)}× that page`;
+    return `- WebGPU's ${name} at most ${target.toFixed(1)}× WebGL2's: ${ours.toFixed(2)}×, ${verdict}.`;
+  });
   const row = (list) => `${median(list).toFixed(1)} (${Math.min(...list).toFixed(1)}–${Math.max(...list).toFixed(1)})`;
   const ratio = (of, page, peer) => `${(median(of[page]) / median(of[peer])).toFixed(2)}×`;
   const lines = [
@@ -114,6 +122,8 @@ export async function webgpuBench({runs = 7, frames = 20, site = path.join(ROOT,
     `WebGPU against WebGL2 (the course page's twins): first frame ${ratio(first, 'webgpu', 'webgl2')}, frame time ` +
     `${ratio(frame, 'webgpu', 'webgl2')}. The hand-written WebGPU page against the same WebGL2 page: ` +
     `${ratio(first, 'handWebgpu', 'webgl2')} and ${ratio(frame, 'handWebgpu', 'webgl2')}.`,
+    '',
+    ...targets(first, frame),
     '',
   ];
   writeFileSync(path.join(ROOT, 'bench', 'WEBGPU.md'), lines.join('\n'));

@@ -14,6 +14,16 @@
 // The renderer on a new device, or an Error that says why WebGPU cannot draw here, in a sentence a
 // student can act on. onLost(reason, message) hears of every loss of the device.
 export async function startWebGPU(canvas, onLost) {
+  const device = await newDevice();
+  // Every loss is reported, "destroyed" included (device.destroy() is how the tests cause one);
+  // a validation error would otherwise go unseen.
+  device.lost.then((info) => onLost(info.reason, info.message));
+  device.addEventListener('uncapturederror', (event) => console.error(`envmap: WebGPU: ${event.error.message}`));
+  return new GpuRenderer(canvas, device);
+}
+
+// A device, or the Error that says why there is none.
+async function newDevice() {
   if (!navigator.gpu) throw new Error('This browser has no WebGPU (navigator.gpu is missing). Use a current Chrome or Edge, or WebGL2.');
   let adapter = null;
   try {
@@ -28,11 +38,7 @@ export async function startWebGPU(canvas, onLost) {
   } catch (error) {
     throw new Error(`WebGPU could not make a device: ${error.message}.`);
   }
-  // Every loss is reported, "destroyed" included (device.destroy() is how the tests cause one);
-  // a validation error would otherwise go unseen.
-  device.lost.then((info) => onLost(info.reason, info.message));
-  device.addEventListener('uncapturederror', (event) => console.error(`envmap: WebGPU: ${event.error.message}`));
-  return new GpuRenderer(canvas, device);
+  return device;
 }
 
 import {BINDING, DESCRIPTION, DRAW_CALL, GLOSSY, GLOSSY_LEVELS, MODE, MODE_COUNT, QUAD} from './constants.js';
@@ -130,9 +136,13 @@ export async function startPage({W, call, heap, canvas, shader, fetchText, kept,
     },
     // Draws the current frame and resolves once the GPU has finished it (bench/webgpu.mjs).
     async drawNow() {
-      let at = W.envmap_gpu_snapshot();
-      if (at) await prepare(describe(at));
-      if ((at = W.envmap_gpu_snapshot())) gpu.draw(describe(at), drawnBy());
+      const at = W.envmap_gpu_snapshot();
+      let description = at && describe(at);
+      if (description && !gpu.canDraw(description)) {  // the prefilter first: the frame described again after it
+        await prepare(description);
+        description = W.envmap_gpu_snapshot() && describe(W.envmap_gpu_snapshot());
+      }
+      if (description) gpu.draw(description, drawnBy());
       await gpu.device.queue.onSubmittedWorkDone();
     },
     // The picture check and the editor's live check (web/check.js, web/controls.js): the view at
