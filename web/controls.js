@@ -158,17 +158,12 @@ function editButtons(part, path, original, listing, title) {
   add('Edit', original);
   const edits = stored(editKey(part));
   if (edits !== null && edits !== original) add('Restore my edits', edits);
-  if (part <= LAB_PARTS && gpu) {  // the lab's starting shaders are GLSL
-    const note = document.createElement('p');
-    note.className = 'note';
-    note.append('"Try it yourself" starts from GLSL shaders: ', offerWebGL2('try it with WebGL2'));
-    row.append(note);
-  } else if (part <= LAB_PARTS) {
+  if (part <= LAB_PARTS) {
     const button = document.createElement('button');
     button.type = 'button';
     button.textContent = 'Try it yourself';
     button.addEventListener('click', () => {
-      const lab = `shaders/lab/part${part}.frag`;
+      const lab = `shaders/lab/part${part}.${gpu ? 'wgsl' : 'frag'}`;
       page.fetchText(lab).then(({text}) => open(null, {path: lab, original: text, text: stored(labKey(part)) ?? text}))
         .catch((error) => fail(`The lab did not load: ${error.message}`));
     });
@@ -181,12 +176,13 @@ function editButtons(part, path, original, listing, title) {
 // the reference after every build. Each part's text and whether it last matched are kept in this
 // browser; nothing is built on load.
 const LAB_PARTS = 4;
-const labKey = (part) => `envmap-lab-part-${part}`;
+const labKey = (part) => `envmap-lab-${BACKEND === 'webgpu' ? 'wgsl-' : ''}part-${part}`;
 function labProgress(part, matches) {
   let done = {};
+  const key = BACKEND === 'webgpu' ? 'envmap-lab-wgsl' : 'envmap-lab';  // per backend, as the texts
   try {
-    done = JSON.parse(localStorage.getItem('envmap-lab') ?? '{}');
-    if (matches !== null) localStorage.setItem('envmap-lab', JSON.stringify({...done, [part]: matches}));
+    done = JSON.parse(localStorage.getItem(key) ?? '{}');
+    if (matches !== null) localStorage.setItem(key, JSON.stringify({...done, [part]: matches}));
   } catch {}
   if (matches !== null) done[part] = matches;
   return `Your progress: ${Array.from({length: LAB_PARTS}, (_, i) =>

@@ -31,7 +31,7 @@ if (!rows.length) {
 }
 const ON_DEMAND = new Set(['controls.js', 'shaders/envmap.vert', 'shaders/envmap.frag', 'shaders/prefilter.frag', 'editor.js', 'check.js', 'environment.js', 'envmap-environment.js', 'envmap-environment.wasm', 'webgpu.js', 'side-by-side.js',
                            'shaders/envmap.wgsl', 'shaders/prefilter.wgsl', 'constants.js', 'download.js', 'envmap-later.wasm',
-                           'shaders/mistakes.frag', 'shaders/mistakes.wgsl', 'later.css', ...[1, 2, 3, 4].map((n) => `shaders/lab/part${n}.frag`)]);
+                           'shaders/mistakes.frag', 'shaders/mistakes.wgsl', 'later.css', ...[1, 2, 3, 4].flatMap((n) => [`shaders/lab/part${n}.frag`, `shaders/lab/part${n}.wgsl`])]);
 // envmap.frag's first-frame copies, one per part (shaders/first/PART/): the first frame loads the one
 // of its part, the page's own (index.html's "part") unless the address says another.
 const pagePart = /"part":(\d+)/.exec(readFileSync(path.join(site, 'index.html'), 'utf8'))?.[1];

@@ -251,14 +251,16 @@ class GpuRenderer {
   // A program: the pipelines of a module's fragment entry point (with its own override constants,
   // beside MODE, PLAIN and GLOSSY), one per draw kind, made the first time a frame draws it;
   // warm(kinds) makes some at once, asynchronously, and resolves to [] or why they cannot be made.
-  program(module, path, entryPoint = 'fragment_main', constants = {}) {
+  // `declared`: the overrides the module declares, where it may lack some (the reader's, the lab's).
+  program(module, path, entryPoint = 'fragment_main', constants = {}, declared = null) {
     const layout = this.pipelineLayout ??= this.device.createPipelineLayout({bindGroupLayouts: [this.layout]});
     const describe = (mode, plain, glossy) => ({
       layout,
       vertex: {module, entryPoint: 'vertex_main', constants: {MODE: mode},
                buffers: [{arrayStride: 12, attributes: [{shaderLocation: 0, offset: 0, format: 'float32x3'}]}]},
-      fragment: {module, entryPoint, constants: {...constants, MODE: mode, PLAIN: plain, GLOSSY: glossy},
-                 targets: [{format: this.format}]},
+      fragment: {module, entryPoint, targets: [{format: this.format}],
+                 constants: Object.fromEntries(Object.entries({...constants, MODE: mode, PLAIN: plain, GLOSSY: glossy})
+                   .filter(([name]) => !declared || declared.has(name)))},
       primitive: {topology: mode === MODE.BACKGROUND ? 'triangle-strip' : 'triangle-list', cullMode: 'back', frontFace: 'ccw'},
       depthStencil: {format: 'depth24plus', depthWriteEnabled: true, depthCompare: 'less'},
     });
@@ -290,7 +292,8 @@ class GpuRenderer {
   async setEdited(part, path, code, draws) {
     const {module, errors} = await this.compile(path, code);
     if (errors) return errors;
-    const program = this.program(module, path);
+    const declared = new Set([...code.matchAll(/^\s*override\s+(\w+)/gm)].map((match) => match[1]));
+    const program = this.program(module, path, 'fragment_main', {}, declared);
     const failed = await program.warm(draws);
     if (!failed.length) this.edited.set(part, program);
     return failed;

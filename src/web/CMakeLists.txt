@@ -113,7 +113,8 @@ add_custom_command(OUTPUT "${ENVMAP_SITE_DIR}/download.js"
 list(APPEND site_files "${ENVMAP_SITE_DIR}/download.js")
 # mistakes.frag: the picture check's named look-up mistakes; lab/: "Try it yourself"'s starting shaders.
 foreach(file envmap.vert envmap.frag prefilter.frag envmap.wgsl prefilter.wgsl mistakes.frag mistakes.wgsl
-             lab/part1.frag lab/part2.frag lab/part3.frag lab/part4.frag)
+             lab/part1.frag lab/part2.frag lab/part3.frag lab/part4.frag
+             lab/part1.wgsl lab/part2.wgsl lab/part3.wgsl lab/part4.wgsl)
   envmap_copy_to_site("${PROJECT_SOURCE_DIR}/shaders/${file}" "shaders/${file}")
 endforeach()
 file(GLOB_RECURSE textures CONFIGURE_DEPENDS RELATIVE "${PROJECT_SOURCE_DIR}"

@@ -1801,6 +1801,40 @@ describe('the WebGPU twin (backend=webgpu)', {timeout: 30 * TIMEOUT}, () => {
     await bad.close();
   });
 
+  // "Try it yourself" on WebGPU: the lab's WGSL twins (shaders/lab/partN.wgsl), each starting shader
+  // told its mistake as the GLSL one is, and each fix told ✔; kept apart from the GLSL lab.
+  test('the lab on WebGPU: each WGSL starting shader is told its mistake, and the fix ✔', async () => {
+    const FIXES = {
+      1: ['let colour = 0.5 + 0.5 * n;', 'let colour = textureSample(cube_map, cube_sampler, n).rgb;', 'none known'],
+      2: ['colour = vec3<f32>(0.1);', 'colour = textureSample(cube_map, cube_sampler, in.direction).rgb;', 'part-1'],
+      3: ['let direction = n;', 'let direction = reflect(in.position - u.eye.xyz, n);', 'normal-lookup'],
+      4: ['let bumped = n;', 'let bumped = normalize(rotate_to_normal(n, 2.0 * c - 1.0));', 'part-3'],
+    };
+    const checkpoint = (page) => page.waitForFunction(() => /^[✔✘]/.test(document.querySelector('.editor-compare p')?.textContent ?? ''),
+                                                      null, {timeout: TIMEOUT}).then(() => page.locator('.editor-compare p').textContent());
+    for (const [part, [todo, fix, mistake]] of Object.entries(FIXES)) {
+      const page = await open(`?part=${part}&size=96x96&cubemap=test-data/random-0&normalmap=test-data/normal.png&backend=webgpu`, {in: gpuBrowser});
+      assert.equal(await state(page), 'ready', await alertText(page));
+      await page.locator(`#part${part} summary`).click();
+      await page.locator(`#part${part} button`, {hasText: 'Try it yourself'}).click();
+      await page.locator(`#part${part} .cm-editor`).waitFor({timeout: TIMEOUT});
+      const titles = await page.locator(`#part${part} p.file`).allTextContents();
+      assert.ok(titles.some((title) => title.startsWith(`shaders/lab/part${part}.wgsl: Try it yourself`)), titles.join(' | '));
+      assert.ok((await page.evaluate(() => window.envmap.editor.text())).includes(todo));
+      const wrong = await checkpoint(page);
+      console.log(`# WebGPU lab part ${part}, the starting shader: ${wrong}`);
+      assert.match(wrong, new RegExp(`^✘ .*: differs; likely mistake: ${mistake}`));
+      await page.evaluate(([todo, fix]) => window.envmap.editor.setText(window.envmap.editor.text().replace(todo, fix)), [todo, fix]);
+      await page.waitForFunction(() => /^✔/.test(document.querySelector('.editor-compare p')?.textContent ?? ''), null, {timeout: TIMEOUT});
+      assert.match(await page.locator('.editor-compare p').textContent(), /^✔ .*: matches$/);
+      const kept = await page.evaluate(() => [localStorage.getItem('envmap-lab-wgsl'), localStorage.getItem('envmap-lab')]);
+      assert.equal(JSON.parse(kept[0])[part], true);
+      assert.equal(kept[1], null, 'the GLSL lab\'s progress is its own');
+      assert.deepEqual(page.errors, []);
+      await page.close();
+    }
+  });
+
   test('mistakes.wgsl, the look-up mistakes\' WebGPU twin, builds a pipeline for every mode and mistake', async () => {
     // envmap.wgsl, then mistakes.wgsl's entry point, as the module is put together.
     const code = ['envmap.wgsl', 'mistakes.wgsl'].map((file) => readFileSync(new URL(`../../shaders/${file}`, import.meta.url), 'utf8'))
@@ -1887,8 +1921,6 @@ describe('the WebGPU twin (backend=webgpu)', {timeout: 30 * TIMEOUT}, () => {
     assert.equal(await state(page), 'ready', await alertText(page));
     const files = await snapshot(page);
     await page.locator('#part3 summary').click();
-    assert.ok(await page.locator('#part3 button', {hasText: 'Try it yourself'}).count() === 0, 'the lab is GLSL\'s');
-    assert.match(await page.locator('#part3 .actions .note').textContent(), /Try it yourself.*GLSL/);
     await page.locator('#part3 button', {hasText: 'Edit'}).click();
     await page.locator('#part3 .cm-editor').waitFor({timeout: TIMEOUT});
     const original = await page.evaluate(() => window.envmap.editor.text());
