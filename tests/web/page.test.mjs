@@ -182,9 +182,11 @@ describe('renders match the native renderer and the CPU reference', {timeout: 10
     {part: 5, layout: 0, eye: '1.6,0.9,2.2'},
     {part: 5, layout: 1, eye: '-1.2,-2.1,-1.9', fovy: '50', ior: '1.33', fresnel: 'off'},
     {part: 5, layout: 3, eye: '0.4,1.1,2.6', ior: '1.7', dispersion: '0.05'},
-    // Settings the CPU reference leaves to the native renderer (its prefiltered map and mipmaps):
-    // the page against envmap-render alone.
-    {part: 3, layout: 0, eye: '1.6,0.9,2.2', roughness: '0.5', nativeOnly: true},
+    // Part 3 with a roughness: against the brute-force GGX integral (envmap-web-tool compare
+    // draws it at every other pixel, so a smaller share of the picture is compared).
+    {part: 3, layout: 0, eye: '1.6,0.9,2.2', roughness: '0.5'},
+    // Settings the CPU reference leaves to the native renderer (the glass's prefiltered lookups and
+    // mipmaps): the page against envmap-render alone.
     {part: 5, layout: 2, eye: '1.6,0.9,2.2', roughness: '0.25', nativeOnly: true},
     {part: 3, layout: 0, eye: '0,0.6,7.5', mipmaps: 'on', nativeOnly: true},
   ];
@@ -217,7 +219,7 @@ describe('renders match the native renderer and the CPU reference', {timeout: 10
                                      '--face-size', `${FACE_SIZE}`, '--seed', `${100 + view.layout}`,
                                      '--normalmap', normalmap, '--dump', path.join(out, name), ...sceneArgs));
       console.log(`# ${name}: ${JSON.stringify(result)}`);
-      assert.ok(result.compared > 0.5, `the mask leaves too little to compare: ${result.compared}`);
+      assert.ok(result.compared > (view.roughness && view.part === 3 ? 0.1 : 0.5), `the mask leaves too little to compare: ${result.compared}`);
       if (view.nativeOnly) {
         assert.ok(result.browser_vs_native_plain >= MIN_PSNR, `browser vs native: ${result.browser_vs_native_plain} dB`);
         return;
@@ -1622,7 +1624,7 @@ describe('the WebGPU twin (backend=webgpu)', {timeout: 30 * TIMEOUT}, () => {
                                          '--seed', `${seed}`, '--hdr', hdr ? 'on' : 'off', '--normalmap', path.join(data, 'normal.png'),
                                          '--dump', path.join(out, name), ...args));
           console.log(`# ${name}: ${JSON.stringify(result)} (browser: WebGPU, native: WebGL2)`);
-          assert.ok(result.compared > 0.05, `the mask leaves too little to compare: ${result.compared}`);
+          assert.ok(result.compared > 0.1, `the mask leaves too little to compare: ${result.compared}`);
           assert.ok(result.browser_vs_native_plain >= MIN_PSNR, `r ${roughness}: WebGPU vs WebGL2: ${result.browser_vs_native_plain} dB`);
           if (part === 3) {
             assert.ok(result.browser_vs_reference >= GLOSSY_PSNR, `r ${roughness}: WebGPU vs the GGX integral: ${result.browser_vs_reference} dB`);
