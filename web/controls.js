@@ -120,7 +120,7 @@ function editButtons(part, path, original, listing, title) {
     const key = lab ? labKey(part) : editKey(part);
     window.envmap.editor = openEditor({listing, part, lab: !!lab, ...(lab ?? {path, original, text}), page: {
       checked: (matches) => labProgress(part, matches),
-      build: (source) => (gpu ? gpu.editShader(part, source) : call('envmap_edit_shader', part, source)),
+      build: (source) => (gpu ? gpu.editShader(part, source, lab?.path) : call('envmap_edit_shader', part, source)),
       reset: () => (gpu ? gpu.resetShader(part) : W.envmap_reset_shader(part)),
       // The live check: this view by the edited program against the file's, as a heat map.
       compare: async () => {
@@ -139,7 +139,7 @@ function editButtons(part, path, original, listing, title) {
         const [likely, hint] = (await likelyMistake(checking(), views[1], width, height, view, 'your shader', best)).split('\n');
         return {heat, line: `${line}; ${likely}`, hint, matches};
       },
-      alert: (text) => Object.assign($('alert'), {textContent: text, hidden: !text}),
+      alert: showNote,
       store: (text) => {
         try {
           if (text === null) localStorage.removeItem(key);
@@ -544,7 +544,8 @@ function sideBySideSwitch(on) {
   if (on) set(true);
   return label;
 }
-const showNote = (text) => Object.assign($('alert'), {textContent: text, hidden: false});
+// A line in the page's alert over the picture ('' hides it).
+const showNote = (text) => Object.assign($('alert'), {textContent: text, hidden: !text});
 
 // The prefilter's shader, for roughness above 0 (the first frame fetched it only if it was glossy),
 // and the shader files as they are, comments and all, for the listings: the GLSL and, beside it,

@@ -53,7 +53,7 @@ const PREFILTER = 'shaders/prefilter.wgsl';
 // restore) and failed(message). Throws where the device or the shader cannot be made.
 export async function startPage({W, call, heap, canvas, shader, fetchText, kept, lost, failed}) {
   let gpu = null, meshLevel = -1, prefilter = null, preparing = null, mistakes = null;
-  const editedText = new Map();  // part: the reader's WGSL that last built
+  const editedText = new Map();  // part: [the reader's WGSL that last built, the lab's path or null]
   const describe = (at) => {
     const description = readDescription(heap(), at);
     if (description.subdivisions !== meshLevel) {
@@ -79,7 +79,7 @@ export async function startPage({W, call, heap, canvas, shader, fetchText, kept,
     const errors = await renderer.setShader(shader.path, shader.text);
     if (errors.length) throw new Error(errors.join('\n'));
     if (prefilter || W.envmap_glossy()) await usePrefilter(renderer);
-    for (const [part, code] of editedText) await renderer.setEdited(part, shader.path, code, []);
+    for (const [part, [code, lab]] of editedText) await renderer.setEdited(part, ...reader(code, lab), []);
     const {faces, normalMap} = kept();
     if (faces) renderer.setCubeMap(faces);
     if (normalMap) renderer.setNormalMap(normalMap);
@@ -97,6 +97,9 @@ export async function startPage({W, call, heap, canvas, shader, fetchText, kept,
     prepare(description).then(() => renderer === gpu && !renderer.lost && W.envmap_gpu_ready(1),
                               (error) => renderer.lost || failed(error.message));
   };
+  // How a reader's text is compiled (setEdited's path, code, the text it comes after, entry point):
+  // envmap.wgsl as a whole; a lab file after the files' module, as mistakes.wgsl is.
+  const reader = (code, lab) => (lab ? [lab, code, shader.text, 'lab_main'] : [shader.path, code, null, 'fragment_main']);
   // The program the page draws the current part with: the reader's, if they edited it.
   const drawnBy = () => ({program: gpu.edited.get(W.envmap_part())});
   // What renderView and renderMistake draw, as the core describes it (envmap_gpu_describe_offscreen):
@@ -112,11 +115,8 @@ export async function startPage({W, call, heap, canvas, shader, fetchText, kept,
     }
     if (flipFaces || source.some((from, face) => from !== face)) drawn.cube = gpu.variantCube(kept().faces, source, !!flipFaces);
     await prepare(description);
-    const pixels = (await gpu.snapshot(description, drawn)).data, row = width * 4;
-    if (!flipPicture) return pixels;
-    const flipped = new Uint8ClampedArray(pixels.length);
-    for (let y = 0; y < height; ++y) flipped.set(pixels.subarray(y * row, (y + 1) * row), (height - 1 - y) * row);
-    return flipped;
+    const pixels = (await gpu.snapshot(description, drawn)).data;
+    return flipPicture ? upsideDown(pixels, height) : pixels;
   };
   await start();
   return {
@@ -159,14 +159,15 @@ export async function startPage({W, call, heap, canvas, shader, fetchText, kept,
       if (at) await prepare(describe(at));
       return (at = W.envmap_gpu_snapshot()) ? gpu.snapshot(describe(at), drawnBy()) : null;
     },
-    // The shader editor: the reader's envmap.wgsl for `part`, checked by the compiler and made
-    // into the pipelines of the part's current draws. Resolves to "" (the part now draws with it)
-    // or the errors, one "PATH:LINE:COLUMN: message" a line, the last program that built drawing on.
-    async editShader(part, code) {
+    // The shader editor: the reader's envmap.wgsl for `part`, or in the lab (`lab`: its file's
+    // path) their lab_main, checked by the compiler and made into the pipelines of the part's
+    // current draws. Resolves to "" (the part now draws with it) or the errors, one
+    // "PATH:LINE:COLUMN: message" a line, the last program that built drawing on.
+    async editShader(part, code, lab = null) {
       const at = W.envmap_gpu_snapshot(), draws = at ? describe(at).draws : [];
-      const errors = await gpu.setEdited(part, shader.path, code, draws);
+      const errors = await gpu.setEdited(part, ...reader(code, lab), draws);
       if (errors.length) return errors.join('\n');
-      editedText.set(part, code);
+      editedText.set(part, [code, lab]);
       W.envmap_gpu_ready(1);  // drawn again
       return '';
     },
@@ -179,6 +180,13 @@ export async function startPage({W, call, heap, canvas, shader, fetchText, kept,
 }
 
 const FORMAT_8 = 'rgba8unorm', FORMAT_HDR = 'rgba16float';
+
+// A copy of `rows` rows of pixels (any typed array), the last row first.
+function upsideDown(pixels, rows) {
+  const row = pixels.length / rows, flipped = new pixels.constructor(pixels.length);
+  for (let y = 0; y < rows; ++y) flipped.set(pixels.subarray(y * row, (y + 1) * row), (rows - 1 - y) * row);
+  return flipped;
+}
 
 // A description read from the wasm's memory at `at` (core/draw.hpp's DrawDescription, its byte layout
 // from constants.js): its numbers, its draws in order, and the uniforms' bytes.
@@ -237,30 +245,31 @@ class GpuRenderer {
     return buffer;
   }
 
-  // A module of `code`, or the compiler's errors as "PATH:LINE:COLUMN: message" lines
-  // (getCompilationInfo).
-  async compile(path, code) {
+  // A module of `code`, after the text `after` where given (the files' module, whose declarations
+  // mistakes.wgsl and the lab's files use), or the compiler's errors as "PATH:LINE:COLUMN: message"
+  // lines (getCompilationInfo), the lines counted in `code` itself.
+  async compile(path, code, after = null) {
+    const skipped = after === null ? 0 : after.split('\n').length;
     this.device.pushErrorScope('validation');  // the errors are the caller's to show, not the console's
-    const module = this.device.createShaderModule({code, label: path});
+    const module = this.device.createShaderModule({code: after === null ? code : `${after}\n${code}`, label: path});
     this.device.popErrorScope();
     const info = await module.getCompilationInfo();
-    const errors = info.messages.filter((m) => m.type === 'error').map((m) => `${path}:${m.lineNum}:${m.linePos}: ${m.message}`);
+    const errors = info.messages.filter((m) => m.type === 'error')
+      .map((m) => `${path}:${m.lineNum - skipped}:${m.linePos}: ${m.message}`);
     return errors.length ? {errors} : {module};
   }
 
   // A program: the pipelines of a module's fragment entry point (with its own override constants,
   // beside MODE, PLAIN and GLOSSY), one per draw kind, made the first time a frame draws it;
   // warm(kinds) makes some at once, asynchronously, and resolves to [] or why they cannot be made.
-  // `declared`: the overrides the module declares, where it may lack some (the reader's, the lab's).
-  program(module, path, entryPoint = 'fragment_main', constants = {}, declared = null) {
+  program(module, path, entryPoint = 'fragment_main', constants = {}) {
     const layout = this.pipelineLayout ??= this.device.createPipelineLayout({bindGroupLayouts: [this.layout]});
     const describe = (mode, plain, glossy) => ({
       layout,
       vertex: {module, entryPoint: 'vertex_main', constants: {MODE: mode},
                buffers: [{arrayStride: 12, attributes: [{shaderLocation: 0, offset: 0, format: 'float32x3'}]}]},
-      fragment: {module, entryPoint, targets: [{format: this.format}],
-                 constants: Object.fromEntries(Object.entries({...constants, MODE: mode, PLAIN: plain, GLOSSY: glossy})
-                   .filter(([name]) => !declared || declared.has(name)))},
+      fragment: {module, entryPoint, constants: {...constants, MODE: mode, PLAIN: plain, GLOSSY: glossy},
+                 targets: [{format: this.format}]},
       primitive: {topology: mode === MODE.BACKGROUND ? 'triangle-strip' : 'triangle-list', cullMode: 'back', frontFace: 'ccw'},
       depthStencil: {format: 'depth24plus', depthWriteEnabled: true, depthCompare: 'less'},
     });
@@ -287,13 +296,13 @@ class GpuRenderer {
     return [];
   }
 
-  // The reader's program for `part` (the shader editor), with the pipelines of `draws` made now:
-  // [] or the compiler's errors, the part's last program that built staying.
-  async setEdited(part, path, code, draws) {
-    const {module, errors} = await this.compile(path, code);
+  // The reader's program for `part` (the shader editor, the lab), `code` after `after` (see
+  // compile), with the pipelines of `draws` made now: [] or the compiler's errors, the part's last
+  // program that built staying.
+  async setEdited(part, path, code, after, entryPoint, draws) {
+    const {module, errors} = await this.compile(path, code, after);
     if (errors) return errors;
-    const declared = new Set([...code.matchAll(/^\s*override\s+(\w+)/gm)].map((match) => match[1]));
-    const program = this.program(module, path, 'fragment_main', {}, declared);
+    const program = this.program(module, path, entryPoint);
     const failed = await program.warm(draws);
     if (!failed.length) this.edited.set(part, program);
     return failed;
@@ -303,7 +312,7 @@ class GpuRenderer {
   // point after the files' module, as mistakes.frag's main after envmap.frag's declarations).
   async mistakeProgram(MISTAKE, files, mistakes) {
     if (!this.mistakes.has(MISTAKE)) {
-      const {module, errors} = await this.compile(mistakes.path, `${files.text}\n${mistakes.text}`);
+      const {module, errors} = await this.compile(mistakes.path, mistakes.text, files.text);
       if (errors) throw new Error(errors.join('\n'));
       this.mistakes.set(MISTAKE, this.program(module, mistakes.path, 'mistake_main', {MISTAKE}));
     }
@@ -365,13 +374,8 @@ class GpuRenderer {
   upload(texture, layer, face, flip) {
     const size = face.width, destination = {texture, origin: [0, 0, layer]};
     if (!face.pixels) return this.device.queue.copyExternalImageToTexture({source: face.image, flipY: flip}, destination, [size, size]);
-    const row = face.pixels.length / size;
-    let pixels = face.pixels;
-    if (flip) {
-      pixels = new pixels.constructor(pixels.length);
-      for (let y = 0; y < size; ++y) pixels.set(face.pixels.subarray(y * row, (y + 1) * row), (size - 1 - y) * row);
-    }
-    this.device.queue.writeTexture(destination, pixels, {bytesPerRow: row * pixels.BYTES_PER_ELEMENT, rowsPerImage: size}, [size, size, 1]);
+    const pixels = flip ? upsideDown(face.pixels, size) : face.pixels;
+    this.device.queue.writeTexture(destination, pixels, {bytesPerRow: pixels.byteLength / size, rowsPerImage: size}, [size, size, 1]);
   }
 
   setNormalMap(bitmap) {

@@ -1,53 +1,11 @@
 // Try it yourself, W07P3, in WGSL: a mirror ball (the twin of part3.frag).
 // A mirror shows what the eye ray sees once it is reflected about the normal. The background
-// (MODE 1) is part 2's, already done. The struct, the bindings and vertex_main are the
-// renderer's (shaders/envmap.wgsl's): leave them as they are.
-
-struct Uniforms {
-    view: mat4x4<f32>,            // the sphere's view
-    projection: mat4x4<f32>,
-    texture_matrix: mat4x4<f32>,  // M_tex, for the background
-    eye: vec4<f32>,               // xyz: the camera's position, in world space
-    ior: vec4<f32>,
-    clear_colour: vec4<f32>,
-    exposure: f32,
-    tonemap: i32,
-    decode_srgb: i32,
-    sphere_view: i32,
-    background_view: i32,
-    glossy_lod: f32,
-}
-
-@group(0) @binding(0) var<uniform> u: Uniforms;
-@group(0) @binding(1) var cube_sampler: sampler;
-@group(0) @binding(2) var cube_map: texture_cube<f32>;  // the environment: six faces
-
-const MODE_BACKGROUND: i32 = 1;
-override MODE: i32 = 0;  // set by the renderer: MODE_BACKGROUND for the background quad, another for the sphere
-
-struct Varyings {
-    @builtin(position) clip: vec4<f32>,
-    @location(0) position: vec3<f32>,   // the point on the sphere, in world space
-    @location(1) normal: vec3<f32>,     // its normal (interpolated, so not quite unit length)
-    @location(2) direction: vec3<f32>,  // the background's direction (part 2)
-}
-
-// The renderer's vertex stage, as in shaders/envmap.wgsl: the unit sphere's vertex is its own
-// normal; the background's corner is in clip space already.
-@vertex
-fn vertex_main(@location(0) a_position: vec3<f32>) -> Varyings {
-    var out: Varyings;
-    let p = vec4<f32>(a_position, 1.0);
-    out.position = a_position;
-    out.normal = a_position;
-    out.direction = (u.texture_matrix * p).xyz;
-    out.clip = u.projection * u.view * p;
-    if (MODE == MODE_BACKGROUND) { out.clip = p; }
-    return out;
-}
+// (MODE_BACKGROUND) is part 2's, already done. Like shaders/mistakes.wgsl, this file holds only
+// its entry point: it is compiled after shaders/envmap.wgsl, whose uniforms (u.eye: the camera's
+// position), bindings, struct Varyings, constants and helpers it uses.
 
 @fragment
-fn fragment_main(in: Varyings) -> @location(0) vec4<f32> {
+fn lab_main(in: Varyings) -> @location(0) vec4<f32> {
     var colour: vec3<f32>;
     if (MODE == MODE_BACKGROUND) {
         colour = textureSample(cube_map, cube_sampler, in.direction).rgb;

@@ -277,26 +277,16 @@ TEST(ShaderTwins, TheLookUpMistakesDeclareNothingOfTheirOwnTwins) {
     EXPECT_NE(wgsl.find("fn mistake_main(in: Varyings)"), std::string::npos);
 }
 
-// The lab's WGSL starting shaders (shaders/lab/partN.wgsl) are whole modules that web/webgpu.js
-// binds as it binds envmap.wgsl: each declares DrawUniforms's struct and the core's bindings.
-TEST(ShaderTwins, TheLabsWgslDeclaresTheUniformsAndBindingsOfTheCore) {
+// The lab's WGSL starting shaders (shaders/lab/partN.wgsl) hold only their entry point, as
+// mistakes.wgsl: web/webgpu.js compiles each after envmap.wgsl, whose uniforms, bindings, vertex
+// stage and helpers they use, so that those stay one per language.
+TEST(ShaderTwins, TheLabsWgslHoldsOnlyItsEntryPoint) {
     for (int part = 1; part <= 4; ++part) {
         const std::string file = "lab/part" + std::to_string(part) + ".wgsl", text = shader(file);
-        Problems problems;
-        check_uniform_struct(file, text, problems);
-        static const std::regex declaration(R"(^@group\((\d+)\) @binding\((\d+)\) var(?:<\w+>)? (\w+)\s*:)");
-        std::smatch m;
-        for (const std::string& line : lines_of(text)) {
-            if (!std::regex_search(line, m, declaration)) continue;
-            auto it = std::find_if(std::begin(kWgslBindings), std::end(kWgslBindings),
-                                   [&](const WgslBinding& b) { return m[3] == b.name; });
-            if (m[1] != "0" || it == std::end(kWgslBindings) || std::stoi(m[2]) != it->binding)
-                problems.push_back(file + ": binding " + std::string(m[3]) + " is not the core's");
-        }
-        EXPECT_NE(text.find("fn vertex_main("), std::string::npos) << file;
-        EXPECT_NE(text.find("fn fragment_main("), std::string::npos) << file;
+        for (const char* own : {"\nstruct ", "@binding", "fn vertex_main", "\noverride ", "fn rotate_to_normal", "fn spherical_uv"})
+            EXPECT_EQ(text.find(own), std::string::npos) << file << " declares " << own;
+        EXPECT_NE(text.find("fn lab_main(in: Varyings) -> @location(0) vec4<f32>"), std::string::npos) << file;
         EXPECT_NE(text.find("TODO"), std::string::npos) << file << ": a starting shader leaves the student a TODO";
-        EXPECT_TRUE(problems.empty()) << joined(problems);
     }
 }
 

@@ -1825,6 +1825,16 @@ describe('the WebGPU twin (backend=webgpu)', {timeout: 30 * TIMEOUT}, () => {
       assert.ok((await page.evaluate(() => window.envmap.editor.text())).includes(todo));
       const wrong = await checkpoint(page);
       console.log(`# WebGPU lab part ${part}, the starting shader: ${wrong}`);
+      if (part === '3') {
+        // An error is named at its line in the lab's file, though it is compiled after envmap.wgsl.
+        const start = await page.evaluate(() => window.envmap.editor.text());
+        const line = start.split('\n').findIndex((text) => text.includes(todo)) + 1;
+        await page.evaluate(([todo]) => window.envmap.editor.setText(window.envmap.editor.text().replace(todo, 'let direction = wrong;')), [todo]);
+        await page.waitForFunction(() => /^Not built/.test(document.querySelector('.editor-status')?.textContent ?? ''), null, {timeout: TIMEOUT});
+        assert.match(await alertText(page), new RegExp(`^shaders/lab/part3\\.wgsl:${line}:25: .*wrong`));
+        await page.evaluate((start) => window.envmap.editor.setText(start), start);
+        await page.waitForFunction(() => /^[✔✘]/.test(document.querySelector('.editor-compare p')?.textContent ?? ''), null, {timeout: TIMEOUT});
+      }
       assert.match(wrong, new RegExp(`^✘ .*: differs; likely mistake: ${mistake}`));
       await page.evaluate(([todo, fix]) => window.envmap.editor.setText(window.envmap.editor.text().replace(todo, fix)), [todo, fix]);
       await page.waitForFunction(() => /^✔/.test(document.querySelector('.editor-compare p')?.textContent ?? ''), null, {timeout: TIMEOUT});
