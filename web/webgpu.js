@@ -41,7 +41,7 @@ async function newDevice() {
   return device;
 }
 
-import {BINDING, DESCRIPTION, DRAW_CALL, GLOSSY, GLOSSY_LEVELS, MODE, MODE_COUNT, QUAD} from './constants.js';
+import {BINDING, DESCRIPTION, DRAW_CALL, GLOSSY, GLOSSY_LEVELS, MODE, QUAD} from './constants.js';
 
 const PREFILTER = 'shaders/prefilter.wgsl';
 
@@ -76,13 +76,15 @@ export async function startPage({W, call, heap, canvas, shader, fetchText, kept,
       W.envmap_gpu_ready(0);
       if (lost(reason, message)) start().then(() => W.envmap_gpu_ready(1), (error) => failed(error.message));
     });
-    const errors = await renderer.setShader(shader.path, shader.text);
-    if (errors.length) throw new Error(errors.join('\n'));
-    if (prefilter || W.envmap_glossy()) await usePrefilter(renderer);
-    for (const [part, [code, lab]] of editedText) await renderer.setEdited(part, ...reader(code, lab), []);
+    // The shader compiles in the GPU's process while the images are read and copied here.
+    const compiled = renderer.setShader(shader.path, shader.text);
     const {faces, normalMap} = kept();
     if (faces) renderer.setCubeMap(faces);
     if (normalMap) renderer.setNormalMap(normalMap);
+    const errors = await compiled;
+    if (errors.length) throw new Error(errors.join('\n'));
+    if (prefilter || W.envmap_glossy()) await usePrefilter(renderer);
+    for (const [part, [code, lab]] of editedText) await renderer.setEdited(part, ...reader(code, lab), []);
     gpu = renderer;
     meshLevel = -1;
   };
@@ -180,6 +182,15 @@ export async function startPage({W, call, heap, canvas, shader, fetchText, kept,
 }
 
 const FORMAT_8 = 'rgba8unorm', FORMAT_HDR = 'rgba16float';
+
+// An ImageBitmap's RGBA bytes, read through a 2D canvas. Writing these into a texture is quicker
+// than copyExternalImageToTexture of the bitmap: for the 6 faces of 512x512 of the default sky, in
+// headless Chromium with SwiftShader, 130 ms to the GPU's done against 350 (issue 22's note).
+function rgbaOf(bitmap) {
+  const {width, height} = bitmap, context = new OffscreenCanvas(width, height).getContext('2d', {willReadFrequently: true});
+  context.drawImage(bitmap, 0, 0);
+  return context.getImageData(0, 0, width, height).data;
+}
 
 // A copy of `rows` rows of pixels (any typed array), the last row first.
 function upsideDown(pixels, rows) {
@@ -282,16 +293,13 @@ class GpuRenderer {
     };
   }
 
-  // The files' program from the WGSL source, with one PLAIN pipeline per MODE made now (the
-  // course's own view; the others, with the tone map, the debug views or GLOSSY, are made the first
-  // time a frame needs them). Resolves to [] or the compiler's errors, the program staying as it was.
+  // The files' program from the WGSL source, each pipeline made the first time a frame draws it:
+  // the first frame's two then, not all five before it. Resolves to [] or the compiler's errors,
+  // the program staying as it was.
   async setShader(path, code) {
     const {module, errors} = await this.compile(path, code);
     if (errors) return errors;
-    const files = this.program(module, path);
-    const failed = await files.warm(Array.from({length: MODE_COUNT}, (_, mode) => ({mode, plain: 1, glossy: 0})));
-    if (failed.length) return failed;
-    this.files = files;
+    this.files = this.program(module, path);
     this.mistakes = new Map();  // mistakes.wgsl's programs come after this module
     return [];
   }
@@ -327,7 +335,7 @@ class GpuRenderer {
     this.variant?.texture.destroy();
     const size = faces[0].width, hdr = !!faces[0].hdr;
     const texture = this.device.createTexture({size: [size, size, 6], format: hdr ? FORMAT_HDR : FORMAT_8,
-                                               usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST | GPUTextureUsage.RENDER_ATTACHMENT});
+                                               usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST});
     source.forEach((from, layer) => this.upload(texture, layer, faces[from], flip));
     this.variant = {key, texture};
     return texture;
@@ -372,19 +380,17 @@ class GpuRenderer {
 
   // A face into layer `layer` of a cube texture's level 0, its rows upside down where `flip`.
   upload(texture, layer, face, flip) {
-    const size = face.width, destination = {texture, origin: [0, 0, layer]};
-    if (!face.pixels) return this.device.queue.copyExternalImageToTexture({source: face.image, flipY: flip}, destination, [size, size]);
-    const pixels = flip ? upsideDown(face.pixels, size) : face.pixels;
-    this.device.queue.writeTexture(destination, pixels, {bytesPerRow: pixels.byteLength / size, rowsPerImage: size}, [size, size, 1]);
+    const size = face.width, pixels = face.pixels ?? rgbaOf(face.image);
+    this.device.queue.writeTexture({texture, origin: [0, 0, layer]}, flip ? upsideDown(pixels, size) : pixels,
+                                   {bytesPerRow: pixels.byteLength / size, rowsPerImage: size}, [size, size, 1]);
   }
 
   setNormalMap(bitmap) {
+    const {width, height} = bitmap;
     this.normal?.destroy();
-    this.normal = this.device.createTexture({
-      size: [bitmap.width, bitmap.height], format: FORMAT_8,
-      usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST | GPUTextureUsage.RENDER_ATTACHMENT,
-    });
-    this.device.queue.copyExternalImageToTexture({source: bitmap}, {texture: this.normal}, [bitmap.width, bitmap.height]);
+    this.normal = this.device.createTexture({size: [width, height], format: FORMAT_8,
+                                             usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST});
+    this.device.queue.writeTexture({texture: this.normal}, rgbaOf(bitmap), {bytesPerRow: 4 * width, rowsPerImage: height}, [width, height, 1]);
     this.groups = [null, null];
   }
 
@@ -483,7 +489,7 @@ class GpuRenderer {
     return this.device.createBindGroup({layout: this.layout, entries: [
       {binding: BINDING.u, resource: {buffer: this.uniforms}},
       {binding: BINDING.cube_sampler, resource: this.samplers[mipmaps]},
-      {binding: BINDING.cube_map, resource: cube.createView({dimension: 'cube'})},
+      {binding: BINDING.cube_map, resource: cube.createView({dimension: 'cube', mipLevelCount: mipmaps ? undefined : 1})},
       {binding: BINDING.normal_sampler, resource: this.normalSampler},
       {binding: BINDING.normal_map, resource: this.normal.createView()},
       {binding: BINDING.glossy_sampler, resource: this.samplers[1]},
