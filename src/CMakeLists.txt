@@ -9,6 +9,7 @@ add_library(envmap_core STATIC
   core/decimal.cpp
   core/draw.cpp
   core/environment.cpp
+  core/lighting.cpp
   core/face_files.cpp
   core/frame.cpp
   core/hdr.cpp

@@ -30,7 +30,7 @@ add_test(NAME core_library_has_no_file_access
 
 # The independent CPU reference (tests/render/reference.cpp) is a library of its own, so that the
 # desktop and web suites compare against the same reference.
-add_library(envmap_reference STATIC render/reference.cpp)
+add_library(envmap_reference STATIC render/reference.cpp render/ibl_reference.cpp)
 target_include_directories(envmap_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(envmap_reference PUBLIC envmap_core envmap_test_support PRIVATE envmap_warnings)
 

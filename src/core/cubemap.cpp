@@ -35,6 +35,19 @@ namespace {
 
 }  // namespace
 
+std::array<double, 3> face_direction(int face, double s, double t) {
+    const double sc = 2.0 * s - 1.0, tc = 2.0 * t - 1.0;
+    switch (Face(face)) {
+        case Face::PositiveX: return {1.0, -tc, -sc};
+        case Face::NegativeX: return {-1.0, -tc, sc};
+        case Face::PositiveY: return {sc, 1.0, tc};
+        case Face::NegativeY: return {sc, -1.0, -tc};
+        case Face::PositiveZ: return {sc, -tc, 1.0};
+        case Face::NegativeZ: return {-sc, -tc, -1.0};
+    }
+    return {0.0, 0.0, 1.0};
+}
+
 Status validate_faces(const std::array<ImageInfo, kFaceCount>& sizes,
                       const std::array<std::string, kFaceCount>& names) {
     for (int i = 0; i < kFaceCount; ++i)

@@ -32,6 +32,13 @@ extern const std::array<CubeMapLayout, 4> kCubeMapLayouts;
 // The file extensions tried for every stem, in order (.hdr: Radiance, decoded to half floats).
 extern const std::array<const char*, 4> kImageExtensions;
 
+// The direction through face coordinates (s, t), 0..1, of GL cube-map face `face`: the GL spec's
+// major-axis table (sc, tc, ma per face) solved for the direction, with sc = 2s - 1, tc = 2t - 1:
+//   +X: sc = -z, tc = -y    -X: sc = +z, tc = -y    +Y: sc = +x, tc = +z
+//   -Y: sc = +x, tc = -z    +Z: sc = +x, tc = -y    -Z: sc = -x, tc = -y
+// Row t = 0 is a face image's top row (the posx/negx files as stored, CubeMap::faces). Not unit length.
+std::array<double, 3> face_direction(int face, double s, double t);
+
 struct CubeMap {
     std::array<Image, kFaceCount> faces;  // GL order, rows already in GL orientation (t = 0 first)
     int size() const { return faces[0].width; }

@@ -15,24 +15,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr std::uint16_t kHalfOne = 0x3c00;
 
-// The direction through face coordinates (s, t), 0..1, of a GL cube-map face: the GL spec's
-// major-axis table (sc, tc, ma per face) solved for the direction, with sc = 2s - 1, tc = 2t - 1:
-//   +X: sc = -z, tc = -y    -X: sc = +z, tc = -y    +Y: sc = +x, tc = +z
-//   -Y: sc = +x, tc = -z    +Z: sc = +x, tc = -y    -Z: sc = -x, tc = -y
-// Row t = 0 is a face image's top row (the posx/negx files as stored, CubeMap::faces).
-std::array<double, 3> face_direction(int face, double s, double t) {
-    const double sc = 2.0 * s - 1.0, tc = 2.0 * t - 1.0;
-    switch (Face(face)) {
-        case Face::PositiveX: return {1.0, -tc, -sc};
-        case Face::NegativeX: return {-1.0, -tc, sc};
-        case Face::PositiveY: return {sc, 1.0, tc};
-        case Face::NegativeY: return {sc, -1.0, -tc};
-        case Face::PositiveZ: return {sc, -tc, 1.0};
-        case Face::NegativeZ: return {-sc, -tc, -1.0};
-    }
-    return {0.0, 0.0, 1.0};
-}
-
 // Where each face sits in a cross or strip, in cells, and whether it is turned by 180 degrees.
 struct Cell {
     int column, row;
