@@ -85,6 +85,10 @@ export async function startPage({W, call, heap, canvas, shader, fetchText, kept,
     if (errors.length) throw new Error(errors.join('\n'));
     if (prefilter || W.envmap_glossy()) await usePrefilter(renderer);
     for (const [part, [code, lab]] of editedText) await renderer.setEdited(part, ...reader(code, lab), []);
+    // Images that came in meanwhile: the page keeps them while there is no renderer to give them to.
+    const now = kept();
+    if (now.faces !== faces) renderer.setCubeMap(now.faces);
+    if (now.normalMap !== normalMap) renderer.setNormalMap(now.normalMap);
     gpu = renderer;
     meshLevel = -1;
   };

@@ -1696,6 +1696,36 @@ describe('the WebGPU twin (backend=webgpu)', {timeout: 30 * TIMEOUT}, () => {
     await page.close();
   });
 
+  // The device is set up while the faces still download: a face that comes in after the renderer
+  // took the images it had (here, while a glossy first frame waits for prefilter.wgsl) is drawn
+  // too. (The renderer once read the images before its awaits only, and waited for ever.)
+  test('faces that arrive while the device is being set up are drawn, not waited for for ever', async () => {
+    const query = `?${new URLSearchParams({...scene, part: 3, eye: '1.6,0.9,2.2', cubemap: 'test-data/glossy-64',
+                                           backend: 'webgpu', roughness: '0.5'})}`;
+    const fresh = await open(query, {in: gpuBrowser});
+    assert.equal(await state(fresh), 'ready', await alertText(fresh));
+    const expected = await snapshot(fresh);
+    await fresh.close();
+
+    let prefilterAsked;
+    const asked = new Promise((resolve) => (prefilterAsked = resolve));
+    const page = await open(query, {
+      in: gpuBrowser,
+      setup: async (p) => {
+        await p.route('**/test-data/glossy-64/negz.png', async (route) => (await asked, route.continue()));
+        await p.route('**/shaders/prefilter.wgsl', async (route) => {
+          prefilterAsked();
+          await new Promise((resolve) => setTimeout(resolve, 1500));  // the last face comes in meanwhile
+          await route.continue();
+        });
+      },
+    });
+    assert.equal(await state(page), 'ready', await alertText(page));
+    assert.ok((await snapshot(page)).equals(expected), 'the same picture');
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
   // "Check your own solution" on WebGPU: the reference and every named mistake drawn offscreen by
   // WebGPU and read back (rows padded to 256 bytes: a 200x150 picture has rows of 800), compared by
   // the same core code as on WebGL2. Each picture gets the same verdict, PSNR within 0.5 dB, and
