@@ -35,7 +35,16 @@ glm::mat4 texture_matrix(const glm::mat4& view, const glm::mat4& projection) {
     glm::mat4 rotation(0.0f);  // the bottom row and the last column stay zero
     for (int column = 0; column < 3; ++column)
         for (int row = 0; row < 3; ++row) rotation[column][row] = view[row][column];  // V's rotation, transposed
-    return rotation * inverse_perspective(projection);
+    // rotation * P^-1, the product written out: P^-1's columns 0 and 1 pick rotation's columns 0
+    // and 1, its column 2 picks rotation's column 3 (zero), and its column 3 picks column 2 (its
+    // term of column 3 is zero too). The same floats as the full product, without the page's first
+    // module holding a 4x4 multiply (about 0.4 KB gzip) for this one use.
+    const glm::mat4 inverse = inverse_perspective(projection);
+    glm::mat4 m(0.0f);
+    m[0] = rotation[0] * inverse[0][0];
+    m[1] = rotation[1] * inverse[1][1];
+    m[3] = rotation[2] * inverse[3][2];
+    return m;
 }
 
 Camera orbit(const Camera& camera, float yaw_radians, float pitch_radians) {
