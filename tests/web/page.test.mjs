@@ -1072,6 +1072,10 @@ describe('the workbench as a student uses it', {timeout: 8 * TIMEOUT}, () => {
     assert.ok(tinted.some((line) => line.includes('environment(reflect(v_position - u_eye, normalize(v_normal)));')), tinted.join('\n'));
     assert.ok(tinted.every((line) => !line.includes('rotate_to_normal')), 'only part 3\'s lines');
     assert.ok(await page.locator('#part3 .cm-part-line').first().isVisible(), 'scrolled to the part\'s lines');
+    // CodeMirror scrolls in its next measure (an animation frame after the editor is made): within
+    // a second, not at once. (Read at once, this failed about one run in three on a loaded machine.)
+    await page.waitForFunction(() => document.querySelector('#part3 .cm-scroller').scrollTop > 0, null, {timeout: 1000})
+      .catch(() => {});
     const scrolled = await page.locator('#part3 .cm-scroller').evaluate((scroller) => scroller.scrollTop);
     assert.ok(scrolled > 0, `the editor opens at the part's lines, not at line 1 (scrollTop ${scrolled})`);
     const original = await page.evaluate(() => window.envmap.editor.text());
