@@ -55,21 +55,20 @@ Sh9 project_radiance(const CubeMap& cube_map) {
     static const std::array<double, 256> decode = srgb_decoding();
     const int size = cube_map.size();
     Sh9 sum{};
-    for (int face = 0; face < kFaceCount; ++face) {
-        const Image& image = cube_map.faces[face];
-        for (int j = 0; j < size; ++j)
-            for (int i = 0; i < size; ++i) {
+    for (int j = 0; j < size; ++j)
+        for (int i = 0; i < size; ++i) {
+            const double w = texel_solid_angle(i, j, size);  // the same for texel (i, j) of every face
+            const std::size_t at = 4 * (std::size_t(j) * size + i);
+            for (int face = 0; face < kFaceCount; ++face) {
+                const Image& image = cube_map.faces[face];
                 const auto [x, y, z] = face_direction(face, (i + 0.5) / size, (j + 0.5) / size);
-                const glm::dvec3 d = glm::normalize(glm::dvec3(x, y, z));
-                const std::size_t at = 4 * (std::size_t(j) * size + i);
                 glm::dvec3 radiance;
                 for (int c = 0; c < 3; ++c)
                     radiance[c] = image.hdr() ? double(glm::unpackHalf1x16(image.half[at + c])) : decode[image.rgba[at + c]];
-                const std::array<double, kShCount> y_lm = sh_basis(d);
-                const double w = texel_solid_angle(i, j, size);
+                const std::array<double, kShCount> y_lm = sh_basis(glm::normalize(glm::dvec3(x, y, z)));
                 for (int k = 0; k < kShCount; ++k) sum[k] += radiance * (y_lm[k] * w);
             }
-    }
+        }
     return sum;
 }
 
