@@ -20,6 +20,7 @@ import {fileURLToPath} from 'node:url';
 import {gzipSync} from 'node:zlib';
 
 import {launch} from '../tests/web/browser.mjs';
+import {readNames, renameModule} from '../web/names.mjs';
 import {serve} from '../web/serve.mjs';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
@@ -48,6 +49,9 @@ const scratch = mkdtempSync(path.join(os.tmpdir(), 'envmap-floor-'));
 const site = path.join(scratch, 'site');
 cpSync(path.join(BUILD, 'site'), site, {recursive: true});
 run('wasm-split', ['--instrument', '--enable-mutable-globals', wasm, '-o', path.join(site, 'envmap.wasm')]);
+// With the short names the site's scripts call it by (web/names.mjs).
+writeFileSync(path.join(site, 'envmap.wasm'),
+              renameModule(readFileSync(path.join(site, 'envmap.wasm')), readNames(path.join(BUILD, 'names.json'))));
 
 // In the page before its scripts: keeps the instance, and writes the profile when "ready" is set.
 function capture() {

@@ -1,17 +1,20 @@
 // Puts one page file into the site, as small as it can go and still be read (web/ keeps the
 // sources as they are):
 //   js    minified by esbuild (npm ci; pinned in package-lock.json): names, comments and spaces go,
-//         strings and messages stay as written;
+//         strings and messages stay as written; given NAMES (split.mjs's names.json), the wasm's
+//         imports and exports get their short names (web/names.mjs);
 //   css   minified by esbuild;
 //   glsl  the first frame's copy of a shader (shaders/first/): comments and indentation out, every
 //         line kept, so that the driver's line numbers are the file's (the listings show the file);
 //         given MODES (a file that lists MODE values, from site_constants --first-modes PART), only
 //         the code of those MODEs of envmap.frag stays (shaders/first/PART/: a part's first frame);
 //   html  index.html with the core's constants (src/web/site_constants.cpp's JSON) written in.
-//   node web/assemble.mjs KIND IN OUT [CONSTANTS.json | MODES]
+//   node web/assemble.mjs KIND IN OUT [CONSTANTS.json | MODES | NAMES.json]
 import {mkdirSync, readFileSync, writeFileSync} from 'node:fs';
 import {createRequire} from 'node:module';
 import path from 'node:path';
+
+import {readNames, renameScript} from './names.mjs';
 
 const [kind, input, output, constants] = process.argv.slice(2);
 const source = readFileSync(input, 'utf8');
@@ -40,13 +43,14 @@ function keepModes(text, modes) {
   const values = new Map([...text.matchAll(/^#define (MODE_\w+) (\d+)$/gm)].map(([, name, value]) => [name, Number(value)]));
   const open = [];  // per #if: {mode: whether it is a MODE test, on: this branch kept, named: the MODEs tested so far}
   const on = () => open.every((block) => block.on);
+  // The MODE values a condition "MODE == MODE_X" (or "MODE == MODE_X || MODE == MODE_Y ...") takes.
   const test = (condition, line) => {
-    const match = /^MODE == (MODE_\w+)$/.exec(condition.trim());
-    if (!match || !values.has(match[1])) {
+    const names = condition.trim().split(/\s*\|\|\s*/).map((term) => /^MODE == (MODE_\w+)$/.exec(term)?.[1]);
+    if (!names.every((name) => values.has(name))) {
       if (/\bMODE\b/.test(condition)) throw new Error(`${input}:${line}: #if on MODE other than "MODE == MODE_X": ${condition}`);
       return null;
     }
-    return values.get(match[1]);
+    return names.map((name) => values.get(name));
   };
   return text.split('\n').map((line, i) => {
     const directive = /^#(if|ifdef|ifndef|elif|else|endif)\b(.*)$/.exec(line);
@@ -55,7 +59,7 @@ function keepModes(text, modes) {
     if (word === 'if' || word === 'ifdef' || word === 'ifndef') {
       const tested = word === 'if' ? test(rest, i + 1) : null;
       const shown = on();
-      open.push(tested === null ? {mode: false, on: true} : {mode: true, on: modes.includes(tested), named: [tested]});
+      open.push(tested === null ? {mode: false, on: true} : {mode: true, on: modes.some((m) => tested.includes(m)), named: tested});
       return shown ? line : '';
     }
     const block = open[open.length - 1];
@@ -71,8 +75,8 @@ function keepModes(text, modes) {
     else {
       const tested = test(rest, i + 1);
       if (tested === null) throw new Error(`${input}:${i + 1}: #elif of a MODE test on something else: ${rest}`);
-      block.on = modes.includes(tested) && !block.named.includes(tested);
-      block.named.push(tested);
+      block.on = modes.some((m) => tested.includes(m) && !block.named.includes(m));
+      block.named.push(...tested);
     }
     return around ? line : '';
   }).join('\n');
@@ -80,7 +84,8 @@ function keepModes(text, modes) {
 
 let result;
 if (kind === 'js' || kind === 'css') {
-  result = esbuild().transformSync(source, {loader: kind, minify: true, legalComments: 'none', sourcefile: input}).code;
+  const text = kind === 'js' && constants ? renameScript(source, readNames(constants)) : source;
+  result = esbuild().transformSync(text, {loader: kind, minify: true, legalComments: 'none', sourcefile: input}).code;
 } else if (kind === 'glsl') {
   result = stripGlsl(source);
   if (constants) result = keepModes(result, readFileSync(constants, 'utf8').trim().split(/\s+/).slice(1).map(Number));

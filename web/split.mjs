@@ -9,15 +9,20 @@
 // (moveLaterText): zeros in envmap.wasm, and an active data segment of envmap-later.wasm that
 // writes the same bytes at the same addresses when it is instantiated, before any of its
 // functions can run.
-//   node web/split.mjs WASM-SPLIT IN.wasm LIST OUT.wasm LATER.wasm
+//
+// Last, both modules' imports and exports get the short names of web/names.mjs, and NAMES.json
+// keeps the table, for the scripts (web/assemble.mjs) and bench/floor.mjs.
+//   node web/split.mjs WASM-SPLIT IN.wasm LIST OUT.wasm LATER.wasm NAMES.json
 import {execFileSync, spawnSync} from 'node:child_process';
 import {mkdtempSync, readFileSync, rmSync, writeFileSync} from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 
-const [wasmSplit, input, listFile, first, later] = process.argv.slice(2);
-if (!later) {
-  console.error('usage: node web/split.mjs WASM-SPLIT IN.wasm LIST OUT.wasm LATER.wasm');
+import {pageNames, renameModule} from './names.mjs';
+
+const [wasmSplit, input, listFile, first, later, namesFile] = process.argv.slice(2);
+if (!namesFile) {
+  console.error('usage: node web/split.mjs WASM-SPLIT IN.wasm LIST OUT.wasm LATER.wasm NAMES.json');
   process.exit(2);
 }
 // One name per line, as the names section writes it (wasm-split's escapes: \28 for "(");
@@ -42,6 +47,9 @@ try {
                 `${path.basename(input)}; they stay in ${path.basename(first)} (node bench/floor.mjs --write lists them again)`);
   const moved = moveLaterText(path.join(path.dirname(wasmSplit), 'wasm-dis'), input, first, later);
   if (process.env.ENVMAP_SPLIT_VERBOSE) console.log(`web/split.mjs: ${moved} bytes of text moved to ${path.basename(later)}`);
+  const short = pageNames(readFileSync(first));
+  for (const file of [first, later]) writeFileSync(file, renameModule(readFileSync(file), short));
+  writeFileSync(namesFile, JSON.stringify(short, null, 1) + '\n');
 } finally {
   rmSync(scratch, {recursive: true, force: true});
 }

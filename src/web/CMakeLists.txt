@@ -77,14 +77,16 @@ set(assemble "${PROJECT_SOURCE_DIR}/web/assemble.mjs")
 function(envmap_assemble kind source destination)
   add_custom_command(OUTPUT "${ENVMAP_SITE_DIR}/${destination}"
     COMMAND ${ENVMAP_NODE_EXECUTABLE} "${assemble}" ${kind} "${source}" "${ENVMAP_SITE_DIR}/${destination}" ${ARGN}
-    DEPENDS "${source}" "${assemble}" ${ARGN} WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" VERBATIM)
+    DEPENDS "${source}" "${assemble}" "${PROJECT_SOURCE_DIR}/web/names.mjs" ${ARGN} WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" VERBATIM)
   set(site_files ${site_files} "${ENVMAP_SITE_DIR}/${destination}" PARENT_SCOPE)
 endfunction()
 envmap_assemble(html "${PROJECT_SOURCE_DIR}/web/index.html" "index.html" "${site_constants}")
 envmap_assemble(css "${PROJECT_SOURCE_DIR}/web/style.css" "style.css")
 envmap_assemble(css "${PROJECT_SOURCE_DIR}/web/later.css" "later.css")  # with web/controls.js
+# With the wasm's short names for its imports and exports (web/names.mjs; names.json from the split).
+set(page_names "${PROJECT_BINARY_DIR}/names.json")
 foreach(file main.js controls.js check.js environment.js webgpu.js side-by-side.js)
-  envmap_assemble(js "${PROJECT_SOURCE_DIR}/web/${file}" "${file}")
+  envmap_assemble(js "${PROJECT_SOURCE_DIR}/web/${file}" "${file}" "${page_names}")
 endforeach()
 envmap_assemble(glsl "${PROJECT_SOURCE_DIR}/shaders/envmap.vert" "shaders/first/envmap.vert")
 # envmap.frag's first-frame copy for each part (shaders/first/PART/), with only the code of the MODEs
@@ -131,10 +133,11 @@ endforeach()
 find_program(ENVMAP_WASM_SPLIT wasm-split REQUIRED)
 set(split "${PROJECT_SOURCE_DIR}/web/split.mjs")
 set(later_functions "${PROJECT_SOURCE_DIR}/web/later-functions.txt")
-add_custom_command(OUTPUT "${ENVMAP_SITE_DIR}/envmap.wasm" "${ENVMAP_SITE_DIR}/envmap-later.wasm"
+# Then both get short names for their imports and exports, in names.json for the scripts (web/names.mjs).
+add_custom_command(OUTPUT "${ENVMAP_SITE_DIR}/envmap.wasm" "${ENVMAP_SITE_DIR}/envmap-later.wasm" "${page_names}"
   COMMAND ${ENVMAP_NODE_EXECUTABLE} "${split}" "${ENVMAP_WASM_SPLIT}" $<TARGET_FILE:envmap_web> "${later_functions}"
-          "${ENVMAP_SITE_DIR}/envmap.wasm" "${ENVMAP_SITE_DIR}/envmap-later.wasm"
-  DEPENDS envmap_web "${split}" "${later_functions}" VERBATIM)
+          "${ENVMAP_SITE_DIR}/envmap.wasm" "${ENVMAP_SITE_DIR}/envmap-later.wasm" "${page_names}"
+  DEPENDS envmap_web "${split}" "${PROJECT_SOURCE_DIR}/web/names.mjs" "${later_functions}" VERBATIM)
 list(APPEND site_files "${ENVMAP_SITE_DIR}/envmap.wasm" "${ENVMAP_SITE_DIR}/envmap-later.wasm")
 add_custom_target(envmap_site ALL DEPENDS ${site_files})
 add_dependencies(envmap_site envmap_environment)
