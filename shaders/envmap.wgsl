@@ -9,6 +9,8 @@ const MODE_BACKGROUND: i32 = 1;   // W07P2 background: the direction M_tex * p_n
 const MODE_MIRROR: i32 = 2;       // W07P3: reflect(p_w - e, n_w)
 const MODE_BUMP_MIRROR: i32 = 3;  // W07P4: reflect(p_w - e, n_bump), n_bump from the normal map
 const MODE_GLASS: i32 = 4;        // beyond week 7: a solid glass ball, refracted in and out, with Fresnel
+const MODE_LIT: i32 = 5;          // beyond week 7: a ball of any material lit by the environment
+const MODE_DFG: i32 = 6;          // part 6's DFG table over the frame (on the background's quad)
 override MODE: i32 = MODE_NORMAL;
 // PLAIN true (the description's choice for the course's own view: shaded, shown as stored) makes
 // the tone map, the sRGB decoding and the debug view constants, as envmap.frag's PLAIN does, and
@@ -18,6 +20,10 @@ override PLAIN: bool = false;
 // environment prefiltered with the GGX lobe (shaders/prefilter.wgsl), as envmap.frag's GLOSSY.
 override GLOSSY: bool = false;
 
+const DFG_SIZE: i32 = 32;         // the DFG table's texels a side (core/lighting.hpp's kDfgSize)
+const LIGHTING_BOTH: i32 = 0;
+const LIGHTING_DIFFUSE: i32 = 1;  // the Lambert term alone: base (1 - metallic) E / pi
+const LIGHTING_SPECULAR: i32 = 2; // the split sum alone, with the multiple-scattering term
 const TONEMAP_NONE: i32 = 0;
 const TONEMAP_ACES: i32 = 1;
 const TONEMAP_REINHARD: i32 = 2;
@@ -40,6 +46,10 @@ struct Uniforms {
     sphere_view: i32,             // VIEW_* of the sphere
     background_view: i32,         // VIEW_* of the background
     glossy_lod: f32,              // under GLOSSY: roughness * (levels - 1), the glossy map's level
+    lighting: i32,                // part 6: LIGHTING_*
+    roughness: f32,               // part 6: where the DFG table is read
+    material: vec4<f32>,          // part 6: rgb the base colour (linear), a metallic
+    irradiance: array<vec4<f32>, 9>,  // part 6: E(n) / pi in spherical harmonics (xyz), the window applied
 }
 
 @group(0) @binding(0) var<uniform> u: Uniforms;
@@ -49,6 +59,7 @@ struct Uniforms {
 @group(0) @binding(4) var normal_map: texture_2d<f32>;  // linear data (never sRGB-decoded)
 @group(0) @binding(5) var glossy_sampler: sampler;  // trilinear
 @group(0) @binding(6) var glossy_map: texture_cube<f32>;  // mip level k prefiltered for roughness k / (levels - 1)
+@group(0) @binding(7) var dfg_map: texture_2d<f32>;  // part 6: the split sum's (A, B), n.v across, roughness up (glossy_sampler)
 
 struct Varyings {
     @builtin(position) clip: vec4<f32>,
@@ -67,7 +78,7 @@ fn vertex_main(@location(0) a_position: vec3<f32>) -> Varyings {
     out.normal = a_position;
     out.direction = (u.texture_matrix * p).xyz;
     out.clip = u.projection * u.view * p;
-    if (MODE == MODE_BACKGROUND) { out.clip = p; }  // the corner is in clip space already
+    if (MODE == MODE_BACKGROUND || MODE == MODE_DFG) { out.clip = p; }  // the corner is in clip space already
     return out;
 }
 
@@ -163,6 +174,40 @@ fn schlick(eta: f32, cos_theta: f32) -> f32 {
 }
 // end of part 5
 
+// Where the DFG table holds (n.v, roughness): its first and last texels lie on 0 and 1.
+fn dfg_coordinates(n_dot_v: f32, roughness: f32) -> vec2<f32> {
+    return (vec2<f32>(n_dot_v, roughness) * f32(DFG_SIZE - 1) + 0.5) / f32(DFG_SIZE);
+}
+
+// part 6: the environment as light
+// E(n) / pi: the nine real spherical harmonics of order 2 at n, weighted by their coefficients.
+fn irradiance_sh(n: vec3<f32>) -> vec3<f32> {
+    let c = u.irradiance;
+    let e = c[0].xyz * 0.282095
+          + 0.488603 * (c[1].xyz * n.y + c[2].xyz * n.z + c[3].xyz * n.x)
+          + 1.092548 * (c[4].xyz * n.x * n.y + c[5].xyz * n.y * n.z + c[7].xyz * n.x * n.z)
+          + c[6].xyz * (0.315392 * (3.0 * n.z * n.z - 1.0)) + c[8].xyz * (0.546274 * (n.x * n.x - n.y * n.y));
+    return max(e, vec3<f32>(0.0));  // the series rings below 0 under a bright sun
+}
+
+// glTF's metallic-roughness material by the split sum, energy kept (Fdez-Aguera 2019):
+// `prefiltered` the environment around the reflected ray, `dfg` the table's (A, B) at n.v.
+fn shade_lit(e: vec3<f32>, prefiltered: vec3<f32>, dfg: vec2<f32>) -> vec3<f32> {
+    let base = u.material.rgb;
+    let metallic = u.material.a;
+    let diffuse = base * (1.0 - metallic) * e;
+    if (u.lighting == LIGHTING_DIFFUSE) { return diffuse; }
+    let f0 = mix(vec3<f32>(0.04), base, metallic);
+    let fss_ess = f0 * dfg.x + dfg.y;
+    let e_ms = 1.0 - (dfg.x + dfg.y);
+    let f_avg = f0 + (1.0 - f0) / 21.0;
+    let fms_ems = fss_ess * f_avg * e_ms / (1.0 - f_avg * e_ms);
+    let specular = fss_ess * prefiltered + fms_ems * e;
+    if (u.lighting == LIGHTING_SPECULAR) { return specular; }
+    return specular + diffuse * (1.0 - fss_ess - fms_ems);
+}
+// end of part 6
+
 @fragment
 fn fragment_main(in: Varyings) -> @location(0) vec4<f32> {
     var colour: vec3<f32>;
@@ -187,6 +232,19 @@ fn fragment_main(in: Varyings) -> @location(0) vec4<f32> {
         colour = environment(reflect(in.position - u.eye.xyz, normalize(rotate_to_normal(n, n_tangent))));
         if (debug_view() == VIEW_UV) { colour = vec3<f32>(fract(uv), 0.0); }  // u repeats, as the normal map does
         // end of part 4
+    } else if (MODE == MODE_LIT) {
+        // part 6: the ball lit by the environment: diffuse from the irradiance, specular by the split sum
+        let n = normalize(in.normal);
+        let i = normalize(in.position - u.eye.xyz);
+        let prefiltered = environment(reflect(i, n));
+        let dfg = textureSampleLevel(dfg_map, glossy_sampler, dfg_coordinates(clamp(-dot(i, n), 0.0, 1.0), u.roughness), 0.0).rg;
+        colour = select(prefiltered, shade_lit(irradiance_sh(n), prefiltered, dfg), debug_view() == VIEW_SHADED);
+        // end of part 6
+    } else if (MODE == MODE_DFG) {
+        // part 6: the DFG table over the frame, n.v across and roughness up; A in red, B in green
+        let at = 0.5 + 0.5 * in.position.xy;
+        colour = vec3<f32>(textureSampleLevel(dfg_map, glossy_sampler, dfg_coordinates(at.x, at.y), 0.0).rg, 0.0);
+        // end of part 6
     } else {  // MODE_GLASS
         // part 5: the glass ball, reflected and refracted
         let n = normalize(in.normal);

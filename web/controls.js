@@ -448,7 +448,8 @@ function wireControls() {
   }
   document.addEventListener('keydown', (e) => {
     if (e.altKey || e.ctrlKey || e.metaKey || typing(e.target)) return;
-    if (e.key >= '1' && e.key <= String(PARTS.length - 1)) setPart(Number(e.key));
+    // A digit of a part the page has (part 6 is not on the page yet).
+    if (/^[1-9]$/.test(e.key) && document.querySelector(`input[name=part][value="${e.key}"]`)) setPart(Number(e.key));
   });
   // The keys that move the camera: core/viewer.hpp's ViewerKey, as in the desktop window.
   const KEYS = {ArrowLeft: VIEWER_KEY.ORBIT_LEFT, ArrowRight: VIEWER_KEY.ORBIT_RIGHT, ArrowUp: VIEWER_KEY.ORBIT_UP,

@@ -237,6 +237,7 @@ class GpuRenderer {
       {binding: BINDING.normal_map, visibility: GPUShaderStage.FRAGMENT, texture: {}},
       {binding: BINDING.glossy_sampler, visibility: GPUShaderStage.FRAGMENT, sampler: {}},
       {binding: BINDING.glossy_map, visibility: GPUShaderStage.FRAGMENT, texture: {viewDimension: 'cube'}},
+      {binding: BINDING.dfg_map, visibility: GPUShaderStage.FRAGMENT, texture: {}},
     ]});
     // Linear filtering as the GL renderer's: level 0 only (the course), or trilinear with mipmaps.
     this.samplers = [
@@ -244,6 +245,8 @@ class GpuRenderer {
       device.createSampler({magFilter: 'linear', minFilter: 'linear', mipmapFilter: 'linear'}),
     ];
     this.normalSampler = device.createSampler({magFilter: 'linear', minFilter: 'linear', addressModeU: 'repeat'});
+    // Part 6's DFG table: a texel of nothing, until the page draws part 6 (not yet: src/web refuses it).
+    this.dfg = device.createTexture({size: [1, 1], format: 'rg16float', usage: GPUTextureUsage.TEXTURE_BINDING});
     // Until the normal map is in (only part 4 waits for it): a flat one, 1x1.
     this.normal = device.createTexture({size: [1, 1], format: FORMAT_8, usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST});
     device.queue.writeTexture({texture: this.normal}, new Uint8Array([128, 128, 255, 255]), {bytesPerRow: 4}, [1, 1]);
@@ -498,6 +501,7 @@ class GpuRenderer {
       {binding: BINDING.normal_map, resource: this.normal.createView()},
       {binding: BINDING.glossy_sampler, resource: this.samplers[1]},
       {binding: BINDING.glossy_map, resource: this.glossy.createView({dimension: 'cube'})},
+      {binding: BINDING.dfg_map, resource: this.dfg.createView()},
     ]});
   }
 

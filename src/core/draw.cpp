@@ -11,11 +11,45 @@ LookupMode sphere_mode(const Frame& frame, bool has_normal_map) {
         case Part::Mirror: return LookupMode::Mirror;
         case Part::BumpMirror: return has_normal_map ? LookupMode::BumpMirror : LookupMode::Mirror;
         case Part::Glass: return LookupMode::Glass;
+        case Part::Lit: return LookupMode::Lit;
     }
     return LookupMode::Normal;
 }
 
-DrawDescription describe_draw(const Frame& frame, bool hdr_environment, bool has_normal_map, ClipDepth depth) {
+namespace {
+
+// Part 6 lights in linear values and always shows the result through the exposure, the tone map
+// and the sRGB encoding: an 8-bit environment is decoded at every lookup, and where it would be
+// shown as stored (no tone map asked for) the clamp is its tone map, so that its background is as
+// stored. The DFG view draws the table over the frame with the quad, alone.
+// Out of line: the page's first frame (parts 1-5) does not run it (web/split.mjs moves it).
+[[gnu::noinline]] void describe_lighting(const Frame& frame, bool hdr_environment, const Sh9* radiance,
+                                         DrawDescription& draw) {
+    DrawUniforms& u = draw.uniforms;
+    u.decode_srgb = hdr_environment ? 0 : 1;
+    u.tonemap = std::int32_t(frame.tonemap == Tonemap::Auto && !hdr_environment ? Tonemap::Clamp : effective_tonemap(frame));
+    u.lighting = std::int32_t(frame.lighting);
+    u.roughness = frame.roughness;
+    u.material = glm::vec4(frame.base_color, frame.metallic);
+    if (radiance) {
+        const Sh9 coefficients = irradiance_over_pi(*radiance, frame.sh_window);
+        for (int k = 0; k < kShCount; ++k) u.irradiance[k] = glm::vec4(glm::vec3(coefficients[k]), 0.0f);
+    }
+    DrawCall& sphere = draw.draws[kSphereDraw];
+    sphere.plain = draw.draws[kBackgroundDraw].plain = 0;
+    sphere.textures |= texture_bit(TextureUnit::Dfg);
+    if (frame.lighting == Lighting::Dfg) {  // shown as stored: no tone map, no decoding
+        sphere = DrawCall{LookupMode::Dfg, 1, 0, texture_bit(TextureUnit::Dfg)};
+        draw.draw_count = 1;
+        draw.roughness = 0.0f;
+        u.tonemap = u.decode_srgb = 0;
+    }
+}
+
+}  // namespace
+
+DrawDescription describe_draw(const Frame& frame, bool hdr_environment, bool has_normal_map, ClipDepth depth,
+                              const Sh9* radiance) {
     DrawDescription draw;
     DrawCall& sphere = draw.draws[kSphereDraw];
     DrawCall& background = draw.draws[kBackgroundDraw];
@@ -64,6 +98,7 @@ DrawDescription describe_draw(const Frame& frame, bool hdr_environment, bool has
     sphere.textures = texture_bit(sphere.glossy ? TextureUnit::Glossy : TextureUnit::CubeMap) |
                       (sphere.mode == LookupMode::BumpMirror ? texture_bit(TextureUnit::NormalMap) : 0);
     background.textures = texture_bit(TextureUnit::CubeMap);
+    if (frame.part == Part::Lit) describe_lighting(frame, hdr_environment, radiance, draw);
     return draw;
 }
 

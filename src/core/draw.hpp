@@ -11,6 +11,7 @@
 
 #include "camera.hpp"  // ClipDepth
 #include "frame.hpp"
+#include "lighting.hpp"
 
 namespace envmap {
 
@@ -18,10 +19,12 @@ namespace envmap {
 // 1; the projection, and M_tex from its inverse, are built for the one that draws.
 
 // The MODE values of shaders/envmap.frag and envmap.wgsl: what the cube map is looked up with.
-enum class LookupMode : std::int32_t { Normal = 0, Background = 1, Mirror = 2, BumpMirror = 3, Glass = 4 };
+// Lit: part 6's ball of a material lit by the environment; Dfg: part 6's DFG table over the frame,
+// drawn with the background's quad.
+enum class LookupMode : std::int32_t { Normal = 0, Background = 1, Mirror = 2, BumpMirror = 3, Glass = 4, Lit = 5, Dfg = 6 };
 
 // The uniforms of one draw, laid out as envmap.wgsl's `struct Uniforms` (WGSL's alignment: every
-// mat4x4<f32> and vec4<f32> on 16 bytes; 272 bytes in all), so that the page copies them into a
+// mat4x4<f32> and vec4<f32> on 16 bytes; 432 bytes in all), so that the page copies them into a
 // uniform buffer as they are. The GL renderer sets the same values one by one.
 struct DrawUniforms {
     glm::mat4 view{1.0f};            // the sphere's; the background quad is drawn with identity
@@ -36,12 +39,18 @@ struct DrawUniforms {
     std::int32_t sphere_view = 0;    // View of the sphere's draw (uv only where the normal map is used)
     std::int32_t background_view = 0;  // View of the background's draw (never uv)
     float glossy_lod = 0.0f;         // a glossy draw's level of the glossy map: roughness * (kGlossyLevels - 1)
-    std::int32_t unused[2] = {0, 0};
+    // Part 6 (core/lighting.hpp): what is drawn (Lighting: both, diffuse or specular), the roughness
+    // the DFG table is read at, the material (rgb: the base colour, linear; a: metallic), and the
+    // spherical-harmonic coefficients of the irradiance over pi, E(n) / pi (xyz; the window applied).
+    std::int32_t lighting = 0;
+    float roughness = 0.0f;
+    glm::vec4 material{1.0f, 1.0f, 1.0f, 0.0f};
+    glm::vec4 irradiance[kShCount] = {};
 };
-static_assert(sizeof(DrawUniforms) == 272, "the layout of envmap.wgsl's struct Uniforms");
+static_assert(sizeof(DrawUniforms) == 432, "the layout of envmap.wgsl's struct Uniforms");
 
 // The texture units (GL) a draw samples; the WebGPU bindings are kWgslBindings (shader_interface.hpp).
-enum class TextureUnit : std::int32_t { CubeMap = 0, NormalMap = 1, Glossy = 2 };
+enum class TextureUnit : std::int32_t { CubeMap = 0, NormalMap = 1, Glossy = 2, Dfg = 3 };
 constexpr std::int32_t texture_bit(TextureUnit unit) { return std::int32_t(1) << std::int32_t(unit); }
 
 // The glossy environment (roughness above 0 on parts 3-5): the cube map prefiltered with the GGX lobe
@@ -83,18 +92,21 @@ struct DrawDescription {
     std::int32_t draw_count = 0;  // the draws below that are drawn: 1 or 2
     float roughness = 0.0f;       // GGX roughness of the glossy draws (0: none is glossy)
     std::int32_t unused[2] = {0, 0};
-    DrawCall draws[2];            // [0] the sphere, [1] the background quad
+    DrawCall draws[2];            // [0] the sphere (part 6's DFG view: its quad), [1] the background quad
     DrawUniforms uniforms;
 };
 static_assert(sizeof(DrawCall) == 16, "the layout web/webgpu.js reads");
-static_assert(sizeof(DrawDescription) == 64 + 272, "the layout web/webgpu.js reads");
+static_assert(sizeof(DrawDescription) == 64 + 432, "the layout web/webgpu.js reads");
 constexpr int kSphereDraw = 0, kBackgroundDraw = 1;
 
 // The sphere's lookup for `frame`: part 4 without its normal map is drawn as part 3 (Mirror).
 LookupMode sphere_mode(const Frame& frame, bool has_normal_map);
 
 // `hdr_environment`: the cube map holds half floats (linear radiance); `has_normal_map`: part 4
-// can bump (else it is drawn as part 3, as the renderer does until the normal map is there).
-DrawDescription describe_draw(const Frame& frame, bool hdr_environment, bool has_normal_map, ClipDepth depth);
+// can bump (else it is drawn as part 3, as the renderer does until the normal map is there);
+// `radiance`: part 6's spherical-harmonic coefficients of the environment (project_radiance), or
+// null where they are not known yet (the diffuse light is then 0).
+DrawDescription describe_draw(const Frame& frame, bool hdr_environment, bool has_normal_map, ClipDepth depth,
+                              const Sh9* radiance = nullptr);
 
 }  // namespace envmap

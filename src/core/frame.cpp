@@ -9,11 +9,14 @@ const char* part_code(Part part) {
         case Part::Mirror: return "W07P3";
         case Part::BumpMirror: return "W07P4";
         case Part::Glass: return "Glass";
+        case Part::Lit: return "Light";
     }
     return "W07P?";
 }
 
-const char* part_label(Part part) { return part == Part::Glass ? "Part 5" : part_code(part); }
+const char* part_label(Part part) {
+    return part == Part::Glass ? "Part 5" : part == Part::Lit ? "Part 6" : part_code(part);
+}
 
 const char* part_title(Part part) {
     switch (part) {
@@ -22,6 +25,7 @@ const char* part_title(Part part) {
         case Part::Mirror: return "mirror sphere";
         case Part::BumpMirror: return "bump-mapped mirror";
         case Part::Glass: return "glass sphere";
+        case Part::Lit: return "environment as light";
     }
     return "unknown part";
 }
@@ -45,6 +49,18 @@ const char* view_name(View view) {
     }
     return "?";
 }
+
+const char* lighting_name(Lighting lighting) {
+    switch (lighting) {
+        case Lighting::Both: return "both";
+        case Lighting::Diffuse: return "diffuse";
+        case Lighting::Specular: return "specular";
+        case Lighting::Dfg: return "dfg";
+    }
+    return "?";
+}
+
+const char* sh_window_name(ShWindow window) { return window == ShWindow::Hanning ? "hanning" : "none"; }
 
 glm::vec3 face_view_colour(int face) {
     // Opposite faces in opposite hues: +X red, -X cyan, +Y green, -Y magenta, +Z blue, -Z yellow.

@@ -8,23 +8,24 @@
 
 namespace envmap {
 
-// The four week-7 exercises, and one beyond them.
+// The four week-7 exercises, and two beyond them.
 enum class Part : int {
     Sphere = 1,      // W07P1: sphere coloured by the cube map, looked up with its world normal
     Background = 2,  // W07P2: adds the far-plane background quad, looked up through M_tex
     Mirror = 3,      // W07P3: the sphere reflects: lookup reflect(p_w - e, n_w)
     BumpMirror = 4,  // W07P4: the mirror with a normal map rotated to world space
     Glass = 5,       // beyond week 7: a solid glass ball, refracted in and out, with Fresnel and dispersion
+    Lit = 6,         // beyond week 7: a ball of any material lit by the environment (core/lighting.hpp)
 };
-constexpr int kPartCount = 5;
+constexpr int kPartCount = 6;
 // The part the course page opens on (its address's part= says another).
 constexpr Part kPagePart = Part::Mirror;
 
-// "W07P3", "mirror sphere" ("Glass", "glass sphere" for part 5): used in window titles, the page
-// and messages.
+// "W07P3", "mirror sphere" ("Glass", "glass sphere" for part 5; "Light", "environment as light" for
+// part 6): used in window titles, the page and messages.
 const char* part_code(Part part);
 const char* part_title(Part part);
-// What the course page calls each part beside its title: "W07P1" to "W07P4", "Part 5".
+// What the course page calls each part beside its title: "W07P1" to "W07P4", "Part 5", "Part 6".
 const char* part_label(Part part);
 
 // The glass of part 5 and the surface of parts 3-5, as the options, the URL and the viewer take them.
@@ -36,6 +37,7 @@ constexpr float kMaxRoughness = 1.0f;   // GGX roughness r, alpha = r^2; 0 is th
 constexpr float kIorStep = 0.05f;
 constexpr float kDispersionStep = 0.01f;
 constexpr float kRoughnessStep = 0.05f;
+constexpr float kMetallicStep = 0.05f;
 
 // Subdivision levels of the tetrahedron that the renderer accepts (4*4^L triangles).
 constexpr int kMinSubdivisions = 0;
@@ -61,10 +63,19 @@ constexpr float kExposureStep = 0.5f;  // EV per press of [ or ]
 // and face views show the refracted exit ray t2 (of the green channel).
 enum class View : int { Shaded = 0, Direction = 1, Face = 2, Uv = 3 };
 
+// Part 6 (core/lighting.hpp): what is drawn (--lighting): both terms, the Lambert term alone, the
+// specular term alone, or the DFG table over the frame; and how the spherical-harmonic series of
+// the irradiance is cut off (--sh-window): exactly (negative values clamped at 0), or with Hanning's
+// window, which rings less under a bright sun.
+enum class Lighting : int { Both = 0, Diffuse = 1, Specular = 2, Dfg = 3 };
+enum class ShWindow : int { None = 0, Hanning = 1 };
+
 // The option values, for the options and messages: "aces", "reinhard", "clamp" ("auto" for Auto);
-// "shaded", "direction", "face", "uv".
+// "shaded", "direction", "face", "uv"; "both", "diffuse", "specular", "dfg"; "none", "hanning".
 const char* tonemap_name(Tonemap tonemap);
 const char* view_name(View view);
+const char* lighting_name(Lighting lighting);
+const char* sh_window_name(ShWindow window);
 
 // The colour of cube face `face` (GL order: +X, -X, +Y, -Y, +Z, -Z) in the face view: six flat,
 // distinct colours whose channels are multiples of 0.2, so that 8 bits hold them exactly (k * 51).
@@ -95,6 +106,15 @@ struct Frame {
     // environment sparkles.
     bool mipmaps = false;
 
+    // Part 6: glTF's metallic-roughness material (with `roughness` above): the base colour, linear
+    // 0-1, and how metallic it is, 0-1; what is drawn; the environment as a white furnace (a constant
+    // radiance of 1); the spherical harmonics' window.
+    glm::vec3 base_color{0.8f, 0.1f, 0.1f};
+    float metallic = 0.0f;
+    Lighting lighting = Lighting::Both;
+    bool furnace = false;
+    ShWindow sh_window = ShWindow::None;
+
     // Exposure (EV) and tone map of the environment's values; the debug view.
     float exposure = 0.0f;
     Tonemap tonemap = Tonemap::Auto;
@@ -112,7 +132,7 @@ inline Tonemap effective_tonemap(const Frame& frame) {
 // Whether the frame's sphere is drawn glossy (roughness above 0 on a part that reflects).
 inline bool glossy(const Frame& frame) {
     return frame.roughness > 0.0f && (frame.part == Part::Mirror || frame.part == Part::BumpMirror ||
-                                      frame.part == Part::Glass);
+                                      frame.part == Part::Glass || frame.part == Part::Lit);
 }
 
 }  // namespace envmap

@@ -144,18 +144,6 @@ glm::dvec2 dfg_lookup(const std::vector<glm::vec2>& table, double n_dot_v, doubl
 }
 
 
-const char* sh_window_name(ShWindow window) { return window == ShWindow::Hanning ? "hanning" : "none"; }
-
-const char* lighting_name(Lighting lighting) {
-    switch (lighting) {
-        case Lighting::Both: return "both";
-        case Lighting::Diffuse: return "diffuse";
-        case Lighting::Specular: return "specular";
-        case Lighting::Dfg: return "dfg";
-    }
-    return "both";
-}
-
 glm::dvec3 shade(const Material& material, const glm::dvec3& e_over_pi, const glm::dvec3& prefiltered,
                  const glm::dvec2& dfg, Lighting lighting) {
     const glm::dvec3 base = material.base_color;

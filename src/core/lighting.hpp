@@ -1,8 +1,7 @@
 // Part 6, the environment as light (image-based lighting): a ball of glTF's metallic-roughness
-// material lit by the whole environment. Platform-free: the numbers the renderers' shaders will
-// read (the spherical harmonics, the DFG table) and the formulas they will evaluate, proven here
-// against the CPU reference (tests/core/lighting_test.cpp, tests/render/ibl_reference.hpp). The
-// renderers, the options and the shells are issue 23's next step (the branch part6-wip).
+// material lit by the whole environment. Platform-free; the renderers' shaders evaluate the same
+// formulas (shaders/envmap.frag and envmap.wgsl), from the numbers worked out here, proven against
+// the CPU reference (tests/core/lighting_test.cpp, tests/render/ibl_reference.hpp).
 //
 // - Diffuse: the environment's radiance L projected onto the real spherical harmonics to order 2
 //   (9 coefficients per channel), each texel weighted by its solid angle. The irradiance is
@@ -23,6 +22,7 @@
 #include <glm/vec3.hpp>
 
 #include "cubemap.hpp"
+#include "frame.hpp"
 
 namespace envmap {
 
@@ -48,7 +48,7 @@ Sh9 project_radiance(const CubeMap& cube_map);
 // The exact solid angle of texel (i, j) of a face `size` texels a side (the same for every face).
 double texel_solid_angle(int i, int j, int size);
 
-// How the series is cut off (--sh-window, once part 6 is in the option table). None keeps it exact (under a bright
+// How the series is cut off (ShWindow, frame.hpp: --sh-window). None keeps it exact (under a bright
 // sun it goes below 0 in places: the result is clamped at 0); Hanning weighs band l by
 // (1 + cos(pi l / 3)) / 2, that is 1, 0.75 and 0.25 (Sloan 2008). For a point sun, in units of the
 // constant term, the exact series is 1 + 2c + 5/8 (3c^2 - 1) at cos c from the sun: it dips to
@@ -56,8 +56,6 @@ double texel_solid_angle(int i, int j, int size);
 // 1 + 3/2 c + 5/32 (3c^2 - 1), falls all the way, to -3/16 opposite the sun. So the window takes
 // the ring away and less of the sphere goes below 0 (13% against 28% under tests/core's sun), but
 // its lowest value is lower.
-enum class ShWindow : int { None = 0, Hanning = 1 };
-const char* sh_window_name(ShWindow window);  // "none", "hanning"
 
 // The coefficients of E(n) / pi: A_l / pi times the window's weight times L_lm.
 Sh9 irradiance_over_pi(const Sh9& radiance, ShWindow window);
@@ -92,11 +90,9 @@ glm::dvec2 dfg_lookup(const std::vector<glm::vec2>& table, double n_dot_v, doubl
 
 // ---- The material and what the ball sends to the eye ----
 
-// What part 6 draws (--lighting, once part 6 is in the option table): both terms, the Lambert term
-// alone (base (1 - metallic) E / pi, without the energy compensation's weight), the specular term
-// alone, or the DFG table itself (A in red, B in green) over the frame.
-enum class Lighting : int { Both = 0, Diffuse = 1, Specular = 2, Dfg = 3 };
-const char* lighting_name(Lighting lighting);  // "both", "diffuse", "specular", "dfg"
+// What part 6 draws (Lighting, frame.hpp: --lighting): both terms, the Lambert term alone
+// (base (1 - metallic) E / pi, without the energy compensation's weight), the specular term alone,
+// or the DFG table itself (A in red, B in green) over the frame.
 
 struct Material {
     glm::dvec3 base_color{1.0, 1.0, 1.0};  // linear, 0-1

@@ -1,5 +1,6 @@
 #include "mistakes.hpp"
 
+#include <iterator>
 #include <utility>
 
 #include <glm/matrix.hpp>
@@ -7,7 +8,7 @@
 namespace envmap {
 namespace {
 
-constexpr int kAllParts = (1 << 1) | (1 << 2) | (1 << 3) | (1 << 4) | (1 << 5);
+constexpr int kAllParts = (1 << 1) | (1 << 2) | (1 << 3) | (1 << 4) | (1 << 5) | (1 << 6);
 constexpr int kWithBackground = kAllParts & ~(1 << 1);
 constexpr int part_bit(Part part) { return 1 << int(part); }
 constexpr int kMirrors = part_bit(Part::Mirror) | part_bit(Part::BumpMirror);
@@ -24,8 +25,10 @@ std::vector<Mistake> make_catalogue() {
         {"faces-not-flipped", MistakeKind::CubeMap, kAllParts},
         {"flipped-vertically", MistakeKind::Picture, kAllParts},
     };
+    // Another part's picture: one of the course's four or the glass (part 6's ball, lit, is not a
+    // picture a student makes by mistake for another part).
     static const char* const kPartIds[] = {"", "part-1", "part-2", "part-3", "part-4", "part-5"};
-    for (int shown = 1; shown <= kPartCount; ++shown)
+    for (int shown = 1; shown < int(std::size(kPartIds)); ++shown)
         catalogue.push_back({kPartIds[shown], MistakeKind::Frame, kAllParts & ~(1 << shown), Part(shown)});
     return catalogue;
 }

@@ -5,6 +5,7 @@
 #include <cstddef>
 
 #include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 
 #include "limits.hpp"
 #include "parse.hpp"
@@ -72,6 +73,23 @@ Result<Tonemap> parse_tonemap(std::string_view text) {
 Result<View> parse_view(std::string_view text) {
     static const View kValues[] = {View::Shaded, View::Direction, View::Face, View::Uv};
     return parse_word(text, kValues, view_name, "shaded, direction, face or uv");
+}
+
+Result<Lighting> parse_lighting(std::string_view text) {
+    static const Lighting kValues[] = {Lighting::Both, Lighting::Diffuse, Lighting::Specular, Lighting::Dfg};
+    return parse_word(text, kValues, lighting_name, "both, diffuse, specular or dfg");
+}
+
+Result<ShWindow> parse_sh_window(std::string_view text) {
+    static const ShWindow kValues[] = {ShWindow::None, ShWindow::Hanning};
+    return parse_word(text, kValues, sh_window_name, "none or hanning");
+}
+
+Result<glm::vec3> parse_color(std::string_view text) {
+    Result<glm::vec3> value = parse_vec3(text);
+    if (value && (glm::any(glm::lessThan(*value, glm::vec3(0.0f))) || glm::any(glm::greaterThan(*value, glm::vec3(1.0f)))))
+        return expected("three numbers from 0 to 1 (r,g,b, linear)", text);
+    return value;
 }
 
 Result<float> parse_positive(std::string_view text) {
@@ -146,6 +164,15 @@ Status parse_tonemap_into(const OptionSpec&, std::string_view text, void* field)
     return put<Tonemap>(field, parse_tonemap(text));
 }
 Status parse_view_into(const OptionSpec&, std::string_view text, void* field) { return put<View>(field, parse_view(text)); }
+Status parse_color_into(const OptionSpec&, std::string_view text, void* field) {
+    return put<glm::vec3>(field, parse_color(text));
+}
+Status parse_lighting_into(const OptionSpec&, std::string_view text, void* field) {
+    return put<Lighting>(field, parse_lighting(text));
+}
+Status parse_sh_window_into(const OptionSpec&, std::string_view text, void* field) {
+    return put<ShWindow>(field, parse_sh_window(text));
+}
 Status parse_path_into(const OptionSpec&, std::string_view text, void* field) {
     if (text.empty()) return Error{"empty path"};
     *static_cast<std::string*>(field) = std::string(text);
@@ -154,7 +181,8 @@ Status parse_path_into(const OptionSpec&, std::string_view text, void* field) {
 // In OptionKind's order.
 constexpr Parser kParsers[] = {parse_part_into,    parse_size_into,   parse_vector_into, parse_number_into,
                                parse_positive_into, parse_degrees_into, parse_level_into, parse_switch_into,
-                               parse_tonemap_into, parse_view_into,   parse_path_into};
+                               parse_tonemap_into, parse_view_into,   parse_color_into,  parse_lighting_into,
+                               parse_sh_window_into, parse_path_into};
 static_assert(std::size(kParsers) == std::size_t(OptionKind::Path) + 1, "one parser per OptionKind");
 
 // "--name: what" (or "name: what" in the address; no `what`: the value is missing): out of line and
@@ -202,6 +230,9 @@ std::string option_value(const OptionSpec& option, const SceneOptions& options) 
         case OptionKind::Switch: return *static_cast<const bool*>(field) ? "on" : "off";
         case OptionKind::Tonemap: return tonemap_name(*static_cast<const Tonemap*>(field));
         case OptionKind::View: return view_name(*static_cast<const View*>(field));
+        case OptionKind::Color: return vector_text(*static_cast<const glm::vec3*>(field));
+        case OptionKind::Lighting: return lighting_name(*static_cast<const Lighting*>(field));
+        case OptionKind::ShWindow: return sh_window_name(*static_cast<const ShWindow*>(field));
         case OptionKind::Path: return *static_cast<const std::string*>(field);
     }
     return {};

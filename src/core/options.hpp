@@ -40,7 +40,7 @@ Result<std::vector<Argument>> split_arguments(int argc, const char* const* argv,
 
 // The scene options, declared once in options.def: how each value is read and written.
 enum class OptionKind : unsigned char {
-    Part,      // 1..5
+    Part,      // 1..kPartCount
     Size,      // WxH, 1..kMaxFramebufferSide each
     Vector,    // x,y,z
     Number,    // a decimal number from min to max
@@ -50,6 +50,9 @@ enum class OptionKind : unsigned char {
     Switch,    // on|off (and 1/0, true/false, yes/no)
     Tonemap,   // aces, reinhard or clamp (auto is left out)
     View,      // shaded, direction, face or uv
+    Color,     // r,g,b, each from 0 to 1 (linear)
+    Lighting,  // both, diffuse, specular or dfg
+    ShWindow,  // none or hanning
     Path,      // a file or folder, not empty
 };
 struct OptionSpec {

@@ -31,7 +31,7 @@ enum class Words { Number, WholeNumber, Vector, Size, SizeRange, Switch, Unknown
         case Words::SizeRange: return "WIDTHxHEIGHT with each";
         case Words::Switch: return "on or off (or 1 or 0)";
         case Words::UnknownPart: return "unknown part ";
-        case Words::Parts: return ": expected 1, 2, 3 or 4 (W07P1 to W07P4), or 5 (the glass sphere)";
+        case Words::Parts: return ": expected 1, 2, 3 or 4 (W07P1 to W07P4), 5 (the glass sphere) or 6 (the environment as light)";
     }
     return "";
 }

@@ -18,13 +18,20 @@ struct ShaderConstant {
     const char* name;  // as both shader files spell it
     int value;
 };
-// The lookups (LookupMode), the tone maps (Tonemap; NONE is "shown as stored") and the views (View).
+// The lookups (LookupMode), part 6's lighting (Lighting; its DFG view is MODE_DFG), the tone maps
+// (Tonemap; NONE is "shown as stored") and the views (View).
 inline constexpr ShaderConstant kShaderConstants[] = {
     {"MODE_NORMAL", int(LookupMode::Normal)},
     {"MODE_BACKGROUND", int(LookupMode::Background)},
     {"MODE_MIRROR", int(LookupMode::Mirror)},
     {"MODE_BUMP_MIRROR", int(LookupMode::BumpMirror)},
     {"MODE_GLASS", int(LookupMode::Glass)},
+    {"MODE_LIT", int(LookupMode::Lit)},
+    {"MODE_DFG", int(LookupMode::Dfg)},
+    {"DFG_SIZE", kDfgSize},
+    {"LIGHTING_BOTH", int(Lighting::Both)},
+    {"LIGHTING_DIFFUSE", int(Lighting::Diffuse)},
+    {"LIGHTING_SPECULAR", int(Lighting::Specular)},
     {"TONEMAP_NONE", 0},
     {"TONEMAP_ACES", int(Tonemap::Aces)},
     {"TONEMAP_REINHARD", int(Tonemap::Reinhard)},
@@ -55,6 +62,10 @@ inline constexpr UniformField kUniformFields[] = {
     {"sphere_view", "i32", offsetof(DrawUniforms, sphere_view)},
     {"background_view", "i32", offsetof(DrawUniforms, background_view)},
     {"glossy_lod", "f32", offsetof(DrawUniforms, glossy_lod)},
+    {"lighting", "i32", offsetof(DrawUniforms, lighting)},
+    {"roughness", "f32", offsetof(DrawUniforms, roughness)},
+    {"material", "vec4<f32>", offsetof(DrawUniforms, material)},
+    {"irradiance", "array<vec4<f32>, 9>", offsetof(DrawUniforms, irradiance)},
 };
 
 // A GLSL uniform that the GL renderer (src/gl/renderer.cpp) sets, as the shader declares it.
@@ -66,13 +77,17 @@ struct GlslUniform {
 inline constexpr GlslUniform kEnvmapVertUniforms[] = {
     {"u_model", "mat4"}, {"u_view", "mat4"}, {"u_projection", "mat4"}, {"u_texture_matrix", "mat4"},
 };
-// envmap.frag's (u_glossy and u_glossy_lod under GLOSSY, u_ior and u_fresnel in MODE_GLASS only; the
-// last four are constants under PLAIN).
+// envmap.frag's (u_glossy and u_glossy_lod under GLOSSY, u_ior and u_fresnel in MODE_GLASS only,
+// u_dfg in MODE_LIT and MODE_DFG, the other four of part 6 in MODE_LIT; u_tonemap, u_exposure,
+// u_decode_srgb and u_debug_view are constants under PLAIN).
 inline constexpr GlslUniform kEnvmapFragUniforms[] = {
     {"u_cube_map", "samplerCube"}, {"u_normal_map", "sampler2D"}, {"u_eye", "vec3"},
     {"u_glossy", "samplerCube"},   {"u_glossy_lod", "float"},     {"u_ior", "vec3"},
-    {"u_fresnel", "float"},        {"u_tonemap", "int"},          {"u_exposure", "float"},
-    {"u_decode_srgb", "bool"},     {"u_debug_view", "int"},
+    {"u_fresnel", "float"},        {"u_dfg", "sampler2D"},        {"u_irradiance", "vec3"},
+    {"u_base_color", "vec3"},      {"u_metallic", "float"},       {"u_roughness", "float"},
+    {"u_lighting", "int"},
+    {"u_tonemap", "int"},          {"u_exposure", "float"},       {"u_decode_srgb", "bool"},
+    {"u_debug_view", "int"},
 };
 // prefilter.frag's.
 inline constexpr GlslUniform kPrefilterUniforms[] = {
@@ -87,7 +102,7 @@ struct WgslBinding {
 };
 inline constexpr WgslBinding kWgslBindings[] = {
     {"u", 0}, {"cube_sampler", 1}, {"cube_map", 2}, {"normal_sampler", 3}, {"normal_map", 4},
-    {"glossy_sampler", 5}, {"glossy_map", 6},
+    {"glossy_sampler", 5}, {"glossy_map", 6}, {"dfg_map", 7},
 };
 
 // The functions that prefilter.frag and its twin prefilter.wgsl both define.
@@ -96,6 +111,7 @@ inline constexpr const char* kPrefilterHelpers[] = {"hammersley"};
 // The functions that envmap.frag and envmap.wgsl both define, by the same name.
 inline constexpr const char* kSharedHelpers[] = {
     "rotate_to_normal", "spherical_uv", "cube_face", "seen", "environment", "tone_map", "through_ball", "schlick",
+    "dfg_coordinates", "irradiance_sh", "shade_lit",
 };
 
 }  // namespace envmap

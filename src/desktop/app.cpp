@@ -64,7 +64,7 @@ public:
         Result<Renderer> renderer = Renderer::create(*shaders, viewer_.frame());
         if (!renderer) return complain(renderer.error()), kExitRenderFailed;
         renderer_.emplace(std::move(renderer).value());
-        renderer_->set_cube_map(textures->cube_map);
+        renderer_->set_cube_map(environment_of(*textures, viewer_.frame()));
         renderer_->set_normal_map(textures->normal_map);
         return loop();
     }
@@ -162,9 +162,12 @@ private:
         }
     }
 
-    // "W07P3 mirror sphere", and "Glass sphere" for part 5 (its code is the word).
+    // "W07P3 mirror sphere"; "Glass sphere" for part 5 and "Part 6 environment as light" (their codes
+    // are words).
     static std::string part_name(Part part) {
-        return part == Part::Glass ? "Glass sphere" : std::string(part_code(part)) + " " + part_title(part);
+        if (part == Part::Glass) return "Glass sphere";
+        if (part == Part::Lit) return std::string(part_label(part)) + " " + part_title(part);
+        return std::string(part_code(part)) + " " + part_title(part);
     }
 
     std::string title() const {
@@ -183,7 +186,7 @@ private:
         const Frame& frame = viewer_.frame();
         const int step = shift ? -1 : 1;  // Shift goes down
         switch (key) {
-            case GLFW_KEY_1: case GLFW_KEY_2: case GLFW_KEY_3: case GLFW_KEY_4: case GLFW_KEY_5:
+            case GLFW_KEY_1: case GLFW_KEY_2: case GLFW_KEY_3: case GLFW_KEY_4: case GLFW_KEY_5: case GLFW_KEY_6:
                 viewer_.set_part(key - GLFW_KEY_1 + 1);
                 update_title();  // at once: the title names the part
                 say("envmap: %s", part_name(frame.part).c_str());
@@ -243,7 +246,7 @@ private:
         if (!source) return complain(source.error());
         Result<SceneTextures> textures = load_textures(*source);
         if (!textures) return complain("drop: " + textures.error());
-        renderer_->set_cube_map(textures->cube_map);
+        renderer_->set_cube_map(environment_of(*textures, viewer_.frame()));
         if (cube_maps_.back().label != "dropped") cube_maps_.push_back({"dropped", *source});
         cube_maps_.back().folder = *source;  // C cycles through the last one dropped
         cube_map_index_ = cube_maps_.size() - 1;
@@ -270,7 +273,7 @@ private:
                 complain("cube map " + choice.label + ": " + textures.error());
                 continue;
             }
-            renderer_->set_cube_map(textures->cube_map);
+            renderer_->set_cube_map(environment_of(*textures, viewer_.frame()));
             cube_map_index_ = index;
             say("envmap: cube map %s (%s)", choice.label.c_str(), choice.folder.c_str());
             return;
@@ -297,7 +300,7 @@ private:
             complain("R: textures not reloaded: " + textures.error());
             return;
         }
-        renderer_->set_cube_map(textures->cube_map);
+        renderer_->set_cube_map(environment_of(*textures, viewer_.frame()));
         renderer_->set_normal_map(textures->normal_map);
         say("envmap: reloaded textures (cube map %s, normal map %s)", folder.c_str(),
             textures->normal_map_path.c_str());

@@ -60,6 +60,7 @@ std::string desktop_help() {
            "Controls:\n"
            "  1 2 3 4              switch part (W07P1 .. W07P4)\n"
            "  5                    the glass sphere (beyond week 7)\n"
+           "  6                    the environment as light (beyond week 7)\n"
            "  Space                orbit animation on/off\n"
            "  left-drag            orbit the camera about the target\n"
            "  wheel                zoom\n"

@@ -67,6 +67,7 @@
     X(PFNGLUNIFORM1FPROC, glUniform1f)                                  \
     X(PFNGLUNIFORM1IPROC, glUniform1i)                                  \
     X(PFNGLUNIFORM3FVPROC, glUniform3fv)                                \
+    X(PFNGLUNIFORM4FVPROC, glUniform4fv)                                \
     X(PFNGLUNIFORMMATRIX4FVPROC, glUniformMatrix4fv)                    \
     X(PFNGLUSEPROGRAMPROC, glUseProgram)                                \
     X(PFNGLVERTEXATTRIBPOINTERPROC, glVertexAttribPointer)              \

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/gtc/packing.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/sphere.hpp"
@@ -17,6 +18,9 @@ constexpr GLuint kPositionAttribute = 0;  // layout(location = 0) in shaders/env
 [[gnu::noinline, gnu::cold]] std::string no_prefilter_source() {
     return "the prefilter shader (shaders/prefilter.frag) was not given: glossy reflections need it, and a "
            "roughness above 0 draws the exact mirror";
+}
+[[gnu::noinline, gnu::cold]] std::string no_environment_readback() {
+    return "part 6: the environment's faces cannot be read back from this context (for its diffuse light)";
 }
 [[gnu::noinline, gnu::cold]] std::string no_cube_map_target() {
     return "glossy reflections: the context cannot render into a cube-map texture";
@@ -122,31 +126,53 @@ Status Renderer::build_mode(Programs& programs, GlslDialect dialect, Mode mode, 
         programs.failures[index] = built.error();
         return built;
     }
-    // Each variant's own uniforms (PLAIN has the tone map's as constants, MODE_NORMAL no u_eye).
-    const bool quad = mode == kModeBackground, glass = mode == kModeGlass;
+    // Each variant's own uniforms (PLAIN has the tone map's as constants, MODE_NORMAL no u_eye, the
+    // DFG table neither the environment nor the tone map).
+    const bool quad = is_quad(mode), glass = mode == kModeGlass, lit = mode == kModeLit, dfg = mode == kModeDfg;
+    const bool shown = !plain && !dfg;
     ModeProgram& p = programs.modes[index];
     p.program = std::move(pending.program);
     const GLuint id = p.program.id();
     UniformLookup find{id, kCheckUniforms && programs.sources.own_files};
-    p.matrices.locate(find, quad);
+    p.matrices.locate(find, mode == kModeBackground);
     p.eye = find("u_eye", !quad && mode != kModeNormal);
     p.glossy_lod = find("u_glossy_lod", glossy);
     p.ior = find("u_ior", glass);
     p.fresnel = find("u_fresnel", glass);
-    p.tonemap = find("u_tonemap", !plain);
-    p.exposure = find("u_exposure", !plain);
-    p.decode_srgb = find("u_decode_srgb", !plain);
-    p.view = find("u_debug_view", !plain);
+    p.tonemap = find("u_tonemap", shown);
+    p.exposure = find("u_exposure", shown);
+    p.decode_srgb = find("u_decode_srgb", shown);
+    p.view = find("u_debug_view", shown);
+    if (lit) locate_lighting(p, find);
     glUseProgram(id);
-    glUniform1i(find("u_cube_map", !glossy), 0);
+    glUniform1i(find("u_cube_map", !glossy && !dfg), 0);
     glUniform1i(find("u_normal_map", mode == kModeBumpMirror), 1);
     glUniform1i(find("u_glossy", glossy), 2);
+    glUniform1i(find("u_dfg", lit || dfg), 3);
     if (kCheckUniforms && find.missing) {
         p = {};
         programs.failures[index] = missing_uniform(pending.path, find.missing);
         return Error{programs.failures[index]};
     }
     return Ok{};
+}
+
+[[gnu::noinline]] void Renderer::locate_lighting(ModeProgram& p, UniformLookup& find) {
+    p.irradiance = find("u_irradiance");
+    p.base_color = find("u_base_color");
+    p.metallic = find("u_metallic");
+    p.roughness = find("u_roughness");
+    p.lighting = find("u_lighting");
+}
+
+[[gnu::noinline]] void Renderer::set_lighting_uniforms(const ModeProgram& program, const DrawUniforms& u) {
+    glm::vec3 irradiance[kShCount];
+    for (int k = 0; k < kShCount; ++k) irradiance[k] = glm::vec3(u.irradiance[k]);
+    glUniform3fv(program.irradiance, kShCount, glm::value_ptr(irradiance[0]));
+    glUniform3fv(program.base_color, 1, glm::value_ptr(u.material));  // rgb
+    glUniform1f(program.metallic, u.material.a);
+    glUniform1f(program.roughness, u.roughness);
+    glUniform1i(program.lighting, u.lighting);
 }
 
 GLint Renderer::UniformLookup::operator()(const char* name, bool used) {
@@ -297,6 +323,7 @@ int Renderer::built_programs() const {
 
 void Renderer::cube_map_changed(int face_size, bool hdr) {
     has_cube_map_ = true;
+    has_radiance_ = false;
     cube_face_size_ = face_size;
     cube_hdr_ = hdr;
     cube_mipmaps_ = false;  // the new images have no mipmaps yet; set_sampling made the filter LINEAR
@@ -427,7 +454,77 @@ Status Renderer::build_glossy() {
     return Ok{};
 }
 
+// Part 6's table of (A, B) in the red and green of half floats (RGBA16F: filterable everywhere
+// GLES3 is), n.v across and roughness up. The course page does not draw part 6 yet (src/web/main.cpp
+// refuses it) and its GL glue has no texture upload from memory: there the table is not made.
+void Renderer::build_dfg() {
+    dfg_ = Texture::create();
+    glActiveTexture(GL_TEXTURE3);
+    glBindTexture(GL_TEXTURE_2D, dfg_.id());
+    allocate_levels(GL_TEXTURE_2D, true, kDfgSize, kDfgSize, 1);
+    set_sampling(GL_TEXTURE_2D, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+#if !defined(__EMSCRIPTEN__)
+    const std::vector<glm::vec2> table = dfg_table();
+    std::vector<std::uint16_t> texels(table.size() * 4);
+    for (std::size_t i = 0; i < table.size(); ++i) {
+        texels[4 * i + 0] = glm::packHalf1x16(table[i].x);
+        texels[4 * i + 1] = glm::packHalf1x16(table[i].y);
+        texels[4 * i + 3] = glm::packHalf1x16(1.0f);
+    }
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kDfgSize, kDfgSize, GL_RGBA, GL_HALF_FLOAT, texels.data());
+#endif
+    glActiveTexture(GL_TEXTURE0);
+}
+
+// Part 6's light from the environment in use: its six faces read back (level 0, through a
+// framebuffer; half floats as floats, where the context renders into them), then projected. Not
+// on the course page, which does not draw part 6 yet.
+Status Renderer::project_environment() {
+#if defined(__EMSCRIPTEN__)
+    return Ok{};
+#else
+    if (!has_cube_map_) return Ok{};  // nothing to light with yet: projected when the cube map comes
+    const GLuint previous_framebuffer = bound_framebuffer();
+    Framebuffer framebuffer = Framebuffer::create();
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer.id());
+    const int size = cube_face_size_;
+    const std::size_t texels = std::size_t(size) * size;
+    CubeMap cube;
+    std::vector<float> floats(cube_hdr_ ? texels * 4 : 0);
+    bool complete = !cube_hdr_ || enable_float_render_targets();
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    for (int face = 0; face < kFaceCount && complete; ++face) {
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, cube_map_.id(), 0);
+        complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+        Image& image = cube.faces[face];
+        image.width = image.height = size;
+        if (!complete) break;
+        if (cube_hdr_) {
+            glReadPixels(0, 0, size, size, GL_RGBA, GL_FLOAT, floats.data());
+            image.half.resize(texels * 4);
+            for (std::size_t i = 0; i < floats.size(); ++i) image.half[i] = glm::packHalf1x16(floats[i]);
+        } else {
+            image.rgba.resize(texels * 4);
+            glReadPixels(0, 0, size, size, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+        }
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, previous_framebuffer);
+    if (!complete) return Error{no_environment_readback()};
+    radiance_ = project_radiance(cube);
+    has_radiance_ = true;
+    return Ok{};
+#endif
+}
+
+[[gnu::noinline]] void Renderer::prepare_lighting(const DrawDescription& description) {
+    const bool lit = std::any_of(description.draws, description.draws + description.draw_count,
+                                 [](const DrawCall& call) { return (call.textures & texture_bit(TextureUnit::Dfg)) != 0; });
+    if (lit) build_dfg();
+}
+
 Status Renderer::prepare(const DrawDescription& description) {
+    if (!dfg_) prepare_lighting(description);
     Status programs = build_for(programs_, description);
     if (description.mipmaps) set_environment_filter(true);
     const bool glossy = std::any_of(description.draws, description.draws + description.draw_count,
@@ -478,6 +575,8 @@ void Renderer::draw(const DrawDescription& description) {
     glBindTexture(GL_TEXTURE_2D, normal_map_.id());
     glActiveTexture(GL_TEXTURE2);
     glBindTexture(GL_TEXTURE_CUBE_MAP, glossy_.id());
+    glActiveTexture(GL_TEXTURE3);
+    glBindTexture(GL_TEXTURE_2D, dfg_.id());
 
     const glm::mat4 identity(1.0f);
     for (int i = 0; i < description.draw_count; ++i) {
@@ -489,8 +588,8 @@ void Renderer::draw(const DrawDescription& description) {
         const ModeProgram& program = glossy ? glossy_program : programs_.modes[program_index(mode, false, call.plain)];
         if (!program.program) continue;
         glUseProgram(program.program.id());
-        // The background quad's corners are in clip space already: M_tex turns them into directions.
-        const bool quad = mode == kModeBackground;
+        // The quad's corners are in clip space already: M_tex turns them into directions.
+        const bool quad = is_quad(mode);
         program.matrices.set(identity, quad ? identity : u.view, quad ? identity : u.projection,
                              quad ? u.texture_matrix : identity);
         glUniform3fv(program.eye, 1, glm::value_ptr(u.eye));  // xyz
@@ -503,6 +602,7 @@ void Renderer::draw(const DrawDescription& description) {
             glUniform3fv(program.ior, 1, glm::value_ptr(u.ior));  // eta - S, eta, eta + S
             glUniform1f(program.fresnel, u.ior.w);
         }
+        if (mode == kModeLit) set_lighting_uniforms(program, u);
         if (quad) {
             glBindVertexArray(quad_vao_.id());
             glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);

@@ -60,12 +60,22 @@ public:
     bool end_cube_map();
     // Whether the environment now in use is HDR (linear radiance).
     bool hdr_environment() const { return cube_hdr_; }
+    // Part 6's light: the spherical-harmonic coefficients of the environment now in use
+    // (project_radiance), worked out the first time a frame of part 6 is described, from the faces
+    // read back from the cube-map texture (level 0, as uploaded: every shell alike, the page's
+    // images included); a new cube map forgets them.
+    bool has_radiance() const { return has_radiance_; }
     void set_normal_map(ImageUpload upload, int width, int height);
 
     // `frame`'s description for this renderer (GL's clip depth; part 4 bumps once the normal map is
-    // in; the environment tone mapped if it is HDR): what the shells hand to prepare() and draw().
-    DrawDescription describe(const Frame& frame) const {
-        return describe_draw(frame, cube_hdr_, has_normal_map_, ClipDepth::MinusOneToOne);
+    // in; the environment tone mapped if it is HDR; part 6 lit by the environment in use, whose light
+    // is worked out here the first time: see has_radiance): what the shells hand to prepare() and
+    // draw().
+    DrawDescription describe(const Frame& frame) {
+#if !defined(__EMSCRIPTEN__)  // the course page does not draw part 6 yet
+        if (frame.part == Part::Lit && !has_radiance_) static_cast<void>(project_environment());
+#endif
+        return describe_draw(frame, cube_hdr_, has_normal_map_, ClipDepth::MinusOneToOne, has_radiance_ ? &radiance_ : nullptr);
     }
 
     // Makes what the description needs and is not there yet: the programs of its draws (a program
@@ -103,17 +113,21 @@ private:
         kModeMirror = int(LookupMode::Mirror),
         kModeBumpMirror = int(LookupMode::BumpMirror),
         kModeGlass = int(LookupMode::Glass),
+        kModeLit = int(LookupMode::Lit),
+        kModeDfg = int(LookupMode::Dfg),
         kModeCount
     };
-    // One program per MODE, a second, GLOSSY, one for the reflecting spheres (parts 3-5), and each
+    // One program per MODE, a second, GLOSSY, one for the reflecting spheres (parts 3-6), and each
     // of those again as PLAIN (shaded and shown as stored, the tone map and view folded away).
     static constexpr int kProgramCount = 4 * kModeCount;
     static constexpr int program_index(Mode mode, bool glossy, bool plain = false) {
         return mode + (glossy ? kModeCount : 0) + (plain ? 2 * kModeCount : 0);
     }
     static bool has_glossy_variant(Mode mode) {
-        return mode == kModeMirror || mode == kModeBumpMirror || mode == kModeGlass;
+        return mode == kModeMirror || mode == kModeBumpMirror || mode == kModeGlass || mode == kModeLit;
     }
+    // The modes drawn with the quad (its corners in clip space): the background, part 6's DFG table.
+    static bool is_quad(Mode mode) { return mode == kModeBackground || mode == kModeDfg; }
 
     // A program's uniforms looked up by name (glGetUniformLocation). With `strict` (natively, for
     // the project's own files: ShaderSources::own_files) it notes the first that this variant uses
@@ -140,6 +154,7 @@ private:
         VertexUniforms matrices;
         GLint eye = -1, glossy_lod = -1, ior = -1, fresnel = -1;
         GLint tonemap = -1, exposure = -1, decode_srgb = -1, view = -1;
+        GLint irradiance = -1, base_color = -1, metallic = -1, roughness = -1, lighting = -1;  // MODE_LIT's
     };
     struct PrefilterProgram {
         Program program;
@@ -205,6 +220,17 @@ private:
     bool cube_hdr_ = false;        // RGBA16F faces of linear radiance (else 8-bit sRGB-encoded ones)
     bool cube_mipmaps_ = false;    // the environment's mipmaps are made (for this cube map)
     bool cube_trilinear_ = false;  // its minification filter is LINEAR_MIPMAP_LINEAR (else LINEAR)
+
+    Texture dfg_;  // texture unit 3: part 6's DFG table (core/lighting.hpp), made when first drawn
+    bool has_radiance_ = false;
+    Sh9 radiance_{};
+    void build_dfg();
+    Status project_environment();
+    // Part 6's own: its uniforms' locations, their values for a draw, and the DFG table when a
+    // description first samples it (out of line: the page's first frame runs none of them).
+    void prepare_lighting(const DrawDescription& description);
+    static void locate_lighting(ModeProgram& program, UniformLookup& find);
+    static void set_lighting_uniforms(const ModeProgram& program, const DrawUniforms& u);
 
     Texture glossy_;  // texture unit 2
     Framebuffer glossy_framebuffer_;

@@ -350,7 +350,8 @@ int main(int argc, char** argv) {
     target->bind();
     Result<Renderer> renderer = Renderer::create(*shaders, frame);
     if (!renderer) return fail(kExitRenderFailed, renderer.error());
-    renderer->set_cube_map(textures->cube_map);
+    const CubeMap& environment = environment_of(*textures, frame);
+    renderer->set_cube_map(environment);
     renderer->set_normal_map(textures->normal_map);
     // The textures are in: what the frame needs beyond its programs (mipmaps, the glossy map).
     const DrawDescription description = renderer->describe(frame);

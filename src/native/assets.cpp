@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "core/lighting.hpp"
 #include "gl/gl.hpp"
 
 namespace envmap {
@@ -62,6 +63,11 @@ Result<SceneTextures> load_scene_textures(const SceneOptions& options, const Tex
     Result<Image> normal_map = load_normal_map(normalmap_path, limits, cube_map_bytes(cube_map->size(), cube_map->faces[0].bytes_per_texel()));
     if (!normal_map) return Error{normal_map.error()};
     return SceneTextures{std::move(cube_map).value(), std::move(normal_map).value(), files->paths[0], normalmap_path};
+}
+
+const CubeMap& environment_of(const SceneTextures& textures, const Frame& frame) {
+    static const CubeMap furnace = furnace_cube_map();
+    return frame.furnace ? furnace : textures.cube_map;
 }
 
 Status check_device_limits(const SceneTextures& textures) {

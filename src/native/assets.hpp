@@ -30,6 +30,10 @@ struct SceneTextures {
     std::string cube_map_face;    // the first face's file, for messages
     std::string normal_map_path;  // for messages
 };
+// The environment a frame is drawn in: the loaded cube map, or part 6's white furnace (--furnace,
+// a constant radiance of 1).
+const CubeMap& environment_of(const SceneTextures& textures, const Frame& frame);
+
 // The cube map and normal map that the options name, or the defaults, within the limits: all
 // textures together take at most limits.max_bytes.
 Result<SceneTextures> load_scene_textures(const SceneOptions& options, const TextureLimits& limits = {});

@@ -123,15 +123,19 @@ const char* ok() { return reply({}); }
 
 // The page's own messages, in words: out of line and cold (see core/parse.hpp's expected), so that
 // their text stays out of the page's first module.
-enum class Says { NoSuchFace, Backend, NoPixels };
+enum class Says { NoSuchFace, Backend, NoPixels, NoPartSix };
 [[gnu::noinline, gnu::cold]] std::string says(Says what, const std::string& name = {}) {
     switch (what) {
         case Says::NoSuchFace: return "envmap_face: no such face, or given twice";
         case Says::Backend: return "backend: expected webgl2 or webgpu on the page (osmesa or egl are the native renderer's)";
         case Says::NoPixels: return name + ": no pixels";
+        case Says::NoPartSix:
+            return "part: 6, the environment as light, is not on the course page yet (envmap-render --part 6 and the "
+                   "envmap window draw it)";
     }
     return {};
 }
+[[gnu::noinline, gnu::cold]] const char* refuse_part_six() { return reply(says(Says::NoPartSix)); }
 // The budget's message for check_image (below), with the words for what the image needs.
 [[gnu::noinline, gnu::cold]] std::string budget_message(int kind, int width, int height, const std::string& name,
                                                      std::uint64_t bytes) {
@@ -305,6 +309,7 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_settings(const char* lines) {
     }
     Status valid = validate_scene(page.scene, OptionSyntax::Address);
     if (!valid) return reply(valid.error());
+    if (page.scene.frame.part == Part::Lit) return refuse_part_six();
     page.viewer.set_frame(page.scene.frame);
     return ok();
 }
@@ -584,7 +589,9 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_environment_limits() {
 }
 
 // The controls: events for the viewer (core/viewer.hpp), the same as the desktop window's.
-EMSCRIPTEN_KEEPALIVE void envmap_set_part(int part) { page.viewer.set_part(part); }
+EMSCRIPTEN_KEEPALIVE void envmap_set_part(int part) {
+    if (part != int(Part::Lit)) page.viewer.set_part(part);  // not on the page yet (Says::NoPartSix)
+}
 EMSCRIPTEN_KEEPALIVE void envmap_set_subdivisions(int level) { page.viewer.set_subdivisions(level); }
 EMSCRIPTEN_KEEPALIVE void envmap_set_animate(int on) { page.viewer.set_animate(on); }
 // A drag of (dx, dy) CSS pixels over a view `height` CSS pixels tall: the sphere follows the pointer.

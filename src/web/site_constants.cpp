@@ -90,11 +90,11 @@ void module() {
                 sizeof(DrawCall), offsetof(DrawCall, mode), offsetof(DrawCall, plain), offsetof(DrawCall, glossy),
                 offsetof(DrawCall, textures));
     shader_constants("MODE", "MODE_");
-    std::printf("export const MODE_COUNT = %d;\n", int(LookupMode::Glass) + 1);
+    std::printf("export const MODE_COUNT = %d;\n", int(LookupMode::Dfg) + 1);
     shader_constants("TONEMAP", "TONEMAP_");
     shader_constants("VIEW", "VIEW_");
-    std::printf("export const TEXTURE_UNIT = {CUBE_MAP: %d, NORMAL_MAP: %d, GLOSSY: %d};\n", int(TextureUnit::CubeMap),
-                int(TextureUnit::NormalMap), int(TextureUnit::Glossy));
+    std::printf("export const TEXTURE_UNIT = {CUBE_MAP: %d, NORMAL_MAP: %d, GLOSSY: %d, DFG: %d};\n", int(TextureUnit::CubeMap),
+                int(TextureUnit::NormalMap), int(TextureUnit::Glossy), int(TextureUnit::Dfg));
     std::printf("export const BINDING = {");
     for (std::size_t i = 0; i < std::size(kWgslBindings); ++i)
         std::printf("%s%s: %d", i ? ", " : "", kWgslBindings[i].name, kWgslBindings[i].binding);

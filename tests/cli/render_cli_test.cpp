@@ -352,7 +352,7 @@ TEST(RenderCliErrors, HdrNormalMap) {
 
 TEST(RenderCliErrors, UnknownPart) {
     const Scene scene;
-    expect_failure(scene.args({"--part", "6"}), scene.output, {"--part", "unknown part", "\"6\"", "5"});
+    expect_failure(scene.args({"--part", "7"}), scene.output, {"--part", "unknown part", "\"7\"", "6"});
     expect_failure(scene.args({"--part", "0"}), scene.output, {"--part", "unknown part", "\"0\""});
     expect_failure(scene.args({"--part", "three"}), scene.output, {"--part", "\"three\""});
 }
@@ -475,7 +475,7 @@ TEST(RenderCliErrors, MissingShadersNameTheFile) {
 TEST(RenderCliErrors, AnOldOutputIsLeftAsItWas) {
     const Scene scene;
     test::write_file(scene.output, "previous picture");
-    const test::Completed run = run_render(scene.args({"--part", "6"}));
+    const test::Completed run = run_render(scene.args({"--part", "7"}));
     EXPECT_NE(run.status, 0);
     EXPECT_EQ(test::read_file_or_die(scene.output), "previous picture");
 }

@@ -31,6 +31,7 @@ TEST(DescribeDraw, SphereModePerPart) {
         {Part::Mirror, LookupMode::Mirror, LookupMode::Mirror},
         {Part::BumpMirror, LookupMode::BumpMirror, LookupMode::Mirror},  // a flat normal map until it is there
         {Part::Glass, LookupMode::Glass, LookupMode::Glass},
+        {Part::Lit, LookupMode::Lit, LookupMode::Lit},
     };
     for (const auto& c : cases) {
         SCOPED_TRACE(int(c.part));
@@ -259,8 +260,49 @@ TEST(DescribeDraw, PlainRules) {
     EXPECT_EQ(describe_draw(frame, false, true, ClipDepth::MinusOneToOne).draws[kBackgroundDraw].plain, 0);
 }
 
+// Part 6: always linear, always shown through a tone map (an 8-bit environment decoded, clamped and
+// encoded where none is asked for); the material, the roughness and the irradiance's coefficients
+// (the window applied) in the uniforms; the DFG table sampled; lighting=dfg draws the table alone.
+TEST(DescribeDraw, PartSixLightsInLinearValues) {
+    Frame frame = frame_of(Part::Lit);
+    frame.base_color = {0.25f, 0.5f, 0.75f};
+    frame.metallic = 0.4f;
+    frame.roughness = 0.3f;
+    frame.lighting = Lighting::Specular;
+    Sh9 radiance{};
+    for (int k = 0; k < kShCount; ++k) radiance[k] = glm::dvec3(k + 1.0, 2.0 * k, -1.0);
+    DrawDescription d = describe_draw(frame, false, true, ClipDepth::MinusOneToOne, &radiance);
+    EXPECT_EQ(d.uniforms.decode_srgb, 1);
+    EXPECT_EQ(d.uniforms.tonemap, int(Tonemap::Clamp));
+    EXPECT_EQ(d.draws[kSphereDraw].plain, 0);
+    EXPECT_EQ(d.draws[kBackgroundDraw].plain, 0);
+    EXPECT_EQ(describe_draw(frame, true, true, ClipDepth::MinusOneToOne).uniforms.tonemap, int(Tonemap::Aces));
+    EXPECT_EQ(describe_draw(frame, true, true, ClipDepth::MinusOneToOne).uniforms.decode_srgb, 0);
+    EXPECT_EQ(d.uniforms.material, glm::vec4(0.25f, 0.5f, 0.75f, 0.4f));
+    EXPECT_FLOAT_EQ(d.uniforms.roughness, 0.3f);
+    EXPECT_EQ(d.uniforms.lighting, int(Lighting::Specular));
+    EXPECT_EQ(d.draws[kSphereDraw].glossy, 1);
+    EXPECT_EQ(d.draws[kSphereDraw].textures, texture_bit(TextureUnit::Glossy) | texture_bit(TextureUnit::Dfg));
+    // A_l / pi = 1, 2/3, 1/4 by band; Hanning weighs them 1, 0.75, 0.25 more.
+    const double band[kShCount] = {1, 2.0 / 3, 2.0 / 3, 2.0 / 3, 0.25, 0.25, 0.25, 0.25, 0.25};
+    for (int k = 0; k < kShCount; ++k) EXPECT_FLOAT_EQ(d.uniforms.irradiance[k].x, float((k + 1.0) * band[k])) << k;
+    frame.sh_window = ShWindow::Hanning;
+    d = describe_draw(frame, false, true, ClipDepth::MinusOneToOne, &radiance);
+    EXPECT_FLOAT_EQ(d.uniforms.irradiance[2].y, float(4.0 * 2.0 / 3 * 0.75));
+    EXPECT_FLOAT_EQ(d.uniforms.irradiance[8].z, float(-1.0 * 0.25 * 0.25));
+    // No coefficients yet: no diffuse light.
+    EXPECT_EQ(describe_draw(frame, false, true, ClipDepth::MinusOneToOne).uniforms.irradiance[0], glm::vec4(0.0f));
+
+    frame.lighting = Lighting::Dfg;
+    d = describe_draw(frame, false, true, ClipDepth::MinusOneToOne, &radiance);
+    ASSERT_EQ(d.draw_count, 1);
+    EXPECT_EQ(d.draws[kSphereDraw].mode, LookupMode::Dfg);
+    EXPECT_EQ(d.draws[kSphereDraw].textures, texture_bit(TextureUnit::Dfg));
+    EXPECT_EQ(d.draws[kSphereDraw].glossy, 0);
+}
+
 TEST(DescribeDraw, ByteLayoutOfTheUniforms) {
-    EXPECT_EQ(sizeof(DrawUniforms), 272u);
+    EXPECT_EQ(sizeof(DrawUniforms), 432u);
     EXPECT_EQ(offsetof(DrawUniforms, view), 0u);
     EXPECT_EQ(offsetof(DrawUniforms, projection), 64u);
     EXPECT_EQ(offsetof(DrawUniforms, texture_matrix), 128u);
@@ -273,10 +315,14 @@ TEST(DescribeDraw, ByteLayoutOfTheUniforms) {
     EXPECT_EQ(offsetof(DrawUniforms, sphere_view), 252u);
     EXPECT_EQ(offsetof(DrawUniforms, background_view), 256u);
     EXPECT_EQ(offsetof(DrawUniforms, glossy_lod), 260u);
+    EXPECT_EQ(offsetof(DrawUniforms, lighting), 264u);
+    EXPECT_EQ(offsetof(DrawUniforms, roughness), 268u);
+    EXPECT_EQ(offsetof(DrawUniforms, material), 272u);
+    EXPECT_EQ(offsetof(DrawUniforms, irradiance), 288u);  // 9 x 16 bytes: WGSL's array<vec4<f32>, 9>
 }
 
 TEST(DescribeDraw, ByteLayoutOfTheDescription) {
-    EXPECT_EQ(sizeof(DrawDescription), 336u);
+    EXPECT_EQ(sizeof(DrawDescription), 496u);
     EXPECT_EQ(offsetof(DrawDescription, width), 0u);
     EXPECT_EQ(offsetof(DrawDescription, height), 4u);
     EXPECT_EQ(offsetof(DrawDescription, subdivisions), 8u);

@@ -132,19 +132,20 @@ TEST(ParseSize, RefusesBadSizes) {
     EXPECT_CONTAINS(too_big.error(), "8192");
 }
 
-TEST(ParsePart, AcceptsOneToFive) {
+TEST(ParsePart, AcceptsOneToSix) {
     EXPECT_EQ(parse_part("1").value(), Part::Sphere);
     EXPECT_EQ(parse_part("2").value(), Part::Background);
     EXPECT_EQ(parse_part("3").value(), Part::Mirror);
     EXPECT_EQ(parse_part("4").value(), Part::BumpMirror);
     EXPECT_EQ(parse_part("5").value(), Part::Glass);
-    for (const char* text : {"0", "6", "-1", "", "three", "3.0", "P3"}) {
+    EXPECT_EQ(parse_part("6").value(), Part::Lit);
+    for (const char* text : {"0", "7", "-1", "", "three", "3.0", "P3"}) {
         Result<Part> part = parse_part(text);
         EXPECT_FALSE(part) << text;
         if (!part) {
             EXPECT_CONTAINS(part.error(), std::string("unknown part \"") + text + "\"");
             EXPECT_CONTAINS(part.error(), "1, 2, 3 or 4");
-            EXPECT_CONTAINS(part.error(), "5 (the glass sphere)");
+            EXPECT_CONTAINS(part.error(), "5 (the glass sphere) or 6 (the environment as light)");
         }
     }
 }
@@ -380,10 +381,12 @@ TEST(ApplySceneOption, LeavesOtherOptionsToTheShell) {
 
 TEST(ApplySceneOption, BadValuesNameTheOptionAndTheValue) {
     const std::pair<const char*, const char*> cases[] = {
-        {"--part", "6"},       {"--size", "64"},        {"--eye", "1,2"},         {"--target", "a,b,c"},
+        {"--part", "7"},       {"--size", "64"},        {"--eye", "1,2"},         {"--target", "a,b,c"},
         {"--up", "1,,2"},      {"--fovy", "0"},         {"--fovy", "180"},        {"--fovy", "-10"},
         {"--near", "0"},       {"--near", "-1"},        {"--far", "x"},           {"--subdivisions", "9"},
         {"--subdivisions", "-1"}, {"--subdivisions", "2.5"}, {"--eye", "nan,0,0"},
+        {"--base-color", "1,1"}, {"--base-color", "1,1.5,0"}, {"--base-color", "-0.1,0,0"}, {"--metallic", "2"},
+        {"--lighting", "ambient"}, {"--sh-window", "hann"}, {"--furnace", "maybe"},
     };
     for (const auto& [name, value] : cases) {
         SceneOptions options;

@@ -47,8 +47,8 @@ struct Defined {
     int value;
 };
 std::vector<Defined> constants_of(const std::string& text, bool wgsl) {
-    static const std::regex glsl_define(R"(^#define ((?:MODE|TONEMAP|VIEW)_\w+) (-?\d+)\b)");
-    static const std::regex wgsl_const(R"(^const ((?:MODE|TONEMAP|VIEW)_\w+): i32 = (-?\d+);)");
+    static const std::regex glsl_define(R"(^#define ((?:MODE|TONEMAP|VIEW|LIGHTING|DFG)_\w+) (-?\d+)\b)");
+    static const std::regex wgsl_const(R"(^const ((?:MODE|TONEMAP|VIEW|LIGHTING|DFG)_\w+): i32 = (-?\d+);)");
     std::vector<Defined> found;
     std::smatch m;
     for (const std::string& line : lines_of(text))
@@ -83,11 +83,14 @@ bool wgsl_layout(const std::string& type, Layout& layout) {
     if (type == "vec3<f32>" || type == "vec3<i32>") return layout = {16, 12}, true;
     if (type == "vec2<f32>" || type == "vec2<i32>") return layout = {8, 8}, true;
     if (type == "f32" || type == "i32" || type == "u32") return layout = {4, 4}, true;
+    // array<vec4<f32>, N>: a uniform array's stride is its element's size rounded up to 16.
+    static const std::regex array(R"(array<vec4<f32>,\s*(\d+)>)");
+    if (std::smatch m; std::regex_match(type, m, array)) return layout = {16, 16 * std::stoul(m[1])}, true;
     return false;
 }
 
 void check_uniform_struct(const std::string& file, const std::string& text, Problems& problems) {
-    static const std::regex field(R"(^\s*(\w+)\s*:\s*([\w<>]+)\s*,?\s*$)");
+    static const std::regex field(R"(^\s*(\w+)\s*:\s*(array<[\w<>]+,\s*\d+>|[\w<>]+)\s*,?\s*$)");
     std::vector<std::pair<std::string, std::string>> fields;
     bool inside = false, found = false;
     for (const std::string& raw : lines_of(text)) {
@@ -327,17 +330,17 @@ TEST(ShaderTwins, AReorderedOrRetypedUniformFieldIsNamed) {
     s.wgsl = drifted(s.wgsl, "    clear_colour: vec4<f32>,\n", "");
     problems = check_shaders(s);
     EXPECT_TRUE(named(problems, {"envmap.wgsl", "field 6 is exposure", "DrawUniforms's is clear_colour"})) << joined(problems);
-    EXPECT_TRUE(named(problems, {"envmap.wgsl", "no field glossy_lod"})) << joined(problems);
+    EXPECT_TRUE(named(problems, {"envmap.wgsl", "no field irradiance"})) << joined(problems);
 }
 
 TEST(ShaderTwins, AMissingHelperOrUniformOrAMovedBindingIsNamed) {
     Sources s = the_files();
     s.wgsl = drifted(s.wgsl, "fn schlick(", "fn schlick_approximation(");
     s.prefilter = drifted(s.prefilter, "uniform int u_samples;", "uniform int u_sample_count;");
-    s.wgsl = drifted(s.wgsl, "@binding(4) var normal_map", "@binding(7) var normal_map");
+    s.wgsl = drifted(s.wgsl, "@binding(4) var normal_map", "@binding(9) var normal_map");
     s.prefilter_wgsl = drifted(s.prefilter_wgsl, "fn hammersley(", "fn hammersley_point(");
     const Problems problems = check_shaders(s);
-    EXPECT_TRUE(named(problems, {"envmap.wgsl", "binding normal_map is @binding(7)", "core's is @binding(4)"})) << joined(problems);
+    EXPECT_TRUE(named(problems, {"envmap.wgsl", "binding normal_map is @binding(9)", "core's is @binding(4)"})) << joined(problems);
     EXPECT_TRUE(named(problems, {"prefilter.wgsl", "helper hammersley "})) << joined(problems);
     EXPECT_TRUE(named(problems, {"envmap.wgsl", "helper schlick "})) << joined(problems);
     EXPECT_TRUE(named(problems, {"prefilter.frag", "uniform u_samples (int) is not declared"})) << joined(problems);

@@ -189,19 +189,19 @@ TEST(Viewer, ANumberThatIsNoKeyChangesNothing) {
     EXPECT_FALSE(viewer.needs_redraw());
 }
 
-TEST(Viewer, PartsOneToFiveAndNothingElse) {
+TEST(Viewer, PartsOneToSixAndNothingElse) {
     Viewer viewer(test_frame(), false);
-    const Part parts[] = {Part::Sphere, Part::Background, Part::Mirror, Part::BumpMirror, Part::Glass};
+    const Part parts[] = {Part::Sphere, Part::Background, Part::Mirror, Part::BumpMirror, Part::Glass, Part::Lit};
     for (int number = 1; number <= kPartCount; ++number) {
         viewer.drawn();
         EXPECT_TRUE(viewer.set_part(number));
         EXPECT_EQ(viewer.frame().part, parts[number - 1]);
         EXPECT_TRUE(viewer.needs_redraw());
     }
-    EXPECT_EQ(kPartCount, 5);
+    EXPECT_EQ(kPartCount, 6);
     viewer.drawn();
-    for (int number : {0, 6, -3}) EXPECT_FALSE(viewer.set_part(number)) << number;
-    EXPECT_EQ(viewer.frame().part, Part::Glass);
+    for (int number : {0, 7, -3}) EXPECT_FALSE(viewer.set_part(number)) << number;
+    EXPECT_EQ(viewer.frame().part, Part::Lit);
     EXPECT_FALSE(viewer.needs_redraw());
 }
 

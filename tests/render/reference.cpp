@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/rays.hpp"
+#include "render/ibl_reference.hpp"
 
 namespace envmap::reference {
 namespace {
@@ -95,11 +96,13 @@ struct Display {
     double exposure = 0.0;
     Tonemap tonemap = Tonemap::Aces;
 
+    // Part 6 is always tone mapped (its light adds up in linear values), and where no tone map is
+    // asked for, an 8-bit environment's is the clamp: decoded, then encoded again.
     Display(const Frame& frame, bool hdr)
-        : mapped(hdr || frame.exposure != 0.0f || frame.tonemap != Tonemap::Auto),
+        : mapped(hdr || frame.exposure != 0.0f || frame.tonemap != Tonemap::Auto || frame.part == Part::Lit),
           decode(mapped && !hdr),
           exposure(frame.exposure),
-          tonemap(frame.tonemap) {}
+          tonemap(frame.part == Part::Lit && !hdr && frame.tonemap == Tonemap::Auto ? Tonemap::Clamp : frame.tonemap) {}
     glm::dvec3 lookup(const glm::dvec3& value) const {  // one lookup's filtered value, made linear
         if (!decode) return value;
         return glm::dvec3(srgb_decode(value.x), srgb_decode(value.y), srgb_decode(value.z));
@@ -110,6 +113,40 @@ struct Display {
                           displayed(value.z, exposure, tonemap));
     }
 };
+
+// Part 6's material, from the formulas (written here again, apart from the core's):
+// e = E / pi, p = the prefiltered radiance, (a, b) = the DFG pair.
+glm::dvec3 lit_colour(const Frame& frame, const glm::dvec3& e, const glm::dvec3& p, const glm::dvec2& ab) {
+    const glm::dvec3 base(frame.base_color);
+    const double metal = frame.metallic;
+    const glm::dvec3 lambert = base * (1.0 - metal) * e;
+    if (frame.lighting == Lighting::Diffuse) return lambert;
+    glm::dvec3 out;
+    for (int c = 0; c < 3; ++c) {
+        const double f0 = 0.04 + (base[c] - 0.04) * metal;
+        const double single = f0 * ab.x + ab.y;
+        const double missing = 1.0 - ab.x - ab.y;
+        const double average = f0 + (1.0 - f0) / 21.0;
+        const double multiple = single * average * missing / (1.0 - average * missing);
+        const double specular = single * p[c] + multiple * e[c];
+        out[c] = frame.lighting == Lighting::Specular ? specular : specular + lambert[c] * (1.0 - single - multiple);
+    }
+    return out;
+}
+
+// Part 6's irradiance over pi at n from the reference's own projection: A_l / pi = 1, 2/3, 1/4,
+// the window's weights 1, 0.75, 0.25 (Hanning), the sum clamped at 0.
+glm::dvec3 lit_irradiance(const std::array<glm::dvec3, 9>& radiance, ShWindow window, const glm::dvec3& n) {
+    const std::array<double, 9> y = real_sh(n);
+    glm::dvec3 sum(0.0);
+    for (int k = 0; k < 9; ++k) {
+        const int band = k == 0 ? 0 : k < 4 ? 1 : 2;
+        const double a = band == 0 ? 1.0 : band == 1 ? 2.0 / 3.0 : 0.25;
+        const double w = window == ShWindow::Hanning ? (band == 0 ? 1.0 : band == 1 ? 0.75 : 0.25) : 1.0;
+        sum += radiance[k] * (a * w * y[k]);
+    }
+    return glm::max(sum, glm::dvec3(0.0));
+}
 
 }  // namespace
 
@@ -229,6 +266,20 @@ Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_
     flip_rows(normal_texture);
 
     const bool sphere_only = frame.part == Part::Sphere;
+    // Part 6: the environment's own projection, and the DFG pair at the frame's roughness (by
+    // quadrature) tabulated finely in n.v, linearly between (within 1e-6 of the quadrature).
+    std::array<glm::dvec3, 9> radiance{};
+    std::vector<glm::dvec2> dfg;
+    constexpr int kDfgSteps = 1024;
+    if (frame.part == Part::Lit) {
+        radiance = sh_project(cube_map);
+        for (int k = 0; k <= kDfgSteps; ++k) dfg.push_back(dfg_quadrature(std::max(1e-4, double(k) / kDfgSteps), frame.roughness));
+    }
+    auto dfg_at = [&](double n_dot_v) {
+        const double x = std::clamp(n_dot_v, 0.0, 1.0) * kDfgSteps;
+        const int k = std::min(int(x), kDfgSteps - 1);
+        return glm::mix(dfg[k], dfg[k + 1], x - k);
+    };
     const glm::dvec3 clear(frame.clear_colour);
     const Display display(frame, cube_map.faces[0].hdr());
     const bool debug_view = frame.view != View::Shaded;
@@ -246,6 +297,17 @@ Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_
         for (int x = 0; x < width; ++x) {
             const std::size_t p = std::size_t(y) * width + x;
             bool comparable = true;
+            if (frame.part == Part::Lit && frame.lighting == Lighting::Dfg) {
+                // The table over the frame: n.v across, roughness up, (A, B) as stored.
+                const glm::dvec2 ab = dfg_quadrature(std::max(1e-4, (x + 0.5) / width), 1.0 - (y + 0.5) / height);
+                for (Image* image : {&picture.image, &picture.low, &picture.high}) {
+                    for (int channel = 0; channel < 3; ++channel)
+                        image->rgba[p * 4 + channel] = to_byte(channel < 2 ? ab[channel] : 0.0);
+                    image->rgba[p * 4 + 3] = 255;
+                }
+                picture.mask[p] = 1;
+                continue;
+            }
 
             // Silhouette: the pixel's four corners must agree with its centre.
             const glm::dvec3 d = rays.direction(x + 0.5, y + 0.5);
@@ -297,6 +359,13 @@ Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_
                         look_up(n);
                         break;
                     case Part::Mirror: look_up(mirror(n)); break;
+                    case Part::Lit: {
+                        const glm::dvec3 r = reflect(d, n);
+                        look_up(r);  // the prefiltered radiance: at roughness 0 the environment itself
+                        colour = low = high = lit_colour(frame, lit_irradiance(radiance, frame.sh_window, n), colour,
+                                                         dfg_at(-glm::dot(d, n)));
+                        break;
+                    }
                     case Part::Glass: {
                         const double ior = frame.ior, spread = frame.dispersion;
                         const double etas[3] = {std::max(1.0, ior - spread), ior, ior + spread};

@@ -628,7 +628,7 @@ TEST(LazyPrograms, TheFirstFrameCompilesWhatItDraws) {
     ASSERT_TRUE(renderer->prepare(renderer->describe(glass)));
     EXPECT_EQ(renderer->built_programs(), 3) << "part 5's program, on first use";
     ASSERT_TRUE(renderer->reload_shaders(*shaders));
-    EXPECT_EQ(renderer->built_programs(), 9) << "reload builds all: 5 modes, 3 glossy variants, the prefilter";
+    EXPECT_EQ(renderer->built_programs(), 12) << "reload builds all: 7 modes, 4 glossy variants, the prefilter";
 }
 
 TEST(LazyPrograms, ABrokenPartFailsWhenFirstNeededAndReloadSaysSoAtOnce) {

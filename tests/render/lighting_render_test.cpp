@@ -1,0 +1,174 @@
+// Part 6, the environment as light, drawn by the GL renderer on OSMesa, against what must come out
+// exactly and against the CPU reference (tests/render/reference.cpp, ibl_reference.cpp):
+// - the white furnace: a white metal and a white dielectric show 255 (+-3) at every roughness;
+// - a grey metal in the furnace: the DFG table against the reference's quadrature, per pixel;
+// - the exact cases of the diffuse term (--lighting diffuse, no window): a constant environment L
+//   gives L base, one linear in the direction a + b d_y gives (a + 2/3 b n_y) base, and a quadratic
+//   term c (3 d_y^2 - 1) gives c (3 n_y^2 - 1) / 4, each against its formula at every pixel;
+// - the DFG view against the reference's quadrature.
+// The generic suites (render_test, tone_view_test) hold part 6 at roughness 0 to the reference in
+// every layout, tone map, HDR and debug view.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+
+#include <gtest/gtest.h>
+
+#include "core/lighting.hpp"
+#include "core/rays.hpp"
+#include "render/gl_fixture.hpp"
+#include "render/ibl_reference.hpp"
+#include "render/reference.hpp"
+#include "support/test_support.hpp"
+
+namespace envmap {
+namespace {
+
+using test::gl;
+using test::keep;
+using test::make_frame;
+
+constexpr double kMinPsnr = 40.0;
+
+// An HDR cube map of `size` texels a side whose radiance at direction d is radiance(d), per channel
+// the same (grey), sampled at each texel's centre.
+CubeMap radiance_cube(int size, const std::function<double(const glm::dvec3&)>& radiance) {
+    CubeMap cube;
+    for (int face = 0; face < kFaceCount; ++face) {
+        Image& image = cube.faces[face];
+        image.width = image.height = size;
+        image.half.resize(std::size_t(size) * size * 4);
+        for (int j = 0; j < size; ++j)
+            for (int i = 0; i < size; ++i) {
+                const auto [x, y, z] = face_direction(face, (i + 0.5) / size, (j + 0.5) / size);
+                const double value = radiance(glm::normalize(glm::dvec3(x, y, z)));
+                std::uint16_t* texel = &image.half[4 * (std::size_t(j) * size + i)];
+                texel[0] = texel[1] = texel[2] = reference::double_to_half(value);
+                texel[3] = reference::double_to_half(1.0);
+            }
+    }
+    return cube;
+}
+
+Frame lit_frame(int size = 128) {
+    Frame frame = make_frame(Part::Lit, {1.2f, 0.8f, 2.5f}, {0.0f, 1.0f, 0.0f}, 40.0f, 7, size);
+    frame.tonemap = Tonemap::Clamp;  // linear values shown as sRGB(min(x, 1)), exposure 0
+    return frame;
+}
+
+// For every pixel whose ray, and whose four corners' rays, hit the unit sphere: the unit normal there.
+template <class Visit>
+void for_each_sphere_pixel(const Frame& frame, Visit&& visit) {
+    const EyeRays rays(frame);
+    const auto hit = [&](double px, double py, glm::dvec3* normal) {
+        const glm::dvec3 d = glm::normalize(rays.direction(px, py));
+        const double b = glm::dot(rays.eye, d), c = glm::dot(rays.eye, rays.eye) - 1.0, disc = b * b - c;
+        if (disc <= 0.0) return false;
+        if (normal) *normal = rays.eye + (-b - std::sqrt(disc)) * d;
+        return true;
+    };
+    for (int y = 0; y < frame.height; ++y)
+        for (int x = 0; x < frame.width; ++x) {
+            glm::dvec3 n;
+            bool inside = hit(x + 0.5, y + 0.5, &n);
+            for (int corner = 0; corner < 4 && inside; ++corner) inside = hit(x + (corner & 1), y + (corner >> 1), nullptr);
+            if (inside) visit(x, y, n);
+        }
+}
+
+TEST(LitBall, WhiteMetalAndWhiteDielectricVanishInTheWhiteFurnace) {
+    REQUIRE_GL();
+    Renderer& renderer = *gl->renderer();
+    renderer.set_cube_map(furnace_cube_map());
+    for (float metallic : {1.0f, 0.0f})
+        for (float roughness : {0.0f, 0.25f, 0.5f, 0.75f, 1.0f}) {
+            Frame frame = lit_frame(96);
+            frame.base_color = glm::vec3(1.0f);
+            frame.metallic = metallic;
+            frame.roughness = roughness;
+            const Image image = gl->draw(frame);
+            int lowest = 255, highest = 0;
+            for_each_sphere_pixel(frame, [&](int x, int y, const glm::dvec3&) {
+                for (int c = 0; c < 3; ++c) {
+                    const int value = image.rgba[4 * (std::size_t(y) * frame.width + x) + c];
+                    lowest = std::min(lowest, value), highest = std::max(highest, value);
+                }
+            });
+            std::printf("[ furnace  ] metallic %.0f roughness %.2f: the ball's pixels %d..%d\n", metallic, roughness,
+                        lowest, highest);
+            EXPECT_GE(lowest, 252) << "metallic " << metallic << " roughness " << roughness << "; kept at "
+                                   << keep("furnace", image);
+        }
+}
+
+// The grey metal: the table (32 x 32, bilinear) against the quadrature, through the whole renderer.
+// In a constant environment the reference's picture is exact at any roughness (the prefiltered
+// radiance is 1 whatever the lobe).
+TEST(LitBall, GreyMetalInTheFurnaceMatchesTheReferenceAtEveryRoughness) {
+    REQUIRE_GL();
+    const CubeMap furnace = furnace_cube_map();
+    gl->renderer()->set_cube_map(furnace);
+    const Image flat = solid_image(4, 4, 128, 128, 255);
+    for (float roughness : {0.0f, 0.25f, 0.5f, 1.0f}) {
+        Frame frame = lit_frame();
+        frame.base_color = glm::vec3(0.5f);
+        frame.metallic = 1.0f;
+        frame.roughness = roughness;
+        const Image actual = gl->draw(frame);
+        const reference::Picture expected = reference::render(frame, furnace, flat);
+        const double db = test::psnr(actual, expected.image, expected.mask);
+        std::printf("[ psnr     ] grey metal in the furnace, roughness %.2f: %.2f dB\n", roughness, db);
+        EXPECT_GE(db, kMinPsnr) << "roughness " << roughness << "; kept at " << keep("furnace-grey-actual", actual)
+                                << " and " << keep("furnace-grey-expected", expected.image);
+    }
+}
+
+// The exact cases: E / pi of an environment of order 2 or less is exact in spherical harmonics.
+TEST(LitBall, DiffuseOfLowOrderEnvironmentsIsTheirExactIrradiance) {
+    REQUIRE_GL();
+    const glm::dvec3 base(0.9, 0.6, 0.3);
+    const struct {
+        const char* name;
+        std::function<double(const glm::dvec3&)> radiance, irradiance_over_pi;
+    } cases[] = {
+        {"constant", [](const glm::dvec3&) { return 0.7; }, [](const glm::dvec3&) { return 0.7; }},
+        {"linear", [](const glm::dvec3& d) { return 0.5 + 0.4 * d.y; },
+         [](const glm::dvec3& n) { return 0.5 + 2.0 / 3.0 * 0.4 * n.y; }},
+        {"quadratic", [](const glm::dvec3& d) { return 0.6 + 0.3 * (3.0 * d.y * d.y - 1.0); },
+         [](const glm::dvec3& n) { return 0.6 + 0.3 * (3.0 * n.y * n.y - 1.0) / 4.0; }},
+    };
+    for (const auto& c : cases) {
+        gl->renderer()->set_cube_map(radiance_cube(32, c.radiance));
+        Frame frame = lit_frame();
+        frame.base_color = glm::vec3(base);
+        frame.lighting = Lighting::Diffuse;
+        const Image actual = gl->draw(frame);
+        Image expected = actual;
+        std::vector<std::uint8_t> mask(std::size_t(frame.width) * frame.height, 0);
+        for_each_sphere_pixel(frame, [&](int x, int y, const glm::dvec3& n) {
+            const std::size_t p = std::size_t(y) * frame.width + x;
+            for (int k = 0; k < 3; ++k)
+                expected.rgba[4 * p + k] = std::uint8_t(std::lround(
+                    255.0 * reference::displayed(base[k] * c.irradiance_over_pi(n), 0.0, Tonemap::Clamp)));
+            mask[p] = 1;
+        });
+        const double db = test::psnr(actual, expected, mask);
+        std::printf("[ psnr     ] diffuse of the %s environment against its formula: %.2f dB\n", c.name, db);
+        EXPECT_GE(db, 45.0) << c.name << "; kept at " << keep(std::string("diffuse-") + c.name, actual);
+    }
+}
+
+TEST(LitBall, TheDfgViewIsTheTable) {
+    REQUIRE_GL();
+    Frame frame = lit_frame();
+    frame.lighting = Lighting::Dfg;
+    const Image actual = gl->draw(frame);
+    const reference::Picture expected = reference::render(frame, furnace_cube_map(), solid_image(4, 4, 128, 128, 255));
+    const double db = test::psnr(actual, expected.image, expected.mask);
+    std::printf("[ psnr     ] the DFG view against the quadrature: %.2f dB\n", db);
+    EXPECT_GE(db, kMinPsnr) << "kept at " << keep("dfg-actual", actual) << " and " << keep("dfg-expected", expected.image);
+}
+
+}  // namespace
+}  // namespace envmap
