@@ -2,7 +2,7 @@
 // controls and their events, each part's shader listing with its lines marked, the shader editor,
 // "Check my picture", bring-your-own environments, and the WebGL2 / WebGPU switch. The scene is
 // C++'s (src/web/main.cpp): every control calls its named functions, and shows what they say.
-import {FACES, PARTS, TRIANGLES, VIEWER_KEY, VIEWS} from './constants.js';
+import {FACES, PARTS, PRESETS, TRIANGLES, VIEWER_KEY, VIEWS} from './constants.js';
 
 let page, W, call, fail, offerWebGL2, environment, switchCubeMap, hooks, BACKEND, canvas;
 const $ = (id) => document.getElementById(id);
@@ -65,6 +65,7 @@ const USES = {
   3: /u_eye|u\.eye|v_position|in\.position|v_normal|in\.normal|environment\(|texture(Sample)?\((u_)?cube_map/,
   4: /u_normal_map|normal_map|u_eye|u\.eye|v_position|in\.position|v_normal|in\.normal|environment\(|texture(Sample)?\((u_)?cube_map/,
   5: /u_eye|u\.eye|u_ior|u\.ior|u_fresnel|v_position|in\.position|v_normal|in\.normal|environment\(/,
+  6: /u_irradiance|u\.irradiance|u_dfg|dfg_map|u_base_color|u_metallic|u\.material|u_eye|u\.eye|v_normal|in\.normal|environment\(/,
 };
 const BEGIN = /^\s*\/\/ part (\d):/, END = /^\s*\/\/ end of part (\d)$/;
 function showSources(sources) {
@@ -267,15 +268,37 @@ function change(name, value) {
   return !error;
 }
 // The surface controls show the view's settings (the address's, or the core's defaults).
-const SURFACE = {roughness: (v) => v.toFixed(2), ior: (v) => v.toFixed(2), dispersion: (v) => v.toFixed(3)};
+const SURFACE = {roughness: (v) => v.toFixed(2), ior: (v) => v.toFixed(2), dispersion: (v) => v.toFixed(3),
+                 metallic: (v) => v.toFixed(2)};
+const SWITCHES = ['fresnel', 'mipmaps', 'furnace'], CHOICES = ['lighting', 'sh-window'];
+// Part 6's base colour is linear (--base-color R,G,B); the colour picker's #rrggbb is sRGB.
+const encodeSrgb = (c) => (c <= 0.0031308 ? 12.92 * c : 1.055 * c ** (1 / 2.4) - 0.055);
+const decodeSrgb = (c) => (c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4);
+const hex = (linear) => `#${linear.map((c) => Math.round(encodeSrgb(c) * 255).toString(16).padStart(2, '0')).join('')}`;
+const linearOf = (picked) => [1, 3, 5].map((i) => decodeSrgb(parseInt(picked.slice(i, i + 2), 16) / 255).toFixed(3)).join(',');
 function showSurface() {
   for (const [name, format] of Object.entries(SURFACE)) {
     const value = Number(call('envmap_get', name));
     $(name).value = value;
     $(`${name}-out`).textContent = format(value);
   }
-  $('fresnel').checked = call('envmap_get', 'fresnel') === 'on';
-  $('mipmaps').checked = call('envmap_get', 'mipmaps') === 'on';
+  for (const name of SWITCHES) $(name).checked = call('envmap_get', name) === 'on';
+  for (const name of CHOICES) $(name).value = call('envmap_get', name);
+  const base = call('envmap_get', 'base-color').split(',').map(Number);
+  $('base-color').value = hex(base);
+  $('base-color-out').textContent = base.map((c) => c.toFixed(2)).join(', ');
+}
+// Part 6's controls and its section (web/part6.html) are not in index.html, so that its first frame
+// does not wait for them: each element goes where its data-into says.
+async function addPartSix() {
+  const response = await fetch('part6.html');
+  if (!response.ok) throw new Error(`part6.html: HTTP ${response.status} ${response.statusText}`.trim());
+  const template = document.createElement('template');
+  template.innerHTML = await response.text();
+  const place = {parts: (e) => document.querySelector('fieldset.parts').append(e),
+                 material: (e) => $('surface-note').before(...e.children),
+                 course: (e) => $('part5').after(e)};
+  for (const element of [...template.content.querySelectorAll('[data-into]')]) place[element.dataset.into](element);
 }
 function setSubdivisions(level) {
   W.envmap_set_subdivisions(level);
@@ -407,8 +430,40 @@ function wireControls() {
     // The core may move the pair's other value (ior and dispersion): every control shows the view's.
     $(name).addEventListener('input', (e) => (change(name, e.target.value), showSurface()));
   }
-  for (const name of ['fresnel', 'mipmaps'])
+  for (const name of SWITCHES)
     $(name).addEventListener('change', (e) => change(name, e.target.checked ? 'on' : 'off') || showSurface());
+  for (const name of CHOICES) $(name).addEventListener('change', (e) => (change(name, e.target.value), showSurface()));
+  $('base-color').addEventListener('input', (e) => (change('base-color', linearOf(e.target.value)), showSurface()));
+  // Part 6's materials (core/lighting.hpp's kMaterialPresets), a button each.
+  for (const [name, settings] of Object.entries(PRESETS)) {
+    const button = Object.assign(document.createElement('button'), {type: 'button', textContent: sentence(name)});
+    button.dataset.preset = name;
+    button.addEventListener('click', () => {
+      for (const [option, value] of Object.entries(settings)) change(option, value);
+      change('furnace', 'off');
+      showSurface();
+    });
+    $('presets').append(button);
+  }
+  // Part 6's lessons: the white furnace (a white ball that disappears at every roughness), and the
+  // diffuse light of the sunny sky, whose series rings (the window select beside it).
+  $('show-furnace').addEventListener('click', () => {
+    setPart(6);
+    for (const [name, value] of [['furnace', 'on'], ['base-color', '1,1,1'], ['lighting', 'both'], ['tonemap', 'clamp'],
+                                 ['exposure', 0]]) change(name, value);
+    showSurface();
+    showTone();
+    $('viewer').scrollIntoView({behavior: 'smooth', block: 'nearest'});
+  });
+  $('show-ringing').addEventListener('click', () => {
+    setPart(6);
+    for (const [name, value] of [['furnace', 'off'], ['base-color', '1,1,1'], ['metallic', 0], ['lighting', 'diffuse']])
+      change(name, value);
+    showSurface();
+    $('cubemap').value = 'textures/sunsky.hdr';
+    switchCubeMap('textures/sunsky.hdr').catch((error) => fail(error.message));
+    $('viewer').scrollIntoView({behavior: 'smooth', block: 'nearest'});
+  });
   // The mipmap lesson: the mirror from far away, turning, without mipmaps, where the sky sparkles.
   $('show-sparkle').addEventListener('click', () => {
     setPart(3);
@@ -448,7 +503,7 @@ function wireControls() {
   }
   document.addEventListener('keydown', (e) => {
     if (e.altKey || e.ctrlKey || e.metaKey || typing(e.target)) return;
-    // A digit of a part the page has (part 6 is not on the page yet).
+    // A digit of a part the page has.
     if (/^[1-9]$/.test(e.key) && document.querySelector(`input[name=part][value="${e.key}"]`)) setPart(Number(e.key));
   });
   // The keys that move the camera: core/viewer.hpp's ViewerKey, as in the desktop window.
@@ -559,9 +614,10 @@ async function fetchSources() {
   showSources(listings.flat().filter(Boolean));
 }
 
-export function start(shell) {
+export async function start(shell) {
   // The look of what this module (and web/check.js) makes: web/later.css, before any of it is made.
   document.head.append(Object.assign(document.createElement('link'), {rel: 'stylesheet', href: 'later.css'}));
+  await addPartSix();
   page = shell;
   ({W, call, fail, offerWebGL2, environment, switchCubeMap, hooks, BACKEND, canvas} = shell);
   const cubemap = shell.cubemap, select = $('cubemap');

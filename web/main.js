@@ -159,8 +159,9 @@
       glGetShaderiv: parameter('getShaderParameter', 'getShaderInfoLog'),
       glGetUniformLocation: (program, at) => put(gl.getUniformLocation(get(program), text(at))) || -1,
       glLinkProgram: (name) => gl.linkProgram(get(name)), glPixelStorei: same('pixelStorei'),
-      glReadPixels: (x, y, width, height, format, type, at) =>
-        gl.readPixels(x, y, width, height, format, type, heap().subarray(at, at + 4 * width * height)),
+      // RGBA bytes, or floats (0x1406, FLOAT: part 6 reads an HDR environment back).
+      glReadPixels: (x, y, width, height, format, type, at) => gl.readPixels(x, y, width, height, format, type,
+        type === 0x1406 ? floats(at, 4 * width * height) : heap().subarray(at, at + 4 * width * height)),
       glRenderbufferStorage: same('renderbufferStorage'),
       glShaderSource: (name, count, at, lengthsAt) => {
         let source = '';
@@ -171,6 +172,9 @@
         gl.shaderSource(get(name), source);
       },
       glTexParameteri: same('texParameteri'), glTexStorage2D: same('texStorage2D'),
+      // From memory, RGBA half floats only: part 6's DFG table.
+      glTexSubImage2D: (target, level, x, y, width, height, format, type, at) => gl.texSubImage2D(target, level, x, y,
+        width, height, format, type, new Uint16Array(W.memory.buffer, at, 4 * width * height)),
       glUniform1f: (location, value) => gl.uniform1f(get(location), value),
       glUniform1i: (location, value) => gl.uniform1i(get(location), value),
       // A view of just the values (the whole heap and an offset measured the same: 25.9 ms a frame).

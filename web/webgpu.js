@@ -41,7 +41,7 @@ async function newDevice() {
   return device;
 }
 
-import {BINDING, DESCRIPTION, DRAW_CALL, GLOSSY, GLOSSY_LEVELS, MODE, QUAD} from './constants.js';
+import {BINDING, DESCRIPTION, DFG_SIZE, DRAW_CALL, GLOSSY, GLOSSY_LEVELS, MODE, QUAD} from './constants.js';
 
 const PREFILTER = 'shaders/prefilter.wgsl';
 
@@ -54,8 +54,22 @@ const PREFILTER = 'shaders/prefilter.wgsl';
 export async function startPage({W, call, heap, canvas, shader, fetchText, kept, lost, failed}) {
   let gpu = null, meshLevel = -1, prefilter = null, preparing = null, mistakes = null;
   const editedText = new Map();  // part: [the reader's WGSL that last built, the lab's path or null]
+  // Part 6 before a frame is described: the environment in use as the core says (the white furnace
+  // or the faces), and the faces' light projected by the core the first time a frame is lit, from
+  // the pixels as they were uploaded (read again here: the page keeps the images).
+  let furnace = 0;
+  const light = () => {
+    if (W.envmap_gpu_furnace() !== furnace && kept().faces) gpu.setCubeMap((furnace = W.envmap_gpu_furnace()) ? FURNACE : kept().faces);
+    if (!W.envmap_gpu_needs_radiance()) return;
+    const faces = kept().faces.map((face) => face.pixels ?? rgbaOf(face.image)), bytes = faces[0].byteLength;
+    const at = W.malloc(6 * bytes);
+    faces.forEach((pixels, i) => heap().set(new Uint8Array(pixels.buffer, pixels.byteOffset, bytes), at + i * bytes));
+    W.envmap_gpu_radiance(kept().faces[0].width, kept().faces[0].hdr ? 1 : 0, at);
+    W.free(at);
+  };
   const describe = (at) => {
     const description = readDescription(heap(), at);
+    if (!gpu.dfgIn && lit(description)) gpu.setDfg(new Uint16Array(heap().buffer, W.envmap_gpu_dfg(), 4 * DFG_SIZE * DFG_SIZE));
     if (description.subdivisions !== meshLevel) {
       const count = W.envmap_gpu_mesh(description.subdivisions), memory = W.memory.buffer;
       const positions = new Float32Array(memory, W.envmap_gpu_positions(), 3 * W.envmap_gpu_vertex_count());
@@ -91,6 +105,7 @@ export async function startPage({W, call, heap, canvas, shader, fetchText, kept,
     if (now.normalMap !== normalMap) renderer.setNormalMap(now.normalMap);
     gpu = renderer;
     meshLevel = -1;
+    furnace = 0;  // the faces are in: the furnace goes in again if the frame has it
   };
   // A glossy frame before the prefilter is in is not drawn: once it is, the frame is drawn again
   // (envmap_gpu_ready), unless the device was lost meanwhile (its restart draws it).
@@ -111,6 +126,7 @@ export async function startPage({W, call, heap, canvas, shader, fetchText, kept,
   // What renderView and renderMistake draw, as the core describes it (envmap_gpu_describe_offscreen):
   // RGBA bytes, top row first, or what the core says.
   const offscreen = async (index, width, height, edited, subdivisions = -1) => {
+    light();
     const said = call('envmap_gpu_describe_offscreen', index, width, height, edited, gpu.edited?.has(W.envmap_part()) ? 1 : 0, subdivisions);
     if (said) return said;
     const [at, MISTAKE, flipFaces, flipPicture, ...source] = new Int32Array(heap().buffer, W.envmap_gpu_offscreen(), 10);
@@ -129,10 +145,11 @@ export async function startPage({W, call, heap, canvas, shader, fetchText, kept,
     get device() {
       return gpu.device;
     },
-    setCubeMap: (faces) => gpu.setCubeMap(faces),
+    setCubeMap: (faces) => ((furnace = 0), gpu.setCubeMap(faces)),
     setNormalMap: (image) => gpu.setNormalMap(image),
     // Draws the frame when it has changed and can be drawn now: 1, else 0.
     frame(time) {
+      light();
       const at = W.envmap_gpu_frame(time);
       if (!at) return 0;
       const description = describe(at);
@@ -142,6 +159,7 @@ export async function startPage({W, call, heap, canvas, shader, fetchText, kept,
     },
     // Draws the current frame and resolves once the GPU has finished it (bench/webgpu.mjs).
     async drawNow() {
+      light();
       const at = W.envmap_gpu_snapshot();
       let description = at && describe(at);
       if (description && !gpu.canDraw(description)) {  // the prefilter first: the frame described again after it
@@ -161,6 +179,7 @@ export async function startPage({W, call, heap, canvas, shader, fetchText, kept,
                                                          : offscreen(index, width, height, 0)),
     // The current frame as ImageData, or null before it can be drawn.
     async snapshot() {
+      light();
       let at = W.envmap_gpu_snapshot();
       if (at) await prepare(describe(at));
       return (at = W.envmap_gpu_snapshot()) ? gpu.snapshot(describe(at), drawnBy()) : null;
@@ -186,6 +205,11 @@ export async function startPage({W, call, heap, canvas, shader, fetchText, kept,
 }
 
 const FORMAT_8 = 'rgba8unorm', FORMAT_HDR = 'rgba16float';
+// The draws of the quad, its corners in clip space: the background, and part 6's DFG table.
+const quad = (mode) => mode === MODE.BACKGROUND || mode === MODE.DFG;
+const lit = (description) => description.draws.some(({mode}) => mode === MODE.LIT || mode === MODE.DFG);
+// Part 6's white furnace: a constant radiance of 1 (half float 1 is 0x3c00), 4 texels a side as the core's.
+const FURNACE = Array.from({length: 6}, () => ({width: 4, height: 4, hdr: true, pixels: new Uint16Array(4 * 4 * 4).fill(0x3c00)}));
 
 // An ImageBitmap's RGBA bytes, read through a 2D canvas. Writing these into a texture is quicker
 // than copyExternalImageToTexture of the bitmap: for the 6 faces of 512x512 of the default sky, in
@@ -245,8 +269,9 @@ class GpuRenderer {
       device.createSampler({magFilter: 'linear', minFilter: 'linear', mipmapFilter: 'linear'}),
     ];
     this.normalSampler = device.createSampler({magFilter: 'linear', minFilter: 'linear', addressModeU: 'repeat'});
-    // Part 6's DFG table: a texel of nothing, until the page draws part 6 (not yet: src/web refuses it).
+    // Part 6's DFG table: a texel of nothing, until a frame is lit (setDfg).
     this.dfg = device.createTexture({size: [1, 1], format: 'rg16float', usage: GPUTextureUsage.TEXTURE_BINDING});
+    this.dfgIn = false;
     // Until the normal map is in (only part 4 waits for it): a flat one, 1x1.
     this.normal = device.createTexture({size: [1, 1], format: FORMAT_8, usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST});
     device.queue.writeTexture({texture: this.normal}, new Uint8Array([128, 128, 255, 255]), {bytesPerRow: 4}, [1, 1]);
@@ -288,7 +313,7 @@ class GpuRenderer {
                buffers: [{arrayStride: 12, attributes: [{shaderLocation: 0, offset: 0, format: 'float32x3'}]}]},
       fragment: {module, entryPoint, constants: {...constants, MODE: mode, PLAIN: plain, GLOSSY: glossy},
                  targets: [{format: this.format}]},
-      primitive: {topology: mode === MODE.BACKGROUND ? 'triangle-strip' : 'triangle-list', cullMode: 'back', frontFace: 'ccw'},
+      primitive: {topology: quad(mode) ? 'triangle-strip' : 'triangle-list', cullMode: 'back', frontFace: 'ccw'},
       depthStencil: {format: 'depth24plus', depthWriteEnabled: true, depthCompare: 'less'},
     });
     const made = new Map(), key = ({mode, plain, glossy}) => mode + 8 * plain + 16 * glossy;
@@ -390,6 +415,16 @@ class GpuRenderer {
     const size = face.width, pixels = face.pixels ?? rgbaOf(face.image);
     this.device.queue.writeTexture({texture, origin: [0, 0, layer]}, flip ? upsideDown(pixels, size) : pixels,
                                    {bytesPerRow: pixels.byteLength / size, rowsPerImage: size}, [size, size, 1]);
+  }
+
+  // Part 6's DFG table: RGBA half floats, DFG_SIZE a side (the core's, envmap_gpu_dfg).
+  setDfg(texels) {
+    this.dfg.destroy();
+    this.dfg = this.device.createTexture({size: [DFG_SIZE, DFG_SIZE], format: FORMAT_HDR,
+                                          usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST});
+    this.device.queue.writeTexture({texture: this.dfg}, texels, {bytesPerRow: 8 * DFG_SIZE}, [DFG_SIZE, DFG_SIZE]);
+    this.dfgIn = true;
+    this.groups = [null, null];
   }
 
   setNormalMap(bitmap) {
@@ -529,7 +564,7 @@ class GpuRenderer {
     for (const draw of description.draws) {
       const {mode} = draw;
       pass.setPipeline(program.pipeline(draw));
-      if (mode === MODE.BACKGROUND) {
+      if (quad(mode)) {
         pass.setVertexBuffer(0, this.quad);
         pass.draw(4);
       } else {

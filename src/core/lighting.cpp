@@ -128,6 +128,17 @@ std::vector<glm::vec2> dfg_table() {
     return table;
 }
 
+std::vector<std::uint16_t> dfg_texels() {
+    const std::vector<glm::vec2> table = dfg_table();
+    std::vector<std::uint16_t> texels(table.size() * 4);
+    for (std::size_t i = 0; i < table.size(); ++i) {
+        texels[4 * i + 0] = glm::packHalf1x16(table[i].x);
+        texels[4 * i + 1] = glm::packHalf1x16(table[i].y);
+        texels[4 * i + 3] = glm::packHalf1x16(1.0f);
+    }
+    return texels;
+}
+
 glm::dvec2 dfg_lookup(const std::vector<glm::vec2>& table, double n_dot_v, double roughness) {
     const auto axis = [](double coordinate, int& low, int& high, double& fraction) {
         const double x = std::clamp(coordinate, 0.0, 1.0) * (kDfgSize - 1);

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -84,6 +85,8 @@ constexpr double kDfgMinNdotV = 1e-3;  // n.v = 0 itself is the view along the s
 double dfg_table_n_dot_v(int i);
 double dfg_table_roughness(int j);
 std::vector<glm::vec2> dfg_table();
+// The table as the renderers' texture holds it: RGBA half floats (A, B, 0, 1) a texel, the same rows.
+std::vector<std::uint16_t> dfg_texels();
 // The table read at (n.v, roughness) as the shaders read it: GL's bilinear filter at those
 // coordinates, the four texels around (n.v (kDfgSize - 1), roughness (kDfgSize - 1)) mixed.
 glm::dvec2 dfg_lookup(const std::vector<glm::vec2>& table, double n_dot_v, double roughness);
@@ -107,6 +110,21 @@ struct Material {
 //   diffuse = base (1 - metallic) (1 - FssEss - FmsEms) e_over_pi.
 glm::dvec3 shade(const Material& material, const glm::dvec3& e_over_pi, const glm::dvec3& prefiltered,
                  const glm::dvec2& dfg, Lighting lighting);
+
+// Part 6's materials on the page's buttons and the window's P key: linear base colours (the metals'
+// are their measured reflectance at normal incidence), how metallic, and the roughness.
+struct MaterialPreset {
+    const char* name;
+    glm::vec3 base_color;
+    float metallic;
+    float roughness;
+};
+inline constexpr MaterialPreset kMaterialPresets[] = {
+    {"gold", {1.0f, 0.766f, 0.336f}, 1.0f, 0.3f},
+    {"copper", {0.955f, 0.638f, 0.538f}, 1.0f, 0.35f},
+    {"plastic", {0.8f, 0.1f, 0.1f}, 0.0f, 0.4f},
+    {"chalk", {0.9f, 0.9f, 0.88f}, 0.0f, 1.0f},
+};
 
 // The white furnace (--furnace): an HDR cube map of constant radiance 1, `size` texels a side.
 CubeMap furnace_cube_map(int size = 4);

@@ -455,35 +455,22 @@ Status Renderer::build_glossy() {
 }
 
 // Part 6's table of (A, B) in the red and green of half floats (RGBA16F: filterable everywhere
-// GLES3 is), n.v across and roughness up. The course page does not draw part 6 yet (src/web/main.cpp
-// refuses it) and its GL glue has no texture upload from memory: there the table is not made.
+// GLES3 is), n.v across and roughness up.
 void Renderer::build_dfg() {
     dfg_ = Texture::create();
     glActiveTexture(GL_TEXTURE3);
     glBindTexture(GL_TEXTURE_2D, dfg_.id());
     allocate_levels(GL_TEXTURE_2D, true, kDfgSize, kDfgSize, 1);
     set_sampling(GL_TEXTURE_2D, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
-#if !defined(__EMSCRIPTEN__)
-    const std::vector<glm::vec2> table = dfg_table();
-    std::vector<std::uint16_t> texels(table.size() * 4);
-    for (std::size_t i = 0; i < table.size(); ++i) {
-        texels[4 * i + 0] = glm::packHalf1x16(table[i].x);
-        texels[4 * i + 1] = glm::packHalf1x16(table[i].y);
-        texels[4 * i + 3] = glm::packHalf1x16(1.0f);
-    }
+    const std::vector<std::uint16_t> texels = dfg_texels();
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kDfgSize, kDfgSize, GL_RGBA, GL_HALF_FLOAT, texels.data());
-#endif
     glActiveTexture(GL_TEXTURE0);
 }
 
 // Part 6's light from the environment in use: its six faces read back (level 0, through a
-// framebuffer; half floats as floats, where the context renders into them), then projected. Not
-// on the course page, which does not draw part 6 yet.
+// framebuffer; half floats as floats, where the context renders into them), then projected.
 Status Renderer::project_environment() {
-#if defined(__EMSCRIPTEN__)
-    return Ok{};
-#else
     if (!has_cube_map_) return Ok{};  // nothing to light with yet: projected when the cube map comes
     const GLuint previous_framebuffer = bound_framebuffer();
     Framebuffer framebuffer = Framebuffer::create();
@@ -514,7 +501,6 @@ Status Renderer::project_environment() {
     radiance_ = project_radiance(cube);
     has_radiance_ = true;
     return Ok{};
-#endif
 }
 
 [[gnu::noinline]] void Renderer::prepare_lighting(const DrawDescription& description) {

@@ -72,9 +72,7 @@ public:
     // is worked out here the first time: see has_radiance): what the shells hand to prepare() and
     // draw().
     DrawDescription describe(const Frame& frame) {
-#if !defined(__EMSCRIPTEN__)  // the course page does not draw part 6 yet
         if (frame.part == Part::Lit && !has_radiance_) static_cast<void>(project_environment());
-#endif
         return describe_draw(frame, cube_hdr_, has_normal_map_, ClipDepth::MinusOneToOne, has_radiance_ ? &radiance_ : nullptr);
     }
 

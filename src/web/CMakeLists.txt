@@ -91,7 +91,7 @@ endforeach()
 envmap_assemble(glsl "${PROJECT_SOURCE_DIR}/shaders/envmap.vert" "shaders/first/envmap.vert")
 # envmap.frag's first-frame copy for each part (shaders/first/PART/), with only the code of the MODEs
 # that part's first frame draws (the core says which: site_constants --first-modes).
-foreach(part RANGE 1 5)  # core/frame.hpp's kPartCount
+foreach(part RANGE 1 6)  # core/frame.hpp's kPartCount
   set(modes "${PROJECT_BINARY_DIR}/first-modes-${part}.txt")
   add_custom_command(OUTPUT "${modes}"
     COMMAND ${ENVMAP_NODE_EXECUTABLE} $<TARGET_FILE:envmap_site_constants> --first-modes ${part} > "${modes}"
@@ -113,6 +113,8 @@ add_custom_command(OUTPUT "${ENVMAP_SITE_DIR}/download.js"
             "${PROJECT_SOURCE_DIR}/package-lock.json"
     WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" VERBATIM)
 list(APPEND site_files "${ENVMAP_SITE_DIR}/download.js")
+# Part 6's controls and section, which web/controls.js puts into the page after the first frame.
+envmap_copy_to_site("${PROJECT_SOURCE_DIR}/web/part6.html" "part6.html")
 # mistakes.frag: the picture check's named look-up mistakes; lab/: "Try it yourself"'s starting shaders.
 foreach(file envmap.vert envmap.frag prefilter.frag envmap.wgsl prefilter.wgsl mistakes.frag mistakes.wgsl
              lab/part1.frag lab/part2.frag lab/part3.frag lab/part4.frag

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "core/cubemap.hpp"
+#include "core/lighting.hpp"
 #include "core/mistakes.hpp"
 #include "core/options.hpp"
 #include "core/parse.hpp"
@@ -55,6 +56,7 @@ struct Page {
     std::optional<ShaderSources> shaders;
     bool have_cube_map = false, have_normal_map = false;
     bool hdr = false;  // the cube map holds half floats (linear radiance)
+    bool furnace_shown = false;  // the renderers hold part 6's white furnace, not those faces (use_furnace)
 
     // The shader editor: a part whose fragment shader the reader edited is drawn by a renderer of
     // its own, built from the edited text (kept, to build it again after a context loss); the
@@ -97,6 +99,7 @@ struct Page {
     bool side_by_side = false;  // side-by-side=on: WebGPU's picture beside WebGL2's (web/side-by-side.js)
     bool gpu_ready = false, gpu_lost = false;
     DrawDescription gpu_description;  // what envmap_gpu_frame / envmap_gpu_snapshot point to
+    std::optional<Sh9> gpu_radiance;  // part 6's light from the faces (envmap_gpu_radiance); a new cube map forgets it
     SphereMesh gpu_mesh;              // envmap_gpu_mesh's
 };
 
@@ -123,19 +126,15 @@ const char* ok() { return reply({}); }
 
 // The page's own messages, in words: out of line and cold (see core/parse.hpp's expected), so that
 // their text stays out of the page's first module.
-enum class Says { NoSuchFace, Backend, NoPixels, NoPartSix };
+enum class Says { NoSuchFace, Backend, NoPixels };
 [[gnu::noinline, gnu::cold]] std::string says(Says what, const std::string& name = {}) {
     switch (what) {
         case Says::NoSuchFace: return "envmap_face: no such face, or given twice";
         case Says::Backend: return "backend: expected webgl2 or webgpu on the page (osmesa or egl are the native renderer's)";
         case Says::NoPixels: return name + ": no pixels";
-        case Says::NoPartSix:
-            return "part: 6, the environment as light, is not on the course page yet (envmap-render --part 6 and the "
-                   "envmap window draw it)";
     }
     return {};
 }
-[[gnu::noinline, gnu::cold]] const char* refuse_part_six() { return reply(says(Says::NoPartSix)); }
 // The budget's message for check_image (below), with the words for what the image needs.
 [[gnu::noinline, gnu::cold]] std::string budget_message(int kind, int width, int height, const std::string& name,
                                                      std::uint64_t bytes) {
@@ -185,6 +184,7 @@ std::string build_renderer() {
     Result<Renderer> renderer = make_renderer(*page.shaders, page.viewer.frame());
     if (!renderer) return renderer.error();
     page.renderer.emplace(std::move(renderer).value());
+    page.furnace_shown = false;
     for (int part = 1; part <= kPartCount; ++part)
         if (page.edited_text[part] && !build_edited(part)) page.edited_text[part].reset();
     page.viewer.invalidate();
@@ -221,7 +221,23 @@ std::string check_image(int kind, int width, int height, const std::string& name
     return {};
 }
 
+// Part 6's white furnace (--furnace): while a frame asks for it, the renderers hold a constant
+// radiance of 1 instead of the page's faces, which go back in (from the images kept by handle) when
+// it goes off. The native shells pick the furnace's cube map the same way (native/assets.hpp's
+// environment_of).
+[[gnu::noinline]] void use_furnace(bool on) {
+    page.furnace_shown = on;
+    each_renderer([on](Renderer& renderer) {
+        if (on) renderer.set_cube_map(furnace_cube_map());
+        else if (page.have_cube_map) renderer.set_cube_map(upload_face, page.face_size, page.hdr);
+    });
+}
+void show_environment_of(const Frame& frame) {
+    if (frame.furnace != page.furnace_shown) use_furnace(frame.furnace);
+}
+
 void draw() {
+    show_environment_of(page.viewer.frame());
     Renderer& renderer = renderer_for(page.viewer.frame());
     renderer.draw(renderer.describe(page.viewer.frame()));
     page.viewer.drawn();
@@ -245,6 +261,7 @@ Result<Image> render_offscreen(Renderer& renderer, int width, int height, const 
     return image;
 }
 Result<Image> render_offscreen(Renderer& renderer, const Frame& frame) {
+    show_environment_of(frame);
     return render_offscreen(renderer, frame.width, frame.height, renderer.describe(frame));
 }
 
@@ -309,7 +326,6 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_settings(const char* lines) {
     }
     Status valid = validate_scene(page.scene, OptionSyntax::Address);
     if (!valid) return reply(valid.error());
-    if (page.scene.frame.part == Part::Lit) return refuse_part_six();
     page.viewer.set_frame(page.scene.frame);
     return ok();
 }
@@ -408,6 +424,8 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_face(int face, int width, int height, in
     each_renderer([&valid](Renderer& renderer) {
         if (!renderer.end_cube_map() && valid) renderer.set_cube_map(upload_face, page.face_size, page.hdr);
     });
+    page.furnace_shown = false;  // the new faces are in: the next frame puts the furnace back if it asks for it
+    if (valid) page.gpu_radiance.reset();
     page.pending = {};
     page.viewer.invalidate();
     return valid ? ok() : reply(valid.error());
@@ -589,9 +607,7 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_environment_limits() {
 }
 
 // The controls: events for the viewer (core/viewer.hpp), the same as the desktop window's.
-EMSCRIPTEN_KEEPALIVE void envmap_set_part(int part) {
-    if (part != int(Part::Lit)) page.viewer.set_part(part);  // not on the page yet (Says::NoPartSix)
-}
+EMSCRIPTEN_KEEPALIVE void envmap_set_part(int part) { page.viewer.set_part(part); }
 EMSCRIPTEN_KEEPALIVE void envmap_set_subdivisions(int level) { page.viewer.set_subdivisions(level); }
 EMSCRIPTEN_KEEPALIVE void envmap_set_animate(int on) { page.viewer.set_animate(on); }
 // A drag of (dx, dy) CSS pixels over a view `height` CSS pixels tall: the sphere follows the pointer.
@@ -611,6 +627,46 @@ EMSCRIPTEN_KEEPALIVE void envmap_resize(int width, int height) {
 // drawn (core/draw.hpp: DrawDescription, its byte layout in the site's constants.js; its uniforms
 // as envmap.wgsl's struct Uniforms), for WebGPU's clip depth (0 to 1).
 
+// Part 6 on WebGPU: the light of the environment in use, from the faces' pixels that web/webgpu.js
+// hands in the first time a frame is lit (envmap_gpu_needs_radiance, envmap_gpu_radiance), or the
+// white furnace's (which web/webgpu.js draws in while envmap_gpu_furnace says so, as an HDR cube).
+[[gnu::noinline]] const Sh9* gpu_light(const Frame& frame) {
+    static const Sh9 furnace = project_radiance(furnace_cube_map());
+    return frame.furnace ? &furnace : page.gpu_radiance ? &*page.gpu_radiance : nullptr;
+}
+DrawDescription describe_gpu(const Frame& frame) {
+    return describe_draw(frame, page.hdr || frame.furnace, page.have_normal_map, ClipDepth::ZeroToOne,
+                         frame.part == Part::Lit ? gpu_light(frame) : nullptr);
+}
+EMSCRIPTEN_KEEPALIVE int envmap_gpu_furnace() { return page.viewer.frame().furnace ? 1 : 0; }
+EMSCRIPTEN_KEEPALIVE int envmap_gpu_needs_radiance() {
+    const Frame& frame = page.viewer.frame();
+    return frame.part == Part::Lit && !frame.furnace && page.have_cube_map && !page.gpu_radiance;
+}
+// The six faces of the cube map in use (GL order, rows as uploaded), one after another: RGBA bytes,
+// or RGBA half floats where `hdr`, `size` texels a side.
+EMSCRIPTEN_KEEPALIVE void envmap_gpu_radiance(int size, int hdr, const std::uint8_t* pixels) {
+    CubeMap cube;
+    const std::size_t texels = std::size_t(size) * size;
+    for (int face = 0; face < kFaceCount; ++face) {
+        Image& image = cube.faces[face];
+        image.width = image.height = size;
+        if (hdr) {
+            const auto* half = reinterpret_cast<const std::uint16_t*>(pixels) + face * texels * 4;
+            image.half.assign(half, half + texels * 4);
+        } else {
+            image.rgba.assign(pixels + face * texels * 4, pixels + (face + 1) * texels * 4);
+        }
+    }
+    page.gpu_radiance = project_radiance(cube);
+    page.viewer.invalidate();
+}
+// Part 6's DFG table as RGBA half floats, kDfgSize texels a side (core/lighting.hpp), made once.
+EMSCRIPTEN_KEEPALIVE const std::uint16_t* envmap_gpu_dfg() {
+    static const std::vector<std::uint16_t> texels = dfg_texels();
+    return texels.data();
+}
+
 // Called once per animation frame, as envmap_frame: moves the orbit, and when something changed
 // and the page is ready for WebGPU, returns the frame to draw (marked drawn); else null. While the
 // device is lost, time stands still.
@@ -618,7 +674,7 @@ EMSCRIPTEN_KEEPALIVE const DrawDescription* envmap_gpu_frame(double time_ms) {
     if (page.gpu_lost) return page.viewer.reset_clock(), nullptr;
     page.viewer.advance_to(time_ms / 1000.0);
     if (!gpu_ready() || !page.viewer.needs_redraw()) return nullptr;
-    page.gpu_description = describe_draw(page.viewer.frame(), page.hdr, page.have_normal_map, ClipDepth::ZeroToOne);
+    page.gpu_description = describe_gpu(page.viewer.frame());
     page.viewer.drawn();
     return &page.gpu_description;
 }
@@ -627,7 +683,7 @@ EMSCRIPTEN_KEEPALIVE const DrawDescription* envmap_gpu_frame(double time_ms) {
 // and bug reports); null until the page is ready for WebGPU. It leaves needs_redraw as it was.
 EMSCRIPTEN_KEEPALIVE const DrawDescription* envmap_gpu_snapshot() {
     if (!gpu_ready()) return nullptr;
-    page.gpu_description = describe_draw(page.viewer.frame(), page.hdr, page.have_normal_map, ClipDepth::ZeroToOne);
+    page.gpu_description = describe_gpu(page.viewer.frame());
     return &page.gpu_description;
 }
 
@@ -655,13 +711,13 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_gpu_describe_offscreen(int index, int wi
     DrawDescription& description = page.gpu_description;
     if (index < 0) {
         if (edited && !has_edited) return reply(kNotEdited);
-        description = describe_draw(*frame, page.hdr, page.have_normal_map, ClipDepth::ZeroToOne);
+        description = describe_gpu(*frame);
         return ok();
     }
     const std::vector<const Mistake*> mistakes = mistakes_for(frame->part);
     if (index >= int(mistakes.size())) return reply("end");
     const Mistake& mistake = *mistakes[index];
-    description = describe_draw(mistake_frame(mistake, *frame), page.hdr, page.have_normal_map, ClipDepth::ZeroToOne);
+    description = describe_gpu(mistake_frame(mistake, *frame));
     change_description(mistake, description);
     const bool shader = mistake.kind == MistakeKind::Shader;
     if (shader && !description.draws[kSphereDraw].plain) return reply("skip");  // as draw_mistake_variant

@@ -19,7 +19,9 @@
 #include "core/compare.hpp"
 #include "core/cubemap.hpp"
 #include "core/frame.hpp"
+#include "core/lighting.hpp"
 #include "core/options.hpp"
+#include "core/parse.hpp"
 #include "core/sphere.hpp"
 #include "core/draw.hpp"
 #include "core/shader_interface.hpp"
@@ -45,18 +47,22 @@ void head_json() {
 
 // The MODEs of shaders/envmap.frag that the first frame of `part` can draw: "PART MODE...", those
 // of the draws describe_draw gives it, with its normal map and without (part 4 draws as part 3
-// until the map is in). web/assemble.mjs keeps only their code in that part's first-frame copy.
+// until the map is in), and for part 6 with the ball and with the DFG table (--lighting dfg).
+// web/assemble.mjs keeps only their code in that part's first-frame copy.
 int first_modes(int part) {
     if (part < 1 || part > kPartCount) return std::fprintf(stderr, "--first-modes: no part %d\n", part), 2;
     Frame frame;
     frame.part = Part(part);
     int modes = 0;  // a bit per LookupMode
-    for (const bool has_normal_map : {true, false}) {
-        const DrawDescription description = describe_draw(frame, false, has_normal_map, ClipDepth::MinusOneToOne);
-        for (int i = 0; i < description.draw_count; ++i) modes |= 1 << int(description.draws[i].mode);
+    for (const Lighting lighting : {Lighting::Both, Lighting::Dfg}) {
+        frame.lighting = lighting;
+        for (const bool has_normal_map : {true, false}) {
+            const DrawDescription description = describe_draw(frame, false, has_normal_map, ClipDepth::MinusOneToOne);
+            for (int i = 0; i < description.draw_count; ++i) modes |= 1 << int(description.draws[i].mode);
+        }
     }
     std::printf("%d", part);
-    for (int mode = 0; mode <= int(LookupMode::Glass); ++mode)
+    for (int mode = 0; mode <= int(LookupMode::Dfg); ++mode)
         if (modes >> mode & 1) std::printf(" %d", mode);
     std::printf("\n");
     return 0;
@@ -103,6 +109,7 @@ void module() {
     for (std::size_t i = 0; i < std::size(kBackgroundQuad); ++i) std::printf("%s%g", i ? ", " : "", double(kBackgroundQuad[i]));
     std::printf("];\n");
     std::printf("export const GLOSSY_LEVELS = %d;\n", kGlossyLevels);
+    std::printf("export const DFG_SIZE = %d;  // part 6's DFG table, texels a side (core/lighting.hpp)\n", kDfgSize);
     std::printf("// The glossy map's level 0 size and the GGX samples per texel of each level (core/draw.hpp).\n"
                 "export const GLOSSY = {baseSize: %d, samples: [", kGlossyBaseSize);
     for (int level = 0; level < kGlossyLevels; ++level) std::printf("%s%d", level ? ", " : "", kGlossySamples[level]);
@@ -134,6 +141,15 @@ void module() {
     for (int level = kMinSubdivisions; level <= kMaxSubdivisions; ++level)
         std::printf("%s%d", level ? ", " : "", sphere_triangle_count(level));
     std::printf("];\n");
+    std::printf("// Part 6's materials (core/lighting.hpp), as the options' values.\nexport const PRESETS = {");
+    for (std::size_t i = 0; i < std::size(kMaterialPresets); ++i) {
+        const MaterialPreset& preset = kMaterialPresets[i];
+        std::printf("%s%s: {'base-color': '%s,%s,%s', metallic: '%s', roughness: '%s'}", i ? ", " : "", preset.name,
+                    format_number(preset.base_color.r).c_str(), format_number(preset.base_color.g).c_str(),
+                    format_number(preset.base_color.b).c_str(), format_number(preset.metallic).c_str(),
+                    format_number(preset.roughness).c_str());
+    }
+    std::printf("};\n");
     std::printf("export const VIEWER_KEY = {ORBIT_LEFT: %d, ORBIT_RIGHT: %d, ORBIT_UP: %d, ORBIT_DOWN: %d, ZOOM_IN: %d, "
                 "ZOOM_OUT: %d};\n",
                 int(ViewerKey::OrbitLeft), int(ViewerKey::OrbitRight), int(ViewerKey::OrbitUp),

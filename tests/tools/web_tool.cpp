@@ -60,6 +60,7 @@
 #include "core/cubemap.hpp"
 #include "core/hdr.hpp"
 #include "core/image.hpp"
+#include "core/lighting.hpp"
 #include "core/options.hpp"
 #include "core/parse.hpp"
 #include "render/reference.hpp"
@@ -339,8 +340,10 @@ int compare(const Options& options) {
                 face.half[i] = glm::packHalf1x16(i % 4 == 3 ? 1.0f : linear(face.rgba[i]));
             face.rgba.clear();
         }
+    // Part 6's white furnace: the constant radiance the page and envmap-render draw in instead.
+    if (frame.furnace) cube = furnace_cube_map();
     // Part 3 with a roughness: the brute-force GGX integral at every other pixel (the reference
-    // models no other glossy part).
+    // models no other glossy part; part 6's glossy light is exact only in the furnace).
     const bool glossy_mirror = frame.part == Part::Mirror && frame.roughness > 0.0f;
     const reference::Picture expected =
         glossy_mirror ? reference::render_glossy_mirror(frame, reference::GgxIntegral(cube, 2 * cube.size()), 2)

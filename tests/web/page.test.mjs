@@ -189,9 +189,20 @@ describe('renders match the native renderer and the CPU reference', {timeout: 10
     // mipmaps): the page against envmap-render alone.
     {part: 5, layout: 2, eye: '1.6,0.9,2.2', roughness: '0.25', nativeOnly: true},
     {part: 3, layout: 0, eye: '0,0.6,7.5', mipmaps: 'on', nativeOnly: true},
+    // Part 6, the environment as light: the default material (diffuse light from the faces read back
+    // and projected, the DFG table uploaded) and the diffuse term alone, against both; gold and the
+    // specular term alone through the glossy map, which the reference holds only in a constant
+    // environment: a grey metal in the white furnace against both, the others against envmap-render.
+    {part: 6, layout: 0, eye: '1.6,0.9,2.2'},
+    {part: 6, layout: 2, eye: '1.6,0.9,2.2', lighting: 'diffuse', 'base-color': '0.9,0.9,0.9'},
+    {part: 6, layout: 0, eye: '1.6,0.9,2.2', furnace: 'on', roughness: '0.5', metallic: '1', 'base-color': '0.5,0.5,0.5'},
+    {part: 6, layout: 1, eye: '-1.2,-2.1,-1.9', fovy: '50', roughness: '0.5', metallic: '1', 'base-color': '1,0.766,0.336',
+     nativeOnly: true},
+    {part: 6, layout: 3, eye: '0.4,1.1,2.6', lighting: 'specular', roughness: '0.25', metallic: '0.5', nativeOnly: true},
   ];
   for (const view of views) {
-    const extra = Object.fromEntries(['ior', 'dispersion', 'fresnel', 'roughness', 'mipmaps']
+    const extra = Object.fromEntries(['ior', 'dispersion', 'fresnel', 'roughness', 'mipmaps', 'metallic', 'base-color', 'lighting',
+                                      'furnace']
       .filter((name) => view[name] !== undefined).map((name) => [name, view[name]]));
     test(`part ${view.part} through layout ${view.layout} from ${view.eye} ${new URLSearchParams(extra)}`, async () => {
       const scene = {part: view.part, eye: view.eye, fovy: view.fovy ?? '45', size: '256x256', subdivisions: 6, ...extra};
@@ -898,6 +909,86 @@ describe('the surface settings: glass, roughness and mipmaps', {timeout: 4 * TIM
   });
 });
 
+describe('part 6, the environment as light', {timeout: 4 * TIMEOUT}, () => {
+  // The lowest and highest channel value of the frame (red, green and blue).
+  const range = (page) => page.evaluate(async () => {
+    const image = new Image();
+    image.src = await window.envmap.snapshot();
+    await image.decode();
+    const canvas = new OffscreenCanvas(image.width, image.height), context = canvas.getContext('2d');
+    context.drawImage(image, 0, 0);
+    const data = context.getImageData(0, 0, image.width, image.height).data;
+    let low = 255, high = 0;
+    for (let i = 0; i < data.length; ++i) if (i % 4 !== 3) (low = Math.min(low, data[i]), high = Math.max(high, data[i]));
+    return [low, high];
+  });
+
+  test('its section and controls come in after the first frame; the material, the presets and the terms change the picture', async () => {
+    const page = await open('?animate=0&size=128x128&cubemap=test-data/random-0');
+    assert.equal(await state(page), 'ready', await alertText(page));
+    assert.ok(page.requested.includes('/part6.html'), 'web/controls.js fetched the section');
+    assert.match(await page.locator('#part6 h2').textContent(), /the environment as light/);
+    assert.ok(await page.locator('#metallic').isHidden(), 'part 3 hides part 6\'s controls');
+    await page.keyboard.press('6');  // the digit selects the part, as 1-5 do
+    assert.equal(await page.evaluate(() => document.querySelector('input[name=part]:checked').value), '6');
+    for (const id of ['roughness', 'metallic', 'base-color', 'lighting', 'sh-window', 'furnace'])
+      assert.ok(await page.locator(`#${id}`).isVisible(), `part 6 shows #${id}`);
+    assert.ok(await page.locator('#ior').isHidden(), 'and not the glass\'s');
+    let picture = await snapshot(page);
+    const expectChange = async (what) => {
+      const now = await snapshot(page);
+      assert.ok(!now.equals(picture), `${what} changes the picture`);
+      picture = now;
+    };
+    await page.locator('#metallic').fill('1');
+    assert.equal(await page.locator('#metallic-out').textContent(), '1.00');
+    await expectChange('metallic 1');
+    await page.locator('button[data-preset=gold]').click();
+    assert.equal(await page.locator('#roughness-out').textContent(), '0.30');
+    assert.equal(await page.locator('#base-color-out').textContent(), '1.00, 0.77, 0.34');
+    await expectChange('the gold preset');
+    await page.locator('#check').hover();  // the check's lines show the view now drawn
+    const lines = await page.locator('#reference-cli').textContent();
+    for (const option of ['--part=6', '--base-color=1,0.766,0.336', '--metallic=1', '--roughness=0.3'])
+      assert.ok(lines.split(' ').includes(option), `${option} in ${lines}`);
+    await page.locator('#base-color').fill('#ffffff');
+    assert.equal(await page.locator('#base-color-out').textContent(), '1.00, 1.00, 1.00');
+    await expectChange('a white base colour');
+    await page.locator('button[data-preset=chalk]').click();
+    await expectChange('the chalk preset');
+    await page.locator('#lighting').selectOption('diffuse');
+    await expectChange('the diffuse term alone');
+    await page.locator('#sh-window').selectOption('hanning');
+    await expectChange('Hanning\'s window');
+    await page.locator('#lighting').selectOption('dfg');
+    await expectChange('the DFG table');
+    await page.locator('.parts label', {hasText: '3 Mirror'}).click();
+    assert.ok(await page.locator('#metallic').isHidden() && await page.locator('#roughness').isVisible());
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
+  test('"The white furnace": a white ball disappears (255 +- 3) at every roughness, metal or not; off, the environment is back', async () => {
+    const page = await open('?part=6&animate=0&size=128x128&cubemap=test-data/random-0');
+    assert.equal(await state(page), 'ready', await alertText(page));
+    await page.locator('#show-furnace').click();
+    assert.ok(await page.locator('#furnace').isChecked());
+    for (const metallic of ['0', '1']) {
+      await page.locator('#metallic').fill(metallic);
+      for (const roughness of ['0', '0.25', '0.5', '0.75', '1']) {
+        await page.locator('#roughness').fill(roughness);
+        const [low, high] = await range(page);
+        assert.ok(low >= 252 && high <= 255, `metallic ${metallic}, roughness ${roughness}: ${low}..${high}`);
+      }
+    }
+    await page.locator('#furnace').uncheck();
+    const [low] = await range(page);
+    assert.ok(low < 200, `the random cube map is back: lowest ${low}`);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+});
+
 // A dropped picture: a DataTransfer with the file, as a drop from the desktop delivers it.
 async function dropPicture(page, file, name) {
   const bytes = readFileSync(file).toString('base64');
@@ -1573,9 +1664,18 @@ describe('the WebGPU twin (backend=webgpu)', {timeout: 30 * TIMEOUT}, () => {
     {part: 3, layout: 0, eye: '0,0.6,7.5', mipmaps: 'on', glOnly: true},
     {part: 2, cubemap: 'hcross.hdr', eye: '1.6,0.9,2.2', exposure: '-1', tonemap: 'reinhard', glOnly: true},
     {part: 3, cubemap: 'panorama.hdr', eye: '1.6,0.9,2.2', glOnly: true},
+    // Part 6: its light from the faces (read again by web/webgpu.js, projected by the core) and the
+    // DFG table; the diffuse term alone from an HDR environment; gold through the glossy map (which
+    // the reference models only in the furnace) and a grey metal in the white furnace.
+    {part: 6, layout: 0, eye: '1.6,0.9,2.2'},
+    {part: 6, cubemap: 'panorama.hdr', eye: '1.6,0.9,2.2', lighting: 'diffuse', 'base-color': '0.9,0.9,0.9', glOnly: true},
+    {part: 6, layout: 1, eye: '-1.2,-2.1,-1.9', roughness: '0.5', metallic: '1', 'base-color': '1,0.766,0.336', glOnly: true},
+    {part: 6, layout: 2, eye: '1.6,0.9,2.2', furnace: 'on', roughness: '0.75', metallic: '1', 'base-color': '0.5,0.5,0.5'},
+    {part: 6, layout: 3, eye: '1.6,0.9,2.2', lighting: 'dfg'},
   ];
   for (const view of views) {
-    const extra = Object.fromEntries(['fovy', 'ior', 'dispersion', 'fresnel', 'view', 'mipmaps', 'exposure', 'tonemap']
+    const extra = Object.fromEntries(['fovy', 'ior', 'dispersion', 'fresnel', 'view', 'mipmaps', 'exposure', 'tonemap',
+                                      'roughness', 'metallic', 'base-color', 'lighting', 'furnace']
       .filter((name) => view[name] !== undefined).map((name) => [name, view[name]]));
     const cubemap = view.cubemap ?? `random-${view.layout}`;
     test(`part ${view.part}, ${cubemap}, ${view.eye} ${new URLSearchParams(extra)}`, async () => {
