@@ -113,6 +113,7 @@ void Viewer::step_number(const char* name, float value, int steps) {
 void Viewer::step_ior(int steps) { step_number("ior", frame_.ior, steps); }
 void Viewer::step_dispersion(int steps) { step_number("dispersion", frame_.dispersion, steps); }
 void Viewer::step_roughness(int steps) { step_number("roughness", frame_.roughness, steps); }
+void Viewer::step_metallic(int steps) { step_number("metallic", frame_.metallic, steps); }
 
 void Viewer::advance(double seconds) {
     const double step = seconds > 0.0 ? std::min(seconds, kMaxTimeStep) : 0.0;  // NaN too: no step

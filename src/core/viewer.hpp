@@ -81,6 +81,7 @@ public:
     void step_ior(int steps);
     void step_dispersion(int steps);
     void step_roughness(int steps);
+    void step_metallic(int steps);  // part 6's (kMetallicStep)
     void invalidate() { redraw_ = true; }  // what is drawn changed outside the frame (textures, shaders, window)
 
     // Time: `seconds` since the last step, cut to [0, kMaxTimeStep]; turns the orbit while animating.

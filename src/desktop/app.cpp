@@ -2,10 +2,12 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/lighting.hpp"
 #include "core/parse.hpp"
 #include "core/viewer.hpp"
 #include "gl/renderer.hpp"
@@ -203,6 +205,20 @@ private:
                 viewer_.step_roughness(step);
                 say("envmap: roughness %.2f", double(frame.roughness));
                 break;
+            case GLFW_KEY_K:
+                viewer_.step_metallic(step);
+                say("envmap: metallic %.2f", double(frame.metallic));
+                break;
+            case GLFW_KEY_L:
+                change([](Frame& f) { f.lighting = Lighting((int(f.lighting) + 1) % (int(Lighting::Dfg) + 1)); });
+                say("envmap: lighting %s", lighting_name(frame.lighting));
+                break;
+            case GLFW_KEY_H:
+                change([](Frame& f) { f.sh_window = f.sh_window == ShWindow::None ? ShWindow::Hanning : ShWindow::None; });
+                say("envmap: spherical-harmonic window %s", sh_window_name(frame.sh_window));
+                break;
+            case GLFW_KEY_W: toggle_furnace(); break;
+            case GLFW_KEY_P: next_preset(); break;
             case GLFW_KEY_E: say("envmap: Fresnel %s", viewer_.toggle_fresnel() ? "on" : "off"); break;
             case GLFW_KEY_M: say("envmap: mipmaps %s", viewer_.toggle_mipmaps() ? "on" : "off"); break;
             case GLFW_KEY_LEFT_BRACKET: case GLFW_KEY_RIGHT_BRACKET: {
@@ -260,6 +276,37 @@ private:
         Frame frame = viewer_.frame();
         apply(frame);
         viewer_.set_frame(frame);
+    }
+
+    // W: part 6's white furnace on or off: its constant radiance in the renderer, or the cube map in
+    // use loaded again.
+    void toggle_furnace() {
+        Frame frame = viewer_.frame();
+        frame.furnace = !frame.furnace;
+        if (frame.furnace) {
+            renderer_->set_cube_map(furnace_cube_map());
+        } else {
+            Result<SceneTextures> textures = load_textures(cube_maps_[cube_map_index_].folder);
+            if (!textures) return complain("W: the cube map did not load again, the furnace stays: " + textures.error());
+            renderer_->set_cube_map(textures->cube_map);
+        }
+        viewer_.set_frame(frame);
+        say("envmap: white furnace %s", frame.furnace ? "on" : "off");
+    }
+
+    // P: part 6's next material (core/lighting.hpp's kMaterialPresets).
+    void next_preset() {
+        preset_ = (preset_ + 1) % std::size(kMaterialPresets);
+        const MaterialPreset& preset = kMaterialPresets[preset_];
+        change([&preset](Frame& f) {
+            f.base_color = preset.base_color;
+            f.metallic = preset.metallic;
+            f.roughness = preset.roughness;
+        });
+        say("envmap: %s (base colour %s,%s,%s, metallic %s, roughness %s)", preset.name,
+            format_number(preset.base_color.r).c_str(), format_number(preset.base_color.g).c_str(),
+            format_number(preset.base_color.b).c_str(), format_number(preset.metallic).c_str(),
+            format_number(preset.roughness).c_str());
     }
 
     // C: the next cube map that loads; one that does not is reported and passed over.
@@ -322,6 +369,7 @@ private:
     std::optional<Renderer> renderer_;
     std::vector<CubeMapChoice> cube_maps_;
     std::size_t cube_map_index_ = 0;
+    std::size_t preset_ = std::size(kMaterialPresets) - 1;  // P's last: the first P gives the first
     bool screenshot_wanted_ = false;
     std::string draw_error_;  // what prepare() said last, reported once
     double frame_ms_ = 0.0;

@@ -281,6 +281,51 @@ TEST_F(DesktopWindow, GlassAndSurfaceKeysAreTheOptions) {
     quit();
 }
 
+// Part 6's keys: P picks a material, K steps metallic, L the lighting, H the window, W the white
+// furnace; each says so, and the picture is envmap-render's of the same options.
+TEST_F(DesktopWindow, PartSixKeysAreTheOptions) {
+    start({"--size", "128x128", "--eye=1.2,0.8,2.5"});
+    key("6");
+    EXPECT_TRUE(title_starts_with("Part 6")) << title();
+    const auto said = [&](const std::string& line) {
+        return test::wait_until([&] { return window_->out().find(line) != std::string::npos; }, kPatience);
+    };
+    const auto render = [&](std::vector<std::string> options, const std::string& name) {
+        const std::string output = scratch_.file(name + ".png");
+        std::vector<std::string> argv{ENVMAP_RENDER_EXE, "--part", "6", "--size", "128x128", "--eye=1.2,0.8,2.5",
+                                      "--cubemap", cube_dir(), "--normalmap", normal_map_path(), "--output", output};
+        argv.insert(argv.end(), options.begin(), options.end());
+        const test::Completed run = test::run(argv, scratch_.path(), Seconds(60));
+        EXPECT_EQ(run.status, 0) << run.err;
+        return load_or_fail(output);
+    };
+    const Image plain = screenshot("part6");
+    EXPECT_GE(test::psnr(plain, render({}, "part6-headless")), 40.0) << "the window differs from envmap-render";
+
+    for (const char* name : {"p", "shift+k", "shift+k", "l", "h"}) key(name);
+    for (const char* line : {"gold (base colour 1,0.766,0.336, metallic 1, roughness 0.3)", "metallic 0.95",
+                             "metallic 0.90", "lighting diffuse", "spherical-harmonic window hanning"})
+        EXPECT_TRUE(said(line)) << "no \"" << line << "\" in\n" << window_->out();
+    const Image gold = screenshot("gold");
+    const Image headless_gold = render({"--base-color", "1,0.766,0.336", "--metallic", "0.9", "--roughness", "0.3",
+                                        "--lighting", "diffuse", "--sh-window", "hanning"},
+                                       "gold-headless");
+    EXPECT_GE(test::psnr(gold, headless_gold), 40.0) << "the window differs from envmap-render";
+
+    for (const char* name : {"l", "w"}) key(name);
+    for (const char* line : {"lighting specular", "white furnace on"})
+        EXPECT_TRUE(said(line)) << "no \"" << line << "\" in\n" << window_->out();
+    const Image furnace = screenshot("furnace");
+    const Image headless_furnace = render({"--base-color", "1,0.766,0.336", "--metallic", "0.9", "--roughness", "0.3",
+                                           "--lighting", "specular", "--sh-window", "hanning", "--furnace", "on"},
+                                          "furnace-headless");
+    EXPECT_GE(test::psnr(furnace, headless_furnace), 40.0) << "the window differs from envmap-render";
+    key("w");
+    EXPECT_TRUE(said("white furnace off")) << window_->out();
+    EXPECT_LT(test::psnr(screenshot("furnace-off"), furnace), 30.0) << "W off brought the cube map back";
+    quit();
+}
+
 // V cycles the debug views, ] and [ step the exposure, T the tone map: the title says so, and the
 // picture is the CPU reference's of the same settings. Leaving part 4 leaves its uv view.
 TEST_F(DesktopWindow, ViewExposureAndToneMapKeys) {
