@@ -270,7 +270,7 @@ function change(name, value) {
 // The surface controls show the view's settings (the address's, or the core's defaults).
 const SURFACE = {roughness: (v) => v.toFixed(2), ior: (v) => v.toFixed(2), dispersion: (v) => v.toFixed(3),
                  metallic: (v) => v.toFixed(2)};
-const SWITCHES = ['fresnel', 'mipmaps', 'furnace'], CHOICES = ['lighting', 'sh-window'];
+const SWITCHES = ['fresnel', 'mipmaps', 'furnace', 'grid'], CHOICES = ['lighting', 'sh-window'];
 // Part 6's base colour is linear (--base-color R,G,B); the colour picker's #rrggbb is sRGB.
 const encodeSrgb = (c) => (c <= 0.0031308 ? 12.92 * c : 1.055 * c ** (1 / 2.4) - 0.055);
 const decodeSrgb = (c) => (c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4);
@@ -453,6 +453,12 @@ function wireControls() {
                                  ['exposure', 0]]) change(name, value);
     showSurface();
     showTone();
+    $('viewer').scrollIntoView({behavior: 'smooth', block: 'nearest'});
+  });
+  $('show-grid').addEventListener('click', () => {
+    setPart(6);
+    for (const [name, value] of [['grid', 'on'], ['furnace', 'off'], ['lighting', 'both']]) change(name, value);
+    showSurface();
     $('viewer').scrollIntoView({behavior: 'smooth', block: 'nearest'});
   });
   $('show-ringing').addEventListener('click', () => {

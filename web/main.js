@@ -162,7 +162,7 @@
       // RGBA bytes, or floats (0x1406, FLOAT: part 6 reads an HDR environment back).
       glReadPixels: (x, y, width, height, format, type, at) => gl.readPixels(x, y, width, height, format, type,
         type === 0x1406 ? floats(at, 4 * width * height) : heap().subarray(at, at + 4 * width * height)),
-      glRenderbufferStorage: same('renderbufferStorage'),
+      glRenderbufferStorage: same('renderbufferStorage'), glScissor: same('scissor'),
       glShaderSource: (name, count, at, lengthsAt) => {
         let source = '';
         for (let i = 0; i < count; ++i) {

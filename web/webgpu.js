@@ -121,6 +121,11 @@ export async function startPage({W, call, heap, canvas, shader, fetchText, kept,
   // How a reader's text is compiled (setEdited's path, code, the text it comes after, entry point):
   // envmap.wgsl as a whole; a lab file after the files' module, as mistakes.wgsl is.
   const reader = (code, lab) => (lab ? [lab, code, shader.text, 'lab_main'] : [shader.path, code, null, 'fragment_main']);
+  // What a frame draws: its description, or part 6's grid cell by cell (envmap_gpu_cells).
+  const drawnFrame = (at) => {
+    const count = W.envmap_gpu_cells();
+    return count ? Array.from({length: count}, (_, i) => describe(W.envmap_gpu_cell(i))) : [describe(at)];
+  };
   // The program the page draws the current part with: the reader's, if they edited it.
   const drawnBy = () => ({program: gpu.edited.get(W.envmap_part())});
   // What renderView and renderMistake draw, as the core describes it (envmap_gpu_describe_offscreen):
@@ -152,21 +157,22 @@ export async function startPage({W, call, heap, canvas, shader, fetchText, kept,
       light();
       const at = W.envmap_gpu_frame(time);
       if (!at) return 0;
-      const description = describe(at);
-      if (!gpu.canDraw(description)) return drawLater(description), 0;
-      gpu.draw(description, drawnBy());
+      const descriptions = drawnFrame(at), waiting = descriptions.find((description) => !gpu.canDraw(description));
+      if (waiting) return drawLater(waiting), 0;
+      gpu.draw(descriptions, drawnBy());
       return 1;
     },
     // Draws the current frame and resolves once the GPU has finished it (bench/webgpu.mjs).
     async drawNow() {
       light();
       const at = W.envmap_gpu_snapshot();
-      let description = at && describe(at);
-      if (description && !gpu.canDraw(description)) {  // the prefilter first: the frame described again after it
-        await prepare(description);
-        description = W.envmap_gpu_snapshot() && describe(W.envmap_gpu_snapshot());
+      let descriptions = at ? drawnFrame(at) : [];
+      const waiting = descriptions.find((description) => !gpu.canDraw(description));
+      if (waiting) {  // the prefilter first: the frame described again after it
+        await prepare(waiting);
+        descriptions = W.envmap_gpu_snapshot() ? drawnFrame(W.envmap_gpu_snapshot()) : [];
       }
-      if (description) gpu.draw(description, drawnBy());
+      if (descriptions.length) gpu.draw(descriptions, drawnBy());
       await gpu.device.queue.onSubmittedWorkDone();
     },
     // The picture check and the editor's live check (web/check.js, web/controls.js): the view at
@@ -181,8 +187,8 @@ export async function startPage({W, call, heap, canvas, shader, fetchText, kept,
     async snapshot() {
       light();
       let at = W.envmap_gpu_snapshot();
-      if (at) await prepare(describe(at));
-      return (at = W.envmap_gpu_snapshot()) ? gpu.snapshot(describe(at), drawnBy()) : null;
+      if (at) for (const description of drawnFrame(at)) await prepare(description);
+      return (at = W.envmap_gpu_snapshot()) ? gpu.snapshot(drawnFrame(at), drawnBy()) : null;
     },
     // The shader editor: the reader's envmap.wgsl for `part`, or in the lab (`lab`: its file's
     // path) their lab_main, checked by the compiler and made into the pipelines of the part's
@@ -207,6 +213,9 @@ export async function startPage({W, call, heap, canvas, shader, fetchText, kept,
 const FORMAT_8 = 'rgba8unorm', FORMAT_HDR = 'rgba16float';
 // The draws of the quad, its corners in clip space: the background, and part 6's DFG table.
 const quad = (mode) => mode === MODE.BACKGROUND || mode === MODE.DFG;
+// The size of the target a frame's descriptions tile: [width, height].
+const extent = (descriptions) => [Math.max(...descriptions.map(({x, width}) => x + width)),
+                                  Math.max(...descriptions.map(({y, height}) => y + height))];
 const lit = (description) => description.draws.some(({mode}) => mode === MODE.LIT || mode === MODE.DFG);
 // Part 6's white furnace: a constant radiance of 1 (half float 1 is 0x3c00), 4 texels a side as the core's.
 const FURNACE = Array.from({length: 6}, () => ({width: 4, height: 4, hdr: true, pixels: new Uint16Array(4 * 4 * 4).fill(0x3c00)}));
@@ -237,7 +246,8 @@ export function readDescription(heap, at) {
   });
   const uniforms = at + DESCRIPTION.uniforms;
   return {
-    width: int(DESCRIPTION.width), height: int(DESCRIPTION.height), subdivisions: int(DESCRIPTION.subdivisions),
+    width: int(DESCRIPTION.width), height: int(DESCRIPTION.height), x: int(DESCRIPTION.x), y: int(DESCRIPTION.y),
+    subdivisions: int(DESCRIPTION.subdivisions),
     mipmaps: int(DESCRIPTION.mipmaps), draws, uniforms: heap.slice(uniforms, uniforms + DESCRIPTION.uniformBytes),
     clear: new Float32Array(heap.buffer.slice(uniforms + DESCRIPTION.clearColour, uniforms + DESCRIPTION.clearColour + 16)),
   };
@@ -540,13 +550,14 @@ class GpuRenderer {
     ]});
   }
 
-  // Draws a description into `target` (a texture view of the canvas's format and the frame's size)
-  // with the files' program or `program`, and the environment or `cube`.
-  encode(description, target, {program = this.files, cube = null} = {}) {
+  // Draws a description into its rectangle of `target` (a texture view of the canvas's format,
+  // `size` [width, height]: the frame's, or the whole grid's for a cell of part 6's grid) with the
+  // files' program or `program`, and the environment or `cube`; the first of a frame clears it all.
+  encode(description, target, {program = this.files, cube = null} = {}, first = true, size = [description.width, description.height]) {
     const {width, height} = description, device = this.device;
-    if (this.depth?.width !== width || this.depth?.height !== height) {
+    if (this.depth?.width !== size[0] || this.depth?.height !== size[1]) {
       this.depth?.destroy();
-      this.depth = device.createTexture({size: [width, height], format: 'depth24plus', usage: GPUTextureUsage.RENDER_ATTACHMENT});
+      this.depth = device.createTexture({size, format: 'depth24plus', usage: GPUTextureUsage.RENDER_ATTACHMENT});
     }
     const mipmaps = description.mipmaps ? 1 : 0;
     if (mipmaps && !this.mipmapped) this.makeMipmaps();
@@ -555,10 +566,10 @@ class GpuRenderer {
     const [r, g, b] = description.clear;
     const encoder = device.createCommandEncoder();
     const pass = encoder.beginRenderPass({
-      colorAttachments: [{view: target, clearValue: {r, g, b, a: 1}, loadOp: 'clear', storeOp: 'store'}],
+      colorAttachments: [{view: target, clearValue: {r, g, b, a: 1}, loadOp: first ? 'clear' : 'load', storeOp: 'store'}],
       depthStencilAttachment: {view: this.depth.createView(), depthClearValue: 1, depthLoadOp: 'clear', depthStoreOp: 'store'},
     });
-    pass.setViewport(0, 0, width, height, 0, 1);
+    pass.setViewport(description.x, size[1] - description.y - height, width, height, 0, 1);  // y: WebGPU's from the top
     pass.setBindGroup(0, this.group(mipmaps, cube));
     // The draws in the description's order: the sphere, then the background quad (in clip space).
     for (const draw of description.draws) {
@@ -577,20 +588,30 @@ class GpuRenderer {
     return encoder;
   }
 
-  draw(description, drawn) {
-    this.device.queue.submit([this.encode(description, this.context.getCurrentTexture().createView(), drawn).finish()]);
+  // A frame's descriptions (one, or a grid's cells) each after the one before: each writes the
+  // uniform buffer, so each goes in its own submit.
+  submitAll(descriptions, target, drawn, last = (encoder) => encoder) {
+    const size = extent(descriptions);
+    descriptions.forEach((description, i) => {
+      const encoder = this.encode(description, target, drawn, i === 0, size);
+      this.device.queue.submit([(i === descriptions.length - 1 ? last(encoder) : encoder).finish()]);
+    });
   }
 
-  // The picture of a description, read back: RGBA rows top first (WebGPU's order), as ImageData.
-  async snapshot(description, drawn = {}) {
-    const {width, height} = description, device = this.device;
+  draw(descriptions, drawn) {
+    this.submitAll([].concat(descriptions), this.context.getCurrentTexture().createView(), drawn);
+  }
+
+  // The picture of a frame's descriptions, read back: RGBA rows top first (WebGPU's order), as ImageData.
+  async snapshot(descriptions, drawn = {}) {
+    descriptions = [].concat(descriptions);
+    const [width, height] = extent(descriptions), device = this.device;
     const texture = device.createTexture({size: [width, height], format: this.format,
                                           usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC});
     const row = Math.ceil(width * 4 / 256) * 256;  // copies go in rows of a multiple of 256 bytes
     const read = device.createBuffer({size: row * height, usage: GPUBufferUsage.COPY_DST | GPUBufferUsage.MAP_READ});
-    const encoder = this.encode(description, texture.createView(), drawn);
-    encoder.copyTextureToBuffer({texture}, {buffer: read, bytesPerRow: row}, [width, height]);
-    device.queue.submit([encoder.finish()]);
+    this.submitAll(descriptions, texture.createView(), drawn,
+                   (encoder) => (encoder.copyTextureToBuffer({texture}, {buffer: read, bytesPerRow: row}, [width, height]), encoder));
     await read.mapAsync(GPUMapMode.READ);
     const bytes = new Uint8Array(read.getMappedRange()), pixels = new ImageData(width, height);
     const bgra = this.format.startsWith('bgra');

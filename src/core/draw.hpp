@@ -91,7 +91,9 @@ struct DrawDescription {
     std::int32_t mipmaps = 0;     // 1: trilinear filtering of the environment (its mipmaps made)
     std::int32_t draw_count = 0;  // the draws below that are drawn: 1 or 2
     float roughness = 0.0f;       // GGX roughness of the glossy draws (0: none is glossy)
-    std::int32_t unused[2] = {0, 0};
+    // Where the viewport's lower left corner is, in pixels from the target's (a cell of part 6's
+    // material grid: grid_cells; else 0, 0).
+    std::int32_t x = 0, y = 0;
     DrawCall draws[2];            // [0] the sphere (part 6's DFG view: its quad), [1] the background quad
     DrawUniforms uniforms;
 };

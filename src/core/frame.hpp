@@ -113,6 +113,7 @@ struct Frame {
     float metallic = 0.0f;
     Lighting lighting = Lighting::Both;
     bool furnace = false;
+    bool grid = false;  // part 6's material grid (--grid; core/lighting.hpp's grid_cells)
     ShWindow sh_window = ShWindow::None;
 
     // Exposure (EV) and tone map of the environment's values; the debug view.
@@ -129,10 +130,12 @@ inline Tonemap effective_tonemap(const Frame& frame) {
     return frame.tonemap == Tonemap::Auto ? Tonemap::Aces : frame.tonemap;
 }
 
-// Whether the frame's sphere is drawn glossy (roughness above 0 on a part that reflects).
+// Whether the frame's sphere is drawn glossy (roughness above 0 on a part that reflects; part 6's
+// material grid, whose balls have every roughness).
 inline bool glossy(const Frame& frame) {
-    return frame.roughness > 0.0f && (frame.part == Part::Mirror || frame.part == Part::BumpMirror ||
-                                      frame.part == Part::Glass || frame.part == Part::Lit);
+    const bool rough = frame.roughness > 0.0f || (frame.grid && frame.part == Part::Lit);  // the grid's balls are
+    return rough && (frame.part == Part::Mirror || frame.part == Part::BumpMirror || frame.part == Part::Glass ||
+                     frame.part == Part::Lit);
 }
 
 }  // namespace envmap

@@ -171,6 +171,28 @@ glm::dvec3 shade(const Material& material, const glm::dvec3& e_over_pi, const gl
     return specular + base * (1.0 - metallic) * (1.0 - fss_ess - fms_ems) * e_over_pi;
 }
 
+std::vector<GridCell> grid_cells(const Frame& frame) {
+    std::vector<GridCell> cells;
+    const auto edge = [](int size, int i, int count) { return int(std::int64_t(size) * i / count); };
+    for (int row = 0; row < kGridRows; ++row) {
+        for (int column = 0; column < kGridColumns; ++column) {
+            GridCell cell;
+            cell.frame = frame;
+            cell.frame.grid = false;
+            cell.frame.metallic = row == 0 ? 0.0f : 1.0f;
+            cell.frame.roughness = float(column) / float(kGridColumns - 1);
+            cell.x = edge(frame.width, column, kGridColumns);
+            cell.frame.width = edge(frame.width, column + 1, kGridColumns) - cell.x;
+            // Row 0 is the top one: its cell starts at the upper edge of row 1's.
+            const int top = edge(frame.height, row, kGridRows), bottom = edge(frame.height, row + 1, kGridRows);
+            cell.y = frame.height - bottom;
+            cell.frame.height = bottom - top;
+            cells.push_back(cell);
+        }
+    }
+    return cells;
+}
+
 CubeMap furnace_cube_map(int size) {
     CubeMap cube;
     constexpr std::uint16_t kHalfOne = 0x3c00;

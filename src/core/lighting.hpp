@@ -126,6 +126,19 @@ inline constexpr MaterialPreset kMaterialPresets[] = {
     {"chalk", {0.9f, 0.9f, 0.88f}, 0.0f, 1.0f},
 };
 
+// Part 6's material grid (--grid): kGridRows rows of kGridColumns balls, a dielectric above and a
+// metal below, roughness 0, 0.25, ... 1 from the left, each the frame's own view (its camera, base
+// colour and lighting) in a cell of its own. The cells tile the frame: cell (column c, row r from
+// the top) spans x from c W / 5 to (c + 1) W / 5 and y from the top likewise, in whole pixels.
+constexpr int kGridColumns = 5, kGridRows = 2;
+struct GridCell {
+    int x = 0, y = 0;  // the cell's lower left corner, in pixels from the frame's lower left (GL's)
+    Frame frame;       // its view: the frame at the cell's size, with its metallic and roughness, no grid
+};
+// Whether the frame is drawn as the grid (part 6 with --grid), and its cells, top row first.
+inline bool drawn_as_grid(const Frame& frame) { return frame.grid && frame.part == Part::Lit; }
+std::vector<GridCell> grid_cells(const Frame& frame);
+
 // The white furnace (--furnace): an HDR cube map of constant radiance 1, `size` texels a side.
 CubeMap furnace_cube_map(int size = 4);
 

@@ -132,12 +132,14 @@ private:
         viewer_.resize(width, height);
         // Programs are built when a frame first needs them (a part, glossy): one that does not build
         // is reported once, and the frame is drawn without it.
-        const DrawDescription description = renderer_->describe(viewer_.frame());
-        Status prepared = renderer_->prepare(description);
-        const std::string error = prepared ? std::string() : prepared.error();
+        std::string error;
+        for (const DrawDescription& description : renderer_->describe_all(viewer_.frame())) {
+            Status prepared = renderer_->prepare(description);
+            if (!prepared && error.empty()) error = prepared.error();
+            renderer_->draw(description);
+        }
         if (!error.empty() && error != draw_error_) complain(error);
         draw_error_ = error;
-        renderer_->draw(description);
         return true;
     }
 
@@ -218,6 +220,10 @@ private:
                 say("envmap: spherical-harmonic window %s", sh_window_name(frame.sh_window));
                 break;
             case GLFW_KEY_W: toggle_furnace(); break;
+            case GLFW_KEY_B:
+                change([](Frame& f) { f.grid = !f.grid; });
+                say("envmap: material grid %s", frame.grid ? "on" : "off");
+                break;
             case GLFW_KEY_P: next_preset(); break;
             case GLFW_KEY_E: say("envmap: Fresnel %s", viewer_.toggle_fresnel() ? "on" : "off"); break;
             case GLFW_KEY_M: say("envmap: mipmaps %s", viewer_.toggle_mipmaps() ? "on" : "off"); break;

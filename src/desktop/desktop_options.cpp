@@ -81,6 +81,7 @@ std::string desktop_help() {
            "  L                    cycle the lighting: both, diffuse, specular, dfg (part 6)\n"
            "  H                    spherical-harmonic window none/hanning (part 6)\n"
            "  W                    white furnace on/off (part 6)\n"
+           "  B                    the material grid on/off (part 6)\n"
            "  [ and ]              exposure down, up (steps of 0.5 EV, -16 to 16)\n"
            "  T                    cycle tone maps: auto (aces for HDR), aces, reinhard, clamp\n"
            "  V                    cycle views: shaded, direction, face, uv (part 4)\n"

@@ -109,7 +109,7 @@ bool Window::open(int width, int height, const std::string& title) {
     int window_width = 0, window_height = 0, fb_width = 0, fb_height = 0;
     glfwGetWindowSize(window_, &window_width, &window_height);
     glfwGetFramebufferSize(window_, &fb_width, &fb_height);
-    say("envmap: OpenGL %s; window %dx%d, framebuffer %dx%d; keys 1-6 Space C R S F Esc, I D G E M [ ] T V, K P L H W (see --help)",
+    say("envmap: OpenGL %s; window %dx%d, framebuffer %dx%d; keys 1-6 Space C R S F Esc, I D G E M [ ] T V, K P L H W B (see --help)",
         gl_description().c_str(), window_width, window_height, fb_width, fb_height);
     return true;
 }

@@ -60,6 +60,7 @@
     X(PFNGLPIXELSTOREIPROC, glPixelStorei)                              \
     X(PFNGLREADPIXELSPROC, glReadPixels)                                \
     X(PFNGLRENDERBUFFERSTORAGEPROC, glRenderbufferStorage)              \
+    X(PFNGLSCISSORPROC, glScissor)                                      \
     X(PFNGLSHADERSOURCEPROC, glShaderSource)                            \
     X(PFNGLTEXIMAGE2DPROC, glTexImage2D)                                \
     X(PFNGLTEXSUBIMAGE2DPROC, glTexSubImage2D)                          \

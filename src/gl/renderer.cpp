@@ -540,15 +540,29 @@ void Renderer::build_sphere(int level) {
     sphere_level_ = level;
 }
 
+std::vector<DrawDescription> Renderer::describe_all(const Frame& frame) {
+    if (!drawn_as_grid(frame)) return {describe(frame)};
+    std::vector<DrawDescription> descriptions;
+    for (const GridCell& cell : grid_cells(frame)) {
+        descriptions.push_back(describe(cell.frame));
+        descriptions.back().x = cell.x;
+        descriptions.back().y = cell.y;
+    }
+    return descriptions;
+}
+
 void Renderer::draw(const DrawDescription& description) {
     static_cast<void>(prepare(description));  // what failed is left out (see draw's comment); prepare() tells
     const DrawUniforms& u = description.uniforms;
     if (description.subdivisions != sphere_level_) build_sphere(description.subdivisions);
     set_environment_filter(description.mipmaps != 0);
 
-    glViewport(0, 0, description.width, description.height);
+    glViewport(description.x, description.y, description.width, description.height);
+    glScissor(description.x, description.y, description.width, description.height);
+    glEnable(GL_SCISSOR_TEST);  // the clear stays in the viewport (a cell of the grid)
     glClearColor(u.clear_colour.r, u.clear_colour.g, u.clear_colour.b, u.clear_colour.a);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glEnable(GL_CULL_FACE);

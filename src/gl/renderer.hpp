@@ -76,6 +76,10 @@ public:
         return describe_draw(frame, cube_hdr_, has_normal_map_, ClipDepth::MinusOneToOne, has_radiance_ ? &radiance_ : nullptr);
     }
 
+    // `frame`'s descriptions, to prepare() and draw() in turn: its one, or part 6's material grid
+    // cell by cell (grid_cells), each into its rectangle of the target (DrawDescription::x, y).
+    std::vector<DrawDescription> describe_all(const Frame& frame);
+
     // Makes what the description needs and is not there yet: the programs of its draws (a program
     // that failed is not tried again until reload_shaders); with mipmaps on, the environment's
     // mipmaps; for a glossy draw, the glossy cube map, once per cube map (prefiltered with the GGX
@@ -84,8 +88,8 @@ public:
     // time the work. It leaves the bound framebuffer bound.
     Status prepare(const DrawDescription& description);
 
-    // Clears and draws the description's draws into the bound framebuffer, viewport (0, 0, width,
-    // height). What prepare could not build is left out: a program that does not build is not
+    // Clears and draws the description's draws into the bound framebuffer, viewport (x, y, width,
+    // height), the clear kept to it. What prepare could not build is left out: a program that does not build is not
     // drawn, and a glossy draw without its prefiltered map is drawn with the exact lookups.
     void draw(const DrawDescription& description);
 

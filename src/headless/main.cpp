@@ -354,9 +354,10 @@ int main(int argc, char** argv) {
     renderer->set_cube_map(environment);
     renderer->set_normal_map(textures->normal_map);
     // The textures are in: what the frame needs beyond its programs (mipmaps, the glossy map).
-    const DrawDescription description = renderer->describe(frame);
-    if (Status prepared = renderer->prepare(description); !prepared) return fail(kExitRenderFailed, prepared.error());
-    renderer->draw(description);
+    for (const DrawDescription& description : renderer->describe_all(frame)) {
+        if (Status prepared = renderer->prepare(description); !prepared) return fail(kExitRenderFailed, prepared.error());
+        renderer->draw(description);
+    }
 
     const Image render = read_pixels(frame.width, frame.height);
     if (compare.empty()) {

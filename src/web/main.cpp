@@ -99,6 +99,7 @@ struct Page {
     bool side_by_side = false;  // side-by-side=on: WebGPU's picture beside WebGL2's (web/side-by-side.js)
     bool gpu_ready = false, gpu_lost = false;
     DrawDescription gpu_description;  // what envmap_gpu_frame / envmap_gpu_snapshot point to
+    std::vector<DrawDescription> gpu_cells;  // part 6's grid, cell by cell (envmap_gpu_cells)
     std::optional<Sh9> gpu_radiance;  // part 6's light from the faces (envmap_gpu_radiance); a new cube map forgets it
     SphereMesh gpu_mesh;              // envmap_gpu_mesh's
 };
@@ -236,10 +237,19 @@ void show_environment_of(const Frame& frame) {
     if (frame.furnace != page.furnace_shown) use_furnace(frame.furnace);
 }
 
+// Part 6's material grid, cell by cell (out of line: no first frame draws it).
+[[gnu::noinline]] void draw_grid(Renderer& renderer, const Frame& frame) {
+    for (const DrawDescription& description : renderer.describe_all(frame)) renderer.draw(description);
+}
+
 void draw() {
     show_environment_of(page.viewer.frame());
     Renderer& renderer = renderer_for(page.viewer.frame());
-    renderer.draw(renderer.describe(page.viewer.frame()));
+    if (drawn_as_grid(page.viewer.frame())) {
+        draw_grid(renderer, page.viewer.frame());
+    } else {
+        renderer.draw(renderer.describe(page.viewer.frame()));
+    }
     page.viewer.drawn();
 }
 
@@ -638,6 +648,27 @@ DrawDescription describe_gpu(const Frame& frame) {
     return describe_draw(frame, page.hdr || frame.furnace, page.have_normal_map, ClipDepth::ZeroToOne,
                          frame.part == Part::Lit ? gpu_light(frame) : nullptr);
 }
+// Part 6's material grid on WebGPU: the cells of the frame envmap_gpu_frame or envmap_gpu_snapshot
+// described last (its description is the first), or 0 where it is no grid; envmap_gpu_cell(i) is
+// cell i's (DrawDescription::x, y: its rectangle, from the lower left).
+[[gnu::noinline]] void describe_gpu_cells(const Frame& frame) {
+    page.gpu_cells.clear();
+    for (const GridCell& cell : grid_cells(frame)) {
+        page.gpu_cells.push_back(describe_gpu(cell.frame));
+        page.gpu_cells.back().x = cell.x;
+        page.gpu_cells.back().y = cell.y;
+    }
+}
+const DrawDescription* describe_gpu_frame() {
+    const Frame& frame = page.viewer.frame();
+    page.gpu_description = describe_gpu(frame);
+    if (drawn_as_grid(frame)) describe_gpu_cells(frame);
+    else page.gpu_cells.clear();
+    return &page.gpu_description;
+}
+EMSCRIPTEN_KEEPALIVE int envmap_gpu_cells() { return int(page.gpu_cells.size()); }
+EMSCRIPTEN_KEEPALIVE const DrawDescription* envmap_gpu_cell(int i) { return &page.gpu_cells[std::size_t(i)]; }
+
 EMSCRIPTEN_KEEPALIVE int envmap_gpu_furnace() { return page.viewer.frame().furnace ? 1 : 0; }
 EMSCRIPTEN_KEEPALIVE int envmap_gpu_needs_radiance() {
     const Frame& frame = page.viewer.frame();
@@ -674,17 +705,15 @@ EMSCRIPTEN_KEEPALIVE const DrawDescription* envmap_gpu_frame(double time_ms) {
     if (page.gpu_lost) return page.viewer.reset_clock(), nullptr;
     page.viewer.advance_to(time_ms / 1000.0);
     if (!gpu_ready() || !page.viewer.needs_redraw()) return nullptr;
-    page.gpu_description = describe_gpu(page.viewer.frame());
     page.viewer.drawn();
-    return &page.gpu_description;
+    return describe_gpu_frame();
 }
 
 // The current frame's description whether or not it changed (web/webgpu.js's snapshot, for tests
 // and bug reports); null until the page is ready for WebGPU. It leaves needs_redraw as it was.
 EMSCRIPTEN_KEEPALIVE const DrawDescription* envmap_gpu_snapshot() {
     if (!gpu_ready()) return nullptr;
-    page.gpu_description = describe_gpu(page.viewer.frame());
-    return &page.gpu_description;
+    return describe_gpu_frame();
 }
 
 // The picture check and the editor's live check on WebGPU: what envmap_render_view and

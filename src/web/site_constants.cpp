@@ -85,12 +85,12 @@ void module() {
     std::printf("// DrawDescription's byte layout (core/draw.hpp): offsets of its fields, of each DrawCall's\n"
                 "// and of the uniforms' clear colour, in bytes.\n");
     std::printf("export const DESCRIPTION = {bytes: %zu, width: %zu, height: %zu, subdivisions: %zu, mipmaps: %zu, "
-                "drawCount: %zu, roughness: %zu, draws: %zu, uniforms: %zu, uniformBytes: %zu, "
+                "drawCount: %zu, roughness: %zu, x: %zu, y: %zu, draws: %zu, uniforms: %zu, uniformBytes: %zu, "
                 "clearColour: %zu};\n",
                 sizeof(DrawDescription), offsetof(DrawDescription, width), offsetof(DrawDescription, height),
                 offsetof(DrawDescription, subdivisions), offsetof(DrawDescription, mipmaps),
                 offsetof(DrawDescription, draw_count), offsetof(DrawDescription, roughness),
-                offsetof(DrawDescription, draws),
+                offsetof(DrawDescription, x), offsetof(DrawDescription, y), offsetof(DrawDescription, draws),
                 offsetof(DrawDescription, uniforms), sizeof(DrawUniforms), offsetof(DrawUniforms, clear_colour));
     std::printf("export const DRAW_CALL = {bytes: %zu, mode: %zu, plain: %zu, glossy: %zu, textures: %zu};\n",
                 sizeof(DrawCall), offsetof(DrawCall, mode), offsetof(DrawCall, plain), offsetof(DrawCall, glossy),

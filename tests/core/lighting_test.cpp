@@ -438,5 +438,40 @@ TEST(Lighting, DiffuseSpecularAndDfgModesReturnTheirOwnTerms) {
     EXPECT_STREQ(lighting_name(Lighting::Dfg), "dfg");
 }
 
+// --grid: the cells tile the frame, each pixel once, a dielectric on top and a metal below, roughness
+// 0 to 1 from the left, and nothing else of the frame changed.
+TEST(MaterialGrid, CellsTileTheFrameWithTheirMaterials) {
+    for (const auto& [width, height] : {std::pair{250, 120}, std::pair{7, 3}, std::pair{513, 512}}) {
+        Frame frame;
+        frame.part = Part::Lit;
+        frame.grid = true;
+        frame.width = width, frame.height = height;
+        frame.base_color = glm::vec3(0.2f, 0.4f, 0.6f);
+        ASSERT_TRUE(drawn_as_grid(frame));
+        std::vector<int> covered(std::size_t(width) * height, 0);
+        const std::vector<GridCell> cells = grid_cells(frame);
+        ASSERT_EQ(cells.size(), std::size_t(kGridColumns * kGridRows));
+        for (std::size_t k = 0; k < cells.size(); ++k) {
+            const GridCell& cell = cells[k];
+            const int row = int(k) / kGridColumns, column = int(k) % kGridColumns;
+            EXPECT_EQ(cell.frame.metallic, row == 0 ? 0.0f : 1.0f) << k;
+            EXPECT_FLOAT_EQ(cell.frame.roughness, column * 0.25f) << k;
+            EXPECT_FALSE(cell.frame.grid);
+            EXPECT_EQ(cell.frame.base_color, frame.base_color);
+            EXPECT_EQ(cell.frame.part, Part::Lit);
+            if (row == 0) {
+                EXPECT_EQ(cell.y + cell.frame.height, height) << "the dielectrics are the top row";
+            }
+            for (int y = cell.y; y < cell.y + cell.frame.height; ++y)
+                for (int x = cell.x; x < cell.x + cell.frame.width; ++x) ++covered[std::size_t(y) * width + x];
+        }
+        EXPECT_TRUE(std::all_of(covered.begin(), covered.end(), [](int n) { return n == 1; })) << width << "x" << height;
+    }
+    Frame mirror;
+    mirror.part = Part::Mirror;
+    mirror.grid = true;
+    EXPECT_FALSE(drawn_as_grid(mirror)) << "the grid is part 6's";
+}
+
 }  // namespace
 }  // namespace envmap

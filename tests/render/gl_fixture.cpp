@@ -36,7 +36,7 @@ Image GlEnvironment::draw(const Frame& frame) {
         found = targets_.emplace(key, std::move(target).value()).first;
     }
     found->second.bind();
-    renderer_->draw(renderer_->describe(frame));
+    for (const DrawDescription& description : renderer_->describe_all(frame)) renderer_->draw(description);
     return read_pixels(frame.width, frame.height);
 }
 

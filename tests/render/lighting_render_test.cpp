@@ -102,6 +102,41 @@ TEST(LitBall, WhiteMetalAndWhiteDielectricVanishInTheWhiteFurnace) {
         }
 }
 
+// The material grid (--grid): each cell is its own view, drawn alone at the cell's size, in its
+// place; the glossy cells too (the renderer's own single frames: the reference models part 6's
+// glossy light only in the furnace), and the mirror-smooth dielectric against the reference.
+TEST(LitBall, TheGridIsEachCellsOwnViewInItsPlace) {
+    REQUIRE_GL();
+    const CubeMap cube = test::random_cube_map(16, 11);
+    gl->renderer()->set_cube_map(cube);
+    Frame frame = lit_frame();
+    frame.width = 253, frame.height = 121;  // cells of unequal sizes
+    frame.grid = true;
+    const Image grid = gl->draw(frame);
+    const std::vector<GridCell> cells = grid_cells(frame);
+    ASSERT_EQ(cells.size(), std::size_t(kGridColumns * kGridRows));
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        const GridCell& cell = cells[k];
+        const Image alone = gl->draw(cell.frame);
+        Image crop;
+        crop.width = cell.frame.width, crop.height = cell.frame.height;
+        const int top = frame.height - cell.y - cell.frame.height;  // images are top row first
+        for (int y = 0; y < crop.height; ++y)
+            for (int x = 0; x < crop.width * 4; ++x)
+                crop.rgba.push_back(grid.rgba[4 * (std::size_t(top + y) * frame.width + cell.x) + x]);
+        const double db = test::psnr(crop, alone);
+        std::printf("[ grid     ] cell %zu (metallic %.0f, roughness %.2f) against its own view: %.2f dB\n", k,
+                    double(cell.frame.metallic), double(cell.frame.roughness), db);
+        EXPECT_GE(db, 60.0) << "cell " << k << "; kept at " << keep("grid", grid) << " and " << keep("grid-cell", alone);
+        if (k == 0) {
+            const reference::Picture expected = reference::render(cell.frame, cube, solid_image(4, 4, 128, 128, 255));
+            const double vs_reference = test::psnr(crop, expected.nearest_allowed(crop), expected.mask);
+            std::printf("[ grid     ] cell 0 against the reference: %.2f dB\n", vs_reference);
+            EXPECT_GE(vs_reference, kMinPsnr);
+        }
+    }
+}
+
 // The grey metal: the table (32 x 32, bilinear) against the quadrature, through the whole renderer.
 // In a constant environment the reference's picture is exact at any roughness (the prefiltered
 // radiance is 1 whatever the lobe).

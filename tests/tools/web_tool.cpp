@@ -39,6 +39,9 @@
 //
 //   envmap-web-tool mistake --out FILE --id ID --face-size S --seed K [--panorama on] SCENE OPTIONS
 //       a student's mistaken picture of the view, from the CPU reference (see write_mistake).
+//   envmap-web-tool sh --cubemap DIR|FILE
+//       the environment's spherical harmonics (project_radiance) as JSON, for the check against
+//       three.js's LightProbeGenerator.
 //   cubemap and mistake take --panorama on: the smooth function of `environment --kind panorama`
 //   as the cube map (128 texels a side) instead of the random one, for checks that name mistakes
 //   (a random cube map's texels make every small difference large).
@@ -396,6 +399,19 @@ int write_mistake(const Options& options) {
 
 }  // namespace
 
+// The spherical harmonics of the environment at --cubemap (a folder or one file, as envmap-render
+// loads it): project_radiance's nine RGB coefficients as JSON, [[r, g, b], ...].
+int write_sh(const Options& options) {
+    Result<CubeMap> cube = load_cube_map(options.get("--cubemap"));
+    if (!cube) return fail(3, cube.error());
+    const Sh9 radiance = project_radiance(*cube);
+    std::printf("[");
+    for (int k = 0; k < kShCount; ++k)
+        std::printf("%s[%.9g, %.9g, %.9g]", k ? ", " : "", radiance[k].r, radiance[k].g, radiance[k].b);
+    std::printf("]\n");
+    return 0;
+}
+
 int main(int argc, char** argv) {
     if (argc < 2) return fail(2, "usage: envmap-web-tool cubemap|normalmap|compare --option value ...");
     const std::string command = argv[1];
@@ -407,5 +423,6 @@ int main(int argc, char** argv) {
     if (command == "environment") return write_environment(options);
     if (command == "compare") return compare(options);
     if (command == "mistake") return write_mistake(options);
-    return fail(2, "unknown command \"" + command + "\" (cubemap, normalmap, environment, compare or mistake)");
+    if (command == "sh") return write_sh(options);
+    return fail(2, "unknown command \"" + command + "\" (cubemap, normalmap, environment, compare, mistake or sh)");
 }

@@ -199,10 +199,11 @@ describe('renders match the native renderer and the CPU reference', {timeout: 10
     {part: 6, layout: 1, eye: '-1.2,-2.1,-1.9', fovy: '50', roughness: '0.5', metallic: '1', 'base-color': '1,0.766,0.336',
      nativeOnly: true},
     {part: 6, layout: 3, eye: '0.4,1.1,2.6', lighting: 'specular', roughness: '0.25', metallic: '0.5', nativeOnly: true},
+    {part: 6, layout: 0, eye: '1.6,0.9,2.2', grid: 'on', 'base-color': '0.955,0.638,0.538', nativeOnly: true},
   ];
   for (const view of views) {
     const extra = Object.fromEntries(['ior', 'dispersion', 'fresnel', 'roughness', 'mipmaps', 'metallic', 'base-color', 'lighting',
-                                      'furnace']
+                                      'furnace', 'grid']
       .filter((name) => view[name] !== undefined).map((name) => [name, view[name]]));
     test(`part ${view.part} through layout ${view.layout} from ${view.eye} ${new URLSearchParams(extra)}`, async () => {
       const scene = {part: view.part, eye: view.eye, fovy: view.fovy ?? '45', size: '256x256', subdivisions: 6, ...extra};
@@ -962,10 +963,55 @@ describe('part 6, the environment as light', {timeout: 4 * TIMEOUT}, () => {
     await expectChange('Hanning\'s window');
     await page.locator('#lighting').selectOption('dfg');
     await expectChange('the DFG table');
+    await page.locator('#show-grid').click();
+    assert.ok(await page.locator('#grid').isChecked());
+    assert.equal(await page.locator('#lighting').inputValue(), 'both');
+    await expectChange('the material grid');
     await page.locator('.parts label', {hasText: '3 Mirror'}).click();
     assert.ok(await page.locator('#metallic').isHidden() && await page.locator('#roughness').isVisible());
     assert.deepEqual(page.errors, []);
     await page.close();
+  });
+
+  // An independent implementation: three.js's LightProbeGenerator (an npm dependency of the bench)
+  // on the default sky's faces, against the core's projection of the same files (envmap-web-tool sh).
+  // three mirrors x (its face 0, +X, is looked up at x = -1): the coefficients odd in x (x, xy, xz)
+  // change sign. Each of the 27 within 1% of the DC term.
+  test('the spherical harmonics of the default sky are three.js LightProbeGenerator\'s, within 1% of the DC term', async () => {
+    const root = path.resolve(path.dirname(new URL(import.meta.url).pathname), '..', '..');
+    const three = path.join(root, 'node_modules', 'three');
+    const server = await serve({'/': SITE, '/three/': three}, {lifetimeMs: SERVER_LIFETIME});
+    const page = await browser.newPage();
+    try {
+      await page.goto(`${server.url}none.html`);
+      await page.setContent(`<script type="importmap">{"imports": {"three": "/three/build/three.module.js"}}</script>
+        <script type="module">
+          import * as THREE from 'three';
+          import {LightProbeGenerator} from '/three/examples/jsm/lights/LightProbeGenerator.js';
+          const names = ['posx', 'negx', 'posy', 'negy', 'posz', 'negz'].map((face) => face + '.jpg');
+          new THREE.CubeTextureLoader().setPath('/textures/sky/').load(names, (texture) => {
+            texture.colorSpace = THREE.SRGBColorSpace;
+            window.sh = LightProbeGenerator.fromCubeTexture(texture).sh.coefficients.map((c) => [c.x, c.y, c.z]);
+          }, undefined, (error) => (window.sh = String(error)));
+        </script>`);
+      await page.waitForFunction(() => window.sh, null, {timeout: TIMEOUT});
+      const theirs = await page.evaluate(() => window.sh);
+      assert.ok(Array.isArray(theirs), `three.js: ${theirs}`);
+      const ours = JSON.parse(tool('sh', '--cubemap', path.join(SITE, 'textures', 'sky')));
+      const mirrored = new Set([3, 4, 7]);
+      let worst = 0;
+      for (let k = 0; k < 9; ++k)
+        for (let c = 0; c < 3; ++c) {
+          const difference = Math.abs(ours[k][c] - (mirrored.has(k) ? -1 : 1) * theirs[k][c]) / ours[0][c];
+          worst = Math.max(worst, difference);
+        }
+      console.log(`# SH of textures/sky: ours ${JSON.stringify(ours.map((v) => v.map((x) => +x.toFixed(4))))}, ` +
+                  `three.js ${JSON.stringify(theirs.map((v) => v.map((x) => +x.toFixed(4))))}, worst ${(100 * worst).toFixed(3)}% of DC`);
+      assert.ok(worst <= 0.01, `the largest difference is ${(100 * worst).toFixed(2)}% of the DC term`);
+    } finally {
+      await page.close();
+      server.close();
+    }
   });
 
   test('"The white furnace": a white ball disappears (255 +- 3) at every roughness, metal or not; off, the environment is back', async () => {
@@ -1672,10 +1718,11 @@ describe('the WebGPU twin (backend=webgpu)', {timeout: 30 * TIMEOUT}, () => {
     {part: 6, layout: 1, eye: '-1.2,-2.1,-1.9', roughness: '0.5', metallic: '1', 'base-color': '1,0.766,0.336', glOnly: true},
     {part: 6, layout: 2, eye: '1.6,0.9,2.2', furnace: 'on', roughness: '0.75', metallic: '1', 'base-color': '0.5,0.5,0.5'},
     {part: 6, layout: 3, eye: '1.6,0.9,2.2', lighting: 'dfg'},
+    {part: 6, layout: 0, eye: '1.6,0.9,2.2', grid: 'on', glOnly: true},
   ];
   for (const view of views) {
     const extra = Object.fromEntries(['fovy', 'ior', 'dispersion', 'fresnel', 'view', 'mipmaps', 'exposure', 'tonemap',
-                                      'roughness', 'metallic', 'base-color', 'lighting', 'furnace']
+                                      'roughness', 'metallic', 'base-color', 'lighting', 'furnace', 'grid']
       .filter((name) => view[name] !== undefined).map((name) => [name, view[name]]));
     const cubemap = view.cubemap ?? `random-${view.layout}`;
     test(`part ${view.part}, ${cubemap}, ${view.eye} ${new URLSearchParams(extra)}`, async () => {
