@@ -5,15 +5,18 @@
 //
 // One context, one Renderer, the textures uploaded once; then for each size and part: `warmup`
 // untimed frames, and `frames` timed frames of two kinds: draw + glFinish (the GPU work alone),
-// and draw + read_pixels (what envmap-render does to turn out a picture). Prints one JSON object.
+// and draw + read_pixels (what envmap-render does to turn out a picture); then part 6's CPU work
+// (the spherical harmonics of six 1024^2 faces, the DFG table). Prints one JSON object.
 // Start-up to the first PNG is timed from outside, by bench/run.mjs, as envmap-render's wall time.
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "core/lighting.hpp"
 #include "core/options.hpp"
 #include "core/parse.hpp"
 #include "gl/renderer.hpp"
@@ -141,6 +144,28 @@ int main(int argc, char** argv) {
             first = false;
         }
     }
-    std::printf("]}\n");
+    // Part 6's work on the CPU when an environment comes in: its spherical harmonics (six faces of
+    // 1024^2, 8-bit, decoded from sRGB), and the DFG table, made once (core/lighting.hpp).
+    CubeMap faces;
+    for (int face = 0; face < kFaceCount; ++face) {
+        Image& image = faces.faces[face];
+        image.width = image.height = 1024;
+        image.rgba.resize(std::size_t(1024) * 1024 * 4);
+        for (std::size_t i = 0; i < image.rgba.size(); ++i) image.rgba[i] = std::uint8_t((i * 7 + std::size_t(face) * 31) & 0xff);
+    }
+    std::vector<double> projection, table;
+    for (int i = 0; i < 5; ++i) {
+        const double t0 = now_ms();
+        const Sh9 radiance = project_radiance(faces);
+        projection.push_back(now_ms() - t0);
+        if (!(radiance[0].x > 0.0)) return fail("project_radiance gave nothing");
+    }
+    for (int i = 0; i < 3; ++i) {
+        const double t0 = now_ms();
+        if (dfg_table().empty()) return fail("dfg_table gave nothing");
+        table.push_back(now_ms() - t0);
+    }
+    std::printf("],\"lighting\":{\"sh_six_1024_ms\":%s,\"dfg_table_ms\":%s}}\n", json_list(projection).c_str(),
+                json_list(table).c_str());
     return 0;
 }
