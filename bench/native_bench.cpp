@@ -1,7 +1,7 @@
 // envmap-bench: warm frame times of the headless renderer, inside one process.
 //
 //   envmap-bench --backend osmesa|egl [--cubemap DIR] [--sizes 512,1024] [--parts 1,2,3,4]
-//                [--subdivisions N] [--frames N] [--warmup N]
+//                [--subdivisions N] [--frames N] [--warmup N] [any scene option: --tonemap clamp ...]
 //
 // One context, one Renderer, the textures uploaded once; then for each size and part: `warmup`
 // untimed frames, and `frames` timed frames of two kinds: draw + glFinish (the GPU work alone),
@@ -90,7 +90,10 @@ int main(int argc, char** argv) {
         } else if (name == "--warmup") {
             warmup = std::max(0, std::stoi(value));
         } else {
-            return fail(name + ": unknown option");
+            // Any scene option of the core's table (--tonemap clamp, --roughness 0.5, ...).
+            Result<bool> applied = apply_scene_option(Argument{name.substr(2), value, true}, scene);
+            if (!applied) return fail(applied.error());
+            if (!*applied) return fail(name + ": unknown option");
         }
     }
 

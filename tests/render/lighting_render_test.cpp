@@ -137,6 +137,91 @@ TEST(LitBall, TheGridIsEachCellsOwnViewInItsPlace) {
     }
 }
 
+// The split sum against brute force, in an environment that is not constant: a white metal's
+// specular term (--lighting specular), whose single scattering the reference integrates at every
+// pixel by importance sampling the GGX lobe (4096 points, the cube map looked up bilinearly at each),
+// plus the same energy term (for F0 = 1, E_ms E / pi with the order-2 E the renderer has). The
+// split sum takes the lobe as seen along n (n = v = r) and the DFG table apart from the light: it
+// errs most where the lobe stretches, at grazing angles and large roughness. Measured (llvmpipe):
+// 48.8, 36.1, 31.7 and 32.6 dB at roughness 0.25, 0.5, 0.75 and 1, the mean error where n.v < 0.3
+// about twice that elsewhere (10.4 against 5.4 of 255 at roughness 0.75); held at 28 dB.
+TEST(LitBall, TheSplitSumAgainstBruteForcePerRoughness) {
+    REQUIRE_GL();
+    const glm::dvec3 sun = glm::normalize(glm::dvec3(1.0, 1.0, 0.5));
+    const CubeMap sky = radiance_cube(32, [&](const glm::dvec3& d) {
+        return 0.3 + 0.7 * std::max(0.0, d.y) + 3.0 * std::pow(std::max(0.0, glm::dot(d, sun)), 16.0);
+    });
+    gl->renderer()->set_cube_map(sky);
+    const std::array<glm::dvec3, 9> radiance = reference::sh_project(sky);
+    const auto e_over_pi = [&](const glm::dvec3& n) {
+        constexpr double kBand[9] = {1.0, 2.0 / 3, 2.0 / 3, 2.0 / 3, 0.25, 0.25, 0.25, 0.25, 0.25};
+        const std::array<double, 9> y = reference::real_sh(n);
+        glm::dvec3 sum(0.0);
+        for (int k = 0; k < 9; ++k) sum += radiance[k] * (kBand[k] * y[k]);
+        return glm::max(sum, glm::dvec3(0.0));
+    };
+    for (const double roughness : {0.25, 0.5, 0.75, 1.0}) {
+        Frame frame = lit_frame(64);
+        frame.lighting = Lighting::Specular;
+        frame.base_color = glm::vec3(1.0f);
+        frame.metallic = 1.0f;
+        frame.roughness = float(roughness);
+        frame.exposure = -2.0f;  // the sun's lobe stays below 1
+        const Image actual = gl->draw(frame);
+        Image expected = actual;
+        std::vector<std::uint8_t> mask(std::size_t(frame.width) * frame.height, 0);
+        double grazing_error = 0.0, facing_error = 0.0;
+        int grazing = 0, facing = 0;
+        const double alpha = roughness * roughness, a2 = alpha * alpha;
+        const EyeRays rays(frame);
+        for_each_sphere_pixel(frame, [&](int x, int y, const glm::dvec3& n) {
+            const glm::dvec3 v = glm::normalize(rays.eye - n);
+            const double n_dot_v = std::max(glm::dot(n, v), 1e-4);
+            // A frame around n: t, b, n.
+            const glm::dvec3 t = glm::normalize(glm::cross(std::abs(n.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0), n));
+            const glm::dvec3 b = glm::cross(n, t);
+            glm::dvec3 single(0.0);
+            constexpr int kSide = 64;
+            for (int i = 0; i < kSide; ++i)
+                for (int j = 0; j < kSide; ++j) {
+                    const double u1 = (i + 0.5) / kSide, u2 = (j + 0.5) / kSide;
+                    const double cos_h = std::sqrt((1.0 - u1) / (1.0 + (a2 - 1.0) * u1));
+                    const double sin_h = std::sqrt(std::max(0.0, 1.0 - cos_h * cos_h)), phi = 2.0 * 3.14159265358979323846 * u2;
+                    const glm::dvec3 h = t * (sin_h * std::cos(phi)) + b * (sin_h * std::sin(phi)) + n * cos_h;
+                    const double v_dot_h = glm::dot(v, h);
+                    const glm::dvec3 l = 2.0 * v_dot_h * h - v;
+                    const double n_dot_l = glm::dot(n, l);
+                    if (n_dot_l <= 0.0 || v_dot_h <= 0.0) continue;
+                    // L V F 4 (v.h) (n.l) / (n.h), F = 1 (F0 = 1): the GGX-sampled estimator of L D V F (n.l).
+                    const double visibility = 0.5 / (n_dot_l * std::sqrt(n_dot_v * n_dot_v * (1.0 - a2) + a2) +
+                                                     n_dot_v * std::sqrt(n_dot_l * n_dot_l * (1.0 - a2) + a2));
+                    single += reference::sample_cube(sky, l).colour * (visibility * 4.0 * v_dot_h * n_dot_l / cos_h);
+                }
+            single /= double(kSide * kSide);
+            const glm::dvec2 dfg = reference::dfg_quadrature(n_dot_v, roughness);
+            const glm::dvec3 value = single + (1.0 - dfg.x - dfg.y) * e_over_pi(n);  // FmsEms E / pi for F0 = 1
+            const std::size_t at = std::size_t(y) * frame.width + x;
+            double error = 0.0;
+            for (int c = 0; c < 3; ++c) {
+                expected.rgba[4 * at + c] = std::uint8_t(std::lround(255.0 * reference::displayed(value[c], -2.0, Tonemap::Clamp)));
+                error += std::abs(double(expected.rgba[4 * at + c]) - actual.rgba[4 * at + c]) / 3.0;
+            }
+            mask[at] = 1;
+            (n_dot_v < 0.3 ? grazing_error : facing_error) += error;
+            ++(n_dot_v < 0.3 ? grazing : facing);
+        });
+        const double db = test::psnr(actual, expected, mask);
+        std::printf("[ split sum] roughness %.2f: %.2f dB against brute force; mean error %.2f/255 where n.v < 0.3, "
+                    "%.2f/255 elsewhere\n",
+                    roughness, db, grazing_error / std::max(grazing, 1), facing_error / std::max(facing, 1));
+        EXPECT_GE(db, 28.0) << "roughness " << roughness << "; kept at " << keep("split-sum-actual", actual) << " and "
+                            << keep("split-sum-brute-force", expected);
+        if (roughness >= 0.5)
+            EXPECT_GT(grazing_error / std::max(grazing, 1), facing_error / std::max(facing, 1))
+                << "the split sum errs most at grazing angles";
+    }
+}
+
 // The grey metal: the table (32 x 32, bilinear) against the quadrature, through the whole renderer.
 // In a constant environment the reference's picture is exact at any roughness (the prefiltered
 // radiance is 1 whatever the lobe).

@@ -415,6 +415,12 @@ describe('errors', {timeout: 10 * TIMEOUT}, () => {
     ['a cube map from another site', '?cubemap=//example.invalid/sky', ['only paths on this site']],
     ['a half-downloaded face', '?cubemap=test-data/half', ['test-data/half/posy.png', 'cannot be decoded']],
     ['a face that is a GIF', '?cubemap=test-data/gif', ['test-data/gif/posz.png', 'not a PNG, JPEG or Radiance .hdr image']],
+    // Part 6's options, named as the URL names them.
+    ['a metallic out of range', '?part=6&metallic=2', ['metallic', 'expected a number from 0 to 1', '"2"']],
+    ['a base colour of two numbers', '?part=6&base-color=1,1', ['base-color', 'expected three numbers', '"1,1"']],
+    ['a lighting that is none', '?part=6&lighting=sideways', ['lighting', 'expected both, diffuse, specular or dfg']],
+    ['a window that is none', '?part=6&sh-window=box', ['sh-window', 'expected none or hanning']],
+    ['a grid neither on nor off', '?part=6&grid=maybe', ['grid', 'expected on or off']],
   ];
   for (const [what, query, words] of cases) {
     test(what, async () => {
