@@ -216,9 +216,10 @@ TEST(LitBall, TheSplitSumAgainstBruteForcePerRoughness) {
                     roughness, db, grazing_error / std::max(grazing, 1), facing_error / std::max(facing, 1));
         EXPECT_GE(db, 28.0) << "roughness " << roughness << "; kept at " << keep("split-sum-actual", actual) << " and "
                             << keep("split-sum-brute-force", expected);
-        if (roughness >= 0.5)
+        if (roughness >= 0.5) {
             EXPECT_GT(grazing_error / std::max(grazing, 1), facing_error / std::max(facing, 1))
                 << "the split sum errs most at grazing angles";
+        }
     }
 }
 
