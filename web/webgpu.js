@@ -90,8 +90,9 @@ export async function startPage({W, call, heap, canvas, shader, fetchText, kept,
       W.envmap_gpu_ready(0);
       if (lost(reason, message)) start().then(() => W.envmap_gpu_ready(1), (error) => failed(error.message));
     });
-    // The shader compiles in the GPU's process while the images are read and copied here.
-    const compiled = renderer.setShader(shader.path, shader.text);
+    // The shader, and the first frame's pipelines and draw routines, are built in the GPU's process
+    // while the images are read and copied here.
+    const compiled = renderer.setShader(shader.path, shader.text, readDescription(heap(), W.envmap_gpu_describe()).draws);
     const {faces, normalMap} = kept();
     if (faces) renderer.setCubeMap(faces);
     if (normalMap) renderer.setNormalMap(normalMap);
@@ -302,14 +303,20 @@ class GpuRenderer {
   // mistakes.wgsl and the lab's files use), or the compiler's errors as "PATH:LINE:COLUMN: message"
   // lines (getCompilationInfo), the lines counted in `code` itself.
   async compile(path, code, after = null) {
-    const skipped = after === null ? 0 : after.split('\n').length;
+    const module = this.module(path, code, after);
+    const errors = await this.errorsOf(module, path, after);
+    return errors.length ? {errors} : {module};
+  }
+  module(path, code, after = null) {
     this.device.pushErrorScope('validation');  // the errors are the caller's to show, not the console's
     const module = this.device.createShaderModule({code: after === null ? code : `${after}\n${code}`, label: path});
     this.device.popErrorScope();
+    return module;
+  }
+  async errorsOf(module, path, after = null) {
+    const skipped = after === null ? 0 : after.split('\n').length;
     const info = await module.getCompilationInfo();
-    const errors = info.messages.filter((m) => m.type === 'error')
-      .map((m) => `${path}:${m.lineNum - skipped}:${m.linePos}: ${m.message}`);
-    return errors.length ? {errors} : {module};
+    return info.messages.filter((m) => m.type === 'error').map((m) => `${path}:${m.lineNum - skipped}:${m.linePos}: ${m.message}`);
   }
 
   // A program: the pipelines of a module's fragment entry point (with its own override constants,
@@ -338,12 +345,39 @@ class GpuRenderer {
   // The files' program from the WGSL source, each pipeline made the first time a frame draws it:
   // the first frame's two then, not all five before it. Resolves to [] or the compiler's errors,
   // the program staying as it was.
-  async setShader(path, code) {
-    const {module, errors} = await this.compile(path, code);
-    if (errors) return errors;
-    this.files = this.program(module, path);
+  // `first`: the first frame's draws, drawn at once into a 1x1 target from 1x1 textures, so that the
+  // GPU's process builds their pipelines and the driver its draw routines while the page reads the
+  // faces (SwiftShader compiles a routine at a pipeline's first draw).
+  async setShader(path, code, first = []) {
+    const module = this.module(path, code), program = this.program(module, path);
+    if (first.length) this.prime(program, first);
+    const errors = await this.errorsOf(module, path);
+    if (errors.length) return errors;
+    this.files = program;
     this.mistakes = new Map();  // mistakes.wgsl's programs come after this module
     return [];
+  }
+  prime(program, draws) {
+    const device = this.device;
+    device.pushErrorScope('validation');  // a module that does not compile says so by its errors
+    const target = device.createTexture({size: [1, 1], format: this.format, usage: GPUTextureUsage.RENDER_ATTACHMENT});
+    const cube = device.createTexture({size: [1, 1, 6], format: FORMAT_8, usage: GPUTextureUsage.TEXTURE_BINDING});
+    const depth = device.createTexture({size: [1, 1], format: 'depth24plus', usage: GPUTextureUsage.RENDER_ATTACHMENT});
+    const encoder = device.createCommandEncoder();
+    const pass = encoder.beginRenderPass({
+      colorAttachments: [{view: target.createView(), loadOp: 'clear', storeOp: 'store'}],
+      depthStencilAttachment: {view: depth.createView(), depthClearValue: 1, depthLoadOp: 'clear', depthStoreOp: 'store'},
+    });
+    pass.setBindGroup(0, this.makeGroup(0, cube));
+    pass.setVertexBuffer(0, this.quad);
+    for (const draw of draws) {
+      pass.setPipeline(program.pipeline(draw));
+      pass.draw(quad(draw.mode) ? 4 : 3);
+    }
+    pass.end();
+    device.queue.submit([encoder.finish()]);
+    for (const texture of [target, cube, depth]) texture.destroy();
+    device.popErrorScope();
   }
 
   // The reader's program for `part` (the shader editor, the lab), `code` after `after` (see

@@ -666,6 +666,9 @@ const DrawDescription* describe_gpu_frame() {
     else page.gpu_cells.clear();
     return &page.gpu_description;
 }
+// The current frame's description whether or not the page is ready (web/webgpu.js primes the
+// first frame's pipelines with it).
+EMSCRIPTEN_KEEPALIVE const DrawDescription* envmap_gpu_describe() { return describe_gpu_frame(); }
 EMSCRIPTEN_KEEPALIVE int envmap_gpu_cells() { return int(page.gpu_cells.size()); }
 EMSCRIPTEN_KEEPALIVE const DrawDescription* envmap_gpu_cell(int i) { return &page.gpu_cells[std::size_t(i)]; }
 
