@@ -54,19 +54,25 @@ double texel_solid_angle(int i, int j, int size) {
 Sh9 project_radiance(const CubeMap& cube_map) {
     static const std::array<double, 256> decode = srgb_decoding();
     const int size = cube_map.size();
+    const bool hdr = cube_map.faces[0].hdr();
     Sh9 sum{};
     for (int j = 0; j < size; ++j)
         for (int i = 0; i < size; ++i) {
-            const double w = texel_solid_angle(i, j, size);  // the same for texel (i, j) of every face
+            // The same for texel (i, j) of every face: its solid angle, and the length of its
+            // direction (one coordinate +-1, the others +-(2s - 1) and +-(2t - 1)).
+            const double s = (i + 0.5) / size, t = (j + 0.5) / size;
+            const double w = texel_solid_angle(i, j, size);
+            const double inverse_length = 1.0 / std::sqrt(1.0 + (2 * s - 1) * (2 * s - 1) + (2 * t - 1) * (2 * t - 1));
             const std::size_t at = 4 * (std::size_t(j) * size + i);
             for (int face = 0; face < kFaceCount; ++face) {
                 const Image& image = cube_map.faces[face];
-                const auto [x, y, z] = face_direction(face, (i + 0.5) / size, (j + 0.5) / size);
+                const auto [x, y, z] = face_direction(face, s, t);
                 glm::dvec3 radiance;
                 for (int c = 0; c < 3; ++c)
-                    radiance[c] = image.hdr() ? double(glm::unpackHalf1x16(image.half[at + c])) : decode[image.rgba[at + c]];
-                const std::array<double, kShCount> y_lm = sh_basis(glm::normalize(glm::dvec3(x, y, z)));
-                for (int k = 0; k < kShCount; ++k) sum[k] += radiance * (y_lm[k] * w);
+                    radiance[c] = hdr ? double(glm::unpackHalf1x16(image.half[at + c])) : decode[image.rgba[at + c]];
+                const std::array<double, kShCount> y_lm = sh_basis(glm::dvec3(x, y, z) * inverse_length);
+                radiance *= w;
+                for (int k = 0; k < kShCount; ++k) sum[k] += radiance * y_lm[k];
             }
         }
     return sum;
