@@ -10,9 +10,10 @@
 //   pageNames(first)          the table {long: short} for the first module (a Buffer)
 //   renameModule(bytes, map)  a module with its imports' modules and fields and its exports renamed
 //   renameScript(text, map)   a script with every name of the table, as a whole word, renamed
+// and the module reading it shares with split.mjs: sections, uleb, ulebBytes.
 import {readFileSync} from 'node:fs';
 
-function uleb(bytes, at) {
+export function uleb(bytes, at) {
   let value = 0, shift = 0, byte;
   do {
     byte = bytes[at++];
@@ -21,7 +22,7 @@ function uleb(bytes, at) {
   } while (byte & 0x80);
   return [value, at];
 }
-function ulebBytes(value) {
+export function ulebBytes(value) {
   const out = [];
   do {
     let byte = value & 0x7f;
@@ -56,8 +57,8 @@ function importEnd(bytes, at) {
   throw new Error(`an import of kind ${kind}`);
 }
 
-// {id, start (of the contents), end} of each section.
-function sections(bytes) {
+// {id, header (where the section begins), start (of its contents), end} of each section of a module.
+export function sections(bytes) {
   const list = [];
   for (let at = 8; at < bytes.length;) {
     const [size, start] = uleb(bytes, at + 1);

@@ -18,7 +18,7 @@ import {mkdtempSync, readFileSync, rmSync, writeFileSync} from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 
-import {pageNames, renameModule} from './names.mjs';
+import {pageNames, renameModule, sections, uleb, ulebBytes} from './names.mjs';
 
 const [wasmSplit, input, listFile, first, later, namesFile] = process.argv.slice(2);
 if (!namesFile) {
@@ -54,26 +54,6 @@ try {
   rmSync(scratch, {recursive: true, force: true});
 }
 
-// The sections of a module: {id, start, end} of each one's contents.
-function sections(bytes) {
-  const list = [];
-  for (let at = 8; at < bytes.length;) {
-    const id = bytes[at];
-    const [size, start] = uleb(bytes, at + 1);
-    list.push({id, start, end: start + size});
-    at = start + size;
-  }
-  return list;
-}
-function uleb(bytes, at) {
-  let value = 0, shift = 0, byte;
-  do {
-    byte = bytes[at++];
-    value += (byte & 0x7f) * 2 ** shift;
-    shift += 7;
-  } while (byte & 0x80);
-  return [value, at];
-}
 function sleb32(bytes, at) {
   let value = 0, shift = 0, byte;
   do {
@@ -83,16 +63,6 @@ function sleb32(bytes, at) {
   } while (byte & 0x80);
   if (shift < 32 && byte & 0x40) value |= -1 << shift;
   return [value, at];
-}
-function ulebBytes(value) {
-  const out = [];
-  do {
-    let byte = value & 0x7f;
-    value = Math.floor(value / 128);
-    if (value) byte |= 0x80;
-    out.push(byte);
-  } while (value);
-  return out;
 }
 function slebBytes(value) {
   const out = [];

@@ -870,18 +870,24 @@ async function psnrOf(page, a, b) {
   }, [a.toString('base64'), b.toString('base64')]);
 }
 
+// From the frame drawn now: a check that the frame has changed since the last look, for each step
+// of a test that moves a control (`what` names the step in the failure).
+async function pictureChanges(page) {
+  let picture = await snapshot(page);
+  return async (what) => {
+    const now = await snapshot(page);
+    assert.ok(!now.equals(picture), `${what} changes the picture`);
+    picture = now;
+  };
+}
+
 describe('the surface settings: glass, roughness and mipmaps', {timeout: 4 * TIMEOUT}, () => {
   test('the sliders and switches change the picture; a slider that breaks eta - S >= 1 moves the other, an address is refused', async () => {
     const page = await open('?part=5&animate=0&size=128x128&cubemap=test-data/random-0');
     assert.equal(await state(page), 'ready', await alertText(page));
     const fetched = page.requested.length;
     assert.ok(await page.locator('#ior').isVisible(), 'part 5 shows the glass controls');
-    let picture = await snapshot(page);
-    const expectChange = async (what) => {
-      const now = await snapshot(page);
-      assert.ok(!now.equals(picture), `${what} changes the picture`);
-      picture = now;
-    };
+    const expectChange = await pictureChanges(page);
     await page.locator('#ior').fill('1.2');
     assert.equal(await page.locator('#ior-out').textContent(), '1.20');
     await expectChange('ior 1.2');
@@ -941,12 +947,7 @@ describe('part 6, the environment as light', {timeout: 4 * TIMEOUT}, () => {
     for (const id of ['roughness', 'metallic', 'base-color', 'lighting', 'sh-window', 'furnace'])
       assert.ok(await page.locator(`#${id}`).isVisible(), `part 6 shows #${id}`);
     assert.ok(await page.locator('#ior').isHidden(), 'and not the glass\'s');
-    let picture = await snapshot(page);
-    const expectChange = async (what) => {
-      const now = await snapshot(page);
-      assert.ok(!now.equals(picture), `${what} changes the picture`);
-      picture = now;
-    };
+    const expectChange = await pictureChanges(page);
     await page.locator('#metallic').fill('1');
     assert.equal(await page.locator('#metallic-out').textContent(), '1.00');
     await expectChange('metallic 1');
