@@ -981,45 +981,58 @@ describe('part 6, the environment as light', {timeout: 4 * TIMEOUT}, () => {
   });
 
   // An independent implementation: three.js's LightProbeGenerator (an npm dependency of the bench)
-  // on the default sky's faces, against the core's projection of the same files (envmap-web-tool sh).
-  // three mirrors x (its face 0, +X, is looked up at x = -1): the coefficients odd in x (x, xy, xz)
-  // change sign. Each of the 27 within 1% of the DC term.
-  test('the spherical harmonics of the default sky are three.js LightProbeGenerator\'s, within 1% of the DC term', async () => {
-    const root = path.resolve(path.dirname(new URL(import.meta.url).pathname), '..', '..');
-    const three = path.join(root, 'node_modules', 'three');
-    const server = await serve({'/': SITE, '/three/': three}, {lifetimeMs: SERVER_LIFETIME});
-    const page = await browser.newPage();
-    try {
-      await page.goto(`${server.url}none.html`);
-      await page.setContent(`<script type="importmap">{"imports": {"three": "/three/build/three.module.js"}}</script>
-        <script type="module">
-          import * as THREE from 'three';
-          import {LightProbeGenerator} from '/three/examples/jsm/lights/LightProbeGenerator.js';
-          const names = ['posx', 'negx', 'posy', 'negy', 'posz', 'negz'].map((face) => face + '.jpg');
-          new THREE.CubeTextureLoader().setPath('/textures/sky/').load(names, (texture) => {
-            texture.colorSpace = THREE.SRGBColorSpace;
-            window.sh = LightProbeGenerator.fromCubeTexture(texture).sh.coefficients.map((c) => [c.x, c.y, c.z]);
-          }, undefined, (error) => (window.sh = String(error)));
-        </script>`);
-      await page.waitForFunction(() => window.sh, null, {timeout: TIMEOUT});
-      const theirs = await page.evaluate(() => window.sh);
-      assert.ok(Array.isArray(theirs), `three.js: ${theirs}`);
-      const ours = JSON.parse(tool('sh', '--cubemap', path.join(SITE, 'textures', 'sky')));
-      const mirrored = new Set([3, 4, 7]);
-      let worst = 0;
-      for (let k = 0; k < 9; ++k)
-        for (let c = 0; c < 3; ++c) {
-          const difference = Math.abs(ours[k][c] - (mirrored.has(k) ? -1 : 1) * theirs[k][c]) / ours[0][c];
-          worst = Math.max(worst, difference);
-        }
-      console.log(`# SH of textures/sky: ours ${JSON.stringify(ours.map((v) => v.map((x) => +x.toFixed(4))))}, ` +
-                  `three.js ${JSON.stringify(theirs.map((v) => v.map((x) => +x.toFixed(4))))}, worst ${(100 * worst).toFixed(3)}% of DC`);
-      assert.ok(worst <= 0.01, `the largest difference is ${(100 * worst).toFixed(2)}% of the DC term`);
-    } finally {
-      await page.close();
-      server.close();
-    }
-  });
+  // against the core's projection of the same files (envmap-web-tool sh), each of the 27
+  // coefficients within 1% of the DC term:
+  // - the default sky's six JPEG faces by fromCubeTexture, which mirrors x (its face 0, +X, is
+  //   looked up at x = -1): its x, xy and xz terms change sign;
+  // - the sunny HDR panorama through a half-float cube render target (fromEquirectangularTexture,
+  //   then fromCubeRenderTarget): no sign changes.
+  const LIGHT_PROBES = {
+    'textures/sky': {mirrored: [3, 4, 7], script: `
+      const names = ['posx', 'negx', 'posy', 'negy', 'posz', 'negz'].map((face) => face + '.jpg');
+      const texture = await new THREE.CubeTextureLoader().setPath('/textures/sky/').loadAsync(names);
+      texture.colorSpace = THREE.SRGBColorSpace;
+      return LightProbeGenerator.fromCubeTexture(texture);`},
+    'textures/sunsky.hdr': {mirrored: [], script: `
+      const renderer = new THREE.WebGLRenderer();
+      const texture = await new HDRLoader().loadAsync('/textures/sunsky.hdr');
+      texture.mapping = THREE.EquirectangularReflectionMapping;
+      const target = new THREE.WebGLCubeRenderTarget(256, {type: THREE.HalfFloatType});
+      target.fromEquirectangularTexture(renderer, texture);
+      return LightProbeGenerator.fromCubeRenderTarget(renderer, target);`},
+  };
+  for (const [environment, {mirrored, script}] of Object.entries(LIGHT_PROBES)) {
+    test(`the spherical harmonics of ${environment} are three.js LightProbeGenerator's, within 1% of the DC term`, async () => {
+      const root = path.resolve(path.dirname(new URL(import.meta.url).pathname), '..', '..');
+      const server = await serve({'/': SITE, '/three/': path.join(root, 'node_modules', 'three')}, {lifetimeMs: SERVER_LIFETIME});
+      const page = await browser.newPage();
+      try {
+        await page.goto(`${server.url}none.html`);
+        await page.setContent(`<script type="importmap">{"imports": {"three": "/three/build/three.module.js"}}</script>
+          <script type="module">
+            import * as THREE from 'three';
+            import {HDRLoader} from '/three/examples/jsm/loaders/HDRLoader.js';
+            import {LightProbeGenerator} from '/three/examples/jsm/lights/LightProbeGenerator.js';
+            (async () => {${script}})().then((probe) => (window.sh = probe.sh.coefficients.map((c) => [c.x, c.y, c.z])),
+                                              (error) => (window.sh = String(error)));
+          </script>`);
+        await page.waitForFunction(() => window.sh, null, {timeout: TIMEOUT});
+        const theirs = await page.evaluate(() => window.sh);
+        assert.ok(Array.isArray(theirs), `three.js: ${theirs}`);
+        const ours = JSON.parse(tool('sh', '--cubemap', path.join(SITE, ...environment.split('/'))));
+        let worst = 0;
+        for (let k = 0; k < 9; ++k)
+          for (let c = 0; c < 3; ++c)
+            worst = Math.max(worst, Math.abs(ours[k][c] - (mirrored.includes(k) ? -1 : 1) * theirs[k][c]) / ours[0][c]);
+        const shown = (sh) => JSON.stringify(sh.map((v) => v.map((x) => +x.toFixed(4))));
+        console.log(`# SH of ${environment}: ours ${shown(ours)}, three.js ${shown(theirs)}, worst ${(100 * worst).toFixed(3)}% of DC`);
+        assert.ok(worst <= 0.01, `the largest difference is ${(100 * worst).toFixed(2)}% of the DC term`);
+      } finally {
+        await page.close();
+        server.close();
+      }
+    });
+  }
 
   test('"The white furnace": a white ball disappears (255 +- 3) at every roughness, metal or not; off, the environment is back', async () => {
     const page = await open('?part=6&animate=0&size=128x128&cubemap=test-data/random-0');
