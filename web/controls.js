@@ -445,31 +445,23 @@ function wireControls() {
     });
     $('presets').append(button);
   }
-  // Part 6's lessons: the white furnace (a white ball that disappears at every roughness), and the
-  // diffuse light of the sunny sky, whose series rings (the window select beside it).
-  $('show-furnace').addEventListener('click', () => {
+  // Part 6's lessons, each part 6 with these settings (and the sunny sky for the ringing): the white
+  // furnace (a white ball that disappears at every roughness), the material grid, and the diffuse
+  // light of the sunny sky, whose series rings (the window select beside it).
+  const lesson = (id, settings, cubemap = null) => $(id).addEventListener('click', () => {
     setPart(6);
-    for (const [name, value] of [['furnace', 'on'], ['base-color', '1,1,1'], ['lighting', 'both'], ['tonemap', 'clamp'],
-                                 ['exposure', 0]]) change(name, value);
+    for (const [name, value] of Object.entries(settings)) change(name, value);
     showSurface();
     showTone();
+    if (cubemap) {
+      $('cubemap').value = cubemap;
+      switchCubeMap(cubemap).catch((error) => fail(error.message));
+    }
     $('viewer').scrollIntoView({behavior: 'smooth', block: 'nearest'});
   });
-  $('show-grid').addEventListener('click', () => {
-    setPart(6);
-    for (const [name, value] of [['grid', 'on'], ['furnace', 'off'], ['lighting', 'both']]) change(name, value);
-    showSurface();
-    $('viewer').scrollIntoView({behavior: 'smooth', block: 'nearest'});
-  });
-  $('show-ringing').addEventListener('click', () => {
-    setPart(6);
-    for (const [name, value] of [['furnace', 'off'], ['base-color', '1,1,1'], ['metallic', 0], ['lighting', 'diffuse']])
-      change(name, value);
-    showSurface();
-    $('cubemap').value = 'textures/sunsky.hdr';
-    switchCubeMap('textures/sunsky.hdr').catch((error) => fail(error.message));
-    $('viewer').scrollIntoView({behavior: 'smooth', block: 'nearest'});
-  });
+  lesson('show-furnace', {furnace: 'on', 'base-color': '1,1,1', lighting: 'both', tonemap: 'clamp', exposure: 0});
+  lesson('show-grid', {grid: 'on', furnace: 'off', lighting: 'both'});
+  lesson('show-ringing', {furnace: 'off', 'base-color': '1,1,1', metallic: 0, lighting: 'diffuse'}, 'textures/sunsky.hdr');
   // The mipmap lesson: the mirror from far away, turning, without mipmaps, where the sky sparkles.
   $('show-sparkle').addEventListener('click', () => {
     setPart(3);
@@ -509,8 +501,7 @@ function wireControls() {
   }
   document.addEventListener('keydown', (e) => {
     if (e.altKey || e.ctrlKey || e.metaKey || typing(e.target)) return;
-    // A digit of a part the page has.
-    if (/^[1-9]$/.test(e.key) && document.querySelector(`input[name=part][value="${e.key}"]`)) setPart(Number(e.key));
+    if (e.key >= '1' && e.key <= String(PARTS.length - 1)) setPart(Number(e.key));
   });
   // The keys that move the camera: core/viewer.hpp's ViewerKey, as in the desktop window.
   const KEYS = {ArrowLeft: VIEWER_KEY.ORBIT_LEFT, ArrowRight: VIEWER_KEY.ORBIT_RIGHT, ArrowUp: VIEWER_KEY.ORBIT_UP,

@@ -59,12 +59,13 @@ export async function startPage({W, call, heap, canvas, shader, fetchText, kept,
   // the pixels as they were uploaded (read again here: the page keeps the images).
   let furnace = 0;
   const light = () => {
-    if (W.envmap_gpu_furnace() !== furnace && kept().faces) gpu.setCubeMap((furnace = W.envmap_gpu_furnace()) ? FURNACE : kept().faces);
+    const {faces} = kept(), wanted = W.envmap_gpu_furnace();
+    if (wanted !== furnace && faces) gpu.setCubeMap((furnace = wanted) ? FURNACE : faces);
     if (!W.envmap_gpu_needs_radiance()) return;
-    const faces = kept().faces.map((face) => face.pixels ?? rgbaOf(face.image)), bytes = faces[0].byteLength;
+    const pixels = faces.map((face) => face.pixels ?? rgbaOf(face.image)), bytes = pixels[0].byteLength;
     const at = W.malloc(6 * bytes);
-    faces.forEach((pixels, i) => heap().set(new Uint8Array(pixels.buffer, pixels.byteOffset, bytes), at + i * bytes));
-    W.envmap_gpu_radiance(kept().faces[0].width, kept().faces[0].hdr ? 1 : 0, at);
+    pixels.forEach((face, i) => heap().set(new Uint8Array(face.buffer, face.byteOffset, bytes), at + i * bytes));
+    W.envmap_gpu_radiance(faces[0].width, faces[0].hdr ? 1 : 0, at);
     W.free(at);
   };
   const describe = (at) => {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
@@ -110,5 +111,18 @@ LookupMode sphere_mode(const Frame& frame, bool has_normal_map);
 // null where they are not known yet (the diffuse light is then 0).
 DrawDescription describe_draw(const Frame& frame, bool hdr_environment, bool has_normal_map, ClipDepth depth,
                               const Sh9* radiance = nullptr);
+
+// The descriptions of part 6's material grid (grid_cells), cell by cell, into `descriptions` (which
+// they replace), each as `describe` (a renderer's own description of a frame: GL's, WebGPU's)
+// makes it for the cell's frame, placed at its cell (DrawDescription::x, y).
+template <class Describe>
+void describe_grid(const Frame& frame, Describe&& describe, std::vector<DrawDescription>& descriptions) {
+    descriptions.clear();
+    for (const GridCell& cell : grid_cells(frame)) {
+        descriptions.push_back(describe(cell.frame));
+        descriptions.back().x = cell.x;
+        descriptions.back().y = cell.y;
+    }
+}
 
 }  // namespace envmap

@@ -543,11 +543,7 @@ void Renderer::build_sphere(int level) {
 std::vector<DrawDescription> Renderer::describe_all(const Frame& frame) {
     if (!drawn_as_grid(frame)) return {describe(frame)};
     std::vector<DrawDescription> descriptions;
-    for (const GridCell& cell : grid_cells(frame)) {
-        descriptions.push_back(describe(cell.frame));
-        descriptions.back().x = cell.x;
-        descriptions.back().y = cell.y;
-    }
+    describe_grid(frame, [this](const Frame& cell) { return describe(cell); }, descriptions);
     return descriptions;
 }
 

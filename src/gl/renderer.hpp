@@ -60,16 +60,11 @@ public:
     bool end_cube_map();
     // Whether the environment now in use is HDR (linear radiance).
     bool hdr_environment() const { return cube_hdr_; }
-    // Part 6's light: the spherical-harmonic coefficients of the environment now in use
-    // (project_radiance), worked out the first time a frame of part 6 is described, from the faces
-    // read back from the cube-map texture (level 0, as uploaded: every shell alike, the page's
-    // images included); a new cube map forgets them.
-    bool has_radiance() const { return has_radiance_; }
     void set_normal_map(ImageUpload upload, int width, int height);
 
     // `frame`'s description for this renderer (GL's clip depth; part 4 bumps once the normal map is
     // in; the environment tone mapped if it is HDR; part 6 lit by the environment in use, whose light
-    // is worked out here the first time: see has_radiance): what the shells hand to prepare() and
+    // is worked out here the first time: see radiance_): what the shells hand to prepare() and
     // draw().
     DrawDescription describe(const Frame& frame) {
         if (frame.part == Part::Lit && !has_radiance_) static_cast<void>(project_environment());
@@ -224,6 +219,10 @@ private:
     bool cube_trilinear_ = false;  // its minification filter is LINEAR_MIPMAP_LINEAR (else LINEAR)
 
     Texture dfg_;  // texture unit 3: part 6's DFG table (core/lighting.hpp), made when first drawn
+    // Part 6's light: the spherical-harmonic coefficients of the environment now in use
+    // (project_radiance), worked out the first time a frame of part 6 is described, from the faces
+    // read back from the cube-map texture (level 0, as uploaded: every shell alike, the page's
+    // images included); a new cube map forgets them.
     bool has_radiance_ = false;
     Sh9 radiance_{};
     void build_dfg();

@@ -651,14 +651,7 @@ DrawDescription describe_gpu(const Frame& frame) {
 // Part 6's material grid on WebGPU: the cells of the frame envmap_gpu_frame or envmap_gpu_snapshot
 // described last (its description is the first), or 0 where it is no grid; envmap_gpu_cell(i) is
 // cell i's (DrawDescription::x, y: its rectangle, from the lower left).
-[[gnu::noinline]] void describe_gpu_cells(const Frame& frame) {
-    page.gpu_cells.clear();
-    for (const GridCell& cell : grid_cells(frame)) {
-        page.gpu_cells.push_back(describe_gpu(cell.frame));
-        page.gpu_cells.back().x = cell.x;
-        page.gpu_cells.back().y = cell.y;
-    }
-}
+[[gnu::noinline]] void describe_gpu_cells(const Frame& frame) { describe_grid(frame, describe_gpu, page.gpu_cells); }
 const DrawDescription* describe_gpu_frame() {
     const Frame& frame = page.viewer.frame();
     page.gpu_description = describe_gpu(frame);
