@@ -34,19 +34,20 @@ uniform float u_glossy_lod;    // roughness * (levels - 1): the level, between t
 uniform vec3 u_ior;            // eta for red, green, blue: eta - S, eta, eta + S (dispersion S)
 uniform float u_fresnel;       // 1: Schlick's reflection mixed in; 0: the light through the ball alone
 #endif
-#if MODE == MODE_LIT || MODE == MODE_DFG
+#if MODE == MODE_DFG
 uniform sampler2D u_dfg;       // texture unit 3: the split sum's (A, B), n.v across, roughness up
 #define DFG_SIZE 32            // the DFG table's texels a side (core/lighting.hpp's kDfgSize)
+#endif
+#if MODE == MODE_LIT
+// E(n) / pi and the DFG table's (A, B) come from the vertex stage (envmap.vert): both vary slowly.
 #define LIGHTING_BOTH 0
 #define LIGHTING_DIFFUSE 1     // the Lambert term alone: base (1 - metallic) E / pi
 #define LIGHTING_SPECULAR 2    // the split sum alone, with the multiple-scattering term
-#endif
-#if MODE == MODE_LIT
-uniform vec3 u_irradiance[9];  // E(n) / pi in spherical harmonics (core/lighting.hpp), the window applied
 uniform vec3 u_base_color;     // the material's base colour, linear
 uniform float u_metallic;      // 0 a dielectric, 1 a metal
-uniform float u_roughness;     // the roughness, where the DFG table is read
 uniform int u_lighting;        // LIGHTING_*
+in vec3 v_irradiance;          // E(n) / pi
+in vec2 v_dfg;                 // the DFG table's (A, B) at (n.v, roughness)
 #endif
 #define TONEMAP_NONE 0
 #define TONEMAP_ACES 1
@@ -164,7 +165,7 @@ float schlick(float eta, float cos_theta) {
 // end of part 5
 #endif
 
-#if MODE == MODE_LIT || MODE == MODE_DFG
+#if MODE == MODE_DFG
 // Where the DFG table holds (n.v, roughness): its first and last texels lie on 0 and 1.
 vec2 dfg_coordinates(float n_dot_v, float roughness) {
     return (vec2(n_dot_v, roughness)*float(DFG_SIZE - 1) + 0.5)/float(DFG_SIZE);
@@ -173,14 +174,6 @@ vec2 dfg_coordinates(float n_dot_v, float roughness) {
 
 #if MODE == MODE_LIT
 // part 6: the environment as light
-// E(n) / pi: the nine real spherical harmonics of order 2 at n, weighted by their coefficients.
-vec3 irradiance_sh(vec3 n) {
-    vec3 e = u_irradiance[0]*0.282095
-           + 0.488603*(u_irradiance[1]*n.y + u_irradiance[2]*n.z + u_irradiance[3]*n.x)
-           + 1.092548*(u_irradiance[4]*n.x*n.y + u_irradiance[5]*n.y*n.z + u_irradiance[7]*n.x*n.z)
-           + u_irradiance[6]*(0.315392*(3.0*n.z*n.z - 1.0)) + u_irradiance[8]*(0.546274*(n.x*n.x - n.y*n.y));
-    return max(e, 0.0);  // the series rings below 0 under a bright sun
-}
 // glTF's metallic-roughness material by the split sum, energy kept (Fdez-Aguera 2019):
 // `prefiltered` the environment around the reflected ray, `dfg` the table's (A, B) at n.v.
 vec3 shade_lit(vec3 e, vec3 prefiltered, vec2 dfg) {
@@ -239,12 +232,8 @@ void main() {
     // end of part 5
 #elif MODE == MODE_LIT
     // part 6: the ball lit by the environment: diffuse from the irradiance, specular by the split sum
-    vec3 n = normalize(v_normal);
-    vec3 i = normalize(v_position - u_eye);
-    vec3 r = reflect(i, n);
-    vec3 prefiltered = environment(r);
-    vec2 dfg = texture(u_dfg, dfg_coordinates(clamp(-dot(i, n), 0.0, 1.0), u_roughness)).rg;
-    vec3 colour = u_debug_view == VIEW_SHADED ? shade_lit(irradiance_sh(n), prefiltered, dfg) : prefiltered;
+    vec3 prefiltered = environment(reflect(v_position - u_eye, normalize(v_normal)));
+    vec3 colour = u_debug_view == VIEW_SHADED ? shade_lit(v_irradiance, prefiltered, v_dfg) : prefiltered;
     // end of part 6
 #elif MODE == MODE_DFG
     // part 6: the DFG table over the frame, n.v across and roughness up; A in red, B in green

@@ -8,6 +8,14 @@ precision highp int;
 //   background: a_position is an NDC corner (x, y, 0.999); model, view and projection are
 //               identity, and M_tex = [(V^-1)3x3 0; 0 0] * P^-1 turns it into a world direction.
 
+// MODE_LIT's programs get their own vertex stage, built with MODE defined as for envmap.frag: it
+// works out part 6's terms that vary slowly over the ball. Every other program shares the one
+// built without MODE.
+#define MODE_LIT 5
+#ifndef MODE
+#define MODE 0
+#endif
+
 layout(location = 0) in vec3 a_position;
 
 uniform mat4 u_model;
@@ -19,6 +27,33 @@ out vec3 v_position;   // world-space position p_w
 out vec3 v_normal;     // world-space normal n_w
 out vec3 v_direction;  // M_tex * p: the background's lookup direction
 
+#if MODE == MODE_LIT
+// part 6: the terms that depend on n and n.v alone, per vertex (the fragment stage reads the
+// environment around the reflected ray, per pixel)
+uniform vec3 u_eye;
+uniform vec3 u_irradiance[9];  // E(n) / pi in spherical harmonics (core/lighting.hpp), the window applied
+uniform sampler2D u_dfg;       // texture unit 3: the split sum's (A, B), n.v across, roughness up
+uniform float u_roughness;     // the roughness, where the DFG table is read
+#define DFG_SIZE 32            // the DFG table's texels a side (core/lighting.hpp's kDfgSize)
+out vec3 v_irradiance;         // E(n) / pi
+out vec2 v_dfg;                // the DFG table's (A, B) at (n.v, roughness)
+
+// E(n) / pi: the nine real spherical harmonics of order 2 at n, weighted by their coefficients.
+vec3 irradiance_sh(vec3 n) {
+    vec3 e = u_irradiance[0]*0.282095
+           + 0.488603*(u_irradiance[1]*n.y + u_irradiance[2]*n.z + u_irradiance[3]*n.x)
+           + 1.092548*(u_irradiance[4]*n.x*n.y + u_irradiance[5]*n.y*n.z + u_irradiance[7]*n.x*n.z)
+           + u_irradiance[6]*(0.315392*(3.0*n.z*n.z - 1.0)) + u_irradiance[8]*(0.546274*(n.x*n.x - n.y*n.y));
+    return max(e, 0.0);  // the series rings below 0 under a bright sun
+}
+
+// Where the DFG table holds (n.v, roughness): its first and last texels lie on 0 and 1.
+vec2 dfg_coordinates(float n_dot_v, float roughness) {
+    return (vec2(n_dot_v, roughness)*float(DFG_SIZE - 1) + 0.5)/float(DFG_SIZE);
+}
+// end of part 6
+#endif
+
 void main() {
     vec4 p = vec4(a_position, 1.0);
     vec4 p_world = u_model * p;
@@ -26,4 +61,9 @@ void main() {
     v_normal = mat3(u_model) * a_position;  // the model matrix is a rotation: no inverse transpose
     v_direction = (u_texture_matrix * p).xyz;
     gl_Position = u_projection * u_view * p_world;
+#if MODE == MODE_LIT
+    vec3 n = normalize(v_normal);
+    v_irradiance = irradiance_sh(n);
+    v_dfg = textureLod(u_dfg, dfg_coordinates(clamp(dot(n, normalize(u_eye - v_position)), 0.0, 1.0), u_roughness), 0.0).rg;
+#endif
 }

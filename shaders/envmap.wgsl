@@ -66,6 +66,8 @@ struct Varyings {
     @location(0) position: vec3<f32>,   // world-space position p_w
     @location(1) normal: vec3<f32>,     // world-space normal n_w
     @location(2) direction: vec3<f32>,  // M_tex * p: the background's lookup direction
+    @location(3) irradiance: vec3<f32>, // part 6: E(n) / pi, per vertex
+    @location(4) dfg: vec2<f32>,        // part 6: the DFG table's (A, B) at (n.v, roughness), per vertex
 }
 
 // The sphere: a_position is the vertex of the unit sphere (its own normal; the model matrix is I).
@@ -79,6 +81,15 @@ fn vertex_main(@location(0) a_position: vec3<f32>) -> Varyings {
     out.direction = (u.texture_matrix * p).xyz;
     out.clip = u.projection * u.view * p;
     if (MODE == MODE_BACKGROUND || MODE == MODE_DFG) { out.clip = p; }  // the corner is in clip space already
+    if (MODE == MODE_LIT) {
+        // part 6: the terms that depend on n and n.v alone, per vertex (the fragment stage reads
+        // the environment around the reflected ray, per pixel)
+        let n = normalize(a_position);
+        out.irradiance = irradiance_sh(n);
+        let n_dot_v = clamp(dot(n, normalize(u.eye.xyz - a_position)), 0.0, 1.0);
+        out.dfg = textureSampleLevel(dfg_map, glossy_sampler, dfg_coordinates(n_dot_v, u.roughness), 0.0).rg;
+        // end of part 6
+    }
     return out;
 }
 
@@ -234,11 +245,8 @@ fn fragment_main(in: Varyings) -> @location(0) vec4<f32> {
         // end of part 4
     } else if (MODE == MODE_LIT) {
         // part 6: the ball lit by the environment: diffuse from the irradiance, specular by the split sum
-        let n = normalize(in.normal);
-        let i = normalize(in.position - u.eye.xyz);
-        let prefiltered = environment(reflect(i, n));
-        let dfg = textureSampleLevel(dfg_map, glossy_sampler, dfg_coordinates(clamp(-dot(i, n), 0.0, 1.0), u.roughness), 0.0).rg;
-        colour = select(prefiltered, shade_lit(irradiance_sh(n), prefiltered, dfg), debug_view() == VIEW_SHADED);
+        let prefiltered = environment(reflect(in.position - u.eye.xyz, normalize(in.normal)));
+        colour = select(prefiltered, shade_lit(in.irradiance, prefiltered, in.dfg), debug_view() == VIEW_SHADED);
         // end of part 6
     } else if (MODE == MODE_DFG) {
         // part 6: the DFG table over the frame, n.v across and roughness up; A in red, B in green

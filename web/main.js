@@ -586,10 +586,9 @@
     if (!given.has('animate') && matchMedia('(prefers-reduced-motion: reduce)').matches) lines.push('animate=0');
     const invalid = call('envmap_settings', lines.join('\n'));
     if (invalid) throw new Error(`In the address: ${invalid}`);
-    // The head read part= otherwise than C++ (given twice, C++ takes the last): that part's fragment
-    // copy after all (the vertex stage's is the same for every part).
+    // The head read part= otherwise than C++ (given twice, C++ takes the last): that part's copies after all.
     if (BACKEND === 'webgl2' && W.envmap_part() !== SITE.firstPart)
-      shaderTexts = Promise.all([shaderTexts.then(([vertex]) => vertex), fetchText(`shaders/first/${W.envmap_part()}/envmap.frag`)]);
+      shaderTexts = Promise.all(['vert', 'frag'].map((stage) => fetchText(`shaders/first/${W.envmap_part()}/envmap.${stage}`)));
     const cubemap = given.has('cubemap') ? localPath(text(W.envmap_cubemap()), 'cubemap') : SITE.cubemap;
     const normalmap = given.has('normalmap') ? localPath(text(W.envmap_normalmap()), 'normalmap') : SITE.normalmap;
     const prefilter = gl && W.envmap_glossy() ? fetchText(SITE.prefilter) : null;

@@ -32,8 +32,8 @@ if (!rows.length) {
 const ON_DEMAND = new Set(['controls.js', 'shaders/envmap.vert', 'shaders/envmap.frag', 'shaders/prefilter.frag', 'editor.js', 'check.js', 'environment.js', 'envmap-environment.js', 'envmap-environment.wasm', 'webgpu.js', 'side-by-side.js',
                            'shaders/envmap.wgsl', 'shaders/prefilter.wgsl', 'constants.js', 'download.js', 'envmap-later.wasm',
                            'shaders/mistakes.frag', 'shaders/mistakes.wgsl', 'later.css', ...[1, 2, 3, 4].flatMap((n) => [`shaders/lab/part${n}.frag`, `shaders/lab/part${n}.wgsl`])]);
-// envmap.frag's first-frame copies, one per part (shaders/first/PART/): the first frame loads the one
-// of its part, the page's own (index.html's "part") unless the address says another.
+// The shaders' first-frame copies, one pair per part (shaders/first/PART/): the first frame loads
+// its part's, the page's own (index.html's "part") unless the address says another.
 const pagePart = /"part":(\d+)/.exec(readFileSync(path.join(site, 'index.html'), 'utf8'))?.[1];
 const otherPart = (name) => /^shaders\/first\/\d+\//.test(name) && !name.startsWith(`shaders/first/${pagePart}/`);
 const kb = (n) => (n / 1024).toFixed(1).padStart(6);
@@ -50,7 +50,7 @@ if (later.length) {
   console.log(`${'on demand, together'.padEnd(24)} ${kb(extra.raw)}   ${kb(extra.gzip)}`);
 }
 if (others.length) {
-  console.log(`in place of shaders/first/${pagePart}/envmap.frag, where the address asks for another part:`);
+  console.log(`in place of shaders/first/${pagePart}/, where the address asks for another part:`);
   for (const row of others) console.log(`${row.name.padEnd(24)} ${kb(row.raw)}   ${kb(row.gzip)}`);
 }
 const html = first.filter((row) => row.name === 'index.html'), code = sum(first.filter((row) => row.name !== 'index.html'));

@@ -271,9 +271,9 @@ class GpuRenderer {
       {binding: BINDING.cube_map, visibility: GPUShaderStage.FRAGMENT, texture: {viewDimension: 'cube'}},
       {binding: BINDING.normal_sampler, visibility: GPUShaderStage.FRAGMENT, sampler: {}},
       {binding: BINDING.normal_map, visibility: GPUShaderStage.FRAGMENT, texture: {}},
-      {binding: BINDING.glossy_sampler, visibility: GPUShaderStage.FRAGMENT, sampler: {}},
+      {binding: BINDING.glossy_sampler, visibility: visible, sampler: {}},  // visible: part 6's vertex stage reads the DFG table
       {binding: BINDING.glossy_map, visibility: GPUShaderStage.FRAGMENT, texture: {viewDimension: 'cube'}},
-      {binding: BINDING.dfg_map, visibility: GPUShaderStage.FRAGMENT, texture: {}},
+      {binding: BINDING.dfg_map, visibility: visible, texture: {}},
     ]});
     // Linear filtering as the GL renderer's: level 0 only (the course), or trilinear with mipmaps.
     this.samplers = [

@@ -110,7 +110,19 @@ void Renderer::start_mode(Programs& programs, GlslDialect dialect, Mode mode, bo
     // The file's path in messages says which program it was: "shaders/envmap.frag (MODE 4): ...".
     pending.path = programs.sources.fragment.path + mode_label(mode, glossy);
     pending.fragment = start_compile(GL_FRAGMENT_SHADER, {pending.path, programs.sources.fragment.text}, dialect, defines);
-    pending.program = start_link(programs.vertex, pending.fragment);
+    pending.program = start_link(mode == kModeLit ? lit_vertex(programs, dialect) : programs.vertex, pending.fragment);
+}
+
+// Part 6's vertex stage: envmap.vert with MODE_LIT, which works out the terms that vary slowly over
+// the ball (E(n) / pi and the DFG table's (A, B)). Compiled once, the first time part 6 is built.
+[[gnu::noinline]] const Shader& Renderer::lit_vertex(Programs& programs, GlslDialect dialect) {
+    if (!programs.lit_vertex)  // its status is asked for by build_mode, once the fragment is issued too
+        programs.lit_vertex = start_compile(GL_VERTEX_SHADER, programs.sources.vertex, dialect, "#define MODE 5\n");
+    return programs.lit_vertex;
+}
+
+[[gnu::noinline]] Status Renderer::check_lit_vertex(const Programs& programs) {
+    return check_compiled(programs.lit_vertex, GL_VERTEX_SHADER, programs.sources.vertex.path + mode_label(kModeLit, false));
 }
 
 Status Renderer::build_mode(Programs& programs, GlslDialect dialect, Mode mode, bool glossy, bool plain) {
@@ -121,6 +133,7 @@ Status Renderer::build_mode(Programs& programs, GlslDialect dialect, Mode mode, 
     PendingProgram pending = std::move(programs.pending[index]);
     programs.pending[index] = {};
     Status built = check_compiled(pending.fragment, GL_FRAGMENT_SHADER, pending.path);
+    if (built && mode == kModeLit) built = check_lit_vertex(programs);
     if (built) built = check_linked(pending.program, programs.sources);
     if (!built) {
         programs.failures[index] = built.error();

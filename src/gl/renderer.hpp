@@ -168,6 +168,7 @@ private:
     struct Programs {
         ShaderSources sources;
         Shader vertex;
+        Shader lit_vertex;  // part 6's (envmap.vert with MODE_LIT), compiled when first needed
         std::array<ModeProgram, kProgramCount> modes;
         std::array<PendingProgram, kProgramCount> pending;
         std::array<std::string, kProgramCount> failures;  // why a program did not build ("" if not tried)
@@ -176,6 +177,8 @@ private:
     };
     static void start_mode(Programs& programs, GlslDialect dialect, Mode mode, bool glossy, bool plain = false);
     static Status build_mode(Programs& programs, GlslDialect dialect, Mode mode, bool glossy, bool plain = false);
+    static const Shader& lit_vertex(Programs& programs, GlslDialect dialect);
+    static Status check_lit_vertex(const Programs& programs);
     static Status build_prefilter(Programs& programs, GlslDialect dialect);
     // The programs that the description draws with (and the prefilter, if a draw is glossy).
     void start_for(Programs& programs, const DrawDescription& description) const;

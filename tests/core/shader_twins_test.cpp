@@ -56,14 +56,15 @@ std::vector<Defined> constants_of(const std::string& text, bool wgsl) {
     return found;
 }
 
-void check_constants(const std::string& file, const std::string& text, bool wgsl, Problems& problems) {
+// `every`: the file defines each of the core's constants (envmap.vert defines only those it uses).
+void check_constants(const std::string& file, const std::string& text, bool wgsl, Problems& problems, bool every = true) {
     const std::vector<Defined> defined = constants_of(text, wgsl);
     for (const ShaderConstant& constant : kShaderConstants) {
         auto it = std::find_if(defined.begin(), defined.end(), [&](const Defined& d) { return d.name == constant.name; });
-        if (it == defined.end())
+        if (it == defined.end() && every)
             problems.push_back(file + ": constant " + constant.name + " is not defined (the core's value is " +
                                std::to_string(constant.value) + ")");
-        else if (it->value != constant.value)
+        else if (it != defined.end() && it->value != constant.value)
             problems.push_back(file + ": constant " + constant.name + " is " + std::to_string(it->value) +
                                ", the core's is " + std::to_string(constant.value));
     }
@@ -234,6 +235,7 @@ Problems check_shaders(const Sources& s) {
     Problems problems;
     check_constants("envmap.frag", s.frag, false, problems);
     check_constants("envmap.wgsl", s.wgsl, true, problems);
+    check_constants("envmap.vert", s.vert, false, problems, false);
     check_uniform_struct("envmap.wgsl", s.wgsl, problems);
     check_glsl_uniforms("envmap.vert", s.vert, kEnvmapVertUniforms, problems);
     check_glsl_uniforms("envmap.frag", s.frag, kEnvmapFragUniforms, problems);
@@ -241,7 +243,7 @@ Problems check_shaders(const Sources& s) {
     check_bindings("envmap.wgsl", s.wgsl, problems);
     check_part_markers("envmap.frag", s.frag, problems);
     check_part_markers("envmap.wgsl", s.wgsl, problems);
-    check_helpers("envmap.frag", s.frag, false, kSharedHelpers, problems);
+    check_helpers("envmap.frag + envmap.vert", s.frag + s.vert, false, kSharedHelpers, problems);
     check_helpers("envmap.wgsl", s.wgsl, true, kSharedHelpers, problems);
     check_helpers("prefilter.frag", s.prefilter, false, kPrefilterHelpers, problems);
     check_helpers("prefilter.wgsl", s.prefilter_wgsl, true, kPrefilterHelpers, problems);
