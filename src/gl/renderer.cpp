@@ -269,21 +269,27 @@ Status Renderer::build_for(Programs& programs, const DrawDescription& descriptio
 }
 
 Result<Renderer> Renderer::create(const ShaderSources& shaders, const Frame& first) {
-    Renderer renderer;
-    renderer.dialect_ = detect_glsl_dialect();
-    renderer.programs_.sources = shaders;
-    // The vertex shader's status is asked for once the first frame's fragment shaders are issued too.
-    renderer.programs_.vertex = start_compile(GL_VERTEX_SHADER, shaders.vertex, renderer.dialect_);
-    const DrawDescription description = renderer.describe(first);
-    renderer.start_for(renderer.programs_, description);
-    if (Status compiled = check_compiled(renderer.programs_.vertex, GL_VERTEX_SHADER, shaders.vertex.path); !compiled)
-        return Error{compiled.error()};
-    if (Status built = renderer.build_for(renderer.programs_, description); !built) return Error{built.error()};
+    Status built = Ok{};
+    Renderer renderer(shaders, first, built);
+    if (!built) return Error{built.error()};
+    return renderer;
+}
 
-    renderer.quad_vao_ = VertexArray::create();
-    renderer.quad_positions_ = Buffer::create();
-    glBindVertexArray(renderer.quad_vao_.id());
-    glBindBuffer(GL_ARRAY_BUFFER, renderer.quad_positions_.id());
+Renderer::Renderer(const ShaderSources& shaders, const Frame& first, Status& built) {
+    dialect_ = detect_glsl_dialect();
+    programs_.sources = shaders;
+    // The vertex shader's status is asked for once the first frame's fragment shaders are issued too.
+    programs_.vertex = start_compile(GL_VERTEX_SHADER, shaders.vertex, dialect_);
+    const DrawDescription description = describe(first);
+    start_for(programs_, description);
+    built = check_compiled(programs_.vertex, GL_VERTEX_SHADER, shaders.vertex.path);
+    if (built) built = build_for(programs_, description);
+    if (!built) return;
+
+    quad_vao_ = VertexArray::create();
+    quad_positions_ = Buffer::create();
+    glBindVertexArray(quad_vao_.id());
+    glBindBuffer(GL_ARRAY_BUFFER, quad_positions_.id());
     glBufferData(GL_ARRAY_BUFFER, sizeof kBackgroundQuad, kBackgroundQuad, GL_STATIC_DRAW);
     glEnableVertexAttribArray(kPositionAttribute);
     glVertexAttribPointer(kPositionAttribute, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
@@ -291,12 +297,11 @@ Result<Renderer> Renderer::create(const ShaderSources& shaders, const Frame& fir
 
     // Until the shell gives it images, a texture samples as black (GL's rule for a texture with no
     // image), and part 4 is drawn as part 3 (a flat normal map).
-    renderer.cube_map_ = Texture::create();
-    renderer.normal_map_ = Texture::create();
+    cube_map_ = Texture::create();
+    normal_map_ = Texture::create();
 #if defined(GL_TEXTURE_CUBE_MAP_SEAMLESS)
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);  // desktop GL; GLES3 and WebGL2 filter across faces anyway
 #endif
-    return renderer;
 }
 
 Status Renderer::reload_shaders(const ShaderSources& shaders) {

@@ -24,6 +24,10 @@ public:
     // build. Every other program is built the first time a frame needs it (prepare, draw).
     // Until the shell gives the textures, the cube map is black and part 4 is drawn as part 3.
     static Result<Renderer> create(const ShaderSources& shaders, const Frame& first = Frame{});
+    // The same, built in place, for a shell that keeps its renderers behind a pointer and never
+    // moves one (the course page: a move of all the GL objects is code its first frame would load).
+    // `built` is the outcome; a renderer built with an error must be dropped unused.
+    Renderer(const ShaderSources& shaders, const Frame& first, Status& built);
 
     // Builds every program from these sources at once, so that a broken shader shows now whichever
     // part it breaks. On failure the last good programs (and sources) stay in use and the error says why.

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -49,7 +50,7 @@ struct Page {
     bool context_lost = false;
     TextureLimits limits;  // the core's caps and budget; the device's limits once the context is made
     std::uint64_t claimed[2] = {};  // texture bytes of the cube map (0) and normal map (1) let through
-    std::optional<Renderer> renderer;
+    std::unique_ptr<Renderer> renderer;
 
     // What the renderer was given, kept to rebuild it after a context loss: the shader sources, and
     // whether web/main.js holds a checked cube map and normal map (uploaded by envmap_upload_image).
@@ -62,7 +63,7 @@ struct Page {
     // its own, built from the edited text (kept, to build it again after a context loss); the
     // others, and the live check's reference, by the page's renderer from the files.
     std::array<std::optional<std::string>, kPartCount + 1> edited_text;
-    std::array<std::optional<Renderer>, kPartCount + 1> edited;
+    std::array<std::unique_ptr<Renderer>, kPartCount + 1> edited;
 
     // A cube map coming in face by face (envmap_begin_faces, then envmap_face as each decodes):
     // what has come so far. `size` is the first face's width, the new texture's.
@@ -86,7 +87,7 @@ struct Page {
     // The picture check's named mistakes (envmap_render_mistake): shaders/mistakes.frag once the
     // page has given it, the renderer of the mistake drawn last, its faces, and the scores so far.
     std::string mistakes_frag;
-    std::optional<Renderer> mistaken;
+    std::unique_ptr<Renderer> mistaken;
     FaceChange faces_changed;
     std::vector<VariantScore> scores;
 
@@ -159,9 +160,11 @@ bool webgpu() { return page.webgpu; }
 
 // A renderer from these shaders with the textures web/main.js keeps (the faces by `faces`),
 // compiling what `frame` needs.
-Result<Renderer> make_renderer(const ShaderSources& shaders, const Frame& frame, Renderer::ImageUpload faces = upload_face) {
-    Result<Renderer> renderer = Renderer::create(shaders, frame);
-    if (!renderer) return renderer;
+Result<std::unique_ptr<Renderer>> make_renderer(const ShaderSources& shaders, const Frame& frame,
+                                                Renderer::ImageUpload faces = upload_face) {
+    Status built = Ok{};
+    auto renderer = std::make_unique<Renderer>(shaders, frame, built);
+    if (!built) return Error{built.error()};
     if (page.have_cube_map) renderer->set_cube_map(faces, page.face_size, page.hdr);
     if (page.have_normal_map) renderer->set_normal_map(upload_normal_map, page.normal_map_size.width, page.normal_map_size.height);
     return renderer;
@@ -173,18 +176,18 @@ Status build_edited(int part) {
     sources.fragment.text = *page.edited_text[part];
     Frame frame = page.viewer.frame();
     frame.part = Part(part);
-    Result<Renderer> renderer = make_renderer(sources, frame);
+    Result<std::unique_ptr<Renderer>> renderer = make_renderer(sources, frame);
     if (!renderer) return Error{renderer.error()};
-    page.edited[part].emplace(std::move(renderer).value());
+    page.edited[part] = std::move(renderer).value();
     return Ok{};
 }
 
 // Creates the renderers from what is kept: at start and after the context comes back.
 std::string build_renderer() {
     if (!page.shaders || page.context_lost || webgpu()) return {};  // webgpu: no GL context to build in
-    Result<Renderer> renderer = make_renderer(*page.shaders, page.viewer.frame());
+    Result<std::unique_ptr<Renderer>> renderer = make_renderer(*page.shaders, page.viewer.frame());
     if (!renderer) return renderer.error();
-    page.renderer.emplace(std::move(renderer).value());
+    page.renderer = std::move(renderer).value();
     page.furnace_shown = false;
     for (int part = 1; part <= kPartCount; ++part)
         if (page.edited_text[part] && !build_edited(part)) page.edited_text[part].reset();
@@ -196,13 +199,13 @@ std::string build_renderer() {
 template <class Use>
 void each_renderer(Use use) {
     if (page.renderer) use(*page.renderer);
-    for (std::optional<Renderer>& edited : page.edited)
+    for (std::unique_ptr<Renderer>& edited : page.edited)
         if (edited) use(*edited);
 }
 
 // The renderer that draws `frame`: the edited one of its part, if there is one.
 Renderer& renderer_for(const Frame& frame) {
-    std::optional<Renderer>& edited = page.edited[int(frame.part)];
+    std::unique_ptr<Renderer>& edited = page.edited[int(frame.part)];
     return edited ? *edited : *page.renderer;
 }
 
@@ -291,9 +294,9 @@ struct MistakeShell {
         }
         page.mistaken.reset();
         page.faces_changed = mistake_faces(mistake);
-        Result<Renderer> renderer = make_renderer(sources, frame, upload_changed_face);
+        Result<std::unique_ptr<Renderer>> renderer = make_renderer(sources, frame, upload_changed_face);
         if (!renderer) return Error{renderer.error()};
-        page.mistaken.emplace(std::move(renderer).value());
+        page.mistaken = std::move(renderer).value();
         return &*page.mistaken;
     }
 };
@@ -459,7 +462,7 @@ EMSCRIPTEN_KEEPALIVE void envmap_context_lost() {
     page.context_lost = true;
     page.renderer.reset();
     page.mistaken.reset();
-    for (std::optional<Renderer>& edited : page.edited) edited.reset();
+    for (std::unique_ptr<Renderer>& edited : page.edited) edited.reset();
 }
 
 // The context is back (webglcontextrestored): every GL object is made again from the shaders and
@@ -543,7 +546,7 @@ constexpr const char* kNotEdited = "This part draws with the file's own shader: 
 EMSCRIPTEN_KEEPALIVE const char* envmap_render_view(int width, int height, int edited, int subdivisions) {
     Result<Frame> frame = offscreen_frame(ready(), width, height, subdivisions);
     if (!frame) return reply(frame.error());
-    std::optional<Renderer>& mine = page.edited[int(frame->part)];
+    std::unique_ptr<Renderer>& mine = page.edited[int(frame->part)];
     if (edited && !mine) return reply(kNotEdited);
     Result<Image> view = render_offscreen(edited ? *mine : *page.renderer, *frame);
     if (!view) return reply(view.error());
