@@ -631,6 +631,9 @@ export async function start(shell) {
   showReferenceView();
   hooks.environment = showEnvironment;
   if (shell.kept().faces) showEnvironment(shell.kept().faces);
+  // Six decoded faces ({url, width, height, hdr, pixels}, as web/environment.js gives them) as the
+  // environment, as a dropped file would be: bench/lighting.mjs times part 6's set-up with it.
+  window.envmap.useFaces = (faces) => switchCubeMap(async () => faces);
   showBackendSwitch();
   fetchSources().catch((error) => console.error(`envmap: ${error.message}`));
   body.dataset.controls = 'ready';

@@ -1,0 +1,99 @@
+#!/usr/bin/env node
+// Part 6's set-up of a new HDR environment, against three.js: from six decoded faces (half floats,
+// made by bench/lib/sky-faces.js, the same bytes for every page) to a lit frame synced by a
+// read-back, with every shader compiled beforehand (each page sets up one environment untimed
+// first). In one headless Chromium with SwiftShader (tests/web/browser.mjs's flags):
+// - envmap on WebGL2: the page's faces replaced (window.envmap.useFaces), then a frame of part 6
+//   drawn and read back (1x1): the upload, the GGX prefilter, the faces read back and projected
+//   into spherical harmonics by the core, the frame;
+// - envmap on WebGPU: the same, waited for with window.envmap.drawNow();
+// - three.js (bench/peers/three/lighting.js): PMREMGenerator.fromCubemap, the faces drawn into a
+//   cube render target and LightProbeGenerator.fromCubeRenderTarget, a frame, a 1x1 readPixels.
+// The pages take turns (A B C, B C A, ...); figures are medians with min and max. Not a test.
+//
+//   node bench/lighting.mjs [--runs N] [--face N]      (needs the built page: build/web/site)
+import path from 'node:path';
+import {fileURLToPath} from 'node:url';
+import {chromium} from 'playwright-core';
+
+import {CHROMIUM, FLAGS} from './lib/browser.mjs';
+import {median} from './lib/stats.mjs';
+import {WEBGPU_FLAGS} from '../tests/web/browser.mjs';
+import {serve} from '../web/serve.mjs';
+
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
+const option = (name, fallback) => {
+  const at = process.argv.indexOf(`--${name}`);
+  return at > 0 ? Number(process.argv[at + 1]) : fallback;
+};
+const RUNS = option('runs', 7), FACE = option('face', 256);
+
+const OURS = `?part=6&animate=0&size=512x512&eye=0,0,3&roughness=0.5&cubemap=textures/sunsky.hdr`;
+const PAGES = {
+  webgl2: {label: 'envmap, WebGL2', url: OURS},
+  webgpu: {label: 'envmap, WebGPU', url: `${OURS}&backend=webgpu`},
+  three: {label: 'three.js (PMREMGenerator + LightProbeGenerator)', url: `peers/three/lighting.html?face=${FACE}`},
+};
+const ORDER = Object.keys(PAGES);
+
+// One set-up in the page, in ms: the faces are made first (not timed), then handed over.
+function setUp(page, sun) {
+  return page.evaluate(async ([sun, size]) => {
+    const {skyFaces} = await import('/bench-lib/sky-faces.js');
+    const faces = skyFaces(size, sun);
+    if (window.bench) {
+      const t0 = performance.now();
+      await window.bench.setUp(faces);
+      return performance.now() - t0;
+    }
+    const E = window.envmap, gl = document.querySelector('canvas').getContext('webgl2');
+    const named = faces.map((pixels, i) => ({url: `sky-${sun}/${['posx', 'negx', 'posy', 'negy', 'posz', 'negz'][i]}.hdr`,
+                                             width: size, height: size, hdr: true, pixels}));
+    const t0 = performance.now();
+    if (!(await E.useFaces(named))) throw new Error('the faces were not taken');
+    if (gl) {
+      E.draw();
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+    } else {
+      await E.drawNow();
+    }
+    return performance.now() - t0;
+  }, [sun, FACE]);
+}
+
+async function open(browser, server, name) {
+  const page = await browser.newPage({viewport: {width: 1280, height: 900}});
+  await page.goto(server.url + PAGES[name].url);
+  await page.waitForFunction(() => document.body.dataset.state === 'ready' && (window.bench || document.body.dataset.controls === 'ready') ||
+                                   document.body.dataset.state === 'error', null, {timeout: 90000});
+  if (await page.evaluate(() => document.body.dataset.state) === 'error')
+    throw new Error(`${PAGES[name].url}: ${await page.evaluate(() => document.getElementById('alert')?.textContent)}`);
+  await setUp(page, 0.3);  // every shader compiled, every target made once
+  return page;
+}
+
+const server = await serve({'/': path.join(ROOT, 'build', 'web', 'site'), '/three/': path.join(ROOT, 'node_modules', 'three'),
+                            '/bench-lib/': path.join(ROOT, 'bench', 'lib'), '/peers/three/': path.join(ROOT, 'bench', 'peers', 'three')},
+                           {cacheControl: 'no-store', lifetimeMs: 30 * 60_000});
+const browser = await chromium.launch({executablePath: CHROMIUM, headless: true, args: [...FLAGS, ...WEBGPU_FLAGS]});
+const times = Object.fromEntries(ORDER.map((name) => [name, []]));
+try {
+  const pages = {};
+  for (const name of ORDER) pages[name] = await open(browser, server, name);
+  for (let run = 0; run < RUNS; ++run) {
+    const sun = 1 + run;  // a new environment each run
+    for (const name of ORDER.map((_, i) => ORDER[(i + run) % ORDER.length])) times[name].push(await setUp(pages[name], sun));
+    console.log(`run ${run + 1}/${RUNS}:`, ORDER.map((name) => `${name} ${times[name][run].toFixed(0)} ms`).join(', '));
+  }
+} finally {
+  await browser.close();
+  server.close();
+}
+
+const row = (list) => `${median(list).toFixed(0)} (${Math.min(...list).toFixed(0)}–${Math.max(...list).toFixed(0)})`;
+console.log(`\nPart 6's set-up of a new HDR environment, six ${FACE}² half-float faces to a lit 512x512 frame read back;`);
+console.log(`headless Chromium, SwiftShader; medians of ${RUNS} alternating runs (min–max):\n`);
+console.log('| page | set-up, ms | against three.js |\n| --- | --- | --- |');
+for (const name of ORDER)
+  console.log(`| ${PAGES[name].label} | ${row(times[name])} | ${(median(times[name]) / median(times.three)).toFixed(2)}× |`);
+process.exit(0);
