@@ -22,6 +22,12 @@ precision highp int;
 #ifndef GLOSSY
 #define GLOSSY 0
 #endif
+// ROOM 1 (defined by the renderer beside MODE, for a frame with --room): the environment is a box
+// room whose cube map was captured at a probe inside it, and every lookup made from a point reads
+// it where the ray meets the room's walls (box projection: toward() below).
+#ifndef ROOM
+#define ROOM 0
+#endif
 
 uniform samplerCube u_cube_map;  // texture unit 0
 uniform sampler2D u_normal_map;  // texture unit 1, linear data (never sRGB-decoded)
@@ -29,6 +35,11 @@ uniform vec3 u_eye;
 #if GLOSSY
 uniform samplerCube u_glossy;  // texture unit 2: mip level k prefiltered for roughness k / (levels - 1)
 uniform float u_glossy_lod;    // roughness * (levels - 1): the level, between two levels interpolated
+#endif
+#if ROOM
+uniform vec3 u_room_min;       // the box room's corners, world space
+uniform vec3 u_room_max;
+uniform vec3 u_probe;          // where its cube map was captured
 #endif
 #if MODE == MODE_GLASS
 uniform vec3 u_ior;            // eta for red, green, blue: eta - S, eta, eta + S (dispersion S)
@@ -133,6 +144,20 @@ vec3 environment(vec3 direction) {
 #endif
 }
 
+// The direction in which a lookup from the point p along d reads the cube map. A cube map at
+// infinity: d itself. In a box room (ROOM), the ray leaves the box at h = p + t d, t the nearest of
+// the three far slabs, max((min - p)/d, (max - p)/d) per axis; the cube map, captured at the probe,
+// holds what is at h in the direction h - probe.
+vec3 toward(vec3 p, vec3 d) {
+#if ROOM
+    vec3 inverse = (2.0*step(0.0, d) - 1.0)/max(abs(d), 1.0e-8);  // 1/d, and finite where d is 0
+    vec3 far = max((u_room_min - p)*inverse, (u_room_max - p)*inverse);
+    return p + min(min(far.x, far.y), far.z)*d - u_probe;
+#else
+    return d;
+#endif
+}
+
 // Linear radiance to the screen: exposure, the tone map, then the sRGB encoding.
 vec3 tone_map(vec3 radiance) {
     if (u_tonemap == TONEMAP_NONE) return radiance;
@@ -154,6 +179,12 @@ vec3 through_ball(vec3 i, vec3 n, float eta) {
     vec3 p2 = n - 2.0*dot(n, t1)*t1;
     vec3 t2 = refract(t1, -p2, eta);
     return dot(t2, t2) > 0.0 ? t2 : reflect(t1, -p2);  // a select, not a branch around a lookup
+}
+
+// Where that way out leaves the ball: p2 = n - 2 (n.t1) t1 (the ball's centre is the origin).
+vec3 exit_point(vec3 i, vec3 n, float eta) {
+    vec3 t1 = refract(i, n, 1.0/eta);
+    return n - 2.0*dot(n, t1)*t1;
 }
 
 // Schlick's approximation of the reflected fraction: F0 + (1 - F0)(1 - cos theta)^5.
@@ -200,11 +231,12 @@ void main() {
     // end of part 1
 #elif MODE == MODE_BACKGROUND
     // part 2: the background quad, looked up with M_tex p
-    vec3 colour = seen(texture(u_cube_map, v_direction).rgb, v_direction);
+    vec3 d = toward(u_eye, v_direction);  // in a room, from the eye
+    vec3 colour = seen(texture(u_cube_map, d).rgb, d);
     // end of part 2
 #elif MODE == MODE_MIRROR
     // part 3: the mirror, looked up with the reflected eye ray
-    vec3 colour = environment(reflect(v_position - u_eye, normalize(v_normal)));
+    vec3 colour = environment(toward(v_position, reflect(v_position - u_eye, normalize(v_normal))));
     // end of part 3
 #elif MODE == MODE_BUMP_MIRROR
     // part 4: the bumpy mirror, its normal from the normal map
@@ -212,27 +244,29 @@ void main() {
     vec2 uv = spherical_uv(n);
     vec3 n_tangent = 2.0*texture(u_normal_map, uv).rgb - 1.0;
     // 8-bit texels are not quite unit length; reflect() needs a unit normal.
-    vec3 colour = environment(reflect(v_position - u_eye, normalize(rotate_to_normal(n, n_tangent))));
+    vec3 colour = environment(toward(v_position, reflect(v_position - u_eye, normalize(rotate_to_normal(n, n_tangent)))));
     if (u_debug_view == VIEW_UV) colour = vec3(fract(uv), 0.0);  // u repeats, as the normal map does
     // end of part 4
 #elif MODE == MODE_GLASS
     // part 5: the glass ball, reflected and refracted
     vec3 n = normalize(v_normal);
     vec3 i = normalize(v_position - u_eye);
-    vec3 reflected = environment(reflect(i, n));
+    vec3 reflected = environment(toward(v_position, reflect(i, n)));
     // Each channel goes its own way through the ball (dispersion): red with eta - S, blue with eta + S.
-    vec3 transmitted = vec3(environment(through_ball(i, n, u_ior.r)).r,
-                            environment(through_ball(i, n, u_ior.g)).g,
-                            environment(through_ball(i, n, u_ior.b)).b);
+    // In a room, each way out is looked up from where it leaves the ball.
+    vec3 transmitted = vec3(environment(toward(exit_point(i, n, u_ior.r), through_ball(i, n, u_ior.r))).r,
+                            environment(toward(exit_point(i, n, u_ior.g), through_ball(i, n, u_ior.g))).g,
+                            environment(toward(exit_point(i, n, u_ior.b), through_ball(i, n, u_ior.b))).b);
     float cos_theta = clamp(-dot(i, n), 0.0, 1.0);
     vec3 fresnel = u_fresnel*vec3(schlick(u_ior.r, cos_theta), schlick(u_ior.g, cos_theta),
                                   schlick(u_ior.b, cos_theta));
     vec3 colour = mix(transmitted, reflected, fresnel);  // F C(r) + (1 - F) C(t2)
-    if (u_debug_view != VIEW_SHADED) colour = seen(colour, through_ball(i, n, u_ior.g));  // the way out, green's
+    if (u_debug_view != VIEW_SHADED)  // the way out, green's
+        colour = seen(colour, toward(exit_point(i, n, u_ior.g), through_ball(i, n, u_ior.g)));
     // end of part 5
 #elif MODE == MODE_LIT
     // part 6: the ball lit by the environment: diffuse from the irradiance, specular by the split sum
-    vec3 prefiltered = environment(reflect(v_position - u_eye, normalize(v_normal)));
+    vec3 prefiltered = environment(toward(v_position, reflect(v_position - u_eye, normalize(v_normal))));
     vec3 colour = u_debug_view == VIEW_SHADED ? shade_lit(v_irradiance, prefiltered, v_dfg) : prefiltered;
     // end of part 6
 #elif MODE == MODE_DFG

@@ -19,6 +19,9 @@ override PLAIN: bool = false;
 // GLOSSY true (for the sphere of parts 3-5 with a roughness above 0) reads the lookups from the
 // environment prefiltered with the GGX lobe (shaders/prefilter.wgsl), as envmap.frag's GLOSSY.
 override GLOSSY: bool = false;
+// ROOM true (for a frame with --room) reads every lookup made from a point where its ray meets the
+// box room's walls (box projection: toward() below), as envmap.frag's ROOM.
+override ROOM: bool = false;
 
 const DFG_SIZE: i32 = 32;         // the DFG table's texels a side (core/lighting.hpp's kDfgSize)
 const LIGHTING_BOTH: i32 = 0;
@@ -50,6 +53,9 @@ struct Uniforms {
     roughness: f32,               // part 6: where the DFG table is read
     material: vec4<f32>,          // part 6: rgb the base colour (linear), a metallic
     irradiance: array<vec4<f32>, 9>,  // part 6: E(n) / pi in spherical harmonics (xyz), the window applied
+    room_min: vec4<f32>,          // under ROOM: xyz the box room's corners (world space)
+    room_max: vec4<f32>,
+    probe: vec4<f32>,             // under ROOM: xyz where its cube map was captured
 }
 
 @group(0) @binding(0) var<uniform> u: Uniforms;
@@ -151,6 +157,17 @@ fn environment(direction: vec3<f32>) -> vec3<f32> {
     return seen(textureSample(cube_map, cube_sampler, direction).rgb, direction);
 }
 
+// The direction in which a lookup from the point p along d reads the cube map. A cube map at
+// infinity: d itself. In a box room (ROOM), the ray leaves the box at h = p + t d, t the nearest of
+// the three far slabs, max((min - p)/d, (max - p)/d) per axis; the cube map, captured at the probe,
+// holds what is at h in the direction h - probe.
+fn toward(p: vec3<f32>, d: vec3<f32>) -> vec3<f32> {
+    if (!ROOM) { return d; }
+    let inverse = (2.0 * step(vec3<f32>(0.0), d) - 1.0) / max(abs(d), vec3<f32>(1.0e-8));  // 1/d, and finite where d is 0
+    let far = max((u.room_min.xyz - p) * inverse, (u.room_max.xyz - p) * inverse);
+    return p + min(min(far.x, far.y), far.z) * d - u.probe.xyz;
+}
+
 // Linear radiance to the screen: exposure, the tone map, then the sRGB encoding.
 fn tone_map(radiance: vec3<f32>) -> vec3<f32> {
     if (PLAIN || u.tonemap == TONEMAP_NONE) { return radiance; }
@@ -175,6 +192,12 @@ fn through_ball(i: vec3<f32>, n: vec3<f32>, eta: f32) -> vec3<f32> {
     let p2 = n - 2.0 * dot(n, t1) * t1;
     let t2 = refract(t1, -p2, eta);
     return select(reflect(t1, -p2), t2, dot(t2, t2) > 0.0);
+}
+
+// Where that way out leaves the ball: p2 = n - 2 (n.t1) t1 (the ball's centre is the origin).
+fn exit_point(i: vec3<f32>, n: vec3<f32>, eta: f32) -> vec3<f32> {
+    let t1 = refract(i, n, 1.0 / eta);
+    return n - 2.0 * dot(n, t1) * t1;
 }
 
 // Schlick's approximation of the reflected fraction: F0 + (1 - F0)(1 - cos theta)^5.
@@ -228,11 +251,12 @@ fn fragment_main(in: Varyings) -> @location(0) vec4<f32> {
         // end of part 1
     } else if (MODE == MODE_BACKGROUND) {
         // part 2: the background quad, looked up with M_tex p
-        colour = seen(textureSample(cube_map, cube_sampler, in.direction).rgb, in.direction);
+        let d = toward(u.eye.xyz, in.direction);  // in a room, from the eye
+        colour = seen(textureSample(cube_map, cube_sampler, d).rgb, d);
         // end of part 2
     } else if (MODE == MODE_MIRROR) {
         // part 3: the mirror, looked up with the reflected eye ray
-        colour = environment(reflect(in.position - u.eye.xyz, normalize(in.normal)));
+        colour = environment(toward(in.position, reflect(in.position - u.eye.xyz, normalize(in.normal))));
         // end of part 3
     } else if (MODE == MODE_BUMP_MIRROR) {
         // part 4: the bumpy mirror, its normal from the normal map
@@ -240,12 +264,12 @@ fn fragment_main(in: Varyings) -> @location(0) vec4<f32> {
         let uv = spherical_uv(n);
         let n_tangent = 2.0 * textureSample(normal_map, normal_sampler, uv).rgb - 1.0;
         // 8-bit texels are not quite unit length; reflect() needs a unit normal.
-        colour = environment(reflect(in.position - u.eye.xyz, normalize(rotate_to_normal(n, n_tangent))));
+        colour = environment(toward(in.position, reflect(in.position - u.eye.xyz, normalize(rotate_to_normal(n, n_tangent)))));
         if (debug_view() == VIEW_UV) { colour = vec3<f32>(fract(uv), 0.0); }  // u repeats, as the normal map does
         // end of part 4
     } else if (MODE == MODE_LIT) {
         // part 6: the ball lit by the environment: diffuse from the irradiance, specular by the split sum
-        let prefiltered = environment(reflect(in.position - u.eye.xyz, normalize(in.normal)));
+        let prefiltered = environment(toward(in.position, reflect(in.position - u.eye.xyz, normalize(in.normal))));
         colour = select(prefiltered, shade_lit(in.irradiance, prefiltered, in.dfg), debug_view() == VIEW_SHADED);
         // end of part 6
     } else if (MODE == MODE_DFG) {
@@ -257,16 +281,19 @@ fn fragment_main(in: Varyings) -> @location(0) vec4<f32> {
         // part 5: the glass ball, reflected and refracted
         let n = normalize(in.normal);
         let i = normalize(in.position - u.eye.xyz);
-        let reflected = environment(reflect(i, n));
+        let reflected = environment(toward(in.position, reflect(i, n)));
         // Each channel goes its own way through the ball (dispersion): red with eta - S, blue with eta + S.
-        let transmitted = vec3<f32>(environment(through_ball(i, n, u.ior.x)).r,
-                                    environment(through_ball(i, n, u.ior.y)).g,
-                                    environment(through_ball(i, n, u.ior.z)).b);
+        // In a room, each way out is looked up from where it leaves the ball.
+        let transmitted = vec3<f32>(environment(toward(exit_point(i, n, u.ior.x), through_ball(i, n, u.ior.x))).r,
+                                    environment(toward(exit_point(i, n, u.ior.y), through_ball(i, n, u.ior.y))).g,
+                                    environment(toward(exit_point(i, n, u.ior.z), through_ball(i, n, u.ior.z))).b);
         let cos_theta = clamp(-dot(i, n), 0.0, 1.0);
         let fresnel = u.ior.w * vec3<f32>(schlick(u.ior.x, cos_theta), schlick(u.ior.y, cos_theta),
                                           schlick(u.ior.z, cos_theta));
         colour = mix(transmitted, reflected, fresnel);  // F C(r) + (1 - F) C(t2)
-        if (debug_view() != VIEW_SHADED) { colour = seen(colour, through_ball(i, n, u.ior.y)); }  // the way out, green's
+        if (debug_view() != VIEW_SHADED) {  // the way out, green's
+            colour = seen(colour, toward(exit_point(i, n, u.ior.y), through_ball(i, n, u.ior.y)));
+        }
         // end of part 5
     }
     // The debug views show their colours as they are; the picture is tone mapped.

@@ -99,6 +99,14 @@ DrawDescription describe_draw(const Frame& frame, bool hdr_environment, bool has
                       (sphere.mode == LookupMode::BumpMirror ? texture_bit(TextureUnit::NormalMap) : 0);
     background.textures = texture_bit(TextureUnit::CubeMap);
     if (frame.part == Part::Lit) describe_lighting(frame, hdr_environment, radiance, draw);
+    // Box projection: every lookup made from a point (part 1's, by the normal, is not).
+    if (frame.room.on) {
+        sphere.room = sphere.mode != LookupMode::Normal && sphere.mode != LookupMode::Dfg ? 1 : 0;
+        background.room = 1;
+        u.room_min = glm::vec4(frame.room.min, 1.0f);
+        u.room_max = glm::vec4(frame.room.max, 1.0f);
+        u.probe = glm::vec4(frame.probe, 1.0f);
+    }
     return draw;
 }
 

@@ -25,7 +25,7 @@ namespace envmap {
 enum class LookupMode : std::int32_t { Normal = 0, Background = 1, Mirror = 2, BumpMirror = 3, Glass = 4, Lit = 5, Dfg = 6 };
 
 // The uniforms of one draw, laid out as envmap.wgsl's `struct Uniforms` (WGSL's alignment: every
-// mat4x4<f32> and vec4<f32> on 16 bytes; 432 bytes in all), so that the page copies them into a
+// mat4x4<f32> and vec4<f32> on 16 bytes; 480 bytes in all), so that the page copies them into a
 // uniform buffer as they are. The GL renderer sets the same values one by one.
 struct DrawUniforms {
     glm::mat4 view{1.0f};            // the sphere's; the background quad is drawn with identity
@@ -47,8 +47,10 @@ struct DrawUniforms {
     float roughness = 0.0f;
     glm::vec4 material{1.0f, 1.0f, 1.0f, 0.0f};
     glm::vec4 irradiance[kShCount] = {};
+    // The box room's corners and its cube map's probe (xyz), for the draws whose DrawCall::room is 1.
+    glm::vec4 room_min{0.0f}, room_max{0.0f}, probe{0.0f};
 };
-static_assert(sizeof(DrawUniforms) == 432, "the layout of envmap.wgsl's struct Uniforms");
+static_assert(sizeof(DrawUniforms) == 480, "the layout of envmap.wgsl's struct Uniforms");
 
 // The texture units (GL) a draw samples; the WebGPU bindings are kWgslBindings (shader_interface.hpp).
 enum class TextureUnit : std::int32_t { CubeMap = 0, NormalMap = 1, Glossy = 2, Dfg = 3 };
@@ -82,6 +84,8 @@ struct DrawCall {
     // no glossy map yet draws the exact lookups).
     std::int32_t glossy = 0;
     std::int32_t textures = 0;  // texture_bit of each TextureUnit it samples
+    // 1: the lookups are made from points inside Frame::room (box projection: the ROOM variant).
+    std::int32_t room = 0;
 };
 
 // One frame: its draws in order (the sphere, then, unless part 1, the background quad, so that
@@ -98,8 +102,8 @@ struct DrawDescription {
     DrawCall draws[2];            // [0] the sphere (part 6's DFG view: its quad), [1] the background quad
     DrawUniforms uniforms;
 };
-static_assert(sizeof(DrawCall) == 16, "the layout web/webgpu.js reads");
-static_assert(sizeof(DrawDescription) == 64 + 432, "the layout web/webgpu.js reads");
+static_assert(sizeof(DrawCall) == 20, "the layout web/webgpu.js reads");
+static_assert(sizeof(DrawDescription) == 72 + 480, "the layout web/webgpu.js reads");
 constexpr int kSphereDraw = 0, kBackgroundDraw = 1;
 
 // The sphere's lookup for `frame`: part 4 without its normal map is drawn as part 3 (Mirror).

@@ -70,6 +70,18 @@ enum class View : int { Shaded = 0, Direction = 1, Face = 2, Uv = 3 };
 enum class Lighting : int { Both = 0, Diffuse = 1, Specular = 2, Dfg = 3 };
 enum class ShWindow : int { None = 0, Hanning = 1 };
 
+// Near things in the mirror (--room, --probe): the environment is an axis-aligned box room with
+// these corners in world space, its cube map captured at `probe` inside it. Every look-up made from
+// a point p along d (the mirror, the glass, part 6's specular; the background from the eye) then
+// reads the cube map in the direction from the probe to where the ray leaves the box (box
+// projection, a parallax-corrected local cube map), not d itself. Off: the cube map is the world at
+// infinity, as in the course. The shaders' toward() is the formula: the ray leaves the box at
+// p + t d, t the nearest of the three far slabs, max((min - p) / d, (max - p) / d) per axis.
+struct Room {
+    bool on = false;
+    glm::vec3 min{-1.0f}, max{1.0f};  // the corners, min < max on every axis
+};
+
 // The option values, for the options and messages: "aces", "reinhard", "clamp" ("auto" for Auto);
 // "shaded", "direction", "face", "uv"; "both", "diffuse", "specular", "dfg"; "none", "hanning".
 const char* tonemap_name(Tonemap tonemap);
@@ -115,6 +127,10 @@ struct Frame {
     bool furnace = false;
     bool grid = false;  // part 6's material grid (--grid; core/lighting.hpp's grid_cells)
     ShWindow sh_window = ShWindow::None;
+
+    // The box room and the point its cube map was captured at (see Room).
+    Room room;
+    glm::vec3 probe{0.0f};
 
     // Exposure (EV) and tone map of the environment's values; the debug view.
     float exposure = 0.0f;

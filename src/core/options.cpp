@@ -92,6 +92,22 @@ Result<glm::vec3> parse_color(std::string_view text) {
     return value;
 }
 
+// "x0,y0,z0,x1,y1,z1" (or off): the room's corners, each of the second three above its first.
+Result<Room> parse_room(std::string_view text) {
+    if (Result<bool> off = parse_bool(text); off && !*off) return Room{};
+    constexpr const char* kWanted = "six numbers x0,y0,z0,x1,y1,z1 with x0 < x1, y0 < y1 and z0 < z1 (the box's "
+                                    "corners), or off";
+    const std::size_t comma = [&] {
+        std::size_t at = text.npos;
+        for (int i = 0; i < 3; ++i) at = text.find(',', at + 1);
+        return at;
+    }();
+    if (comma == text.npos) return expected(kWanted, text);
+    Result<glm::vec3> low = parse_vec3(text.substr(0, comma)), high = parse_vec3(text.substr(comma + 1));
+    if (!low || !high || !glm::all(glm::lessThan(*low, *high))) return expected(kWanted, text);
+    return Room{true, *low, *high};
+}
+
 Result<float> parse_positive(std::string_view text) {
     Result<float> value = parse_float(text);
     if (value && *value <= 0.0f) return expected("a number above 0", text);
@@ -173,6 +189,7 @@ Status parse_lighting_into(const OptionSpec&, std::string_view text, void* field
 Status parse_sh_window_into(const OptionSpec&, std::string_view text, void* field) {
     return put<ShWindow>(field, parse_sh_window(text));
 }
+Status parse_room_into(const OptionSpec&, std::string_view text, void* field) { return put<Room>(field, parse_room(text)); }
 Status parse_path_into(const OptionSpec&, std::string_view text, void* field) {
     if (text.empty()) return Error{"empty path"};
     *static_cast<std::string*>(field) = std::string(text);
@@ -182,7 +199,7 @@ Status parse_path_into(const OptionSpec&, std::string_view text, void* field) {
 constexpr Parser kParsers[] = {parse_part_into,    parse_size_into,   parse_vector_into, parse_number_into,
                                parse_positive_into, parse_degrees_into, parse_level_into, parse_switch_into,
                                parse_tonemap_into, parse_view_into,   parse_color_into,  parse_lighting_into,
-                               parse_sh_window_into, parse_path_into};
+                               parse_sh_window_into, parse_room_into, parse_path_into};
 static_assert(std::size(kParsers) == std::size_t(OptionKind::Path) + 1, "one parser per OptionKind");
 
 // "--name: what" (or "name: what" in the address; no `what`: the value is missing): out of line and
@@ -233,6 +250,10 @@ std::string option_value(const OptionSpec& option, const SceneOptions& options) 
         case OptionKind::Color: return vector_text(*static_cast<const glm::vec3*>(field));
         case OptionKind::Lighting: return lighting_name(*static_cast<const Lighting*>(field));
         case OptionKind::ShWindow: return sh_window_name(*static_cast<const ShWindow*>(field));
+        case OptionKind::Room: {
+            const Room& room = *static_cast<const Room*>(field);
+            return room.on ? vector_text(room.min) + "," + vector_text(room.max) : "off";
+        }
         case OptionKind::Path: return *static_cast<const std::string*>(field);
     }
     return {};
@@ -274,7 +295,8 @@ namespace {
 
 // What validate_scene found wrong, in words: out of line and cold (see parse.hpp's expected), so
 // that the checks themselves, which run on every load, stay small.
-enum class Invalid { EyeAtTarget, Up, NearFar, IorDispersion, ViewUv, CameraOverflow, ProjectionOverflow };
+enum class Invalid { EyeAtTarget, Up, NearFar, IorDispersion, ViewUv, CameraOverflow, ProjectionOverflow,
+                     ProbeOutside, EyeOutside, SphereOutside };
 [[gnu::noinline, gnu::cold]] Error invalid(Invalid what, const SceneOptions& options, OptionSyntax syntax) {
     const auto o = [syntax](std::string_view name) { return option_name(name, syntax); };
     switch (what) {
@@ -293,6 +315,11 @@ enum class Invalid { EyeAtTarget, Up, NearFar, IorDispersion, ViewUv, CameraOver
             return Error{o("eye") + ", " + o("target") + " and " + o("up") + ": the numbers are too large to compute the camera with"};
         case Invalid::ProjectionOverflow:
             return Error{o("fovy") + ", " + o("near") + " and " + o("far") + ": the numbers are too extreme to compute the projection with"};
+        case Invalid::ProbeOutside:
+            return Error{o("probe") + " and " + o("room") + ": the probe must be inside the room (its cube map is captured there)"};
+        case Invalid::EyeOutside: return Error{o("eye") + " and " + o("room") + ": the eye must be inside the room"};
+        case Invalid::SphereOutside:
+            return Error{o("room") + ": the sphere (radius 1, at the origin) must be inside the room"};
     }
     return Error{"invalid"};
 }
@@ -319,6 +346,14 @@ Status validate_scene(const SceneOptions& options, OptionSyntax syntax) {
                 if (!std::isfinite(m[c][r])) return false;
         return true;
     };
+    if (const Room& room = options.frame.room; room.on) {
+        const auto inside = [&room](const glm::vec3& p, float margin) {
+            return glm::all(glm::lessThan(room.min + margin, p)) && glm::all(glm::lessThan(p, room.max - margin));
+        };
+        if (!inside(options.frame.probe, 0.0f)) return invalid(Invalid::ProbeOutside, options, syntax);
+        if (!inside(camera.eye, 0.0f)) return invalid(Invalid::EyeOutside, options, syntax);
+        if (!inside(glm::vec3(0.0f), 1.0f)) return invalid(Invalid::SphereOutside, options, syntax);
+    }
     const glm::mat4 view = camera.view();
     if (!finite(view)) return invalid(Invalid::CameraOverflow, options, syntax);
     const Frame& frame = options.frame;

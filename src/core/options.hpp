@@ -53,6 +53,7 @@ enum class OptionKind : unsigned char {
     Color,     // r,g,b, each from 0 to 1 (linear)
     Lighting,  // both, diffuse, specular or dfg
     ShWindow,  // none or hanning
+    Room,      // x0,y0,z0,x1,y1,z1, the box's corners (x0 < x1, y0 < y1, z0 < z1), or off
     Path,      // a file or folder, not empty
 };
 struct OptionSpec {

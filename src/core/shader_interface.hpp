@@ -66,6 +66,9 @@ inline constexpr UniformField kUniformFields[] = {
     {"roughness", "f32", offsetof(DrawUniforms, roughness)},
     {"material", "vec4<f32>", offsetof(DrawUniforms, material)},
     {"irradiance", "array<vec4<f32>, 9>", offsetof(DrawUniforms, irradiance)},
+    {"room_min", "vec4<f32>", offsetof(DrawUniforms, room_min)},
+    {"room_max", "vec4<f32>", offsetof(DrawUniforms, room_max)},
+    {"probe", "vec4<f32>", offsetof(DrawUniforms, probe)},
 };
 
 // A GLSL uniform that the GL renderer (src/gl/renderer.cpp) sets, as the shader declares it.
@@ -81,7 +84,7 @@ inline constexpr GlslUniform kEnvmapVertUniforms[] = {
 };
 // envmap.frag's (u_glossy and u_glossy_lod under GLOSSY, u_ior and u_fresnel in MODE_GLASS only,
 // u_dfg in MODE_DFG, the other three of part 6 in MODE_LIT; u_tonemap, u_exposure, u_decode_srgb
-// and u_debug_view are constants under PLAIN).
+// and u_debug_view are constants under PLAIN; the room's three under ROOM).
 inline constexpr GlslUniform kEnvmapFragUniforms[] = {
     {"u_cube_map", "samplerCube"}, {"u_normal_map", "sampler2D"}, {"u_eye", "vec3"},
     {"u_glossy", "samplerCube"},   {"u_glossy_lod", "float"},     {"u_ior", "vec3"},
@@ -89,6 +92,7 @@ inline constexpr GlslUniform kEnvmapFragUniforms[] = {
     {"u_metallic", "float"},       {"u_lighting", "int"},
     {"u_tonemap", "int"},          {"u_exposure", "float"},       {"u_decode_srgb", "bool"},
     {"u_debug_view", "int"},
+    {"u_room_min", "vec3"},        {"u_room_max", "vec3"},        {"u_probe", "vec3"},
 };
 // prefilter.frag's.
 inline constexpr GlslUniform kPrefilterUniforms[] = {
@@ -112,7 +116,7 @@ inline constexpr const char* kPrefilterHelpers[] = {"hammersley"};
 // The functions that envmap.frag and envmap.wgsl both define, by the same name.
 inline constexpr const char* kSharedHelpers[] = {
     "rotate_to_normal", "spherical_uv", "cube_face", "seen", "environment", "tone_map", "through_ball", "schlick",
-    "dfg_coordinates", "irradiance_sh", "shade_lit",
+    "dfg_coordinates", "irradiance_sh", "shade_lit", "toward", "exit_point",
 };
 
 }  // namespace envmap

@@ -82,8 +82,8 @@ glm::mat4 face_matrix(int face) {
 }
 
 
-std::string mode_label(int mode, bool glossy) {
-    return std::string(" (MODE ") + char('0' + mode) + (glossy ? ", GLOSSY 1)" : ")");
+std::string mode_label(int mode, bool glossy, bool room = false) {
+    return std::string(" (MODE ") + char('0' + mode) + (glossy ? ", GLOSSY 1" : "") + (room ? ", ROOM 1)" : ")");
 }
 
 #if defined(__EMSCRIPTEN__)
@@ -100,15 +100,16 @@ std::string missing_uniform(const std::string& label, const char* name) {
 
 }  // namespace
 
-void Renderer::start_mode(Programs& programs, GlslDialect dialect, Mode mode, bool glossy, bool plain) {
-    const int index = program_index(mode, glossy, plain);
+void Renderer::start_mode(Programs& programs, GlslDialect dialect, Mode mode, bool glossy, bool plain, bool room) {
+    const int index = program_index(mode, glossy, plain, room);
     PendingProgram& pending = programs.pending[index];
     if (programs.modes[index].program || !programs.failures[index].empty() || pending.program) return;
     std::string defines = std::string("#define MODE ") + char('0' + mode) + '\n';
     if (glossy) defines += "#define GLOSSY 1\n";
     if (plain) defines += "#define PLAIN 1\n";
+    if (room) defines += "#define ROOM 1\n";
     // The file's path in messages says which program it was: "shaders/envmap.frag (MODE 4): ...".
-    pending.path = programs.sources.fragment.path + mode_label(mode, glossy);
+    pending.path = programs.sources.fragment.path + mode_label(mode, glossy, room);
     pending.fragment = start_compile(GL_FRAGMENT_SHADER, {pending.path, programs.sources.fragment.text}, dialect, defines);
     pending.program = start_link(mode == kModeLit ? lit_vertex(programs, dialect) : programs.vertex, pending.fragment);
 }
@@ -125,11 +126,11 @@ void Renderer::start_mode(Programs& programs, GlslDialect dialect, Mode mode, bo
     return check_compiled(programs.lit_vertex, GL_VERTEX_SHADER, programs.sources.vertex.path + mode_label(kModeLit, false));
 }
 
-Status Renderer::build_mode(Programs& programs, GlslDialect dialect, Mode mode, bool glossy, bool plain) {
-    const int index = program_index(mode, glossy, plain);
+Status Renderer::build_mode(Programs& programs, GlslDialect dialect, Mode mode, bool glossy, bool plain, bool room) {
+    const int index = program_index(mode, glossy, plain, room);
     if (programs.modes[index].program) return Ok{};
     if (!programs.failures[index].empty()) return Error{programs.failures[index]};
-    start_mode(programs, dialect, mode, glossy, plain);
+    start_mode(programs, dialect, mode, glossy, plain, room);
     PendingProgram pending = std::move(programs.pending[index]);
     programs.pending[index] = {};
     Status built = check_compiled(pending.fragment, GL_FRAGMENT_SHADER, pending.path);
@@ -148,7 +149,7 @@ Status Renderer::build_mode(Programs& programs, GlslDialect dialect, Mode mode, 
     const GLuint id = p.program.id();
     UniformLookup find{id, kCheckUniforms && programs.sources.own_files};
     p.matrices.locate(find, mode == kModeBackground);
-    p.eye = find("u_eye", !quad && mode != kModeNormal);
+    p.eye = find("u_eye", (!quad || room) && mode != kModeNormal && mode != kModeDfg);
     p.glossy_lod = find("u_glossy_lod", glossy);
     p.ior = find("u_ior", glass);
     p.fresnel = find("u_fresnel", glass);
@@ -157,6 +158,7 @@ Status Renderer::build_mode(Programs& programs, GlslDialect dialect, Mode mode, 
     p.decode_srgb = find("u_decode_srgb", shown);
     p.view = find("u_debug_view", shown);
     if (lit) locate_lighting(p, find);
+    if (room) locate_room(p, find);
     glUseProgram(id);
     glUniform1i(find("u_cube_map", !glossy && !dfg), 0);
     glUniform1i(find("u_normal_map", mode == kModeBumpMirror), 1);
@@ -176,6 +178,18 @@ Status Renderer::build_mode(Programs& programs, GlslDialect dialect, Mode mode, 
     p.metallic = find("u_metallic");
     p.roughness = find("u_roughness");
     p.lighting = find("u_lighting");
+}
+
+[[gnu::noinline]] void Renderer::locate_room(ModeProgram& p, UniformLookup& find) {
+    p.room_min = find("u_room_min");
+    p.room_max = find("u_room_max");
+    p.probe = find("u_probe");
+}
+
+[[gnu::noinline]] void Renderer::set_room_uniforms(const ModeProgram& program, const DrawUniforms& u) {
+    glUniform3fv(program.room_min, 1, glm::value_ptr(u.room_min));  // xyz
+    glUniform3fv(program.room_max, 1, glm::value_ptr(u.room_max));
+    glUniform3fv(program.probe, 1, glm::value_ptr(u.probe));
 }
 
 [[gnu::noinline]] void Renderer::set_lighting_uniforms(const ModeProgram& program, const DrawUniforms& u) {
@@ -248,7 +262,7 @@ void Renderer::start_for(Programs& programs, const DrawDescription& description)
     for (int i = 0; i < description.draw_count; ++i) {
         const DrawCall& call = description.draws[i];
         for (int glossy = 0; glossy <= call.glossy; ++glossy)
-            start_mode(programs, dialect_, static_cast<Mode>(call.mode), glossy, call.plain);
+            start_mode(programs, dialect_, static_cast<Mode>(call.mode), glossy, call.plain, call.room);
     }
 }
 
@@ -260,7 +274,7 @@ Status Renderer::build_for(Programs& programs, const DrawDescription& descriptio
     for (int i = 0; i < description.draw_count; ++i) {
         const DrawCall& call = description.draws[i];
         for (int glossy = 0; glossy <= call.glossy; ++glossy) {
-            Status built = build_mode(programs, dialect_, static_cast<Mode>(call.mode), glossy, call.plain);
+            Status built = build_mode(programs, dialect_, static_cast<Mode>(call.mode), glossy, call.plain, call.room);
             if (glossy && built) built = build_prefilter(programs, dialect_);
             if (first && !built) first = built;
         }
@@ -597,9 +611,10 @@ void Renderer::draw(const DrawDescription& description) {
         const DrawCall& call = description.draws[i];
         const Mode mode = static_cast<Mode>(call.mode);
         // Glossy where the prefiltered map is there; else the exact lookups.
-        const ModeProgram& glossy_program = programs_.modes[program_index(mode, true, call.plain)];
+        const ModeProgram& glossy_program = programs_.modes[program_index(mode, true, call.plain, call.room)];
         const bool glossy = call.glossy && glossy_state_.built && glossy_program.program;
-        const ModeProgram& program = glossy ? glossy_program : programs_.modes[program_index(mode, false, call.plain)];
+        const ModeProgram& program =
+            glossy ? glossy_program : programs_.modes[program_index(mode, false, call.plain, call.room)];
         if (!program.program) continue;
         glUseProgram(program.program.id());
         // The quad's corners are in clip space already: M_tex turns them into directions.
@@ -617,6 +632,7 @@ void Renderer::draw(const DrawDescription& description) {
             glUniform1f(program.fresnel, u.ior.w);
         }
         if (mode == kModeLit) set_lighting_uniforms(program, u);
+        if (call.room) set_room_uniforms(program, u);
         if (quad) {
             glBindVertexArray(quad_vao_.id());
             glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);

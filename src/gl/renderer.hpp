@@ -118,11 +118,12 @@ private:
         kModeDfg = int(LookupMode::Dfg),
         kModeCount
     };
-    // One program per MODE, a second, GLOSSY, one for the reflecting spheres (parts 3-6), and each
-    // of those again as PLAIN (shaded and shown as stored, the tone map and view folded away).
-    static constexpr int kProgramCount = 4 * kModeCount;
-    static constexpr int program_index(Mode mode, bool glossy, bool plain = false) {
-        return mode + (glossy ? kModeCount : 0) + (plain ? 2 * kModeCount : 0);
+    // One program per MODE, a second, GLOSSY, one for the reflecting spheres (parts 3-6), each of
+    // those again as PLAIN (shaded and shown as stored, the tone map and view folded away), and all
+    // of them again as ROOM (box projection, for a frame with --room).
+    static constexpr int kProgramCount = 8 * kModeCount;
+    static constexpr int program_index(Mode mode, bool glossy, bool plain = false, bool room = false) {
+        return mode + (glossy ? kModeCount : 0) + (plain ? 2 * kModeCount : 0) + (room ? 4 * kModeCount : 0);
     }
     static bool has_glossy_variant(Mode mode) {
         return mode == kModeMirror || mode == kModeBumpMirror || mode == kModeGlass || mode == kModeLit;
@@ -156,6 +157,7 @@ private:
         GLint eye = -1, glossy_lod = -1, ior = -1, fresnel = -1;
         GLint tonemap = -1, exposure = -1, decode_srgb = -1, view = -1;
         GLint irradiance = -1, base_color = -1, metallic = -1, roughness = -1, lighting = -1;  // MODE_LIT's
+        GLint room_min = -1, room_max = -1, probe = -1;  // ROOM's
     };
     struct PrefilterProgram {
         Program program;
@@ -179,9 +181,13 @@ private:
         PrefilterProgram prefilter;
         std::string prefilter_failure;
     };
-    static void start_mode(Programs& programs, GlslDialect dialect, Mode mode, bool glossy, bool plain = false);
-    static Status build_mode(Programs& programs, GlslDialect dialect, Mode mode, bool glossy, bool plain = false);
+    static void start_mode(Programs& programs, GlslDialect dialect, Mode mode, bool glossy, bool plain = false,
+                           bool room = false);
+    static Status build_mode(Programs& programs, GlslDialect dialect, Mode mode, bool glossy, bool plain = false,
+                             bool room = false);
     static const Shader& lit_vertex(Programs& programs, GlslDialect dialect);
+    static void locate_room(ModeProgram& p, UniformLookup& find);
+    static void set_room_uniforms(const ModeProgram& program, const DrawUniforms& u);
     static Status check_lit_vertex(const Programs& programs);
     static Status build_prefilter(Programs& programs, GlslDialect dialect);
     // The programs that the description draws with (and the prefilter, if a draw is glossy).

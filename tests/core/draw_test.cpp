@@ -302,7 +302,7 @@ TEST(DescribeDraw, PartSixLightsInLinearValues) {
 }
 
 TEST(DescribeDraw, ByteLayoutOfTheUniforms) {
-    EXPECT_EQ(sizeof(DrawUniforms), 432u);
+    EXPECT_EQ(sizeof(DrawUniforms), 480u);
     EXPECT_EQ(offsetof(DrawUniforms, view), 0u);
     EXPECT_EQ(offsetof(DrawUniforms, projection), 64u);
     EXPECT_EQ(offsetof(DrawUniforms, texture_matrix), 128u);
@@ -319,10 +319,13 @@ TEST(DescribeDraw, ByteLayoutOfTheUniforms) {
     EXPECT_EQ(offsetof(DrawUniforms, roughness), 268u);
     EXPECT_EQ(offsetof(DrawUniforms, material), 272u);
     EXPECT_EQ(offsetof(DrawUniforms, irradiance), 288u);  // 9 x 16 bytes: WGSL's array<vec4<f32>, 9>
+    EXPECT_EQ(offsetof(DrawUniforms, room_min), 432u);
+    EXPECT_EQ(offsetof(DrawUniforms, room_max), 448u);
+    EXPECT_EQ(offsetof(DrawUniforms, probe), 464u);
 }
 
 TEST(DescribeDraw, ByteLayoutOfTheDescription) {
-    EXPECT_EQ(sizeof(DrawDescription), 496u);
+    EXPECT_EQ(sizeof(DrawDescription), 552u);
     EXPECT_EQ(offsetof(DrawDescription, width), 0u);
     EXPECT_EQ(offsetof(DrawDescription, height), 4u);
     EXPECT_EQ(offsetof(DrawDescription, subdivisions), 8u);
@@ -330,17 +333,18 @@ TEST(DescribeDraw, ByteLayoutOfTheDescription) {
     EXPECT_EQ(offsetof(DrawDescription, draw_count), 16u);
     EXPECT_EQ(offsetof(DrawDescription, roughness), 20u);
     EXPECT_EQ(offsetof(DrawDescription, draws), 32u);
-    EXPECT_EQ(sizeof(DrawCall), 16u);
+    EXPECT_EQ(sizeof(DrawCall), 20u);
     EXPECT_EQ(offsetof(DrawCall, mode), 0u);
     EXPECT_EQ(offsetof(DrawCall, plain), 4u);
     EXPECT_EQ(offsetof(DrawCall, glossy), 8u);
     EXPECT_EQ(offsetof(DrawCall, textures), 12u);
-    EXPECT_EQ(offsetof(DrawDescription, uniforms), 64u);
+    EXPECT_EQ(offsetof(DrawCall, room), 16u);
+    EXPECT_EQ(offsetof(DrawDescription, uniforms), 72u);
     // Column-major matrices, as WGSL's mat4x4<f32>: element [c][r] at 4 * (4c + r) bytes.
     DrawDescription d;
     d.uniforms.projection[3][2] = 42.0f;
     float copied = 0.0f;
-    std::memcpy(&copied, reinterpret_cast<const unsigned char*>(&d) + 64 + 64 + 4 * (4 * 3 + 2), sizeof copied);
+    std::memcpy(&copied, reinterpret_cast<const unsigned char*>(&d) + 72 + 64 + 4 * (4 * 3 + 2), sizeof copied);
     EXPECT_EQ(copied, 42.0f);
 }
 

@@ -387,6 +387,8 @@ TEST(ApplySceneOption, BadValuesNameTheOptionAndTheValue) {
         {"--subdivisions", "-1"}, {"--subdivisions", "2.5"}, {"--eye", "nan,0,0"},
         {"--base-color", "1,1"}, {"--base-color", "1,1.5,0"}, {"--base-color", "-0.1,0,0"}, {"--metallic", "2"},
         {"--lighting", "ambient"}, {"--sh-window", "hann"}, {"--furnace", "maybe"},
+        {"--room", "1,1,1,0,0,0"}, {"--room", "-1,-1,-1,1,1"}, {"--room", "-1,-1,-1,-1,1,1"}, {"--room", "a,b,c,d,e,f"},
+        {"--probe", "1,2"},
     };
     for (const auto& [name, value] : cases) {
         SceneOptions options;
@@ -410,6 +412,32 @@ TEST(ApplySceneOption, ABadValueLeavesTheFrameAsItWas) {
     EXPECT_EQ(options.frame.camera.eye, glm::vec3(0, 0, 3));
     ASSERT_FALSE(apply(options, "--part", "7"));
     EXPECT_EQ(options.frame.part, Part::Mirror);
+}
+
+// --room: a box with each far corner above its near one; the probe, the eye and the unit sphere at
+// the origin inside it, each refused naming the options.
+TEST(ValidateScene, TheRoomHoldsTheProbeTheEyeAndTheSphere) {
+    SceneOptions options;
+    ASSERT_TRUE(apply(options, "--room", "-3,-2,-4,4,3,3.5"));
+    EXPECT_TRUE(options.frame.room.on);
+    EXPECT_EQ(options.frame.room.max, glm::vec3(4, 3, 3.5));
+    EXPECT_TRUE(validate_scene(options));
+    const std::pair<std::vector<std::pair<const char*, const char*>>, std::vector<const char*>> cases[] = {
+        {{{"--probe", "4.5,0,0"}}, {"--probe and --room", "the probe must be inside the room"}},
+        {{{"--eye", "0,0,3.75"}}, {"--eye and --room", "the eye must be inside the room"}},
+        {{{"--room", "-0.5,-2,-4,4,3,3.5"}, {"--eye", "0,0,3"}}, {"--room", "the sphere (radius 1, at the origin) must be inside"}},
+    };
+    for (const auto& [changes, words] : cases) {
+        SceneOptions changed = options;
+        for (const auto& [name, value] : changes) ASSERT_TRUE(apply(changed, name, value)) << name;
+        const Status status = validate_scene(changed);
+        ASSERT_FALSE(status) << changes[0].first;
+        for (const char* word : words) EXPECT_CONTAINS(status.error(), word);
+    }
+    ASSERT_TRUE(apply(options, "--room", "off"));
+    EXPECT_FALSE(options.frame.room.on);
+    ASSERT_TRUE(apply(options, "--probe", "9,9,9"));
+    EXPECT_TRUE(validate_scene(options)) << "without a room the probe is not used";
 }
 
 TEST(ValidateScene, RefusesCamerasWithoutAFrame) {

@@ -332,7 +332,7 @@ TEST(ShaderTwins, AReorderedOrRetypedUniformFieldIsNamed) {
     s.wgsl = drifted(s.wgsl, "    clear_colour: vec4<f32>,\n", "");
     problems = check_shaders(s);
     EXPECT_TRUE(named(problems, {"envmap.wgsl", "field 6 is exposure", "DrawUniforms's is clear_colour"})) << joined(problems);
-    EXPECT_TRUE(named(problems, {"envmap.wgsl", "no field irradiance"})) << joined(problems);
+    EXPECT_TRUE(named(problems, {"envmap.wgsl", "no field probe"})) << joined(problems);
 }
 
 TEST(ShaderTwins, AMissingHelperOrUniformOrAMovedBindingIsNamed) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <glm/geometric.hpp>
 
@@ -252,6 +253,82 @@ CubeSample sample_cube(const CubeMap& cube_map, const glm::dvec3& direction) {
     return sample;
 }
 
+glm::dvec3 room_exit(const Room& room, const glm::dvec3& p, const glm::dvec3& d) {
+    double t = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3; ++k)
+        if (d[k] != 0.0) t = std::min(t, ((d[k] > 0.0 ? double(room.max[k]) : double(room.min[k])) - p[k]) / d[k]);
+    return p + t * d;
+}
+
+glm::dvec3 room_lookup(const Frame& frame, const glm::dvec3& p, const glm::dvec3& d) {
+    if (!frame.room.on) return d;
+    return room_exit(frame.room, p, d) - glm::dvec3(frame.probe);
+}
+
+namespace {
+
+// The direction through (s, t) of face `face` (GL order): the GL spec's major-axis table inverted,
+// with sc = 2s - 1 and tc = 2t - 1.
+glm::dvec3 face_texel_direction(int face, double s, double t) {
+    const double sc = 2.0 * s - 1.0, tc = 2.0 * t - 1.0;
+    switch (face) {
+        case 0: return {1.0, -tc, -sc};
+        case 1: return {-1.0, -tc, sc};
+        case 2: return {sc, 1.0, tc};
+        case 3: return {sc, -1.0, -tc};
+        case 4: return {sc, -tc, 1.0};
+        default: return {-sc, -tc, -1.0};
+    }
+}
+
+void put_colour(Image& image, std::size_t texel, const glm::dvec3& colour) {
+    for (int c = 0; c < 3; ++c) image.rgba[texel * 4 + c] = to_byte(colour[c]);
+    image.rgba[texel * 4 + 3] = 255;
+}
+
+}  // namespace
+
+CubeMap room_cube_map(const Frame& frame, Paint paint, int size) {
+    CubeMap cube;
+    const glm::dvec3 probe(frame.probe);
+    for (int face = 0; face < kFaceCount; ++face) {
+        Image& image = cube.faces[face];
+        image = Image{size, size, std::vector<std::uint8_t>(std::size_t(size) * size * 4), {}};
+        for (int j = 0; j < size; ++j)
+            for (int i = 0; i < size; ++i)
+                put_colour(image, std::size_t(j) * size + i,
+                           paint(room_exit(frame.room, probe, face_texel_direction(face, (i + 0.5) / size, (j + 0.5) / size))));
+    }
+    return cube;
+}
+
+Picture trace_room(const Frame& frame, Paint paint) {
+    const Rays rays(frame);
+    Picture picture;
+    picture.image = Image{frame.width, frame.height, std::vector<std::uint8_t>(std::size_t(frame.width) * frame.height * 4), {}};
+    picture.mask.assign(std::size_t(frame.width) * frame.height, 0);
+    for (int y = 0; y < frame.height; ++y)
+        for (int x = 0; x < frame.width; ++x) {
+            const glm::dvec3 d = rays.direction(x + 0.5, y + 0.5);
+            const double t_hit = hit_sphere(rays.eye, d);
+            bool comparable = true;
+            for (int corner = 0; corner < 4 && comparable; ++corner)
+                comparable = (hit_sphere(rays.eye, rays.direction(x + (corner & 1), y + (corner >> 1))) > 0.0) == (t_hit > 0.0);
+            glm::dvec3 seen;
+            if (t_hit > 0.0) {
+                const glm::dvec3 n = rays.eye + t_hit * d;  // the hit point, and its normal
+                seen = paint(room_exit(frame.room, n, reflect(d, n)));
+            } else {
+                seen = paint(room_exit(frame.room, rays.eye, d));
+            }
+            const std::size_t p = std::size_t(y) * frame.width + x;
+            put_colour(picture.image, p, seen);
+            picture.mask[p] = comparable ? 1 : 0;
+        }
+    picture.low = picture.high = picture.image;
+    return picture;
+}
+
 Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_map, const Margins& margins,
                const Mistaken& mistaken) {
     const Rays rays(frame);
@@ -343,7 +420,7 @@ Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_
                     return glm::dvec3(glm::dot(rays.right, w), glm::dot(rays.up, w), -glm::dot(rays.forward, w));
                 };
                 if (sphere_only) colour = low = high = clear, shows_environment = false;
-                else look_up(mistaken.view_not_inverted ? view_rotation(view_rotation(d)) : d);
+                else look_up(room_lookup(frame, rays.eye, mistaken.view_not_inverted ? view_rotation(view_rotation(d)) : d));
             } else {
                 const glm::dvec3 n = rays.eye + t_hit * d;  // on the unit sphere: its own normal
                 // The mirror's look-up about a normal, or as a mistake has it.
@@ -358,9 +435,9 @@ Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_
                     case Part::Background:
                         look_up(n);
                         break;
-                    case Part::Mirror: look_up(mirror(n)); break;
+                    case Part::Mirror: look_up(room_lookup(frame, n, mirror(n))); break;
                     case Part::Lit: {
-                        const glm::dvec3 r = reflect(d, n);
+                        const glm::dvec3 r = room_lookup(frame, n, reflect(d, n));
                         look_up(r);  // the prefiltered radiance: at roughness 0 the environment itself
                         colour = low = high = lit_colour(frame, lit_irradiance(radiance, frame.sh_window, n), colour,
                                                          dfg_at(-glm::dot(d, n)));
@@ -377,14 +454,19 @@ Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_
                             if (counts && sample.edge_texels < margins.face_edge_texels) comparable = false;
                             return display.lookup(sample.colour);
                         };
-                        const glm::dvec3 reflected = glass_lookup(reflect(d, n), frame.fresnel);
+                        // In a room, each way out is looked up from where it leaves the ball.
+                        auto way_out = [&](double eta) {
+                            const glm::dvec3 t1 = refract(d, n, 1.0 / eta);
+                            return room_lookup(frame, n - 2.0 * glm::dot(n, t1) * t1, through_ball(d, n, eta));
+                        };
+                        const glm::dvec3 reflected = glass_lookup(room_lookup(frame, n, reflect(d, n)), frame.fresnel);
                         for (int c = 0; c < 3; ++c) {
-                            const double transmitted = glass_lookup(through_ball(d, n, etas[c]), true)[c];
+                            const double transmitted = glass_lookup(way_out(etas[c]), true)[c];
                             const double f = frame.fresnel ? schlick(etas[c], cos_theta) : 0.0;
                             colour[c] = f * reflected[c] + (1.0 - f) * transmitted;
                         }
                         low = high = colour;
-                        show_direction(through_ball(d, n, etas[1]));  // the way out, green's
+                        show_direction(way_out(etas[1]));  // the way out, green's
                         break;
                     }
                     case Part::BumpMirror: {
@@ -392,9 +474,9 @@ Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_
                         const double u = uv.x, v = uv.y;
                         const glm::dvec3 c = sample_bilinear(normal_texture, u, v, true);
                         auto bumped_direction = [&](const glm::dvec3& c_used) {
-                            if (mistaken.normal_map_not_rotated) return mirror(glm::normalize(2.0 * c_used - 1.0));
+                            if (mistaken.normal_map_not_rotated) return room_lookup(frame, n, mirror(glm::normalize(2.0 * c_used - 1.0)));
                             const glm::dvec3 tangent = mistaken.normal_map_not_decoded ? c_used : 2.0 * c_used - 1.0;
-                            return mirror(glm::normalize(rotate_to_normal(n, tangent)));
+                            return room_lookup(frame, n, mirror(glm::normalize(rotate_to_normal(n, tangent))));
                         };
                         if (std::abs(n.z) < margins.frame_flip_z) comparable = view_ok = false;
                         look_up(bumped_direction(c));

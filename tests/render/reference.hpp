@@ -158,6 +158,27 @@ private:
 // decodes its prefiltered lookup).
 Picture render_glossy_mirror(const Frame& frame, const GgxIntegral& integral, int stride);
 
+// Near things in the mirror (issue 24): with Frame::room on, render() reads every lookup made from
+// a point as box projection has it. The ray from p (inside the box) along d leaves the room at
+// h = p + t d, t = min over the axes k with d_k != 0 of (d_k > 0 ? max_k - p_k : min_k - p_k) / d_k,
+// and the cube map, captured at the probe, is read in the direction h - probe. The points: the
+// sphere's hit point (the mirror, the bumpy mirror, part 6's specular, the glass's reflection),
+// where each of the glass's ways out leaves the ball (p2), and the eye (the background).
+glm::dvec3 room_exit(const Room& room, const glm::dvec3& p, const glm::dvec3& d);
+glm::dvec3 room_lookup(const Frame& frame, const glm::dvec3& p, const glm::dvec3& d);
+
+// A room painted by a function of position on its walls: what the ray tracer below sees.
+using Paint = glm::dvec3 (*)(const glm::dvec3& point);
+// The room's cube map, rendered from the frame's probe: 8-bit faces of `size` texels a side in GL's
+// order and orientation, each texel paint(h) (0..1, stored as is) at the point h that the ray from
+// the probe through its centre meets.
+CubeMap room_cube_map(const Frame& frame, Paint paint, int size);
+// The mirror of part 3 in the room, ray traced: a pixel that hits the unit sphere shows paint() where
+// the reflected ray from the hit point meets the walls, one that misses where the eye ray meets
+// them; no cube map. Shown as stored (the frame's tone map is not applied). The mask leaves out the
+// silhouette, as render()'s.
+Picture trace_room(const Frame& frame, Paint paint);
+
 // One cube-map lookup as the GL spec describes it, with clamp-to-edge inside the chosen face.
 struct CubeSample {
     glm::dvec3 colour;       // 0..1 (8-bit faces, as stored), or linear radiance (HDR faces)
