@@ -135,14 +135,6 @@ vec3 seen(vec3 value, vec3 direction) {
     return mix(value/12.92, pow((value + 0.055)/1.055, vec3(2.4)), step(0.04045, value));
 }
 
-// The colour the sphere sees in a direction: the environment, or with roughness its GGX-blurred copy.
-vec3 environment(vec3 direction) {
-#if GLOSSY
-    return seen(textureLod(u_glossy, direction, u_glossy_lod).rgb, direction);
-#else
-    return seen(texture(u_cube_map, direction).rgb, direction);
-#endif
-}
 
 // The direction in which a lookup from the point p along d reads the cube map. A cube map at
 // infinity: d itself. In a box room (ROOM), the ray leaves the box at h = p + t d, t the nearest of
@@ -157,6 +149,20 @@ vec3 toward(vec3 p, vec3 d) {
     return d;
 #endif
 }
+
+// The colour seen from the point p in a direction: the environment, or with roughness its
+// GGX-blurred copy; in a box room, where the ray meets the walls.
+vec3 environment_from(vec3 p, vec3 direction) {
+    vec3 d = toward(p, direction);
+#if GLOSSY
+    return seen(textureLod(u_glossy, d, u_glossy_lod).rgb, d);
+#else
+    return seen(texture(u_cube_map, d).rgb, d);
+#endif
+}
+
+// The colour the sphere sees in a direction, from its surface point.
+vec3 environment(vec3 direction) { return environment_from(v_position, direction); }
 
 // Linear radiance to the screen: exposure, the tone map, then the sRGB encoding.
 vec3 tone_map(vec3 radiance) {
@@ -231,12 +237,12 @@ void main() {
     // end of part 1
 #elif MODE == MODE_BACKGROUND
     // part 2: the background quad, looked up with M_tex p
-    vec3 d = toward(u_eye, v_direction);  // in a room, from the eye
+    vec3 d = toward(u_eye, v_direction);  // the direction itself; in a room, from the eye
     vec3 colour = seen(texture(u_cube_map, d).rgb, d);
     // end of part 2
 #elif MODE == MODE_MIRROR
     // part 3: the mirror, looked up with the reflected eye ray
-    vec3 colour = environment(toward(v_position, reflect(v_position - u_eye, normalize(v_normal))));
+    vec3 colour = environment(reflect(v_position - u_eye, normalize(v_normal)));
     // end of part 3
 #elif MODE == MODE_BUMP_MIRROR
     // part 4: the bumpy mirror, its normal from the normal map
@@ -244,19 +250,19 @@ void main() {
     vec2 uv = spherical_uv(n);
     vec3 n_tangent = 2.0*texture(u_normal_map, uv).rgb - 1.0;
     // 8-bit texels are not quite unit length; reflect() needs a unit normal.
-    vec3 colour = environment(toward(v_position, reflect(v_position - u_eye, normalize(rotate_to_normal(n, n_tangent)))));
+    vec3 colour = environment(reflect(v_position - u_eye, normalize(rotate_to_normal(n, n_tangent))));
     if (u_debug_view == VIEW_UV) colour = vec3(fract(uv), 0.0);  // u repeats, as the normal map does
     // end of part 4
 #elif MODE == MODE_GLASS
     // part 5: the glass ball, reflected and refracted
     vec3 n = normalize(v_normal);
     vec3 i = normalize(v_position - u_eye);
-    vec3 reflected = environment(toward(v_position, reflect(i, n)));
+    vec3 reflected = environment(reflect(i, n));
     // Each channel goes its own way through the ball (dispersion): red with eta - S, blue with eta + S.
     // In a room, each way out is looked up from where it leaves the ball.
-    vec3 transmitted = vec3(environment(toward(exit_point(i, n, u_ior.r), through_ball(i, n, u_ior.r))).r,
-                            environment(toward(exit_point(i, n, u_ior.g), through_ball(i, n, u_ior.g))).g,
-                            environment(toward(exit_point(i, n, u_ior.b), through_ball(i, n, u_ior.b))).b);
+    vec3 transmitted = vec3(environment_from(exit_point(i, n, u_ior.r), through_ball(i, n, u_ior.r)).r,
+                            environment_from(exit_point(i, n, u_ior.g), through_ball(i, n, u_ior.g)).g,
+                            environment_from(exit_point(i, n, u_ior.b), through_ball(i, n, u_ior.b)).b);
     float cos_theta = clamp(-dot(i, n), 0.0, 1.0);
     vec3 fresnel = u_fresnel*vec3(schlick(u_ior.r, cos_theta), schlick(u_ior.g, cos_theta),
                                   schlick(u_ior.b, cos_theta));
@@ -266,7 +272,7 @@ void main() {
     // end of part 5
 #elif MODE == MODE_LIT
     // part 6: the ball lit by the environment: diffuse from the irradiance, specular by the split sum
-    vec3 prefiltered = environment(toward(v_position, reflect(v_position - u_eye, normalize(v_normal))));
+    vec3 prefiltered = environment(reflect(v_position - u_eye, normalize(v_normal)));
     vec3 colour = u_debug_view == VIEW_SHADED ? shade_lit(v_irradiance, prefiltered, v_dfg) : prefiltered;
     // end of part 6
 #elif MODE == MODE_DFG

@@ -149,13 +149,6 @@ fn seen(value: vec3<f32>, direction: vec3<f32>) -> vec3<f32> {
     return select(value / 12.92, pow((value + 0.055) / 1.055, vec3<f32>(2.4)), value >= vec3<f32>(0.04045));
 }
 
-// The colour the sphere sees in a direction: the environment, or with roughness its GGX-blurred
-// copy. The environment is sampled at level 0 or, with mipmaps, at the level the footprint asks
-// for: the sampler decides (web/webgpu.js).
-fn environment(direction: vec3<f32>) -> vec3<f32> {
-    if (GLOSSY) { return seen(textureSampleLevel(glossy_map, glossy_sampler, direction, u.glossy_lod).rgb, direction); }
-    return seen(textureSample(cube_map, cube_sampler, direction).rgb, direction);
-}
 
 // The direction in which a lookup from the point p along d reads the cube map. A cube map at
 // infinity: d itself. In a box room (ROOM), the ray leaves the box at h = p + t d, t the nearest of
@@ -167,6 +160,21 @@ fn toward(p: vec3<f32>, d: vec3<f32>) -> vec3<f32> {
     let far = max((u.room_min.xyz - p) * inverse, (u.room_max.xyz - p) * inverse);
     return p + min(min(far.x, far.y), far.z) * d - u.probe.xyz;
 }
+
+// The colour seen from the point p in a direction: the environment, or with roughness its
+// GGX-blurred copy; in a box room, where the ray meets the walls. The environment is sampled at
+// level 0 or, with mipmaps, at the level the footprint asks for: the sampler decides (web/webgpu.js).
+fn environment_from(p: vec3<f32>, direction: vec3<f32>) -> vec3<f32> {
+    let d = toward(p, direction);
+    if (GLOSSY) { return seen(textureSampleLevel(glossy_map, glossy_sampler, d, u.glossy_lod).rgb, d); }
+    return seen(textureSample(cube_map, cube_sampler, d).rgb, d);
+}
+
+// The fragment's world-space position, set first thing in fragment_main (GLSL's v_position).
+var<private> surface_point: vec3<f32>;
+
+// The colour the sphere sees in a direction, from its surface point.
+fn environment(direction: vec3<f32>) -> vec3<f32> { return environment_from(surface_point, direction); }
 
 // Linear radiance to the screen: exposure, the tone map, then the sRGB encoding.
 fn tone_map(radiance: vec3<f32>) -> vec3<f32> {
@@ -244,6 +252,7 @@ fn shade_lit(e: vec3<f32>, prefiltered: vec3<f32>, dfg: vec2<f32>) -> vec3<f32> 
 
 @fragment
 fn fragment_main(in: Varyings) -> @location(0) vec4<f32> {
+    surface_point = in.position;
     var colour: vec3<f32>;
     if (MODE == MODE_NORMAL) {
         // part 1: the sphere looked up with its world-space normal
@@ -251,12 +260,12 @@ fn fragment_main(in: Varyings) -> @location(0) vec4<f32> {
         // end of part 1
     } else if (MODE == MODE_BACKGROUND) {
         // part 2: the background quad, looked up with M_tex p
-        let d = toward(u.eye.xyz, in.direction);  // in a room, from the eye
+        let d = toward(u.eye.xyz, in.direction);  // the direction itself; in a room, from the eye
         colour = seen(textureSample(cube_map, cube_sampler, d).rgb, d);
         // end of part 2
     } else if (MODE == MODE_MIRROR) {
         // part 3: the mirror, looked up with the reflected eye ray
-        colour = environment(toward(in.position, reflect(in.position - u.eye.xyz, normalize(in.normal))));
+        colour = environment(reflect(in.position - u.eye.xyz, normalize(in.normal)));
         // end of part 3
     } else if (MODE == MODE_BUMP_MIRROR) {
         // part 4: the bumpy mirror, its normal from the normal map
@@ -264,12 +273,12 @@ fn fragment_main(in: Varyings) -> @location(0) vec4<f32> {
         let uv = spherical_uv(n);
         let n_tangent = 2.0 * textureSample(normal_map, normal_sampler, uv).rgb - 1.0;
         // 8-bit texels are not quite unit length; reflect() needs a unit normal.
-        colour = environment(toward(in.position, reflect(in.position - u.eye.xyz, normalize(rotate_to_normal(n, n_tangent)))));
+        colour = environment(reflect(in.position - u.eye.xyz, normalize(rotate_to_normal(n, n_tangent))));
         if (debug_view() == VIEW_UV) { colour = vec3<f32>(fract(uv), 0.0); }  // u repeats, as the normal map does
         // end of part 4
     } else if (MODE == MODE_LIT) {
         // part 6: the ball lit by the environment: diffuse from the irradiance, specular by the split sum
-        let prefiltered = environment(toward(in.position, reflect(in.position - u.eye.xyz, normalize(in.normal))));
+        let prefiltered = environment(reflect(in.position - u.eye.xyz, normalize(in.normal)));
         colour = select(prefiltered, shade_lit(in.irradiance, prefiltered, in.dfg), debug_view() == VIEW_SHADED);
         // end of part 6
     } else if (MODE == MODE_DFG) {
@@ -281,12 +290,12 @@ fn fragment_main(in: Varyings) -> @location(0) vec4<f32> {
         // part 5: the glass ball, reflected and refracted
         let n = normalize(in.normal);
         let i = normalize(in.position - u.eye.xyz);
-        let reflected = environment(toward(in.position, reflect(i, n)));
+        let reflected = environment(reflect(i, n));
         // Each channel goes its own way through the ball (dispersion): red with eta - S, blue with eta + S.
         // In a room, each way out is looked up from where it leaves the ball.
-        let transmitted = vec3<f32>(environment(toward(exit_point(i, n, u.ior.x), through_ball(i, n, u.ior.x))).r,
-                                    environment(toward(exit_point(i, n, u.ior.y), through_ball(i, n, u.ior.y))).g,
-                                    environment(toward(exit_point(i, n, u.ior.z), through_ball(i, n, u.ior.z))).b);
+        let transmitted = vec3<f32>(environment_from(exit_point(i, n, u.ior.x), through_ball(i, n, u.ior.x)).r,
+                                    environment_from(exit_point(i, n, u.ior.y), through_ball(i, n, u.ior.y)).g,
+                                    environment_from(exit_point(i, n, u.ior.z), through_ball(i, n, u.ior.z)).b);
         let cos_theta = clamp(-dot(i, n), 0.0, 1.0);
         let fresnel = u.ior.w * vec3<f32>(schlick(u.ior.x, cos_theta), schlick(u.ior.y, cos_theta),
                                           schlick(u.ior.z, cos_theta));

@@ -64,7 +64,8 @@ set_target_properties(envmap-render envmap PROPERTIES RUNTIME_OUTPUT_DIRECTORY $
 set(data_files)
 file(GLOB_RECURSE data_sources CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag
-  ${PROJECT_SOURCE_DIR}/textures/*.png ${PROJECT_SOURCE_DIR}/textures/*.jpg ${PROJECT_SOURCE_DIR}/textures/*.hdr)
+  ${PROJECT_SOURCE_DIR}/textures/*.png ${PROJECT_SOURCE_DIR}/textures/*.jpg ${PROJECT_SOURCE_DIR}/textures/*.hdr
+  ${PROJECT_SOURCE_DIR}/textures/*.txt)
 foreach(file ${data_sources})
   set(built ${PROJECT_BINARY_DIR}/share/envmap/${file})
   add_custom_command(OUTPUT ${built}

@@ -1,6 +1,6 @@
 # Tools that make the project's default textures (textures/) and check that they are reproducible.
 #
-#   envmap-make-textures OUTDIR        writes sky/*.jpg, debug/*.png, normalmap.png and sunsky.hdr under OUTDIR
+#   envmap-make-textures OUTDIR        writes sky/*.jpg, debug/*.png, room/*.jpg + room.txt, normalmap.png and sunsky.hdr under OUTDIR
 #   envmap-compare-textures GEN REF    compares two such trees (PNG byte for byte, JPEG within 2 per channel,
 #                                      .hdr decoded, within 2/128 of each pixel's brightest channel)
 #
@@ -15,6 +15,7 @@ add_executable(envmap-make-textures
   textures/debug_faces.cpp
   textures/noise.cpp
   textures/normal_map.cpp
+  textures/room.cpp
   textures/sky.cpp
   textures/sun_sky.cpp)
 target_link_libraries(envmap-make-textures PRIVATE envmap_files glm::glm Threads::Threads envmap_warnings)

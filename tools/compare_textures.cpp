@@ -2,7 +2,7 @@
 //
 //   envmap-compare-textures GENERATED_DIR COMMITTED_DIR
 //
-// For every file under GENERATED_DIR (recursively) ending in .png, .jpg, .jpeg or .hdr, the file of
+// For every file under GENERATED_DIR (recursively) ending in .png, .jpg, .jpeg, .hdr or .txt, the file of
 // the same relative path under COMMITTED_DIR must exist and decode to the same size and pixels. A
 // PNG must be the same file byte for byte (so that its colour type and encoding are checked too); a
 // JPEG need only decode to channels within 2 of the committed ones (so that small libm differences
@@ -11,7 +11,8 @@
 // pixels' brightest channels, i.e. two steps of the mantissa that RGBE shares among a pixel's
 // channels (a last-bit libm difference that crosses a rounding boundary moves one step, or the
 // exponent with a mantissa from 255 to 128, which is the same value). Where the two files are the
-// same byte for byte, as they are where they were made, the line says so.
+// same byte for byte, as they are where they were made, the line says so. A .txt (a room's options)
+// must be the same byte for byte.
 // Exit status 0 when everything matches, 1 on any mismatch, 2 on bad usage.
 
 #include <algorithm>
@@ -114,7 +115,7 @@ int main(int argc, char** argv) {
     for (fs::recursive_directory_iterator it(generated, ec), end; !ec && it != end; it.increment(ec)) {
         if (!it->is_regular_file()) continue;
         const std::string e = lower_extension(it->path());
-        if (e == ".png" || e == ".jpg" || e == ".jpeg" || e == ".hdr")
+        if (e == ".png" || e == ".jpg" || e == ".jpeg" || e == ".hdr" || e == ".txt")
             files.push_back(fs::relative(it->path(), generated));
     }
     if (ec) {
@@ -135,6 +136,15 @@ int main(int argc, char** argv) {
         const bool jpeg = extension == ".jpg" || extension == ".jpeg";
         const int limit = jpeg ? 2 : 0;
         const std::string name = rel.generic_string();
+        if (extension == ".txt") {  // a room's options (room/room.txt): byte for byte
+            const envmap::Result<std::string> ta = envmap::read_file((generated / rel).string()),
+                                              tb = envmap::read_file((committed / rel).string());
+            if (!ta || !tb || *ta != *tb) {
+                std::printf("FAIL %-16s %s\n", name.c_str(), !ta ? ta.error().c_str() : !tb ? tb.error().c_str() : "differs");
+                ++failures;
+            }
+            continue;
+        }
         const Decoded a = decode(generated / rel);
         const Decoded b = decode(committed / rel);
         if (!a.error.empty() || !b.error.empty()) {

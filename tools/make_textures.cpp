@@ -6,6 +6,9 @@
 //   OUTDIR/sky/{posx,negx,posy,negy,posz,negz}.jpg    512x512 JPEG: a sunny lake-and-mountains panorama
 //   OUTDIR/debug/{posx,negx,posy,negy,posz,negz}.png  256x256 PNG: coloured, gridded, labelled faces
 //   OUTDIR/normalmap.png                               512x256 PNG: tangent-space normals, hammered metal
+//   OUTDIR/room/{posx,...,negz}.jpg, room.txt           512x512 JPEG: a box room (tiles, a window, a door) seen
+//                                                      from its probe, and the room's corners and probe as
+//                                                      the options --room and --probe (core/environment_file)
 //   OUTDIR/sunsky.hdr                                  1024x512 run-length Radiance .hdr: the HDR showcase,
 //                                                      an equirectangular panorama of a sunny sky whose sun
 //                                                      (radiance ~3000) saturates at EV 0 and is a disc at -8
@@ -90,7 +93,8 @@ int main(int argc, char** argv) {
     if (argc != 2) {
         std::fprintf(stderr,
                      "usage: envmap-make-textures OUTDIR\n"
-                     "  writes OUTDIR/sky/*.jpg, OUTDIR/debug/*.png, OUTDIR/normalmap.png and OUTDIR/sunsky.hdr\n");
+                     "  writes OUTDIR/sky/*.jpg, OUTDIR/debug/*.png, OUTDIR/room/*.jpg and room.txt, OUTDIR/normalmap.png\n"
+                     "  and OUTDIR/sunsky.hdr\n");
         return 2;
     }
     const fs::path out = argv[1];
@@ -101,6 +105,21 @@ int main(int argc, char** argv) {
     const std::array<Image, 6> sky = textures::sky_faces(kSkyFaceSize);
     for (int face = 0; face < 6; ++face)
         if (!write_jpeg(out / "sky" / face_file(face, ".jpg"), sky[face])) return 1;
+    if (!ensure_dir(out / "room")) return 1;
+    const std::array<Image, 6> room = textures::room_faces(kSkyFaceSize);
+    for (int face = 0; face < 6; ++face)
+        if (!write_jpeg(out / "room" / face_file(face, ".jpg"), room[face])) return 1;
+    const auto numbers = [](textures::dvec3 v) {
+        char text[64];
+        std::snprintf(text, sizeof text, "%g,%g,%g", v.x, v.y, v.z);
+        return std::string(text);
+    };
+    const std::string options = "--room=" + numbers(textures::kRoomMin) + "," + numbers(textures::kRoomMax) +
+                                " --probe=" + numbers(textures::kRoomProbe) + "\n";
+    if (const envmap::Status written = envmap::write_file((out / "room" / "room.txt").string(), options); !written) {
+        std::fprintf(stderr, "envmap-make-textures: %s\n", written.error().c_str());
+        return 1;
+    }
     const std::vector<float> sunSky = textures::sun_sky_panorama(kSunSkyWidth, kSunSkyHeight);
     if (!write_bytes(out / "sunsky.hdr", kSunSkyWidth, kSunSkyHeight,
                      envmap::encode_hdr(kSunSkyWidth, kSunSkyHeight, sunSky, true)))

@@ -297,7 +297,7 @@ async function addPartSix() {
   template.innerHTML = await response.text();
   const place = {parts: (e) => document.querySelector('fieldset.parts').append(e),
                  material: (e) => $('surface-note').before(...e.children),
-                 course: (e) => $('part5').after(e)};
+                 course: (e) => $('part5').after(e), near: (e) => $('part6').after(e)};
   for (const element of [...template.content.querySelectorAll('[data-into]')]) place[element.dataset.into](element);
 }
 function setSubdivisions(level) {
@@ -462,6 +462,17 @@ function wireControls() {
   lesson('show-furnace', {furnace: 'on', 'base-color': '1,1,1', lighting: 'both', tonemap: 'clamp', exposure: 0});
   lesson('show-grid', {grid: 'on', furnace: 'off', lighting: 'both'});
   lesson('show-ringing', {furnace: 'off', 'base-color': '1,1,1', metallic: 0, lighting: 'diffuse'}, 'textures/sunsky.hdr');
+  // Near things: the room's mirror with box projection (the room's own room.txt), and without.
+  for (const [id, room] of [['show-room', null], ['show-room-infinite', 'off']]) {
+    $(id).addEventListener('click', async () => {
+      setPart(3);
+      $('cubemap').value = page.SITE.room;
+      await switchCubeMap(page.SITE.room).catch((error) => fail(error.message));
+      if (room) change('room', room);
+      showReferenceView();
+      $('viewer').scrollIntoView({behavior: 'smooth', block: 'nearest'});
+    });
+  }
   // The mipmap lesson: the mirror from far away, turning, without mipmaps, where the sky sparkles.
   $('show-sparkle').addEventListener('click', () => {
     setPart(3);
@@ -481,7 +492,9 @@ function wireControls() {
       .catch((error) => fail(error.message));
     $('viewer').scrollIntoView({behavior: 'smooth', block: 'nearest'});
   });
-  $('cubemap').addEventListener('change', (e) => e.target.value && switchCubeMap(e.target.value).catch((error) => fail(error.message)));
+  // The view line follows: a folder may bring its own room (textures/room).
+  $('cubemap').addEventListener('change', (e) => e.target.value &&
+    switchCubeMap(e.target.value).then(showReferenceView, (error) => fail(error.message)));
   // Bring your own: the pickers, and files dropped anywhere on the page (a folder only by a person:
   // a page cannot make a folder drop).
   const useChosen = (files) => files.length && useFiles(files).catch((error) => fail(error.message));
@@ -618,6 +631,7 @@ export async function start(shell) {
   page = shell;
   ({W, call, fail, offerWebGL2, environment, switchCubeMap, hooks, BACKEND, canvas} = shell);
   const cubemap = shell.cubemap, select = $('cubemap');
+  select.add(new Option('A room (box projected)', shell.SITE.room));
   if (![...select.options].some((o) => o.value === cubemap)) select.add(new Option(cubemap, cubemap));
   select.value = cubemap;
   setPart(W.envmap_part());

@@ -404,17 +404,24 @@
     body.dataset.state = 'loading';
     $('alert').hidden = true;
     try {
+      const room = roomText(folderOrFaces);  // asked for beside the faces, used the moment they are in
       if (typeof folderOrFaces === 'string' && !SITE.oneFile.test(folderOrFaces)) {
         await fetchFaces(folderOrFaces, await findLayout(folderOrFaces));
       } else {
         const faces = typeof folderOrFaces !== 'string' ? await folderOrFaces(mine) : await fetchOneFile(folderOrFaces);
         if (mine === generation && faces) useCubeMap(faces);
       }
+      if (mine === generation) await useRoom(room);
     } finally {
       if (mine === generation) switching = false;
     }
     return mine === generation;
   }
+
+  // The room of the environment coming in: SITE.room's room.txt (fetched: roomText), or none (null).
+  const roomFile = () => `${SITE.room}/room.txt`;
+  const roomText = (folder) => folder === SITE.room && fetchText(roomFile());
+  const useRoom = async (text) => check(call('envmap_folder_room', roomFile(), text ? (await text).text : ''));
 
   // Same-origin relative paths only: a folder or file under this page's own folder. No scheme, no
   // "//host", no absolute path, no backslash, nothing percent-encoded, no "?" or "#", and no ".."
@@ -566,6 +573,7 @@
       } catch {}
       // The default sky by name: its faces are known (findLayout does not look for them).
       if (folder === SITE.cubemap) SITE.layouts[0].stems.forEach((stem) => fetchEarly(`${folder}/${stem}${SITE.cubemapExtension}`));
+      if (folder === SITE.room) fetchEarly(roomFile());
       else if (folder && !SITE.oneFile.test(folder)) probe = {folder, extension: probeFirstLayout(folder)};
     }
     // The first frame compiles the shaders' stripped copies (shaders/first/: envmap.frag's with only
@@ -590,6 +598,7 @@
     if (BACKEND === 'webgl2' && W.envmap_part() !== SITE.firstPart)
       shaderTexts = Promise.all(['vert', 'frag'].map((stage) => fetchText(`shaders/first/${W.envmap_part()}/envmap.${stage}`)));
     const cubemap = given.has('cubemap') ? localPath(text(W.envmap_cubemap()), 'cubemap') : SITE.cubemap;
+    if (cubemap === SITE.room) await useRoom(roomText(cubemap));  // its room.txt: --room and --probe unless given
     const normalmap = given.has('normalmap') ? localPath(text(W.envmap_normalmap()), 'normalmap') : SITE.normalmap;
     const prefilter = gl && W.envmap_glossy() ? fetchText(SITE.prefilter) : null;
 

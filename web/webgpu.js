@@ -244,7 +244,8 @@ export function readDescription(heap, at) {
   const int = (offset) => new DataView(heap.buffer).getInt32(at + offset, true);
   const draws = Array.from({length: int(DESCRIPTION.drawCount)}, (_, i) => {
     const call = DESCRIPTION.draws + i * DRAW_CALL.bytes;
-    return {mode: int(call + DRAW_CALL.mode), plain: int(call + DRAW_CALL.plain), glossy: int(call + DRAW_CALL.glossy)};
+    return {mode: int(call + DRAW_CALL.mode), plain: int(call + DRAW_CALL.plain), glossy: int(call + DRAW_CALL.glossy),
+            room: int(call + DRAW_CALL.room)};
   });
   const uniforms = at + DESCRIPTION.uniforms;
   return {
@@ -321,24 +322,24 @@ class GpuRenderer {
   }
 
   // A program: the pipelines of a module's fragment entry point (with its own override constants,
-  // beside MODE, PLAIN and GLOSSY), one per draw kind, made the first time a frame draws it;
+  // beside MODE, PLAIN, GLOSSY and ROOM), one per draw kind, made the first time a frame draws it;
   // warm(kinds) makes some at once, asynchronously, and resolves to [] or why they cannot be made.
   program(module, path, entryPoint = 'fragment_main', constants = {}) {
     const layout = this.pipelineLayout ??= this.device.createPipelineLayout({bindGroupLayouts: [this.layout]});
-    const describe = (mode, plain, glossy) => ({
+    const describe = ({mode, plain, glossy, room}) => ({
       layout,
       vertex: {module, entryPoint: 'vertex_main', constants: {MODE: mode},
                buffers: [{arrayStride: 12, attributes: [{shaderLocation: 0, offset: 0, format: 'float32x3'}]}]},
-      fragment: {module, entryPoint, constants: {...constants, MODE: mode, PLAIN: plain, GLOSSY: glossy},
+      fragment: {module, entryPoint, constants: {...constants, MODE: mode, PLAIN: plain, GLOSSY: glossy, ROOM: room ?? 0},
                  targets: [{format: this.format}]},
       primitive: {topology: quad(mode) ? 'triangle-strip' : 'triangle-list', cullMode: 'back', frontFace: 'ccw'},
       depthStencil: {format: 'depth24plus', depthWriteEnabled: true, depthCompare: 'less'},
     });
-    const made = new Map(), key = ({mode, plain, glossy}) => mode + 8 * plain + 16 * glossy;
+    const made = new Map(), key = ({mode, plain, glossy, room}) => mode + 8 * plain + 16 * glossy + 32 * (room ?? 0);
     return {
-      pipeline: (draw) => made.get(key(draw)) ?? made.set(key(draw), this.device.createRenderPipeline(describe(draw.mode, draw.plain, draw.glossy))).get(key(draw)),
+      pipeline: (draw) => made.get(key(draw)) ?? made.set(key(draw), this.device.createRenderPipeline(describe(draw))).get(key(draw)),
       warm: (kinds) => Promise.all(kinds.map(async (draw) => {
-        if (!made.has(key(draw))) made.set(key(draw), await this.device.createRenderPipelineAsync(describe(draw.mode, draw.plain, draw.glossy)));
+        if (!made.has(key(draw))) made.set(key(draw), await this.device.createRenderPipelineAsync(describe(draw)));
       })).then(() => [], (error) => [`${path}: ${error.message}`]),
     };
   }

@@ -48,6 +48,21 @@ namespace {
 
 }  // namespace
 
+namespace {
+
+// Box projection: every lookup made from a point (part 1's, by the normal, is not). Out of line:
+// only a frame with a room runs it.
+[[gnu::noinline]] void describe_room(const Frame& frame, DrawDescription& draw) {
+    DrawCall& sphere = draw.draws[kSphereDraw];
+    sphere.room = sphere.mode != LookupMode::Normal && sphere.mode != LookupMode::Dfg ? 1 : 0;
+    draw.draws[kBackgroundDraw].room = 1;
+    draw.uniforms.room_min = glm::vec4(frame.room.min, 1.0f);
+    draw.uniforms.room_max = glm::vec4(frame.room.max, 1.0f);
+    draw.uniforms.probe = glm::vec4(frame.probe, 1.0f);
+}
+
+}  // namespace
+
 DrawDescription describe_draw(const Frame& frame, bool hdr_environment, bool has_normal_map, ClipDepth depth,
                               const Sh9* radiance) {
     DrawDescription draw;
@@ -99,14 +114,7 @@ DrawDescription describe_draw(const Frame& frame, bool hdr_environment, bool has
                       (sphere.mode == LookupMode::BumpMirror ? texture_bit(TextureUnit::NormalMap) : 0);
     background.textures = texture_bit(TextureUnit::CubeMap);
     if (frame.part == Part::Lit) describe_lighting(frame, hdr_environment, radiance, draw);
-    // Box projection: every lookup made from a point (part 1's, by the normal, is not).
-    if (frame.room.on) {
-        sphere.room = sphere.mode != LookupMode::Normal && sphere.mode != LookupMode::Dfg ? 1 : 0;
-        background.room = 1;
-        u.room_min = glm::vec4(frame.room.min, 1.0f);
-        u.room_max = glm::vec4(frame.room.max, 1.0f);
-        u.probe = glm::vec4(frame.probe, 1.0f);
-    }
+    if (frame.room.on) describe_room(frame, draw);
     return draw;
 }
 

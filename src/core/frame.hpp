@@ -78,8 +78,8 @@ enum class ShWindow : int { None = 0, Hanning = 1 };
 // infinity, as in the course. The shaders' toward() is the formula: the ray leaves the box at
 // p + t d, t the nearest of the three far slabs, max((min - p) / d, (max - p) / d) per axis.
 struct Room {
-    bool on = false;
-    glm::vec3 min{-1.0f}, max{1.0f};  // the corners, min < max on every axis
+    bool on;
+    glm::vec3 min, max;  // the corners, min < max on every axis (when on)
 };
 
 // The option values, for the options and messages: "aces", "reinhard", "clamp" ("auto" for Auto);
@@ -129,7 +129,7 @@ struct Frame {
     ShWindow sh_window = ShWindow::None;
 
     // The box room and the point its cube map was captured at (see Room).
-    Room room;
+    Room room{};  // off
     glm::vec3 probe{0.0f};
 
     // Exposure (EV) and tone map of the environment's values; the debug view.

@@ -227,8 +227,11 @@ Result<bool> apply_scene_option(const Argument& argument, SceneOptions& options,
     const OptionSpec* option = find_option(argument.name);
     if (!option) return false;
     if (!argument.has_value) return named(argument.name, syntax, nullptr);
-    if (Status parsed = kParsers[int(option->kind)](*option, argument.value, field_of(*option, options)); !parsed)
+    void* field = field_of(*option, options);
+    if (Status parsed = kParsers[int(option->kind)](*option, argument.value, field); !parsed)
         return named(argument.name, syntax, &parsed.error());
+    if (field == &options.frame.room) options.given.room = true;
+    if (field == &options.frame.probe) options.given.probe = true;
     return true;
 }
 
@@ -279,6 +282,29 @@ void keep_valid(Frame& frame, std::string_view changed) {
     if (!view_allowed(frame.view, frame.part) && changed != "view") frame.view = View::Shaded;
 }
 
+Result<FolderRoom> parse_folder_options(std::string_view text, const std::string& file) {
+    SceneOptions scene;
+    constexpr std::string_view kSpace = " \t\r\n";
+    for (std::size_t at = text.find_first_not_of(kSpace); at != text.npos; at = text.find_first_not_of(kSpace, at)) {
+        const std::size_t end = std::min(text.find_first_of(kSpace, at), text.size());
+        const std::string_view word = text.substr(at, end - at);
+        at = end;
+        const std::size_t equals = word.find('=');
+        const std::string name(word.substr(2, equals == word.npos ? word.npos : equals - 2));
+        if (word.substr(0, 2) != "--" || equals == word.npos || (name != "room" && name != "probe"))
+            return Error{file + ": only --room=X0,Y0,Z0,X1,Y1,Z1 and --probe=X,Y,Z may be given here, not \"" +
+                         std::string(word.substr(0, 80)) + "\""};
+        Result<bool> applied = apply_scene_option(Argument{name, std::string(word.substr(equals + 1)), true}, scene);
+        if (!applied) return Error{file + ": " + applied.error()};
+    }
+    return FolderRoom{scene.frame.room, scene.frame.probe};
+}
+
+void use_folder_room(Frame& frame, const FolderRoom& folder, GivenRoom given) {
+    if (!given.room) frame.room = folder.room;
+    if (!given.probe) frame.probe = folder.probe;
+}
+
 Status change_option(SceneOptions& options, std::string_view name, std::string_view value, Change how,
                      OptionSyntax syntax) {
     SceneOptions changed = options;
@@ -324,6 +350,19 @@ enum class Invalid { EyeAtTarget, Up, NearFar, IorDispersion, ViewUv, CameraOver
     return Error{"invalid"};
 }
 
+// The room holds the probe, the eye and the unit sphere at the origin (out of line: only a frame
+// with a room runs it).
+[[gnu::noinline]] Status validate_room(const SceneOptions& options, OptionSyntax syntax) {
+    const Room& room = options.frame.room;
+    const auto inside = [&room](const glm::vec3& p, float margin) {
+        return glm::all(glm::lessThan(room.min + margin, p)) && glm::all(glm::lessThan(p, room.max - margin));
+    };
+    if (!inside(options.frame.probe, 0.0f)) return invalid(Invalid::ProbeOutside, options, syntax);
+    if (!inside(options.frame.camera.eye, 0.0f)) return invalid(Invalid::EyeOutside, options, syntax);
+    if (!inside(glm::vec3(0.0f), 1.0f)) return invalid(Invalid::SphereOutside, options, syntax);
+    return Ok{};
+}
+
 }  // namespace
 
 Status validate_scene(const SceneOptions& options, OptionSyntax syntax) {
@@ -346,14 +385,8 @@ Status validate_scene(const SceneOptions& options, OptionSyntax syntax) {
                 if (!std::isfinite(m[c][r])) return false;
         return true;
     };
-    if (const Room& room = options.frame.room; room.on) {
-        const auto inside = [&room](const glm::vec3& p, float margin) {
-            return glm::all(glm::lessThan(room.min + margin, p)) && glm::all(glm::lessThan(p, room.max - margin));
-        };
-        if (!inside(options.frame.probe, 0.0f)) return invalid(Invalid::ProbeOutside, options, syntax);
-        if (!inside(camera.eye, 0.0f)) return invalid(Invalid::EyeOutside, options, syntax);
-        if (!inside(glm::vec3(0.0f), 1.0f)) return invalid(Invalid::SphereOutside, options, syntax);
-    }
+    if (options.frame.room.on)
+        if (Status valid = validate_room(options, syntax); !valid) return valid;
     const glm::mat4 view = camera.view();
     if (!finite(view)) return invalid(Invalid::CameraOverflow, options, syntax);
     const Frame& frame = options.frame;

@@ -12,10 +12,17 @@
 
 namespace envmap {
 
+// Which of --room and --probe the reader gave (the command line, the address): a cube-map folder's
+// own room (parse_folder_options) sets the others.
+struct GivenRoom {
+    bool room = false, probe = false;
+};
+
 struct SceneOptions {
     Frame frame;
     std::string cubemap;    // a cube-map folder; empty for the default
     std::string normalmap;  // a normal-map file; empty for the default
+    GivenRoom given;        // set by apply_scene_option
 };
 
 // How a shell spells an option: "--eye" on the command line, "eye" in the page's address. The core
@@ -107,8 +114,24 @@ enum class Change { Explicit, Interactive };
 Status change_option(SceneOptions& options, std::string_view name, std::string_view value, Change how,
                      OptionSyntax syntax = OptionSyntax::CommandLine);
 
+// A cube-map folder's own options, in a file beside its faces (textures/room/room.txt): the room
+// its faces were rendered in, "--room=X0,Y0,Z0,X1,Y1,Z1 --probe=X,Y,Z" (the view line's spelling),
+// so that --cubemap textures/room sets --room and --probe. Only those two may be there.
+inline constexpr const char* kFolderOptionsFile = "room.txt";
+// The room the folder's file `text` says (`file` names it in messages: "textures/room/room.txt:
+// ..."), for a frame whose own --room and --probe were not given.
+struct FolderRoom {
+    Room room{};  // off
+    glm::vec3 probe{0.0f};
+};
+Result<FolderRoom> parse_folder_options(std::string_view text, const std::string& file);
+// The frame in the environment of a folder: its room and probe from the folder's options (none: off
+// and the origin), each unless the reader gave it.
+void use_folder_room(Frame& frame, const FolderRoom& folder, GivenRoom given);
+
 // Checks what single options cannot: eye != target, up not along the line of sight, near < far,
-// ior - dispersion at least 1, --view uv only in part 4.
+// ior - dispersion at least 1, --view uv only in part 4, and a room that holds the probe, the eye
+// and the sphere.
 Status validate_scene(const SceneOptions& options, OptionSyntax syntax = OptionSyntax::CommandLine);
 
 // Help lines for the scene options, for --help, from options.def (options_help.cpp: not linked into

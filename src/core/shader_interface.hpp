@@ -116,7 +116,7 @@ inline constexpr const char* kPrefilterHelpers[] = {"hammersley"};
 // The functions that envmap.frag and envmap.wgsl both define, by the same name.
 inline constexpr const char* kSharedHelpers[] = {
     "rotate_to_normal", "spherical_uv", "cube_face", "seen", "environment", "tone_map", "through_ball", "schlick",
-    "dfg_coordinates", "irradiance_sh", "shade_lit", "toward", "exit_point",
+    "dfg_coordinates", "irradiance_sh", "shade_lit", "toward", "exit_point", "environment_from",
 };
 
 }  // namespace envmap

@@ -47,9 +47,10 @@ public:
         cube_maps_.push_back({"sky (default)", default_cubemap_dir()});
         cube_maps_.push_back({"debug", debug_cubemap_dir()});
         cube_maps_.push_back({"sunny sky (HDR)", sunsky_file()});
+        cube_maps_.push_back({"room (box projection)", room_cubemap_dir()});
         if (!options.scene.cubemap.empty()) {
             cube_maps_.push_back({"--cubemap", options.scene.cubemap});
-            cube_map_index_ = 3;
+            cube_map_index_ = cube_maps_.size() - 1;
         }
     }
 
@@ -57,6 +58,7 @@ public:
         // Every input is checked before a window opens, as envmap-render does before its context.
         Result<SceneTextures> textures = load_scene_textures(options_.scene);
         if (!textures) return complain(textures.error()), kExitBadInput;
+        if (Status room = use_room_of(*textures); !room) return complain(room.error()), kExitBadOption;
         Result<ShaderSources> shaders = load_shaders();
         if (!shaders) return complain(shaders.error()), kExitBadInput;
 
@@ -326,9 +328,14 @@ private:
                 complain("cube map " + choice.label + ": " + textures.error());
                 continue;
             }
+            if (Status room = use_room_of(*textures); !room) {
+                complain("cube map " + choice.label + ": " + room.error() + "; passed over");
+                continue;
+            }
             renderer_->set_cube_map(environment_of(*textures, viewer_.frame()));
             cube_map_index_ = index;
-            say("envmap: cube map %s (%s)", choice.label.c_str(), choice.folder.c_str());
+            say("envmap: cube map %s (%s)%s", choice.label.c_str(), choice.folder.c_str(),
+                viewer_.frame().room.on ? ", a box room" : "");
             return;
         }
     }
@@ -357,6 +364,17 @@ private:
         renderer_->set_normal_map(textures->normal_map);
         say("envmap: reloaded textures (cube map %s, normal map %s)", folder.c_str(),
             textures->normal_map_path.c_str());
+    }
+
+    // The room of a cube map: its folder's own (textures/room/room.txt), or none, each of --room and
+    // --probe unless given; refused (the frame as it was) where it does not hold the view.
+    Status use_room_of(const SceneTextures& textures) {
+        SceneOptions scene = options_.scene;
+        scene.frame = viewer_.frame();
+        use_folder_room(scene.frame, textures.room.value_or(FolderRoom{}), options_.scene.given);
+        if (Status valid = validate_scene(scene); !valid) return valid;
+        viewer_.set_frame(scene.frame);
+        return Ok{};
     }
 
     // The scene's textures with the cube map from `folder`, checked against this device's limits.

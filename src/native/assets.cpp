@@ -38,6 +38,7 @@ std::string shader_dir() {
 std::string default_cubemap_dir() { return data_dir() + "/textures/sky"; }
 std::string debug_cubemap_dir() { return data_dir() + "/textures/debug"; }
 std::string sunsky_file() { return data_dir() + "/textures/sunsky.hdr"; }
+std::string room_cubemap_dir() { return data_dir() + "/textures/room"; }
 std::string default_normalmap() { return data_dir() + "/textures/normalmap.png"; }
 
 Result<ShaderSources> load_shaders() {
@@ -62,7 +63,20 @@ Result<SceneTextures> load_scene_textures(const SceneOptions& options, const Tex
     const std::string normalmap_path = options.normalmap.empty() ? default_normalmap() : options.normalmap;
     Result<Image> normal_map = load_normal_map(normalmap_path, limits, cube_map_bytes(cube_map->size(), cube_map->faces[0].bytes_per_texel()));
     if (!normal_map) return Error{normal_map.error()};
-    return SceneTextures{std::move(cube_map).value(), std::move(normal_map).value(), files->paths[0], normalmap_path};
+    SceneTextures textures{std::move(cube_map).value(), std::move(normal_map).value(), files->paths[0], normalmap_path, {}};
+    const std::string room_file = cubemap_dir + "/" + kFolderOptionsFile;
+    std::error_code error;
+    if (std::filesystem::is_directory(cubemap_dir, error) && std::filesystem::is_regular_file(room_file, error)) {
+        // A line of options: anything long is not one (checked before it is read).
+        if (std::filesystem::file_size(room_file, error) > 4096)
+            return Error{room_file + ": more than 4 KB, which no --room and --probe line needs"};
+        Result<std::string> text = read_file(room_file);
+        if (!text) return Error{text.error()};
+        Result<FolderRoom> room = parse_folder_options(*text, room_file);
+        if (!room) return Error{room.error()};
+        textures.room = *room;
+    }
+    return textures;
 }
 
 const CubeMap& environment_of(const SceneTextures& textures, const Frame& frame) {

@@ -2,6 +2,7 @@
 // textures of a scene. The web page fetches the same files over http instead.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "core/cubemap.hpp"
@@ -19,6 +20,7 @@ std::string shader_dir();
 std::string default_cubemap_dir();  // textures/sky
 std::string debug_cubemap_dir();    // textures/debug
 std::string sunsky_file();           // textures/sunsky.hdr: the HDR panorama (a bright sun)
+std::string room_cubemap_dir();      // textures/room: a box room with its room.txt (box projection)
 std::string default_normalmap();    // textures/normalmap.png
 
 // envmap.vert, envmap.frag and prefilter.frag from shader_dir().
@@ -29,6 +31,8 @@ struct SceneTextures {
     Image normal_map;
     std::string cube_map_face;    // the first face's file, for messages
     std::string normal_map_path;  // for messages
+    // The cube-map folder's own room (its kFolderOptionsFile), if it has one.
+    std::optional<FolderRoom> room;
 };
 // The environment a frame is drawn in: the loaded cube map, or part 6's white furnace (--furnace,
 // a constant radiance of 1).

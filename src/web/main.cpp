@@ -343,6 +343,24 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_settings(const char* lines) {
     return ok();
 }
 
+// A cube-map folder's own room (its room.txt: `text`, read from `file`; "" for a folder without one)
+// for the environment coming in: its --room and --probe, each unless the address gave it. "" or
+// the message, naming the file or the options the room does not hold; the view stays as it was.
+EMSCRIPTEN_KEEPALIVE const char* envmap_folder_room(const char* file, const char* text) {
+    FolderRoom room;
+    if (*text) {
+        Result<FolderRoom> parsed = parse_folder_options(text, file);
+        if (!parsed) return reply(parsed.error());
+        room = *parsed;
+    }
+    SceneOptions scene = page.scene;
+    scene.frame = page.viewer.frame();
+    use_folder_room(scene.frame, room, page.scene.given);
+    if (Status valid = validate_scene(scene, OptionSyntax::Address); !valid) return reply(valid.error());
+    page.viewer.set_frame(scene.frame);
+    return ok();
+}
+
 // What the address asked for, read back by the page once: the paths ("" when not given), whether
 // size=WxH fixed the drawing buffer, and whether the first frame needs the glossy prefilter.
 EMSCRIPTEN_KEEPALIVE const char* envmap_cubemap() { return page.scene.cubemap.c_str(); }

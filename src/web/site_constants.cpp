@@ -92,9 +92,9 @@ void module() {
                 offsetof(DrawDescription, draw_count), offsetof(DrawDescription, roughness),
                 offsetof(DrawDescription, x), offsetof(DrawDescription, y), offsetof(DrawDescription, draws),
                 offsetof(DrawDescription, uniforms), sizeof(DrawUniforms), offsetof(DrawUniforms, clear_colour));
-    std::printf("export const DRAW_CALL = {bytes: %zu, mode: %zu, plain: %zu, glossy: %zu, textures: %zu};\n",
+    std::printf("export const DRAW_CALL = {bytes: %zu, mode: %zu, plain: %zu, glossy: %zu, textures: %zu, room: %zu};\n",
                 sizeof(DrawCall), offsetof(DrawCall, mode), offsetof(DrawCall, plain), offsetof(DrawCall, glossy),
-                offsetof(DrawCall, textures));
+                offsetof(DrawCall, textures), offsetof(DrawCall, room));
     shader_constants("MODE", "MODE_");
     std::printf("export const MODE_COUNT = %d;\n", int(LookupMode::Dfg) + 1);
     shader_constants("TONEMAP", "TONEMAP_");

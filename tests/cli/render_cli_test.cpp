@@ -101,6 +101,35 @@ TEST(RenderCli, SeparateNegativeEyeGivesTheSamePictureAsJoined) {
     EXPECT_NE(load_output(scene.output).rgba, separate.rgba) << "--eye moved the camera";
 }
 
+// A cube-map folder with a room.txt beside its faces (as textures/room has): its --room and --probe
+// are used unless given; `--room off` turns it off; a room.txt with anything else is refused.
+TEST(RenderCli, AFoldersRoomFileSetsRoomAndProbeUnlessGiven) {
+    const Scene scene;
+    const std::vector<std::string> room{"--room=-3,-2,-4,4,3,3.5", "--probe=0.3,0.25,-0.1"};
+    ASSERT_EQ(run_render(scene.args({"--part", "3", room[0], room[1]})).status, 0);
+    const Image given = load_output(scene.output);
+    ASSERT_EQ(run_render(scene.args({"--part", "3"})).status, 0);
+    const Image none = load_output(scene.output);
+    EXPECT_NE(none.rgba, given.rgba) << "box projection changes the picture";
+
+    test::write_file(scene.cubemap + "/room.txt", room[0] + " " + room[1] + "\n");
+    ASSERT_EQ(run_render(scene.args({"--part", "3"})).status, 0);
+    EXPECT_EQ(load_output(scene.output).rgba, given.rgba) << "the folder's room, as if given";
+    ASSERT_EQ(run_render(scene.args({"--part", "3", "--room", "off"})).status, 0);
+    EXPECT_EQ(load_output(scene.output).rgba, none.rgba) << "--room off, given, wins";
+    ASSERT_EQ(run_render(scene.args({"--part", "3", "--probe", "0,0,0"})).status, 0);
+    EXPECT_NE(load_output(scene.output).rgba, given.rgba) << "the probe given, the folder's room";
+
+    test::write_file(scene.cubemap + "/room.txt", "--room=-3,-2,-4,4,3,3.5 --eye=0,0,2\n");
+    test::Completed run = run_render(scene.args({"--part", "3"}));
+    EXPECT_EQ(run.status, 3);
+    EXPECT_CONTAINS(run.err, "room.txt: only --room=X0,Y0,Z0,X1,Y1,Z1 and --probe=X,Y,Z may be given here, not \"--eye=0,0,2\"");
+    test::write_file(scene.cubemap + "/room.txt", "--room=-1,-1,-1,1,1,1\n");
+    run = run_render(scene.args({"--part", "3"}));
+    EXPECT_EQ(run.status, 2);
+    EXPECT_CONTAINS(run.err, "--eye and --room: the eye must be inside the room");
+}
+
 TEST(RenderCli, EveryPartRenders) {
     const Scene scene;
     // Part 1 has no background quad: the corner is the clear colour (0.09, 0.10, 0.12).

@@ -504,12 +504,15 @@ TEST_F(DesktopWindow, CCyclesTheCubeMaps) {
     const std::string sky = std::string(ENVMAP_SOURCE_DIR) + "/textures/sky";
     const std::string debug = std::string(ENVMAP_SOURCE_DIR) + "/textures/debug";
     const std::string sunsky = std::string(ENVMAP_SOURCE_DIR) + "/textures/sunsky.hdr";
+    // The room: its room.txt turns box projection on (envmap-render draws it so too), and off again
+    // for the next cube map, which has none.
+    const std::string room = std::string(ENVMAP_SOURCE_DIR) + "/textures/room";
     start({"--size", "128x128"});
     const Frame frame = view(Part::Mirror, 128, 128, Camera{}.eye);
     const Image given = screenshot("given");
 
     int presses = 1;
-    for (const std::string& folder : {sky, debug, sunsky}) {
+    for (const std::string& folder : {sky, debug, sunsky, room}) {
         if (!load_cube_map(folder)) continue;
         key("c");
         ++presses;
@@ -522,7 +525,7 @@ TEST_F(DesktopWindow, CCyclesTheCubeMaps) {
     EXPECT_EQ(test::psnr(screenshot("given-again"), given), test::psnr(given, given))
         << "after " << presses << " presses C is not back at --cubemap\nstdout: " << window_->out()
         << "\nstderr: " << window_->err();
-    for (const std::string& folder : {sky, debug, sunsky}) {
+    for (const std::string& folder : {sky, debug, sunsky, room}) {
         if (!load_cube_map(folder)) {
             EXPECT_NE(window_->err().find(folder), std::string::npos) << "C did not say why " << folder
                                                                        << " was passed over: " << window_->err();

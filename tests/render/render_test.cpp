@@ -579,8 +579,8 @@ ShaderSources edited_fragment(const std::string& line, const std::string& replac
 }
 
 ShaderSources broken_in_glass_block() {
-    return edited_fragment("vec3 reflected = environment(toward(v_position, reflect(i, n)));",
-                           "vec3 reflected = environment(toward(v_position, reflect(i, n))) + this_is_not_glsl;");
+    return edited_fragment("vec3 reflected = environment(reflect(i, n));",
+                           "vec3 reflected = environment(reflect(i, n)) + this_is_not_glsl;");
 }
 
 // A uniform the renderer sets for a variant that the variant's program lost (not declared, or no
@@ -588,8 +588,8 @@ ShaderSources broken_in_glass_block() {
 // each variant has its own set (PLAIN has no tone map uniforms, MODE_NORMAL no u_eye).
 TEST(LazyPrograms, AUniformAVariantLostIsNamed) {
     REQUIRE_GL();
-    const ShaderSources drifted = edited_fragment("environment(toward(v_position, reflect(v_position - u_eye, normalize(v_normal))))",
-                                                 "environment(toward(v_position, reflect(v_position - vec3(0.0, 0.0, 3.0), normalize(v_normal))))");
+    const ShaderSources drifted = edited_fragment("environment(reflect(v_position - u_eye, normalize(v_normal)))",
+                                                 "environment(reflect(v_position - vec3(0.0, 0.0, 3.0), normalize(v_normal)))");
     Frame sphere = make_frame(Part::Sphere, kViews[0].eye, kViews[0].up, kViews[0].fovy, 5, 64);
     Result<Renderer> renderer = Renderer::create(drifted, sphere);
     ASSERT_TRUE(renderer) << "part 1 uses no u_eye: " << renderer.error();

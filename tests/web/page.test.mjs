@@ -29,6 +29,9 @@ import {serve} from '../../web/serve.mjs';
 
 const SITE = process.env.ENVMAP_WEB_SITE;
 const RENDER = process.env.ENVMAP_RENDER_EXE;
+// A box room off the sphere's centre (its centre is 0.5,0.5,-0.25) and a probe 0.40 from the origin
+// and 0.35 from that centre: tests/render/room_render_test.cpp's.
+const ROOM = '-3,-2,-4,4,3,3.5', PROBE = '0.3,0.25,-0.1';
 const TOOL = process.env.ENVMAP_WEB_TOOL;
 const MIN_PSNR = 40;
 const FACE_SIZE = 16;
@@ -200,10 +203,15 @@ describe('renders match the native renderer and the CPU reference', {timeout: 10
      nativeOnly: true},
     {part: 6, layout: 3, eye: '0.4,1.1,2.6', lighting: 'specular', roughness: '0.25', metallic: '0.5', nativeOnly: true},
     {part: 6, layout: 0, eye: '1.6,0.9,2.2', grid: 'on', 'base-color': '0.955,0.638,0.538', nativeOnly: true},
+    // Box projection (room=, probe=): the background from the eye, the mirror, and the glass's ways
+    // out from where they leave the ball, in a room off the sphere's centre with an off-centre probe.
+    {part: 2, layout: 1, eye: '1.6,0.9,2.2', room: ROOM, probe: PROBE},
+    {part: 3, layout: 0, eye: '1.6,0.9,2.2', room: ROOM, probe: PROBE},
+    {part: 5, layout: 3, eye: '-1.2,-1.6,-1.9', fovy: '50', room: ROOM, probe: PROBE, dispersion: '0.04'},
   ];
   for (const view of views) {
     const extra = Object.fromEntries(['ior', 'dispersion', 'fresnel', 'roughness', 'mipmaps', 'metallic', 'base-color', 'lighting',
-                                      'furnace', 'grid']
+                                      'furnace', 'grid', 'room', 'probe']
       .filter((name) => view[name] !== undefined).map((name) => [name, view[name]]));
     test(`part ${view.part} through layout ${view.layout} from ${view.eye} ${new URLSearchParams(extra)}`, async () => {
       const scene = {part: view.part, eye: view.eye, fovy: view.fovy ?? '45', size: '256x256', subdivisions: 6, ...extra};
@@ -423,6 +431,11 @@ describe('errors', {timeout: 10 * TIMEOUT}, () => {
     ['a lighting that is none', '?part=6&lighting=sideways', ['lighting', 'expected both, diffuse, specular or dfg']],
     ['a window that is none', '?part=6&sh-window=box', ['sh-window', 'expected none or hanning']],
     ['a grid neither on nor off', '?part=6&grid=maybe', ['grid', 'expected on or off']],
+    // Box projection's, as the URL names them.
+    ['a room whose far corner is not above its near one', '?room=1,1,1,0,0,0', ['room', 'expected six numbers', '"1,1,1,0,0,0"']],
+    ['a probe outside the room', '?room=-3,-2,-4,4,3,3.5&probe=5,0,0', ['probe and room', 'the probe must be inside the room']],
+    ['an eye outside the room', '?room=-2,-2,-2,2,2,2&eye=0,0,3', ['eye and room', 'the eye must be inside the room']],
+    ['a room the sphere does not fit in', '?room=-0.5,-2,-4,4,3,3.5', ['room', 'the sphere (radius 1, at the origin) must be inside']],
   ];
   for (const [what, query, words] of cases) {
     test(what, async () => {
@@ -502,7 +515,7 @@ describe('the page and its controls', {timeout: 6 * TIMEOUT}, () => {
         }
       }
       const shown = listings.flat().filter((line) => line.marked).map((line) => line.text.trim());
-      const lookups = {1: 'seen(texture(u_cube_map, normalize(v_normal)).rgb, v_normal);', 2: 'seen(texture(u_cube_map, v_direction)',
+      const lookups = {1: 'seen(texture(u_cube_map, normalize(v_normal)).rgb, v_normal);', 2: 'toward(u_eye, v_direction)',
                        3: 'environment(reflect(v_position - u_eye, normalize(v_normal)));', 4: 'rotate_to_normal(n, n_tangent)',
                        5: 'through_ball(i, n, u_ior.r)'};
       assert.ok(shown.some((line) => line.includes(lookups[part])), `part ${part}'s lookup is marked`);
@@ -812,8 +825,8 @@ describe('shaders the driver cannot compile', {timeout: 4 * TIMEOUT}, () => {
   // The page from a server whose shaders/ folder holds a broken copy of one stage.
   const stages = [
     // The background's lookup: a program the first frame (part 3, from its copy in first/3/) builds.
-    ['fragment', 'envmap.frag', (text) => text.replace('texture(u_cube_map, v_direction)', 'texture(u_cube_mapp, v_direction)'),
-     'u_cube_mapp', 'first/3/envmap.frag'],
+    ['fragment', 'envmap.frag', (text) => text.replace('toward(u_eye, v_direction)', 'toward(u_eyee, v_direction)'),
+     'u_eyee', 'first/3/envmap.frag'],
     ['vertex', 'envmap.vert', (text) => text.replace('u_model * p', 'u_modell * p'), 'u_modell', 'first/3/envmap.vert'],
   ];
   for (const [stage, file, breakIt, word, firstCopy] of stages) {
@@ -1057,6 +1070,56 @@ describe('part 6, the environment as light', {timeout: 4 * TIMEOUT}, () => {
   });
 });
 
+// Near things: the default room's folder brings its own box and probe (textures/room/room.txt), as
+// it does for envmap-render; room=off in the address wins; the section's two buttons show the room
+// with box projection and the same faces at infinity.
+describe('near things: the box-projected room', {timeout: 4 * TIMEOUT}, () => {
+  const scene = {part: 3, eye: '1.2,0.5,2.6', size: '128x128'};
+  const viewLine = (page) => page.locator('#reference-cli').textContent();
+  test('cubemap=textures/room draws the room as envmap-render does, box projected; room=off draws it at infinity', async () => {
+    const pictures = {};
+    for (const room of [undefined, 'off']) {
+      const given = room ? {room} : {};
+      const page = await open(`?${new URLSearchParams({...scene, ...given, animate: 0, cubemap: 'textures/room'})}`);
+      assert.equal(await state(page), 'ready', await alertText(page));
+      const line = await viewLine(page);
+      if (room) assert.ok(!/--room=-/.test(line), line);
+      else assert.match(line, /--room=-4,-1\.5,-5,4,3,4 --probe=0\.2,0\.1,-0\.3/, 'the folder\'s room in the view');
+      const png = path.join(out, `room-${room ?? 'projected'}-browser.png`);
+      writeFileSync(png, pictures[room ?? 'projected'] = await snapshot(page));
+      assert.deepEqual(page.errors, []);
+      await page.close();
+      const args = [...Object.entries({...scene, ...given}).map(([k, v]) => `--${k}=${v}`),
+                    `--cubemap=${path.join(SITE, 'textures', 'room')}`, `--compare=${png}`, '--min-psnr=40'];
+      const cli = spawnSync(RENDER, args, {encoding: 'utf8'});
+      console.log(`# the room ${room ? 'at infinity' : 'box projected'}, page vs envmap-render: ${cli.stdout.trim()}`);
+      assert.equal(cli.status, 0, cli.stdout + cli.stderr);
+    }
+    assert.ok(!pictures.projected.equals(pictures.off), 'box projection changes the picture');
+  });
+
+  test('"The room, box projected" and "The same faces at infinity" show the two, and the sky again has no room', async () => {
+    const page = await open('?animate=0&size=128x128');
+    assert.equal(await state(page), 'ready', await alertText(page));
+    const sky = await snapshot(page);
+    await page.locator('#show-room').click();
+    await page.waitForFunction(() => /--room=-4/.test(document.getElementById('reference-cli').textContent), null, {timeout: TIMEOUT});
+    await page.waitForFunction(() => document.body.dataset.state === 'ready', null, {timeout: TIMEOUT});
+    const projected = await snapshot(page);
+    assert.equal(await page.locator('#cubemap').inputValue(), 'textures/room');
+    await page.locator('#show-room-infinite').click();
+    await page.waitForFunction(() => !/--room=-4/.test(document.getElementById('reference-cli').textContent), null, {timeout: TIMEOUT});
+    const infinite = await snapshot(page);
+    assert.ok(!projected.equals(infinite) && !projected.equals(sky), 'three different pictures');
+    await page.locator('#cubemap').selectOption('textures/sky');
+    await page.waitForFunction(() => document.body.dataset.state === 'ready', null, {timeout: TIMEOUT});
+    assert.ok(!/--room=/.test(await viewLine(page)), 'the sky has no room');
+    assert.ok((await snapshot(page)).equals(sky), 'the sky as it was');
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+});
+
 // A dropped picture: a DataTransfer with the file, as a drop from the desktop delivers it.
 async function dropPicture(page, file, name) {
   const bytes = readFileSync(file).toString('base64');
@@ -1129,7 +1192,7 @@ describe('the workbench: editing a part\'s shader, and checking a picture', {tim
     console.log(`# live check, x mirrored: ${swapped}`);
     assert.match(swapped, /: differs; likely mistake: /, 'the live check catches two faces swapped');
     // M_tex left out of the background: the quad's own NDC position as the direction.
-    await setEditorText(page, original.replace('texture(u_cube_map, v_direction)', 'texture(u_cube_map, v_position)'));
+    await setEditorText(page, original.replace('toward(u_eye, v_direction)', 'toward(u_eye, v_position)'));
     await page.waitForFunction(() => document.querySelector('.editor-status').textContent.startsWith('Built'), null, {timeout: TIMEOUT});
     const noMtex = await liveCheck();
     console.log(`# live check, M_tex left out: ${noMtex}`);
@@ -1741,10 +1804,15 @@ describe('the WebGPU twin (backend=webgpu)', {timeout: 30 * TIMEOUT}, () => {
     {part: 6, layout: 2, eye: '1.6,0.9,2.2', furnace: 'on', roughness: '0.75', metallic: '1', 'base-color': '0.5,0.5,0.5'},
     {part: 6, layout: 3, eye: '1.6,0.9,2.2', lighting: 'dfg'},
     {part: 6, layout: 0, eye: '1.6,0.9,2.2', grid: 'on', glOnly: true},
+    // Box projection: the background, the bumpy mirror, the glass and part 6's specular in a room.
+    {part: 2, layout: 1, eye: '1.6,0.9,2.2', room: ROOM, probe: PROBE},
+    {part: 4, layout: 3, eye: '1.6,0.9,2.2', room: ROOM, probe: PROBE},
+    {part: 5, layout: 0, eye: '1.6,0.9,2.2', room: ROOM, probe: PROBE, dispersion: '0.04'},
+    {part: 6, layout: 2, eye: '1.6,0.9,2.2', room: ROOM, probe: PROBE, metallic: '1', 'base-color': '0.9,0.9,0.9'},
   ];
   for (const view of views) {
     const extra = Object.fromEntries(['fovy', 'ior', 'dispersion', 'fresnel', 'view', 'mipmaps', 'exposure', 'tonemap',
-                                      'roughness', 'metallic', 'base-color', 'lighting', 'furnace', 'grid']
+                                      'roughness', 'metallic', 'base-color', 'lighting', 'furnace', 'grid', 'room', 'probe']
       .filter((name) => view[name] !== undefined).map((name) => [name, view[name]]));
     const cubemap = view.cubemap ?? `random-${view.layout}`;
     test(`part ${view.part}, ${cubemap}, ${view.eye} ${new URLSearchParams(extra)}`, async () => {

@@ -31,6 +31,12 @@ std::vector<float> sun_sky_panorama(int width, int height);
 // The unit direction towards the centre of its sun.
 dvec3 sun_sky_sun_direction();
 
+// The default room (room.cpp), for box projection (--room, --probe): its corners and its probe,
+// in metres, and its six faces rendered from the probe, size x size each. make_textures.cpp writes
+// the corners and the probe beside the faces (room/room.txt), as options.
+inline constexpr dvec3 kRoomMin{-4.0, -1.5, -5.0}, kRoomMax{4.0, 3.0, 4.0}, kRoomProbe{0.2, 0.1, -0.3};
+std::array<Image, 6> room_faces(int size);
+
 // An opaque black image.
 inline Image opaque_image(int width, int height) {
     Image image{width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 4, 0)};
