@@ -267,20 +267,6 @@ glm::dvec3 room_lookup(const Frame& frame, const glm::dvec3& p, const glm::dvec3
 
 namespace {
 
-// The direction through (s, t) of face `face` (GL order): the GL spec's major-axis table inverted,
-// with sc = 2s - 1 and tc = 2t - 1.
-glm::dvec3 face_texel_direction(int face, double s, double t) {
-    const double sc = 2.0 * s - 1.0, tc = 2.0 * t - 1.0;
-    switch (face) {
-        case 0: return {1.0, -tc, -sc};
-        case 1: return {-1.0, -tc, sc};
-        case 2: return {sc, 1.0, tc};
-        case 3: return {sc, -1.0, -tc};
-        case 4: return {sc, -tc, 1.0};
-        default: return {-sc, -tc, -1.0};
-    }
-}
-
 void put_colour(Image& image, std::size_t texel, const glm::dvec3& colour) {
     for (int c = 0; c < 3; ++c) image.rgba[texel * 4 + c] = to_byte(colour[c]);
     image.rgba[texel * 4 + 3] = 255;
@@ -297,7 +283,7 @@ CubeMap room_cube_map(const Frame& frame, Paint paint, int size) {
         for (int j = 0; j < size; ++j)
             for (int i = 0; i < size; ++i)
                 put_colour(image, std::size_t(j) * size + i,
-                           paint(room_exit(frame.room, probe, face_texel_direction(face, (i + 0.5) / size, (j + 0.5) / size))));
+                           paint(room_exit(frame.room, probe, texel_centre_direction(face, i, j, size))));
     }
     return cube;
 }
