@@ -22,12 +22,9 @@ precision highp int;
 #ifndef GLOSSY
 #define GLOSSY 0
 #endif
-// ROOM 1 (defined by the renderer beside MODE, for a frame with --room): the environment is a box
+// ROOM (defined by the renderer beside MODE, for a frame with --room): the environment is a box
 // room whose cube map was captured at a probe inside it, and every lookup made from a point reads
 // it where the ray meets the room's walls (box projection: toward() below).
-#ifndef ROOM
-#define ROOM 0
-#endif
 
 uniform samplerCube u_cube_map;  // texture unit 0
 uniform sampler2D u_normal_map;  // texture unit 1, linear data (never sRGB-decoded)
@@ -36,7 +33,7 @@ uniform vec3 u_eye;
 uniform samplerCube u_glossy;  // texture unit 2: mip level k prefiltered for roughness k / (levels - 1)
 uniform float u_glossy_lod;    // roughness * (levels - 1): the level, between two levels interpolated
 #endif
-#if ROOM
+#ifdef ROOM
 uniform vec3 u_room_min;       // the box room's corners, world space
 uniform vec3 u_room_max;
 uniform vec3 u_probe;          // where its cube map was captured
@@ -135,19 +132,17 @@ vec3 seen(vec3 value, vec3 direction) {
     return mix(value/12.92, pow((value + 0.055)/1.055, vec3(2.4)), step(0.04045, value));
 }
 
-
 // The direction in which a lookup from the point p along d reads the cube map. A cube map at
 // infinity: d itself. In a box room (ROOM), the ray leaves the box at h = p + t d, t the nearest of
 // the three far slabs, max((min - p)/d, (max - p)/d) per axis; the cube map, captured at the probe,
 // holds what is at h in the direction h - probe.
 vec3 toward(vec3 p, vec3 d) {
-#if ROOM
+#ifdef ROOM
     vec3 inverse = (2.0*step(0.0, d) - 1.0)/max(abs(d), 1.0e-8);  // 1/d, and finite where d is 0
     vec3 far = max((u_room_min - p)*inverse, (u_room_max - p)*inverse);
-    return p + min(min(far.x, far.y), far.z)*d - u_probe;
-#else
-    return d;
+    d = p + min(min(far.x, far.y), far.z)*d - u_probe;
 #endif
+    return d;
 }
 
 // The colour seen from the point p in a direction: the environment, or with roughness its

@@ -418,10 +418,9 @@
     return mine === generation;
   }
 
-  // The room of the environment coming in: SITE.room's room.txt (fetched: roomText), or none (null).
-  const roomFile = () => `${SITE.room}/room.txt`;
-  const roomText = (folder) => folder === SITE.room && fetchText(roomFile());
-  const useRoom = async (text) => check(call('envmap_folder_room', roomFile(), text ? (await text).text : ''));
+  // The room of the environment coming in: SITE.room's room.txt (fetched: roomText), or none.
+  const roomText = (folder) => folder === SITE.room && fetchText(`${folder}/room.txt`);
+  const useRoom = async (text) => check(call('envmap_folder_room', `${SITE.room}/room.txt`, (await text)?.text ?? ''));
 
   // Same-origin relative paths only: a folder or file under this page's own folder. No scheme, no
   // "//host", no absolute path, no backslash, nothing percent-encoded, no "?" or "#", and no ".."
@@ -573,7 +572,6 @@
       } catch {}
       // The default sky by name: its faces are known (findLayout does not look for them).
       if (folder === SITE.cubemap) SITE.layouts[0].stems.forEach((stem) => fetchEarly(`${folder}/${stem}${SITE.cubemapExtension}`));
-      if (folder === SITE.room) fetchEarly(roomFile());
       else if (folder && !SITE.oneFile.test(folder)) probe = {folder, extension: probeFirstLayout(folder)};
     }
     // The first frame compiles the shaders' stripped copies (shaders/first/: envmap.frag's with only

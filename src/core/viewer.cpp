@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include <glm/geometric.hpp>
+
 #include "options.hpp"
 #include "parse.hpp"
 
@@ -36,20 +38,39 @@ void Viewer::set_animate(bool on) { animate_ = on; }
 
 bool Viewer::toggle_animate() { return animate_ = !animate_; }
 
-void Viewer::drag(float dx, float dy, float view_height) {
-    frame_.camera = orbit_by_drag(frame_.camera, dx, dy, view_height);
+namespace {
+
+// In a room (--room) the eye stays inside it, as the options require: a move that would take it
+// out stops 5 cm from the wall, on its line to the target. False where even that is not possible (a
+// target outside the room, an eye that would come closer than kMinZoomDistance): the camera stays
+// put. Out of line: only a frame with a room runs it.
+[[gnu::noinline]] bool keep_in_room(const Room& room, Camera& moved) {
+    constexpr float kMargin = 0.05f;
+    const glm::vec3 offset = moved.eye - moved.target;
+    float scale = 1.0f;
+    for (int k = 0; k < 3; ++k) {
+        if (moved.target[k] <= room.min[k] + kMargin || moved.target[k] >= room.max[k] - kMargin) return false;
+        if (offset[k] != 0.0f)
+            scale = std::min(scale, ((offset[k] > 0.0f ? room.max[k] - kMargin : room.min[k] + kMargin) - moved.target[k]) / offset[k]);
+    }
+    if (scale * glm::length(offset) < kMinZoomDistance) return false;
+    moved.eye = moved.target + scale * offset;
+    return true;
+}
+
+}  // namespace
+
+void Viewer::move(Camera moved) {
+    if (frame_.room.on && !keep_in_room(frame_.room, moved)) return;
+    frame_.camera = moved;
     redraw_ = true;
 }
 
-void Viewer::wheel(float steps) {
-    frame_.camera = zoom_by_steps(frame_.camera, steps);
-    redraw_ = true;
-}
+void Viewer::drag(float dx, float dy, float view_height) { move(orbit_by_drag(frame_.camera, dx, dy, view_height)); }
 
-void Viewer::pinch(float factor) {
-    frame_.camera = zoom(frame_.camera, factor);
-    redraw_ = true;
-}
+void Viewer::wheel(float steps) { move(zoom_by_steps(frame_.camera, steps)); }
+
+void Viewer::pinch(float factor) { move(zoom(frame_.camera, factor)); }
 
 bool Viewer::key(ViewerKey key) {
     switch (key) {
@@ -118,7 +139,7 @@ void Viewer::step_metallic(int steps) { step_number("metallic", frame_.metallic,
 void Viewer::advance(double seconds) {
     const double step = seconds > 0.0 ? std::min(seconds, kMaxTimeStep) : 0.0;  // NaN too: no step
     if (!animate_) return;
-    frame_.camera = animate_orbit(frame_.camera, float(step));
+    move(animate_orbit(frame_.camera, float(step)));
     redraw_ = true;
 }
 

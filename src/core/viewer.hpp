@@ -95,6 +95,9 @@ public:
     void drawn() { redraw_ = false; }
 
 private:
+    // The camera moved (a drag, the wheel, a pinch, the animation) to `moved`, kept in the room when
+    // there is one (see move()).
+    void move(Camera moved);
     bool set_number(const char* name, float value);
     void step_number(const char* name, float value, int steps);
 

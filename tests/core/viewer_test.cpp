@@ -152,6 +152,38 @@ TEST(Viewer, WheelAndPinchZoom) {
     EXPECT_NEAR(distance(pinched.frame().camera), kMinZoomDistance, 1e-5);
 }
 
+// In a room the eye stays inside it: zooming out stops 5 cm from the wall on the line to the
+// target, orbiting along a near wall slides the eye in, and a move the room cannot take is not made.
+TEST(Viewer, InARoomTheEyeStaysInside) {
+    Frame frame = test_frame();
+    frame.room = Room{true, {-3.0f, -2.0f, -4.0f}, {4.0f, 3.0f, 3.5f}};
+    Viewer viewer(frame, true);
+    viewer.wheel(-20.0f);  // far out, towards +z
+    EXPECT_NEAR(viewer.frame().camera.eye.z, 3.45, 1e-5);
+    EXPECT_NEAR(viewer.frame().camera.eye.x, 0.0, 1e-6);
+    const auto inside = [&](const glm::vec3& eye) {
+        for (int k = 0; k < 3; ++k)
+            if (!(eye[k] > frame.room.min[k] && eye[k] < frame.room.max[k])) return false;
+        return true;
+    };
+    viewer.advance_to(0.0);
+    for (int step = 1; step <= 200; ++step) {
+        viewer.advance_to(step * 0.05);  // ten seconds of orbit, most of a turn
+        ASSERT_TRUE(inside(viewer.frame().camera.eye)) << "step " << step;
+    }
+    for (int i = 0; i < 40; ++i) viewer.key(ViewerKey::OrbitUp), viewer.key(ViewerKey::ZoomOut);
+    EXPECT_TRUE(inside(viewer.frame().camera.eye));
+    EXPECT_GE(distance(viewer.frame().camera), kMinZoomDistance - 1e-5);
+
+    // A room hardly larger than the sphere: no move leaves the eye nearer than kMinZoomDistance.
+    Frame tight = test_frame();
+    tight.camera.eye = {0.0f, 0.0f, 1.3f};
+    tight.room = Room{true, {-1.1f, -1.1f, -1.1f}, {1.1f, 1.1f, 1.4f}};
+    Viewer held(tight, false);
+    held.drag(100.0f, 0.0f, 240.0f);
+    EXPECT_EQ(held.frame().camera.eye, tight.camera.eye) << "a quarter turn would end 1.05 from the target";
+}
+
 TEST(Viewer, KeysOrbitByATwentyFourthOfTheViewAndZoomByANotch) {
     struct Case {
         ViewerKey key;
