@@ -420,7 +420,10 @@
 
   // The room of the environment coming in: SITE.room's room.txt (fetched: roomText), or none.
   const roomText = (folder) => folder === SITE.room && fetchText(`${folder}/room.txt`);
-  const useRoom = async (text) => check(call('envmap_folder_room', `${SITE.room}/room.txt`, (await text)?.text ?? ''));
+  const useRoom = async (text) => {
+    const file = await text;
+    check(call('envmap_folder_room', file?.path ?? '', file?.text ?? ''));
+  };
 
   // Same-origin relative paths only: a folder or file under this page's own folder. No scheme, no
   // "//host", no absolute path, no backslash, nothing percent-encoded, no "?" or "#", and no ".."

@@ -81,6 +81,12 @@ struct Room {
     bool on;
     glm::vec3 min, max;  // the corners, min < max on every axis (when on)
 };
+// Whether p is inside the room's box by more than `margin` on every axis.
+inline bool inside(const Room& room, const glm::vec3& p, float margin = 0.0f) {
+    for (int k = 0; k < 3; ++k)
+        if (!(p[k] > room.min[k] + margin && p[k] < room.max[k] - margin)) return false;
+    return true;
+}
 
 // The option values, for the options and messages: "aces", "reinhard", "clamp" ("auto" for Auto);
 // "shaded", "direction", "face", "uv"; "both", "diffuse", "specular", "dfg"; "none", "hanning".

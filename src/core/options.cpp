@@ -289,20 +289,26 @@ Result<FolderRoom> parse_folder_options(std::string_view text, const std::string
         const std::size_t end = std::min(text.find_first_of(kSpace, at), text.size());
         const std::string_view word = text.substr(at, end - at);
         at = end;
-        const std::size_t equals = word.find('=');
-        const std::string name(word.substr(2, equals == word.npos ? word.npos : equals - 2));
-        if (word.substr(0, 2) != "--" || equals == word.npos || (name != "room" && name != "probe"))
+        const std::size_t equals = std::min(word.find('='), word.size());
+        const std::string_view option = word.substr(0, equals);  // "--room"
+        if (equals == word.size() || (option != "--room" && option != "--probe"))
             return Error{file + ": only --room=X0,Y0,Z0,X1,Y1,Z1 and --probe=X,Y,Z may be given here, not \"" +
                          std::string(word.substr(0, 80)) + "\""};
-        Result<bool> applied = apply_scene_option(Argument{name, std::string(word.substr(equals + 1)), true}, scene);
+        const Argument argument{std::string(option.substr(2)), std::string(word.substr(equals + 1)), true};
+        Result<bool> applied = apply_scene_option(argument, scene);
         if (!applied) return Error{file + ": " + applied.error()};
     }
     return FolderRoom{scene.frame.room, scene.frame.probe};
 }
 
-void use_folder_room(Frame& frame, const FolderRoom& folder, GivenRoom given) {
-    if (!given.room) frame.room = folder.room;
-    if (!given.probe) frame.probe = folder.probe;
+Status use_folder_room(Frame& frame, const FolderRoom& folder, const SceneOptions& options, OptionSyntax syntax) {
+    SceneOptions scene = options;
+    scene.frame = frame;
+    if (!options.given.room) scene.frame.room = folder.room;
+    if (!options.given.probe) scene.frame.probe = folder.probe;
+    if (Status valid = validate_scene(scene, syntax); !valid) return valid;
+    frame = scene.frame;
+    return Ok{};
 }
 
 Status change_option(SceneOptions& options, std::string_view name, std::string_view value, Change how,
@@ -354,12 +360,9 @@ enum class Invalid { EyeAtTarget, Up, NearFar, IorDispersion, ViewUv, CameraOver
 // with a room runs it).
 [[gnu::noinline]] Status validate_room(const SceneOptions& options, OptionSyntax syntax) {
     const Room& room = options.frame.room;
-    const auto inside = [&room](const glm::vec3& p, float margin) {
-        return glm::all(glm::lessThan(room.min + margin, p)) && glm::all(glm::lessThan(p, room.max - margin));
-    };
-    if (!inside(options.frame.probe, 0.0f)) return invalid(Invalid::ProbeOutside, options, syntax);
-    if (!inside(options.frame.camera.eye, 0.0f)) return invalid(Invalid::EyeOutside, options, syntax);
-    if (!inside(glm::vec3(0.0f), 1.0f)) return invalid(Invalid::SphereOutside, options, syntax);
+    if (!inside(room, options.frame.probe)) return invalid(Invalid::ProbeOutside, options, syntax);
+    if (!inside(room, options.frame.camera.eye)) return invalid(Invalid::EyeOutside, options, syntax);
+    if (!inside(room, glm::vec3(0.0f), 1.0f)) return invalid(Invalid::SphereOutside, options, syntax);
     return Ok{};
 }
 

@@ -125,9 +125,11 @@ struct FolderRoom {
     glm::vec3 probe{0.0f};
 };
 Result<FolderRoom> parse_folder_options(std::string_view text, const std::string& file);
-// The frame in the environment of a folder: its room and probe from the folder's options (none: off
-// and the origin), each unless the reader gave it.
-void use_folder_room(Frame& frame, const FolderRoom& folder, GivenRoom given);
+// `frame` in the environment of a folder: its room and probe from the folder's options (none: off
+// and the origin), each unless the reader gave it (options.given), then checked with the rest of
+// `options` (validate_scene). On an error, which names the options, `frame` is as it was.
+Status use_folder_room(Frame& frame, const FolderRoom& folder, const SceneOptions& options,
+                       OptionSyntax syntax = OptionSyntax::CommandLine);
 
 // Checks what single options cannot: eye != target, up not along the line of sight, near < far,
 // ior - dispersion at least 1, --view uv only in part 4, and a room that holds the probe, the eye

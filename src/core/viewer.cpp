@@ -46,10 +46,10 @@ namespace {
 // put. Out of line: only a frame with a room runs it.
 [[gnu::noinline]] bool keep_in_room(const Room& room, Camera& moved) {
     constexpr float kMargin = 0.05f;
+    if (!inside(room, moved.target, kMargin)) return false;
     const glm::vec3 offset = moved.eye - moved.target;
     float scale = 1.0f;
     for (int k = 0; k < 3; ++k) {
-        if (moved.target[k] <= room.min[k] + kMargin || moved.target[k] >= room.max[k] - kMargin) return false;
         if (offset[k] != 0.0f)
             scale = std::min(scale, ((offset[k] > 0.0f ? room.max[k] - kMargin : room.min[k] + kMargin) - moved.target[k]) / offset[k]);
     }
@@ -140,7 +140,6 @@ void Viewer::advance(double seconds) {
     const double step = seconds > 0.0 ? std::min(seconds, kMaxTimeStep) : 0.0;  // NaN too: no step
     if (!animate_) return;
     move(animate_orbit(frame_.camera, float(step)));
-    redraw_ = true;
 }
 
 void Viewer::advance_to(double now_seconds) {

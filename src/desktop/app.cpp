@@ -369,11 +369,9 @@ private:
     // The room of a cube map: its folder's own (textures/room/room.txt), or none, each of --room and
     // --probe unless given; refused (the frame as it was) where it does not hold the view.
     Status use_room_of(const SceneTextures& textures) {
-        SceneOptions scene = options_.scene;
-        scene.frame = viewer_.frame();
-        use_folder_room(scene.frame, textures.room.value_or(FolderRoom{}), options_.scene.given);
-        if (Status valid = validate_scene(scene); !valid) return valid;
-        viewer_.set_frame(scene.frame);
+        Frame frame = viewer_.frame();
+        if (Status room = use_folder_room(frame, textures.room.value_or(FolderRoom{}), options_.scene); !room) return room;
+        viewer_.set_frame(frame);
         return Ok{};
     }
 

@@ -118,7 +118,8 @@ void Renderer::start_mode(Programs& programs, GlslDialect dialect, Mode mode, bo
 // the ball (E(n) / pi and the DFG table's (A, B)). Compiled once, the first time part 6 is built.
 [[gnu::noinline]] const Shader& Renderer::lit_vertex(Programs& programs, GlslDialect dialect) {
     if (!programs.lit_vertex)  // its status is asked for by build_mode, once the fragment is issued too
-        programs.lit_vertex = start_compile(GL_VERTEX_SHADER, programs.sources.vertex, dialect, "#define MODE 5\n");
+        programs.lit_vertex = start_compile(GL_VERTEX_SHADER, programs.sources.vertex, dialect,
+                                            std::string("#define MODE ") + char('0' + kModeLit) + '\n');
     return programs.lit_vertex;
 }
 

@@ -339,10 +339,8 @@ int main(int argc, char** argv) {
     Result<SceneTextures> textures = load_scene_textures(scene);
     if (!textures) return fail(kExitBadInput, textures.error());
     // A folder with its own room (textures/room/room.txt) sets --room and --probe unless given.
-    if (textures->room) {
-        use_folder_room(scene.frame, *textures->room, scene.given);
-        if (Status valid = validate_scene(scene); !valid) return fail(kExitBadOption, valid.error());
-    }
+    if (textures->room)
+        if (Status room = use_folder_room(scene.frame, *textures->room, scene); !room) return fail(kExitBadOption, room.error());
     Result<ShaderSources> shaders = load_shaders();
     if (!shaders) return fail(kExitBadInput, shaders.error());
 

@@ -353,11 +353,9 @@ EMSCRIPTEN_KEEPALIVE const char* envmap_folder_room(const char* file, const char
         if (!parsed) return reply(parsed.error());
         room = *parsed;
     }
-    SceneOptions scene = page.scene;
-    scene.frame = page.viewer.frame();
-    use_folder_room(scene.frame, room, page.scene.given);
-    if (Status valid = validate_scene(scene, OptionSyntax::Address); !valid) return reply(valid.error());
-    page.viewer.set_frame(scene.frame);
+    Frame frame = page.viewer.frame();
+    if (Status used = use_folder_room(frame, room, page.scene, OptionSyntax::Address); !used) return reply(used.error());
+    page.viewer.set_frame(frame);
     return ok();
 }
 

@@ -124,6 +124,10 @@ TEST(RenderCli, AFoldersRoomFileSetsRoomAndProbeUnlessGiven) {
     test::Completed run = run_render(scene.args({"--part", "3"}));
     EXPECT_EQ(run.status, 3);
     EXPECT_CONTAINS(run.err, "room.txt: only --room=X0,Y0,Z0,X1,Y1,Z1 and --probe=X,Y,Z may be given here, not \"--eye=0,0,2\"");
+    test::write_file(scene.cubemap + "/room.txt", "x --room=-3,-2,-4,4,3,3.5\n");  // a word shorter than "--"
+    run = run_render(scene.args({"--part", "3"}));
+    EXPECT_EQ(run.status, 3);
+    EXPECT_CONTAINS(run.err, "room.txt: only --room=X0,Y0,Z0,X1,Y1,Z1 and --probe=X,Y,Z may be given here, not \"x\"");
     test::write_file(scene.cubemap + "/room.txt", "--room=-1,-1,-1,1,1,1\n");
     run = run_render(scene.args({"--part", "3"}));
     EXPECT_EQ(run.status, 2);

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <thread>
 #include <vector>
 
 #include "core/image.hpp"
@@ -36,6 +37,17 @@ dvec3 sun_sky_sun_direction();
 // the corners and the probe beside the faces (room/room.txt), as options.
 inline constexpr dvec3 kRoomMin{-4.0, -1.5, -5.0}, kRoomMax{4.0, 3.0, 4.0}, kRoomProbe{0.2, 0.1, -0.3};
 std::array<Image, 6> room_faces(int size);
+
+// The six faces of a cube map, each made by render(face) on a thread of its own (the faces are
+// independent, and the result does not depend on the threads).
+template <class Render>
+std::array<Image, 6> faces_in_parallel(Render render) {
+    std::array<Image, 6> faces;
+    std::vector<std::thread> workers;
+    for (int face = 0; face < 6; ++face) workers.emplace_back([&faces, &render, face] { faces[face] = render(face); });
+    for (std::thread& worker : workers) worker.join();
+    return faces;
+}
 
 // An opaque black image.
 inline Image opaque_image(int width, int height) {

@@ -5,8 +5,6 @@
 // is the mean of 3x3 rays through it, so that the edges are antialiased; nothing is random.
 #include <array>
 #include <cmath>
-#include <thread>
-#include <vector>
 
 #include "cube_face.hpp"
 #include "generators.hpp"
@@ -101,24 +99,19 @@ dvec3 paint(dvec3 d) {
 }  // namespace
 
 std::array<Image, 6> room_faces(int size) {
-    std::array<Image, 6> faces;
-    std::vector<std::thread> workers;
-    for (int face = 0; face < 6; ++face) {
-        faces[face] = opaque_image(size, size);
-        workers.emplace_back([face, size, &faces] {
-            for (int y = 0; y < size; ++y)
-                for (int x = 0; x < size; ++x) {
-                    dvec3 sum(0.0);
-                    for (int j = 0; j < 3; ++j)
-                        for (int i = 0; i < 3; ++i)
-                            sum += paint(face_direction(face, 2.0 * (x + (i + 0.5) / 3.0) / size - 1.0,
-                                                        2.0 * (y + (j + 0.5) / 3.0) / size - 1.0));
-                    set_pixel(faces[face], x, y, sum / 9.0);
-                }
-        });
-    }
-    for (std::thread& worker : workers) worker.join();
-    return faces;
+    return faces_in_parallel([size](int face) {
+        Image image = opaque_image(size, size);
+        for (int y = 0; y < size; ++y)
+            for (int x = 0; x < size; ++x) {
+                dvec3 sum(0.0);
+                for (int j = 0; j < 3; ++j)
+                    for (int i = 0; i < 3; ++i)
+                        sum += paint(face_direction(face, 2.0 * (x + (i + 0.5) / 3.0) / size - 1.0,
+                                                    2.0 * (y + (j + 0.5) / 3.0) / size - 1.0));
+                set_pixel(image, x, y, sum / 9.0);
+            }
+        return image;
+    });
 }
 
 }  // namespace envmap::textures

@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <thread>
-#include <vector>
 
 #include "cube_face.hpp"
 #include "generators.hpp"
@@ -332,13 +330,7 @@ Image render_face(int face, int N) {
 }  // namespace
 
 std::array<Image, 6> sky_faces(int size) {
-    // the faces are independent: render them in parallel (the result does not depend on it)
-    std::array<Image, 6> faces;
-    std::vector<std::thread> workers;
-    for (int face = 0; face < 6; ++face)
-        workers.emplace_back([&faces, face, size] { faces[face] = render_face(face, size); });
-    for (std::thread& w : workers) w.join();
-    return faces;
+    return faces_in_parallel([size](int face) { return render_face(face, size); });
 }
 
 }  // namespace envmap::textures
