@@ -46,7 +46,7 @@ target_link_libraries(envmap_gl_fixture PUBLIC envmap_headless envmap_native GTe
 # HDR showcase, textures/sunsky.hdr from the data folder: the sun in the mirror at EV 0 and -8
 # (showcase). They read the shaders and default textures as the programs do: from share/envmap
 # beside their own folder (build/native/tests -> build/native/share/envmap).
-foreach(suite render tone_view environment_render showcase lighting_render room_render)
+foreach(suite render tone_view environment_render showcase lighting_render room_render moon_render)
   add_executable(envmap_${suite}_tests render/${suite}_test.cpp)
   target_link_libraries(envmap_${suite}_tests PRIVATE envmap_test_support envmap_reference envmap_gl_fixture
                         GTest::gtest_main envmap_warnings)

@@ -36,10 +36,33 @@ function stripGlsl(text) {
 }
 
 // The lines inside the branches of `#if MODE == MODE_X` blocks (and their #elif and #else) that none
-// of `modes` takes blanked, the line count kept. The directives stay: each program is built with
-// one MODE, and the driver still picks its branch. Other conditions stay as they are; one that
-// names MODE in any other way fails the build.
+// of `modes` takes blanked, the line count kept. The directives of the branches that stay stay: each
+// program is built with one MODE, and the driver still picks its branch (the first of them an #if);
+// a block none of whose branches stays goes whole, and so do the MODE_X names no directive tests
+// any more, the #error for a MODE left undefined (the renderer defines it for every program) and
+// the box room's code (#ifdef ROOM: a frame with --room builds from the files themselves).
+// Other conditions stay as they are; one that names MODE in any other way fails the build.
 function keepModes(text, modes) {
+  const lines = keepBranches(text, modes);
+  for (const {branches} of lines.blocks) {
+    const kept = branches.filter((branch) => branch.on);
+    const unconditional = kept.length === 1 && kept[0].word === 'else';  // every mode here takes it
+    for (const branch of branches) if (!branch.on || unconditional) lines[branch.at] = '';
+    if (kept.length && !unconditional) lines[kept[0].at] = lines[kept[0].at].replace(/^#elif\b/, '#if');
+    else lines[branches.end] = '';
+  }
+  const room = lines.findIndex((line) => line === '#ifdef ROOM');
+  for (let at = room; at >= 0 && at < lines.length; at = lines.indexOf('#ifdef ROOM', at + 1)) {
+    const end = lines.indexOf('#endif', at);
+    for (let k = at; k <= end; ++k) lines[k] = '';
+  }
+  const tested = new Set(lines.filter((line) => /^#(el)?if\b/.test(line)).flatMap((line) => line.match(/MODE_\w+/g) ?? []));
+  return lines.map((line) => {
+    const define = /^#define (MODE_\w+) /.exec(line);
+    return line.startsWith('#error MODE') || (define && !tested.has(define[1])) ? '' : line;
+  }).join('\n');
+}
+function keepBranches(text, modes) {
   const values = new Map([...text.matchAll(/^#define (MODE_\w+) (\d+)$/gm)].map(([, name, value]) => [name, Number(value)]));
   const open = [];  // per #if: {mode: whether it is a MODE test, on: this branch kept, named: the MODEs tested so far}
   const on = () => open.every((block) => block.on);
@@ -52,14 +75,17 @@ function keepModes(text, modes) {
     }
     return names.map((name) => values.get(name));
   };
-  return text.split('\n').map((line, i) => {
+  const blocks = [];  // the MODE tests: the lines of their directives, and whether a branch stays
+  const lines = text.split('\n').map((line, i) => {
     const directive = /^#(if|ifdef|ifndef|elif|else|endif)\b(.*)$/.exec(line);
     if (!directive) return on() ? line : '';
     const [, word, rest] = directive;
     if (word === 'if' || word === 'ifdef' || word === 'ifndef') {
       const tested = word === 'if' ? test(rest, i + 1) : null;
       const shown = on();
-      open.push(tested === null ? {mode: false, on: true} : {mode: true, on: modes.some((m) => tested.includes(m)), named: tested});
+      const block = tested === null ? {mode: false, on: true} : {mode: true, on: modes.some((m) => tested.includes(m)), named: tested};
+      if (block.mode) blocks.push(block), block.branches = [{word, at: i, on: block.on}];
+      open.push(block);
       return shown ? line : '';
     }
     const block = open[open.length - 1];
@@ -70,16 +96,23 @@ function keepModes(text, modes) {
       else if (word === 'elif' && test(rest, i + 1) !== null) throw new Error(`${input}:${i + 1}: #elif on MODE after another test`);
       return around ? line : '';
     }
-    if (word === 'endif') open.pop();
-    else if (word === 'else') block.on = modes.some((mode) => !block.named.includes(mode));
+    if (word === 'endif') {
+      open.pop();
+      block.branches.end = i;
+      return around ? line : '';
+    }
+    if (word === 'else') block.on = modes.some((mode) => !block.named.includes(mode));
     else {
       const tested = test(rest, i + 1);
       if (tested === null) throw new Error(`${input}:${i + 1}: #elif of a MODE test on something else: ${rest}`);
       block.on = modes.some((m) => tested.includes(m) && !block.named.includes(m));
       block.named.push(...tested);
     }
+    block.branches.push({word, at: i, on: block.on});
     return around ? line : '';
-  }).join('\n');
+  });
+  lines.blocks = blocks;
+  return lines;
 }
 
 let result;

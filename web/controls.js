@@ -466,6 +466,7 @@ function wireControls() {
   for (const [id, room] of [['show-room', null], ['show-room-infinite', 'off']]) {
     $(id).addEventListener('click', async () => {
       setPart(3);
+      change('moon', 'off');
       $('cubemap').value = page.SITE.room;
       await switchCubeMap(page.SITE.room).catch((error) => fail(error.message));
       if (room) change('room', room);
@@ -473,7 +474,18 @@ function wireControls() {
       $('viewer').scrollIntoView({behavior: 'smooth', block: 'nearest'});
     });
   }
-  // The mipmap lesson: the mirror from far away, turning, without mipmaps, where the sky sparkles.
+  // The moon: orbiting the mirror, its dynamic cube map drawn K faces a frame (the menu), and what
+  // each K costs here, measured (frames drawn and waited for, medians).
+  $('show-moon').addEventListener('click', async () => {
+    await showMoon();
+    W.envmap_set_animate(1);
+    $('animate').checked = true;
+    $('viewer').scrollIntoView({behavior: 'smooth', block: 'nearest'});
+  });
+  $('moon-faces').addEventListener('change', (e) => {
+    if (change('dynamic-faces-per-frame', e.target.value)) showReferenceView();
+  });
+  $('measure-moon').addEventListener('click', measureMoon);
   $('show-sparkle').addEventListener('click', () => {
     setPart(3);
     change('eye', '0,0.6,7.5');
@@ -493,7 +505,8 @@ function wireControls() {
     $('viewer').scrollIntoView({behavior: 'smooth', block: 'nearest'});
   });
   // The view line follows: a folder may bring its own room (textures/room).
-  $('cubemap').addEventListener('change', (e) => e.target.value &&
+  // A room comes without the moon (which needs a cube map at infinity): the moon goes.
+  $('cubemap').addEventListener('change', (e) => e.target.value && (e.target.value !== page.SITE.room || change('moon', 'off')) &&
     switchCubeMap(e.target.value).then(showReferenceView, (error) => fail(error.message)));
   // Bring your own: the pickers, and files dropped anywhere on the page (a folder only by a person:
   // a page cannot make a folder drop).
@@ -622,6 +635,89 @@ async function fetchSources() {
   const listings = await Promise.all([page.wholeShaders().catch(() => []),  // web/main.js has them already
                                       page.gpuShader() ?? fetchText(wgsl).catch(() => null)]);
   showSources(listings.flat().filter(Boolean));
+}
+
+// The moon of the section on near things: beside the mirror, in its reflection from the page's eye
+// (1.6, 0.9, 2.2); its orbit passes the eye's 0.67 away at the closest.
+const MOON = '2.4,0.3,0.4,0.45';
+// What each choice of faces a frame costs in this browser: the frame without a moon, then with it
+// at 1, 2, 3 and 6 faces a frame, each the median of 15 frames drawn and waited for (the animation
+// paused meanwhile; the view as it was afterwards).
+async function measureMoon() {
+  const button = $('measure-moon'), out = $('moon-cost'), animating = W.envmap_animating();
+  button.disabled = true;
+  W.envmap_set_animate(0);
+  try {
+    await showMoon();
+    const time = async () => {
+      const times = [];
+      for (let i = 0; i < 15; ++i) {
+        const t0 = performance.now();
+        await window.envmap.drawNow();
+        times.push(performance.now() - t0);
+      }
+      return times.sort((a, b) => a - b)[7];
+    };
+    const rows = [];
+    for (const faces of [1, 2, 3, 6]) {
+      out.textContent = `Measuring ${faces} face${faces > 1 ? 's' : ''} a frame…`;
+      change('dynamic-faces-per-frame', faces);
+      rows.push(`${faces}: ${(await time()).toFixed(1)} ms`);
+    }
+    change('moon', 'off');
+    const none = await time();
+    out.textContent = `A frame here, the median of 15: without the moon ${none.toFixed(1)} ms; with it, by faces ` +
+                      `a frame, ${rows.join(', ')}.`;
+  } finally {
+    change('moon', MOON);
+    change('dynamic-faces-per-frame', $('moon-faces').value);
+    W.envmap_set_animate(animating);
+    button.disabled = false;
+    showReferenceView();
+  }
+}
+// The moon in the mirror of part 3, in the sky (the moon needs a cube map at infinity), its faces a
+// frame as the menu says.
+async function showMoon() {
+  if ($('cubemap').value === page.SITE.room) {
+    $('cubemap').value = page.SITE.cubemap;
+    await switchCubeMap(page.SITE.cubemap).catch((error) => fail(error.message));
+  }
+  setPart(3);
+  change('room', 'off');
+  change('moon', MOON);
+  change('dynamic-faces-per-frame', $('moon-faces').value);
+  showReferenceView();
+}
+
+// For tests, benches and bug reports (web/main.js's window.envmap), of the shell's `W`, `gl` and
+// `gpu` (web/webgpu.js's page, or null): draws the current frame and resolves once the GPU is done.
+export async function drawNow({W, gl, gpu}) {
+  if (gpu) return gpu.drawNow();
+  W.envmap_snapshot(0) && gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+}
+
+// The current frame, read back from GL or WebGPU, as a PNG data URL (null before it can be drawn).
+// A still: every face of the moon's dynamic map is drawn for it.
+export async function snapshot({W, gl, gpu}) {
+  if (gpu) {
+    const pixels = await gpu.snapshot();
+    return pixels && pictureUrl(pixels);
+  }
+  if (!W.envmap_snapshot(1)) return null;
+  const width = W.envmap_width(), height = W.envmap_height(), row = width * 4;
+  const read = new Uint8Array(row * height);
+  gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, read);
+  const pixels = new ImageData(width, height);  // top row first; GL's rows start at the bottom
+  for (let y = 0; y < height; ++y) pixels.data.set(read.subarray((height - 1 - y) * row, (height - y) * row), y * row);
+  return pictureUrl(pixels);
+}
+function pictureUrl(pixels) {
+  const copy = document.createElement('canvas'), {width, height} = pixels;
+  copy.width = width;
+  copy.height = height;
+  copy.getContext('2d').putImageData(pixels, 0, 0);
+  return copy.toDataURL('image/png');
 }
 
 export async function start(shell) {

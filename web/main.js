@@ -513,41 +513,14 @@
   async function startGpu(shader) {
     gpu = await (await import('./webgpu.js')).startPage({
       W, call, heap, canvas, shader, fetchText, kept, failed: fail,
-      lost: (reason, message) => {
-        if (body.dataset.state === 'error') return false;
-        body.dataset.state = 'restoring';
-        $('progress').textContent = `The WebGPU device was lost (${reason || 'unknown'}${message ? `: ${message}` : ''}); restoring it…`;
-        return true;
-      },
+      lost: (said) => body.dataset.state !== 'error' && (body.dataset.state = 'restoring', $('progress').textContent = said, true),
     });
   }
 
-  async function drawNow() {
-    if (gpu) return gpu.drawNow();
-    W.envmap_snapshot() && gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
-  }
-
-  // For tests and bug reports: the current frame, read back from GL or WebGPU, as a PNG data URL.
-  async function snapshot() {
-    if (gpu) {
-      const pixels = await gpu.snapshot();
-      return pixels && pictureUrl(pixels);
-    }
-    if (!W.envmap_snapshot()) return null;
-    const width = W.envmap_width(), height = W.envmap_height(), row = width * 4;
-    const read = new Uint8Array(row * height);
-    gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, read);
-    const pixels = new ImageData(width, height);  // top row first; GL's rows start at the bottom
-    for (let y = 0; y < height; ++y) pixels.data.set(read.subarray((height - 1 - y) * row, (height - y) * row), y * row);
-    return pictureUrl(pixels);
-  }
-  function pictureUrl(pixels) {
-    const copy = document.createElement('canvas'), {width, height} = pixels;
-    copy.width = width;
-    copy.height = height;
-    copy.getContext('2d').putImageData(pixels, 0, 0);
-    return copy.toDataURL('image/png');
-  }
+  // For tests, benches and bug reports (web/controls.js has them, loaded the first time one is
+  // asked for, if the controls are not in yet): drawNow() draws the current frame and resolves once
+  // it is done; snapshot() reads it back from GL or WebGPU, as a PNG data URL.
+  const still = (name) => async () => (await import('./controls.js'))[name]({W, gl, gpu});
 
   // The shader files themselves, once the first frame is out: every WebGL2 program from then on is
   // built from them (the listings show them too). Resolves to [vertex, fragment], each {path, text}.
@@ -600,6 +573,9 @@
       shaderTexts = Promise.all(['vert', 'frag'].map((stage) => fetchText(`shaders/first/${W.envmap_part()}/envmap.${stage}`)));
     const cubemap = given.has('cubemap') ? localPath(text(W.envmap_cubemap()), 'cubemap') : SITE.cubemap;
     if (cubemap === SITE.room) await useRoom(roomText(cubemap));  // its room.txt: --room and --probe unless given
+    // The first copies leave the box room's code out (web/assemble.mjs), and part 1's where the part
+    // has none: a room, and the moon (drawn as part 1's sphere), build from the files.
+    if (gl && (given.has('room') || given.has('moon') || cubemap === SITE.room)) shaderTexts = wholeShaders();
     const normalmap = given.has('normalmap') ? localPath(text(W.envmap_normalmap()), 'normalmap') : SITE.normalmap;
     const prefilter = gl && W.envmap_glossy() ? fetchText(SITE.prefilter) : null;
 
@@ -639,10 +615,10 @@
     // device(): the WebGPU device, for tests that lose it (device.destroy()); drawNow(): draws the
     // current frame and resolves once the GPU has finished it (bench/webgpu.mjs times it);
     // setPart/setSubdivisions/draw: bench/'s frame timing.
-    window.envmap = {snapshot, device: () => gpu?.device, drawNow,
+    window.envmap = {snapshot: still('snapshot'), device: () => gpu?.device, drawNow: still('drawNow'),
                      setPart: async (part) => (await wholeShaders().catch(() => {}), W.envmap_set_part(part)),
                      setSubdivisions: (level) => W.envmap_set_subdivisions(level),
-                     draw: () => W.envmap_snapshot()};
+                     draw: () => W.envmap_snapshot(0)};
 
     // The rest of the page once the first frame is out (or the shaders have failed, to show the
     // listings beside the compiler's messages).

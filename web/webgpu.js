@@ -41,7 +41,7 @@ async function newDevice() {
   return device;
 }
 
-import {BINDING, DESCRIPTION, DFG_SIZE, DRAW_CALL, GLOSSY, GLOSSY_LEVELS, MODE, QUAD} from './constants.js';
+import {BINDING, DESCRIPTION, DFG_SIZE, DRAW_CALL, DYNAMIC, GLOSSY, GLOSSY_LEVELS, MODE, QUAD, TEXTURE_UNIT} from './constants.js';
 
 const PREFILTER = 'shaders/prefilter.wgsl';
 
@@ -49,7 +49,7 @@ const PREFILTER = 'shaders/prefilter.wgsl';
 // after a loss from what the page keeps (nothing is downloaded again), drawing each frame the core
 // describes (envmap_gpu_frame) with the sphere of its subdivision level. `page`: W (the wasm's
 // exports), heap(), canvas, shader ({path, text} of envmap.wgsl), fetchText(path), kept() ({faces,
-// normalMap}, the decoded images), lost(reason, message) (false: the page has failed, do not
+// normalMap}, the decoded images), lost(text) (says so on the page; false: the page has failed, do not
 // restore) and failed(message). Throws where the device or the shader cannot be made.
 export async function startPage({W, call, heap, canvas, shader, fetchText, kept, lost, failed}) {
   let gpu = null, meshLevel = -1, prefilter = null, preparing = null, mistakes = null;
@@ -89,7 +89,7 @@ export async function startPage({W, call, heap, canvas, shader, fetchText, kept,
   const start = async () => {
     const renderer = await startWebGPU(canvas, (reason, message) => {
       W.envmap_gpu_ready(0);
-      if (lost(reason, message)) start().then(() => W.envmap_gpu_ready(1), (error) => failed(error.message));
+      if (lost(`The WebGPU device was lost (${reason || 'unknown'}${message ? `: ${message}` : ''}); restoring it…`)) start().then(() => W.envmap_gpu_ready(1), (error) => failed(error.message));
     });
     // The shader, and the first frame's pipelines and draw routines, are built in the GPU's process
     // while the images are read and copied here.
@@ -222,6 +222,14 @@ const lit = (description) => description.draws.some(({mode}) => mode === MODE.LI
 // Part 6's white furnace: a constant radiance of 1 (half float 1 is 0x3c00), 4 texels a side as the core's.
 const FURNACE = Array.from({length: 6}, () => ({width: 4, height: 4, hdr: true, pixels: new Uint16Array(4 * 4 * 4).fill(0x3c00)}));
 
+// A copy of a description's uniforms (core/draw.hpp's DrawUniforms, which begins with the view, the
+// projection and M_tex, 64 bytes each) with these of them in place.
+function withMatrices(uniforms, view, projection = null, texture = null) {
+  const copy = uniforms.slice(), floats = new Float32Array(copy.buffer, copy.byteOffset, 48);
+  [view, projection, texture].forEach((matrix, k) => matrix && floats.set(matrix, 16 * k));
+  return copy;
+}
+
 // An ImageBitmap's RGBA bytes, read through a 2D canvas. Writing these into a texture is quicker
 // than copyExternalImageToTexture of the bitmap: for the 6 faces of 512x512 of the default sky, in
 // headless Chromium with SwiftShader, 130 ms to the GPU's done against 350 (issue 22's note).
@@ -245,10 +253,17 @@ export function readDescription(heap, at) {
   const draws = Array.from({length: int(DESCRIPTION.drawCount)}, (_, i) => {
     const call = DESCRIPTION.draws + i * DRAW_CALL.bytes;
     return {mode: int(call + DRAW_CALL.mode), plain: int(call + DRAW_CALL.plain), glossy: int(call + DRAW_CALL.glossy),
-            room: int(call + DRAW_CALL.room)};
+            room: int(call + DRAW_CALL.room), dynamic: (int(call + DRAW_CALL.textures) >> TEXTURE_UNIT.DYNAMIC) & 1};
   });
-  const uniforms = at + DESCRIPTION.uniforms;
+  const uniforms = at + DESCRIPTION.uniforms, moon = at + DYNAMIC.at, matrices = moon + DYNAMIC.matrices;
   return {
+    // The moon's dynamic cube map, or null; the moon is drawn as the background is (its PLAIN).
+    dynamic: int(DYNAMIC.at + DYNAMIC.size) ? {
+      size: int(DYNAMIC.at + DYNAMIC.size), faces: int(DYNAMIC.at + DYNAMIC.faces), hdr: int(DYNAMIC.at + DYNAMIC.hdr),
+      moonFaces: int(DYNAMIC.at + DYNAMIC.moonFaces),
+      plain: int(DESCRIPTION.draws + DRAW_CALL.bytes + DRAW_CALL.plain),
+      matrices: new Float32Array(heap.buffer.slice(matrices, matrices + 14 * 64)),
+    } : null,
     width: int(DESCRIPTION.width), height: int(DESCRIPTION.height), x: int(DESCRIPTION.x), y: int(DESCRIPTION.y),
     subdivisions: int(DESCRIPTION.subdivisions),
     mipmaps: int(DESCRIPTION.mipmaps), draws, uniforms: heap.slice(uniforms, uniforms + DESCRIPTION.uniformBytes),
@@ -292,7 +307,7 @@ class GpuRenderer {
     this.glossy = device.createTexture({size: [1, 1, 6], format: FORMAT_HDR, usage: GPUTextureUsage.TEXTURE_BINDING});
     this.glossyBuilt = false;
     this.edited = new Map();  // part: the reader's program (setEdited)
-    this.groups = [null, null];
+    this.forgetGroups();
   }
 
   buffer(data, usage) {
@@ -326,18 +341,25 @@ class GpuRenderer {
   // warm(kinds) makes some at once, asynchronously, and resolves to [] or why they cannot be made.
   program(module, path, entryPoint = 'fragment_main', constants = {}) {
     const layout = this.pipelineLayout ??= this.device.createPipelineLayout({bindGroupLayouts: [this.layout]});
-    const describe = ({mode, plain, glossy, room}) => ({
+    // `format`: into the moon's dynamic cube map (its format, no depth) instead of the canvas.
+    const describe = ({mode, plain, glossy, room}, format = null) => ({
       layout,
       vertex: {module, entryPoint: 'vertex_main', constants: {MODE: mode},
                buffers: [{arrayStride: 12, attributes: [{shaderLocation: 0, offset: 0, format: 'float32x3'}]}]},
       fragment: {module, entryPoint, constants: {...constants, MODE: mode, PLAIN: plain, GLOSSY: glossy, ROOM: room ?? 0},
-                 targets: [{format: this.format}]},
-      primitive: {topology: quad(mode) ? 'triangle-strip' : 'triangle-list', cullMode: 'back', frontFace: 'ccw'},
-      depthStencil: {format: 'depth24plus', depthWriteEnabled: true, depthCompare: 'less'},
+                 targets: [{format: format ?? this.format}]},
+      // Into a face of the dynamic map the projection turns y over (core/draw.hpp): the moon's front
+      // faces turn clockwise (the quad's corners are in clip space already).
+      primitive: {topology: quad(mode) ? 'triangle-strip' : 'triangle-list', cullMode: 'back',
+                  frontFace: format && !quad(mode) ? 'cw' : 'ccw'},
+      ...(format ? {} : {depthStencil: {format: 'depth24plus', depthWriteEnabled: true, depthCompare: 'less'}}),
     });
-    const made = new Map(), key = ({mode, plain, glossy, room}) => mode + 8 * plain + 16 * glossy + 32 * (room ?? 0);
+    const made = new Map();
+    const key = ({mode, plain, glossy, room}, format = null) =>
+      mode + 8 * plain + 16 * glossy + 32 * (room ?? 0) + 64 * (format === FORMAT_HDR ? 2 : format ? 1 : 0);
     return {
-      pipeline: (draw) => made.get(key(draw)) ?? made.set(key(draw), this.device.createRenderPipeline(describe(draw))).get(key(draw)),
+      pipeline: (draw, format = null) => made.get(key(draw, format)) ??
+        made.set(key(draw, format), this.device.createRenderPipeline(describe(draw, format))).get(key(draw, format)),
       warm: (kinds) => Promise.all(kinds.map(async (draw) => {
         if (!made.has(key(draw))) made.set(key(draw), await this.device.createRenderPipelineAsync(describe(draw)));
       })).then(() => [], (error) => [`${path}: ${error.message}`]),
@@ -452,8 +474,14 @@ class GpuRenderer {
     faces.forEach((face, layer) => this.upload(this.cube, layer, face, false));
     this.variant?.texture.destroy();
     this.variant = null;
-    this.mipmapped = this.glossyBuilt = false;
+    this.mipmapped = this.glossyBuilt = this.dynamicComplete = false;
+    this.forgetGroups();
+  }
+  // The bind groups made of the textures (made again when one changes).
+  forgetGroups() {
     this.groups = [null, null];
+    this.dynamicGroups = [null, null];
+    this.faceGroups = [[], []];
   }
 
   // A face into layer `layer` of a cube texture's level 0, its rows upside down where `flip`.
@@ -470,7 +498,7 @@ class GpuRenderer {
                                           usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST});
     this.device.queue.writeTexture({texture: this.dfg}, texels, {bytesPerRow: 8 * DFG_SIZE}, [DFG_SIZE, DFG_SIZE]);
     this.dfgIn = true;
-    this.groups = [null, null];
+    this.forgetGroups();
   }
 
   setNormalMap(bitmap) {
@@ -479,7 +507,7 @@ class GpuRenderer {
     this.normal = this.device.createTexture({size: [width, height], format: FORMAT_8,
                                              usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST});
     this.device.queue.writeTexture({texture: this.normal}, rgbaOf(bitmap), {bytesPerRow: 4 * width, rowsPerImage: height}, [width, height, 1]);
-    this.groups = [null, null];
+    this.forgetGroups();
   }
 
   setMesh(positions, indices) {
@@ -565,7 +593,7 @@ class GpuRenderer {
     device.queue.submit([encoder.finish()]);
     buffer.destroy();  // once the queue is done with it
     this.glossyBuilt = true;
-    this.groups = [null, null];
+    this.forgetGroups();
   }
 
   // The bind group of a frame, with the environment or, for a named mistake, `cube`.
@@ -573,9 +601,9 @@ class GpuRenderer {
     if (cube) return this.makeGroup(mipmaps, cube);
     return this.groups[mipmaps] ??= this.makeGroup(mipmaps, this.cube);
   }
-  makeGroup(mipmaps, cube) {
+  makeGroup(mipmaps, cube, uniforms = this.uniforms) {
     return this.device.createBindGroup({layout: this.layout, entries: [
-      {binding: BINDING.u, resource: {buffer: this.uniforms}},
+      {binding: BINDING.u, resource: {buffer: uniforms}},
       {binding: BINDING.cube_sampler, resource: this.samplers[mipmaps]},
       {binding: BINDING.cube_map, resource: cube.createView({dimension: 'cube', mipLevelCount: mipmaps ? undefined : 1})},
       {binding: BINDING.normal_sampler, resource: this.normalSampler},
@@ -584,6 +612,50 @@ class GpuRenderer {
       {binding: BINDING.glossy_map, resource: this.glossy.createView({dimension: 'cube'})},
       {binding: BINDING.dfg_map, resource: this.dfg.createView()},
     ]});
+  }
+
+  // The moon's dynamic cube map (core/draw.hpp's DynamicMap): `dynamic.faces` of its faces (all six
+  // while it is new or the environment changed), round robin, each the background and then the
+  // moon as stored (PLAIN), from the mirror's centre, by the files' program.
+  drawDynamic({dynamic, uniforms}, mipmaps) {
+    const device = this.device, format = dynamic.hdr ? FORMAT_HDR : FORMAT_8;
+    if (this.dynamicMap?.width !== dynamic.size || this.dynamicMap.format !== format) {
+      this.dynamicMap?.destroy();
+      this.dynamicMap = device.createTexture({size: [dynamic.size, dynamic.size, 6], format,
+                                              usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.RENDER_ATTACHMENT});
+      this.faceUniforms ??= Array.from({length: 7}, () => device.createBuffer(
+        {size: DESCRIPTION.uniformBytes, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST}));
+      this.dynamicComplete = false;
+      this.forgetGroups();
+    }
+    const matrix = (k) => dynamic.matrices.subarray(16 * k, 16 * k + 16);
+    const background = this.files.pipeline({mode: MODE.BACKGROUND, plain: 1, glossy: 0}, format);
+    const moon = this.files.pipeline({mode: MODE.NORMAL, plain: 1, glossy: 0}, format);
+    const count = this.dynamicComplete ? Math.min(6, Math.max(1, dynamic.faces)) : 6;
+    const encoder = device.createCommandEncoder();
+    for (let k = 0; k < count; ++k) {
+      const face = this.nextFace ?? 0;
+      this.nextFace = (face + 1) % 6;
+      device.queue.writeBuffer(this.faceUniforms[face], 0, withMatrices(uniforms, matrix(2 + face), matrix(1), matrix(8 + face)));
+      const view = this.dynamicMap.createView({dimension: '2d', baseArrayLayer: face, arrayLayerCount: 1});
+      const pass = encoder.beginRenderPass({colorAttachments: [{view, loadOp: 'clear', storeOp: 'store'}]});
+      pass.setBindGroup(0, this.faceGroups[mipmaps][face] ??= this.makeGroup(mipmaps, this.cube, this.faceUniforms[face]));
+      pass.setPipeline(background);
+      pass.setVertexBuffer(0, this.quad);
+      pass.draw(4);
+      if (dynamic.moonFaces & (1 << face)) this.drawSphere(pass, moon);  // else the moon is not in its view
+      pass.end();
+    }
+    device.queue.submit([encoder.finish()]);
+    this.dynamicComplete = true;
+    // The moon in the frame: the frame's uniforms with the moon's placing in its view.
+    device.queue.writeBuffer(this.faceUniforms[6], 0, withMatrices(uniforms, matrix(0)));
+  }
+  drawSphere(pass, pipeline) {
+    pass.setPipeline(pipeline);
+    pass.setVertexBuffer(0, this.positions);
+    pass.setIndexBuffer(this.indices, 'uint32');
+    pass.drawIndexed(this.indexCount);
   }
 
   // Draws a description into its rectangle of `target` (a texture view of the canvas's format,
@@ -599,6 +671,8 @@ class GpuRenderer {
     if (mipmaps && !this.mipmapped) this.makeMipmaps();
     if (!this.glossyBuilt && description.draws.some((call) => call.glossy)) this.buildGlossy();
     device.queue.writeBuffer(this.uniforms, 0, description.uniforms);
+    const {dynamic} = description;
+    if (dynamic) this.drawDynamic(description, mipmaps);
     const [r, g, b] = description.clear;
     const encoder = device.createCommandEncoder();
     const pass = encoder.beginRenderPass({
@@ -606,19 +680,24 @@ class GpuRenderer {
       depthStencilAttachment: {view: this.depth.createView(), depthClearValue: 1, depthLoadOp: 'clear', depthStoreOp: 'store'},
     });
     pass.setViewport(description.x, size[1] - description.y - height, width, height, 0, 1);  // y: WebGPU's from the top
-    pass.setBindGroup(0, this.group(mipmaps, cube));
-    // The draws in the description's order: the sphere, then the background quad (in clip space).
+    const group = this.group(mipmaps, cube);
+    pass.setBindGroup(0, group);
+    // The draws in the description's order: the sphere (with a moon, reading its dynamic map), the
+    // moon, then the background quad (in clip space).
     for (const draw of description.draws) {
       const {mode} = draw;
-      pass.setPipeline(program.pipeline(draw));
       if (quad(mode)) {
+        pass.setPipeline(program.pipeline(draw));
         pass.setVertexBuffer(0, this.quad);
         pass.draw(4);
-      } else {
-        pass.setVertexBuffer(0, this.positions);
-        pass.setIndexBuffer(this.indices, 'uint32');
-        pass.drawIndexed(this.indexCount);
+        continue;
       }
+      if (draw.dynamic) pass.setBindGroup(0, this.dynamicGroups[mipmaps] ??= this.makeGroup(mipmaps, this.dynamicMap));
+      this.drawSphere(pass, program.pipeline(draw));
+      if (!dynamic) continue;
+      pass.setBindGroup(0, this.faceGroups[mipmaps][6] ??= this.makeGroup(mipmaps, this.cube, this.faceUniforms[6]));
+      this.drawSphere(pass, program.pipeline({mode: MODE.NORMAL, plain: dynamic.plain, glossy: 0}));
+      pass.setBindGroup(0, group);
     }
     pass.end();
     return encoder;
@@ -641,6 +720,7 @@ class GpuRenderer {
   // The picture of a frame's descriptions, read back: RGBA rows top first (WebGPU's order), as ImageData.
   async snapshot(descriptions, drawn = {}) {
     descriptions = [].concat(descriptions);
+    for (const {dynamic} of descriptions) if (dynamic) dynamic.faces = 6;  // a still: every face of the moon's map
     const [width, height] = extent(descriptions), device = this.device;
     const texture = device.createTexture({size: [width, height], format: this.format,
                                           usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC});

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 namespace envmap {
 
 LookupMode sphere_mode(const Frame& frame, bool has_normal_map) {
@@ -61,7 +63,59 @@ namespace {
     draw.uniforms.probe = glm::vec4(frame.probe, 1.0f);
 }
 
+// The moon: its dynamic cube map's cameras, and the sphere's exact lookups read from that map
+// (part 1's and 2's sphere, by the normal, do not reflect). Out of line: only a frame with a moon
+// runs it.
+[[gnu::noinline]] void describe_moon(const Frame& frame, bool hdr_environment, ClipDepth depth, DrawDescription& draw) {
+    DrawCall& sphere = draw.draws[kSphereDraw];
+    if (sphere.mode == LookupMode::Dfg || drawn_as_grid(frame)) return;  // the table over the frame alone; the grid
+    DynamicMap& dynamic = draw.dynamic;
+    dynamic.size = frame.dynamic_size;
+    dynamic.faces = frame.dynamic_faces;
+    dynamic.hdr = hdr_environment ? 1 : 0;
+    const Moon& moon = frame.moon;
+    const glm::mat4 placing = glm::scale(glm::translate(glm::mat4(1.0f), moon.centre), glm::vec3(moon.radius));
+    dynamic.moon_view = draw.uniforms.view * placing;
+    // The moon's nearest point is more than 1 from the origin (validate_scene keeps it off the sphere).
+    const float near = 0.5f, far = glm::length(moon.centre) + moon.radius + 1.0f, fovy = glm::radians(90.0f);
+    dynamic.face_projection = depth == ClipDepth::ZeroToOne ? glm::perspectiveRH_ZO(fovy, 1.0f, near, far)
+                                                            : glm::perspectiveRH_NO(fovy, 1.0f, near, far);
+    // A face's window row j must be its t row j: GL's row 0 is NDC y = -1, WebGPU's (ZeroToOne)
+    // is y = +1, so there the face's t runs down NDC y (and the moon's triangles turn clockwise).
+    if (depth == ClipDepth::ZeroToOne) dynamic.face_projection[1][1] = -dynamic.face_projection[1][1];
+    for (int face = 0; face < 6; ++face) {
+        const glm::mat4 view = cube_face_view(face);
+        dynamic.face_view[face] = view * placing;
+        dynamic.face_texture[face] = texture_matrix(view, dynamic.face_projection);
+        // The face's view is the pyramid x.m >= |x.s|, x.m >= |x.t| (its rows: s, t, -m); the moon
+        // may be in it unless it lies wholly outside one of the four sides (a conservative test).
+        const glm::vec3 s(view[0][0], view[1][0], view[2][0]), t(view[0][1], view[1][1], view[2][1]);
+        const glm::vec3 m = -glm::vec3(view[0][2], view[1][2], view[2][2]);
+        bool seen = true;
+        for (const glm::vec3& side : {m - s, m + s, m - t, m + t})
+            seen = seen && glm::dot(moon.centre, glm::normalize(side)) >= -moon.radius;
+        if (seen) dynamic.moon_faces |= 1 << face;
+    }
+    if (sphere.mode != LookupMode::Normal && !sphere.glossy)
+        sphere.textures = (sphere.textures & ~texture_bit(TextureUnit::CubeMap)) | texture_bit(TextureUnit::Dynamic);
+}
+
 }  // namespace
+
+glm::mat4 cube_face_view(int face) {
+    // The GL spec's major-axis table: the s axis, the t axis and the major axis of each face.
+    static const signed char kAxes[6][3][3] = {
+        {{0, 0, -1}, {0, -1, 0}, {1, 0, 0}},   {{0, 0, 1}, {0, -1, 0}, {-1, 0, 0}},  {{1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
+        {{1, 0, 0}, {0, 0, -1}, {0, -1, 0}},   {{1, 0, 0}, {0, -1, 0}, {0, 0, 1}},   {{-1, 0, 0}, {0, -1, 0}, {0, 0, -1}},
+    };
+    glm::mat4 view(1.0f);
+    for (int k = 0; k < 3; ++k) {  // glm is column-major: view[column][row]
+        view[k][0] = kAxes[face][0][k];
+        view[k][1] = kAxes[face][1][k];
+        view[k][2] = -kAxes[face][2][k];
+    }
+    return view;
+}
 
 DrawDescription describe_draw(const Frame& frame, bool hdr_environment, bool has_normal_map, ClipDepth depth,
                               const Sh9* radiance) {
@@ -115,6 +169,7 @@ DrawDescription describe_draw(const Frame& frame, bool hdr_environment, bool has
     background.textures = texture_bit(TextureUnit::CubeMap);
     if (frame.part == Part::Lit) describe_lighting(frame, hdr_environment, radiance, draw);
     if (frame.room.on) describe_room(frame, draw);
+    if (frame.moon.on) describe_moon(frame, hdr_environment, depth, draw);
     return draw;
 }
 

@@ -53,7 +53,9 @@ struct DrawUniforms {
 static_assert(sizeof(DrawUniforms) == 480, "the layout of envmap.wgsl's struct Uniforms");
 
 // The texture units (GL) a draw samples; the WebGPU bindings are kWgslBindings (shader_interface.hpp).
-enum class TextureUnit : std::int32_t { CubeMap = 0, NormalMap = 1, Glossy = 2, Dfg = 3 };
+// Dynamic is no unit of its own: a draw with its bit reads the dynamic cube map (DynamicMap below)
+// where it would read the environment, on unit 0.
+enum class TextureUnit : std::int32_t { CubeMap = 0, NormalMap = 1, Glossy = 2, Dfg = 3, Dynamic = 4 };
 constexpr std::int32_t texture_bit(TextureUnit unit) { return std::int32_t(1) << std::int32_t(unit); }
 
 // The glossy environment (roughness above 0 on parts 3-5): the cube map prefiltered with the GGX lobe
@@ -88,6 +90,32 @@ struct DrawCall {
     std::int32_t room = 0;
 };
 
+// With a moon (Frame::moon): the dynamic cube map at the mirror's centre, drawn before the frame's
+// draws, face by face, as the background (its program, PLAIN: the environment's values as stored)
+// and then the moon over it (part 1's program, PLAIN, back faces culled: no depth is needed, the
+// moon being convex); then, in the frame, the moon after the sphere with part 1's program as the
+// background's (its PLAIN and view). Face f's camera sits at the origin, looking along the face's
+// axis with GL's orientation of a cube face (window row j is the face's t row j).
+struct DynamicMap {
+    std::int32_t size = 0;   // texels a side; 0: no moon, and nothing of this is drawn
+    std::int32_t faces = 0;  // faces drawn again this frame, round robin (all six while the map is new)
+    std::int32_t hdr = 0;    // 1: half floats (the environment is HDR), else RGBA8
+    // A bit per face (GL order) whose view the moon may be in: the others are drawn without it.
+    std::int32_t moon_faces = 0;
+    // Set by describe_draw where size is not 0, else left as they are (not read): a frame without
+    // a moon spends nothing on them.
+    glm::mat4 moon_view;        // the frame's view times the moon's placing: V T(centre) S(radius)
+    glm::mat4 face_projection;  // 90 degrees, square, near and far around the moon
+    glm::mat4 face_view[6];     // face f's camera times the moon's placing
+    glm::mat4 face_texture[6];  // face f's background M_tex (from its camera and face_projection)
+};
+static_assert(sizeof(DynamicMap) == 16 + 14 * 64, "the layout web/webgpu.js reads");
+
+// The view of cube face `face` (GL order) from the origin: its rows are the face's s axis, its t
+// axis and minus its major axis, so that with a 90-degree square projection the face's (s, t)
+// lands on NDC (x, y).
+glm::mat4 cube_face_view(int face);
+
 // One frame: its draws in order (the sphere, then, unless part 1, the background quad, so that
 // depth testing spares the background's hidden pixels), into a width x height viewport cleared to
 // uniforms.clear_colour. Everything a renderer needs: it reads no Frame.
@@ -101,9 +129,10 @@ struct DrawDescription {
     std::int32_t x = 0, y = 0;
     DrawCall draws[2];            // [0] the sphere (part 6's DFG view: its quad), [1] the background quad
     DrawUniforms uniforms;
+    DynamicMap dynamic;           // the moon's (size 0: none)
 };
 static_assert(sizeof(DrawCall) == 20, "the layout web/webgpu.js reads");
-static_assert(sizeof(DrawDescription) == 72 + 480, "the layout web/webgpu.js reads");
+static_assert(sizeof(DrawDescription) == 72 + 480 + sizeof(DynamicMap), "the layout web/webgpu.js reads");
 constexpr int kSphereDraw = 0, kBackgroundDraw = 1;
 
 // The sphere's lookup for `frame`: part 4 without its normal map is drawn as part 3 (Mirror).

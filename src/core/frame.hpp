@@ -88,6 +88,24 @@ inline bool inside(const Room& room, const glm::vec3& p, float margin = 0.0f) {
     return true;
 }
 
+// Near things in the mirror (--moon): a second sphere, the moon, of `radius` at `centre`, lit as part
+// 1 lights its sphere (the environment looked up with the moon's own normal). Each frame draws the
+// background and the moon into a dynamic cube map at the mirror's centre (the origin), and the
+// mirror's exact lookups (parts 3-6 at roughness 0) read that map instead of the environment; the
+// main view draws the moon too. Off: no moon, as in the course.
+struct Moon {
+    bool on;
+    glm::vec3 centre;
+    float radius;  // above 0 (when on)
+};
+// The dynamic cube map's texels a side (--dynamic-size), and how many of its faces are drawn again
+// each frame, round robin (--dynamic-faces-per-frame; a still always has all six).
+// While the animation runs the moon orbits the y axis at this speed (Viewer::advance), faster than
+// the eye (kOrbitAnimationSpeed, 0.5).
+constexpr float kMoonOrbitSpeed = 0.8f;  // radians per second
+constexpr int kMinDynamicSize = 16;
+constexpr int kMaxDynamicSize = 2048;
+
 // The option values, for the options and messages: "aces", "reinhard", "clamp" ("auto" for Auto);
 // "shaded", "direction", "face", "uv"; "both", "diffuse", "specular", "dfg"; "none", "hanning".
 const char* tonemap_name(Tonemap tonemap);
@@ -137,6 +155,10 @@ struct Frame {
     // The box room and the point its cube map was captured at (see Room).
     Room room{};  // off
     glm::vec3 probe{0.0f};
+    // The moon and its dynamic cube map (see Moon).
+    Moon moon{};  // off
+    int dynamic_size = 256;
+    int dynamic_faces = 6;
 
     // Exposure (EV) and tone map of the environment's values; the debug view.
     float exposure = 0.0f;

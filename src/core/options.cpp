@@ -108,6 +108,18 @@ Result<Room> parse_room(std::string_view text) {
     return Room{true, *low, *high};
 }
 
+// "x,y,z,r" (or off): the moon's centre and radius, r above 0.
+Result<Moon> parse_moon(std::string_view text) {
+    if (Result<bool> off = parse_bool(text); off && !*off) return Moon{};
+    constexpr const char* kWanted = "four numbers x,y,z,r (centre and radius, above 0), or off";
+    const std::size_t comma = text.rfind(',');
+    if (comma == text.npos) return expected(kWanted, text);
+    Result<glm::vec3> centre = parse_vec3(text.substr(0, comma));
+    Result<float> radius = parse_float(text.substr(comma + 1));
+    if (!centre || !radius || !(*radius > 0.0f)) return expected(kWanted, text);
+    return Moon{true, *centre, *radius};
+}
+
 Result<float> parse_positive(std::string_view text) {
     Result<float> value = parse_float(text);
     if (value && *value <= 0.0f) return expected("a number above 0", text);
@@ -190,6 +202,7 @@ Status parse_sh_window_into(const OptionSpec&, std::string_view text, void* fiel
     return put<ShWindow>(field, parse_sh_window(text));
 }
 Status parse_room_into(const OptionSpec&, std::string_view text, void* field) { return put<Room>(field, parse_room(text)); }
+Status parse_moon_into(const OptionSpec&, std::string_view text, void* field) { return put<Moon>(field, parse_moon(text)); }
 Status parse_path_into(const OptionSpec&, std::string_view text, void* field) {
     if (text.empty()) return Error{"empty path"};
     *static_cast<std::string*>(field) = std::string(text);
@@ -199,7 +212,7 @@ Status parse_path_into(const OptionSpec&, std::string_view text, void* field) {
 constexpr Parser kParsers[] = {parse_part_into,    parse_size_into,   parse_vector_into, parse_number_into,
                                parse_positive_into, parse_degrees_into, parse_level_into, parse_switch_into,
                                parse_tonemap_into, parse_view_into,   parse_color_into,  parse_lighting_into,
-                               parse_sh_window_into, parse_room_into, parse_path_into};
+                               parse_sh_window_into, parse_room_into, parse_moon_into, parse_path_into};
 static_assert(std::size(kParsers) == std::size_t(OptionKind::Path) + 1, "one parser per OptionKind");
 
 // "--name: what" (or "name: what" in the address; no `what`: the value is missing): out of line and
@@ -256,6 +269,10 @@ std::string option_value(const OptionSpec& option, const SceneOptions& options) 
         case OptionKind::Room: {
             const Room& room = *static_cast<const Room*>(field);
             return room.on ? vector_text(room.min) + "," + vector_text(room.max) : "off";
+        }
+        case OptionKind::Moon: {
+            const Moon& moon = *static_cast<const Moon*>(field);
+            return moon.on ? vector_text(moon.centre) + "," + format_number(moon.radius) : "off";
         }
         case OptionKind::Path: return *static_cast<const std::string*>(field);
     }
@@ -328,7 +345,8 @@ namespace {
 // What validate_scene found wrong, in words: out of line and cold (see parse.hpp's expected), so
 // that the checks themselves, which run on every load, stay small.
 enum class Invalid { EyeAtTarget, Up, NearFar, IorDispersion, ViewUv, CameraOverflow, ProjectionOverflow,
-                     ProbeOutside, EyeOutside, SphereOutside };
+                     ProbeOutside, EyeOutside, SphereOutside, MoonTouchesSphere, MoonHoldsEye, MoonInRoom,
+                     MoonOnGrid };
 [[gnu::noinline, gnu::cold]] Error invalid(Invalid what, const SceneOptions& options, OptionSyntax syntax) {
     const auto o = [syntax](std::string_view name) { return option_name(name, syntax); };
     switch (what) {
@@ -352,17 +370,40 @@ enum class Invalid { EyeAtTarget, Up, NearFar, IorDispersion, ViewUv, CameraOver
         case Invalid::EyeOutside: return Error{o("eye") + " and " + o("room") + ": the eye must be inside the room"};
         case Invalid::SphereOutside:
             return Error{o("room") + ": the sphere (radius 1, at the origin) must be inside the room"};
+        case Invalid::MoonTouchesSphere: {
+            const Moon& moon = options.frame.moon;
+            return Error{o("moon") + " and the mirror sphere overlap: the moon's centre must be more than 1 + R = " +
+                         format_number(1.0 + moon.radius) + " from the origin, not " + format_number(glm::length(moon.centre))};
+        }
+        case Invalid::MoonHoldsEye: return Error{o("moon") + " and " + o("eye") + ": the eye must be outside the moon"};
+        case Invalid::MoonInRoom:
+            return Error{o("moon") + " and " + o("room") + ": the moon needs a cube map at infinity, not a room"};
+        case Invalid::MoonOnGrid: return Error{o("moon") + " and " + o("grid") + ": the material grid has no moon"};
     }
     return Error{"invalid"};
 }
 
-// The room holds the probe, the eye and the unit sphere at the origin (out of line: only a frame
-// with a room runs it).
-[[gnu::noinline]] Status validate_room(const SceneOptions& options, OptionSyntax syntax) {
+// The room holds the probe, the eye and the unit sphere at the origin.
+Status validate_room(const SceneOptions& options, OptionSyntax syntax) {
     const Room& room = options.frame.room;
     if (!inside(room, options.frame.probe)) return invalid(Invalid::ProbeOutside, options, syntax);
     if (!inside(room, options.frame.camera.eye)) return invalid(Invalid::EyeOutside, options, syntax);
     if (!inside(room, glm::vec3(0.0f), 1.0f)) return invalid(Invalid::SphereOutside, options, syntax);
+    return Ok{};
+}
+
+// Near things: the room's checks, then the moon's: it neither touches the mirror sphere nor holds
+// the eye (out of line: only a frame with a room or a moon runs it).
+[[gnu::noinline]] Status validate_near(const SceneOptions& options, OptionSyntax syntax) {
+    if (options.frame.room.on)
+        if (Status valid = validate_room(options, syntax); !valid) return valid;
+    const Frame& frame = options.frame;
+    const Moon& moon = frame.moon;
+    if (!moon.on) return Ok{};
+    if (!(glm::length(moon.centre) > 1.0f + moon.radius)) return invalid(Invalid::MoonTouchesSphere, options, syntax);
+    if (!(glm::length(frame.camera.eye - moon.centre) > moon.radius)) return invalid(Invalid::MoonHoldsEye, options, syntax);
+    if (frame.room.on) return invalid(Invalid::MoonInRoom, options, syntax);
+    if (frame.grid && frame.part == Part::Lit) return invalid(Invalid::MoonOnGrid, options, syntax);
     return Ok{};
 }
 
@@ -388,8 +429,8 @@ Status validate_scene(const SceneOptions& options, OptionSyntax syntax) {
                 if (!std::isfinite(m[c][r])) return false;
         return true;
     };
-    if (options.frame.room.on)
-        if (Status valid = validate_room(options, syntax); !valid) return valid;
+    if (options.frame.room.on || options.frame.moon.on)
+        if (Status valid = validate_near(options, syntax); !valid) return valid;
     const glm::mat4 view = camera.view();
     if (!finite(view)) return invalid(Invalid::CameraOverflow, options, syntax);
     const Frame& frame = options.frame;

@@ -61,6 +61,7 @@ enum class OptionKind : unsigned char {
     Lighting,  // both, diffuse, specular or dfg
     ShWindow,  // none or hanning
     Room,      // x0,y0,z0,x1,y1,z1, the box's corners (x0 < x1, y0 < y1, z0 < z1), or off
+    Moon,      // x,y,z,r, the moon's centre and radius (r above 0), or off
     Path,      // a file or folder, not empty
 };
 struct OptionSpec {
@@ -132,8 +133,9 @@ Status use_folder_room(Frame& frame, const FolderRoom& folder, const SceneOption
                        OptionSyntax syntax = OptionSyntax::CommandLine);
 
 // Checks what single options cannot: eye != target, up not along the line of sight, near < far,
-// ior - dispersion at least 1, --view uv only in part 4, and a room that holds the probe, the eye
-// and the sphere.
+// ior - dispersion at least 1, --view uv only in part 4, a room that holds the probe, the eye
+// and the sphere, and a moon that neither touches the sphere nor holds the eye (and comes without a
+// room or part 6's grid).
 Status validate_scene(const SceneOptions& options, OptionSyntax syntax = OptionSyntax::CommandLine);
 
 // Help lines for the scene options, for --help, from options.def (options_help.cpp: not linked into

@@ -43,8 +43,8 @@ namespace {
 // In a room (--room) the eye stays inside it, as the options require: a move that would take it
 // out stops 5 cm from the wall, on its line to the target. False where even that is not possible (a
 // target outside the room, an eye that would come closer than kMinZoomDistance): the camera stays
-// put. Out of line: only a frame with a room runs it.
-[[gnu::noinline]] bool keep_in_room(const Room& room, Camera& moved) {
+// put.
+bool keep_in_room(const Room& room, Camera& moved) {
     constexpr float kMargin = 0.05f;
     if (!inside(room, moved.target, kMargin)) return false;
     const glm::vec3 offset = moved.eye - moved.target;
@@ -58,10 +58,35 @@ namespace {
     return true;
 }
 
+// With a moon (--moon) the eye stays out of it, with the near plane's room to spare: a move that
+// would take it in does not happen.
+bool clear_of_moon(const Moon& moon, const Camera& moved) {
+    return glm::length(moved.eye - moon.centre) > moon.radius + moved.near_plane;
+}
+// Both: whether `moved` may be the camera (kept in the room). Out of line: only a frame with a
+// room or a moon runs it.
+[[gnu::noinline]] bool keep_near(const Frame& frame, Camera& moved) {
+    if (frame.room.on && !keep_in_room(frame.room, moved)) return false;
+    return !frame.moon.on || clear_of_moon(frame.moon, moved);
+}
+
+// While the animation runs the moon orbits the y axis, in the sense of the eye's orbit and faster
+// (so that it catches the eye up from behind, and the eye moves on out of its way): a step that
+// would take the eye into it waits.
+[[gnu::noinline]] bool orbit_moon(Frame& frame, float seconds) {
+    const float a = -kMoonOrbitSpeed * seconds, c = std::cos(a), s = std::sin(a);
+    Moon moved = frame.moon;
+    moved.centre.x = c * frame.moon.centre.x + s * frame.moon.centre.z;
+    moved.centre.z = c * frame.moon.centre.z - s * frame.moon.centre.x;
+    if (!clear_of_moon(moved, frame.camera)) return false;
+    frame.moon = moved;
+    return true;
+}
+
 }  // namespace
 
 void Viewer::move(Camera moved) {
-    if (frame_.room.on && !keep_in_room(frame_.room, moved)) return;
+    if ((frame_.room.on || frame_.moon.on) && !keep_near(frame_, moved)) return;
     frame_.camera = moved;
     redraw_ = true;
 }
@@ -139,6 +164,7 @@ void Viewer::step_metallic(int steps) { step_number("metallic", frame_.metallic,
 void Viewer::advance(double seconds) {
     const double step = seconds > 0.0 ? std::min(seconds, kMaxTimeStep) : 0.0;  // NaN too: no step
     if (!animate_) return;
+    if (frame_.moon.on && orbit_moon(frame_, float(step))) redraw_ = true;
     move(animate_orbit(frame_.camera, float(step)));
 }
 

@@ -135,7 +135,10 @@ private:
         // Programs are built when a frame first needs them (a part, glossy): one that does not build
         // is reported once, and the frame is drawn without it.
         std::string error;
-        for (const DrawDescription& description : renderer_->describe_all(viewer_.frame())) {
+        // A still (a screenshot) has every face of the moon's dynamic map drawn for it.
+        const bool still = screenshot_wanted_ || !options_.screenshot.empty();
+        for (DrawDescription& description : renderer_->describe_all(viewer_.frame())) {
+            if (still) description.dynamic.faces = kFaceCount;
             Status prepared = renderer_->prepare(description);
             if (!prepared && error.empty()) error = prepared.error();
             renderer_->draw(description);

@@ -363,6 +363,7 @@ void Renderer::cube_map_changed(int face_size, bool hdr) {
     cube_trilinear_ = false;
     glossy_state_.built = false;
     glossy_failure_.clear();
+    ++cube_generation_;  // the moon's map shows the old environment: all six faces again
 }
 
 void Renderer::set_cube_map(const CubeMap& cube_map) {
@@ -542,9 +543,18 @@ Status Renderer::project_environment() {
     if (lit) build_dfg();
 }
 
+// The programs the moon's draws use: the background's and part 1's, PLAIN into the dynamic map, and
+// part 1's as the background's in the frame.
+[[gnu::noinline]] void Renderer::prepare_dynamic(const DrawDescription& description, Status& programs) {
+    const bool plain = description.draws[kBackgroundDraw].plain != 0;
+    for (const auto& [mode, mode_plain] : {std::pair{kModeBackground, true}, {kModeNormal, true}, {kModeNormal, plain}})
+        if (Status built = build_mode(programs_, dialect_, mode, false, mode_plain); programs && !built) programs = built;
+}
+
 Status Renderer::prepare(const DrawDescription& description) {
     if (!dfg_) prepare_lighting(description);
     Status programs = build_for(programs_, description);
+    if (description.dynamic.size) prepare_dynamic(description, programs);
     if (description.mipmaps) set_environment_filter(true);
     const bool glossy = std::any_of(description.draws, description.draws + description.draw_count,
                                     [](const DrawCall& call) { return call.glossy != 0; });
@@ -580,11 +590,84 @@ std::vector<DrawDescription> Renderer::describe_all(const Frame& frame) {
     return descriptions;
 }
 
+// Into the moon's dynamic cube map: `dynamic.faces` of its faces (all six while it is new), each
+// the background and then the moon, as stored (PLAIN), from the origin.
+[[gnu::noinline]] void Renderer::draw_dynamic(const DynamicMap& dynamic) {
+    const ModeProgram& background = programs_.modes[program_index(kModeBackground, false, true)];
+    const ModeProgram& moon = programs_.modes[program_index(kModeNormal, false, true)];
+    if (!background.program || !moon.program) return;
+    if (!dynamic_) dynamic_ = std::make_unique<Dynamic>();
+    Dynamic& d = *dynamic_;
+    const bool hdr = dynamic.hdr != 0;
+    glActiveTexture(GL_TEXTURE0);
+    if (d.generation != cube_generation_) d.complete = false, d.generation = cube_generation_;
+    if (!d.map || d.size != dynamic.size || hdr != d.hdr) {
+        // Half floats for an HDR environment where the context renders into them, else RGBA8.
+        const bool half_float = hdr && enable_float_render_targets();
+        d.map = Texture::create();
+        glBindTexture(GL_TEXTURE_CUBE_MAP, d.map.id());
+        allocate_levels(GL_TEXTURE_CUBE_MAP, half_float, dynamic.size, dynamic.size, 1);
+        set_sampling(GL_TEXTURE_CUBE_MAP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+        if (!d.framebuffer) d.framebuffer = Framebuffer::create();
+        d.size = dynamic.size;
+        d.hdr = half_float;
+        d.complete = false;
+    }
+    glBindTexture(GL_TEXTURE_CUBE_MAP, cube_map_.id());
+    const GLuint previous_framebuffer = bound_framebuffer();
+    glBindFramebuffer(GL_FRAMEBUFFER, d.framebuffer.id());
+    glViewport(0, 0, dynamic.size, dynamic.size);
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    const glm::mat4 identity(1.0f);
+    const int count = d.complete ? std::clamp(dynamic.faces, 1, kFaceCount) : kFaceCount;
+    for (int k = 0; k < count; ++k) {
+        const int face = d.next_face;
+        d.next_face = (face + 1) % kFaceCount;
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, d.map.id(), 0);
+        glUseProgram(background.program.id());
+        background.matrices.set(identity, identity, identity, dynamic.face_texture[face]);
+        glBindVertexArray(quad_vao_.id());
+        glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+        if (!(dynamic.moon_faces & (1 << face))) continue;  // the moon is not in this face's view
+        glUseProgram(moon.program.id());
+        moon.matrices.set(identity, dynamic.face_view[face], dynamic.face_projection, identity);
+        glBindVertexArray(sphere_vao_.id());
+        glDrawElements(GL_TRIANGLES, sphere_index_count_, GL_UNSIGNED_INT, nullptr);
+    }
+    glBindVertexArray(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, previous_framebuffer);
+    d.complete = true;
+    d.faces_drawn += count;
+}
+
+// The sphere of a frame with a moon, its program in use: with its lookups from the dynamic map
+// where the description says so (in the environment's place on unit 0); then the moon, part 1's
+// program, shown as the background is.
+[[gnu::noinline]] void Renderer::draw_with_moon(const DrawDescription& description, const DrawCall& sphere) {
+    const bool dynamic = (sphere.textures & texture_bit(TextureUnit::Dynamic)) != 0 && dynamic_;
+    glActiveTexture(GL_TEXTURE0);
+    if (dynamic) glBindTexture(GL_TEXTURE_CUBE_MAP, dynamic_->map.id());
+    glBindVertexArray(sphere_vao_.id());
+    glDrawElements(GL_TRIANGLES, sphere_index_count_, GL_UNSIGNED_INT, nullptr);
+    if (dynamic) glBindTexture(GL_TEXTURE_CUBE_MAP, cube_map_.id());
+    const ModeProgram& moon = programs_.modes[program_index(kModeNormal, false, description.draws[kBackgroundDraw].plain != 0)];
+    if (!moon.program) return;
+    glUseProgram(moon.program.id());
+    const glm::mat4 identity(1.0f);
+    moon.matrices.set(identity, description.dynamic.moon_view, description.uniforms.projection, identity);
+    set_shown_uniforms(moon, description.uniforms, description.uniforms.background_view);
+    glBindVertexArray(sphere_vao_.id());
+    glDrawElements(GL_TRIANGLES, sphere_index_count_, GL_UNSIGNED_INT, nullptr);
+}
+
 void Renderer::draw(const DrawDescription& description) {
     static_cast<void>(prepare(description));  // what failed is left out (see draw's comment); prepare() tells
     const DrawUniforms& u = description.uniforms;
     if (description.subdivisions != sphere_level_) build_sphere(description.subdivisions);
     set_environment_filter(description.mipmaps != 0);
+    if (description.dynamic.size) draw_dynamic(description.dynamic);
 
     glViewport(description.x, description.y, description.width, description.height);
     glScissor(description.x, description.y, description.width, description.height);
@@ -622,11 +705,7 @@ void Renderer::draw(const DrawDescription& description) {
         const bool quad = is_quad(mode);
         program.matrices.set(identity, quad ? identity : u.view, quad ? identity : u.projection,
                              quad ? u.texture_matrix : identity);
-        glUniform3fv(program.eye, 1, glm::value_ptr(u.eye));  // xyz
-        glUniform1i(program.tonemap, u.tonemap);
-        glUniform1f(program.exposure, u.exposure);
-        glUniform1i(program.decode_srgb, u.decode_srgb);
-        glUniform1i(program.view, quad ? u.background_view : u.sphere_view);
+        set_shown_uniforms(program, u, quad ? u.background_view : u.sphere_view);
         if (glossy) glUniform1f(program.glossy_lod, description.uniforms.glossy_lod);
         if (mode == kModeGlass) {
             glUniform3fv(program.ior, 1, glm::value_ptr(u.ior));  // eta - S, eta, eta + S
@@ -637,6 +716,8 @@ void Renderer::draw(const DrawDescription& description) {
         if (quad) {
             glBindVertexArray(quad_vao_.id());
             glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+        } else if (description.dynamic.size) {
+            draw_with_moon(description, call);
         } else {
             glBindVertexArray(sphere_vao_.id());
             glDrawElements(GL_TRIANGLES, sphere_index_count_, GL_UNSIGNED_INT, nullptr);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <string>
 
 #include <glm/mat4x4.hpp>
@@ -95,6 +96,16 @@ public:
     // The glossy cube map: the core's kGlossyLevels mip levels, level k holding roughness
     // k / (kGlossyLevels - 1), kGlossyBaseSize texels a side at level 0 (core/draw.hpp).
     // Half floats (RGBA16F, clamped to 65504) where the context renders to them, else RGBA8.
+    // The moon's dynamic cube map, as made for the descriptions so far.
+    struct DynamicState {
+        int size = 0;            // texels a side (0: none made)
+        bool half_float = false;  // RGBA16F (else RGBA8)
+        int faces_drawn = 0;     // faces drawn in all (tests: the round robin)
+    };
+    DynamicState dynamic_state() const {
+        return dynamic_ ? DynamicState{dynamic_->size, dynamic_->hdr, dynamic_->faces_drawn} : DynamicState{};
+    }
+
     struct GlossyState {
         bool built = false;       // for the current cube map
         bool half_float = false;  // RGBA16F (else RGBA8)
@@ -245,6 +256,31 @@ private:
     void prepare_lighting(const DrawDescription& description);
     static void locate_lighting(ModeProgram& program, UniformLookup& find);
     static void set_lighting_uniforms(const ModeProgram& program, const DrawUniforms& u);
+
+    // The moon's dynamic cube map (core/draw.hpp's DynamicMap): made for the size and format a
+    // description asks for, all six faces drawn while it is new or the environment changed, then
+    // `faces` a frame from next_face on. Made with the first frame that has a moon.
+    struct Dynamic {
+        Texture map;
+        Framebuffer framebuffer;
+        int size = 0, next_face = 0, faces_drawn = 0;
+        int generation = 0;  // the cube map's (cube_generation_) that it shows
+        bool hdr = false, complete = false;
+    };
+    std::unique_ptr<Dynamic> dynamic_;
+    int cube_generation_ = 0;  // counts the cube maps put in use
+    void prepare_dynamic(const DrawDescription& description, Status& programs);
+    void draw_dynamic(const DynamicMap& dynamic);
+    void draw_with_moon(const DrawDescription& description, const DrawCall& sphere);
+    // The uniforms of the environment's display (tone map, exposure, decoding, debug view) and eye.
+    [[gnu::always_inline]] static void set_shown_uniforms(const ModeProgram& program, const DrawUniforms& u,
+                                                          std::int32_t view) {
+        glUniform3fv(program.eye, 1, &u.eye.x);  // xyz
+        glUniform1i(program.tonemap, u.tonemap);
+        glUniform1f(program.exposure, u.exposure);
+        glUniform1i(program.decode_srgb, u.decode_srgb);
+        glUniform1i(program.view, view);
+    }
 
     Texture glossy_;  // texture unit 2
     Framebuffer glossy_framebuffer_;

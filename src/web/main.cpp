@@ -255,6 +255,16 @@ void draw() {
     }
     page.viewer.drawn();
 }
+// A picture taken of a frame with a moon: every face of its dynamic map drawn for it (out of line:
+// no first frame takes one).
+[[gnu::noinline]] void draw_still() {
+    show_environment_of(page.viewer.frame());
+    Renderer& renderer = renderer_for(page.viewer.frame());
+    DrawDescription description = renderer.describe(page.viewer.frame());
+    description.dynamic.faces = kFaceCount;
+    renderer.draw(description);
+    page.viewer.drawn();
+}
 
 // Whether an offscreen picture of this size can be drawn (envmap_render_view, envmap_render_mistake).
 bool drawable(int width, int height) {
@@ -499,10 +509,11 @@ EMSCRIPTEN_KEEPALIVE int envmap_frame(double time_ms) {
 }
 
 // Draws the current frame, for web/main.js to read back at once (its snapshot(), for tests and
-// bug reports). 0 until the textures are in.
-EMSCRIPTEN_KEEPALIVE int envmap_snapshot() {
+// bug reports; `still` 1: every face of the moon's dynamic map drawn for it). 0 until the textures are in.
+EMSCRIPTEN_KEEPALIVE int envmap_snapshot(int still) {
     if (!ready()) return 0;
-    draw();
+    if (still && page.viewer.frame().moon.on) draw_still();
+    else draw();
     return 1;
 }
 

@@ -92,6 +92,11 @@ void module() {
                 offsetof(DrawDescription, draw_count), offsetof(DrawDescription, roughness),
                 offsetof(DrawDescription, x), offsetof(DrawDescription, y), offsetof(DrawDescription, draws),
                 offsetof(DrawDescription, uniforms), sizeof(DrawUniforms), offsetof(DrawUniforms, clear_colour));
+    std::printf("// The moon's dynamic cube map (DynamicMap), at DESCRIPTION.dynamic: its numbers, and its 14 matrices from\n"
+                "// `matrices` on (moon_view, face_projection, face_view[6], face_texture[6]).\n"
+                "export const DYNAMIC = {at: %zu, size: %zu, faces: %zu, hdr: %zu, moonFaces: %zu, matrices: %zu};\n",
+                offsetof(DrawDescription, dynamic), offsetof(DynamicMap, size), offsetof(DynamicMap, faces),
+                offsetof(DynamicMap, hdr), offsetof(DynamicMap, moon_faces), offsetof(DynamicMap, moon_view));
     std::printf("export const DRAW_CALL = {bytes: %zu, mode: %zu, plain: %zu, glossy: %zu, textures: %zu, room: %zu};\n",
                 sizeof(DrawCall), offsetof(DrawCall, mode), offsetof(DrawCall, plain), offsetof(DrawCall, glossy),
                 offsetof(DrawCall, textures), offsetof(DrawCall, room));
@@ -99,8 +104,9 @@ void module() {
     std::printf("export const MODE_COUNT = %d;\n", int(LookupMode::Dfg) + 1);
     shader_constants("TONEMAP", "TONEMAP_");
     shader_constants("VIEW", "VIEW_");
-    std::printf("export const TEXTURE_UNIT = {CUBE_MAP: %d, NORMAL_MAP: %d, GLOSSY: %d, DFG: %d};\n", int(TextureUnit::CubeMap),
-                int(TextureUnit::NormalMap), int(TextureUnit::Glossy), int(TextureUnit::Dfg));
+    std::printf("export const TEXTURE_UNIT = {CUBE_MAP: %d, NORMAL_MAP: %d, GLOSSY: %d, DFG: %d, DYNAMIC: %d};\n",
+                int(TextureUnit::CubeMap), int(TextureUnit::NormalMap), int(TextureUnit::Glossy), int(TextureUnit::Dfg),
+                int(TextureUnit::Dynamic));
     std::printf("export const BINDING = {");
     for (std::size_t i = 0; i < std::size(kWgslBindings); ++i)
         std::printf("%s%s: %d", i ? ", " : "", kWgslBindings[i].name, kWgslBindings[i].binding);

@@ -443,6 +443,35 @@ TEST(RenderCliErrors, GlassAndSurfaceOptionsNameTheirRange) {
     EXPECT_EQ(edge.status, 0) << describe(edge);
 }
 
+// The moon's bad inputs (issue 24), each one line naming the options, exit 2, no image; a good moon
+// draws a picture that differs from the one without.
+TEST(RenderCliErrors, TheMoonsBadInputsNameTheirOptions) {
+    const Scene scene;
+    const struct {
+        std::vector<std::string> args;
+        std::vector<std::string> needles;
+    } cases[] = {
+        {{"--moon", "2,0,0,0"}, {"--moon", "four numbers x,y,z,r", "\"2,0,0,0\""}},
+        {{"--moon", "2,0,0,-0.5"}, {"--moon", "radius, above 0"}},
+        {{"--moon", "0,1.2,0,0.5"}, {"--moon and the mirror sphere overlap", "1 + R = 1.5", "not 1.2"}},
+        {{"--moon", "0,0,3,0.5"}, {"--moon and --eye", "outside the moon"}},
+        {{"--moon", "2,0,0,0.5", "--room=-4,-4,-4,4,4,4"}, {"--moon and --room"}},
+        {{"--moon", "2,0,0,0.5", "--dynamic-size", "4096"}, {"--dynamic-size", "16 to 2048", "\"4096\""}},
+        {{"--moon", "2,0,0,0.5", "--dynamic-faces-per-frame", "0"}, {"--dynamic-faces-per-frame", "1 to 6"}},
+    };
+    for (const auto& c : cases) {
+        const test::Completed run = run_render(scene.args(c.args));
+        EXPECT_EQ(run.status, 2) << c.args[1] << ": a bad option exits with 2; " << describe(run);
+        for (const std::string& needle : c.needles) EXPECT_CONTAINS(run.err, needle) << c.args[1];
+        EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << "one line:\n" << run.err;
+        EXPECT_FALSE(fs::exists(scene.output));
+    }
+    ASSERT_EQ(run_render(scene.args({"--part", "3", "--moon", "1.2,0.8,4.5,0.5"})).status, 0);
+    const Image with_moon = load_output(scene.output);
+    ASSERT_EQ(run_render(scene.args({"--part", "3"})).status, 0);
+    EXPECT_NE(load_output(scene.output).rgba, with_moon.rgba) << "the moon behind the eye is in the mirror";
+}
+
 TEST(RenderCliErrors, UnknownOption) {
     const Scene scene;
     expect_failure(scene.args({"--colour", "red"}), scene.output, {"--colour", "unknown option"});

@@ -324,8 +324,99 @@ TEST(DescribeDraw, ByteLayoutOfTheUniforms) {
     EXPECT_EQ(offsetof(DrawUniforms, probe), 464u);
 }
 
+// The moon's dynamic cube map: each face's camera puts the face's (s, t) on NDC (x, y), with GL's
+// major-axis table (the reference's cube_face_coordinates is its independent twin), in front of
+// the camera; its background M_tex turns the NDC corner back into that direction.
+TEST(DescribeDraw, TheDynamicMapsFaceCamerasAreGlsCubeFaces) {
+    Frame frame;
+    frame.moon = Moon{true, {2.0f, 0.5f, 1.0f}, 0.4f};
+    for (const ClipDepth depth : {ClipDepth::MinusOneToOne, ClipDepth::ZeroToOne}) {
+        const DrawDescription d = describe_draw(frame, false, true, depth);
+        ASSERT_EQ(d.dynamic.size, 256);
+        for (int face = 0; face < 6; ++face) {
+            const glm::mat4 view = cube_face_view(face);
+            for (const glm::vec2 st : {glm::vec2(0.5f, 0.5f), glm::vec2(0.1f, 0.8f), glm::vec2(0.9f, 0.3f)}) {
+                const float sc = 2.0f * st.x - 1.0f, tc = 2.0f * st.y - 1.0f;
+                // GL's table run backwards (the GL spec, 8.13: the major axis and its sc, tc).
+                const glm::vec3 directions[6] = {{1, -tc, -sc}, {-1, -tc, sc}, {sc, 1, tc}, {sc, -1, -tc}, {sc, -tc, 1}, {-sc, -tc, -1}};
+                const glm::vec4 clip = d.dynamic.face_projection * view * glm::vec4(directions[face], 1.0f);
+                EXPECT_GT(clip.w, 0.0f) << face;
+                EXPECT_NEAR(clip.x / clip.w, sc, 1e-5) << face;
+                // WebGPU's window row 0 is NDC y = +1: there t runs down.
+                EXPECT_NEAR(clip.y / clip.w, depth == ClipDepth::ZeroToOne ? -tc : tc, 1e-5) << face;
+                const float y = depth == ClipDepth::ZeroToOne ? -tc : tc;
+                const glm::vec3 back = glm::vec3(d.dynamic.face_texture[face] * glm::vec4(sc, y, 0.999f, 1.0f));
+                EXPECT_NEAR(glm::dot(glm::normalize(back), glm::normalize(directions[face])), 1.0f, 1e-5) << face;
+            }
+            // The moon's placing: its centre lands where the face's camera sees the centre.
+            const glm::vec4 centre = d.dynamic.face_view[face] * glm::vec4(0, 0, 0, 1);
+            EXPECT_NEAR(glm::distance(glm::vec3(centre), glm::vec3(view * glm::vec4(frame.moon.centre, 1.0f))), 0.0f, 1e-5);
+        }
+    }
+}
+
+// The faces whose view the moon may be in: every face that a ray from the origin to a point of the
+// moon lands on (the GL major-axis rule) is among them; a moon well inside one face's view is in
+// that one alone.
+TEST(DescribeDraw, TheMoonIsDrawnIntoTheFacesItIsSeenIn) {
+    const auto face_of = [](const glm::vec3& d) {
+        const glm::vec3 a = glm::abs(d);
+        if (a.x >= a.y && a.x >= a.z) return d.x >= 0.0f ? 0 : 1;
+        if (a.y >= a.z) return d.y >= 0.0f ? 2 : 3;
+        return d.z >= 0.0f ? 4 : 5;
+    };
+    Frame frame;
+    frame.camera.eye = {0.0f, 0.0f, 9.0f};
+    frame.moon = Moon{true, {0.2f, -0.3f, 4.0f}, 0.5f};
+    EXPECT_EQ(describe_draw(frame, false, true, ClipDepth::MinusOneToOne).dynamic.moon_faces, 1 << 4) << "+Z alone";
+    for (const Moon& moon : {Moon{true, {2.0f, 2.1f, 0.3f}, 0.6f}, Moon{true, {-1.8f, 1.7f, -1.9f}, 0.4f},
+                             Moon{true, {0.0f, -2.5f, 0.4f}, 0.9f}, Moon{true, {3.0f, 0.1f, -2.9f}, 1.0f}}) {
+        frame.moon = moon;
+        const int faces = describe_draw(frame, false, true, ClipDepth::MinusOneToOne).dynamic.moon_faces;
+        int seen = 0;
+        for (int i = 0; i < 4000; ++i) {  // points of the moon's surface, spread by the golden angle
+            const float z = 1.0f - 2.0f * (i + 0.5f) / 4000.0f, r = std::sqrt(1.0f - z * z), phi = 2.39996323f * i;
+            seen |= 1 << face_of(moon.centre + moon.radius * glm::vec3(r * std::cos(phi), r * std::sin(phi), z));
+        }
+        EXPECT_EQ(faces & seen, seen) << moon.centre.x << "," << moon.centre.y << "," << moon.centre.z;
+        EXPECT_LT(__builtin_popcount(unsigned(faces)), 6) << "not every face";
+    }
+}
+
+// Which draws read the dynamic map: the sphere's exact lookups of parts 3-6, not part 1's, not a
+// glossy one, not the DFG table; without a moon, nothing.
+TEST(DescribeDraw, TheMoonsMapIsReadByTheExactMirrorsAlone) {
+    const auto reads_dynamic = [](const DrawDescription& d) {
+        return (d.draws[kSphereDraw].textures & texture_bit(TextureUnit::Dynamic)) != 0;
+    };
+    Frame frame;
+    EXPECT_EQ(describe_draw(frame, false, true, ClipDepth::MinusOneToOne).dynamic.size, 0);
+    frame.moon = Moon{true, {2.0f, 0.5f, 1.0f}, 0.4f};
+    frame.dynamic_size = 64;
+    frame.dynamic_faces = 3;
+    for (const Part part : {Part::Sphere, Part::Background, Part::Mirror, Part::BumpMirror, Part::Glass, Part::Lit}) {
+        frame.part = part;
+        const DrawDescription d = describe_draw(frame, true, true, ClipDepth::MinusOneToOne);
+        EXPECT_EQ(d.dynamic.size, 64);
+        EXPECT_EQ(d.dynamic.faces, 3);
+        EXPECT_EQ(d.dynamic.hdr, 1);
+        EXPECT_EQ(reads_dynamic(d), part != Part::Sphere && part != Part::Background) << int(part);
+    }
+    frame.part = Part::Mirror;
+    frame.roughness = 0.5f;
+    EXPECT_FALSE(reads_dynamic(describe_draw(frame, false, true, ClipDepth::MinusOneToOne))) << "glossy: the static map";
+    frame.part = Part::Lit;
+    frame.lighting = Lighting::Dfg;
+    EXPECT_EQ(describe_draw(frame, false, true, ClipDepth::MinusOneToOne).dynamic.size, 0) << "the table alone";
+}
+
 TEST(DescribeDraw, ByteLayoutOfTheDescription) {
-    EXPECT_EQ(sizeof(DrawDescription), 552u);
+    EXPECT_EQ(sizeof(DrawDescription), 552u + 16u + 14u * 64u);
+    EXPECT_EQ(offsetof(DrawDescription, dynamic), 552u);
+    EXPECT_EQ(offsetof(DynamicMap, moon_view), 16u);
+    EXPECT_EQ(offsetof(DynamicMap, face_projection), 80u);
+    EXPECT_EQ(offsetof(DynamicMap, face_view), 144u);
+    EXPECT_EQ(offsetof(DynamicMap, face_texture), 528u);
     EXPECT_EQ(offsetof(DrawDescription, width), 0u);
     EXPECT_EQ(offsetof(DrawDescription, height), 4u);
     EXPECT_EQ(offsetof(DrawDescription, subdivisions), 8u);

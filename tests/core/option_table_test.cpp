@@ -31,7 +31,8 @@ SceneOptions unusual_scene() {
           {"subdivisions", "3"}, {"ior", "1.7"}, {"dispersion", "0.05"}, {"fresnel", "off"}, {"roughness", "0.4"},
           {"mipmaps", "on"}, {"exposure", "-1.5"}, {"tonemap", "reinhard"}, {"view", "face"},
           {"base-color", "0.25,0.5,1"}, {"metallic", "0.75"}, {"lighting", "specular"}, {"furnace", "on"},
-          {"sh-window", "hanning"}, {"grid", "on"}, {"room", "-3,-2,-4,4,3.5,5"}, {"probe", "0.5,-0.25,0.125"}}) {
+          {"sh-window", "hanning"}, {"grid", "on"}, {"room", "-3,-2,-4,4,3.5,5"}, {"probe", "0.5,-0.25,0.125"},
+          {"moon", "2,0.5,-1.25,0.375"}, {"dynamic-size", "128"}, {"dynamic-faces-per-frame", "2"}}) {
         Result<bool> applied = apply_scene_option(Argument{name, value, true}, scene);
         EXPECT_TRUE(applied && *applied) << name << "=" << value;
     }
@@ -52,7 +53,7 @@ TEST(OptionTable, EveryOptionsValueReadsBackToTheSameScene) {
         EXPECT_EQ(option_value(option, copy), value);
         EXPECT_EQ(find_option(option.name), &option);
     }
-    EXPECT_EQ(options, 27);
+    EXPECT_EQ(options, 30);
     EXPECT_EQ(find_option("output"), nullptr) << "a shell's own option is not a scene option";
 }
 

@@ -440,6 +440,45 @@ TEST(ValidateScene, TheRoomHoldsTheProbeTheEyeAndTheSphere) {
     EXPECT_TRUE(validate_scene(options)) << "without a room the probe is not used";
 }
 
+TEST(ValidateScene, TheMoonNeitherTouchesTheSphereNorHoldsTheEye) {
+    SceneOptions options;
+    ASSERT_TRUE(apply(options, "--moon", "1.6,0.6,1.2,0.4"));
+    EXPECT_TRUE(options.frame.moon.on);
+    EXPECT_EQ(options.frame.moon.centre, glm::vec3(1.6f, 0.6f, 1.2f));
+    EXPECT_FLOAT_EQ(options.frame.moon.radius, 0.4f);
+    EXPECT_TRUE(validate_scene(options));
+    EXPECT_EQ(option_value(*find_option("moon"), options), "1.6,0.6,1.2,0.4");
+    for (const char* bad : {"1,2,3,0", "1,2,3,-1", "1,2,3", "1,2,3,4,5", "a,b,c,d", "1,2,3,nan"}) {
+        SceneOptions refused = options;
+        const Result<bool> applied = apply_scene_option({"moon", bad, true}, refused);
+        ASSERT_FALSE(applied) << bad;
+        EXPECT_CONTAINS(applied.error(), "--moon: expected four numbers x,y,z,r");
+        EXPECT_EQ(refused.frame.moon.centre, options.frame.moon.centre) << "the last good value stays";
+    }
+    const std::pair<std::vector<std::pair<const char*, const char*>>, std::vector<const char*>> cases[] = {
+        {{{"--moon", "0,0,1.3,0.4"}}, {"--moon and the mirror sphere overlap", "more than 1 + R = 1.4 from the origin, not 1.3"}},
+        {{{"--moon", "0,0,3.2,0.5"}}, {"--moon and --eye", "the eye must be outside the moon"}},
+        {{{"--room", "-4,-4,-4,4,4,4"}}, {"--moon and --room", "a cube map at infinity"}},
+        {{{"--part", "6"}, {"--grid", "on"}}, {"--moon and --grid"}},
+        {{{"--dynamic-size", "8"}}, {"--dynamic-size", "16 to 2048"}},
+        {{{"--dynamic-faces-per-frame", "7"}}, {"--dynamic-faces-per-frame", "1 to 6"}},
+    };
+    for (const auto& [changes, words] : cases) {
+        SceneOptions changed = options;
+        Status status = Ok{};
+        for (const auto& [name, value] : changes) {
+            Result<bool> applied = apply(changed, name, value);
+            if (!applied) status = Error{applied.error()};
+        }
+        if (status) status = validate_scene(changed);
+        ASSERT_FALSE(status) << changes[0].first;
+        for (const char* word : words) EXPECT_CONTAINS(status.error(), word);
+    }
+    ASSERT_TRUE(apply(options, "--moon", "off"));
+    EXPECT_FALSE(options.frame.moon.on);
+    EXPECT_EQ(option_value(*find_option("moon"), options), "off");
+}
+
 TEST(ValidateScene, RefusesCamerasWithoutAFrame) {
     SceneOptions options;
     EXPECT_TRUE(validate_scene(options));

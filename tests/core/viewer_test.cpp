@@ -184,6 +184,51 @@ TEST(Viewer, InARoomTheEyeStaysInside) {
     EXPECT_EQ(held.frame().camera.eye, tight.camera.eye) << "a quarter turn would end 1.05 from the target";
 }
 
+// With a moon, the animation turns it about the y axis (kMoonOrbitSpeed, its distance from the
+// origin kept), the eye never comes into it, and a zoom that would take the eye in is not made.
+TEST(Viewer, TheMoonOrbitsWhileAnimatingAndTheEyeStaysOutOfIt) {
+    Frame frame = test_frame();
+    frame.moon = Moon{true, {2.0f, 0.3f, 0.0f}, 0.5f};
+    Viewer viewer(frame, true);
+    viewer.advance_to(0.0);
+    viewer.drawn();
+    for (int step = 1; step <= 10; ++step) viewer.advance_to(step * 0.05);
+    const glm::vec3 moved = viewer.frame().moon.centre;
+    EXPECT_TRUE(viewer.needs_redraw());
+    // 0.4 radians in the eye's sense (its azimuth atan2(x, z) going down): x = 2 cos 0.4, z = 2 sin 0.4.
+    EXPECT_NEAR(moved.x, 2.0 * std::cos(0.4), 1e-4);
+    EXPECT_NEAR(moved.z, 2.0 * std::sin(0.4), 1e-4);
+    EXPECT_FLOAT_EQ(moved.y, 0.3f);
+
+    // A moon on the eye's own orbit catches it up, waits behind it, and goes on.
+    Frame crossing = test_frame();
+    crossing.moon = Moon{true, {3.0f, 0.0f, 0.0f}, 0.5f};
+    Viewer both(crossing, true);
+    both.advance_to(0.0);
+    int waited = 0;
+    float turned = 0.0f;
+    for (int step = 1; step <= 600; ++step) {  // thirty seconds: the moon gains 9 radians on the eye
+        const glm::vec3 before = both.frame().moon.centre;
+        both.advance_to(step * 0.05);
+        const Frame& now = both.frame();
+        ASSERT_GT(glm::length(now.camera.eye - now.moon.centre), now.moon.radius + now.camera.near_plane) << "step " << step;
+        ASSERT_NEAR(glm::length(glm::vec2(now.moon.centre.x, now.moon.centre.z)), 3.0, 1e-3) << "step " << step;
+        waited += now.moon.centre == before ? 1 : 0;
+        turned += glm::length(now.moon.centre - before) / 3.0f;
+    }
+    EXPECT_GT(waited, 0) << "the moon reached the eye";
+    EXPECT_GT(turned, 15.0f) << "and went on (0.8 radians a second for thirty seconds is 24)";
+
+    // The eye zoomed out towards a moon behind it stops short of it.
+    Frame behind = test_frame();
+    behind.moon = Moon{true, {0.0f, 0.0f, 4.5f}, 0.5f};
+    Viewer held(behind, false);
+    for (int i = 0; i < 10; ++i) held.wheel(-1.0f);
+    const Camera& camera = held.frame().camera;
+    EXPECT_GT(glm::length(camera.eye - behind.moon.centre), 0.5f + camera.near_plane);
+    EXPECT_GT(camera.eye.z, 3.5f) << "the zoom went as far as the moon lets it";
+}
+
 TEST(Viewer, KeysOrbitByATwentyFourthOfTheViewAndZoomByANotch) {
     struct Case {
         ViewerKey key;

@@ -156,12 +156,14 @@ protected:
     // The same view from envmap-render.
     Image headless(const Frame& frame, const std::string& cube_dir, const std::string& name) {
         const std::string output = scratch_.file("headless-" + name + ".png");
-        const test::Completed render = test::run(
-            {ENVMAP_RENDER_EXE, "--part", std::to_string(int(frame.part)), "--size",
-             std::to_string(frame.width) + "x" + std::to_string(frame.height), "--eye", vec3_text(frame.camera.eye),
-             "--target", vec3_text(frame.camera.target), "--cubemap", cube_dir, "--normalmap", normal_map_path(),
-             "--output", output},
-            scratch_.path(), Seconds(60));
+        std::vector<std::string> args{ENVMAP_RENDER_EXE, "--part", std::to_string(int(frame.part)), "--size",
+                                      std::to_string(frame.width) + "x" + std::to_string(frame.height), "--eye",
+                                      vec3_text(frame.camera.eye), "--target", vec3_text(frame.camera.target),
+                                      "--cubemap", cube_dir, "--normalmap", normal_map_path(), "--output", output};
+        if (frame.moon.on) {
+            args.push_back("--moon=" + vec3_text(frame.moon.centre) + "," + std::to_string(frame.moon.radius));
+        }
+        const test::Completed render = test::run(args, scratch_.path(), Seconds(60));
         EXPECT_EQ(render.status, 0) << render.err;
         Image image = load_or_fail(output);
         dump(image, name + "-headless");
@@ -217,6 +219,21 @@ TEST_F(DesktopWindow, ScriptedScreenshotMatchesHeadlessAndReference) {
     const Image image = load_or_fail(shot);
     dump(image, "shot");
     expect_view(image, view(Part::Mirror, 256, 256, {1.2f, 0.8f, 2.5f}), "part3");
+}
+
+// The moon (issue 24): a scripted run with one face of the dynamic map a frame still saves a
+// screenshot with all six, the headless picture of the same view.
+TEST_F(DesktopWindow, ScriptedScreenshotWithTheMoonMatchesHeadlessAndReference) {
+    const std::string shot = scratch_.file("moon.png");
+    const test::Completed run =
+        test::run({ENVMAP_DESKTOP_EXE, "--part", "3", "--size", "256x256", "--eye=1.2,0.8,2.5", "--cubemap",
+                   cube_dir(), "--normalmap", normal_map_path(), "--moon=2.2,1.6,4.4,0.8",
+                   "--dynamic-faces-per-frame", "1", "--frames", "3", "--screenshot", shot},
+                  scratch_.path(), Seconds(60));
+    ASSERT_EQ(run.status, 0) << run.err;
+    Frame frame = view(Part::Mirror, 256, 256, {1.2f, 0.8f, 2.5f});
+    frame.moon = Moon{true, {2.2f, 1.6f, 4.4f}, 0.8f};
+    expect_view(load_or_fail(shot), frame, "moon");
 }
 
 // (2) Keys 1-5 switch the part, as the title says at once; Esc quits.

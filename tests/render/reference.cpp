@@ -274,6 +274,15 @@ void put_colour(Image& image, std::size_t texel, const glm::dvec3& colour) {
 
 }  // namespace
 
+double hit_ball(const glm::dvec3& origin, const glm::dvec3& direction, const glm::dvec3& centre, double radius) {
+    const glm::dvec3 u = glm::normalize(direction), o = origin - centre;
+    const double b = glm::dot(o, u), c = glm::dot(o, o) - radius * radius;
+    const double discriminant = b * b - c;
+    if (c <= 0.0 || discriminant < 0.0) return -1.0;
+    const double t = -b - std::sqrt(discriminant);
+    return t > 0.0 ? t : -1.0;
+}
+
 CubeMap room_cube_map(const Frame& frame, Paint paint, int size) {
     CubeMap cube;
     const glm::dvec3 probe(frame.probe);
@@ -356,6 +365,31 @@ Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_
         return glm::dvec3(face_view_colour(face));
     };
 
+    // The moon: what each eye ray meets first (0 the background, 1 the sphere, 2 the moon), and a
+    // lookup of the mirror as the dynamic cube map at its centre shows it (see hit_ball).
+    const bool moon = frame.moon.on;
+    const glm::dvec3 moon_centre(frame.moon.centre);
+    const double moon_radius = frame.moon.radius;
+    auto front = [&](const glm::dvec3& direction) {
+        const double t_sphere = hit_sphere(rays.eye, direction);
+        const double t_ball = moon ? hit_ball(rays.eye, direction, moon_centre, moon_radius) : -1.0;
+        if (t_ball > 0.0 && (t_sphere < 0.0 || t_ball < t_sphere)) return 2;
+        return t_sphere > 0.0 ? 1 : 0;
+    };
+    auto seen_by_mirror = [&](const glm::dvec3& from, const glm::dvec3& direction) {
+        if (!moon) return sample_cube(cube_map, direction);
+        const glm::dvec3 origin = margins.moon_from_surface ? from : glm::dvec3(0.0), u = glm::normalize(direction);
+        const double t = hit_ball(origin, u, moon_centre, moon_radius);
+        CubeSample sample = sample_cube(cube_map, t > 0.0 ? (origin + t * u - moon_centre) / moon_radius : u);
+        // Near the moon's outline, as the dynamic map's texels (90 degrees over dynamic_size) see it.
+        const glm::dvec3 to = moon_centre - origin;
+        const double along = glm::dot(to, u);
+        const double texel = 1.5707963 / frame.dynamic_size * glm::length(to);
+        if (along > 0.0 && std::abs(glm::length(to - along * u) - moon_radius) < margins.moon_outline_texels * texel)
+            sample.edge_texels = 0.0;
+        return sample;
+    };
+
     for (int y = 0; y < height; ++y) {
         for (int x = 0; x < width; ++x) {
             const std::size_t p = std::size_t(y) * width + x;
@@ -372,12 +406,15 @@ Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_
                 continue;
             }
 
-            // Silhouette: the pixel's four corners must agree with its centre.
+            // Silhouette: the pixel's four corners must agree with its centre (on the sphere, the
+            // moon or the background).
             const glm::dvec3 d = rays.direction(x + 0.5, y + 0.5);
             const double t_hit = hit_sphere(rays.eye, d);
-            const bool hit = t_hit > 0.0;
+            const double t_moon = moon ? hit_ball(rays.eye, d, moon_centre, moon_radius) : -1.0;
+            const bool on_moon = t_moon > 0.0 && (t_hit < 0.0 || t_moon < t_hit);
+            const bool hit = t_hit > 0.0 && !on_moon;
             for (int corner = 0; corner < 4 && comparable; ++corner)
-                if ((hit_sphere(rays.eye, rays.direction(x + (corner & 1), y + (corner >> 1))) > 0.0) != hit)
+                if (front(rays.direction(x + (corner & 1), y + (corner >> 1))) != (on_moon ? 2 : hit ? 1 : 0))
                     comparable = false;
 
             glm::dvec3 colour(0.0), low(0.0), high(0.0);
@@ -392,15 +429,18 @@ Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_
                 view_low = view_high = view_colour(direction, view_ok);
                 shows_view = true;
             };
-            auto look_up = [&](const glm::dvec3& direction) {
-                const CubeSample sample = sample_cube(cube_map, direction);
+            // A lookup; the mirror's (`from` its surface point) see the moon as the dynamic map does.
+            auto look_up = [&](const glm::dvec3& direction, const glm::dvec3* from = nullptr) {
+                const CubeSample sample = from ? seen_by_mirror(*from, direction) : sample_cube(cube_map, direction);
                 if (sample.edge_texels < margins.face_edge_texels) comparable = false;
                 colour = low = high = display.lookup(sample.colour);
                 show_direction(direction);
             };
 
             bool shows_environment = true;
-            if (!hit) {
+            if (on_moon) {
+                look_up((rays.eye + t_moon * d - moon_centre) / moon_radius);  // part 1's lookup, by its normal
+            } else if (!hit) {
                 // The view's rotation: its rows are right, up and -forward (lookAt).
                 auto view_rotation = [&](const glm::dvec3& w) {
                     return glm::dvec3(glm::dot(rays.right, w), glm::dot(rays.up, w), -glm::dot(rays.forward, w));
@@ -421,10 +461,10 @@ Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_
                     case Part::Background:
                         look_up(n);
                         break;
-                    case Part::Mirror: look_up(room_lookup(frame, n, mirror(n))); break;
+                    case Part::Mirror: look_up(room_lookup(frame, n, mirror(n)), &n); break;
                     case Part::Lit: {
                         const glm::dvec3 r = room_lookup(frame, n, reflect(d, n));
-                        look_up(r);  // the prefiltered radiance: at roughness 0 the environment itself
+                        look_up(r, &n);  // the prefiltered radiance: at roughness 0 the environment itself
                         colour = low = high = lit_colour(frame, lit_irradiance(radiance, frame.sh_window, n), colour,
                                                          dfg_at(-glm::dot(d, n)));
                         break;
@@ -435,19 +475,20 @@ Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_
                         const double cos_theta = std::clamp(-glm::dot(d, n), 0.0, 1.0);
                         // A lookup that counts must keep its footprint off the face edges; with
                         // Fresnel off the reflection does not count.
-                        auto glass_lookup = [&](const glm::dvec3& direction, bool counts) {
-                            const CubeSample sample = sample_cube(cube_map, direction);
+                        auto glass_lookup = [&](const glm::dvec3& direction, bool counts, const glm::dvec3& from) {
+                            const CubeSample sample = seen_by_mirror(from, direction);
                             if (counts && sample.edge_texels < margins.face_edge_texels) comparable = false;
                             return display.lookup(sample.colour);
                         };
                         // In a room, each way out is looked up from where it leaves the ball.
-                        auto way_out = [&](double eta) {
+                        auto exit_at = [&](double eta) {
                             const glm::dvec3 t1 = refract(d, n, 1.0 / eta);
-                            return room_lookup(frame, n - 2.0 * glm::dot(n, t1) * t1, through_ball(d, n, eta));
+                            return n - 2.0 * glm::dot(n, t1) * t1;
                         };
-                        const glm::dvec3 reflected = glass_lookup(room_lookup(frame, n, reflect(d, n)), frame.fresnel);
+                        auto way_out = [&](double eta) { return room_lookup(frame, exit_at(eta), through_ball(d, n, eta)); };
+                        const glm::dvec3 reflected = glass_lookup(room_lookup(frame, n, reflect(d, n)), frame.fresnel, n);
                         for (int c = 0; c < 3; ++c) {
-                            const double transmitted = glass_lookup(way_out(etas[c]), true)[c];
+                            const double transmitted = glass_lookup(way_out(etas[c]), true, exit_at(etas[c]))[c];
                             const double f = frame.fresnel ? schlick(etas[c], cos_theta) : 0.0;
                             colour[c] = f * reflected[c] + (1.0 - f) * transmitted;
                         }
@@ -465,13 +506,13 @@ Picture render(const Frame& frame, const CubeMap& cube_map, const Image& normal_
                             return room_lookup(frame, n, mirror(glm::normalize(rotate_to_normal(n, tangent))));
                         };
                         if (std::abs(n.z) < margins.frame_flip_z) comparable = view_ok = false;
-                        look_up(bumped_direction(c));
+                        look_up(bumped_direction(c), &n);
                         const double e = margins.normal_map_precision;
                         for (int corner = 0; corner < 8 && e > 0.0; ++corner) {
                             const glm::dvec3 offset((corner & 1) ? e : -e, (corner & 2) ? e : -e,
                                                     (corner & 4) ? e : -e);
                             const glm::dvec3 other_direction = bumped_direction(c + offset);
-                            const glm::dvec3 other = display.lookup(sample_cube(cube_map, other_direction).colour);
+                            const glm::dvec3 other = display.lookup(seen_by_mirror(n, other_direction).colour);
                             low = glm::min(low, other);
                             high = glm::max(high, other);
                             if (debug_view && frame.view != View::Uv) {

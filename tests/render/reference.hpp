@@ -71,6 +71,12 @@ struct Margins {
     double face_view_edge = 2e-3;
     // The uv view: fract(u) within this of 0 or 1 (the normal map's seam) could be either side.
     double uv_seam = 5e-3;
+    // The moon (Frame::moon): a lookup whose ray passes within this many texels of the dynamic
+    // cube map (Frame::dynamic_size a side) of the moon's outline could be either.
+    double moon_outline_texels = 2.0;
+    // The moon: the mirror's lookups meet it from the sphere's surface point (true ray tracing, to
+    // measure the technique's own error), not from its centre (what a cube map there shows).
+    bool moon_from_surface = false;
 };
 
 // sRGB's piecewise curve (IEC 61966-2-1), both ways.
@@ -178,6 +184,14 @@ CubeMap room_cube_map(const Frame& frame, Paint paint, int size);
 // them; no cube map. Shown as stored (the frame's tone map is not applied). The mask leaves out the
 // silhouette, as render()'s.
 Picture trace_room(const Frame& frame, Paint paint);
+
+// Near things in the mirror (issue 24), the moon: with Frame::moon on, render() draws the moon in
+// the main view (a pixel whose eye ray meets it before the sphere shows the environment looked up
+// with the moon's normal, as part 1 shows its sphere), and reads every lookup of the mirror (parts
+// 3-6) as a cube map at the mirror's centre can show it: the ray from the origin along the lookup
+// direction r meets the moon (its colour, as above) or not (the environment in r). The distance
+// along the ray, or where the ray starts: t of the nearest hit of the ball (centre, radius), or -1.
+double hit_ball(const glm::dvec3& origin, const glm::dvec3& direction, const glm::dvec3& centre, double radius);
 
 // One cube-map lookup as the GL spec describes it, with clamp-to-edge inside the chosen face.
 struct CubeSample {

@@ -208,10 +208,14 @@ describe('renders match the native renderer and the CPU reference', {timeout: 10
     {part: 2, layout: 1, eye: '1.6,0.9,2.2', room: ROOM, probe: PROBE},
     {part: 3, layout: 0, eye: '1.6,0.9,2.2', room: ROOM, probe: PROBE},
     {part: 5, layout: 3, eye: '-1.2,-1.6,-1.9', fovy: '50', room: ROOM, probe: PROBE, dispersion: '0.04'},
+    // The moon (moon=): beside and behind the sphere, in the frame and the mirror; behind the eye,
+    // in the mirror alone, one face of its dynamic map a frame (a still has all six).
+    {part: 3, layout: 0, eye: '1.2,0.8,2.5', moon: '-1.6,0.2,-1,0.5'},
+    {part: 3, layout: 2, eye: '1.2,0.8,2.5', moon: '2.2,1.6,4.4,0.8', 'dynamic-faces-per-frame': '1'},
   ];
   for (const view of views) {
     const extra = Object.fromEntries(['ior', 'dispersion', 'fresnel', 'roughness', 'mipmaps', 'metallic', 'base-color', 'lighting',
-                                      'furnace', 'grid', 'room', 'probe']
+                                      'furnace', 'grid', 'room', 'probe', 'moon', 'dynamic-faces-per-frame']
       .filter((name) => view[name] !== undefined).map((name) => [name, view[name]]));
     test(`part ${view.part} through layout ${view.layout} from ${view.eye} ${new URLSearchParams(extra)}`, async () => {
       const scene = {part: view.part, eye: view.eye, fovy: view.fovy ?? '45', size: '256x256', subdivisions: 6, ...extra};
@@ -436,6 +440,13 @@ describe('errors', {timeout: 10 * TIMEOUT}, () => {
     ['a probe outside the room', '?room=-3,-2,-4,4,3,3.5&probe=5,0,0', ['probe and room', 'the probe must be inside the room']],
     ['an eye outside the room', '?room=-2,-2,-2,2,2,2&eye=0,0,3', ['eye and room', 'the eye must be inside the room']],
     ['a room the sphere does not fit in', '?room=-0.5,-2,-4,4,3,3.5', ['room', 'the sphere (radius 1, at the origin) must be inside']],
+    // The moon's.
+    ['a moon of radius 0', '?moon=2,0,0,0', ['moon', 'expected four numbers x,y,z,r', '"2,0,0,0"']],
+    ['a moon that overlaps the mirror', '?moon=0,1.2,0,0.5', ['moon and the mirror sphere overlap', '1 + R = 1.5', 'not 1.2']],
+    ['a moon that holds the eye', '?eye=0,0,3&moon=0,0,3,0.5', ['moon and eye', 'the eye must be outside the moon']],
+    ['a moon in a room', '?moon=2,0,0,0.5&room=-4,-4,-4,4,4,4', ['moon and room', 'a cube map at infinity']],
+    ['a dynamic map too large', '?moon=2,0,0,0.5&dynamic-size=4096', ['dynamic-size', 'from 16 to 2048', '"4096"']],
+    ['no faces a frame', '?moon=2,0,0,0.5&dynamic-faces-per-frame=0', ['dynamic-faces-per-frame', 'from 1 to 6']],
   ];
   for (const [what, query, words] of cases) {
     test(what, async () => {
@@ -1115,6 +1126,41 @@ describe('near things: the box-projected room', {timeout: 4 * TIMEOUT}, () => {
     await page.waitForFunction(() => document.body.dataset.state === 'ready', null, {timeout: TIMEOUT});
     assert.ok(!/--room=/.test(await viewLine(page)), 'the sky has no room');
     assert.ok((await snapshot(page)).equals(sky), 'the sky as it was');
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+});
+
+// Near things, the moon: the section's button puts it beside the mirror (orbiting), its menu sets
+// the faces a frame, and "Measure each choice" says what each costs; the room menu takes it away
+// (a room's cube map is not at infinity), with no error.
+describe('near things: the moon and its dynamic cube map', {timeout: 4 * TIMEOUT}, () => {
+  const viewLine = (page) => page.locator('#reference-cli').textContent();
+  test('"The moon, orbiting", its faces a frame, the measured cost, and the room menu after it', async () => {
+    const page = await open('?animate=0&size=128x128');
+    assert.equal(await state(page), 'ready', await alertText(page));
+    const sky = await snapshot(page);
+    await page.locator('#show-moon').scrollIntoViewIfNeeded();
+    await page.locator('#moon-faces').selectOption('2');
+    await page.locator('#show-moon').click();
+    await page.waitForFunction(() => /--moon=2\.4,0\.3,0\.4,0\.45/.test(document.getElementById('reference-cli').textContent),
+                               null, {timeout: TIMEOUT});
+    assert.match(await viewLine(page), /--dynamic-faces-per-frame=2/);
+    assert.equal(await page.evaluate(() => document.getElementById('animate').checked), true, 'it orbits');
+    assert.ok(!(await snapshot(page)).equals(sky), 'the moon is in the picture');
+    await page.locator('#moon-faces').selectOption('6');
+    assert.ok(!/--dynamic-faces-per-frame/.test(await viewLine(page)), '6 is the default');
+    await page.locator('#measure-moon').click();
+    await page.waitForFunction(() => /without the moon/.test(document.getElementById('moon-cost').textContent), null,
+                               {timeout: 4 * TIMEOUT});
+    const cost = await page.locator('#moon-cost').textContent();
+    assert.match(cost, /without the moon [\d.]+ ms; with it, by faces a frame, 1: [\d.]+ ms, 2: [\d.]+ ms, 3: [\d.]+ ms, 6: [\d.]+ ms\./);
+    console.log(`# ${cost}`);
+    assert.match(await viewLine(page), /--moon=2\.4/, 'the moon stays after the measurement');
+    await page.locator('#cubemap').selectOption('textures/room');
+    await page.waitForFunction(() => /--room=-4/.test(document.getElementById('reference-cli').textContent), null, {timeout: TIMEOUT});
+    assert.ok(!/--moon=/.test(await viewLine(page)), 'the room comes without the moon');
+    assert.equal(await state(page), 'ready', await alertText(page));
     assert.deepEqual(page.errors, []);
     await page.close();
   });
@@ -1809,10 +1855,16 @@ describe('the WebGPU twin (backend=webgpu)', {timeout: 30 * TIMEOUT}, () => {
     {part: 4, layout: 3, eye: '1.6,0.9,2.2', room: ROOM, probe: PROBE},
     {part: 5, layout: 0, eye: '1.6,0.9,2.2', room: ROOM, probe: PROBE, dispersion: '0.04'},
     {part: 6, layout: 2, eye: '1.6,0.9,2.2', room: ROOM, probe: PROBE, metallic: '1', 'base-color': '0.9,0.9,0.9'},
+    // The moon: its dynamic map drawn by WebGPU (the faces' rows run the other way there), the
+    // mirror, the glass and the moon in the frame, in front of the sphere; and from an HDR panorama.
+    {part: 3, layout: 0, eye: '1.2,0.8,2.5', moon: '-1.6,0.2,-1,0.5'},
+    {part: 5, layout: 1, eye: '1.2,0.8,2.5', moon: '2.2,1.6,4.4,0.8'},
+    {part: 2, layout: 3, eye: '1.2,0.8,2.5', moon: '0.37,0.73,1.55,0.35'},
+    {part: 3, cubemap: 'panorama.hdr', eye: '1.2,0.8,2.5', moon: '2.2,1.6,4.4,0.8', glOnly: true},
   ];
   for (const view of views) {
     const extra = Object.fromEntries(['fovy', 'ior', 'dispersion', 'fresnel', 'view', 'mipmaps', 'exposure', 'tonemap',
-                                      'roughness', 'metallic', 'base-color', 'lighting', 'furnace', 'grid', 'room', 'probe']
+                                      'roughness', 'metallic', 'base-color', 'lighting', 'furnace', 'grid', 'room', 'probe', 'moon']
       .filter((name) => view[name] !== undefined).map((name) => [name, view[name]]));
     const cubemap = view.cubemap ?? `random-${view.layout}`;
     test(`part ${view.part}, ${cubemap}, ${view.eye} ${new URLSearchParams(extra)}`, async () => {
