@@ -520,7 +520,9 @@
   // For tests, benches and bug reports (web/controls.js has them, loaded the first time one is
   // asked for, if the controls are not in yet): drawNow() draws the current frame and resolves once
   // it is done; snapshot() reads it back from GL or WebGPU, as a PNG data URL.
-  const still = (name) => async () => (await import('./controls.js'))[name]({W, gl, gpu});
+  // (The module's promise is kept: a second import() of it waits a frame or so, 17 ms a call here.)
+  let controlsModule = null;
+  const still = (name) => async () => (await (controlsModule ??= import('./controls.js')))[name]({W, gl, gpu});
 
   // The shader files themselves, once the first frame is out: every WebGL2 program from then on is
   // built from them (the listings show them too). Resolves to [vertex, fragment], each {path, text}.
