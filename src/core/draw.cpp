@@ -87,10 +87,9 @@ namespace {
         const glm::mat4 view = cube_face_view(face);
         dynamic.face_view[face] = view * placing;
         dynamic.face_texture[face] = texture_matrix(view, dynamic.face_projection);
-        // The face's view is the pyramid x.m >= |x.s|, x.m >= |x.t| (its rows: s, t, -m); the moon
-        // may be in it unless it lies wholly outside one of the four sides (a conservative test).
-        const glm::vec3 s(view[0][0], view[1][0], view[2][0]), t(view[0][1], view[1][1], view[2][1]);
-        const glm::vec3 m = -glm::vec3(view[0][2], view[1][2], view[2][2]);
+        // The face's view is the pyramid x.m >= |x.s|, x.m >= |x.t|; the moon may be in it unless it
+        // lies wholly outside one of the four sides (a conservative test).
+        const auto [s, t, m] = cube_face_axes(face);
         bool seen = true;
         for (const glm::vec3& side : {m - s, m + s, m - t, m + t})
             seen = seen && glm::dot(moon.centre, glm::normalize(side)) >= -moon.radius;
@@ -102,17 +101,27 @@ namespace {
 
 }  // namespace
 
-glm::mat4 cube_face_view(int face) {
-    // The GL spec's major-axis table: the s axis, the t axis and the major axis of each face.
+CubeFaceAxes cube_face_axes(int face) {
+    // The s axis, the t axis and the major axis of each face.
     static const signed char kAxes[6][3][3] = {
-        {{0, 0, -1}, {0, -1, 0}, {1, 0, 0}},   {{0, 0, 1}, {0, -1, 0}, {-1, 0, 0}},  {{1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
-        {{1, 0, 0}, {0, 0, -1}, {0, -1, 0}},   {{1, 0, 0}, {0, -1, 0}, {0, 0, 1}},   {{-1, 0, 0}, {0, -1, 0}, {0, 0, -1}},
+        {{0, 0, -1}, {0, -1, 0}, {1, 0, 0}},   // +X: (1, -tc, -sc)
+        {{0, 0, 1}, {0, -1, 0}, {-1, 0, 0}},   // -X: (-1, -tc, sc)
+        {{1, 0, 0}, {0, 0, 1}, {0, 1, 0}},     // +Y: (sc, 1, tc)
+        {{1, 0, 0}, {0, 0, -1}, {0, -1, 0}},   // -Y: (sc, -1, -tc)
+        {{1, 0, 0}, {0, -1, 0}, {0, 0, 1}},    // +Z: (sc, -tc, 1)
+        {{-1, 0, 0}, {0, -1, 0}, {0, 0, -1}},  // -Z: (-sc, -tc, -1)
     };
+    const auto& a = kAxes[face];
+    return {{a[0][0], a[0][1], a[0][2]}, {a[1][0], a[1][1], a[1][2]}, {a[2][0], a[2][1], a[2][2]}};
+}
+
+glm::mat4 cube_face_view(int face) {
+    const CubeFaceAxes axes = cube_face_axes(face);
     glm::mat4 view(1.0f);
     for (int k = 0; k < 3; ++k) {  // glm is column-major: view[column][row]
-        view[k][0] = kAxes[face][0][k];
-        view[k][1] = kAxes[face][1][k];
-        view[k][2] = -kAxes[face][2][k];
+        view[k][0] = axes.s[k];
+        view[k][1] = axes.t[k];
+        view[k][2] = -axes.major[k];
     }
     return view;
 }

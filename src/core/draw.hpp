@@ -111,9 +111,15 @@ struct DynamicMap {
 };
 static_assert(sizeof(DynamicMap) == 16 + 14 * 64, "the layout web/webgpu.js reads");
 
-// The view of cube face `face` (GL order) from the origin: its rows are the face's s axis, its t
-// axis and minus its major axis, so that with a 90-degree square projection the face's (s, t)
-// lands on NDC (x, y).
+// The GL spec's major-axis table (8.13), run backwards: face `face` (GL order) holds the direction
+// major + sc s + tc t for its (sc, tc) in [-1, 1] (window row j of a face drawn into is its t row j).
+struct CubeFaceAxes {
+    glm::vec3 s, t, major;
+};
+CubeFaceAxes cube_face_axes(int face);
+// The view of cube face `face` from the origin: its rows are the face's s axis, its t axis and
+// minus its major axis, so that with a 90-degree square projection the face's (s, t) lands on NDC
+// (x, y).
 glm::mat4 cube_face_view(int face);
 
 // One frame: its draws in order (the sphere, then, unless part 1, the background quad, so that

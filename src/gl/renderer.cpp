@@ -64,21 +64,11 @@ void fill_normal_map(Texture& texture, int width, int height, Upload&& upload) {
 }
 
 // The prefilter's draws: per face, M_tex turning the quad's NDC corner (x, y, 0.999, 1) into the
-// face's direction for (sc, tc) = (x, y) (the GL spec's major-axis table run backwards; window row
-// j of a face's framebuffer is its t row j): columns for x, y, z (unused) and w.
+// face's direction for (sc, tc) = (x, y) (core's cube_face_axes: window row j of a face's
+// framebuffer is its t row j): columns for x, y, z (unused) and w.
 glm::mat4 face_matrix(int face) {
-    static const float kAxes[kFaceCount][3][3] = {
-        // sc axis      tc axis      major axis
-        {{0, 0, -1}, {0, -1, 0}, {1, 0, 0}},   // +X: (1, -tc, -sc)
-        {{0, 0, 1}, {0, -1, 0}, {-1, 0, 0}},   // -X: (-1, -tc, sc)
-        {{1, 0, 0}, {0, 0, 1}, {0, 1, 0}},     // +Y: (sc, 1, tc)
-        {{1, 0, 0}, {0, 0, -1}, {0, -1, 0}},   // -Y: (sc, -1, -tc)
-        {{1, 0, 0}, {0, -1, 0}, {0, 0, 1}},    // +Z: (sc, -tc, 1)
-        {{-1, 0, 0}, {0, -1, 0}, {0, 0, -1}},  // -Z: (-sc, -tc, -1)
-    };
-    const auto& a = kAxes[face];
-    return glm::mat4(glm::vec4(a[0][0], a[0][1], a[0][2], 0), glm::vec4(a[1][0], a[1][1], a[1][2], 0), glm::vec4(0.0f),
-                     glm::vec4(a[2][0], a[2][1], a[2][2], 0));
+    const CubeFaceAxes a = cube_face_axes(face);
+    return glm::mat4(glm::vec4(a.s, 0.0f), glm::vec4(a.t, 0.0f), glm::vec4(0.0f), glm::vec4(a.major, 0.0f));
 }
 
 
