@@ -495,14 +495,17 @@
   }
 
   // Draws on every animation frame that has something new; "ready" after the first complete one,
-  // and then the rest of the page (web/controls.js) comes in.
+  // and then the rest of the page (web/controls.js) comes in. On WebGPU, once the GPU has finished
+  // that frame: its work (SwiftShader's pipelines, the uploads) would otherwise share the CPU with
+  // the controls' (bench/WEBGPU.md: 7% sooner). WebGL2's GPU is done soon after; a fence gains nothing.
   let afterFirstFrame = null;
   function loop(time) {
     if ((gpu ? gpu.frame(time) : W.envmap_frame(time)) && !switching && /^(loading|restoring)$/.test(body.dataset.state)) {
       body.dataset.state = 'ready';
       $('progress').textContent = '';
       performance.mark('envmap-first-frame');
-      if (afterFirstFrame) setTimeout(afterFirstFrame), afterFirstFrame = null;
+      if (afterFirstFrame) gpu ? gpu.device.queue.onSubmittedWorkDone().then(afterFirstFrame, afterFirstFrame) : setTimeout(afterFirstFrame);
+      afterFirstFrame = null;
     }
     requestAnimationFrame(loop);
   }

@@ -233,8 +233,16 @@ function withMatrices(uniforms, view, projection = null, texture = null) {
 // An ImageBitmap's RGBA bytes, read through a 2D canvas. Writing these into a texture is quicker
 // than copyExternalImageToTexture of the bitmap: for the 6 faces of 512x512 of the default sky, in
 // headless Chromium with SwiftShader, 130 ms to the GPU's done against 350 (issue 22's note).
+// One canvas reads all six faces: its 2D context costs most (43 ms of the faces' 100 here). It
+// copies, not blends, each bitmap over the one before.
+let reader = null;
 function rgbaOf(bitmap) {
-  const {width, height} = bitmap, context = new OffscreenCanvas(width, height).getContext('2d', {willReadFrequently: true});
+  const {width, height} = bitmap;
+  if (reader?.canvas.width !== width || reader.canvas.height !== height) {
+    reader = new OffscreenCanvas(width, height).getContext('2d', {willReadFrequently: true});
+    reader.globalCompositeOperation = 'copy';
+  }
+  const context = reader;
   context.drawImage(bitmap, 0, 0);
   return context.getImageData(0, 0, width, height).data;
 }

@@ -23,6 +23,11 @@ function machineTicks() {
   return [user + nice + system + irq + softirq + steal, steal];
 }
 
+// The whole machine's CPU time so far (every process, the benchmark's own included), in ms: the
+// difference of two readings is the work a page load needed, whichever process or thread did it
+// (the browser's GPU process and SwiftShader's threads among them).
+export const machineBusyMs = () => machineTicks()[0] * 1000 / TICKS_PER_SECOND;
+
 // pid -> {parent, start (ticks after boot, to tell a reused pid), ticks (utime + stime)}
 function processes() {
   const all = new Map();
