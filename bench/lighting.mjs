@@ -9,9 +9,13 @@
 // - envmap on WebGPU: the same, waited for with window.envmap.drawNow();
 // - three.js (bench/peers/three/lighting.js): PMREMGenerator.fromCubemap, the faces drawn into a
 //   cube render target and LightProbeGenerator.fromCubeRenderTarget, a frame, a 1x1 readPixels.
-// The pages take turns (A B C, B C A, ...); figures are medians with min and max. Not a test.
+// The pages take turns (A B C, B C A, ...); figures are medians with min and max.
+// Then part 6's frame time against part 3's at the same roughness (0.5) and tone map (ACES), on
+// the default sky at 512x512, on WebGL2 and on WebGPU: one page switches between the parts (RUNS
+// times each way), and times FRAMES frames of each, drawn and waited for (a 1x1 readPixels on
+// WebGL2, window.envmap.drawNow() on WebGPU); the ratio is the median of each switch's pair. Not a test.
 //
-//   node bench/lighting.mjs [--runs N] [--face N]      (needs the built page: build/web/site)
+//   node bench/lighting.mjs [--runs N] [--face N] [--frames N]      (needs the built page: build/web/site)
 import path from 'node:path';
 import {fileURLToPath} from 'node:url';
 import {chromium} from 'playwright-core';
@@ -26,7 +30,7 @@ const option = (name, fallback) => {
   const at = process.argv.indexOf(`--${name}`);
   return at > 0 ? Number(process.argv[at + 1]) : fallback;
 };
-const RUNS = option('runs', 7), FACE = option('face', 256);
+const RUNS = option('runs', 7), FACE = option('face', 256), FRAMES = option('frames', 12);
 
 const OURS = `?part=6&animate=0&size=512x512&eye=0,0,3&roughness=0.5&cubemap=textures/sunsky.hdr`;
 const PAGES = {
@@ -77,6 +81,7 @@ const server = await serve({'/': path.join(ROOT, 'build', 'web', 'site'), '/thre
                            {cacheControl: 'no-store', lifetimeMs: 30 * 60_000});
 const browser = await chromium.launch({executablePath: CHROMIUM, headless: true, args: [...FLAGS, ...WEBGPU_FLAGS]});
 const times = Object.fromEntries(ORDER.map((name) => [name, []]));
+const frames = {};
 try {
   const pages = {};
   for (const name of ORDER) pages[name] = await open(browser, server, name);
@@ -85,15 +90,51 @@ try {
     for (const name of ORDER.map((_, i) => ORDER[(i + run) % ORDER.length])) times[name].push(await setUp(pages[name], sun));
     console.log(`run ${run + 1}/${RUNS}:`, ORDER.map((name) => `${name} ${times[name][run].toFixed(0)} ms`).join(', '));
   }
+  for (const backend of ['webgl2', 'webgpu']) frames[backend] = await frameTimes(browser, server, backend);
 } finally {
   await browser.close();
   server.close();
 }
 
-const row = (list) => `${median(list).toFixed(0)} (${Math.min(...list).toFixed(0)}–${Math.max(...list).toFixed(0)})`;
+// Part 6's frame time and part 3's, in one page of each backend: {6: [ms per switch], 3: [...]}.
+async function frameTimes(browser, server, backend) {
+  const page = await browser.newPage({viewport: {width: 1280, height: 900}});
+  await page.goto(`${server.url}?part=3&animate=0&size=512x512&eye=0,0,3&roughness=0.5&tonemap=aces&backend=${backend}`);
+  await page.waitForFunction(() => document.body.dataset.controls === 'ready' || document.body.dataset.state === 'error', null, {timeout: 90000});
+  const times = await page.evaluate(async ([runs, frames]) => {
+    const E = window.envmap, gl = document.querySelector('canvas').getContext('webgl2'), pixel = new Uint8Array(4);
+    const draw = gl ? async () => (E.draw(), gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel)) : () => E.drawNow();
+    const median = (list) => [...list].sort((a, b) => a - b)[list.length >> 1];
+    const out = {3: [], 6: []};
+    for (let run = 0; run <= runs; ++run)
+      for (const part of [6, 3]) {
+        await E.setPart(part);
+        for (let i = 0; i < 3; ++i) await draw();  // the part's programs made and drawn once
+        const each = [];
+        for (let i = 0; i < frames; ++i) {
+          const t0 = performance.now();
+          await draw();
+          each.push(performance.now() - t0);
+        }
+        if (run) out[part].push(median(each));  // the first switch warms up
+      }
+    return out;
+  }, [RUNS, FRAMES]);
+  await page.close();
+  return times;
+}
+
+const row = (list, digits = 0) => `${median(list).toFixed(digits)} (${Math.min(...list).toFixed(digits)}–${Math.max(...list).toFixed(digits)})`;
 console.log(`\nPart 6's set-up of a new HDR environment, six ${FACE}² half-float faces to a lit 512x512 frame read back;`);
 console.log(`headless Chromium, SwiftShader; medians of ${RUNS} alternating runs (min–max):\n`);
 console.log('| page | set-up, ms | against three.js |\n| --- | --- | --- |');
 for (const name of ORDER)
   console.log(`| ${PAGES[name].label} | ${row(times[name])} | ${(median(times[name]) / median(times.three)).toFixed(2)}× |`);
+
+console.log(`\nPart 6's frame time against part 3's, roughness 0.5, ACES, the default sky, 512x512; medians of ${RUNS}`);
+console.log(`switches between the parts, ${FRAMES} frames each (min–max); target: at most 1.1×:\n`);
+console.log('| backend | part 3, ms | part 6, ms | part 6 against part 3 (paired) |\n| --- | --- | --- | --- |');
+for (const [backend, {3: three, 6: six}] of Object.entries(frames))
+  console.log(`| ${backend === 'webgl2' ? 'WebGL2' : 'WebGPU'} | ${row(three, 1)} | ${row(six, 1)} | ` +
+              `${median(six.map((t, i) => t / three[i])).toFixed(2)}× |`);
 process.exit(0);

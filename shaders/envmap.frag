@@ -47,15 +47,9 @@ uniform sampler2D u_dfg;       // texture unit 3: the split sum's (A, B), n.v ac
 #define DFG_SIZE 32            // the DFG table's texels a side (core/lighting.hpp's kDfgSize)
 #endif
 #if MODE == MODE_LIT
-// E(n) / pi and the DFG table's (A, B) come from the vertex stage (envmap.vert): both vary slowly.
-#define LIGHTING_BOTH 0
-#define LIGHTING_DIFFUSE 1     // the Lambert term alone: base (1 - metallic) E / pi
-#define LIGHTING_SPECULAR 2    // the split sum alone, with the multiple-scattering term
-uniform vec3 u_base_color;     // the material's base colour, linear
-uniform float u_metallic;      // 0 a dielectric, 1 a metal
-uniform int u_lighting;        // LIGHTING_*
-in vec3 v_irradiance;          // E(n) / pi
-in vec2 v_dfg;                 // the DFG table's (A, B) at (n.v, roughness)
+// The material's weights come from the vertex stage (envmap.vert's shade_lit): they vary slowly.
+in vec3 v_specular;            // the prefiltered environment's weight
+in vec3 v_ambient;             // the light that does not depend on the reflected ray
 #endif
 #define TONEMAP_NONE 0
 #define TONEMAP_ACES 1
@@ -204,26 +198,6 @@ vec2 dfg_coordinates(float n_dot_v, float roughness) {
 }
 #endif
 
-#if MODE == MODE_LIT
-// part 6: the environment as light
-// glTF's metallic-roughness material by the split sum, energy kept (Fdez-Aguera 2019):
-// `prefiltered` the environment around the reflected ray, `dfg` the table's (A, B) at n.v.
-vec3 shade_lit(vec3 e, vec3 prefiltered, vec2 dfg) {
-    vec3 base = u_base_color;
-    float metallic = u_metallic;
-    vec3 diffuse = base*(1.0 - metallic)*e;
-    if (u_lighting == LIGHTING_DIFFUSE) return diffuse;
-    vec3 f0 = mix(vec3(0.04), base, metallic);
-    vec3 fss_ess = f0*dfg.x + dfg.y;
-    float e_ms = 1.0 - (dfg.x + dfg.y);
-    vec3 f_avg = f0 + (1.0 - f0)/21.0;
-    vec3 fms_ems = fss_ess*f_avg*e_ms/(1.0 - f_avg*e_ms);
-    vec3 specular = fss_ess*prefiltered + fms_ems*e;
-    if (u_lighting == LIGHTING_SPECULAR) return specular;
-    return specular + diffuse*(1.0 - fss_ess - fms_ems);
-}
-// end of part 6
-#endif
 
 void main() {
 #if MODE == MODE_NORMAL
@@ -268,7 +242,7 @@ void main() {
 #elif MODE == MODE_LIT
     // part 6: the ball lit by the environment: diffuse from the irradiance, specular by the split sum
     vec3 prefiltered = environment(reflect(v_position - u_eye, normalize(v_normal)));
-    vec3 colour = u_debug_view == VIEW_SHADED ? shade_lit(v_irradiance, prefiltered, v_dfg) : prefiltered;
+    vec3 colour = u_debug_view == VIEW_SHADED ? v_specular*prefiltered + v_ambient : prefiltered;
     // end of part 6
 #elif MODE == MODE_DFG
     // part 6: the DFG table over the frame, n.v across and roughness up; A in red, B in green

@@ -72,8 +72,8 @@ struct Varyings {
     @location(0) position: vec3<f32>,   // world-space position p_w
     @location(1) normal: vec3<f32>,     // world-space normal n_w
     @location(2) direction: vec3<f32>,  // M_tex * p: the background's lookup direction
-    @location(3) irradiance: vec3<f32>, // part 6: E(n) / pi, per vertex
-    @location(4) dfg: vec2<f32>,        // part 6: the DFG table's (A, B) at (n.v, roughness), per vertex
+    @location(3) specular: vec3<f32>,   // part 6: the prefiltered environment's weight, per vertex
+    @location(4) ambient: vec3<f32>,    // part 6: the light that does not depend on the reflected ray, per vertex
 }
 
 // The sphere: a_position is the vertex of the unit sphere (its own normal; the model matrix is I).
@@ -89,11 +89,13 @@ fn vertex_main(@location(0) a_position: vec3<f32>) -> Varyings {
     if (MODE == MODE_BACKGROUND || MODE == MODE_DFG) { out.clip = p; }  // the corner is in clip space already
     if (MODE == MODE_LIT) {
         // part 6: the terms that depend on n and n.v alone, per vertex (the fragment stage reads
-        // the environment around the reflected ray, per pixel)
+        // the environment around the reflected ray, per pixel, and weighs it: specular C(r) + ambient)
         let n = normalize(a_position);
-        out.irradiance = irradiance_sh(n);
         let n_dot_v = clamp(dot(n, normalize(u.eye.xyz - a_position)), 0.0, 1.0);
-        out.dfg = textureSampleLevel(dfg_map, glossy_sampler, dfg_coordinates(n_dot_v, u.roughness), 0.0).rg;
+        let dfg = textureSampleLevel(dfg_map, glossy_sampler, dfg_coordinates(n_dot_v, u.roughness), 0.0).rg;
+        let lit = shade_lit(irradiance_sh(n), dfg);
+        out.specular = lit.specular;
+        out.ambient = lit.ambient;
         // end of part 6
     }
     return out;
@@ -232,21 +234,26 @@ fn irradiance_sh(n: vec3<f32>) -> vec3<f32> {
     return max(e, vec3<f32>(0.0));  // the series rings below 0 under a bright sun
 }
 
-// glTF's metallic-roughness material by the split sum, energy kept (Fdez-Aguera 2019):
-// `prefiltered` the environment around the reflected ray, `dfg` the table's (A, B) at n.v.
-fn shade_lit(e: vec3<f32>, prefiltered: vec3<f32>, dfg: vec2<f32>) -> vec3<f32> {
+// glTF's metallic-roughness material by the split sum, energy kept (Fdez-Aguera 2019), from `e`,
+// E(n) / pi, and `dfg`, the table's (A, B) at n.v: the weights of the prefiltered environment C(r),
+// colour = specular C(r) + ambient. The specular weight F0 A + B is linear in the table, so
+// interpolated between vertices it is the pixel's own; the ambient's terms vary as slowly.
+struct Lit {
+    specular: vec3<f32>,
+    ambient: vec3<f32>,
+}
+fn shade_lit(e: vec3<f32>, dfg: vec2<f32>) -> Lit {
     let base = u.material.rgb;
     let metallic = u.material.a;
     let diffuse = base * (1.0 - metallic) * e;
-    if (u.lighting == LIGHTING_DIFFUSE) { return diffuse; }
     let f0 = mix(vec3<f32>(0.04), base, metallic);
     let fss_ess = f0 * dfg.x + dfg.y;
     let e_ms = 1.0 - (dfg.x + dfg.y);
     let f_avg = f0 + (1.0 - f0) / 21.0;
     let fms_ems = fss_ess * f_avg * e_ms / (1.0 - f_avg * e_ms);
-    let specular = fss_ess * prefiltered + fms_ems * e;
-    if (u.lighting == LIGHTING_SPECULAR) { return specular; }
-    return specular + diffuse * (1.0 - fss_ess - fms_ems);
+    if (u.lighting == LIGHTING_DIFFUSE) { return Lit(vec3<f32>(0.0), diffuse); }
+    if (u.lighting == LIGHTING_SPECULAR) { return Lit(fss_ess, fms_ems * e); }
+    return Lit(fss_ess, fms_ems * e + diffuse * (1.0 - fss_ess - fms_ems));
 }
 // end of part 6
 
@@ -279,7 +286,7 @@ fn fragment_main(in: Varyings) -> @location(0) vec4<f32> {
     } else if (MODE == MODE_LIT) {
         // part 6: the ball lit by the environment: diffuse from the irradiance, specular by the split sum
         let prefiltered = environment(reflect(in.position - u.eye.xyz, normalize(in.normal)));
-        colour = select(prefiltered, shade_lit(in.irradiance, prefiltered, in.dfg), debug_view() == VIEW_SHADED);
+        colour = select(prefiltered, in.specular * prefiltered + in.ambient, debug_view() == VIEW_SHADED);
         // end of part 6
     } else if (MODE == MODE_DFG) {
         // part 6: the DFG table over the frame, n.v across and roughness up; A in red, B in green

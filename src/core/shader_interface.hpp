@@ -77,19 +77,20 @@ struct GlslUniform {
     const char* type;
 };
 // envmap.vert's: the sphere's model, view and projection, and the background's M_tex; in MODE_LIT
-// (part 6's own vertex stage) the eye, E(n) / pi, the DFG table and the roughness where it is read.
+// (part 6's own vertex stage) the eye, E(n) / pi, the DFG table, the roughness where it is read
+// and the material.
 inline constexpr GlslUniform kEnvmapVertUniforms[] = {
-    {"u_model", "mat4"}, {"u_view", "mat4"}, {"u_projection", "mat4"}, {"u_texture_matrix", "mat4"},
-    {"u_eye", "vec3"},   {"u_irradiance", "vec3"}, {"u_dfg", "sampler2D"}, {"u_roughness", "float"},
+    {"u_model", "mat4"}, {"u_view", "mat4"},           {"u_projection", "mat4"}, {"u_texture_matrix", "mat4"},
+    {"u_eye", "vec3"},   {"u_irradiance", "vec3"},     {"u_dfg", "sampler2D"},   {"u_roughness", "float"},
+    {"u_base_color", "vec3"}, {"u_metallic", "float"}, {"u_lighting", "int"},
 };
 // envmap.frag's (u_glossy and u_glossy_lod under GLOSSY, u_ior and u_fresnel in MODE_GLASS only,
-// u_dfg in MODE_DFG, the other three of part 6 in MODE_LIT; u_tonemap, u_exposure, u_decode_srgb
+// u_dfg in MODE_DFG; u_tonemap, u_exposure, u_decode_srgb
 // and u_debug_view are constants under PLAIN; the room's three under ROOM).
 inline constexpr GlslUniform kEnvmapFragUniforms[] = {
     {"u_cube_map", "samplerCube"}, {"u_normal_map", "sampler2D"}, {"u_eye", "vec3"},
     {"u_glossy", "samplerCube"},   {"u_glossy_lod", "float"},     {"u_ior", "vec3"},
-    {"u_fresnel", "float"},        {"u_dfg", "sampler2D"},        {"u_base_color", "vec3"},
-    {"u_metallic", "float"},       {"u_lighting", "int"},
+    {"u_fresnel", "float"},        {"u_dfg", "sampler2D"},
     {"u_tonemap", "int"},          {"u_exposure", "float"},       {"u_decode_srgb", "bool"},
     {"u_debug_view", "int"},
     {"u_room_min", "vec3"},        {"u_room_max", "vec3"},        {"u_probe", "vec3"},

@@ -56,15 +56,23 @@ std::vector<Defined> constants_of(const std::string& text, bool wgsl) {
     return found;
 }
 
-// `every`: the file defines each of the core's constants (envmap.vert defines only those it uses).
+// Each of the core's constants that `text` does not define.
+void check_every_constant(const std::string& file, const std::string& text, bool wgsl, Problems& problems) {
+    const std::vector<Defined> defined = constants_of(text, wgsl);
+    for (const ShaderConstant& constant : kShaderConstants)
+        if (std::none_of(defined.begin(), defined.end(), [&](const Defined& d) { return d.name == constant.name; }))
+            problems.push_back(file + ": constant " + constant.name + " is not defined (the core's value is " +
+                               std::to_string(constant.value) + ")");
+}
+
+// The constants the file defines, each with the core's value; `every`: and each of the core's.
+// (A GLSL stage defines those it uses, and the two stages between them every one.)
 void check_constants(const std::string& file, const std::string& text, bool wgsl, Problems& problems, bool every = true) {
+    if (every) check_every_constant(file, text, wgsl, problems);
     const std::vector<Defined> defined = constants_of(text, wgsl);
     for (const ShaderConstant& constant : kShaderConstants) {
         auto it = std::find_if(defined.begin(), defined.end(), [&](const Defined& d) { return d.name == constant.name; });
-        if (it == defined.end() && every)
-            problems.push_back(file + ": constant " + constant.name + " is not defined (the core's value is " +
-                               std::to_string(constant.value) + ")");
-        else if (it != defined.end() && it->value != constant.value)
+        if (it != defined.end() && it->value != constant.value)
             problems.push_back(file + ": constant " + constant.name + " is " + std::to_string(it->value) +
                                ", the core's is " + std::to_string(constant.value));
     }
@@ -233,9 +241,10 @@ Sources the_files() {
 
 Problems check_shaders(const Sources& s) {
     Problems problems;
-    check_constants("envmap.frag", s.frag, false, problems);
-    check_constants("envmap.wgsl", s.wgsl, true, problems);
+    check_constants("envmap.frag", s.frag, false, problems, false);
     check_constants("envmap.vert", s.vert, false, problems, false);
+    check_every_constant("envmap.frag + envmap.vert", s.frag + s.vert, false, problems);
+    check_constants("envmap.wgsl", s.wgsl, true, problems);
     check_uniform_struct("envmap.wgsl", s.wgsl, problems);
     check_glsl_uniforms("envmap.vert", s.vert, kEnvmapVertUniforms, problems);
     check_glsl_uniforms("envmap.frag", s.frag, kEnvmapFragUniforms, problems);
