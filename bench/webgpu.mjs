@@ -143,7 +143,10 @@ export async function webgpuBench({runs = 7, frames = 20, site = path.join(ROOT,
     `${ratio(first, 'handWebgpu', 'webgl2')} and ${ratio(frame, 'handWebgpu', 'webgl2')}.`,
     '',
     `CPU to the first frame (the whole machine's, ${os.cpus().length} cores): WebGPU costs ${extra.toFixed(0)} ms more than ` +
-    `WebGL2 in the hand-written pages, ${oursExtra.toFixed(0)} ms more in ours.`,
+    `WebGL2 in the hand-written pages, ${oursExtra.toFixed(0)} ms more in ours. In time: the hand-written WebGPU page's first ` +
+    `frame comes ${(median(first.handWebgpu) - median(first.hand)).toFixed(0)} ms after the hand-written WebGL2 page's, ours ` +
+    `${(median(first.webgpu) - median(first.webgl2)).toFixed(0)} ms after our WebGL2 page's; our WebGL2 page plus the ` +
+    `former is ${((median(first.webgl2) + median(first.handWebgpu) - median(first.hand)) / median(first.webgl2)).toFixed(2)}× its time.`,
     '',
     ...targets,
     '',
