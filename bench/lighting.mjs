@@ -13,7 +13,10 @@
 // Then part 6's frame time against part 3's at the same roughness (0.5) and tone map (ACES), on
 // the default sky at 512x512, on WebGL2 and on WebGPU: one page switches between the parts (RUNS
 // times each way), and times FRAMES frames of each, drawn and waited for (a 1x1 readPixels on
-// WebGL2, window.envmap.drawNow() on WebGPU); the ratio is the median of each switch's pair. Not a test.
+// WebGL2, window.envmap.drawNow() on WebGPU); the ratio is the median of each switch's pair.
+// Last, the spherical harmonics of six SH_FACE² 8-bit faces (made in the page) projected by the
+// page's wasm: on WebGPU, where the page hands the core the faces' pixels, the core's call alone
+// (web/webgpu.js's "envmap-radiance" measure), once per new environment. Not a test.
 //
 //   node bench/lighting.mjs [--runs N] [--face N] [--frames N]      (needs the built page: build/web/site)
 import path from 'node:path';
@@ -30,7 +33,7 @@ const option = (name, fallback) => {
   const at = process.argv.indexOf(`--${name}`);
   return at > 0 ? Number(process.argv[at + 1]) : fallback;
 };
-const RUNS = option('runs', 7), FACE = option('face', 256), FRAMES = option('frames', 12);
+const RUNS = option('runs', 7), FACE = option('face', 256), FRAMES = option('frames', 12), SH_FACE = option('sh-face', 1024);
 
 const OURS = `?part=6&animate=0&size=512x512&eye=0,0,3&roughness=0.5&cubemap=textures/sunsky.hdr`;
 const PAGES = {
@@ -91,6 +94,7 @@ try {
     console.log(`run ${run + 1}/${RUNS}:`, ORDER.map((name) => `${name} ${times[name][run].toFixed(0)} ms`).join(', '));
   }
   for (const backend of ['webgl2', 'webgpu']) frames[backend] = await frameTimes(browser, server, backend);
+  frames.projection = await projection(browser, server, SH_FACE);
 } finally {
   await browser.close();
   server.close();
@@ -124,6 +128,33 @@ async function frameTimes(browser, server, backend) {
   return times;
 }
 
+// The page's wasm projecting six size² 8-bit faces into spherical harmonics, RUNS times (ms each).
+async function projection(browser, server, size) {
+  const page = await browser.newPage({viewport: {width: 1280, height: 900}});
+  await page.goto(`${server.url}?part=3&animate=0&size=256x256&backend=webgpu`);
+  await page.waitForFunction(() => document.body.dataset.controls === 'ready' || document.body.dataset.state === 'error', null, {timeout: 90000});
+  const times = await page.evaluate(async ([runs, size]) => {
+    const E = window.envmap, out = [];
+    await E.setPart(6);
+    for (let run = 0; run <= runs; ++run) {
+      const faces = Array.from({length: 6}, (_, face) => {
+        const pixels = new Uint8Array(4 * size * size);
+        for (let i = 0; i < pixels.length; ++i) pixels[i] = (i * 7 + face * 31 + run * 13) & 255;
+        return {url: `noise-${run}/${face}.png`, width: size, height: size, hdr: false, pixels};
+      });
+      if (!(await E.useFaces(faces))) throw new Error('the faces were not taken');
+      performance.clearMeasures('envmap-radiance');
+      await E.drawNow();
+      const [measure] = performance.getEntriesByName('envmap-radiance');
+      if (!measure) throw new Error('no envmap-radiance measure: the frame did not project the faces');
+      if (run) out.push(measure.duration);  // the first warms up
+    }
+    return out;
+  }, [RUNS, size]);
+  await page.close();
+  return times;
+}
+
 const row = (list, digits = 0) => `${median(list).toFixed(digits)} (${Math.min(...list).toFixed(digits)}–${Math.max(...list).toFixed(digits)})`;
 console.log(`\nPart 6's set-up of a new HDR environment, six ${FACE}² half-float faces to a lit 512x512 frame read back;`);
 console.log(`headless Chromium, SwiftShader; medians of ${RUNS} alternating runs (min–max):\n`);
@@ -134,7 +165,9 @@ for (const name of ORDER)
 console.log(`\nPart 6's frame time against part 3's, roughness 0.5, ACES, the default sky, 512x512; medians of ${RUNS}`);
 console.log(`switches between the parts, ${FRAMES} frames each (min–max); target: at most 1.1×:\n`);
 console.log('| backend | part 3, ms | part 6, ms | part 6 against part 3 (paired) |\n| --- | --- | --- | --- |');
-for (const [backend, {3: three, 6: six}] of Object.entries(frames))
+for (const [backend, {3: three, 6: six}] of Object.entries(frames).filter(([name]) => name !== 'projection'))
   console.log(`| ${backend === 'webgl2' ? 'WebGL2' : 'WebGPU'} | ${row(three, 1)} | ${row(six, 1)} | ` +
               `${median(six.map((t, i) => t / three[i])).toFixed(2)}× |`);
+console.log(`\nThe spherical harmonics of six ${SH_FACE}² 8-bit faces, projected by the page's wasm (each texel decoded from sRGB and`);
+console.log(`weighed by its solid angle; natively: envmap-bench's lighting.sh_six_1024_ms): ${row(frames.projection)} ms, medians of ${RUNS}.`);
 process.exit(0);

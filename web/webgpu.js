@@ -65,7 +65,9 @@ export async function startPage({W, call, heap, canvas, shader, fetchText, kept,
     const pixels = faces.map((face) => face.pixels ?? rgbaOf(face.image)), bytes = pixels[0].byteLength;
     const at = W.malloc(6 * bytes);
     pixels.forEach((face, i) => heap().set(new Uint8Array(face.buffer, face.byteOffset, bytes), at + i * bytes));
+    const start = performance.now();
     W.envmap_gpu_radiance(faces[0].width, faces[0].hdr ? 1 : 0, at);
+    performance.measure('envmap-radiance', {start});  // the core's projection alone (bench/lighting.mjs)
     W.free(at);
   };
   const describe = (at) => {
