@@ -1079,6 +1079,31 @@ describe('part 6, the environment as light', {timeout: 4 * TIMEOUT}, () => {
     assert.deepEqual(page.errors, []);
     await page.close();
   });
+
+  // Part 6's material is worked out at the vertices (envmap.vert's shade_lit); the fragment stage,
+  // which the editor edits on WebGL2, looks C_r(r) up and weighs it by what the vertices give.
+  test('"Edit" on part 6: the fragment weighs its lookup by the vertex stage\'s weights; without the specular one, no reflection', async () => {
+    const page = await open('?part=6&animate=0&size=128x128&cubemap=test-data/random-0&metallic=1&roughness=0.25');
+    assert.equal(await state(page), 'ready', await alertText(page));
+    await page.waitForFunction(() => document.body.dataset.controls === 'ready', null, {timeout: TIMEOUT});
+    const files = await snapshot(page);
+    await page.locator('#part6 summary').click();
+    await page.locator('#part6 button', {hasText: 'Edit'}).click();
+    await page.locator('#part6 .cm-editor').waitFor({timeout: TIMEOUT});
+    const original = await page.evaluate(() => window.envmap.editor.text());
+    const weighed = 'v_specular*prefiltered + v_ambient';
+    assert.ok(original.includes(weighed), 'envmap.frag weighs the lookup');
+    const tinted = await page.locator('#part6 .cm-part-line').allTextContents();
+    assert.ok(tinted.some((line) => line.includes(weighed)), 'the line is one of part 6\'s');
+    await page.evaluate((text) => window.envmap.editor.setText(text), original.replace(weighed, 'v_ambient'));
+    await page.waitForFunction(() => document.querySelector('.editor-status').textContent.startsWith('Built'), null, {timeout: TIMEOUT});
+    const [low, high] = await range(page);
+    assert.ok(high - low > 0 && !(await snapshot(page)).equals(files), `the edit draws: a metal without its reflection (${low}..${high})`);
+    await page.locator('#part6 .editor-bar button', {hasText: 'Reset'}).click();
+    assert.match(await page.locator('.editor-status').textContent(), /^Back to the original file/);
+    assert.ok((await snapshot(page)).equals(files), 'Reset draws the files\' picture again');
+    await page.close();
+  });
 });
 
 // Near things: the default room's folder brings its own box and probe (textures/room/room.txt), as
@@ -2323,6 +2348,33 @@ describe('the WebGPU twin (backend=webgpu)', {timeout: 30 * TIMEOUT}, () => {
     assert.equal(await page.locator('#part3 button', {hasText: 'Restore my edits'}).count(), 1);
     assert.deepEqual(page.errors, []);
     assert.deepEqual(page.console.filter((text) => /WebGPU|WGSL/.test(text)), [], 'the compiler\'s errors are the editor\'s, not the console\'s');
+    await page.close();
+  });
+
+  test('the WGSL editor on part 6: the vertex stage\'s material is there to edit; the fragment weighs the lookup by it', async () => {
+    const query = `?${new URLSearchParams({...scene, part: 6, eye: '1.6,0.9,2.2', cubemap: 'test-data/random-0', metallic: 1,
+                                            roughness: 0.25, backend: 'webgpu'})}`;
+    const page = await open(query, {in: gpuBrowser});
+    assert.equal(await state(page), 'ready', await alertText(page));
+    await page.waitForFunction(() => document.body.dataset.controls === 'ready', null, {timeout: TIMEOUT});
+    const files = await snapshot(page);
+    await page.locator('#part6 summary').click();
+    await page.locator('#part6 button', {hasText: 'Edit'}).click();
+    await page.locator('#part6 .cm-editor').waitFor({timeout: TIMEOUT});
+    const original = await page.evaluate(() => window.envmap.editor.text());
+    for (const line of ['let lit = shade_lit(irradiance_sh(n), dfg);', 'in.specular * prefiltered + in.ambient'])
+      assert.ok(original.includes(line), `envmap.wgsl holds ${line}`);
+    const edit = async (text) => {
+      await page.evaluate((text) => window.envmap.editor.setText(text), text);
+      await page.waitForFunction(() => document.querySelector('.editor-status').textContent.startsWith('Built'), null, {timeout: TIMEOUT});
+      return snapshot(page);
+    };
+    // The material's Fresnel at normal incidence F0 (the vertex stage's), made 0: a black metal.
+    const black = await edit(original.replace('let fss_ess = f0 * dfg.x + dfg.y;', 'let fss_ess = vec3<f32>(0.0);'));
+    assert.ok(!black.equals(files), 'an edit of the vertex stage\'s material draws');
+    // The fragment's weighing written the other way round: the same picture.
+    assert.ok((await edit(original.replace('in.specular * prefiltered + in.ambient', 'in.ambient + prefiltered * in.specular'))).equals(files),
+              'the same weights, added the other way, draw the files\' picture');
     await page.close();
   });
 
