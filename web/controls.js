@@ -4,7 +4,7 @@
 // C++'s (src/web/main.cpp): every control calls its named functions, and shows what they say.
 import {FACES, PARTS, PRESETS, TRIANGLES, VIEWER_KEY, VIEWS} from './constants.js';
 
-let page, W, call, fail, offerWebGL2, environment, switchCubeMap, hooks, BACKEND, canvas;
+let page, W, call, fail, offerWebGL2, environment, hooks, BACKEND, canvas;
 const $ = (id) => document.getElementById(id);
 const body = document.body;
 const sentence = (words) => words.charAt(0).toUpperCase() + words.slice(1);
@@ -31,6 +31,31 @@ function pixels(width, height) {
 // What web/check.js needs of the page to check a picture and name its likely mistake.
 const checking = () => ({renderView, renderMistake, gpu: page.gpu(), environment, call, invoke: page.invoke, fetchText: page.fetchText,
                          hooks, faces: () => page.kept().faces, $});
+
+// The cube-map menu, and files dropped or chosen: `folderOrFaces` is a folder, one file, or a
+// function that resolves to six faces (given this load's number, to tell whether a newer one has
+// come meanwhile). The old map stays on screen until the new one is complete, and until then a
+// frame drawn (of the old environment) does not make the page ready (web/main.js's load). Resolves
+// to whether this load is still the newest.
+async function switchCubeMap(folderOrFaces) {
+  const load = page.load, mine = ++load.generation;
+  load.switching = true;
+  body.dataset.state = 'loading';
+  $('alert').hidden = true;
+  try {
+    const room = page.roomText(folderOrFaces);  // asked for beside the faces, used the moment they are in
+    if (typeof folderOrFaces === 'string' && !page.SITE.oneFile.test(folderOrFaces)) {
+      await page.fetchFaces(folderOrFaces, await page.findLayout(folderOrFaces));
+    } else {
+      const faces = typeof folderOrFaces !== 'string' ? await folderOrFaces(mine) : await page.fetchOneFile(folderOrFaces);
+      if (mine === load.generation && faces) page.useCubeMap(faces);
+    }
+    if (mine === load.generation) await page.useRoom(room);
+  } finally {
+    if (mine === load.generation) load.switching = false;
+  }
+  return mine === load.generation;
+}
 
 // Files the reader dropped or chose: six faces (matched by the layouts' names), a folder of them,
 // or one file as the whole environment. The old environment stays until the new one is in.
@@ -725,7 +750,7 @@ export async function start(shell) {
   document.head.append(Object.assign(document.createElement('link'), {rel: 'stylesheet', href: 'later.css'}));
   await addPartSix();
   page = shell;
-  ({W, call, fail, offerWebGL2, environment, switchCubeMap, hooks, BACKEND, canvas} = shell);
+  ({W, call, fail, offerWebGL2, environment, hooks, BACKEND, canvas} = shell);
   const cubemap = shell.cubemap, select = $('cubemap');
   select.add(new Option('A room (box projected)', shell.SITE.room));
   if (![...select.options].some((o) => o.value === cubemap)) select.add(new Option(cubemap, cubemap));

@@ -28,7 +28,9 @@
   body.dataset.backend = BACKEND;
   let gpu = null;  // the WebGPU renderer
   let W = null;  // the wasm's exports
-  let generation = 0;  // of cube-map loads: a newer choice makes older faces stale
+  // Cube-map loads (web/controls.js's switchCubeMap): a newer one makes older faces stale, and
+  // while one is `switching` in, a frame drawn (of the old environment) does not make the page ready.
+  const load = {generation: 0, switching: false};
   const progress = {faces: 0, normalMap: false};
   const hooks = {};  // what web/controls.js adds once it is in: environment(faces), dropped(transfer)
 
@@ -326,7 +328,7 @@
   function fetchFaces(folder, {layout, extension}) {
     progress.faces = 0;
     showProgress();
-    const mine = generation;
+    const mine = load.generation;
     let add = null;  // made with the first face decoded, which says whether they are HDR
     let broken = false;  // a face could not be read: the others are let go as they come
     return Promise.all(layout.stems.map(async (stem, i) => {
@@ -338,7 +340,7 @@
         add?.abort();
         throw error;
       }
-      if (mine !== generation || broken) return face.image?.close?.();  // a newer choice came meanwhile
+      if (mine !== load.generation || broken) return face.image?.close?.();  // a newer choice came meanwhile
       ++progress.faces, showProgress();
       (add ??= newCubeMap(face.hdr))(i, face);
     }));
@@ -392,30 +394,6 @@
     normalHandle = handle;
     normalMap = image;
     gpu?.setNormalMap(image);
-  }
-
-  // The cube-map menu, and files dropped or chosen: the old map stays on screen until the new one
-  // is complete (`faces` resolves to the new one).
-  // Until it is in, a frame drawn (of the old environment) does not make the page ready.
-  let switching = false;
-  async function switchCubeMap(folderOrFaces) {
-    const mine = ++generation;
-    switching = true;
-    body.dataset.state = 'loading';
-    $('alert').hidden = true;
-    try {
-      const room = roomText(folderOrFaces);  // asked for beside the faces, used the moment they are in
-      if (typeof folderOrFaces === 'string' && !SITE.oneFile.test(folderOrFaces)) {
-        await fetchFaces(folderOrFaces, await findLayout(folderOrFaces));
-      } else {
-        const faces = typeof folderOrFaces !== 'string' ? await folderOrFaces(mine) : await fetchOneFile(folderOrFaces);
-        if (mine === generation && faces) useCubeMap(faces);
-      }
-      if (mine === generation) await useRoom(room);
-    } finally {
-      if (mine === generation) switching = false;
-    }
-    return mine === generation;
   }
 
   // The room of the environment coming in: SITE.room's room.txt (fetched: roomText), or none.
@@ -500,7 +478,7 @@
   // the controls' (bench/WEBGPU.md: 7% sooner). WebGL2's GPU is done soon after; a fence gains nothing.
   let afterFirstFrame = null;
   function loop(time) {
-    if ((gpu ? gpu.frame(time) : W.envmap_frame(time)) && !switching && /^(loading|restoring)$/.test(body.dataset.state)) {
+    if ((gpu ? gpu.frame(time) : W.envmap_frame(time)) && !load.switching && /^(loading|restoring)$/.test(body.dataset.state)) {
       body.dataset.state = 'ready';
       $('progress').textContent = '';
       performance.mark('envmap-first-frame');
@@ -627,7 +605,8 @@
 
     // The rest of the page once the first frame is out (or the shaders have failed, to show the
     // listings beside the compiler's messages).
-    const page = {W, call, invoke, heap, text, fail, offerWebGL2, showStatus, environment, switchCubeMap, decodeBytes,
+    const page = {W, call, invoke, heap, text, fail, offerWebGL2, showStatus, environment, decodeBytes, load, fetchFaces,
+                  findLayout, fetchOneFile, useCubeMap, roomText, useRoom,
                   fetchText, hooks, SITE, BACKEND, canvas, cubemap, prefilterGiven: !!prefilter, kept,
                   gpu: () => gpu, gpuShader: () => gpuShader, wholeShaders};
     const controls = () => Promise.all([import('./controls.js'), loadLater(), wholeShaders().catch(() => {})])
