@@ -6,6 +6,7 @@
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/packing.hpp>
+#include <glm/trigonometric.hpp>
 
 namespace envmap {
 namespace {
@@ -193,6 +194,13 @@ std::vector<GridCell> grid_cells(const Frame& frame) {
             const int top = edge(frame.height, row, kGridRows), bottom = edge(frame.height, row + 1, kGridRows);
             cell.y = frame.height - bottom;
             cell.frame.height = bottom - top;
+            // A cell narrower than it is tall shows the frame's field of view across it, not up it,
+            // so that its ball fits: tan(fovy' / 2) = tan(fovy / 2) / aspect. (atan2, not atan: the
+            // page's wasm takes it from the browser's Math.)
+            const float aspect = float(cell.frame.width) / float(std::max(1, cell.frame.height));
+            if (aspect < 1.0f)
+                cell.frame.camera.fovy_degrees =
+                    glm::degrees(2.0f * std::atan2(std::tan(glm::radians(frame.camera.fovy_degrees) / 2.0f), aspect));
             cells.push_back(cell);
         }
     }

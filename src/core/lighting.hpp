@@ -129,7 +129,9 @@ inline constexpr MaterialPreset kMaterialPresets[] = {
 // Part 6's material grid (--grid): kGridRows rows of kGridColumns balls, a dielectric above and a
 // metal below, roughness 0, 0.25, ... 1 from the left, each the frame's own view (its camera, base
 // colour and lighting) in a cell of its own. The cells tile the frame: cell (column c, row r from
-// the top) spans x from c W / 5 to (c + 1) W / 5 and y from the top likewise, in whole pixels.
+// the top) spans x from c W / 5 to (c + 1) W / 5 and y from the top likewise, in whole pixels. A
+// cell narrower than it is tall widens its vertical field of view so that the frame's fovy spans
+// its width: each ball fits its cell.
 constexpr int kGridColumns = 5, kGridRows = 2;
 struct GridCell {
     int x = 0, y = 0;  // the cell's lower left corner, in pixels from the frame's lower left (GL's)
