@@ -475,7 +475,8 @@
   // Draws on every animation frame that has something new; "ready" after the first complete one,
   // and then the rest of the page (web/controls.js) comes in. On WebGPU, once the GPU has finished
   // that frame: its work (SwiftShader's pipelines, the uploads) would otherwise share the CPU with
-  // the controls' (bench/WEBGPU.md: 7% sooner). WebGL2's GPU is done soon after; a fence gains nothing.
+  // the controls' (paired first frames 0.92-0.96x: README). WebGL2's GPU is done soon after, and a
+  // fence gained nothing there.
   let afterFirstFrame = null;
   function loop(time) {
     if ((gpu ? gpu.frame(time) : W.envmap_frame(time)) && !load.switching && /^(loading|restoring)$/.test(body.dataset.state)) {
