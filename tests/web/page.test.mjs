@@ -166,6 +166,19 @@ const alertText = (page) => page.evaluate(() => {
   return alert && !alert.hidden ? alert.textContent : '';
 });
 
+// A part 6 view with its controls in, and its shader open in the editor: the page, the files'
+// picture and the editor's text.
+async function openPartSixEditor(query, options) {
+  const page = await open(query, options);
+  assert.equal(await state(page), 'ready', await alertText(page));
+  await page.waitForFunction(() => document.body.dataset.controls === 'ready', null, {timeout: TIMEOUT});
+  const files = await snapshot(page);
+  await page.locator('#part6 summary').click();
+  await page.locator('#part6 button', {hasText: 'Edit'}).click();
+  await page.locator('#part6 .cm-editor').waitFor({timeout: TIMEOUT});
+  return {page, files, original: await page.evaluate(() => window.envmap.editor.text())};
+}
+
 // The current frame, read back from GL by the page, as PNG bytes (null before it can draw).
 async function snapshot(page) {
   const url = await page.evaluate(() => window.envmap && window.envmap.snapshot());
@@ -1083,14 +1096,7 @@ describe('part 6, the environment as light', {timeout: 4 * TIMEOUT}, () => {
   // Part 6's material is worked out at the vertices (envmap.vert's shade_lit); the fragment stage,
   // which the editor edits on WebGL2, looks C_r(r) up and weighs it by what the vertices give.
   test('"Edit" on part 6: the fragment weighs its lookup by the vertex stage\'s weights; without the specular one, no reflection', async () => {
-    const page = await open('?part=6&animate=0&size=128x128&cubemap=test-data/random-0&metallic=1&roughness=0.25');
-    assert.equal(await state(page), 'ready', await alertText(page));
-    await page.waitForFunction(() => document.body.dataset.controls === 'ready', null, {timeout: TIMEOUT});
-    const files = await snapshot(page);
-    await page.locator('#part6 summary').click();
-    await page.locator('#part6 button', {hasText: 'Edit'}).click();
-    await page.locator('#part6 .cm-editor').waitFor({timeout: TIMEOUT});
-    const original = await page.evaluate(() => window.envmap.editor.text());
+    const {page, files, original} = await openPartSixEditor('?part=6&animate=0&size=128x128&cubemap=test-data/random-0&metallic=1&roughness=0.25');
     const weighed = 'v_specular*prefiltered + v_ambient';
     assert.ok(original.includes(weighed), 'envmap.frag weighs the lookup');
     const tinted = await page.locator('#part6 .cm-part-line').allTextContents();
@@ -2354,14 +2360,7 @@ describe('the WebGPU twin (backend=webgpu)', {timeout: 30 * TIMEOUT}, () => {
   test('the WGSL editor on part 6: the vertex stage\'s material is there to edit; the fragment weighs the lookup by it', async () => {
     const query = `?${new URLSearchParams({...scene, part: 6, eye: '1.6,0.9,2.2', cubemap: 'test-data/random-0', metallic: 1,
                                             roughness: 0.25, backend: 'webgpu'})}`;
-    const page = await open(query, {in: gpuBrowser});
-    assert.equal(await state(page), 'ready', await alertText(page));
-    await page.waitForFunction(() => document.body.dataset.controls === 'ready', null, {timeout: TIMEOUT});
-    const files = await snapshot(page);
-    await page.locator('#part6 summary').click();
-    await page.locator('#part6 button', {hasText: 'Edit'}).click();
-    await page.locator('#part6 .cm-editor').waitFor({timeout: TIMEOUT});
-    const original = await page.evaluate(() => window.envmap.editor.text());
+    const {page, files, original} = await openPartSixEditor(query, {in: gpuBrowser});
     for (const line of ['let lit = shade_lit(irradiance_sh(n), dfg);', 'in.specular * prefiltered + in.ambient'])
       assert.ok(original.includes(line), `envmap.wgsl holds ${line}`);
     const edit = async (text) => {
