@@ -71,9 +71,10 @@ void shade_lit(vec3 e, vec2 dfg, out vec3 specular, out vec3 ambient) {
     float e_ms = 1.0 - (dfg.x + dfg.y);
     vec3 f_avg = f0 + (1.0 - f0)/21.0;
     vec3 fms_ems = fss_ess*f_avg*e_ms/(1.0 - f_avg*e_ms);
-    specular = u_lighting == LIGHTING_DIFFUSE ? vec3(0.0) : fss_ess;
-    ambient = u_lighting == LIGHTING_DIFFUSE ? diffuse : fms_ems*e;
-    if (u_lighting == LIGHTING_BOTH) ambient += diffuse*(1.0 - fss_ess - fms_ems);
+    specular = fss_ess;
+    if (u_lighting == LIGHTING_DIFFUSE) { specular = vec3(0.0); ambient = diffuse; return; }
+    if (u_lighting == LIGHTING_SPECULAR) { ambient = fms_ems*e; return; }
+    ambient = fms_ems*e + diffuse*(1.0 - fss_ess - fms_ems);
 }
 // end of part 6
 #endif
