@@ -68,13 +68,20 @@ function setUp(page, sun) {
   }, [sun, FACE]);
 }
 
-async function open(browser, server, name) {
+// A page of the site (`url` after its address), ready and, on ours, with its controls in; or the
+// page's own error, thrown.
+async function visit(browser, server, url) {
   const page = await browser.newPage({viewport: {width: 1280, height: 900}});
-  await page.goto(server.url + PAGES[name].url);
+  await page.goto(server.url + url);
   await page.waitForFunction(() => document.body.dataset.state === 'ready' && (window.bench || document.body.dataset.controls === 'ready') ||
                                    document.body.dataset.state === 'error', null, {timeout: 90000});
   if (await page.evaluate(() => document.body.dataset.state) === 'error')
-    throw new Error(`${PAGES[name].url}: ${await page.evaluate(() => document.getElementById('alert')?.textContent)}`);
+    throw new Error(`${url}: ${await page.evaluate(() => document.getElementById('alert')?.textContent)}`);
+  return page;
+}
+
+async function open(browser, server, name) {
+  const page = await visit(browser, server, PAGES[name].url);
   await setUp(page, 0.3);  // every shader compiled, every target made once
   return page;
 }
@@ -85,6 +92,7 @@ const server = await serve({'/': path.join(ROOT, 'build', 'web', 'site'), '/thre
 const browser = await chromium.launch({executablePath: CHROMIUM, headless: true, args: [...FLAGS, ...WEBGPU_FLAGS]});
 const times = Object.fromEntries(ORDER.map((name) => [name, []]));
 const frames = {};
+let projected = [];
 try {
   const pages = {};
   for (const name of ORDER) pages[name] = await open(browser, server, name);
@@ -94,7 +102,7 @@ try {
     console.log(`run ${run + 1}/${RUNS}:`, ORDER.map((name) => `${name} ${times[name][run].toFixed(0)} ms`).join(', '));
   }
   for (const backend of ['webgl2', 'webgpu']) frames[backend] = await frameTimes(browser, server, backend);
-  frames.projection = await projection(browser, server, SH_FACE);
+  projected = await projection(browser, server, SH_FACE);
 } finally {
   await browser.close();
   server.close();
@@ -102,9 +110,7 @@ try {
 
 // Part 6's frame time and part 3's, in one page of each backend: {6: [ms per switch], 3: [...]}.
 async function frameTimes(browser, server, backend) {
-  const page = await browser.newPage({viewport: {width: 1280, height: 900}});
-  await page.goto(`${server.url}?part=3&animate=0&size=512x512&eye=0,0,3&roughness=0.5&tonemap=aces&backend=${backend}`);
-  await page.waitForFunction(() => document.body.dataset.controls === 'ready' || document.body.dataset.state === 'error', null, {timeout: 90000});
+  const page = await visit(browser, server, `?part=3&animate=0&size=512x512&eye=0,0,3&roughness=0.5&tonemap=aces&backend=${backend}`);
   const times = await page.evaluate(async ([runs, frames]) => {
     const E = window.envmap, gl = document.querySelector('canvas').getContext('webgl2'), pixel = new Uint8Array(4);
     const draw = gl ? async () => (E.draw(), gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel)) : () => E.drawNow();
@@ -130,9 +136,7 @@ async function frameTimes(browser, server, backend) {
 
 // The page's wasm projecting six size² 8-bit faces into spherical harmonics, RUNS times (ms each).
 async function projection(browser, server, size) {
-  const page = await browser.newPage({viewport: {width: 1280, height: 900}});
-  await page.goto(`${server.url}?part=3&animate=0&size=256x256&backend=webgpu`);
-  await page.waitForFunction(() => document.body.dataset.controls === 'ready' || document.body.dataset.state === 'error', null, {timeout: 90000});
+  const page = await visit(browser, server, '?part=3&animate=0&size=256x256&backend=webgpu');
   const times = await page.evaluate(async ([runs, size]) => {
     const E = window.envmap, out = [];
     await E.setPart(6);
@@ -165,9 +169,9 @@ for (const name of ORDER)
 console.log(`\nPart 6's frame time against part 3's, roughness 0.5, ACES, the default sky, 512x512; medians of ${RUNS}`);
 console.log(`switches between the parts, ${FRAMES} frames each (min–max); target: at most 1.1×:\n`);
 console.log('| backend | part 3, ms | part 6, ms | part 6 against part 3 (paired) |\n| --- | --- | --- | --- |');
-for (const [backend, {3: three, 6: six}] of Object.entries(frames).filter(([name]) => name !== 'projection'))
+for (const [backend, {3: three, 6: six}] of Object.entries(frames))
   console.log(`| ${backend === 'webgl2' ? 'WebGL2' : 'WebGPU'} | ${row(three, 1)} | ${row(six, 1)} | ` +
               `${median(six.map((t, i) => t / three[i])).toFixed(2)}× |`);
 console.log(`\nThe spherical harmonics of six ${SH_FACE}² 8-bit faces, projected by the page's wasm (each texel decoded from sRGB and`);
-console.log(`weighed by its solid angle; natively: envmap-bench's lighting.sh_six_1024_ms): ${row(frames.projection)} ms, medians of ${RUNS}.`);
+console.log(`weighed by its solid angle; natively: envmap-bench's lighting.sh_six_1024_ms): ${row(projected)} ms, medians of ${RUNS}.`);
 process.exit(0);
