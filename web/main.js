@@ -209,10 +209,13 @@
   // comes in after the first frame (loadLater). A call of one of its functions before then finds a
   // placeholder in the table, which fetches and adds the module there and then (synchronously:
   // the call cannot wait) and goes on. Both modules share the memory, the table and the glue.
+  // It calls envmap.wasm's functions by their places in the table (slot), and the table holds
+  // each function itself: those calls go from wasm to wasm directly.
   let glue = null, laterIn = false;
+  const slot = new Proxy({}, {get: (_, place) => W.__indirect_function_table.get(Number(place))});
   function addLater(module) {
     if (laterIn) return;
-    new WebAssembly.Instance(module, {...glue, primary: W});  // puts its functions in the table
+    new WebAssembly.Instance(module, {...glue, primary: W, slot});  // puts its functions in the table
     laterIn = true;
   }
   function laterNow() {
@@ -224,9 +227,9 @@
     addLater(new WebAssembly.Module(Uint8Array.from(request.responseText, (c) => c.charCodeAt(0) & 0xff)));
   }
   const loadLater = () => laterIn || WebAssembly.compileStreaming(fetch('envmap-later.wasm')).then(addLater);
-  const placeholders = new Proxy({}, {get: (_, slot) => (...args) => {
+  const placeholders = new Proxy({}, {get: (_, place) => (...args) => {
     if (!laterIn) laterNow();
-    return W.__indirect_function_table.get(Number(slot))(...args);
+    return slot[place](...args);
   }});
   async function loadWasm() {
     const response = take('envmap.wasm');

@@ -10,7 +10,8 @@
 //   pageNames(first)          the table {long: short} for the first module (a Buffer)
 //   renameModule(bytes, map)  a module with its imports' modules and fields and its exports renamed
 //   renameScript(text, map)   a script with every name of the table, as a whole word, renamed
-// and the module reading it shares with split.mjs: sections, uleb, ulebBytes.
+// and the module reading it shares with split.mjs: sections, uleb, ulebBytes, name, nameBytes,
+// importEnd.
 import {readFileSync} from 'node:fs';
 
 export function uleb(bytes, at) {
@@ -33,16 +34,16 @@ export function ulebBytes(value) {
   return out;
 }
 // [name, at after it] of the length-prefixed name at `at`.
-function name(bytes, at) {
+export function name(bytes, at) {
   const [length, start] = uleb(bytes, at);
   return [bytes.toString('utf8', start, start + length), start + length];
 }
-const nameBytes = (text) => {
+export const nameBytes = (text) => {
   const bytes = Buffer.from(text, 'utf8');
   return [...ulebBytes(bytes.length), ...bytes];
 };
 // The end of an import's description (after its kind byte at `at`).
-function importEnd(bytes, at) {
+export function importEnd(bytes, at) {
   const kind = bytes[at++];
   const limits = (p) => {
     const [flags, q] = uleb(bytes, p);

@@ -18,7 +18,7 @@ import {mkdtempSync, readFileSync, rmSync, writeFileSync} from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 
-import {pageNames, renameModule, sections, uleb, ulebBytes} from './names.mjs';
+import {importEnd, name, nameBytes, pageNames, renameModule, sections, uleb, ulebBytes} from './names.mjs';
 
 const [wasmSplit, input, listFile, first, later, namesFile] = process.argv.slice(2);
 if (!namesFile) {
@@ -46,7 +46,11 @@ try {
     console.log(`web/split.mjs: ${missing} of the ${names.length} names in ${path.basename(listFile)} are not in ` +
                 `${path.basename(input)}; they stay in ${path.basename(first)} (node bench/floor.mjs --write lists them again)`);
   const moved = moveLaterText(path.join(path.dirname(wasmSplit), 'wasm-dis'), input, first, later);
-  if (process.env.ENVMAP_SPLIT_VERBOSE) console.log(`web/split.mjs: ${moved} bytes of text moved to ${path.basename(later)}`);
+  const slots = callsThroughTable(input, first, later);
+  if (process.env.ENVMAP_SPLIT_VERBOSE) {
+    console.log(`web/split.mjs: ${moved} bytes of text moved to ${path.basename(later)}; ` +
+                `${slots} of ${path.basename(first)}'s functions put in the table for ${path.basename(later)}`);
+  }
   const short = pageNames(readFileSync(first));
   for (const file of [first, later]) writeFileSync(file, renameModule(readFileSync(file), short));
   writeFileSync(namesFile, JSON.stringify(short, null, 1) + '\n');
@@ -72,6 +76,113 @@ function slebBytes(value) {
     if ((value === 0 && !(byte & 0x40)) || (value === -1 && byte & 0x40)) return out.push(byte), out;
     out.push(byte | 0x80);
   }
+}
+
+// A module with the bodies of some of its sections replaced ({id: bytes}).
+function withSections(bytes, bodies) {
+  const parts = [bytes.subarray(0, 8)];
+  for (const {id, header, start, end} of sections(bytes)) {
+    if (!bodies[id]) parts.push(bytes.subarray(header, end));
+    else parts.push(Buffer.from([id, ...ulebBytes(bodies[id].length)]), Buffer.from(bodies[id]));
+  }
+  return Buffer.concat(parts);
+}
+// The entries of a module's export section: {name, kind, index, bytes}.
+function exportsOf(bytes) {
+  const section = sections(bytes).find((s) => s.id === 7);
+  const list = [];
+  let [count, at] = uleb(bytes, section.start);
+  for (; count; --count) {
+    const begin = at;
+    let exported, index;
+    [exported, at] = name(bytes, at);
+    const kind = bytes[at++];
+    [index, at] = uleb(bytes, at);
+    list.push({name: exported, kind, index, bytes: bytes.subarray(begin, at)});
+  }
+  return list;
+}
+// A table's or memory's limits at `at`: [min, max or undefined, at after them].
+function limits(bytes, at) {
+  const flags = bytes[at++];
+  let min, max;
+  [min, at] = uleb(bytes, at);
+  if (flags & 1) [max, at] = uleb(bytes, at);
+  return [min, max, at];
+}
+function limitsBytes(min, max) {
+  return max === undefined ? [0, ...ulebBytes(min)] : [1, ...ulebBytes(min), ...ulebBytes(max)];
+}
+
+// wasm-split's second module calls the first module's functions through exports that it adds to
+// the first (a, b, ...): some 200 of them, 0.6 KB of the first frame's gzip, their indices being
+// all but incompressible. Instead, the first module puts those functions in its table, by one more
+// element segment of two bytes each, and the second imports each one from the glue's `slot` by its
+// place in the table: web/main.js hands it table.get(slot), which is the first module's function
+// itself, so a call stays a direct call from wasm to wasm. The exports that the input had (the
+// page's, the C library's) stay. Returns the number of slots added.
+function callsThroughTable(inputFile, firstFile, laterFile) {
+  const first = readFileSync(firstFile), later = readFileSync(laterFile);
+  const own = new Set(exportsOf(readFileSync(inputFile)).map((e) => e.name));
+  const exported = new Map(exportsOf(first).map((e) => [e.name, e]));
+  const at = (bytes, id) => sections(bytes).find((s) => s.id === id);
+  // The first module's one table, and the functions its element segments (active, at a constant
+  // offset, as emscripten writes them) put there.
+  const table = at(first, 4);
+  if (uleb(first, table.start)[0] !== 1 || first[table.start + 1] !== 0x70) throw new Error(`${firstFile}: not one funcref table`);
+  const [min, max] = limits(first, table.start + 2);
+  const slotOf = new Map();
+  const elements = at(first, 9);
+  let [segments, p] = uleb(first, elements.start);
+  for (let n = segments; n; --n) {
+    if (first[p] !== 0 || first[p + 1] !== 0x41) throw new Error(`${firstFile}: an element segment of a kind split.mjs does not read`);
+    let offset, count, index;
+    [offset, p] = sleb32(first, p + 2);
+    [count, p] = uleb(first, p + 1);  // after the offset's `end`
+    for (let i = 0; i < count; ++i) {
+      [index, p] = uleb(first, p);
+      if (!slotOf.has(index)) slotOf.set(index, offset + i);
+    }
+  }
+  // The second module's imports of functions from "primary": each to its slot, a new one if the
+  // function has none. Its import of the table gets the table's new limits.
+  const added = [];
+  const slot = (field) => {
+    const index = exported.get(field).index;
+    if (!slotOf.has(index)) slotOf.set(index, min + added.push(index) - 1);
+    return slotOf.get(index);
+  };
+  const imports = at(later, 2);
+  let [count, q] = uleb(later, imports.start);
+  const entries = [];
+  for (; count; --count) {
+    let module, field;
+    [module, q] = name(later, q);
+    [field, q] = name(later, q);
+    const end = importEnd(later, q);
+    entries.push({module, field, kind: later[q], rest: later.subarray(q, end)});
+    q = end;
+  }
+  for (const entry of entries) if (entry.module === 'primary' && entry.kind === 0) entry.slot = slot(entry.field);
+  const grown = [min + added.length, max === undefined ? undefined : max + added.length];
+  const importBody = [...ulebBytes(entries.length)];
+  for (const {module, field, kind, rest, slot: place} of entries) {
+    if (place !== undefined) importBody.push(...nameBytes('slot'), ...nameBytes(String(place)), ...rest);
+    else if (kind === 1) importBody.push(...nameBytes(module), ...nameBytes(field), 1, 0x70, ...limitsBytes(...grown));
+    else importBody.push(...nameBytes(module), ...nameBytes(field), ...rest);
+  }
+  // The first module: without the exports only the second module used, its table grown, and the
+  // new element segment after the others.
+  const used = new Set(entries.filter((e) => e.slot !== undefined).map((e) => e.field));
+  const kept = exportsOf(first).filter((e) => !(e.kind === 0 && used.has(e.name) && !own.has(e.name)));
+  const newSegment = [0, 0x41, ...slebBytes(min), 0x0b, ...ulebBytes(added.length), ...added.flatMap(ulebBytes)];
+  writeFileSync(firstFile, withSections(first, {
+    4: [1, 0x70, ...limitsBytes(...grown)],
+    7: [...ulebBytes(kept.length), ...kept.flatMap((e) => [...e.bytes])],
+    9: [...ulebBytes(segments + 1), ...first.subarray(uleb(first, elements.start)[1], elements.end), ...newSegment],
+  }));
+  writeFileSync(laterFile, withSections(later, {2: importBody}));
+  return added.length;
 }
 
 // [source, length] of each copy in wasm-dis's text (of a module with its names) whose source and
