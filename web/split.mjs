@@ -47,6 +47,7 @@ try {
                 `${path.basename(input)}; they stay in ${path.basename(first)} (node bench/floor.mjs --write lists them again)`);
   const moved = moveLaterText(path.join(path.dirname(wasmSplit), 'wasm-dis'), input, first, later);
   const slots = callsThroughTable(input, first, later);
+  oneDataSegment(first);
   if (process.env.ENVMAP_SPLIT_VERBOSE) {
     console.log(`web/split.mjs: ${moved} bytes of text moved to ${path.basename(later)}; ` +
                 `${slots} of ${path.basename(first)}'s functions put in the table for ${path.basename(later)}`);
@@ -116,11 +117,11 @@ function limitsBytes(min, max) {
 
 // wasm-split's second module calls the first module's functions through exports that it adds to
 // the first (a, b, ...): some 200 of them, 0.6 KB of the first frame's gzip, their indices being
-// all but incompressible. Instead, the first module puts those functions in its table, by one more
-// element segment of two bytes each, and the second imports each one from the glue's `slot` by its
-// place in the table: web/main.js hands it table.get(slot), which is the first module's function
-// itself, so a call stays a direct call from wasm to wasm. The exports that the input had (the
-// page's, the C library's) stay. Returns the number of slots added.
+// all but incompressible. Instead, the first module puts those functions in its table (two bytes
+// each, after the functions of emscripten's element segment), and the second imports each one
+// from the glue's `slot` by its place in the table: web/main.js hands it table.get(place), which
+// is the first module's function itself, so a call stays a direct call from wasm to wasm. The
+// exports that the input had (the page's, the C library's) stay. Returns the number of slots added.
 function callsThroughTable(inputFile, firstFile, laterFile) {
   const first = readFileSync(firstFile), later = readFileSync(laterFile);
   const own = new Set(exportsOf(readFileSync(inputFile)).map((e) => e.name));
@@ -134,24 +135,20 @@ function callsThroughTable(inputFile, firstFile, laterFile) {
   const slotOf = new Map();
   const elements = at(first, 9);
   let [segments, p] = uleb(first, elements.start);
+  let last;  // the last segment: {begin (its first byte), offset, count, indices (their bytes)}
   for (let n = segments; n; --n) {
+    const begin = p;
     if (first[p] !== 0 || first[p + 1] !== 0x41) throw new Error(`${firstFile}: an element segment of a kind split.mjs does not read`);
     let offset, count, index;
     [offset, p] = sleb32(first, p + 2);
     [count, p] = uleb(first, p + 1);  // after the offset's `end`
+    const start = p;
     for (let i = 0; i < count; ++i) {
       [index, p] = uleb(first, p);
       if (!slotOf.has(index)) slotOf.set(index, offset + i);
     }
+    last = {begin, offset, count, indices: first.subarray(start, p)};
   }
-  // The second module's imports of functions from "primary": each to its slot, a new one if the
-  // function has none. Its import of the table gets the table's new limits.
-  const added = [];
-  const slot = (field) => {
-    const index = exported.get(field).index;
-    if (!slotOf.has(index)) slotOf.set(index, min + added.push(index) - 1);
-    return slotOf.get(index);
-  };
   const imports = at(later, 2);
   let [count, q] = uleb(later, imports.start);
   const entries = [];
@@ -163,7 +160,13 @@ function callsThroughTable(inputFile, firstFile, laterFile) {
     entries.push({module, field, kind: later[q], rest: later.subarray(q, end)});
     q = end;
   }
-  for (const entry of entries) if (entry.module === 'primary' && entry.kind === 0) entry.slot = slot(entry.field);
+  // The second module's imports of functions from "primary": each to its function's slot, a new
+  // one (in the order of the functions) if it has none. Its import of the table gets the table's
+  // new limits.
+  const calls = entries.filter((e) => e.module === 'primary' && e.kind === 0);
+  const added = [...new Set(calls.map((e) => exported.get(e.field).index).filter((i) => !slotOf.has(i)))].sort((a, b) => a - b);
+  added.forEach((index, i) => slotOf.set(index, min + i));
+  for (const entry of calls) entry.slot = slotOf.get(exported.get(entry.field).index);
   const grown = [min + added.length, max === undefined ? undefined : max + added.length];
   const importBody = [...ulebBytes(entries.length)];
   for (const {module, field, kind, rest, slot: place} of entries) {
@@ -172,17 +175,46 @@ function callsThroughTable(inputFile, firstFile, laterFile) {
     else importBody.push(...nameBytes(module), ...nameBytes(field), ...rest);
   }
   // The first module: without the exports only the second module used, its table grown, and the
-  // new element segment after the others.
-  const used = new Set(entries.filter((e) => e.slot !== undefined).map((e) => e.field));
+  // new slots' functions after the last segment's, in that segment where it ends at the table's
+  // end (as emscripten's one segment does), else in one of their own.
+  const used = new Set(calls.map((e) => e.field));
   const kept = exportsOf(first).filter((e) => !(e.kind === 0 && used.has(e.name) && !own.has(e.name)));
-  const newSegment = [0, 0x41, ...slebBytes(min), 0x0b, ...ulebBytes(added.length), ...added.flatMap(ulebBytes)];
+  const extend = last && last.offset + last.count === min;
+  const [offset, held, previous] = extend ? [last.offset, last.count, last.indices] : [min, 0, []];
+  const tail = [0, 0x41, ...slebBytes(offset), 0x0b, ...ulebBytes(held + added.length), ...previous, ...added.flatMap(ulebBytes)];
+  const before = first.subarray(uleb(first, elements.start)[1], extend ? last.begin : elements.end);
   writeFileSync(firstFile, withSections(first, {
     4: [1, 0x70, ...limitsBytes(...grown)],
     7: [...ulebBytes(kept.length), ...kept.flatMap((e) => [...e.bytes])],
-    9: [...ulebBytes(segments + 1), ...first.subarray(uleb(first, elements.start)[1], elements.end), ...newSegment],
+    9: [...ulebBytes(segments + (extend ? 0 : 1)), ...before, ...tail],
   }));
   writeFileSync(laterFile, withSections(later, {2: importBody}));
   return added.length;
+}
+
+// envmap.wasm's data as one segment: its first segment's address to its last one's end, the gaps
+// between them zero. The linker leaves dozens of segments (wherever it found a run of zeros), each
+// with a header of its own: 116 B of the first frame's gzip. Memory is zero where no segment
+// writes, and nothing runs before the segments are written, so the zeros change nothing.
+function oneDataSegment(file) {
+  const bytes = readFileSync(file);
+  const data = sections(bytes).find((section) => section.id === 11);
+  if (!data || sections(bytes).some((section) => section.id === 12)) return;  // a data count: passive segments
+  const segments = [];
+  let [count, at] = uleb(bytes, data.start);
+  for (; count; --count) {
+    if (bytes[at] !== 0 || bytes[at + 1] !== 0x41) return;  // only active segments at a constant address
+    let address, length;
+    [address, at] = sleb32(bytes, at + 2);
+    [length, at] = uleb(bytes, at + 1);  // after the address's `end`
+    segments.push({address, contents: bytes.subarray(at, at + length)});
+    at += length;
+  }
+  const low = Math.min(...segments.map((s) => s.address));
+  const memory = Buffer.alloc(Math.max(...segments.map((s) => s.address + s.contents.length)) - low);
+  for (const {address, contents} of segments) contents.copy(memory, address - low);
+  const body = [...ulebBytes(1), 0, 0x41, ...slebBytes(low), 0x0b, ...ulebBytes(memory.length)];
+  writeFileSync(file, withSections(bytes, {11: Buffer.concat([Buffer.from(body), memory])}));
 }
 
 // [source, length] of each copy in wasm-dis's text (of a module with its names) whose source and

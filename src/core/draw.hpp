@@ -27,28 +27,30 @@ enum class LookupMode : std::int32_t { Normal = 0, Background = 1, Mirror = 2, B
 // The uniforms of one draw, laid out as envmap.wgsl's `struct Uniforms` (WGSL's alignment: every
 // mat4x4<f32> and vec4<f32> on 16 bytes; 480 bytes in all), so that the page copies them into a
 // uniform buffer as they are. The GL renderer sets the same values one by one.
+// It has no initializers of its own: DrawDescription's `uniforms{}` makes every field zero (one
+// memset in the page's code), and describe_draw sets each one that a drawn mode reads.
 struct DrawUniforms {
-    glm::mat4 view{1.0f};            // the sphere's; the background quad is drawn with identity
-    glm::mat4 projection{1.0f};      // for the ClipDepth asked for
-    glm::mat4 texture_matrix{1.0f};  // the background's M_tex = [(V^-1)3x3 0; 0 0] * P^-1 (the sphere's is I)
-    glm::vec4 eye{0.0f};             // xyz: the eye e
-    glm::vec4 ior{1.0f};             // xyz: eta - S, eta, eta + S (part 5); w: Fresnel 1 or 0
-    glm::vec4 clear_colour{0.0f};    // rgb, a = 1: what part 1 shows behind the sphere
-    float exposure = 1.0f;           // 2^EV
-    std::int32_t tonemap = 0;        // 0: shown as stored; else Tonemap (aces 1, reinhard 2, clamp 3)
-    std::int32_t decode_srgb = 0;    // 1: an 8-bit environment tone mapped, each lookup decoded first
-    std::int32_t sphere_view = 0;    // View of the sphere's draw (uv only where the normal map is used)
-    std::int32_t background_view = 0;  // View of the background's draw (never uv)
-    float glossy_lod = 0.0f;         // a glossy draw's level of the glossy map: roughness * (kGlossyLevels - 1)
+    glm::mat4 view;                // the sphere's; the background quad is drawn with identity
+    glm::mat4 projection;          // for the ClipDepth asked for
+    glm::mat4 texture_matrix;      // the background's M_tex = [(V^-1)3x3 0; 0 0] * P^-1 (the sphere's is I)
+    glm::vec4 eye;                 // xyz: the eye e
+    glm::vec4 ior;                 // xyz: eta - S, eta, eta + S (part 5); w: Fresnel 1 or 0
+    glm::vec4 clear_colour;        // rgb, a = 1: what part 1 shows behind the sphere
+    float exposure;                // 2^EV
+    std::int32_t tonemap;          // 0: shown as stored; else Tonemap (aces 1, reinhard 2, clamp 3)
+    std::int32_t decode_srgb;      // 1: an 8-bit environment tone mapped, each lookup decoded first
+    std::int32_t sphere_view;      // View of the sphere's draw (uv only where the normal map is used)
+    std::int32_t background_view;  // View of the background's draw (never uv)
+    float glossy_lod;              // a glossy draw's level of the glossy map: roughness * (kGlossyLevels - 1)
     // Part 6 (core/lighting.hpp): what is drawn (Lighting: both, diffuse or specular), the roughness
     // the DFG table is read at, the material (rgb: the base colour, linear; a: metallic), and the
     // spherical-harmonic coefficients of the irradiance over pi, E(n) / pi (xyz; the window applied).
-    std::int32_t lighting = 0;
-    float roughness = 0.0f;
-    glm::vec4 material{1.0f, 1.0f, 1.0f, 0.0f};
-    glm::vec4 irradiance[kShCount] = {};
+    std::int32_t lighting;
+    float roughness;
+    glm::vec4 material;
+    glm::vec4 irradiance[kShCount];
     // The box room's corners and its cube map's probe (xyz), for the draws whose DrawCall::room is 1.
-    glm::vec4 room_min{0.0f}, room_max{0.0f}, probe{0.0f};
+    glm::vec4 room_min, room_max, probe;
 };
 static_assert(sizeof(DrawUniforms) == 480, "the layout of envmap.wgsl's struct Uniforms");
 
@@ -134,7 +136,7 @@ struct DrawDescription {
     // material grid: grid_cells; else 0, 0).
     std::int32_t x = 0, y = 0;
     DrawCall draws[2];            // [0] the sphere (part 6's DFG view: its quad), [1] the background quad
-    DrawUniforms uniforms;
+    DrawUniforms uniforms{};      // all zero until describe_draw fills it in
     DynamicMap dynamic;           // the moon's (size 0: none)
 };
 static_assert(sizeof(DrawCall) == 20, "the layout web/webgpu.js reads");
