@@ -8,15 +8,18 @@
 //         line kept, so that the driver's line numbers are the file's (the listings show the file);
 //         given MODES (a file that lists MODE values, from site_constants --first-modes PART), only
 //         the code of those MODEs of envmap.frag stays (shaders/first/PART/: a part's first frame);
+//         further shaders after MODES go into the same file after the first, each from its own
+//         #version line (shaders/first/PART/envmap.glsl: both stages in one file, one request and one
+//         gzip stream; web/main.js cuts it at the second #version);
 //   html  index.html with the core's constants (src/web/site_constants.cpp's JSON) written in.
-//   node web/assemble.mjs KIND IN OUT [CONSTANTS.json | MODES | NAMES.json]
+//   node web/assemble.mjs KIND IN OUT [CONSTANTS.json | MODES [IN...] | NAMES.json]
 import {mkdirSync, readFileSync, writeFileSync} from 'node:fs';
 import {createRequire} from 'node:module';
 import path from 'node:path';
 
 import {readNames, renameScript} from './names.mjs';
 
-const [kind, input, output, constants] = process.argv.slice(2);
+const [kind, input, output, constants, ...more] = process.argv.slice(2);
 const source = readFileSync(input, 'utf8');
 
 function esbuild() {
@@ -42,8 +45,8 @@ function stripGlsl(text) {
 // any more, the #error for a MODE left undefined (the renderer defines it for every program) and
 // the box room's code (#ifdef ROOM: a frame with --room builds from the files themselves).
 // Other conditions stay as they are; one that names MODE in any other way fails the build.
-function keepModes(text, modes) {
-  const lines = keepBranches(text, modes);
+function keepModes(text, modes, file) {
+  const lines = keepBranches(text, modes, file);
   for (const {branches} of lines.blocks) {
     const kept = branches.filter((branch) => branch.on);
     const unconditional = kept.length === 1 && kept[0].word === 'else';  // every mode here takes it
@@ -62,7 +65,7 @@ function keepModes(text, modes) {
     return line.startsWith('#error MODE') || (define && !tested.has(define[1])) ? '' : line;
   }).join('\n');
 }
-function keepBranches(text, modes) {
+function keepBranches(text, modes, file) {
   const values = new Map([...text.matchAll(/^#define (MODE_\w+) (\d+)$/gm)].map(([, name, value]) => [name, Number(value)]));
   const open = [];  // per #if: {mode: whether it is a MODE test, on: this branch kept, named: the MODEs tested so far}
   const on = () => open.every((block) => block.on);
@@ -70,7 +73,7 @@ function keepBranches(text, modes) {
   const test = (condition, line) => {
     const names = condition.trim().split(/\s*\|\|\s*/).map((term) => /^MODE == (MODE_\w+)$/.exec(term)?.[1]);
     if (!names.every((name) => values.has(name))) {
-      if (/\bMODE\b/.test(condition)) throw new Error(`${input}:${line}: #if on MODE other than "MODE == MODE_X": ${condition}`);
+      if (/\bMODE\b/.test(condition)) throw new Error(`${file}:${line}: #if on MODE other than "MODE == MODE_X": ${condition}`);
       return null;
     }
     return names.map((name) => values.get(name));
@@ -89,11 +92,11 @@ function keepBranches(text, modes) {
       return shown ? line : '';
     }
     const block = open[open.length - 1];
-    if (!block) throw new Error(`${input}:${i + 1}: #${word} without #if`);
+    if (!block) throw new Error(`${file}:${i + 1}: #${word} without #if`);
     const around = open.slice(0, -1).every((b) => b.on);  // the directive stays where the blocks around it do
     if (!block.mode) {
       if (word === 'endif') open.pop();
-      else if (word === 'elif' && test(rest, i + 1) !== null) throw new Error(`${input}:${i + 1}: #elif on MODE after another test`);
+      else if (word === 'elif' && test(rest, i + 1) !== null) throw new Error(`${file}:${i + 1}: #elif on MODE after another test`);
       return around ? line : '';
     }
     if (word === 'endif') {
@@ -104,7 +107,7 @@ function keepBranches(text, modes) {
     if (word === 'else') block.on = modes.some((mode) => !block.named.includes(mode));
     else {
       const tested = test(rest, i + 1);
-      if (tested === null) throw new Error(`${input}:${i + 1}: #elif of a MODE test on something else: ${rest}`);
+      if (tested === null) throw new Error(`${file}:${i + 1}: #elif of a MODE test on something else: ${rest}`);
       block.on = modes.some((m) => tested.includes(m) && !block.named.includes(m));
       block.named.push(...tested);
     }
@@ -120,8 +123,12 @@ if (kind === 'js' || kind === 'css') {
   const text = kind === 'js' && constants ? renameScript(source, readNames(constants)) : source;
   result = esbuild().transformSync(text, {loader: kind, minify: true, legalComments: 'none', sourcefile: input}).code;
 } else if (kind === 'glsl') {
-  result = stripGlsl(source);
-  if (constants) result = keepModes(result, readFileSync(constants, 'utf8').trim().split(/\s+/).slice(1).map(Number));
+  const modes = constants && readFileSync(constants, 'utf8').trim().split(/\s+/).slice(1).map(Number);
+  const copy = (file) => {
+    const text = stripGlsl(readFileSync(file, 'utf8'));
+    return modes ? keepModes(text, modes, file) : text;
+  };
+  result = [input, ...more].map(copy).join('');
 } else if (kind === 'html') {
   const json = readFileSync(constants, 'utf8').trim();
   JSON.parse(json);  // fails the build on a malformed one

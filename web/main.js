@@ -540,7 +540,9 @@
     // The first frame compiles the shaders' stripped copies (shaders/first/: envmap.frag's with only
     // the code of the part the page opens on); the files themselves, comments and all, are what the
     // listings show and what every later program is built from, fetched once the frame is out.
-    let shaderTexts = Promise.all((BACKEND === 'webgpu' ? [SITE.wgsl] : SITE.firstShaders).map(fetchText));
+    // Both GLSL stages are in one file (web/assemble.mjs), each from its own #version line.
+    const stages = (path) => fetchText(path).then(({text}) => text.split(/(?=#version)/).map((stage) => ({text: stage})));
+    let shaderTexts = BACKEND === 'webgpu' ? Promise.all([fetchText(SITE.wgsl)]) : stages(SITE.firstShaders);
     showProgress();
     const wasm = loadWasm();
     // A folder's faces are asked for as soon as the probe finds their extension, before the context
@@ -557,7 +559,7 @@
     if (invalid) throw new Error(`In the address: ${invalid}`);
     // The head read part= otherwise than C++ (given twice, C++ takes the last): that part's copies after all.
     if (BACKEND === 'webgl2' && W.envmap_part() !== SITE.firstPart)
-      shaderTexts = Promise.all(['vert', 'frag'].map((stage) => fetchText(`shaders/first/${W.envmap_part()}/envmap.${stage}`)));
+      shaderTexts = stages(`shaders/first/${W.envmap_part()}/envmap.glsl`);
     const cubemap = given.has('cubemap') ? localPath(text(W.envmap_cubemap()), 'cubemap') : SITE.cubemap;
     if (cubemap === SITE.room) await useRoom(roomText(cubemap));  // its room.txt: --room and --probe unless given
     // The first copies leave the box room's code out (web/assemble.mjs), and part 1's where the part

@@ -32,7 +32,7 @@ if (!rows.length) {
 const ON_DEMAND = new Set(['controls.js', 'shaders/envmap.vert', 'shaders/envmap.frag', 'shaders/prefilter.frag', 'editor.js', 'check.js', 'environment.js', 'envmap-environment.js', 'envmap-environment.wasm', 'webgpu.js', 'side-by-side.js',
                            'shaders/envmap.wgsl', 'shaders/prefilter.wgsl', 'constants.js', 'download.js', 'envmap-later.wasm',
                            'shaders/mistakes.frag', 'shaders/mistakes.wgsl', 'later.css', ...[1, 2, 3, 4].flatMap((n) => [`shaders/lab/part${n}.frag`, `shaders/lab/part${n}.wgsl`])]);
-// The shaders' first-frame copies, one pair per part (shaders/first/PART/): the first frame loads
+// The shaders' first-frame copies, one file per part (shaders/first/PART/envmap.glsl): the first frame loads
 // its part's, the page's own (index.html's "part") unless the address says another.
 const pagePart = /"part":(\d+)/.exec(readFileSync(path.join(site, 'index.html'), 'utf8'))?.[1];
 const otherPart = (name) => /^shaders\/first\/\d+\//.test(name) && !name.startsWith(`shaders/first/${pagePart}/`);

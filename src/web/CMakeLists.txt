@@ -88,16 +88,16 @@ set(page_names "${PROJECT_BINARY_DIR}/names.json")
 foreach(file main.js controls.js check.js environment.js webgpu.js side-by-side.js)
   envmap_assemble(js "${PROJECT_SOURCE_DIR}/web/${file}" "${file}" "${page_names}")
 endforeach()
-# envmap.vert's and envmap.frag's first-frame copies for each part (shaders/first/PART/), with only
-# the code of the MODEs that part's first frame draws (the core says which: site_constants
-# --first-modes).
+# envmap.vert's and envmap.frag's first-frame copies for each part, in one file
+# (shaders/first/PART/envmap.glsl), with only the code of the MODEs that part's first frame draws
+# (the core says which: site_constants --first-modes).
 foreach(part RANGE 1 6)  # core/frame.hpp's kPartCount
   set(modes "${PROJECT_BINARY_DIR}/first-modes-${part}.txt")
   add_custom_command(OUTPUT "${modes}"
     COMMAND ${ENVMAP_NODE_EXECUTABLE} $<TARGET_FILE:envmap_site_constants> --first-modes ${part} > "${modes}"
     DEPENDS envmap_site_constants VERBATIM)
-  envmap_assemble(glsl "${PROJECT_SOURCE_DIR}/shaders/envmap.vert" "shaders/first/${part}/envmap.vert" "${modes}")
-  envmap_assemble(glsl "${PROJECT_SOURCE_DIR}/shaders/envmap.frag" "shaders/first/${part}/envmap.frag" "${modes}")
+  envmap_assemble(glsl "${PROJECT_SOURCE_DIR}/shaders/envmap.vert" "shaders/first/${part}/envmap.glsl" "${modes}"
+                  "${PROJECT_SOURCE_DIR}/shaders/envmap.frag")
 endforeach()
 # The shader editor, with CodeMirror from node_modules (npm ci), bundled into one module that the
 # page loads only when asked for.

@@ -368,19 +368,18 @@ describe('loading', {timeout: 4 * TIMEOUT}, () => {
     await page.close();
   });
 
-  // The first frame compiles envmap.vert's and envmap.frag's copies for its own part
-  // (shaders/first/PART/), which the head asks for from part=; C++ reads the address too, and where
-  // it is given twice takes the last.
+  // The first frame compiles envmap.vert's and envmap.frag's copies for its own part, both in
+  // shaders/first/PART/envmap.glsl, which the head asks for from part=; C++ reads the address too,
+  // and where it is given twice takes the last.
   test('the first frame fetches its own part\'s shader copies, also where part= is given twice', async () => {
     const copies = (page) => page.requested.filter((url) => url.startsWith('/shaders/first/'));
     const page = await open('?part=5&animate=0&size=64x64&cubemap=test-data/random-0');
     assert.equal(await state(page), 'ready', await alertText(page));
-    assert.deepEqual(copies(page), ['/shaders/first/5/envmap.vert', '/shaders/first/5/envmap.frag']);
+    assert.deepEqual(copies(page), ['/shaders/first/5/envmap.glsl']);
     const twice = await open('?part=2&part=4&animate=0&size=64x64&cubemap=test-data/random-0');
     assert.equal(await state(twice), 'ready', await alertText(twice));
     assert.equal(await twice.evaluate(() => document.querySelector('.parts input:checked').value), '4');
-    assert.deepEqual(copies(twice), ['/shaders/first/2/envmap.vert', '/shaders/first/2/envmap.frag',
-                                     '/shaders/first/4/envmap.vert', '/shaders/first/4/envmap.frag'],
+    assert.deepEqual(copies(twice), ['/shaders/first/2/envmap.glsl', '/shaders/first/4/envmap.glsl'],
                      'part 4\'s copies after the head\'s guess of 2');
     // Parts switched after the first frame build from the files themselves.
     await twice.keyboard.press('5');
@@ -848,17 +847,17 @@ describe('hostile addresses', {timeout: 10 * TIMEOUT}, () => {
 describe('shaders the driver cannot compile', {timeout: 4 * TIMEOUT}, () => {
   // The page from a server whose shaders/ folder holds a broken copy of one stage.
   const stages = [
-    // The background's lookup: a program the first frame (part 3, from its copy in first/3/) builds.
+    // The background's lookup: a program the first frame (part 3, from its copies in first/3/) builds.
     ['fragment', 'envmap.frag', (text) => text.replace('toward(u_eye, v_direction)', 'toward(u_eyee, v_direction)'),
-     'u_eyee', 'first/3/envmap.frag'],
-    ['vertex', 'envmap.vert', (text) => text.replace('u_model * p', 'u_modell * p'), 'u_modell', 'first/3/envmap.vert'],
+     'u_eyee', 'first/3/envmap.glsl'],
+    ['vertex', 'envmap.vert', (text) => text.replace('u_model * p', 'u_modell * p'), 'u_modell', 'first/3/envmap.glsl'],
   ];
   for (const [stage, file, breakIt, word, firstCopy] of stages) {
     test(`a broken ${stage} shader shows the driver's log on the page and in the console`, async () => {
       const shaders = path.join(data, `broken-${stage}`);
       // Both the file and its first-frame copy (shaders/first/, which the first frame compiles).
       mkdirSync(path.join(shaders, 'first', '3'), {recursive: true});
-      for (const name of ['envmap.vert', 'envmap.frag', 'prefilter.frag', 'first/3/envmap.vert', 'first/3/envmap.frag'])
+      for (const name of ['envmap.vert', 'envmap.frag', 'prefilter.frag', 'first/3/envmap.glsl'])
         copyFileSync(path.join(SITE, 'shaders', name), path.join(shaders, name));
       for (const copy of [file, firstCopy]) {
         const text = readFileSync(path.join(shaders, copy), 'utf8');
