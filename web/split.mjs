@@ -10,6 +10,11 @@
 // writes the same bytes at the same addresses when it is instantiated, before any of its
 // functions can run.
 //
+// wasm-split has envmap-later.wasm call envmap.wasm's functions through exports, which cost the
+// first frame. Instead it gets copies of its own of the small ones (copyIntoLater), imports those
+// that envmap.wasm imports from the glue from the glue too, and calls the rest by their places in
+// the table (callsThroughTable). And envmap.wasm's data becomes one segment (oneDataSegment).
+//
 // Last, both modules' imports and exports get the short names of web/names.mjs, and NAMES.json
 // keeps the table, for the scripts (web/assemble.mjs) and bench/floor.mjs.
 //   node web/split.mjs WASM-SPLIT IN.wasm LIST OUT.wasm LATER.wasm NAMES.json
@@ -46,11 +51,12 @@ try {
     console.log(`web/split.mjs: ${missing} of the ${names.length} names in ${path.basename(listFile)} are not in ` +
                 `${path.basename(input)}; they stay in ${path.basename(first)} (node bench/floor.mjs --write lists them again)`);
   const moved = moveLaterText(path.join(path.dirname(wasmSplit), 'wasm-dis'), input, first, later);
+  const copied = copyIntoLater(path.dirname(wasmSplit), first, later);
   const slots = callsThroughTable(input, first, later);
   oneDataSegment(first);
   if (process.env.ENVMAP_SPLIT_VERBOSE) {
-    console.log(`web/split.mjs: ${moved} bytes of text moved to ${path.basename(later)}; ` +
-                `${slots} of ${path.basename(first)}'s functions put in the table for ${path.basename(later)}`);
+    console.log(`web/split.mjs: ${moved} bytes of text moved to ${path.basename(later)}; ${copied} functions ` +
+                `copied into it; ${slots} of ${path.basename(first)}'s functions put in the table for it`);
   }
   const short = pageNames(readFileSync(first));
   for (const file of [first, later]) writeFileSync(file, renameModule(readFileSync(file), short));
@@ -115,6 +121,133 @@ function limitsBytes(min, max) {
   return max === undefined ? [0, ...ulebBytes(min)] : [1, ...ulebBytes(min), ...ulebBytes(max)];
 }
 
+// The top-level forms of a module's text (wasm-dis's): each "(...)" inside "(module ...)".
+function topForms(text) {
+  const forms = [];
+  let depth = 0, start = -1;
+  for (let i = 0; i < text.length; ++i) {
+    const c = text[i];
+    if (c === '"') {
+      for (++i; text[i] !== '"'; ++i) if (text[i] === '\\') ++i;
+    } else if (c === ';' && text[i + 1] === ';') {
+      while (i < text.length && text[i] !== '\n') ++i;
+    } else if (c === '(') {
+      if (depth++ === 1) start = i;
+    } else if (c === ')' && --depth === 1) {
+      forms.push(text.slice(start, i + 1));
+    }
+  }
+  return forms;
+}
+
+// The functions of envmap.wasm that envmap-later.wasm calls get a copy of their own in
+// envmap-later.wasm, where they then need no slot in the table (callsThroughTable: 1.6 B of the
+// first frame's gzip each), if they are small: the function and all that it calls in envmap.wasm,
+// together, at most `limit` characters of wasm-dis's text. A copy is the same code on the same
+// memory, stack pointer and table, so it does what the first module's function does (its static
+// data is in the memory they share). Edited as wasm-dis's text and put back together by wasm-as,
+// both Binaryen's. Returns how many functions were given a copy.
+// Measured as this was written (envmap.wasm's gzip; envmap-later.wasm's size): no copies 19,545 B, 170 slots;
+// limit 1000: 19,420 B, 104 slots; 2000: 19,389 B, 86; 4000: 19,354 B, 68; 8000: 19,303 B, 42 slots,
+// envmap-later.wasm 55.0 -> 61.7 KB; 20000: 19,297 B, 38 slots, 63.8 KB.
+function copyIntoLater(binaryen, firstFile, laterFile, limit = 8000) {
+  const tool = (name, args) => execFileSync(path.join(binaryen, name), ['--enable-mutable-globals', ...args],
+                                            {encoding: 'utf8', maxBuffer: 1 << 28});
+  const first = topForms(tool('wasm-dis', [firstFile])), later = topForms(tool('wasm-dis', [laterFile]));
+  const nameOf = (form) => /^\((?:func|type|global) (\$[^\s()]+)/.exec(form)?.[1];
+  const functions = new Map(first.filter((f) => f.startsWith('(func ')).map((f) => [nameOf(f), f]));
+  const imported = new Map();  // the first module's imported functions: name -> [module, field, signature]
+  for (const form of first) {
+    const m = /^\(import "([^"]*)" "([^"]*)" \(func (\$[^\s()]+)(.*)\)\)$/s.exec(form);
+    if (m) imported.set(m[3], [m[1], m[2], m[4]]);
+  }
+  const exportedAs = new Map();  // "func a" / "global global" -> the first module's name
+  for (const form of first) {
+    const m = /^\(export "([^"]*)" \((func|global) (\$[^\s()]+)\)\)$/.exec(form);
+    if (m) exportedAs.set(`${m[2]} ${m[1]}`, m[3]);
+  }
+  const types = new Map(first.filter((f) => f.startsWith('(type ')).map((f) => [nameOf(f), f]));
+  // What envmap-later.wasm has: its imports of the first module's functions and globals, of the
+  // glue's functions, and its types.
+  const fromFirst = [], globals = new Map(), glue = new Map();
+  for (const form of later) {
+    const m = /^\(import "([^"]*)" "([^"]*)" \((func|global) (\$[^\s()]+)/.exec(form);
+    if (!m) continue;
+    if (m[1] === 'primary' && m[3] === 'func') fromFirst.push({form, name: m[4], target: exportedAs.get(`func ${m[2]}`)});
+    else if (m[1] === 'primary') globals.set(exportedAs.get(`global ${m[2]}`), m[4]);
+    else glue.set(`${m[1]} ${m[2]}`, m[4]);
+  }
+  const laterTypes = new Set(later.filter((f) => f.startsWith('(type ')).map(nameOf));
+  // The one table: the first module's, and the second's import of it.
+  const table = /^\(table (\$[^\s()]+)/.exec(first.find((f) => f.startsWith('(table ')))[1];
+  const laterTable = /\(table (\$[^\s()]+)/.exec(later.find((f) => /^\(import [^(]*\(table /.test(f)))[1];
+  const callees = (name) => [...functions.get(name).matchAll(/\(call (\$[^\s()]+)/g)].map((m) => m[1]);
+  // The functions of the first module that `name` calls, and they call, and so on, with it.
+  const reach = (name) => {
+    const seen = new Set([name]);
+    for (const todo = [name]; todo.length;)
+      for (const callee of callees(todo.pop())) if (functions.has(callee) && !seen.has(callee)) seen.add(callee), todo.push(callee);
+    return seen;
+  };
+  // A function can be copied if all it reaches is small, uses no global that the second module
+  // does not import (only the stack pointer, in practice), none of the data by segment, and calls
+  // none of wasm-split's placeholders (a call into the second module itself, by the glue).
+  const copyable = (name) => {
+    if (!functions.has(name)) return false;
+    const all = [...reach(name)];
+    const text = all.map((f) => functions.get(f)).join('');
+    return text.length <= limit && !/\((memory\.init|data\.drop|ref\.func|table\.)/.test(text) &&
+      [...text.matchAll(/\(global\.[gs]et (\$[^\s()]+)/g)].every((m) => globals.has(m[1])) &&
+      all.flatMap(callees).every((callee) => functions.has(callee) || imported.get(callee)?.[0] !== 'placeholder');
+  };
+  const copies = new Set();
+  const replaced = new Map();  // the second module's import -> its copy's name
+  for (const {name, target} of fromFirst) {
+    if (!copyable(target)) continue;
+    for (const f of reach(target)) copies.add(f);
+    replaced.set(name, `$copy${target}`);
+  }
+  if (!replaced.size) return 0;
+  // The copies, with their calls of each other, of the glue and of the stack pointer renamed.
+  const added = [];
+  const glueName = (callee) => {
+    const [module, field, signature] = imported.get(callee);
+    const key = `${module} ${field}`;
+    if (!glue.has(key)) {
+      glue.set(key, `$copy${callee}`);
+      added.push(`(import "${module}" "${field}" (func $copy${callee}${signature}))`);
+    }
+    return glue.get(key);
+  };
+  for (const f of copies) {
+    const text = functions.get(f)
+      .replace(/^\(func (\$[^\s()]+)/, (_, own) => `(func $copy${own}`)
+      .replace(/\(call (\$[^\s()]+)/g, (_, callee) => `(call ${functions.has(callee) ? `$copy${callee}` : glueName(callee)}`)
+      .replace(/\(global\.([gs]et) (\$[^\s()]+)/g, (_, op, global) => `(global.${op} ${globals.get(global)}`)
+      .replaceAll(`(call_indirect ${table} `, `(call_indirect ${laterTable} `);
+    for (const [, type] of text.matchAll(/\(type (\$[^\s()]+)\)/g)) {
+      if (!laterTypes.has(type)) laterTypes.add(type), added.unshift(types.get(type));
+    }
+    added.push(text);
+  }
+  // The second module: without the imports that have copies, every use of them renamed.
+  const kept = later.filter((form) => !fromFirst.some((i) => i.form === form && replaced.has(i.name)));
+  const rename = (text) => text.replace(/\$fimport\$\d+(?=[\s()])/g, (name) => replaced.get(name) ?? name);
+  const kind = (forms, word) => forms.filter((f) => f.startsWith(`(${word} `));
+  const rest = kept.filter((f) => !f.startsWith('(type ') && !f.startsWith('(import '));
+  const forms = [...kind(kept, 'type'), ...kind(added, 'type'), ...kind(kept, 'import'), ...kind(added, 'import'),
+                 ...rest.map(rename), ...kind(added, 'func')];
+  const text = `(module\n${forms.join('\n')}\n)\n`;
+  const scratch = `${laterFile}.wat`;
+  writeFileSync(scratch, text);
+  try {
+    tool('wasm-as', [scratch, '-o', laterFile]);
+  } finally {
+    rmSync(scratch, {force: true});
+  }
+  return replaced.size;
+}
+
 // wasm-split's second module calls the first module's functions through exports that it adds to
 // the first (a, b, ...): some 200 of them, 0.6 KB of the first frame's gzip, their indices being
 // all but incompressible. Instead, the first module puts those functions in its table (two bytes
@@ -163,6 +296,20 @@ function callsThroughTable(inputFile, firstFile, laterFile) {
   // The second module's imports of functions from "primary": each to its function's slot, a new
   // one (in the order of the functions) if it has none. Its import of the table gets the table's
   // new limits.
+  // A function that the first module imports itself (from the glue: a GL call, Math_cos) the
+  // second module imports from the glue too, by the same name: no slot.
+  const functionImports = [];  // the first module's: [{module, field}], by function index
+  for (let [n, r] = uleb(first, at(first, 2).start); n; --n) {
+    let module, field;
+    [module, r] = name(first, r);
+    [field, r] = name(first, r);
+    if (first[r] === 0) functionImports.push({module, field});
+    r = importEnd(first, r);
+  }
+  for (const entry of entries) {
+    const glue = entry.module === 'primary' && entry.kind === 0 && functionImports[exported.get(entry.field).index];
+    if (glue) Object.assign(entry, glue);
+  }
   const calls = entries.filter((e) => e.module === 'primary' && e.kind === 0);
   const added = [...new Set(calls.map((e) => exported.get(e.field).index).filter((i) => !slotOf.has(i)))].sort((a, b) => a - b);
   added.forEach((index, i) => slotOf.set(index, min + i));
@@ -177,8 +324,7 @@ function callsThroughTable(inputFile, firstFile, laterFile) {
   // The first module: without the exports only the second module used, its table grown, and the
   // new slots' functions after the last segment's, in that segment where it ends at the table's
   // end (as emscripten's one segment does), else in one of their own.
-  const used = new Set(calls.map((e) => e.field));
-  const kept = exportsOf(first).filter((e) => !(e.kind === 0 && used.has(e.name) && !own.has(e.name)));
+  const kept = exportsOf(first).filter((e) => e.kind !== 0 || own.has(e.name));
   const extend = last && last.offset + last.count === min;
   const [offset, held, previous] = extend ? [last.offset, last.count, last.indices] : [min, 0, []];
   const tail = [0, 0x41, ...slebBytes(offset), 0x0b, ...ulebBytes(held + added.length), ...previous, ...added.flatMap(ulebBytes)];
