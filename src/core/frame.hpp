@@ -165,6 +165,9 @@ struct Frame {
     Tonemap tonemap = Tonemap::Auto;
     View view = View::Shaded;
 };
+// Every default of a Frame, as data: SceneOptions copies its frame from here. In the page's first
+// frame that is one copy, where Frame's constructor was 326 B of stores.
+inline constexpr Frame kDefaultFrame{};
 
 // Whether the environment's values are tone mapped (see Tonemap), and with which curve.
 inline bool tone_mapped(const Frame& frame, bool hdr_source) {

@@ -19,7 +19,7 @@ struct GivenRoom {
 };
 
 struct SceneOptions {
-    Frame frame;
+    Frame frame = kDefaultFrame;
     std::string cubemap;    // a cube-map folder; empty for the default
     std::string normalmap;  // a normal-map file; empty for the default
     GivenRoom given;        // set by apply_scene_option
