@@ -9,9 +9,9 @@ import {launch} from './browser.mjs';
 import {CODE_TARGET, HTML_TARGET, firstFrameBytes} from './first-frame-bytes.mjs';
 import {serve} from '../../web/serve.mjs';
 
-// A ratchet: issue 25's target of 30 KB is met (30,581 B, the three views alike); next
-// is 25 KB. Each lowering towards it is a commit.
-const CODE_CEILING_KB = 30;
+// A ratchet: issue 25's target of 30 KB is met (30,581 B, the three views alike), and
+// then 29 KB (29,155 B); next is 25 KB. Each lowering towards it is a commit.
+const CODE_CEILING_KB = 29;
 const CODE_CEILING = CODE_CEILING_KB * 1024;
 
 const SITE = process.env.ENVMAP_WEB_SITE;
