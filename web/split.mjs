@@ -249,12 +249,13 @@ function copyIntoLater(binaryen, firstFile, laterFile, limit = 8000) {
 }
 
 // wasm-split's second module calls the first module's functions through exports that it adds to
-// the first (a, b, ...): some 200 of them, 0.6 KB of the first frame's gzip, their indices being
-// all but incompressible. Instead, the first module puts those functions in its table (two bytes
-// each, after the functions of emscripten's element segment), and the second imports each one
-// from the glue's `slot` by its place in the table: web/main.js hands it table.get(place), which
-// is the first module's function itself, so a call stays a direct call from wasm to wasm. The
-// exports that the input had (the page's, the C library's) stay. Returns the number of slots added.
+// the first (a, b, ...): 208 of them, 0.6 KB of the first frame's gzip, their indices being all
+// but incompressible. Those that copyIntoLater left (the large ones) the first module puts in its
+// table instead (two bytes each, after the functions of emscripten's element segment), and the
+// second imports each one from the glue's `slot` by its place in the table: web/main.js hands it
+// table.get(place), which is the first module's function itself, so a call stays a direct call
+// from wasm to wasm. The exports that the input had (the page's, the C library's) stay; the others
+// go. Returns the number of slots added.
 function callsThroughTable(inputFile, firstFile, laterFile) {
   const first = readFileSync(firstFile), later = readFileSync(laterFile);
   const own = new Set(exportsOf(readFileSync(inputFile)).map((e) => e.name));
@@ -293,9 +294,6 @@ function callsThroughTable(inputFile, firstFile, laterFile) {
     entries.push({module, field, kind: later[q], rest: later.subarray(q, end)});
     q = end;
   }
-  // The second module's imports of functions from "primary": each to its function's slot, a new
-  // one (in the order of the functions) if it has none. Its import of the table gets the table's
-  // new limits.
   // A function that the first module imports itself (from the glue: a GL call, Math_cos) the
   // second module imports from the glue too, by the same name: no slot.
   const functionImports = [];  // the first module's: [{module, field}], by function index
@@ -310,6 +308,9 @@ function callsThroughTable(inputFile, firstFile, laterFile) {
     const glue = entry.module === 'primary' && entry.kind === 0 && functionImports[exported.get(entry.field).index];
     if (glue) Object.assign(entry, glue);
   }
+  // The second module's other imports of functions from "primary": each to its function's slot, a
+  // new one (in the order of the functions) if it has none. Its import of the table gets the
+  // table's new limits.
   const calls = entries.filter((e) => e.module === 'primary' && e.kind === 0);
   const added = [...new Set(calls.map((e) => exported.get(e.field).index).filter((i) => !slotOf.has(i)))].sort((a, b) => a - b);
   added.forEach((index, i) => slotOf.set(index, min + i));
