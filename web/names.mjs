@@ -10,8 +10,8 @@
 //   pageNames(first)          the table {long: short} for the first module (a Buffer)
 //   renameModule(bytes, map)  a module with its imports' modules and fields and its exports renamed
 //   renameScript(text, map)   a script with every name of the table, as a whole word, renamed
-// and the module reading it shares with split.mjs: sections, uleb, ulebBytes, name, nameBytes,
-// importEnd.
+// and the module reading it shares with split.mjs and tests/web/budget.test.mjs: sections, uleb,
+// ulebBytes, nameBytes, importsOf, exportsOf.
 import {readFileSync} from 'node:fs';
 
 export function uleb(bytes, at) {
@@ -34,7 +34,7 @@ export function ulebBytes(value) {
   return out;
 }
 // [name, at after it] of the length-prefixed name at `at`.
-export function name(bytes, at) {
+function name(bytes, at) {
   const [length, start] = uleb(bytes, at);
   return [bytes.toString('utf8', start, start + length), start + length];
 }
@@ -43,7 +43,7 @@ export const nameBytes = (text) => {
   return [...ulebBytes(bytes.length), ...bytes];
 };
 // The end of an import's description (after its kind byte at `at`).
-export function importEnd(bytes, at) {
+function importEnd(bytes, at) {
   const kind = bytes[at++];
   const limits = (p) => {
     const [flags, q] = uleb(bytes, p);
@@ -68,28 +68,38 @@ export function sections(bytes) {
   }
   return list;
 }
-// Each import as {module, field}, and each export's name.
-function interface_(bytes) {
-  const imports = [], exports = [];
-  for (const {id, start} of sections(bytes)) {
-    if (id !== 2 && id !== 7) continue;
-    let [count, at] = uleb(bytes, start);
-    for (; count; --count) {
-      if (id === 2) {
-        let module, field;
-        [module, at] = name(bytes, at);
-        [field, at] = name(bytes, at);
-        imports.push({module, field});
-        at = importEnd(bytes, at);
-      } else {
-        let exported;
-        [exported, at] = name(bytes, at);
-        exports.push(exported);
-        at = uleb(bytes, at + 1)[1];
-      }
-    }
+// The entries of a module's import section: {module, field, kind, rest (the kind and the rest of
+// its description, as bytes)}.
+export function importsOf(bytes) {
+  const section = sections(bytes).find((s) => s.id === 2);
+  const list = [];
+  if (!section) return list;
+  let [count, at] = uleb(bytes, section.start);
+  for (; count; --count) {
+    let module, field;
+    [module, at] = name(bytes, at);
+    [field, at] = name(bytes, at);
+    const end = importEnd(bytes, at);
+    list.push({module, field, kind: bytes[at], rest: bytes.subarray(at, end)});
+    at = end;
   }
-  return {imports, exports};
+  return list;
+}
+// The entries of a module's export section: {name, kind, index, bytes}.
+export function exportsOf(bytes) {
+  const section = sections(bytes).find((s) => s.id === 7);
+  const list = [];
+  if (!section) return list;
+  let [count, at] = uleb(bytes, section.start);
+  for (; count; --count) {
+    const begin = at;
+    let exported, index;
+    [exported, at] = name(bytes, at);
+    const kind = bytes[at++];
+    [index, at] = uleb(bytes, at);
+    list.push({name: exported, kind, index, bytes: bytes.subarray(begin, at)});
+  }
+  return list;
 }
 
 // Short names in order: a..z, A..Z, then two letters, skipping `taken` (the module's other exports,
@@ -103,7 +113,7 @@ function* shortNames(taken) {
 }
 
 export function pageNames(first) {
-  const {imports, exports} = interface_(first);
+  const imports = importsOf(first), exports = exportsOf(first).map((e) => e.name);
   const long = new Set();
   for (const {module, field} of imports) {
     if (module !== 'env' && module !== 'placeholder') long.add(module);

@@ -23,7 +23,7 @@ import {mkdtempSync, readFileSync, rmSync, writeFileSync} from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 
-import {importEnd, name, nameBytes, pageNames, renameModule, sections, uleb, ulebBytes} from './names.mjs';
+import {exportsOf, importsOf, nameBytes, pageNames, renameModule, sections, uleb, ulebBytes} from './names.mjs';
 
 const [wasmSplit, input, listFile, first, later, namesFile] = process.argv.slice(2);
 if (!namesFile) {
@@ -93,21 +93,6 @@ function withSections(bytes, bodies) {
     else parts.push(Buffer.from([id, ...ulebBytes(bodies[id].length)]), Buffer.from(bodies[id]));
   }
   return Buffer.concat(parts);
-}
-// The entries of a module's export section: {name, kind, index, bytes}.
-function exportsOf(bytes) {
-  const section = sections(bytes).find((s) => s.id === 7);
-  const list = [];
-  let [count, at] = uleb(bytes, section.start);
-  for (; count; --count) {
-    const begin = at;
-    let exported, index;
-    [exported, at] = name(bytes, at);
-    const kind = bytes[at++];
-    [index, at] = uleb(bytes, at);
-    list.push({name: exported, kind, index, bytes: bytes.subarray(begin, at)});
-  }
-  return list;
 }
 // A table's or memory's limits at `at`: [min, max or undefined, at after them].
 function limits(bytes, at) {
@@ -192,19 +177,22 @@ function copyIntoLater(binaryen, firstFile, laterFile, limit = 8000) {
   // A function can be copied if all it reaches is small, uses no global that the second module
   // does not import (only the stack pointer, in practice), none of the data by segment, and calls
   // none of wasm-split's placeholders (a call into the second module itself, by the glue).
+  // Returns what it reaches, or null.
   const copyable = (name) => {
-    if (!functions.has(name)) return false;
+    if (!functions.has(name)) return null;
     const all = [...reach(name)];
     const text = all.map((f) => functions.get(f)).join('');
-    return text.length <= limit && !/\((memory\.init|data\.drop|ref\.func|table\.)/.test(text) &&
+    const fits = text.length <= limit && !/\((memory\.init|data\.drop|ref\.func|table\.)/.test(text) &&
       [...text.matchAll(/\(global\.[gs]et (\$[^\s()]+)/g)].every((m) => globals.has(m[1])) &&
       all.flatMap(callees).every((callee) => functions.has(callee) || imported.get(callee)?.[0] !== 'placeholder');
+    return fits ? all : null;
   };
   const copies = new Set();
   const replaced = new Map();  // the second module's import -> its copy's name
   for (const {name, target} of fromFirst) {
-    if (!copyable(target)) continue;
-    for (const f of reach(target)) copies.add(f);
+    const all = copyable(target);
+    if (!all) continue;
+    for (const f of all) copies.add(f);
     replaced.set(name, `$copy${target}`);
   }
   if (!replaced.size) return 0;
@@ -283,30 +271,13 @@ function callsThroughTable(inputFile, firstFile, laterFile) {
     }
     last = {begin, offset, count, indices: first.subarray(start, p)};
   }
-  const imports = at(later, 2);
-  let [count, q] = uleb(later, imports.start);
-  const entries = [];
-  for (; count; --count) {
-    let module, field;
-    [module, q] = name(later, q);
-    [field, q] = name(later, q);
-    const end = importEnd(later, q);
-    entries.push({module, field, kind: later[q], rest: later.subarray(q, end)});
-    q = end;
-  }
+  const entries = importsOf(later);
   // A function that the first module imports itself (from the glue: a GL call, Math_cos) the
   // second module imports from the glue too, by the same name: no slot.
-  const functionImports = [];  // the first module's: [{module, field}], by function index
-  for (let [n, r] = uleb(first, at(first, 2).start); n; --n) {
-    let module, field;
-    [module, r] = name(first, r);
-    [field, r] = name(first, r);
-    if (first[r] === 0) functionImports.push({module, field});
-    r = importEnd(first, r);
-  }
+  const functionImports = importsOf(first).filter((i) => i.kind === 0);  // by function index
   for (const entry of entries) {
     const glue = entry.module === 'primary' && entry.kind === 0 && functionImports[exported.get(entry.field).index];
-    if (glue) Object.assign(entry, glue);
+    if (glue) Object.assign(entry, {module: glue.module, field: glue.field});
   }
   // The second module's other imports of functions from "primary": each to its function's slot, a
   // new one (in the order of the functions) if it has none. Its import of the table gets the
@@ -345,23 +316,32 @@ function callsThroughTable(inputFile, firstFile, laterFile) {
 // writes, and nothing runs before the segments are written, so the zeros change nothing.
 function oneDataSegment(file) {
   const bytes = readFileSync(file);
+  const segments = dataSegments(bytes);
+  if (!segments || sections(bytes).some((section) => section.id === 12)) return;  // a data count: passive segments
+  const low = Math.min(...segments.map((s) => s.address));
+  const memory = Buffer.alloc(Math.max(...segments.map((s) => s.address + s.length)) - low);
+  for (const {address, at, length} of segments) bytes.copy(memory, address - low, at, at + length);
+  const body = [...ulebBytes(1), 0, 0x41, ...slebBytes(low), 0x0b, ...ulebBytes(memory.length)];
+  writeFileSync(file, withSections(bytes, {11: Buffer.concat([Buffer.from(body), memory])}));
+}
+
+// A module's data segments, {address, at (where its bytes are), length} each; null if it has none,
+// or one that is not active at a constant address (the only kind emscripten writes here).
+function dataSegments(bytes) {
   const data = sections(bytes).find((section) => section.id === 11);
-  if (!data || sections(bytes).some((section) => section.id === 12)) return;  // a data count: passive segments
+  if (!data) return null;
   const segments = [];
   let [count, at] = uleb(bytes, data.start);
   for (; count; --count) {
-    if (bytes[at] !== 0 || bytes[at + 1] !== 0x41) return;  // only active segments at a constant address
+    if (bytes[at] !== 0 || bytes[at + 1] !== 0x41) return null;
     let address, length;
     [address, at] = sleb32(bytes, at + 2);
-    [length, at] = uleb(bytes, at + 1);  // after the address's `end`
-    segments.push({address, contents: bytes.subarray(at, at + length)});
+    if (bytes[at++] !== 0x0b) return null;
+    [length, at] = uleb(bytes, at);
+    segments.push({address, at, length});
     at += length;
   }
-  const low = Math.min(...segments.map((s) => s.address));
-  const memory = Buffer.alloc(Math.max(...segments.map((s) => s.address + s.contents.length)) - low);
-  for (const {address, contents} of segments) contents.copy(memory, address - low);
-  const body = [...ulebBytes(1), 0, 0x41, ...slebBytes(low), 0x0b, ...ulebBytes(memory.length)];
-  writeFileSync(file, withSections(bytes, {11: Buffer.concat([Buffer.from(body), memory])}));
+  return segments;
 }
 
 // [source, length] of each copy in wasm-dis's text (of a module with its names) whose source and
@@ -394,20 +374,8 @@ function constantCopies(text) {
 // Returns the number of bytes moved.
 function moveLaterText(wasmDis, namedFile, firstFile, laterFile) {
   const first = readFileSync(firstFile), later = readFileSync(laterFile);
-  const data = sections(first).find((section) => section.id === 11);
-  if (!data) return 0;
-  const segments = [];
-  let [count, at] = uleb(first, data.start);
-  for (; count; --count) {
-    if (first[at] !== 0 || first[at + 1] !== 0x41) return 0;  // only active segments at a constant address
-    let address;
-    [address, at] = sleb32(first, at + 2);
-    if (first[at++] !== 0x0b) return 0;
-    let length;
-    [length, at] = uleb(first, at);
-    segments.push({address, at, length});
-    at += length;
-  }
+  const segments = dataSegments(first);
+  if (!segments) return 0;
   const reached = new Set();
   const text = execFileSync(wasmDis, ['--enable-mutable-globals', firstFile], {encoding: 'utf8', maxBuffer: 1 << 28});
   for (const [, value] of text.matchAll(/i32\.const (-?\d+)/g)) reached.add(Number(value) >>> 0);

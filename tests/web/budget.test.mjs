@@ -8,7 +8,7 @@ import {after, before, describe, test} from 'node:test';
 
 import {launch} from './browser.mjs';
 import {CODE_TARGET, HTML_TARGET, firstFrameBytes} from './first-frame-bytes.mjs';
-import {importEnd, name, readNames, sections, uleb} from '../../web/names.mjs';
+import {exportsOf, importsOf, readNames} from '../../web/names.mjs';
 import {serve} from '../../web/serve.mjs';
 
 // A ratchet: issue 25's target of 30 KB is met (30,581 B, the three views alike), and
@@ -84,22 +84,9 @@ for (const [view, query] of Object.entries(VIEWS)) {
 // (which were 0.6 KB of the first frame): by copies of its own, the glue, or the table's slots.
 // So envmap.wasm exports the functions the glue calls and the C library's, and no others.
 describe('the two modules of envmap.wasm', () => {
-  const entries = (file, id) => {
-    const bytes = readFileSync(`${SITE}/${file}`), list = [];
-    const section = sections(bytes).find((s) => s.id === id);
-    let [count, at] = uleb(bytes, section.start);
-    for (; count; --count) {
-      let module = null, field;
-      if (id === 2) [module, at] = name(bytes, at);
-      [field, at] = name(bytes, at);
-      const kind = bytes[at];
-      at = id === 2 ? importEnd(bytes, at) : uleb(bytes, at + 1)[1];
-      list.push({module, field, kind});
-    }
-    return list;
-  };
+  const read = (file) => readFileSync(`${SITE}/${file}`);
   test('envmap-later.wasm imports no function from envmap.wasm\'s exports', () => {
-    const imports = entries('envmap-later.wasm', 2);
+    const imports = importsOf(read('envmap-later.wasm'));
     assert.deepEqual(imports.filter((i) => i.module === 'primary' && i.kind === 0).map((i) => i.field), []);
     assert.ok(imports.some((i) => i.module === 'slot'), 'no slot imports: is this web/split.mjs\'s output?');
   });
@@ -107,7 +94,7 @@ describe('the two modules of envmap.wasm', () => {
     // split.mjs's table of short names (build/web/names.json, beside the site) holds the page's.
     const page = new Set(Object.values(readNames(`${SITE}/../names.json`)));
     const library = ['malloc', 'free', '_initialize', 'stackSave', 'stackRestore', 'stackAlloc'];
-    const functions = entries('envmap.wasm', 7).filter((e) => e.kind === 0).map((e) => e.field);
+    const functions = exportsOf(read('envmap.wasm')).filter((e) => e.kind === 0).map((e) => e.name);
     assert.deepEqual(functions.filter((f) => !page.has(f) && !library.includes(f)), []);
     assert.ok(functions.length > 40, `only ${functions.length} exported functions: the page calls more`);
   });
